@@ -1,0 +1,335 @@
+//! End conditions (Eq. 21–23) and the frequency determinant (Eq. 34–36).
+//!
+//! Each end condition is two linear functionals on (φ, φ', φ'', φ''') at the
+//! end.  With the moment `p φ''` and the shear `(p φ'')' = p φ''' + p' φ''`
+//! divided by the local stiffness p(end), the spring conditions of Eq. 21–22 are
+//!
+//! ```text
+//! η = 0:  φ'' − K_R φ' = 0,   φ''' + (p'/p) φ'' + K_T φ = 0
+//! η = 1:  φ'' + K_R φ' = 0,   φ''' + (p'/p) φ'' − K_T φ = 0
+//! ```
+//!
+//! (for the cone p'/p = −4β at η = 0 and −4β/(1 − β) at η = 1, as printed), and
+//! K_T, K_R are nondimensional as in Eq. 23 (scaled by the local EI).  Clamped
+//! and pinned are the exact limits, not large numbers.  The conditions at η = 0
+//! fix a 2-dimensional space of initial data; its basis gives two series, and
+//! the conditions at η = 1 applied to them give the 2×2 frequency determinant.
+
+use crate::error::{AmdmError, Result};
+use crate::exact::parse_rational;
+use crate::model::{poly_derivative, poly_eval, Beam, OdeCoefficients};
+use crate::poly::QPoly;
+use crate::series::{taylor_coefficients, values_at_one, CoefficientRing, Term, Univariate};
+use rug::Rational;
+use serde::Serialize;
+use std::fmt;
+
+/// The support at one end of the beam.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum EndCondition {
+    /// Moment and shear vanish: φ'' = 0, (pφ'')' = 0.
+    Free,
+    /// φ = 0, φ' = 0.
+    Clamped,
+    /// φ = 0, moment φ'' = 0.
+    Pinned,
+    /// φ' = 0, shear (pφ'')' = 0.
+    Sliding,
+    /// Translational spring K_T and rotational spring K_R (Eq. 21–23), both ≥ 0.
+    Spring { kt: Rational, kr: Rational },
+}
+
+/// Which end of the beam.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum End {
+    /// η = 0 (the base, x = 0).
+    Left,
+    /// η = 1.
+    Right,
+}
+
+impl EndCondition {
+    /// Parse `free`, `clamped`, `pinned`, `sliding` or `spring:kt=A,kr=B`
+    /// (an omitted stiffness is 0); `argument` names the option in errors.
+    ///
+    /// ```
+    /// use amdm::boundary::EndCondition;
+    /// use rug::Rational;
+    /// let s = EndCondition::parse("spring:kt=1/2", "--left").unwrap();
+    /// assert_eq!(s, EndCondition::Spring { kt: Rational::from((1, 2)), kr: Rational::new() });
+    /// assert!(EndCondition::parse("spring:kt=-1", "--left").is_err());
+    /// ```
+    pub fn parse(text: &str, argument: &str) -> Result<EndCondition> {
+        match text {
+            "free" => return Ok(EndCondition::Free),
+            "clamped" => return Ok(EndCondition::Clamped),
+            "pinned" => return Ok(EndCondition::Pinned),
+            "sliding" => return Ok(EndCondition::Sliding),
+            _ => {}
+        }
+        let Some(spec) = text.strip_prefix("spring:").or(if text == "spring" { Some("") } else { None }) else {
+            return Err(AmdmError::invalid(
+                argument,
+                format!("unknown end condition '{text}' (free, clamped, pinned, sliding, spring:kt=A,kr=B)"),
+            ));
+        };
+        let (mut kt, mut kr) = (Rational::new(), Rational::new());
+        let (mut seen_t, mut seen_r) = (false, false);
+        for part in spec.split(',').filter(|s| !s.is_empty()) {
+            let (key, value) = part
+                .split_once('=')
+                .ok_or_else(|| AmdmError::invalid(argument, format!("'{part}' should be kt=A or kr=B")))?;
+            let v = parse_rational(value, argument)?;
+            if v < 0 {
+                return Err(AmdmError::invalid(argument, format!("spring stiffness {key} = {v} must be ≥ 0")));
+            }
+            match key.trim() {
+                "kt" if !seen_t => (kt, seen_t) = (v, true),
+                "kr" if !seen_r => (kr, seen_r) = (v, true),
+                "kt" | "kr" => return Err(AmdmError::invalid(argument, format!("{key} given twice"))),
+                other => {
+                    return Err(AmdmError::invalid(argument, format!("unknown spring stiffness '{other}' (kt, kr)")));
+                }
+            }
+        }
+        Ok(EndCondition::Spring { kt, kr })
+    }
+
+    /// The two rows of coefficients of (φ, φ', φ'', φ''') at `end`.
+    /// `slope` is p'(end)/p(end), the shear's φ'' coefficient.
+    pub fn rows(&self, end: End, slope: &Rational) -> [[Rational; 4]; 2] {
+        let z = Rational::new;
+        let one = || Rational::from(1);
+        // orientation: the outward normal is −η at the left end, +η at the right.
+        let sign = match end {
+            End::Left => Rational::from(-1),
+            End::Right => Rational::from(1),
+        };
+        let shear = |kt: Rational| [-Rational::from(&sign * &kt), z(), slope.clone(), one()];
+        match self {
+            EndCondition::Free => [[z(), z(), one(), z()], shear(z())],
+            EndCondition::Clamped => [[one(), z(), z(), z()], [z(), one(), z(), z()]],
+            EndCondition::Pinned => [[one(), z(), z(), z()], [z(), z(), one(), z()]],
+            EndCondition::Sliding => [[z(), one(), z(), z()], shear(z())],
+            EndCondition::Spring { kt, kr } => [[z(), Rational::from(&sign * kr), one(), z()], shear(kt.clone())],
+        }
+    }
+}
+
+impl fmt::Display for EndCondition {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            EndCondition::Free => write!(f, "free"),
+            EndCondition::Clamped => write!(f, "clamped"),
+            EndCondition::Pinned => write!(f, "pinned"),
+            EndCondition::Sliding => write!(f, "sliding"),
+            EndCondition::Spring { kt, kr } => write!(f, "spring:kt={kt},kr={kr}"),
+        }
+    }
+}
+
+/// p'(η)/p(η) at an end: the φ'' coefficient of the shear divided by p.
+fn stiffness_slope(beam: &Beam, at: &Rational) -> Rational {
+    let p = poly_eval(beam.stiffness(), at);
+    let dp = poly_eval(&poly_derivative(beam.stiffness()), at);
+    dp / p
+}
+
+/// A basis of the initial data (φ(0), φ'(0), φ''(0), φ'''(0)) that satisfy the
+/// two conditions at η = 0, as Taylor coefficients C_0..C_3 (Eq. 32).
+///
+/// For free-free this is C_0, C_1 free and C_2 = C_3 = 0 (ERRATA item 3).
+pub fn initial_basis(beam: &Beam, left: &EndCondition) -> [[Rational; 4]; 2] {
+    let rows = left.rows(End::Left, &stiffness_slope(beam, &Rational::new()));
+    let null = null_space_2x4(&rows);
+    // values → Taylor coefficients: C_k = φ^{(k)}(0) / k!
+    let fact = [1u32, 1, 2, 6];
+    null.map(|v| std::array::from_fn(|k| Rational::from(&v[k] / fact[k])))
+}
+
+/// Null space of a rank-2 matrix with 2 rows and 4 columns, by exact row
+/// reduction; the basis vectors have a 1 in each free column.
+fn null_space_2x4(rows: &[[Rational; 4]; 2]) -> [[Rational; 4]; 2] {
+    let mut m = rows.clone();
+    let mut pivots = Vec::new();
+    let mut r = 0;
+    for col in 0..4 {
+        if r == 2 {
+            break;
+        }
+        let Some(pr) = (r..2).find(|&i| !m[i][col].is_zero()) else { continue };
+        m.swap(r, pr);
+        let lead = m[r][col].clone();
+        for x in m[r].iter_mut() {
+            *x /= &lead;
+        }
+        for i in 0..2 {
+            if i != r && !m[i][col].is_zero() {
+                let f = m[i][col].clone();
+                for c in 0..4 {
+                    let t = Rational::from(&f * &m[r][c]);
+                    m[i][c] -= t;
+                }
+            }
+        }
+        pivots.push(col);
+        r += 1;
+    }
+    assert_eq!(pivots.len(), 2, "end conditions always have rank 2");
+    let free: Vec<usize> = (0..4).filter(|c| !pivots.contains(c)).collect();
+    std::array::from_fn(|b| {
+        let mut v: [Rational; 4] = std::array::from_fn(|_| Rational::new());
+        v[free[b]] = Rational::from(1);
+        for (i, &pc) in pivots.iter().enumerate() {
+            v[pc] = -m[i][free[b]].clone();
+        }
+        v
+    })
+}
+
+/// Everything that fixes the frequency determinant of a beam.
+#[derive(Clone, Debug)]
+pub struct Problem {
+    pub beam: Beam,
+    pub ode: OdeCoefficients,
+    pub left: EndCondition,
+    pub right: EndCondition,
+}
+
+/// Factors divided out of the determinant because they are not frequencies.
+#[derive(Clone, Debug, Serialize)]
+pub struct RemovedFactors {
+    /// Power k of λ1^k removed (rigid-body modes at λ1 = 0).
+    pub lambda1_power: usize,
+    /// The rational constant (content) removed, as an exact string.
+    pub content: String,
+}
+
+/// The exact frequency determinant D_{n,c}(λ1) for one truncation order n.
+#[derive(Clone, Debug)]
+pub struct FrequencyDeterminant {
+    /// Truncation order n: the series Σ_{m<n} C_m η^m.
+    pub terms: usize,
+    /// λ1-degree c kept (`None`: the whole D_n, degree ≈ n/2).
+    pub lambda1_degree: Option<usize>,
+    /// The determinant as computed, before anything was divided out.
+    pub raw: QPoly,
+    /// The reduced determinant: primitive integer polynomial, positive leading
+    /// coefficient, with λ1^k and the content divided out.
+    pub reduced: QPoly,
+    /// What was divided out, `raw = content · λ1^k · reduced`.
+    pub removed: RemovedFactors,
+}
+
+/// The 2×2 determinant of the conditions at η = 1 applied to the two basis
+/// series (Eq. 34–36), over any coefficient ring.
+pub fn determinant_in<R: CoefficientRing>(problem: &Problem, ring: &R, n: usize) -> R::Poly {
+    let basis = initial_basis(&problem.beam, &problem.left);
+    let rows = problem.right.rows(End::Right, &stiffness_slope(&problem.beam, &Rational::from(1)));
+    let vals: Vec<[R::Poly; 4]> = basis
+        .iter()
+        .map(|init| {
+            let c = taylor_coefficients(&problem.ode, ring, [&init[0], &init[1], &init[2], &init[3]], n);
+            values_at_one(ring, &c, n)
+        })
+        .collect();
+    // f[r][b] = row r applied to basis solution b.
+    let f: Vec<Vec<R::Poly>> = rows
+        .iter()
+        .map(|row| {
+            vals.iter()
+                .map(|v| {
+                    let terms: Vec<Term<'_, R::Poly>> = row
+                        .iter()
+                        .zip(v.iter())
+                        .filter(|(w, _)| !w.is_zero())
+                        .map(|(w, p)| Term { weight: w.clone(), lambda1: false, lambda2: false, poly: p })
+                        .collect();
+                    ring.combine(&terms)
+                })
+                .collect()
+        })
+        .collect();
+    let ad = ring.mul(&f[0][0], &f[1][1]);
+    let bc = ring.mul(&f[0][1], &f[1][0]);
+    ring.combine(&[
+        Term { weight: Rational::from(1), lambda1: false, lambda2: false, poly: &ad },
+        Term { weight: Rational::from(-1), lambda1: false, lambda2: false, poly: &bc },
+    ])
+}
+
+/// The frequency determinant at a fixed rational λ2, with the factors that are
+/// not vibration frequencies divided out exactly.
+///
+/// With `lambda1_degree = Some(c)` the arithmetic runs modulo λ1^(c+1), giving
+/// D_{n,c}, the degree-c Taylor polynomial in λ1 of D_n (docs/method.md §4):
+/// the coefficients of D_n above degree ≈ n/4 are dominated by the η-truncation
+/// and only add spurious roots and cost.
+///
+/// ```
+/// use amdm::boundary::{frequency_determinant, EndCondition, Problem};
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+/// let problem = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
+///     left: EndCondition::Free, right: EndCondition::Free };
+/// let d = frequency_determinant(&problem, &Rational::new(), 40, None);
+/// assert_eq!(d.removed.lambda1_power, 2); // the two rigid-body modes
+/// ```
+pub fn frequency_determinant(
+    problem: &Problem,
+    lambda2: &Rational,
+    n: usize,
+    lambda1_degree: Option<usize>,
+) -> FrequencyDeterminant {
+    let ring = Univariate { lambda2: lambda2.clone(), lambda1_degree };
+    let raw = determinant_in(problem, &ring, n);
+    let k = raw.zero_root_multiplicity();
+    let shifted = raw.shift_down(k);
+    let (content, primitive) = if shifted.is_zero() {
+        (Rational::new(), Vec::new())
+    } else {
+        shifted.content_and_primitive()
+    };
+    FrequencyDeterminant {
+        terms: n,
+        lambda1_degree,
+        reduced: QPoly::from_integers(primitive),
+        removed: RemovedFactors {
+            lambda1_power: if raw.is_zero() { 0 } else { k },
+            content: content.to_string(),
+        },
+        raw,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn free_free_basis_is_c0_c1() {
+        let beam = Beam::preset(crate::model::Taper::Cone, Rational::from((3, 4))).unwrap();
+        let b = initial_basis(&beam, &EndCondition::Free);
+        let one = Rational::from(1);
+        let zero = Rational::new();
+        assert_eq!(b[0], [one.clone(), zero.clone(), zero.clone(), zero.clone()]);
+        assert_eq!(b[1], [zero.clone(), one, zero.clone(), zero]);
+    }
+
+    #[test]
+    fn spring_rows_match_eq21() {
+        // η = 0: φ''' − 4βφ'' + K_T φ = 0 for the cone.
+        let beam = Beam::preset(crate::model::Taper::Cone, Rational::from((1, 2))).unwrap();
+        let s = EndCondition::Spring { kt: Rational::from(5), kr: Rational::from(7) };
+        let rows = s.rows(End::Left, &stiffness_slope(&beam, &Rational::new()));
+        assert_eq!(rows[0][1], Rational::from(-7));
+        assert_eq!(rows[1][0], Rational::from(5));
+        assert_eq!(rows[1][2], Rational::from(-2));
+        // η = 1: φ''' − 4β/(1−β) φ'' − K_T φ = 0.
+        let rows = s.rows(End::Right, &stiffness_slope(&beam, &Rational::from(1)));
+        assert_eq!(rows[1][2], Rational::from(-4));
+        assert_eq!(rows[1][0], Rational::from(-5));
+        assert_eq!(rows[0][1], Rational::from(7));
+    }
+}

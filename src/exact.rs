@@ -1,0 +1,129 @@
+//! Exact rational input: `1/4`, `0.25`, `25e-2` and `-3` all parse to exact
+//! rationals; no binary floating point is ever involved.
+
+use crate::error::{AmdmError, Result};
+use rug::{Integer, Rational};
+
+/// Largest decimal exponent accepted in input (keeps `1e999999999` from
+/// allocating a gigantic integer).
+pub const MAX_EXPONENT: i64 = 10_000;
+
+/// Parse an exact rational from `text`; `argument` names the option in errors.
+///
+/// Accepted forms: an integer (`-3`), a fraction (`1/4`, `-7/3`), a decimal
+/// (`0.25`, `.5`, `2.`), and a decimal with exponent (`25e-2`, `1.5E3`).
+///
+/// ```
+/// use amdm::exact::parse_rational;
+/// use rug::Rational;
+/// let quarter = Rational::from((1, 4));
+/// assert_eq!(parse_rational("1/4", "--beta").unwrap(), quarter);
+/// assert_eq!(parse_rational("0.25", "--beta").unwrap(), quarter);
+/// assert_eq!(parse_rational("25e-2", "--beta").unwrap(), quarter);
+/// assert!(parse_rational("0.2.5", "--beta").is_err());
+/// ```
+pub fn parse_rational(text: &str, argument: &str) -> Result<Rational> {
+    let s = text.trim();
+    let bad = || {
+        AmdmError::invalid(
+            argument,
+            format!("'{text}' is not an exact number (use forms like 1/4, 0.25 or 25e-2)"),
+        )
+    };
+    if s.is_empty() {
+        return Err(bad());
+    }
+    if let Some((n, d)) = s.split_once('/') {
+        let n = parse_integer(n).ok_or_else(bad)?;
+        let d = parse_integer(d).ok_or_else(bad)?;
+        if d.is_zero() {
+            return Err(AmdmError::invalid(argument, format!("'{text}' has a zero denominator")));
+        }
+        return Ok(Rational::from((n, d)));
+    }
+    let (mantissa, exponent) = match s.find(['e', 'E']) {
+        Some(i) => {
+            let e: i64 = s[i + 1..].parse().map_err(|_| bad())?;
+            (&s[..i], e)
+        }
+        None => (s, 0),
+    };
+    if exponent.abs() > MAX_EXPONENT {
+        return Err(AmdmError::too_large(
+            argument,
+            format!("exponent in '{text}' exceeds the limit of {MAX_EXPONENT}"),
+        ));
+    }
+    let (negative, digits) = match mantissa.strip_prefix('-') {
+        Some(rest) => (true, rest),
+        None => (false, mantissa.strip_prefix('+').unwrap_or(mantissa)),
+    };
+    let (int_part, frac_part) = digits.split_once('.').unwrap_or((digits, ""));
+    let all_digits = |p: &str| p.bytes().all(|b| b.is_ascii_digit());
+    if (int_part.is_empty() && frac_part.is_empty()) || !all_digits(int_part) || !all_digits(frac_part) {
+        return Err(bad());
+    }
+    let mut n = Integer::from_str_radix(&format!("0{int_part}{frac_part}"), 10).map_err(|_| bad())?;
+    if negative {
+        n = -n;
+    }
+    let scale = exponent - frac_part.len() as i64;
+    let pow10 = |e: u32| Integer::from(Integer::u_pow_u(10, e));
+    let r = if scale >= 0 {
+        Rational::from(n * pow10(scale as u32))
+    } else {
+        Rational::from((n, pow10((-scale) as u32)))
+    };
+    Ok(r)
+}
+
+fn parse_integer(s: &str) -> Option<Integer> {
+    let s = s.trim();
+    let body = s.strip_prefix(['-', '+']).unwrap_or(s);
+    if body.is_empty() || !body.bytes().all(|b| b.is_ascii_digit()) {
+        return None;
+    }
+    Integer::from_str_radix(s.strip_prefix('+').unwrap_or(s), 10).ok()
+}
+
+/// Exact rational as text: `p/q`, or `p` when the denominator is 1.
+///
+/// ```
+/// use amdm::exact::rational_string;
+/// assert_eq!(rational_string(&rug::Rational::from((3, 4))), "3/4");
+/// ```
+pub fn rational_string(r: &Rational) -> String {
+    r.to_string()
+}
+
+/// Convert to the pure-Rust interchange type (for serde consumers).
+///
+/// ```
+/// use amdm::exact::to_num_rational;
+/// let r = to_num_rational(&rug::Rational::from((3, 4)));
+/// assert_eq!(r.to_string(), "3/4");
+/// ```
+pub fn to_num_rational(r: &Rational) -> num_rational::BigRational {
+    let n: num_bigint::BigInt = r.numer().to_string().parse().expect("integer text");
+    let d: num_bigint::BigInt = r.denom().to_string().parse().expect("integer text");
+    num_rational::BigRational::new(n, d)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn forms() {
+        let p = |s| parse_rational(s, "--x");
+        assert_eq!(p("-3").unwrap(), Rational::from(-3));
+        assert_eq!(p("-7/3").unwrap(), Rational::from((-7, 3)));
+        assert_eq!(p(".5").unwrap(), Rational::from((1, 2)));
+        assert_eq!(p("1.5E3").unwrap(), Rational::from(1500));
+        assert_eq!(p("-0.05").unwrap(), Rational::from((-1, 20)));
+        for bad in ["", "abc", "1/0", "1/", "--1", "1e", "1e5.5", "0x10", "1.2.3", "nan", "inf", "."] {
+            assert!(p(bad).is_err(), "{bad} should be rejected");
+        }
+        assert!(matches!(p("1e100000"), Err(AmdmError::TooLarge { .. })));
+    }
+}

@@ -1,0 +1,17 @@
+//! amdm: exact Adomian modified decomposition for nonuniform beams under thrust.
+//!
+//! The pipeline, one module a step: [`model`] (taper, thrust, ODE
+//! coefficients) → [`series`] (the C_m recurrence over exact polynomials) →
+//! [`boundary`] (end conditions, the frequency determinant) → [`roots`]
+//! (square-free part, Sturm isolation, MPFR refinement) → [`certify`]
+//! (convergence in the truncation order n) → [`report`] (tables, JSON).
+
+pub mod boundary;
+pub mod error;
+pub mod exact;
+pub mod model;
+pub mod poly;
+pub mod roots;
+pub mod series;
+pub mod certify;
+pub mod report;

@@ -1,0 +1,452 @@
+//! Exact polynomials over Q and Z, in the discipline of FLINT's `fmpq_poly`.
+//!
+//! A [`QPoly`] is one vector of integer numerators and one common positive
+//! denominator, kept canonical (no trailing zeros, `gcd(content, den) = 1`), so
+//! that a linear combination of many polynomials needs one lcm per term and one
+//! content gcd at the end, not a gcd per coefficient.  Integer polynomials used
+//! by the root isolator are plain `[Integer]` slices; the raw kernels below work
+//! on slices and the typed wrapper only keeps the invariant.
+
+use rug::ops::Pow;
+use rug::{Assign, Complete, Integer, Rational};
+
+/// Remove trailing zero coefficients so that `v.last()` is the leading one.
+pub fn zvec_normalise(v: &mut Vec<Integer>) {
+    while v.last().is_some_and(|c| c.is_zero()) {
+        v.pop();
+    }
+}
+
+/// Content (non-negative gcd of all entries) of an integer vector; 0 for the zero vector.
+pub fn zvec_content(v: &[Integer]) -> Integer {
+    let mut g = Integer::new();
+    for c in v {
+        if g == 1 {
+            break;
+        }
+        g.gcd_mut(c);
+    }
+    g
+}
+
+/// Divide every entry of `v` exactly by `d` (the caller guarantees divisibility).
+pub fn zvec_divexact(v: &mut [Integer], d: &Integer) {
+    if *d == 1 {
+        return;
+    }
+    for c in v.iter_mut() {
+        c.div_exact_mut(d);
+    }
+}
+
+/// Primitive part of an integer polynomial with positive leading coefficient.
+///
+/// Returns the signed content `c` removed, so that `input = c * output`.
+pub fn zpoly_make_primitive(v: &mut Vec<Integer>) -> Integer {
+    zvec_normalise(v);
+    let mut g = zvec_content(v);
+    if g.is_zero() {
+        return g;
+    }
+    if v.last().is_some_and(|c| *c < 0) {
+        g = -g;
+    }
+    zvec_divexact(v, &g);
+    g
+}
+
+/// Formal derivative of an integer polynomial.
+pub fn zpoly_derivative(v: &[Integer]) -> Vec<Integer> {
+    v.iter()
+        .enumerate()
+        .skip(1)
+        .map(|(i, c)| Integer::from(c * i as u64))
+        .collect()
+}
+
+/// Degree of a normalised integer polynomial (`None` for zero).
+pub fn zpoly_degree(v: &[Integer]) -> Option<usize> {
+    v.len().checked_sub(1)
+}
+
+/// Pseudo-remainder: `r` with `lc(b)^(deg a − deg b + 1) · a = q · b + r`,
+/// `deg r < deg b` (exactly that power, as the subresultant recurrence needs).
+/// `b` must be non-zero and `deg a ≥ deg b`.
+pub fn zpoly_pseudo_rem(a: &[Integer], b: &[Integer]) -> Vec<Integer> {
+    let db = b.len() - 1;
+    let lb = &b[db];
+    let mut r: Vec<Integer> = a.to_vec();
+    zvec_normalise(&mut r);
+    let mut e = (r.len() - 1 - db + 1) as u32;
+    let mut t = Integer::new();
+    while r.len() > db {
+        let dr = r.len() - 1;
+        let lr = r.pop().expect("non-empty");
+        let shift = dr - db;
+        // r <- lb * r - lr * x^shift * b; the leading term cancels (popped).
+        for c in r.iter_mut() {
+            *c *= lb;
+        }
+        for (i, bi) in b[..db].iter().enumerate() {
+            t.assign(&lr * bi);
+            r[i + shift] -= &t;
+        }
+        e -= 1;
+        zvec_normalise(&mut r);
+    }
+    if e > 0 {
+        let f = lb.pow(e).complete();
+        for c in r.iter_mut() {
+            *c *= &f;
+        }
+    }
+    r
+}
+
+/// Exact quotient `a / b` of integer polynomials when `b` divides `a` over Q;
+/// the result is returned primitive over Z (the caller rescales if needed).
+pub fn zpoly_divexact_primitive(a: &[Integer], b: &[Integer]) -> Vec<Integer> {
+    let qa = QPoly::from_integers(a.to_vec());
+    let qb = QPoly::from_integers(b.to_vec());
+    let (q, r) = qa.div_rem(&qb);
+    debug_assert!(r.is_zero());
+    let mut num = q.num;
+    zpoly_make_primitive(&mut num);
+    num
+}
+
+/// Sign of the integer polynomial `v` at the rational point `x` (exact Horner on
+/// the homogenised form `sum v_i a^i b^(d-i)` with `x = a/b`, `b > 0`).
+pub fn zpoly_sign_at(v: &[Integer], x: &Rational) -> i32 {
+    if v.is_empty() {
+        return 0;
+    }
+    let (a, b) = (x.numer(), x.denom());
+    let mut acc = Integer::from(&v[v.len() - 1]);
+    let mut bpow = Integer::from(1);
+    for c in v.iter().rev().skip(1) {
+        acc *= a;
+        bpow *= b;
+        acc += Integer::from(c * &bpow);
+    }
+    match acc.cmp0() {
+        std::cmp::Ordering::Less => -1,
+        std::cmp::Ordering::Equal => 0,
+        std::cmp::Ordering::Greater => 1,
+    }
+}
+
+/// A polynomial over Q: `num[i] / den` is the coefficient of `x^i`.
+///
+/// ```
+/// use amdm::poly::QPoly;
+/// use rug::Rational;
+/// let p = QPoly::from_rationals(&[Rational::from((1, 2)), Rational::from((1, 3))]);
+/// assert_eq!(p.degree(), Some(1));
+/// assert_eq!(p.coeff(0), Rational::from((1, 2)));
+/// assert_eq!(p.eval(&Rational::from(3)), Rational::from((3, 2)));
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct QPoly {
+    num: Vec<Integer>,
+    den: Integer,
+}
+
+/// One term `weight * x^shift * poly` of a [`QPoly::linear_combination`].
+pub struct QTerm<'a> {
+    pub weight: &'a Rational,
+    pub shift: usize,
+    pub poly: &'a QPoly,
+}
+
+impl QPoly {
+    /// The zero polynomial.
+    pub fn zero() -> Self {
+        QPoly {
+            num: Vec::new(),
+            den: Integer::from(1),
+        }
+    }
+
+    /// A constant polynomial.
+    pub fn constant(c: &Rational) -> Self {
+        let mut p = QPoly {
+            num: vec![c.numer().clone()],
+            den: c.denom().clone(),
+        };
+        zvec_normalise(&mut p.num);
+        p
+    }
+
+    /// Polynomial from integer coefficients (constant term first).
+    pub fn from_integers(mut num: Vec<Integer>) -> Self {
+        zvec_normalise(&mut num);
+        QPoly {
+            num,
+            den: Integer::from(1),
+        }
+    }
+
+    /// Polynomial from rational coefficients (constant term first).
+    pub fn from_rationals(coeffs: &[Rational]) -> Self {
+        let one = Rational::from(1);
+        let parts: Vec<QPoly> = coeffs.iter().map(QPoly::constant).collect();
+        let terms: Vec<QTerm> = parts
+            .iter()
+            .enumerate()
+            .map(|(i, p)| QTerm {
+                weight: &one,
+                shift: i,
+                poly: p,
+            })
+            .collect();
+        QPoly::linear_combination(&terms)
+    }
+
+    fn canonicalise(&mut self) {
+        zvec_normalise(&mut self.num);
+        if self.num.is_empty() {
+            self.den = Integer::from(1);
+            return;
+        }
+        if self.den < 0 {
+            self.den = -std::mem::take(&mut self.den);
+            for c in self.num.iter_mut() {
+                *c = -std::mem::take(c);
+            }
+        }
+        let mut g = zvec_content(&self.num);
+        g.gcd_mut(&self.den);
+        if g != 1 {
+            zvec_divexact(&mut self.num, &g);
+            self.den.div_exact_mut(&g);
+        }
+    }
+
+    /// `sum weight_i * x^shift_i * poly_i`, computed over one common denominator.
+    pub fn linear_combination(terms: &[QTerm]) -> Self {
+        let mut den = Integer::from(1);
+        let mut len = 0;
+        for t in terms {
+            if t.poly.is_zero() || t.weight.is_zero() {
+                continue;
+            }
+            let d = Integer::from(&t.poly.den * t.weight.denom());
+            den.lcm_mut(&d);
+            len = len.max(t.poly.num.len() + t.shift);
+        }
+        let mut num = vec![Integer::new(); len];
+        let mut factor = Integer::new();
+        for t in terms {
+            if t.poly.is_zero() || t.weight.is_zero() {
+                continue;
+            }
+            factor.assign_from_div(&den, &t.poly.den, t.weight);
+            for (i, c) in t.poly.num.iter().enumerate() {
+                num[i + t.shift] += Integer::from(&factor * c);
+            }
+        }
+        let mut p = QPoly { num, den };
+        p.canonicalise();
+        p
+    }
+
+    /// Product of two polynomials (schoolbook; the degrees here are modest).
+    pub fn mul(&self, other: &QPoly) -> QPoly {
+        if self.is_zero() || other.is_zero() {
+            return QPoly::zero();
+        }
+        let mut num = vec![Integer::new(); self.num.len() + other.num.len() - 1];
+        for (i, a) in self.num.iter().enumerate() {
+            if a.is_zero() {
+                continue;
+            }
+            for (j, b) in other.num.iter().enumerate() {
+                num[i + j] += Integer::from(a * b);
+            }
+        }
+        let mut p = QPoly {
+            num,
+            den: Integer::from(&self.den * &other.den),
+        };
+        p.canonicalise();
+        p
+    }
+
+    /// `self - other`.
+    pub fn sub(&self, other: &QPoly) -> QPoly {
+        let one = Rational::from(1);
+        let minus_one = Rational::from(-1);
+        QPoly::linear_combination(&[
+            QTerm {
+                weight: &one,
+                shift: 0,
+                poly: self,
+            },
+            QTerm {
+                weight: &minus_one,
+                shift: 0,
+                poly: other,
+            },
+        ])
+    }
+
+    /// Euclidean division over Q: `self = q * divisor + r`, `deg r < deg divisor`.
+    pub fn div_rem(&self, divisor: &QPoly) -> (QPoly, QPoly) {
+        assert!(!divisor.is_zero(), "division by the zero polynomial");
+        let db = divisor.num.len() - 1;
+        let mut r: Vec<Rational> = (0..self.num.len()).map(|i| self.coeff(i)).collect();
+        let lb = divisor.coeff(db);
+        let b: Vec<Rational> = (0..=db).map(|i| divisor.coeff(i)).collect();
+        let mut q = vec![Rational::new(); r.len().saturating_sub(db)];
+        while r.len() > db && !r.is_empty() {
+            let dr = r.len() - 1;
+            let t = Rational::from(&r[dr] / &lb);
+            if !t.is_zero() {
+                for (i, bi) in b.iter().enumerate() {
+                    r[i + dr - db] -= Rational::from(&t * bi);
+                }
+            }
+            q[dr - db] = t;
+            r.pop();
+        }
+        (QPoly::from_rationals(&q), QPoly::from_rationals(&r))
+    }
+
+    /// True for the zero polynomial.
+    pub fn is_zero(&self) -> bool {
+        self.num.is_empty()
+    }
+
+    /// Degree, `None` for the zero polynomial.
+    pub fn degree(&self) -> Option<usize> {
+        zpoly_degree(&self.num)
+    }
+
+    /// Coefficient of `x^i` as an exact rational.
+    pub fn coeff(&self, i: usize) -> Rational {
+        match self.num.get(i) {
+            Some(c) => Rational::from((c.clone(), self.den.clone())),
+            None => Rational::new(),
+        }
+    }
+
+    /// All coefficients, constant term first.
+    pub fn coefficients(&self) -> Vec<Rational> {
+        (0..self.num.len()).map(|i| self.coeff(i)).collect()
+    }
+
+    /// Integer numerators (constant term first) over the common denominator.
+    pub fn numerators(&self) -> &[Integer] {
+        &self.num
+    }
+
+    /// The common denominator (positive).
+    pub fn denominator(&self) -> &Integer {
+        &self.den
+    }
+
+    /// Exact value at a rational point.
+    pub fn eval(&self, x: &Rational) -> Rational {
+        let mut acc = Rational::new();
+        for c in self.num.iter().rev() {
+            acc *= x;
+            acc += c;
+        }
+        acc / &self.den
+    }
+
+    /// Formal derivative.
+    pub fn derivative(&self) -> QPoly {
+        let mut p = QPoly {
+            num: zpoly_derivative(&self.num),
+            den: self.den.clone(),
+        };
+        p.canonicalise();
+        p
+    }
+
+    /// The polynomial modulo `x^(c+1)`: terms of degree ≤ c.
+    pub fn truncate(mut self, c: usize) -> QPoly {
+        if self.num.len() > c + 1 {
+            self.num.truncate(c + 1);
+            self.canonicalise();
+        }
+        self
+    }
+
+    /// Multiplicity of the root `x = 0` (number of vanishing low coefficients).
+    pub fn zero_root_multiplicity(&self) -> usize {
+        self.num.iter().take_while(|c| c.is_zero()).count()
+    }
+
+    /// Divide by `x^k`; the caller guarantees `k <= zero_root_multiplicity()`.
+    pub fn shift_down(&self, k: usize) -> QPoly {
+        QPoly {
+            num: self.num[k.min(self.num.len())..].to_vec(),
+            den: self.den.clone(),
+        }
+    }
+
+    /// Split into `(content, primitive integer polynomial with positive leading
+    /// coefficient)` so that `self = content * primitive`.
+    pub fn content_and_primitive(&self) -> (Rational, Vec<Integer>) {
+        let mut v = self.num.clone();
+        let c = zpoly_make_primitive(&mut v);
+        (Rational::from((c, self.den.clone())), v)
+    }
+}
+
+trait AssignFromDiv {
+    fn assign_from_div(&mut self, den: &Integer, poly_den: &Integer, w: &Rational);
+}
+
+impl AssignFromDiv for Integer {
+    /// `self = den / (poly_den * w.den) * w.num`, an exact integer by construction.
+    fn assign_from_div(&mut self, den: &Integer, poly_den: &Integer, w: &Rational) {
+        let d = (poly_den * w.denom()).complete();
+        *self = den.div_exact_ref(&d).complete();
+        *self *= w.numer();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(a: i64, b: i64) -> Rational {
+        Rational::from((a, b))
+    }
+
+    #[test]
+    fn linear_combination_and_product() {
+        let a = QPoly::from_rationals(&[q(1, 2), q(1, 3)]);
+        let b = QPoly::from_rationals(&[q(-1, 2), q(2, 3)]);
+        let s = a.sub(&b);
+        assert_eq!(s.coefficients(), vec![q(1, 1), q(-1, 3)]);
+        let p = a.mul(&b);
+        assert_eq!(p.coefficients(), vec![q(-1, 4), q(1, 6), q(2, 9)]);
+        let (qq, r) = p.div_rem(&a);
+        assert_eq!(qq, b);
+        assert!(r.is_zero());
+    }
+
+    #[test]
+    fn pseudo_remainder_has_the_exact_power() {
+        // a = x^2 + 1, b = -2x + 1: (-2)^2 a = q b + r with r = 4 · 5/4 = 5.
+        let a = vec![Integer::from(1), Integer::from(0), Integer::from(1)];
+        let b = vec![Integer::from(1), Integer::from(-2)];
+        assert_eq!(zpoly_pseudo_rem(&a, &b), vec![Integer::from(5)]);
+        // a = x^3, b = x^2 + 1 with a zero intermediate coefficient: r = -x.
+        let a = vec![Integer::new(), Integer::new(), Integer::new(), Integer::from(1)];
+        let b = vec![Integer::from(1), Integer::new(), Integer::from(1)];
+        assert_eq!(zpoly_pseudo_rem(&a, &b), vec![Integer::new(), Integer::from(-1)]);
+    }
+
+    #[test]
+    fn sign_at_rational() {
+        let v = vec![Integer::from(-2), Integer::from(0), Integer::from(1)]; // x^2 - 2
+        assert_eq!(zpoly_sign_at(&v, &q(7, 5)), -1);
+        assert_eq!(zpoly_sign_at(&v, &q(3, 2)), 1);
+    }
+}

@@ -1,0 +1,235 @@
+//! Output: readable tables and one JSON object per run.
+
+use crate::boundary::{FrequencyDeterminant, Problem};
+use crate::certify::{ConvergenceRow, Mode, RootBounds, Solution};
+use crate::model::{TaperInput, ThrustModel};
+use rug::float::Round;
+use rug::{Float, Rational};
+use serde::Serialize;
+use serde_json::{json, Value};
+
+/// `x` in plain decimal notation with `digits` significant digits, rounded in
+/// the given direction (so `Round::Down`/`Round::Up` give rigorous bounds).
+///
+/// ```
+/// use amdm::report::decimal;
+/// use rug::{Float, float::Round};
+/// let x = Float::with_val(64, 22.3732854480613);
+/// assert_eq!(decimal(&x, 6, Round::Nearest), "22.3733");
+/// assert_eq!(decimal(&x, 6, Round::Down), "22.3732");
+/// assert_eq!(decimal(&Float::with_val(64, 0.0625), 2, Round::Up), "0.063");
+/// ```
+pub fn decimal(x: &Float, digits: u32, round: Round) -> String {
+    let (negative, s, exp) = x.to_sign_string_exp_round(10, Some(digits as usize), round);
+    let Some(exp) = exp else { return "0".to_string() };
+    let sign = if negative { "-" } else { "" };
+    let body = if exp <= 0 {
+        format!("0.{}{}", "0".repeat((-exp) as usize), s)
+    } else if exp as usize >= s.len() {
+        format!("{}{}", s, "0".repeat(exp as usize - s.len()))
+    } else {
+        let (a, b) = s.split_at(exp as usize);
+        format!("{a}.{b}")
+    };
+    format!("{sign}{body}")
+}
+
+/// The midpoint of an enclosure.
+pub fn midpoint(lo: &Float, hi: &Float) -> Float {
+    Float::with_val(lo.prec().max(hi.prec()), lo + hi) / 2u32
+}
+
+/// What the user asked for, exactly.
+#[derive(Clone, Debug, Serialize)]
+pub struct InputEcho {
+    pub taper: String,
+    /// Which taper parameter was given: `alpha`, `beta`, or `default`.
+    pub given: String,
+    pub alpha: String,
+    pub beta: String,
+    pub thrust_lambda2: String,
+    pub left: String,
+    pub right: String,
+    pub model: String,
+    pub model_note: Option<String>,
+}
+
+impl InputEcho {
+    /// Describe `problem` at thrust `lambda2`.
+    pub fn new(problem: &Problem, given: Option<TaperInput>, lambda2: &Rational, model: ThrustModel) -> Self {
+        let beta = problem.beam.beta().clone();
+        let alpha = Rational::from(1) - &beta;
+        InputEcho {
+            taper: problem.beam.taper().map_or("general", |t| t.name()).to_string(),
+            given: match given {
+                Some(TaperInput::Alpha) => "alpha",
+                Some(TaperInput::Beta) => "beta",
+                None => "default",
+            }
+            .to_string(),
+            alpha: alpha.to_string(),
+            beta: beta.to_string(),
+            thrust_lambda2: lambda2.to_string(),
+            left: problem.left.to_string(),
+            right: problem.right.to_string(),
+            model: model.name().to_string(),
+            model_note: (model == ThrustModel::PaperEq18).then(|| {
+                "paper-eq18: the paper's printed Eq. (18), which drops the N'φ' term of Eq. (17) (ERRATA 1); for comparison only".to_string()
+            }),
+        }
+    }
+}
+
+fn bounds_json(b: &RootBounds, digits: u32) -> Value {
+    json!({
+        "omega": decimal(&midpoint(&b.omega_lo, &b.omega_hi), digits, Round::Nearest),
+        "omega_lower": decimal(&b.omega_lo, digits + 5, Round::Down),
+        "omega_upper": decimal(&b.omega_hi, digits + 5, Round::Up),
+        "lambda1": decimal(&midpoint(&b.lambda1_lo, &b.lambda1_hi), digits, Round::Nearest),
+        "lambda1_lower": decimal(&b.lambda1_lo, digits + 5, Round::Down),
+        "lambda1_upper": decimal(&b.lambda1_hi, digits + 5, Round::Up),
+    })
+}
+
+fn mode_json(m: &Mode, digits: u32) -> Value {
+    let mut v = bounds_json(&m.bounds, digits);
+    let obj = v.as_object_mut().expect("object");
+    obj.insert("index".into(), json!(m.index));
+    obj.insert("terms".into(), json!(m.terms));
+    obj.insert("lambda1_degree".into(), json!(m.lambda1_degree));
+    obj.insert("converged".into(), json!(m.converged));
+    obj.insert("certified".into(), json!(false));
+    obj.insert(
+        "status".into(),
+        json!(if m.converged { "converged (estimated: successive orders agree)" } else { "not converged" }),
+    );
+    if let Some(r) = &m.reason {
+        obj.insert("reason".into(), json!(r));
+    }
+    if let Some((n, b)) = &m.previous {
+        obj.insert("compared_with_terms".into(), json!(n));
+        obj.insert(
+            "omega_at_compared_terms".into(),
+            json!(decimal(&midpoint(&b.omega_lo, &b.omega_hi), digits, Round::Nearest)),
+        );
+    }
+    v
+}
+
+/// The JSON object printed by `solve --json`.
+pub fn solve_json(input: &InputEcho, sol: &Solution, digits: u32) -> Value {
+    json!({
+        "input": input,
+        "digits": digits,
+        "enclosure_of": "roots of the truncated determinant D_{n,c} (rigorous); agreement of successive orders is evidence, not a proof, for the eigenvalues of Eq. (17)",
+        "removed_factors": sol.removed,
+        "orders_tried": sol.orders_tried,
+        "modes": sol.modes.iter().map(|m| mode_json(m, digits)).collect::<Vec<_>>(),
+    })
+}
+
+/// The readable table printed by `solve`.
+pub fn solve_table(input: &InputEcho, sol: &Solution, digits: u32) -> String {
+    let mut out = String::new();
+    out.push_str(&format!(
+        "amdm solve: {} taper, α = {}, β = {} (given: {}), λ2 = {}, ends {}–{}, model {}\n",
+        input.taper, input.alpha, input.beta, input.given, input.thrust_lambda2, input.left, input.right, input.model
+    ));
+    if let Some(note) = &input.model_note {
+        out.push_str(&format!("note: {note}\n"));
+    }
+    if sol.removed.lambda1_power > 0 {
+        out.push_str(&format!(
+            "removed from the determinant: λ1^{} (rigid-body modes at λ1 = 0) and the constant {}\n",
+            sol.removed.lambda1_power,
+            abbreviate(&sol.removed.content)
+        ));
+    }
+    out.push_str(&format!("{:>4}  {:<w$}  {:>6}  {:>4}  status\n", "mode", "Ω = √λ1", "n", "c", w = digits as usize + 2));
+    for m in &sol.modes {
+        let omega = decimal(&midpoint(&m.bounds.omega_lo, &m.bounds.omega_hi), digits, Round::Nearest);
+        let status = if m.converged {
+            format!("converged: n = {} agrees", m.previous.as_ref().map_or(0, |p| p.0))
+        } else {
+            format!("NOT CONVERGED: {}", m.reason.clone().unwrap_or_default())
+        };
+        out.push_str(&format!(
+            "{:>4}  {:<w$}  {:>6}  {:>4}  {}\n",
+            m.index,
+            omega,
+            m.terms,
+            m.lambda1_degree,
+            status,
+            w = digits as usize + 2
+        ));
+    }
+    out.push_str("enclosures are rigorous for the truncated determinant; \"converged\" is an estimate, not a certificate\n");
+    out
+}
+
+fn abbreviate(s: &str) -> String {
+    if s.len() > 40 {
+        format!("{}…({} chars)", &s[..20], s.len())
+    } else {
+        s.to_string()
+    }
+}
+
+/// The JSON object printed by `convergence --json`.
+pub fn convergence_json(
+    input: &InputEcho,
+    rows: &[ConvergenceRow],
+    met: &[Option<usize>],
+    epsilon: &Rational,
+    digits: u32,
+) -> Value {
+    json!({
+        "input": input,
+        "epsilon": epsilon.to_string(),
+        "criterion": "Eq. (37): |Ω[n] − Ω[n−1]| ≤ ε",
+        "rows": rows.iter().map(|r| json!({
+            "terms": r.terms,
+            "omegas": r.omegas.iter().map(|b| decimal(&midpoint(&b.omega_lo, &b.omega_hi), digits, Round::Nearest)).collect::<Vec<_>>(),
+        })).collect::<Vec<_>>(),
+        "eq37_met_at": met,
+    })
+}
+
+/// The readable table printed by `convergence`.
+pub fn convergence_table(rows: &[ConvergenceRow], met: &[Option<usize>], epsilon: &Rational, digits: u32) -> String {
+    let mut out = String::new();
+    let w = digits as usize + 3;
+    out.push_str(&format!("{:>5}", "n"));
+    for i in 0..met.len() {
+        out.push_str(&format!("  {:<w$}", format!("Ω{}[n]", i + 1)));
+    }
+    out.push('\n');
+    for r in rows {
+        out.push_str(&format!("{:>5}", r.terms));
+        for b in &r.omegas {
+            out.push_str(&format!("  {:<w$}", decimal(&midpoint(&b.omega_lo, &b.omega_hi), digits, Round::Nearest)));
+        }
+        out.push('\n');
+    }
+    for (i, m) in met.iter().enumerate() {
+        match m {
+            Some(n) => out.push_str(&format!("mode {}: Eq. (37) with ε = {} first met at n = {n}\n", i + 1, epsilon)),
+            None => out.push_str(&format!("mode {}: Eq. (37) with ε = {} not met in this range\n", i + 1, epsilon)),
+        }
+    }
+    out
+}
+
+/// The JSON object printed by `determinant --json`.
+pub fn determinant_json(input: &InputEcho, det: &FrequencyDeterminant) -> Value {
+    json!({
+        "input": input,
+        "terms": det.terms,
+        "lambda1_degree": det.lambda1_degree,
+        "variable": "lambda1",
+        "raw_coefficients": det.raw.coefficients().iter().map(|c| c.to_string()).collect::<Vec<_>>(),
+        "reduced_coefficients": det.reduced.coefficients().iter().map(|c| c.to_string()).collect::<Vec<_>>(),
+        "removed_factors": det.removed,
+        "relation": "raw = content · λ1^lambda1_power · reduced",
+    })
+}

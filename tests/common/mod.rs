@@ -1,0 +1,2 @@
+#![allow(dead_code)]
+pub mod closed_form;
