@@ -234,7 +234,7 @@ fn initial_order(beta: &Rational, digits: u32, modes: usize) -> usize {
     }
     let b = beta.to_f64(); // a step-size heuristic only; nothing certified depends on it
     let per_digit = std::f64::consts::LN_10 / -b.ln();
-    base + (f64::from(digits) * per_digit * 0.8) as usize
+    base + 24 + (f64::from(digits) * per_digit) as usize
 }
 
 /// Frequencies with the order n chosen automatically (or fixed by the user).
@@ -278,7 +278,7 @@ pub fn solve(problem: &Problem, lambda2: &Rational, o: &SolveOptions) -> Result<
                 }
             }
         }
-        if n >= o.max_terms {
+        if n + (n / 10).max(8) > o.max_terms {
             if !enough {
                 return Err(AmdmError::too_large(
                     "--modes",
@@ -287,9 +287,9 @@ pub fn solve(problem: &Problem, lambda2: &Rational, o: &SolveOptions) -> Result<
             }
             return Ok(assemble(cur, prev, o, tried, true));
         }
-        let step = (n / 8).max(8);
+        let step = (n / 10).max(8);
         prev = Some(cur);
-        n = (n + step).min(o.max_terms);
+        n += step;
     }
 }
 

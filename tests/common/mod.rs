@@ -1,2 +1,3 @@
 #![allow(dead_code)]
 pub mod closed_form;
+pub mod engine;

@@ -1,0 +1,46 @@
+//! Shared helpers for the integration tests: build a problem, solve it.
+
+use amdm::boundary::{EndCondition, Problem};
+use amdm::certify::{solve, Solution, SolveOptions};
+use amdm::model::{Beam, Taper, ThrustModel};
+use amdm::report::{decimal, midpoint};
+use rug::float::Round;
+use rug::{Float, Rational};
+
+pub fn q(s: &str) -> Rational {
+    amdm::exact::parse_rational(s, "test").unwrap()
+}
+
+pub fn problem(taper: Taper, beta: &str, left: &str, right: &str, model: ThrustModel) -> Problem {
+    let beam = Beam::preset(taper, q(beta)).unwrap();
+    Problem {
+        ode: beam.ode(model),
+        beam,
+        left: EndCondition::parse(left, "--left").unwrap(),
+        right: EndCondition::parse(right, "--right").unwrap(),
+    }
+}
+
+pub fn solve_auto(p: &Problem, lambda2: &str, modes: usize, digits: u32) -> Solution {
+    let o = SolveOptions { modes, digits, terms: None, lambda1_degree: None, max_terms: 1200 };
+    solve(p, &q(lambda2), &o).unwrap()
+}
+
+/// Midpoint of mode i's Ω enclosure.
+pub fn omega(s: &Solution, i: usize) -> Float {
+    midpoint(&s.modes[i].bounds.omega_lo, &s.modes[i].bounds.omega_hi)
+}
+
+/// Ω rounded to `decimals` places after the point, as the paper prints it.
+pub fn rounded(x: &Float, decimals: usize) -> String {
+    let int_digits = decimal(x, 40, Round::Nearest).split('.').next().unwrap().len();
+    decimal(x, (int_digits + decimals) as u32, Round::Nearest)
+}
+
+/// |a − b| ≤ rel · |b|.
+pub fn close(a: &Float, b: &Float, rel: &str) -> bool {
+    let prec = a.prec().max(b.prec());
+    let diff = Float::with_val(prec, a - b).abs();
+    let tol = Float::with_val(prec, b.abs_ref()) * Float::with_val(prec, Float::parse(rel).unwrap());
+    diff <= tol
+}
