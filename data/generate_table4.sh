@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Regenerates data/table4_amdm.csv: amdm's own values for the paper's Table 4
+# (α read as the printed "β", ERRATA items 4 and 6), both thrust models.
+set -euo pipefail
+bin=${AMDM:-target/release/amdm}
+echo "alpha,beta,lambda2,mode,model,omega,terms,converged"
+for alpha in 0.05 0.25 0.65; do
+  for l2 in 0 1 2 3; do
+    for model in eq17 paper-eq18; do
+      "$bin" solve --alpha "$alpha" --thrust "$l2" --model "$model" --digits 8 --json \
+        | python3 -c '
+import json, sys
+d = json.load(sys.stdin)
+i = d["input"]
+for m in d["modes"]:
+    print(",".join([sys.argv[1], i["beta"], i["thrust_lambda2"], str(m["index"]), i["model"], m["omega"], str(m["terms"]), str(m["converged"]).lower()]))
+' "$alpha"
+    done
+  done
+done

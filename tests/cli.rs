@@ -1,0 +1,119 @@
+//! The binary: defaults, JSON shape, and bad input (one line on stderr naming
+//! the argument, exit code 2, never a panic).
+
+use std::process::Command;
+
+fn amdm(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_amdm")).args(args).output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn default_run_is_the_papers_rocket() {
+    let (code, out, _) = amdm(&["solve"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("α = 1/4, β = 3/4"));
+    // Naguleswaran's α = 0.25 values, here to 20 digits (cf. the Bessel closed form)
+    assert!(out.contains("15.126609607971452965"));
+    assert!(out.contains("37.897225670710602906"));
+    assert!(out.contains("71.517071991332477060"));
+}
+
+#[test]
+fn solve_json_has_the_documented_fields() {
+    let (code, out, _) = amdm(&["solve", "--taper", "uniform", "--modes", "2", "--digits", "12", "--json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["input"]["beta"], "0");
+    assert_eq!(v["input"]["alpha"], "1");
+    assert_eq!(v["removed_factors"]["lambda1_power"], 2);
+    let m = &v["modes"][0];
+    for key in ["index", "omega", "omega_lower", "omega_upper", "lambda1", "terms", "converged"] {
+        assert!(!m[key].is_null(), "missing {key}");
+    }
+    assert_eq!(m["omega"], "22.3732854481");
+    assert_eq!(m["certified"], false);
+    // rigorous bounds around the closed form 22.37328544806132392295…
+    let lo = m["omega_lower"].as_str().unwrap();
+    let hi = m["omega_upper"].as_str().unwrap();
+    assert!(lo.starts_with("22.3732854480613") && hi.starts_with("22.3732854480613"), "{lo} {hi}");
+    assert!(lo < hi);
+}
+
+#[test]
+fn alpha_and_beta_forms_are_exact_and_reported() {
+    for a in ["1/4", "0.25", "25e-2"] {
+        let (code, out, _) = amdm(&["solve", "--alpha", a, "--digits", "6", "--json"]);
+        assert_eq!(code, 0);
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["input"]["given"], "alpha");
+        assert_eq!(v["input"]["beta"], "3/4");
+        assert_eq!(v["modes"][0]["omega"], "15.1266");
+    }
+}
+
+#[test]
+fn paper_eq18_is_labelled() {
+    let (code, out, _) = amdm(&["solve", "--model", "paper-eq18", "--thrust", "1", "--digits", "6"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("paper-eq18"));
+    assert!(out.contains("drops the N'φ' term"));
+}
+
+#[test]
+fn convergence_reports_eq37() {
+    let (code, out, _) = amdm(&["convergence", "--from", "40", "--to", "44", "--json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["rows"].as_array().unwrap().len(), 5);
+    // ERRATA item 8: at n = 42 Ω1 is still ≈ 15.18, not the paper's 15.1278
+    let w: f64 = v["rows"][2]["omegas"][0].as_str().unwrap().parse().unwrap();
+    assert!((w - 15.18).abs() < 0.03, "{w}");
+}
+
+#[test]
+fn determinant_divides_out_the_rigid_body_factor() {
+    let (code, out, _) = amdm(&["determinant", "--taper", "uniform", "--terms", "24", "--json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["removed_factors"]["lambda1_power"], 2);
+    let raw = v["raw_coefficients"].as_array().unwrap();
+    assert_eq!(raw[0], "0");
+    assert_eq!(raw[1], "0");
+    assert_ne!(raw[2], "0");
+}
+
+#[test]
+fn bad_input_gives_one_line_and_exit_code_2() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["solve", "--beta", "0.2.5"], "--beta"),
+        (&["solve", "--beta", "1"], "--beta"),
+        (&["solve", "--beta", "-1/2"], "--beta"),
+        (&["solve", "--alpha", "0"], "--alpha"),
+        (&["solve", "--alpha", "-3"], "--alpha"),
+        (&["solve", "--left", "spring:kt=-1"], "--left"),
+        (&["solve", "--right", "hinged"], "--right"),
+        (&["solve", "--digits", "0"], "--digits"),
+        (&["solve", "--modes", "0"], "--modes"),
+        (&["solve", "--terms", "12", "--modes", "5"], "--terms"),
+        (&["solve", "--terms", "100000"], "--terms"),
+        (&["solve", "--digits", "100000"], "--digits"),
+        (&["solve", "--thrust", "1e999999"], "--thrust"),
+        (&["solve", "--taper", "sphere"], "--taper"),
+        (&["solve", "--model", "eq19"], "--model"),
+        (&["convergence", "--from", "50", "--to", "40"], "--from"),
+        (&["determinant", "--terms", "2"], "--terms"),
+    ];
+    for (args, name) in cases {
+        let (code, out, err) = amdm(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty(), "{args:?} printed to stdout");
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(name), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}
