@@ -37,8 +37,8 @@ fn rows() -> Vec<Row> {
 }
 
 /// Every reference digit of `table` agrees after rounding, except the three
-/// published values ERRATA item 7 shows to be off in the last place (checked
-/// against the closed form), which must lie within one unit of that place.
+/// published values ERRATA item 7 shows to be off in the last place, which are
+/// checked against the closed-form value recorded in the data file's note.
 fn check_reference_table(table: u32) {
     let rows: Vec<Row> = rows().into_iter().filter(|r| r.table == table && r.source == "reference").collect();
     assert!(!rows.is_empty());
@@ -55,12 +55,18 @@ fn check_reference_table(table: u32) {
             let w = omega(&s, r.mode - 1);
             let decimals = r.value.split('.').nth(1).unwrap().len();
             let ours = rounded(&w, decimals);
-            if r.note.contains("last digit off") {
-                let unit = Float::with_val(64, Float::parse(format!("1e-{decimals}")).unwrap());
+            if let Some(closed) = r.note.strip_prefix("last digit off: closed form ") {
+                // ERRATA 7: the published value is off in its last place; ours must
+                // agree with the closed-form value quoted (to its digits), and the
+                // published one must still be near (120.9030 is 3.9 units away
+                // from 120.90339, so "near" is 4 units of the last place).
+                let closed = closed.split_whitespace().next().unwrap();
+                let closed_decimals = closed.split('.').nth(1).unwrap().len();
+                assert_eq!(rounded(&w, closed_decimals), closed, "α = {alpha} mode {}", r.mode);
+                let unit = Float::with_val(64, Float::parse(format!("4e-{decimals}")).unwrap());
                 let published = Float::with_val(64, Float::parse(&r.value).unwrap());
                 let diff = Float::with_val(64, &w - &published).abs();
                 assert!(diff <= unit, "α = {alpha} mode {}: {ours} vs published {}", r.mode, r.value);
-                assert_ne!(ours, r.value, "ERRATA 7 says this published digit is off");
             } else {
                 assert_eq!(ours, r.value, "α = {alpha} mode {}", r.mode);
             }
