@@ -3,15 +3,20 @@
 //!
 //! Run with `cargo bench`; the figures quoted in the README came from here.
 
-use amdm::boundary::{frequency_determinant, EndCondition, Problem};
-use amdm::certify::{solve, SolveOptions, DEFAULT_MAX_TERMS};
+use amdm::boundary::{EndCondition, Problem, frequency_determinant};
+use amdm::certify::{DEFAULT_MAX_TERMS, SolveOptions, solve};
 use amdm::model::{Beam, Taper, ThrustModel};
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{Criterion, criterion_group, criterion_main};
 use rug::Rational;
 
 fn rocket() -> Problem {
     let beam = Beam::preset(Taper::Cone, Rational::from((3, 4))).unwrap();
-    Problem { ode: beam.ode(ThrustModel::Eq17), beam, left: EndCondition::Free, right: EndCondition::Free }
+    Problem {
+        ode: beam.ode(ThrustModel::Eq17),
+        beam,
+        left: EndCondition::Free,
+        right: EndCondition::Free,
+    }
 }
 
 fn benches(c: &mut Criterion) {
@@ -20,7 +25,13 @@ fn benches(c: &mut Criterion) {
     let mut g = c.benchmark_group("amdm");
     g.sample_size(10);
     g.bench_function("default solve (alpha 1/4, 3 modes, 20 digits)", |b| {
-        let o = SolveOptions { modes: 3, digits: 20, terms: None, lambda1_degree: None, max_terms: DEFAULT_MAX_TERMS };
+        let o = SolveOptions {
+            modes: 3,
+            digits: 20,
+            terms: None,
+            lambda1_degree: None,
+            max_terms: DEFAULT_MAX_TERMS,
+        };
         b.iter(|| solve(&p, &zero, &o).unwrap())
     });
     g.bench_function("exact determinant D_n, n = 160, whole", |b| {

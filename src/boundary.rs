@@ -17,9 +17,9 @@
 
 use crate::error::{AmdmError, Result};
 use crate::exact::parse_rational;
-use crate::model::{poly_derivative, poly_eval, Beam, OdeCoefficients};
+use crate::model::{Beam, OdeCoefficients, poly_derivative, poly_eval};
 use crate::poly::QPoly;
-use crate::series::{taylor_coefficients, values_at_one, CoefficientRing, Term, Univariate};
+use crate::series::{CoefficientRing, Term, Univariate, taylor_coefficients, values_at_one};
 use rug::Rational;
 use serde::Serialize;
 use std::fmt;
@@ -67,7 +67,10 @@ impl EndCondition {
             "sliding" => return Ok(EndCondition::Sliding),
             _ => {}
         }
-        let Some(spec) = text.strip_prefix("spring:").or(if text == "spring" { Some("") } else { None }) else {
+        let Some(spec) = text
+            .strip_prefix("spring:")
+            .or(if text == "spring" { Some("") } else { None })
+        else {
             return Err(AmdmError::invalid(
                 argument,
                 format!("unknown end condition '{text}' (free, clamped, pinned, sliding, spring:kt=A,kr=B)"),
@@ -81,14 +84,20 @@ impl EndCondition {
                 .ok_or_else(|| AmdmError::invalid(argument, format!("'{part}' should be kt=A or kr=B")))?;
             let v = parse_rational(value, argument)?;
             if v < 0 {
-                return Err(AmdmError::invalid(argument, format!("spring stiffness {key} = {v} must be ≥ 0")));
+                return Err(AmdmError::invalid(
+                    argument,
+                    format!("spring stiffness {key} = {v} must be ≥ 0"),
+                ));
             }
             match key.trim() {
                 "kt" if !seen_t => (kt, seen_t) = (v, true),
                 "kr" if !seen_r => (kr, seen_r) = (v, true),
                 "kt" | "kr" => return Err(AmdmError::invalid(argument, format!("{key} given twice"))),
                 other => {
-                    return Err(AmdmError::invalid(argument, format!("unknown spring stiffness '{other}' (kt, kr)")));
+                    return Err(AmdmError::invalid(
+                        argument,
+                        format!("unknown spring stiffness '{other}' (kt, kr)"),
+                    ));
                 }
             }
         }
@@ -157,18 +166,20 @@ fn null_space_2x4(rows: &[[Rational; 4]; 2]) -> [[Rational; 4]; 2] {
         if r == 2 {
             break;
         }
-        let Some(pr) = (r..2).find(|&i| !m[i][col].is_zero()) else { continue };
+        let Some(pr) = (r..2).find(|&i| !m[i][col].is_zero()) else {
+            continue;
+        };
         m.swap(r, pr);
         let lead = m[r][col].clone();
         for x in m[r].iter_mut() {
             *x /= &lead;
         }
-        for i in 0..2 {
-            if i != r && !m[i][col].is_zero() {
-                let f = m[i][col].clone();
-                for c in 0..4 {
-                    let t = Rational::from(&f * &m[r][c]);
-                    m[i][c] -= t;
+        let pivot_row = m[r].clone();
+        for (i, row) in m.iter_mut().enumerate() {
+            if i != r && !row[col].is_zero() {
+                let f = row[col].clone();
+                for (x, p) in row.iter_mut().zip(&pivot_row) {
+                    *x -= Rational::from(&f * p);
                 }
             }
         }
@@ -225,7 +236,9 @@ pub struct FrequencyDeterminant {
 /// series (Eq. 34–36), over any coefficient ring.
 pub fn determinant_in<R: CoefficientRing>(problem: &Problem, ring: &R, n: usize) -> R::Poly {
     let basis = initial_basis(&problem.beam, &problem.left);
-    let rows = problem.right.rows(End::Right, &stiffness_slope(&problem.beam, &Rational::from(1)));
+    let rows = problem
+        .right
+        .rows(End::Right, &stiffness_slope(&problem.beam, &Rational::from(1)));
     let vals: Vec<[R::Poly; 4]> = basis
         .iter()
         .map(|init| {
@@ -243,7 +256,12 @@ pub fn determinant_in<R: CoefficientRing>(problem: &Problem, ring: &R, n: usize)
                         .iter()
                         .zip(v.iter())
                         .filter(|(w, _)| !w.is_zero())
-                        .map(|(w, p)| Term { weight: w.clone(), lambda1: false, lambda2: false, poly: p })
+                        .map(|(w, p)| Term {
+                            weight: w.clone(),
+                            lambda1: false,
+                            lambda2: false,
+                            poly: p,
+                        })
                         .collect();
                     ring.combine(&terms)
                 })
@@ -253,8 +271,18 @@ pub fn determinant_in<R: CoefficientRing>(problem: &Problem, ring: &R, n: usize)
     let ad = ring.mul(&f[0][0], &f[1][1]);
     let bc = ring.mul(&f[0][1], &f[1][0]);
     ring.combine(&[
-        Term { weight: Rational::from(1), lambda1: false, lambda2: false, poly: &ad },
-        Term { weight: Rational::from(-1), lambda1: false, lambda2: false, poly: &bc },
+        Term {
+            weight: Rational::from(1),
+            lambda1: false,
+            lambda2: false,
+            poly: &ad,
+        },
+        Term {
+            weight: Rational::from(-1),
+            lambda1: false,
+            lambda2: false,
+            poly: &bc,
+        },
     ])
 }
 
@@ -282,7 +310,10 @@ pub fn frequency_determinant(
     n: usize,
     lambda1_degree: Option<usize>,
 ) -> FrequencyDeterminant {
-    let ring = Univariate { lambda2: lambda2.clone(), lambda1_degree };
+    let ring = Univariate {
+        lambda2: lambda2.clone(),
+        lambda1_degree,
+    };
     let raw = determinant_in(problem, &ring, n);
     let k = raw.zero_root_multiplicity();
     let shifted = raw.shift_down(k);
@@ -321,7 +352,10 @@ mod tests {
     fn spring_rows_match_eq21() {
         // η = 0: φ''' − 4βφ'' + K_T φ = 0 for the cone.
         let beam = Beam::preset(crate::model::Taper::Cone, Rational::from((1, 2))).unwrap();
-        let s = EndCondition::Spring { kt: Rational::from(5), kr: Rational::from(7) };
+        let s = EndCondition::Spring {
+            kt: Rational::from(5),
+            kr: Rational::from(7),
+        };
         let rows = s.rows(End::Left, &stiffness_slope(&beam, &Rational::new()));
         assert_eq!(rows[0][1], Rational::from(-7));
         assert_eq!(rows[1][0], Rational::from(5));

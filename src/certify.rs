@@ -7,9 +7,9 @@
 //! Eq. (17) has the printed digits; results say so (`converged`) and never call
 //! it certified.
 
-use crate::boundary::{frequency_determinant, Problem, RemovedFactors};
+use crate::boundary::{Problem, RemovedFactors, frequency_determinant};
 use crate::error::{AmdmError, Result};
-use crate::roots::{isolate_positive_roots, refine_root, SturmSequence};
+use crate::roots::{SturmSequence, isolate_positive_roots, refine_root};
 use rug::float::Round;
 use rug::ops::Pow;
 use rug::{Float, Rational};
@@ -70,7 +70,9 @@ fn choose_lambda1_degree(full: &crate::poly::QPoly, lambda: &Float, digits: u32,
         terms.push(t);
         pow *= lambda;
     }
-    let max = terms.iter().fold(Float::new(prec), |m, t| if *t > m { t.clone() } else { m });
+    let max = terms
+        .iter()
+        .fold(Float::new(prec), |m, t| if *t > m { t.clone() } else { m });
     let small = Float::with_val(prec, &max / Float::with_val(prec, 10).pow(digits + 8));
     let mut c = d;
     while c > 8 && terms[c - 4..=c].iter().all(|t| *t <= small) {
@@ -123,7 +125,12 @@ pub fn roots_at_order(
             .map(|it| {
                 let e = refine_root(sturm.polynomial(), it, rel_bits);
                 let (omega_lo, omega_hi) = omega_bounds(&e.lo, &e.hi);
-                RootBounds { lambda1_lo: e.lo, lambda1_hi: e.hi, omega_lo, omega_hi }
+                RootBounds {
+                    lambda1_lo: e.lo,
+                    lambda1_hi: e.hi,
+                    omega_lo,
+                    omega_hi,
+                }
             })
             .collect();
         (roots, sturm.len())
@@ -142,8 +149,16 @@ pub fn roots_at_order(
 /// rounding tie).
 pub fn agree_to_digits(a: &RootBounds, b: &RootBounds, digits: u32) -> bool {
     let prec = a.omega_hi.prec().max(b.omega_hi.prec());
-    let lo = if a.omega_lo < b.omega_lo { &a.omega_lo } else { &b.omega_lo };
-    let hi = if a.omega_hi > b.omega_hi { &a.omega_hi } else { &b.omega_hi };
+    let lo = if a.omega_lo < b.omega_lo {
+        &a.omega_lo
+    } else {
+        &b.omega_lo
+    };
+    let hi = if a.omega_hi > b.omega_hi {
+        &a.omega_hi
+    } else {
+        &b.omega_hi
+    };
     let spread = Float::with_val(prec, hi - lo);
     let unit = digit_unit(lo, digits, prec);
     spread <= unit
@@ -215,12 +230,18 @@ pub fn check_options(o: &SolveOptions) -> Result<()> {
         }
     }
     if o.max_terms > MAX_TERMS {
-        return Err(AmdmError::too_large("--max-terms", format!("at most {MAX_TERMS} terms")));
+        return Err(AmdmError::too_large(
+            "--max-terms",
+            format!("at most {MAX_TERMS} terms"),
+        ));
     }
-    if let Some(c) = o.lambda1_degree {
-        if c == 0 || c > MAX_TERMS {
-            return Err(AmdmError::invalid("--lambda1-degree", format!("must lie in 1..={MAX_TERMS}")));
-        }
+    if let Some(c) = o.lambda1_degree
+        && (c == 0 || c > MAX_TERMS)
+    {
+        return Err(AmdmError::invalid(
+            "--lambda1-degree",
+            format!("must lie in 1..={MAX_TERMS}"),
+        ));
     }
     Ok(())
 }
@@ -269,14 +290,12 @@ pub fn solve(problem: &Problem, lambda2: &Rational, o: &SolveOptions) -> Result<
         let cur = roots_at_order(problem, lambda2, n, o.lambda1_degree, o.modes, o.digits);
         tried.push(n);
         let enough = cur.roots.len() >= o.modes;
-        if enough {
-            if let Some(p) = &prev {
-                if p.roots.len() >= o.modes
-                    && (0..o.modes).all(|i| agree_to_digits(&p.roots[i], &cur.roots[i], o.digits))
-                {
-                    return Ok(assemble(cur, prev, o, tried, true));
-                }
-            }
+        if enough
+            && let Some(p) = &prev
+            && p.roots.len() >= o.modes
+            && (0..o.modes).all(|i| agree_to_digits(&p.roots[i], &cur.roots[i], o.digits))
+        {
+            return Ok(assemble(cur, prev, o, tried, true));
         }
         if n + (n / 10).max(8) > o.max_terms {
             if !enough {
@@ -297,7 +316,9 @@ fn assemble(cur: OrderRoots, prev: Option<OrderRoots>, o: &SolveOptions, tried: 
     let modes = (0..o.modes.min(cur.roots.len()))
         .map(|i| {
             let previous = prev.as_ref().and_then(|p| p.roots.get(i).map(|r| (p.terms, r.clone())));
-            let converged = previous.as_ref().is_some_and(|(_, r)| agree_to_digits(r, &cur.roots[i], o.digits));
+            let converged = previous
+                .as_ref()
+                .is_some_and(|(_, r)| agree_to_digits(r, &cur.roots[i], o.digits));
             let reason = if converged {
                 None
             } else if let Some((pn, _)) = &previous {
@@ -307,7 +328,10 @@ fn assemble(cur: OrderRoots, prev: Option<OrderRoots>, o: &SolveOptions, tried: 
                         cur.terms, o.digits, o.max_terms
                     )
                 } else {
-                    format!("orders {pn} and {} disagree in the first {} digits (Eq. 37 not met)", cur.terms, o.digits)
+                    format!(
+                        "orders {pn} and {} disagree in the first {} digits (Eq. 37 not met)",
+                        cur.terms, o.digits
+                    )
                 })
             } else {
                 Some("no second order to compare with".to_string())
@@ -323,7 +347,12 @@ fn assemble(cur: OrderRoots, prev: Option<OrderRoots>, o: &SolveOptions, tried: 
             }
         })
         .collect();
-    Solution { modes, removed: cur.removed, sturm_length: cur.sturm_length, orders_tried: tried }
+    Solution {
+        modes,
+        removed: cur.removed,
+        sturm_length: cur.sturm_length,
+        orders_tried: tried,
+    }
 }
 
 /// One row of the `convergence` table: Ω_i[n] for the first modes.

@@ -121,7 +121,9 @@ mod tests {
         assert_eq!(p(".5").unwrap(), Rational::from((1, 2)));
         assert_eq!(p("1.5E3").unwrap(), Rational::from(1500));
         assert_eq!(p("-0.05").unwrap(), Rational::from((-1, 20)));
-        for bad in ["", "abc", "1/0", "1/", "--1", "1e", "1e5.5", "0x10", "1.2.3", "nan", "inf", "."] {
+        for bad in [
+            "", "abc", "1/0", "1/", "--1", "1e", "1e5.5", "0x10", "1.2.3", "nan", "inf", ".",
+        ] {
             assert!(p(bad).is_err(), "{bad} should be rejected");
         }
         assert!(matches!(p("1e100000"), Err(AmdmError::TooLarge { .. })));

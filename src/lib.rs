@@ -7,11 +7,11 @@
 //! (convergence in the truncation order n) → [`report`] (tables, JSON).
 
 pub mod boundary;
+pub mod certify;
 pub mod error;
 pub mod exact;
 pub mod model;
 pub mod poly;
+pub mod report;
 pub mod roots;
 pub mod series;
-pub mod certify;
-pub mod report;

@@ -35,7 +35,10 @@ impl Taper {
             "cone" => Ok(Taper::Cone),
             "wedge" => Ok(Taper::Wedge),
             "uniform" => Ok(Taper::Uniform),
-            _ => Err(AmdmError::invalid("--taper", format!("unknown taper '{s}' (cone, wedge, uniform)"))),
+            _ => Err(AmdmError::invalid(
+                "--taper",
+                format!("unknown taper '{s}' (cone, wedge, uniform)"),
+            )),
         }
     }
 
@@ -76,7 +79,10 @@ impl ThrustModel {
         match s {
             "eq17" => Ok(ThrustModel::Eq17),
             "paper-eq18" => Ok(ThrustModel::PaperEq18),
-            _ => Err(AmdmError::invalid("--model", format!("unknown model '{s}' (eq17, paper-eq18)"))),
+            _ => Err(AmdmError::invalid(
+                "--model",
+                format!("unknown model '{s}' (eq17, paper-eq18)"),
+            )),
         }
     }
 
@@ -190,10 +196,12 @@ impl Beam {
                 "the uniform taper has β = 0 (α = 1); give a cone or wedge for a tapered beam",
             ));
         }
-        if beta < 0 || beta >= 1 {
+        if !(0..1).contains(&beta) {
             return Err(AmdmError::invalid(
                 "--beta",
-                format!("β = {beta} is outside [0, 1) (α = 1 − β must lie in (0, 1]); the sharp tip β = 1 is not supported by this solver"),
+                format!(
+                    "β = {beta} is outside [0, 1) (α = 1 − β must lie in (0, 1]); the sharp tip β = 1 is not supported by this solver"
+                ),
             ));
         }
         let (kq, kp) = taper.exponents();
@@ -279,7 +287,10 @@ mod tests {
     fn wedge_axial_force() {
         let b = Beam::preset(Taper::Wedge, Rational::from((1, 2))).unwrap();
         // 3 ∫ (1 − η/2) = 3η − 3η²/4
-        assert_eq!(b.axial_force(), &[Rational::new(), Rational::from(3), Rational::from((-3, 4))]);
+        assert_eq!(
+            b.axial_force(),
+            &[Rational::new(), Rational::from(3), Rational::from((-3, 4))]
+        );
         assert_eq!(b.stiffness().len(), 4);
     }
 

@@ -6,7 +6,7 @@ use crate::model::{TaperInput, ThrustModel};
 use rug::float::Round;
 use rug::{Float, Rational};
 use serde::Serialize;
-use serde_json::{json, Value};
+use serde_json::{Value, json};
 
 /// `x` in plain decimal notation with `digits` significant digits, rounded in
 /// the given direction (so `Round::Down`/`Round::Up` give rigorous bounds).
@@ -101,7 +101,11 @@ fn mode_json(m: &Mode, digits: u32) -> Value {
     obj.insert("certified".into(), json!(false));
     obj.insert(
         "status".into(),
-        json!(if m.converged { "converged (estimated: successive orders agree)" } else { "not converged" }),
+        json!(if m.converged {
+            "converged (estimated: successive orders agree)"
+        } else {
+            "not converged"
+        }),
     );
     if let Some(r) = &m.reason {
         obj.insert("reason".into(), json!(r));
@@ -145,9 +149,20 @@ pub fn solve_table(input: &InputEcho, sol: &Solution, digits: u32) -> String {
             abbreviate(&sol.removed.content)
         ));
     }
-    out.push_str(&format!("{:>4}  {:<w$}  {:>6}  {:>4}  status\n", "mode", "Ω = √λ1", "n", "c", w = digits as usize + 2));
+    out.push_str(&format!(
+        "{:>4}  {:<w$}  {:>6}  {:>4}  status\n",
+        "mode",
+        "Ω = √λ1",
+        "n",
+        "c",
+        w = digits as usize + 2
+    ));
     for m in &sol.modes {
-        let omega = decimal(&midpoint(&m.bounds.omega_lo, &m.bounds.omega_hi), digits, Round::Nearest);
+        let omega = decimal(
+            &midpoint(&m.bounds.omega_lo, &m.bounds.omega_hi),
+            digits,
+            Round::Nearest,
+        );
         let status = if m.converged {
             format!("converged: n = {} agrees", m.previous.as_ref().map_or(0, |p| p.0))
         } else {
@@ -163,7 +178,9 @@ pub fn solve_table(input: &InputEcho, sol: &Solution, digits: u32) -> String {
             w = digits as usize + 2
         ));
     }
-    out.push_str("enclosures are rigorous for the truncated determinant; \"converged\" is an estimate, not a certificate\n");
+    out.push_str(
+        "enclosures are rigorous for the truncated determinant; \"converged\" is an estimate, not a certificate\n",
+    );
     out
 }
 
@@ -207,14 +224,25 @@ pub fn convergence_table(rows: &[ConvergenceRow], met: &[Option<usize>], epsilon
     for r in rows {
         out.push_str(&format!("{:>5}", r.terms));
         for b in &r.omegas {
-            out.push_str(&format!("  {:<w$}", decimal(&midpoint(&b.omega_lo, &b.omega_hi), digits, Round::Nearest)));
+            out.push_str(&format!(
+                "  {:<w$}",
+                decimal(&midpoint(&b.omega_lo, &b.omega_hi), digits, Round::Nearest)
+            ));
         }
         out.push('\n');
     }
     for (i, m) in met.iter().enumerate() {
         match m {
-            Some(n) => out.push_str(&format!("mode {}: Eq. (37) with ε = {} first met at n = {n}\n", i + 1, epsilon)),
-            None => out.push_str(&format!("mode {}: Eq. (37) with ε = {} not met in this range\n", i + 1, epsilon)),
+            Some(n) => out.push_str(&format!(
+                "mode {}: Eq. (37) with ε = {} first met at n = {n}\n",
+                i + 1,
+                epsilon
+            )),
+            None => out.push_str(&format!(
+                "mode {}: Eq. (37) with ε = {} not met in this range\n",
+                i + 1,
+                epsilon
+            )),
         }
     }
     out

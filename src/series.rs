@@ -135,7 +135,11 @@ impl BiPoly {
             .by_lambda2
             .iter()
             .zip(&weights)
-            .map(|(p, w)| QTerm { weight: w, shift: 0, poly: p })
+            .map(|(p, w)| QTerm {
+                weight: w,
+                shift: 0,
+                poly: p,
+            })
             .collect();
         QPoly::linear_combination(&terms)
     }
@@ -145,7 +149,10 @@ impl CoefficientRing for Bivariate {
     type Poly = BiPoly;
 
     fn constant(&self, c: &Rational) -> BiPoly {
-        BiPoly { by_lambda2: vec![QPoly::constant(c)] }.normalised()
+        BiPoly {
+            by_lambda2: vec![QPoly::constant(c)],
+        }
+        .normalised()
     }
 
     fn combine(&self, terms: &[Term<'_, BiPoly>]) -> BiPoly {
@@ -161,7 +168,11 @@ impl CoefficientRing for Bivariate {
                     .filter_map(|t| {
                         let src = b.checked_sub(usize::from(t.lambda2))?;
                         let poly = t.poly.by_lambda2.get(src)?;
-                        Some(QTerm { weight: &t.weight, shift: usize::from(t.lambda1), poly })
+                        Some(QTerm {
+                            weight: &t.weight,
+                            shift: usize::from(t.lambda1),
+                            poly,
+                        })
                     })
                     .collect();
                 QPoly::linear_combination(&q)
@@ -185,7 +196,14 @@ impl CoefficientRing for Bivariate {
         let by_lambda2 = products
             .iter()
             .map(|ps| {
-                let q: Vec<QTerm> = ps.iter().map(|p| QTerm { weight: &one, shift: 0, poly: p }).collect();
+                let q: Vec<QTerm> = ps
+                    .iter()
+                    .map(|p| QTerm {
+                        weight: &one,
+                        shift: 0,
+                        poly: p,
+                    })
+                    .collect();
                 QPoly::linear_combination(&q)
             })
             .collect();
@@ -323,7 +341,15 @@ mod tests {
         let init = [&zero, &one, &zero, &zero];
         let bi = taylor_coefficients(&ode, &Bivariate, init, 20);
         let l2 = Rational::from((5, 7));
-        let uni = taylor_coefficients(&ode, &Univariate { lambda2: l2.clone(), lambda1_degree: None }, init, 20);
+        let uni = taylor_coefficients(
+            &ode,
+            &Univariate {
+                lambda2: l2.clone(),
+                lambda1_degree: None,
+            },
+            init,
+            20,
+        );
         for (b, u) in bi.iter().zip(&uni) {
             assert_eq!(&b.at_lambda2(&l2), u);
         }

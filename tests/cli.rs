@@ -25,14 +25,24 @@ fn default_run_is_the_papers_rocket() {
 
 #[test]
 fn solve_json_has_the_documented_fields() {
-    let (code, out, _) = amdm(&["solve", "--taper", "uniform", "--modes", "2", "--digits", "12", "--json"]);
+    let (code, out, _) = amdm(&[
+        "solve", "--taper", "uniform", "--modes", "2", "--digits", "12", "--json",
+    ]);
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["input"]["beta"], "0");
     assert_eq!(v["input"]["alpha"], "1");
     assert_eq!(v["removed_factors"]["lambda1_power"], 2);
     let m = &v["modes"][0];
-    for key in ["index", "omega", "omega_lower", "omega_upper", "lambda1", "terms", "converged"] {
+    for key in [
+        "index",
+        "omega",
+        "omega_lower",
+        "omega_upper",
+        "lambda1",
+        "terms",
+        "converged",
+    ] {
         assert!(!m[key].is_null(), "missing {key}");
     }
     assert_eq!(m["omega"], "22.3732854481");
@@ -40,7 +50,10 @@ fn solve_json_has_the_documented_fields() {
     // rigorous bounds around the closed form 22.37328544806132392295…
     let lo = m["omega_lower"].as_str().unwrap();
     let hi = m["omega_upper"].as_str().unwrap();
-    assert!(lo.starts_with("22.3732854480613") && hi.starts_with("22.3732854480613"), "{lo} {hi}");
+    assert!(
+        lo.starts_with("22.3732854480613") && hi.starts_with("22.3732854480613"),
+        "{lo} {hi}"
+    );
     assert!(lo < hi);
 }
 

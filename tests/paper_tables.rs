@@ -1,6 +1,9 @@
 //! The paper's Tables 1, 3 and 4 (data/paper_tables.csv, provenance in
 //! data/README.md) and the cone/wedge Bessel closed forms.
 
+// Parallel arrays (engine vs closed form) are indexed side by side.
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 use amdm::model::{Taper, ThrustModel};
 use common::closed_form::{cone_free_free_omegas, wedge_free_free_omegas};
@@ -40,7 +43,10 @@ fn rows() -> Vec<Row> {
 /// published values ERRATA item 7 shows to be off in the last place, which are
 /// checked against the closed-form value recorded in the data file's note.
 fn check_reference_table(table: u32) {
-    let rows: Vec<Row> = rows().into_iter().filter(|r| r.table == table && r.source == "reference").collect();
+    let rows: Vec<Row> = rows()
+        .into_iter()
+        .filter(|r| r.table == table && r.source == "reference")
+        .collect();
     assert!(!rows.is_empty());
     let mut alphas: Vec<String> = rows.iter().map(|r| r.alpha.clone()).collect();
     alphas.dedup();
@@ -66,7 +72,12 @@ fn check_reference_table(table: u32) {
                 let unit = Float::with_val(64, Float::parse(format!("4e-{decimals}")).unwrap());
                 let published = Float::with_val(64, Float::parse(&r.value).unwrap());
                 let diff = Float::with_val(64, &w - &published).abs();
-                assert!(diff <= unit, "α = {alpha} mode {}: {ours} vs published {}", r.mode, r.value);
+                assert!(
+                    diff <= unit,
+                    "α = {alpha} mode {}: {ours} vs published {}",
+                    r.mode,
+                    r.value
+                );
             } else {
                 assert_eq!(ours, r.value, "α = {alpha} mode {}", r.mode);
             }
@@ -89,21 +100,43 @@ fn table3_truncated_cones_reference_column() {
 #[test]
 fn cones_match_the_bessel_closed_form_to_30_digits() {
     for beta in ["0.35", "0.65"] {
-        let s = solve_auto(&problem(Taper::Cone, beta, "free", "free", ThrustModel::Eq17), "0", 3, 30);
+        let s = solve_auto(
+            &problem(Taper::Cone, beta, "free", "free", ThrustModel::Eq17),
+            "0",
+            3,
+            30,
+        );
         let exact = cone_free_free_omegas(&q(beta), 3, 160);
         for i in 0..3 {
             assert!(s.modes[i].converged);
-            assert!(close(&omega(&s, i), &exact[i], "1e-30"), "β = {beta} mode {}: {} vs {}", i + 1, omega(&s, i), exact[i]);
+            assert!(
+                close(&omega(&s, i), &exact[i], "1e-30"),
+                "β = {beta} mode {}: {} vs {}",
+                i + 1,
+                omega(&s, i),
+                exact[i]
+            );
         }
     }
 }
 
 #[test]
 fn wedge_matches_the_bessel_closed_form_to_30_digits() {
-    let s = solve_auto(&problem(Taper::Wedge, "1/2", "free", "free", ThrustModel::Eq17), "0", 3, 30);
+    let s = solve_auto(
+        &problem(Taper::Wedge, "1/2", "free", "free", ThrustModel::Eq17),
+        "0",
+        3,
+        30,
+    );
     let exact = wedge_free_free_omegas(&q("1/2"), 3, 160);
     for i in 0..3 {
-        assert!(close(&omega(&s, i), &exact[i], "1e-30"), "mode {}: {} vs {}", i + 1, omega(&s, i), exact[i]);
+        assert!(
+            close(&omega(&s, i), &exact[i], "1e-30"),
+            "mode {}: {} vs {}",
+            i + 1,
+            omega(&s, i),
+            exact[i]
+        );
     }
 }
 
@@ -121,11 +154,18 @@ fn table4_thrust_zero_is_table3_and_the_models_differ_under_thrust() {
     let a1 = solve_auto(&eq17, "1", 3, 10);
     let b1 = solve_auto(&eq18, "1", 3, 10);
     for i in 0..3 {
-        assert!(!close(&omega(&a1, i), &omega(&b1, i), "1e-4"), "mode {} should differ", i + 1);
+        assert!(
+            !close(&omega(&a1, i), &omega(&b1, i), "1e-4"),
+            "mode {} should differ",
+            i + 1
+        );
     }
     // and neither reproduces the paper's Table 4 row λ2 = 1 (ERRATA item 6)
     let paper = rows();
-    for r in paper.iter().filter(|r| r.table == 4 && r.alpha == "0.25" && r.lambda2 == "1") {
+    for r in paper
+        .iter()
+        .filter(|r| r.table == 4 && r.alpha == "0.25" && r.lambda2 == "1")
+    {
         let published = Float::with_val(64, Float::parse(&r.value).unwrap());
         assert!(!close(&omega(&a1, r.mode - 1), &published, "1e-3"));
         assert!(!close(&omega(&b1, r.mode - 1), &published, "1e-3"));
@@ -141,7 +181,11 @@ fn stored_table4_values_are_what_the_engine_computes() {
         if f[0] != "0.25" || f[2] != "2" {
             continue;
         }
-        let model = if f[4] == "eq17" { ThrustModel::Eq17 } else { ThrustModel::PaperEq18 };
+        let model = if f[4] == "eq17" {
+            ThrustModel::Eq17
+        } else {
+            ThrustModel::PaperEq18
+        };
         let s = solve_auto(&problem(Taper::Cone, "0.75", "free", "free", model), "2", 3, 8);
         let mode: usize = f[3].parse().unwrap();
         let ours = amdm::report::decimal(&omega(&s, mode - 1), 8, rug::float::Round::Nearest);

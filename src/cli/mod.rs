@@ -1,6 +1,6 @@
 //! Command-line front end (thin: parse, call the library, print).
 
-use amdm::boundary::{determinant_in, frequency_determinant, EndCondition, Problem};
+use amdm::boundary::{EndCondition, Problem, determinant_in, frequency_determinant};
 use amdm::certify::{self, SolveOptions};
 use amdm::error::{AmdmError, Result};
 use amdm::exact::parse_rational;
@@ -11,7 +11,11 @@ use clap::{Args, Parser, Subcommand};
 use rug::Rational;
 
 #[derive(Parser)]
-#[command(name = "amdm", version, about = "Exact AMDM frequencies of nonuniform beams under thrust")]
+#[command(
+    name = "amdm",
+    version,
+    about = "Exact AMDM frequencies of nonuniform beams under thrust"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
@@ -135,7 +139,9 @@ fn build(m: &ModelArgs) -> Result<Built> {
             if alpha <= 0 || alpha > 1 {
                 return Err(AmdmError::invalid(
                     "--alpha",
-                    format!("α = {alpha} must lie in (0, 1] (α = b1/b0 = 1 − β; the sharp cone α = 0 is not supported)"),
+                    format!(
+                        "α = {alpha} must lie in (0, 1] (α = b1/b0 = 1 − β; the sharp cone α = 0 is not supported)"
+                    ),
                 ));
             }
             (Rational::from(1) - alpha, Some(TaperInput::Alpha))
@@ -150,11 +156,24 @@ fn build(m: &ModelArgs) -> Result<Built> {
     let model = ThrustModel::parse(&m.model)?;
     let lambda2 = parse_rational(&m.thrust, "--thrust")?;
     if lambda2.numer().significant_bits() > 4096 || lambda2.denom().significant_bits() > 4096 {
-        return Err(AmdmError::too_large("--thrust", "numerator and denominator are limited to 4096 bits"));
+        return Err(AmdmError::too_large(
+            "--thrust",
+            "numerator and denominator are limited to 4096 bits",
+        ));
     }
     let left = EndCondition::parse(&m.left, "--left")?;
     let right = EndCondition::parse(&m.right, "--right")?;
-    Ok(Built { problem: Problem { ode: beam.ode(model), beam, left, right }, lambda2, given, model })
+    Ok(Built {
+        problem: Problem {
+            ode: beam.ode(model),
+            beam,
+            left,
+            right,
+        },
+        lambda2,
+        given,
+        model,
+    })
 }
 
 fn echo(b: &Built) -> InputEcho {
@@ -214,12 +233,18 @@ fn convergence(a: &ConvergenceArgs) -> Result<()> {
 fn determinant(a: &DeterminantArgs) -> Result<()> {
     let b = build(&a.model)?;
     if a.terms < 4 || a.terms > certify::MAX_TERMS {
-        return Err(AmdmError::invalid("--terms", format!("must lie in 4..={}", certify::MAX_TERMS)));
+        return Err(AmdmError::invalid(
+            "--terms",
+            format!("must lie in 4..={}", certify::MAX_TERMS),
+        ));
     }
     let input = echo(&b);
     if a.bivariate {
         if a.terms > MAX_BIVARIATE_TERMS {
-            return Err(AmdmError::too_large("--terms", format!("at most {MAX_BIVARIATE_TERMS} with --bivariate")));
+            return Err(AmdmError::too_large(
+                "--terms",
+                format!("at most {MAX_BIVARIATE_TERMS} with --bivariate"),
+            ));
         }
         let d = determinant_in(&b.problem, &Bivariate, a.terms);
         let rows: Vec<Vec<String>> = d
@@ -242,7 +267,10 @@ fn determinant(a: &DeterminantArgs) -> Result<()> {
     } else {
         println!(
             "D_n(λ1) for n = {}: degree {:?} after removing λ1^{} and the constant {}",
-            a.terms, det.reduced.degree(), det.removed.lambda1_power, det.removed.content
+            a.terms,
+            det.reduced.degree(),
+            det.removed.lambda1_power,
+            det.removed.content
         );
         for (k, c) in det.reduced.coefficients().iter().enumerate() {
             println!("λ1^{k}: {c}");

@@ -16,7 +16,10 @@ pub struct IntervalPoly {
 impl IntervalPoly {
     /// Enclose the coefficients of `v` at `prec` bits.
     pub fn new(v: &[Integer], prec: u32) -> Self {
-        let lo = v.iter().map(|c| Float::with_val_round(prec, c, Round::Down).0).collect();
+        let lo = v
+            .iter()
+            .map(|c| Float::with_val_round(prec, c, Round::Down).0)
+            .collect();
         let hi = v.iter().map(|c| Float::with_val_round(prec, c, Round::Up).0).collect();
         IntervalPoly { prec, lo, hi }
     }

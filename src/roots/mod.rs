@@ -9,7 +9,7 @@ mod interval;
 mod sturm;
 
 pub use interval::IntervalPoly;
-pub use sturm::{square_free_part, SturmSequence};
+pub use sturm::{SturmSequence, square_free_part};
 
 use rug::float::Round;
 use rug::{Float, Integer, Rational};
@@ -24,12 +24,18 @@ pub struct Dyadic {
 impl Dyadic {
     /// `2^k`.
     pub fn power_of_two(k: i32) -> Self {
-        Dyadic { mantissa: Integer::from(1), exponent: k }
+        Dyadic {
+            mantissa: Integer::from(1),
+            exponent: k,
+        }
     }
 
     /// Zero.
     pub fn zero() -> Self {
-        Dyadic { mantissa: Integer::new(), exponent: 0 }
+        Dyadic {
+            mantissa: Integer::new(),
+            exponent: 0,
+        }
     }
 
     /// The exact rational value.
@@ -57,7 +63,10 @@ impl Dyadic {
         let a = Integer::from(&self.mantissa << (self.exponent - e) as u32);
         let b = Integer::from(&other.mantissa << (other.exponent - e) as u32);
         // (A + B)·2^e is the sum, so the midpoint is (A + B)·2^(e−1).
-        let mut d = Dyadic { mantissa: a + b, exponent: e - 1 };
+        let mut d = Dyadic {
+            mantissa: a + b,
+            exponent: e - 1,
+        };
         d.reduce();
         d
     }
@@ -79,10 +88,10 @@ impl Dyadic {
 /// by an MPFR enclosure when that decides it, otherwise exactly.
 pub fn sign_at(p: &[Integer], enclosure: &IntervalPoly, x: &Dyadic) -> i32 {
     let xf = x.to_float(enclosure.prec());
-    if xf.prec() <= enclosure.prec() {
-        if let Some(s) = enclosure.sign_at(&xf) {
-            return s;
-        }
+    if xf.prec() <= enclosure.prec()
+        && let Some(s) = enclosure.sign_at(&xf)
+    {
+        return s;
     }
     crate::poly::zpoly_sign_at(p, &x.to_rational())
 }
@@ -170,7 +179,7 @@ pub fn refine_root(p: &[Integer], iso: &IsolatingInterval, rel_bits: u32) -> Roo
         }
         let m = a.midpoint(&b);
         if m.mantissa.significant_bits() + 8 > prec {
-            prec = prec * 2;
+            prec *= 2;
             enclosure = IntervalPoly::new(p, prec);
         }
         let sm = sign_at(p, &enclosure, &m);
@@ -188,4 +197,3 @@ pub fn refine_root(p: &[Integer], iso: &IsolatingInterval, rel_bits: u32) -> Roo
     let hi = Float::with_val_round(prec, &b.to_rational(), Round::Up).0;
     RootEnclosure { lo, hi }
 }
-

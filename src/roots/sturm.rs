@@ -1,9 +1,8 @@
 //! Sturm sequences over Z (primitive pseudo-remainder sequence, signs kept).
 
-use super::{sign_at, Dyadic, IntervalPoly};
+use super::{Dyadic, IntervalPoly, sign_at};
 use crate::poly::{
-    zpoly_derivative, zpoly_divexact_primitive, zpoly_make_primitive, zpoly_pseudo_rem, zvec_divexact,
-    zvec_normalise,
+    zpoly_derivative, zpoly_divexact_primitive, zpoly_make_primitive, zpoly_pseudo_rem, zvec_divexact, zvec_normalise,
 };
 use rug::ops::Pow;
 use rug::{Complete, Integer};
@@ -62,7 +61,7 @@ fn chain(p: &[Integer]) -> (Vec<Vec<Integer>>, Vec<i32>) {
         let sign_g = g.cmp0() as i32;
         let sign_h = h.cmp0() as i32;
         let eps = -signs[n - 2] * lb_sign.pow(delta + 1) * sign_g * sign_h.pow(delta);
-        let divisor = Integer::from(&g * Integer::from((&h).pow(delta).complete()));
+        let divisor = &g * (&h).pow(delta).complete();
         let mut next = r;
         zvec_divexact(&mut next, &divisor);
         a = std::mem::replace(&mut b, next);
@@ -71,8 +70,8 @@ fn chain(p: &[Integer]) -> (Vec<Vec<Integer>>, Vec<i32>) {
         h = if delta == 0 {
             h
         } else {
-            let num = Integer::from((&g).pow(delta).complete());
-            let den = Integer::from((&h).pow(delta - 1).complete());
+            let num = (&g).pow(delta).complete();
+            let den = (&h).pow(delta - 1).complete();
             num.div_exact(&den)
         };
         seq.push(b.clone());
@@ -116,7 +115,11 @@ impl SturmSequence {
             (seq, signs) = chain(&sf);
         }
         let enclosures = seq.iter().map(|q| IntervalPoly::new(q, STURM_PREC)).collect();
-        SturmSequence { polys: seq, signs, enclosures }
+        SturmSequence {
+            polys: seq,
+            signs,
+            enclosures,
+        }
     }
 
     /// The square-free polynomial the sequence starts with.
@@ -190,7 +193,10 @@ mod tests {
         // (x-1)(x-2)(x-3)(x+1) = x^4 - 5x^3 + 5x^2 + 5x - 6
         let s = SturmSequence::new(&z(&[-6, 5, 5, -5, 1]));
         assert_eq!(s.count_positive(), 3);
-        let d = |m: i64, e: i32| Dyadic { mantissa: Integer::from(m), exponent: e };
+        let d = |m: i64, e: i32| Dyadic {
+            mantissa: Integer::from(m),
+            exponent: e,
+        };
         assert_eq!(s.variations_at(&d(0, 0)) - s.variations_at(&d(5, -1)), 2); // (0, 2.5]
     }
 

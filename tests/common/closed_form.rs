@@ -237,7 +237,9 @@ pub fn uniform_roots(ends: UniformEnds, count: usize, prec: u32) -> Vec<Float> {
     let wp = prec + WORK_GUARD;
     if ends == UniformEnds::PinnedPinned {
         // sin x = 0: x_k = kπ exactly.
-        return (1..=count).map(|k| Float::with_val(prec, pi(prec) * k as u32)).collect();
+        return (1..=count)
+            .map(|k| Float::with_val(prec, pi(prec) * k as u32))
+            .collect();
     }
     // Coarse scan with step π/8 starting at π/16 (the origin, a root of
     // every g above except clamped-free, is excluded).  All roots of these
@@ -319,12 +321,7 @@ fn spring_matrix(
     let krl_x = Float::with_val(p, &krl * &x1);
     let krr_x = Float::with_val(p, &krr * &x1);
     vec![
-        vec![
-            -x2.clone(),
-            -krl_x.clone(),
-            x2.clone(),
-            -krl_x.clone(),
-        ],
+        vec![-x2.clone(), -krl_x.clone(), x2.clone(), -krl_x.clone()],
         vec![ktl.clone(), -x3.clone(), ktl.clone(), x3.clone()],
         vec![
             Float::with_val(p, -(Float::with_val(p, &x2 * &c)) - Float::with_val(p, &krr_x * &s)),
@@ -429,13 +426,7 @@ fn clamped_clamped_count_below(x: &Float) -> usize {
 /// f = (φ'''(0), −φ''(0), −φ'''(1), φ''(1)).
 /// Returns None if x is (numerically) a clamped-clamped root.
 #[allow(clippy::needless_range_loop)]
-fn spring_count_below(
-    x: &Float,
-    kt_l: &Rational,
-    kr_l: &Rational,
-    kt_r: &Rational,
-    kr_r: &Rational,
-) -> Option<usize> {
+fn spring_count_below(x: &Float, kt_l: &Rational, kr_l: &Rational, kt_r: &Rational, kr_r: &Rational) -> Option<usize> {
     let p = spring_work_prec(x, [kt_l, kr_l, kt_r, kr_r]) + 64;
     let (c, s, ch, sh) = trig_hyp(x, p);
     let x1 = Float::with_val(p, x);
@@ -769,7 +760,8 @@ pub fn bessel_k(n: u32, z: &Float, prec: u32) -> Float {
         let term = Float::with_val(p, &t * psi_sum(&h_m, &h_nm));
         ser += &term;
         if t.is_zero()
-            || ((m as f64) > zf && (term.get_exp().unwrap_or(0) as i64) < (ser.get_exp().unwrap_or(0) as i64) - (p as i64 + 8))
+            || ((m as f64) > zf
+                && (term.get_exp().unwrap_or(0) as i64) < (ser.get_exp().unwrap_or(0) as i64) - (p as i64 + 8))
         {
             break;
         }

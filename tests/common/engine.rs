@@ -1,7 +1,7 @@
 //! Shared helpers for the integration tests: build a problem, solve it.
 
 use amdm::boundary::{EndCondition, Problem};
-use amdm::certify::{solve, Solution, SolveOptions};
+use amdm::certify::{Solution, SolveOptions, solve};
 use amdm::model::{Beam, Taper, ThrustModel};
 use amdm::report::{decimal, midpoint};
 use rug::float::Round;
@@ -22,7 +22,13 @@ pub fn problem(taper: Taper, beta: &str, left: &str, right: &str, model: ThrustM
 }
 
 pub fn solve_auto(p: &Problem, lambda2: &str, modes: usize, digits: u32) -> Solution {
-    let o = SolveOptions { modes, digits, terms: None, lambda1_degree: None, max_terms: 1200 };
+    let o = SolveOptions {
+        modes,
+        digits,
+        terms: None,
+        lambda1_degree: None,
+        max_terms: 1200,
+    };
     solve(p, &q(lambda2), &o).unwrap()
 }
 
