@@ -284,7 +284,21 @@ pub fn solve(problem: &Problem, lambda2: &Rational, o: &SolveOptions) -> Result<
         tried.push(n - 1);
         return Ok(assemble(cur, Some(prev), o, tried, false));
     }
-    let mut n = initial_order(problem.beam.beta(), o.digits, o.modes).min(o.max_terms);
+    let n0 = initial_order(problem.beam.beta(), o.digits, o.modes);
+    if n0 > o.max_terms {
+        // the series about η = 0 cannot reach these digits within the ceiling:
+        // refuse at once rather than run for minutes and report failure.
+        return Err(AmdmError::too_large(
+            "--digits",
+            format!(
+                "{} digits need about {n0} terms at β = {}, above --max-terms {} (limit {MAX_TERMS})",
+                o.digits,
+                problem.beam.beta(),
+                o.max_terms
+            ),
+        ));
+    }
+    let mut n = n0;
     let mut prev: Option<OrderRoots> = None;
     loop {
         let cur = roots_at_order(problem, lambda2, n, o.lambda1_degree, o.modes, o.digits);

@@ -115,6 +115,7 @@ fn bad_input_gives_one_line_and_exit_code_2() {
         (&["solve", "--terms", "12", "--modes", "5"], "--terms"),
         (&["solve", "--terms", "100000"], "--terms"),
         (&["solve", "--digits", "100000"], "--digits"),
+        (&["solve", "--digits", "1000"], "--digits"),
         (&["solve", "--thrust", "1e999999"], "--thrust"),
         (&["solve", "--taper", "sphere"], "--taper"),
         (&["solve", "--model", "eq19"], "--model"),
