@@ -107,16 +107,8 @@ fn cones_match_the_bessel_closed_form_to_30_digits() {
             30,
         );
         let exact = cone_free_free_omegas(&q(beta), 3, 160);
-        for i in 0..3 {
-            assert!(s.modes[i].converged);
-            assert!(
-                close(&omega(&s, i), &exact[i], "1e-30"),
-                "β = {beta} mode {}: {} vs {}",
-                i + 1,
-                omega(&s, i),
-                exact[i]
-            );
-        }
+        assert!(s.modes.iter().all(|m| m.converged));
+        assert_modes_match(&s, &exact, "1e-30", &format!("cone β = {beta}"));
     }
 }
 

@@ -16,16 +16,8 @@ fn check(left: &str, right: &str, ends: UniformEnds) {
     let p = problem(Taper::Uniform, "0", left, right, ThrustModel::Eq17);
     let s = solve_auto(&p, "0", 3, 30);
     let exact = uniform_omegas(ends, 3, PREC);
-    for i in 0..3 {
-        assert!(s.modes[i].converged, "{left}-{right} mode {} not converged", i + 1);
-        assert!(
-            close(&omega(&s, i), &exact[i], "1e-30"),
-            "{left}-{right} mode {}: amdm {} vs closed form {}",
-            i + 1,
-            omega(&s, i),
-            exact[i]
-        );
-    }
+    assert!(s.modes.iter().all(|m| m.converged), "{left}-{right} not converged");
+    assert_modes_match(&s, &exact, "1e-30", &format!("{left}-{right}"));
 }
 
 #[test]

@@ -50,3 +50,11 @@ pub fn close(a: &Float, b: &Float, rel: &str) -> bool {
     let tol = Float::with_val(prec, b.abs_ref()) * Float::with_val(prec, Float::parse(rel).unwrap());
     diff <= tol
 }
+
+/// Every mode of `s` within `rel` (relative) of the closed-form `exact`, in order.
+pub fn assert_modes_match(s: &Solution, exact: &[Float], rel: &str, what: &str) {
+    for (i, e) in exact.iter().enumerate() {
+        let w = omega(s, i);
+        assert!(close(&w, e, rel), "{what} mode {}: amdm {w} vs closed form {e}", i + 1);
+    }
+}
