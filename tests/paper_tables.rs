@@ -121,15 +121,7 @@ fn wedge_matches_the_bessel_closed_form_to_30_digits() {
         30,
     );
     let exact = wedge_free_free_omegas(&q("1/2"), 3, 160);
-    for i in 0..3 {
-        assert!(
-            close(&omega(&s, i), &exact[i], "1e-30"),
-            "mode {}: {} vs {}",
-            i + 1,
-            omega(&s, i),
-            exact[i]
-        );
-    }
+    assert_modes_match(&s, &exact, "1e-30", "wedge β = 1/2");
 }
 
 #[test]

@@ -57,15 +57,7 @@ fn end_springs_match_the_four_by_four_determinant() {
     );
     let s = solve_auto(&p, "0", 3, 30);
     let exact = uniform_spring_omegas(&q("7/3"), &q("150"), &q("1/10"), &q("40"), 3, PREC);
-    for i in 0..3 {
-        assert!(
-            close(&omega(&s, i), &exact[i], "1e-30"),
-            "mode {}: {} vs {}",
-            i + 1,
-            omega(&s, i),
-            exact[i]
-        );
-    }
+    assert_modes_match(&s, &exact, "1e-30", "springs");
 }
 
 #[test]
