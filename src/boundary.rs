@@ -138,7 +138,7 @@ impl fmt::Display for EndCondition {
 }
 
 /// p'(η)/p(η) at an end: the φ'' coefficient of the shear divided by p.
-fn stiffness_slope(beam: &Beam, at: &Rational) -> Rational {
+pub fn stiffness_slope(beam: &Beam, at: &Rational) -> Rational {
     let p = poly_eval(beam.stiffness(), at);
     let dp = poly_eval(&poly_derivative(beam.stiffness()), at);
     dp / p
@@ -196,6 +196,73 @@ fn null_space_2x4(rows: &[[Rational; 4]; 2]) -> [[Rational; 4]; 2] {
         }
         v
     })
+}
+
+/// The number of independent rigid-body modes φ = a + bη that are exact
+/// eigenfunctions at λ1 = 0: they satisfy Eq. (17) at λ1 = 0 (the bending term
+/// vanishes; the thrust term leaves λ2 b N'(η), so rotation survives only
+/// without thrust or without N'φ') and both end conditions.  With
+/// `sharp_tip`, η = 1 is a sharp tip and only boundedness is asked there.
+///
+/// Each such mode is a null vector of the determinant's matrix at λ1 = 0, so
+/// λ1 = 0 is a root of order at least this count (`crate::certify` divides it
+/// out with that proof).
+///
+/// ```
+/// use amdm::boundary::{rigid_mode_count, EndCondition, Problem};
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Cone, Rational::from((3, 4))).unwrap();
+/// let free = Problem { ode: beam.ode(ThrustModel::Eq17), beam: beam.clone(), left: EndCondition::Free, right: EndCondition::Free };
+/// assert_eq!(rigid_mode_count(&free, &Rational::new(), false), 2);
+/// assert_eq!(rigid_mode_count(&free, &Rational::from(1), false), 1); // rotation needs N'φ' = 0
+/// let clamped = Problem { left: EndCondition::Clamped, ..free };
+/// assert_eq!(rigid_mode_count(&clamped, &Rational::new(), false), 0);
+/// ```
+pub fn rigid_mode_count(problem: &Problem, lambda2: &Rational, sharp_tip: bool) -> usize {
+    // rows of the linear conditions on (a, b)
+    let mut conditions: Vec<[Rational; 2]> = Vec::new();
+    if *lambda2 != 0 && problem.ode.a1.iter().any(|c| !c.is_zero()) {
+        conditions.push([Rational::new(), Rational::from(1)]);
+    }
+    // the states (φ, φ', φ'', φ''') of φ = 1 and of φ = η at η
+    let state_at = |eta: i32| -> [[Rational; 4]; 2] {
+        let z = Rational::new;
+        [
+            [Rational::from(1), z(), z(), z()],
+            [Rational::from(eta), Rational::from(1), z(), z()],
+        ]
+    };
+    let mut ends = vec![(
+        problem.left.rows(End::Left, &stiffness_slope(&problem.beam, &Rational::new())),
+        state_at(0),
+    )];
+    if !sharp_tip {
+        ends.push((
+            problem.right.rows(End::Right, &stiffness_slope(&problem.beam, &Rational::from(1))),
+            state_at(1),
+        ));
+    }
+    for (rows, states) in &ends {
+        for row in rows {
+            let apply =
+                |st: &[Rational; 4]| -> Rational { row.iter().zip(st).map(|(w, v)| Rational::from(w * v)).sum() };
+            conditions.push([apply(&states[0]), apply(&states[1])]);
+        }
+    }
+    2 - rank_2_columns(&conditions)
+}
+
+/// Rank of a matrix with two columns, exactly.
+fn rank_2_columns(rows: &[[Rational; 2]]) -> usize {
+    let nonzero: Vec<&[Rational; 2]> = rows.iter().filter(|r| !r[0].is_zero() || !r[1].is_zero()).collect();
+    let Some(first) = nonzero.first() else {
+        return 0;
+    };
+    let independent = nonzero
+        .iter()
+        .any(|r| Rational::from(&first[0] * &r[1]) != Rational::from(&first[1] * &r[0]));
+    if independent { 2 } else { 1 }
 }
 
 /// Everything that fixes the frequency determinant of a beam.

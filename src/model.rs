@@ -143,6 +143,54 @@ pub struct OdeCoefficients {
     pub q: RationalPoly,
 }
 
+impl OdeCoefficients {
+    /// The same equation in the local variable t of η = center + step·t:
+    /// p(center + step·t), step² N, step³ N' and step⁴ q (the chain rule
+    /// d/dη = step⁻¹ d/dt applied to Eq. 17, multiplied through by step⁴).  A
+    /// negative step expands towards smaller η (the tip expansion of
+    /// `crate::certify` uses center 1, step −h).
+    ///
+    /// ```
+    /// use amdm::model::{Beam, Taper, ThrustModel};
+    /// use rug::Rational;
+    /// let ode = Beam::preset(Taper::Cone, Rational::from(1)).unwrap().ode(ThrustModel::Eq17);
+    /// // the sharp cone about its tip: p = (1 − η)⁴ = (x/2)⁴ with η = 1 − x/2
+    /// let tip = ode.recentred(&Rational::from(1), &Rational::from((-1, 2)));
+    /// assert_eq!(tip.p, vec![Rational::new(), Rational::new(), Rational::new(), Rational::new(), Rational::from((1, 16))]);
+    /// ```
+    pub fn recentred(&self, center: &Rational, step: &Rational) -> OdeCoefficients {
+        let scaled = |poly: &[Rational], power: u32| {
+            let w = rug::ops::Pow::pow(step.clone(), power);
+            compose_affine(poly, center, step).into_iter().map(|c| c * &w).collect()
+        };
+        OdeCoefficients {
+            p: compose_affine(&self.p, center, step),
+            a2: scaled(&self.a2, 2),
+            a1: scaled(&self.a1, 3),
+            q: scaled(&self.q, 4),
+        }
+    }
+}
+
+/// The coefficients of `poly(a + b·t)` in t, exactly (Horner on polynomials).
+fn compose_affine(poly: &[Rational], a: &Rational, b: &Rational) -> RationalPoly {
+    let mut out: RationalPoly = Vec::new();
+    for c in poly.iter().rev() {
+        // out ← out·(a + b t) + c
+        let mut next = vec![Rational::new(); out.len() + 1];
+        for (i, o) in out.iter().enumerate() {
+            next[i] += Rational::from(o * a);
+            next[i + 1] += Rational::from(o * b);
+        }
+        next[0] += c;
+        out = next;
+    }
+    while out.last().is_some_and(|c| c.is_zero()) {
+        out.pop();
+    }
+    out
+}
+
 /// `(1 − βη)^k` expanded exactly.
 fn one_minus_beta_eta_pow(beta: &Rational, k: u32) -> RationalPoly {
     let mut poly = vec![Rational::from(1)];
@@ -186,9 +234,10 @@ pub fn poly_derivative(poly: &[Rational]) -> RationalPoly {
 }
 
 impl Beam {
-    /// One of the preset tapers with exact β.  β must lie in [0, 1) so that the
-    /// section does not vanish on [0, 1] (the sharp cone β = 1 is a singular end
-    /// that the plain series about η = 0 cannot certify); the uniform beam needs β = 0.
+    /// One of the preset tapers with exact β ∈ [0, 1].  β = 1 is the sharp tip
+    /// (complete cone, paper Table 2): the section vanishes at η = 1, a regular
+    /// singular point that only the certified path handles (Frobenius expansion
+    /// at the tip, docs/method.md §5); the uniform beam needs β = 0.
     pub fn preset(taper: Taper, beta: Rational) -> Result<Beam> {
         if taper == Taper::Uniform && beta != 0 {
             return Err(AmdmError::invalid(
@@ -196,12 +245,10 @@ impl Beam {
                 "the uniform taper has β = 0 (α = 1); give a cone or wedge for a tapered beam",
             ));
         }
-        if !(0..1).contains(&beta) {
+        if beta < 0 || beta > 1 {
             return Err(AmdmError::invalid(
                 "--beta",
-                format!(
-                    "β = {beta} is outside [0, 1) (α = 1 − β must lie in (0, 1]); the sharp tip β = 1 is not supported by this solver"
-                ),
+                format!("β = {beta} is outside [0, 1] (α = 1 − β must lie in [0, 1]; β = 1 is the sharp tip)"),
             ));
         }
         let (kq, kp) = taper.exponents();
@@ -296,7 +343,7 @@ mod tests {
 
     #[test]
     fn rejects_out_of_range_beta() {
-        assert!(Beam::preset(Taper::Cone, Rational::from(1)).is_err());
+        assert!(Beam::preset(Taper::Cone, Rational::from(2)).is_err());
         assert!(Beam::preset(Taper::Cone, Rational::from(-1)).is_err());
         assert!(Beam::preset(Taper::Uniform, Rational::from((1, 2))).is_err());
     }

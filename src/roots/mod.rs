@@ -150,6 +150,43 @@ pub fn isolate_positive_roots(sturm: &SturmSequence, count: usize) -> Vec<Isolat
     out
 }
 
+/// Every real root in (lo, hi] of the square-free polynomial of `sturm`, in
+/// increasing order, each in an isolating interval; `lo` and `hi` must not be
+/// roots (the caller checks the signs there).
+///
+/// ```
+/// use amdm::roots::{isolate_roots_in, Dyadic, SturmSequence};
+/// use rug::Integer;
+/// // (4x − 1)(4x − 3) = 16x² − 16x + 3 has roots 1/4 and 3/4 in (0, 1].
+/// let s = SturmSequence::new(&[Integer::from(3), Integer::from(-16), Integer::from(16)]);
+/// let roots = isolate_roots_in(&s, &Dyadic::zero(), &Dyadic::power_of_two(0));
+/// assert_eq!(roots.len(), 2);
+/// ```
+pub fn isolate_roots_in(sturm: &SturmSequence, lo: &Dyadic, hi: &Dyadic) -> Vec<IsolatingInterval> {
+    let va = sturm.variations_at(lo);
+    let vb = sturm.variations_at(hi);
+    let mut out = Vec::new();
+    let mut stack = vec![(lo.clone(), va, hi.clone(), vb)];
+    while let Some((a, va, b, vb)) = stack.pop() {
+        match va.saturating_sub(vb) {
+            0 => continue,
+            1 => {
+                out.push(IsolatingInterval { lo: a, hi: b });
+                continue;
+            }
+            _ => {}
+        }
+        let mut m = a.midpoint(&b);
+        while sturm.sign_at(0, &m) == 0 {
+            m = m.midpoint(&b);
+        }
+        let vm = sturm.variations_at(&m);
+        stack.push((m.clone(), vm, b, vb));
+        stack.push((a, va, m, vm));
+    }
+    out
+}
+
 /// An outward-rounded enclosure `[lo, hi]` of one real root.
 #[derive(Clone, Debug)]
 pub struct RootEnclosure {

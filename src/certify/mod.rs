@@ -7,6 +7,20 @@
 //! Eq. (17) has the printed digits; results say so (`converged`) and never call
 //! it certified.
 
+mod certified;
+mod continuation;
+mod enclosure;
+mod proof;
+mod tail;
+
+pub use certified::{
+    CertifiedMode, Certificate, CertifyOptions, DEFAULT_MAX_STEP_TERMS, TruncationBound, certify, check_certify_options,
+};
+pub use continuation::{ContinuationStats, State, choose_step, continue_states, tip_states};
+pub use enclosure::{determinant_model, has_sharp_tip};
+pub use proof::{ProvedRoot, RootProof, prove_roots};
+pub use tail::{geometric_ratio, tail_bounds};
+
 use crate::boundary::{Problem, RemovedFactors, frequency_determinant};
 use crate::error::{AmdmError, Result};
 use crate::roots::{SturmSequence, isolate_positive_roots, refine_root};

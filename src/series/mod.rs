@@ -14,6 +14,10 @@
 //! O(n) polynomial operations.  Each C_m is a polynomial in λ1 (for a fixed
 //! rational λ2, [`Univariate`]) or in λ1 and λ2 ([`Bivariate`]).
 
+mod taylor_model;
+
+pub use taylor_model::{TaylorModel, TaylorModelRing, bound_abs, bound_of};
+
 use crate::model::OdeCoefficients;
 use crate::poly::{QPoly, QTerm};
 use rug::Rational;
@@ -234,9 +238,40 @@ pub fn taylor_coefficients<R: CoefficientRing>(
     initial: [&Rational; 4],
     n: usize,
 ) -> Vec<R::Poly> {
-    let mut c: Vec<R::Poly> = initial.iter().take(n).map(|v| ring.constant(v)).collect();
+    taylor_coefficients_from(ode, ring, initial.map(|v| ring.constant(v)), n)
+}
+
+/// [`taylor_coefficients`] with initial data C_0..C_3 that are themselves ring
+/// elements (the state carried over from a previous expansion, as in the
+/// re-expansion of `crate::certify`).
+///
+/// ```
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use amdm::series::{taylor_coefficients_from, CoefficientRing, Univariate};
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+/// let ring = Univariate { lambda2: Rational::new(), lambda1_degree: None };
+/// let (one, zero) = (ring.constant(&Rational::from(1)), ring.constant(&Rational::new()));
+/// let c = taylor_coefficients_from(&beam.ode(ThrustModel::Eq17), &ring, [zero.clone(), one, zero.clone(), zero], 6);
+/// assert_eq!(c[5].coeff(1), Rational::from((1, 120))); // φ = η + λ1 η^5/5! + …
+/// ```
+pub fn taylor_coefficients_from<R: CoefficientRing>(
+    ode: &OdeCoefficients,
+    ring: &R,
+    initial: [R::Poly; 4],
+    n: usize,
+) -> Vec<R::Poly> {
+    let mut c: Vec<R::Poly> = initial.into_iter().take(n).collect();
+    extend_taylor_coefficients(ode, ring, &mut c, n);
+    c
+}
+
+/// Extend the coefficients `c` (at least C_0..C_3) of [`taylor_coefficients_from`]
+/// to C_0..C_{n−1}: the recurrence is resumable, so an order found too small
+/// costs only the new terms.
+pub fn extend_taylor_coefficients<R: CoefficientRing>(ode: &OdeCoefficients, ring: &R, c: &mut Vec<R::Poly>, n: usize) {
     let p0 = &ode.p[0];
-    for m in 4..n {
+    for m in c.len().max(4)..n {
         let j = m - 4;
         // Divide the whole equation by the C_{j+4} factor p0 (j+4)(j+3)(j+2)(j+1).
         let lead = Rational::from(p0 * ((j as u64 + 4) * (j as u64 + 3) * (j as u64 + 2) * (j as u64 + 1)));
@@ -305,7 +340,160 @@ pub fn taylor_coefficients<R: CoefficientRing>(
         let next = ring.combine(&terms);
         c.push(next);
     }
-    c
+}
+
+/// Bounds ρ_s ≥ 0 on the recurrence of [`taylor_coefficients`] seen as a
+/// majorant: for every j ≥ `j0`, every λ1 with |λ1| ≤ `lambda1_bound` (complex
+/// too) and |λ2| ≤ `lambda2_abs`,
+///
+/// ```text
+/// |C_{j+4}| ≤ Σ_{s=1..S} ρ_s |C_{j+4−s}|.
+/// ```
+///
+/// `rho[s]` is ρ_s (`rho[0]` is 0).  Each weight of Eq. M3 divided by the lead
+/// p0 (j+4)(j+3)(j+2)(j+1) is a ratio of polynomials in j that does not grow
+/// with j: |p_k/p0|·(j+4−k)(j+3−k)/((j+4)(j+3)) ≤ |p_k/p0| for the stiffness
+/// terms (shift k), and the λ2 and λ1 terms decay like j^-2, j^-3 and j^-4
+/// (shifts k+2, k+3, k+4), so their values at j0 bound them for all j ≥ j0.
+/// `crate::certify` turns this into a geometric tail bound.
+///
+/// ```
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use amdm::series::majorant_ratios;
+/// use rug::Rational;
+/// // Uniform beam: only C_{j+4} = λ1 C_j/((j+4)(j+3)(j+2)(j+1)) remains.
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+/// let rho = majorant_ratios(&beam.ode(ThrustModel::Eq17), &Rational::from(24), &Rational::new(), 0);
+/// assert_eq!(rho[4], Rational::from(1));
+/// assert!(rho[1..4].iter().all(|r| *r == 0));
+/// ```
+pub fn majorant_ratios(ode: &OdeCoefficients, lambda1_bound: &Rational, lambda2_abs: &Rational, j0: usize) -> Vec<Rational> {
+    let p0 = Rational::from(ode.p[0].abs_ref());
+    let j = j0 as u64;
+    let d2 = Rational::from((j + 4) * (j + 3)) * &p0;
+    let d3 = Rational::from(&d2 * (j + 2));
+    let d4 = Rational::from(&d3 * (j + 1));
+    let len = [ode.p.len(), ode.a2.len() + 2, ode.a1.len() + 3, ode.q.len() + 4]
+        .into_iter()
+        .max()
+        .unwrap_or(0)
+        .max(5);
+    let mut rho = vec![Rational::new(); len];
+    for (k, pk) in ode.p.iter().enumerate().skip(1) {
+        rho[k] += Rational::from(pk.abs_ref()) / &p0;
+    }
+    for (k, a) in ode.a2.iter().enumerate() {
+        rho[k + 2] += Rational::from(a.abs_ref()) * lambda2_abs / &d2;
+    }
+    for (k, a) in ode.a1.iter().enumerate() {
+        rho[k + 3] += Rational::from(a.abs_ref()) * lambda2_abs / &d3;
+    }
+    for (k, qk) in ode.q.iter().enumerate() {
+        rho[k + 4] += Rational::from(qk.abs_ref()) * lambda1_bound / &d4;
+    }
+    rho
+}
+
+/// The order i0 of a sharp tip at x = 0 of a local ODE (no thrust): p = p_i0 x^i0
+/// + higher with i0 ∈ {3, 4} (wedge, cone) and q starting at x^(i0−2).
+/// Then the solutions bounded at the tip are the power series with C_0, C_1
+/// free (the indicial roots are 0, 1 and two roots ≤ 0 whose solutions carry
+/// x^-1, x^-2 or log x); `None` if the point is not such a tip.
+pub fn sharp_tip_order(ode: &OdeCoefficients) -> Option<usize> {
+    let i0 = ode.p.iter().position(|c| !c.is_zero())?;
+    if !(3..=4).contains(&i0) || ode.q.iter().take(i0 - 2).any(|c| !c.is_zero()) {
+        return None;
+    }
+    Some(i0)
+}
+
+/// The Taylor coefficients C_0..C_{n−1} of a solution bounded at a sharp tip
+/// x = 0 ([`sharp_tip_order`]) with C_0, C_1 given, for λ2 = 0 (the thrust
+/// terms of `ode` are ignored: under thrust the tip is an irregular point).
+///
+/// Equation M3 at j = i + i0 − 4 is solved for C_i (i ≥ 2):
+/// `p_i0 (j+2)(j+1) i (i−1) C_i = −(j+2)(j+1) Σ_{k>i0} p_k (j+4−k)(j+3−k) C_{j+4−k}
+///  + λ1 Σ_k q_k C_{j−k}`.
+///
+/// ```
+/// use amdm::model::OdeCoefficients;
+/// use amdm::series::{tip_coefficients, CoefficientRing, Univariate};
+/// use rug::Rational;
+/// // Sharp cone about its tip: (x⁴ φ'')'' = λ1 x² φ, so C_2 = λ1 C_0 / (2·1·4·3).
+/// let r = |n: i32| Rational::from(n);
+/// let ode = OdeCoefficients { p: vec![r(0), r(0), r(0), r(0), r(1)], a2: vec![], a1: vec![], q: vec![r(0), r(0), r(1)] };
+/// let ring = Univariate { lambda2: Rational::new(), lambda1_degree: None };
+/// let c = tip_coefficients(&ode, &ring, [ring.constant(&r(1)), ring.constant(&r(0))], 3).unwrap();
+/// assert_eq!(c[2].coeff(1), Rational::from((1, 24)));
+/// ```
+pub fn tip_coefficients<R: CoefficientRing>(
+    ode: &OdeCoefficients,
+    ring: &R,
+    initial: [R::Poly; 2],
+    n: usize,
+) -> Option<Vec<R::Poly>> {
+    let i0 = sharp_tip_order(ode)?;
+    let mut c: Vec<R::Poly> = initial.into_iter().take(n).collect();
+    for i in 2..n {
+        let j = (i + i0 - 4) as i64;
+        let ii = i as i64;
+        let lead = Rational::from(&ode.p[i0] * ((j + 2) * (j + 1) * ii * (ii - 1)));
+        let mut terms: Vec<Term<'_, R::Poly>> = Vec::with_capacity(8);
+        for (k, pk) in ode.p.iter().enumerate().skip(i0 + 1) {
+            let idx = j + 4 - k as i64;
+            if pk.is_zero() || idx < 0 {
+                continue;
+            }
+            let f = (j + 2) * (j + 1) * idx * (idx - 1);
+            if f != 0 {
+                terms.push(Term {
+                    weight: -Rational::from(pk * f) / &lead,
+                    lambda1: false,
+                    lambda2: false,
+                    poly: &c[idx as usize],
+                });
+            }
+        }
+        for (k, qk) in ode.q.iter().enumerate() {
+            let idx = j - k as i64;
+            if qk.is_zero() || idx < 0 {
+                continue;
+            }
+            terms.push(Term {
+                weight: Rational::from(qk / &lead),
+                lambda1: true,
+                lambda2: false,
+                poly: &c[idx as usize],
+            });
+        }
+        let next = ring.combine(&terms);
+        c.push(next);
+    }
+    Some(c)
+}
+
+/// Majorant bounds for [`tip_coefficients`], as [`majorant_ratios`] for the
+/// ordinary recurrence: for every i ≥ `i_start` ≥ 2 and |λ1| ≤ `lambda1_bound`,
+/// `|C_i| ≤ Σ_s ρ_s |C_{i−s}|`.  Stiffness terms k > i0 have shift k − i0 and
+/// weight ≤ |p_k/p_i0|; the λ1 terms have shift k + 4 − i0 and weight
+/// |q_k| λ1/(|p_i0| (j+2)(j+1) i (i−1)), decreasing in i.
+pub fn tip_majorant_ratios(ode: &OdeCoefficients, lambda1_bound: &Rational, i_start: usize) -> Option<Vec<Rational>> {
+    let i0 = sharp_tip_order(ode)?;
+    let i = i_start.max(2) as u64;
+    let j = i + i0 as u64 - 4;
+    let pl = Rational::from(ode.p[i0].abs_ref());
+    let d = Rational::from((j + 2) * (j + 1) * i * (i - 1)) * &pl;
+    let len = (ode.p.len() - i0).max(ode.q.len() + 4 - i0).max(3);
+    let mut rho = vec![Rational::new(); len];
+    for (k, pk) in ode.p.iter().enumerate().skip(i0 + 1) {
+        rho[k - i0] += Rational::from(pk.abs_ref()) / &pl;
+    }
+    for (k, qk) in ode.q.iter().enumerate() {
+        if !qk.is_zero() {
+            rho[k + 4 - i0] += Rational::from(qk.abs_ref()) * lambda1_bound / &d;
+        }
+    }
+    Some(rho)
 }
 
 /// φ, φ', φ'', φ''' of the truncated series Σ_{m<n} C_m η^m at η = 1:

@@ -1,0 +1,396 @@
+//! The certified solver: enclosures of the true eigenvalues of Eq. (17), with
+//! the mode index proved (docs/method.md §5).
+//!
+//! A pass fixes Λ (the λ1 range), the working precision and the λ1-degree c,
+//! builds the Taylor model of D on |λ1| ≤ Λ ([`super::enclosure`]) and proves
+//! its roots ([`super::proof`]).  A coarse pass finds Λ ≈ 2–4 λ_K; the fine
+//! passes raise the precision (and with it the series orders, which follow
+//! the tolerance 2^-prec) until every enclosure is as narrow as the digits
+//! asked.  What is printed as certified is what the last pass proved.
+
+use super::continuation::ContinuationStats;
+use super::enclosure::{determinant_model, has_sharp_tip};
+use super::proof::{RootProof, prove_roots};
+use super::{MAX_DIGITS, MAX_MODES, MAX_TERMS, RootBounds};
+use crate::boundary::{EndCondition, Problem, rigid_mode_count};
+use crate::error::{AmdmError, Result};
+use crate::series::TaylorModelRing;
+use rug::float::Round;
+use rug::ops::Pow;
+use rug::{Float, Rational};
+
+/// Default cap on the order of one re-expansion step.
+pub const DEFAULT_MAX_STEP_TERMS: usize = 400;
+/// Passes at rising precision before giving up.
+const MAX_PASSES: usize = 4;
+/// The proofs cover u = λ1/Λ ∈ [0, 7/8] (Cauchy's estimate degrades near 1).
+const U_END: (u32, u32) = (7, 8);
+
+/// What to certify.
+#[derive(Clone, Debug)]
+pub struct CertifyOptions {
+    pub modes: usize,
+    pub digits: u32,
+    /// Cap on the order n of one re-expansion step.
+    pub max_terms: usize,
+    /// A fixed λ1-degree c of the Taylor models (`None`: chosen).
+    pub lambda1_degree: Option<usize>,
+}
+
+/// One eigenvalue with its certificate status.
+#[derive(Clone, Debug)]
+pub struct CertifiedMode {
+    pub index: usize,
+    pub bounds: RootBounds,
+    pub certified: bool,
+    pub reason: Option<String>,
+}
+
+/// The truncation bound and the parameters of the pass that proved the result.
+#[derive(Clone, Debug)]
+pub struct TruncationBound {
+    /// E: |D/λ1^k − P| ≤ E on |λ1| ≤ Λ (λ1 scaled to u = λ1/Λ), all truncations
+    /// and roundings included.
+    pub bound: Rational,
+    /// Σ|p_k|, the scale of P, for reading E relatively.
+    pub scale: Rational,
+    /// Λ.
+    pub lambda1_range: Rational,
+    pub lambda1_degree: usize,
+    pub precision: u32,
+    pub steps: usize,
+    pub max_terms: usize,
+    pub total_terms: usize,
+    /// Order k of the rigid-body root λ1 = 0 divided out (proved exactly).
+    pub rigid_modes: usize,
+    pub sharp_tip: bool,
+}
+
+/// Result of [`certify`].
+#[derive(Clone, Debug)]
+pub struct Certificate {
+    pub modes: Vec<CertifiedMode>,
+    /// Why modes beyond the certified ones are missing (`None`: all certified).
+    pub stopped: Option<String>,
+    pub truncation: TruncationBound,
+    pub passes: usize,
+}
+
+fn power_of_two_at_least(x: &Float) -> Rational {
+    let mut r = Rational::from(1);
+    let mut p = Float::with_val(64, 1);
+    while p < *x {
+        p *= 2u32;
+        r *= 2u32;
+    }
+    r
+}
+
+/// A first λ1 range: 1.5 times the K-th free-free eigenvalue of the
+/// uniform beam, ((K + 1/2)π)^4, which bounds tapered free-free and
+/// clamped-free beams' λ_K from above in practice (checked, not assumed: the
+/// coarse pass widens Λ when fewer roots are found).
+fn first_range(modes: usize) -> Rational {
+    let pi = Float::with_val(64, rug::float::Constant::Pi);
+    let x = Float::with_val(64, (modes as f64 + 0.5) * &pi).pow(4u32);
+    power_of_two_at_least(&Float::with_val(64, &x * 1.5f64))
+}
+
+/// λ1-degree c for `bits` of accuracy on |λ1| ≤ Λ: the solutions are entire in
+/// λ1 of order 1/4, with coefficients ≲ X^{4k}/(4k)! for X = 1.25 L Λ^{1/4},
+/// L = ∫₀¹ (q/p)^{1/4} dη (≤ 2 for the presets) — a choice, not a bound: the
+/// models bound what c leaves out, and a too-small c only widens E.
+fn choose_degree(problem: &Problem, lambda: &Rational, bits: u32) -> usize {
+    let prec = 64;
+    let beta = Float::with_val(prec, problem.beam.beta());
+    let length = if beta == 0 {
+        Float::with_val(prec, 1)
+    } else {
+        let one_minus = Float::with_val(prec, 1 - &beta).sqrt();
+        Float::with_val(prec, 2 * (1 - one_minus)) / &beta
+    };
+    let x = Float::with_val(prec, Float::with_val(prec, lambda).sqrt().sqrt() * length) * 1.25f64;
+    let log2x = x.log2();
+    let target = -f64::from(bits + 16);
+    for c in 4..MAX_TERMS {
+        let j = (4 * c) as u32;
+        let lg = Float::with_val(prec, j + 1).ln_gamma() / Float::with_val(prec, 2).ln();
+        let v = Float::with_val(prec, &log2x * j) - lg;
+        if v < target {
+            return c;
+        }
+    }
+    MAX_TERMS
+}
+
+struct Pass {
+    proof: RootProof,
+    degree: usize,
+    stats: ContinuationStats,
+}
+
+fn run_pass(
+    problem: &Problem,
+    lambda2: &Rational,
+    lambda: &Rational,
+    prec: u32,
+    degree: usize,
+    rigid: usize,
+    o: &CertifyOptions,
+    rel_bits: u32,
+) -> std::result::Result<Pass, String> {
+    let ring = TaylorModelRing::new(prec, degree, lambda.clone(), lambda2.clone());
+    let mut stats = ContinuationStats::default();
+    let det = determinant_model(problem, &ring, o.max_terms, &mut stats)?;
+    let proof = prove_roots(&det, rigid, o.modes, &Rational::from(U_END), rel_bits);
+    Ok(Pass { proof, degree, stats })
+}
+
+/// Bits of the working precision that the cancellation in D cost in a pass:
+/// prec − log2(scale/E).
+fn lost_bits(proof: &RootProof, prec: u32) -> u32 {
+    if proof.bound <= 0 || proof.scale <= 0 {
+        return 0;
+    }
+    let ratio = Float::with_val(64, &proof.scale) / Float::with_val(64, &proof.bound);
+    let accuracy = ratio.log2().to_f64().floor().max(0.0) as u32;
+    prec.saturating_sub(accuracy)
+}
+
+/// Relative width (r − l)/l of a proved root, as a power-of-two exponent.
+fn width_bits(lo: &Rational, hi: &Rational) -> i64 {
+    if *lo <= 0 {
+        return 0;
+    }
+    let w = Float::with_val(64, &Rational::from(hi - lo)) / Float::with_val(64, lo);
+    if w == 0 {
+        return -100_000;
+    }
+    w.log2().to_f64().ceil() as i64
+}
+
+/// Whether the λ1 enclosure is narrow enough for `digits` digits of Ω:
+/// (hi − lo)/lo ≤ 2·10^-digits (Ω = √λ1 halves relative widths), exactly.
+fn narrow_enough(lo: &Rational, hi: &Rational, digits: u32) -> bool {
+    let width = Rational::from(hi - lo);
+    let allowed = Rational::from(lo * 2u32) / Rational::from(Pow::pow(rug::Integer::from(10), digits));
+    *lo > 0 && width <= allowed
+}
+
+fn bounds_of(lambda: &Rational, lo: &Rational, hi: &Rational, prec: u32) -> RootBounds {
+    let l = Float::with_val_round(prec, &Rational::from(lambda * lo), Round::Down).0;
+    let h = Float::with_val_round(prec, &Rational::from(lambda * hi), Round::Up).0;
+    let mut ol = l.clone();
+    ol.sqrt_round(Round::Down);
+    let mut oh = h.clone();
+    oh.sqrt_round(Round::Up);
+    RootBounds {
+        lambda1_lo: l,
+        lambda1_hi: h,
+        omega_lo: ol,
+        omega_hi: oh,
+    }
+}
+
+/// Check the options of [`certify`].
+pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
+    if o.modes == 0 {
+        return Err(AmdmError::invalid("--modes", "must be at least 1"));
+    }
+    if o.modes > MAX_MODES {
+        return Err(AmdmError::too_large("--modes", format!("at most {MAX_MODES} modes")));
+    }
+    if o.digits == 0 {
+        return Err(AmdmError::invalid("--digits", "must be at least 1"));
+    }
+    if o.digits > MAX_DIGITS {
+        return Err(AmdmError::too_large("--digits", format!("at most {MAX_DIGITS} digits")));
+    }
+    if o.max_terms < 16 || o.max_terms > MAX_TERMS {
+        return Err(AmdmError::invalid("--max-terms", format!("must lie in 16..={MAX_TERMS}")));
+    }
+    if let Some(c) = o.lambda1_degree
+        && (c < 2 || c > MAX_TERMS)
+    {
+        return Err(AmdmError::invalid("--lambda1-degree", format!("must lie in 2..={MAX_TERMS}")));
+    }
+    Ok(())
+}
+
+/// Certified enclosures of the first `o.modes` eigenvalues Ω_i = √λ1 of
+/// Eq. (17), each at relative width ≤ 10^-digits, with the mode index proved.
+/// Modes that cannot be certified within the limits are returned with
+/// `certified = false` and the reason (and no enclosure if none was proved).
+///
+/// ```
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::certify::{certify, CertifyOptions};
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+/// let problem = Problem { ode: beam.ode(ThrustModel::Eq17), beam, left: EndCondition::Clamped, right: EndCondition::Free };
+/// let o = CertifyOptions { modes: 1, digits: 10, max_terms: 400, lambda1_degree: None };
+/// let c = certify(&problem, &Rational::new(), &o).unwrap();
+/// // the cantilever: Ω_1 = 1.8751040687…² = 3.5160152…
+/// assert!(c.modes[0].certified);
+/// assert!(c.modes[0].bounds.omega_lo < 3.51601528 && c.modes[0].bounds.omega_hi > 3.51601527);
+/// ```
+pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Result<Certificate> {
+    check_certify_options(o)?;
+    let sharp = has_sharp_tip(problem);
+    if sharp && problem.right != EndCondition::Free {
+        return Err(AmdmError::invalid(
+            "--right",
+            "a sharp tip (β = 1) has zero section: only --right free is meaningful there",
+        ));
+    }
+    if sharp && *lambda2 != 0 {
+        return Err(AmdmError::invalid(
+            "--thrust",
+            "the sharp tip (β = 1) is an irregular singular point under thrust (N(1) ≠ 0 while p and q vanish); only λ2 = 0 is supported there",
+        ));
+    }
+    let rigid = rigid_mode_count(problem, lambda2, sharp);
+    let target_bits = (f64::from(o.digits) * std::f64::consts::LOG2_10).ceil() as u32 + 1;
+    // coarse passes: find Λ with λ_K ≤ Λ/2 and the bits the cancellation costs
+    let mut lambda = first_range(o.modes);
+    let mut coarse_prec = 96u32;
+    let mut coarse = None;
+    for _ in 0..10 {
+        let degree = o.lambda1_degree.unwrap_or_else(|| choose_degree(problem, &lambda, coarse_prec));
+        let pass = run_pass(problem, lambda2, &lambda, coarse_prec, degree, rigid, o, 12).map_err(|why| {
+            AmdmError::invalid("problem", format!("cannot form the certified determinant: {why}"))
+        })?;
+        if pass.proof.roots.len() >= o.modes {
+            coarse = Some(pass);
+            break;
+        }
+        if pass.proof.range_exhausted {
+            lambda *= 4u32;
+        } else {
+            coarse_prec += lost_bits(&pass.proof, coarse_prec).max(64);
+        }
+    }
+    let Some(coarse) = coarse else {
+        return Err(AmdmError::too_large(
+            "--modes",
+            format!("{} eigenvalues could not be separated below λ1 = {lambda}", o.modes),
+        ));
+    };
+    let lost = lost_bits(&coarse.proof, coarse_prec);
+    let top = Float::with_val(64, &Rational::from(&lambda * &coarse.proof.roots[o.modes - 1].hi));
+    lambda = power_of_two_at_least(&Float::with_val(64, &top * 2u32));
+    // fine passes
+    let mut prec = target_bits + 48 + lost;
+    let mut passes = 1;
+    let mut last: Option<Pass> = None;
+    for _ in 0..MAX_PASSES {
+        passes += 1;
+        let degree = o.lambda1_degree.unwrap_or_else(|| choose_degree(problem, &lambda, prec));
+        let pass = run_pass(problem, lambda2, &lambda, prec, degree, rigid, o, target_bits + 1);
+        let pass = match pass {
+            Ok(p) => p,
+            Err(why) => {
+                // e.g. the per-step order cap: report what the last pass proved
+                return Ok(finish(last, &lambda, prec, rigid, sharp, passes, o, Some(why)));
+            }
+        };
+        let widest = pass
+            .proof
+            .roots
+            .iter()
+            .map(|r| width_bits(&r.lo, &r.hi))
+            .max()
+            .unwrap_or(0);
+        let complete = pass.proof.roots.len() >= o.modes;
+        let narrow = pass.proof.roots.iter().all(|r| narrow_enough(&r.lo, &r.hi, o.digits));
+        if complete && narrow {
+            return Ok(finish(Some(pass), &lambda, prec, rigid, sharp, passes, o, None));
+        }
+        // raise the precision by the deficit (at least by half)
+        let deficit = (widest + target_bits as i64 + 16).max(0) as u32;
+        prec += deficit.max(prec / 2);
+        last = Some(pass);
+    }
+    Ok(finish(last, &lambda, prec, rigid, sharp, passes, o, None))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn finish(
+    pass: Option<Pass>,
+    lambda: &Rational,
+    prec: u32,
+    rigid: usize,
+    sharp: bool,
+    passes: usize,
+    o: &CertifyOptions,
+    failure: Option<String>,
+) -> Certificate {
+    let target_bits = (f64::from(o.digits) * std::f64::consts::LOG2_10).ceil() as i64 + 1;
+    let out_prec = target_bits as u32 + 64;
+    let (modes, stopped, truncation) = match pass {
+        Some(p) => {
+            let modes: Vec<CertifiedMode> = p
+                .proof
+                .roots
+                .iter()
+                .take(o.modes)
+                .enumerate()
+                .map(|(i, r)| {
+                    let narrow = narrow_enough(&r.lo, &r.hi, o.digits);
+                    CertifiedMode {
+                        index: i + 1,
+                        bounds: bounds_of(lambda, &r.lo, &r.hi, out_prec),
+                        certified: narrow,
+                        reason: (!narrow).then(|| {
+                            format!(
+                                "the proved enclosure is wider than {} digits within {MAX_PASSES} passes (precision {prec} bits)",
+                                o.digits
+                            )
+                        }),
+                    }
+                })
+                .collect();
+            let stopped = if modes.len() < o.modes {
+                Some(failure.clone().or(p.proof.stopped.clone()).unwrap_or_default())
+            } else {
+                failure.clone()
+            };
+            let t = TruncationBound {
+                bound: p.proof.bound.clone(),
+                scale: p.proof.scale.clone(),
+                lambda1_range: lambda.clone(),
+                lambda1_degree: p.degree,
+                precision: prec,
+                steps: p.stats.steps,
+                max_terms: p.stats.max_terms,
+                total_terms: p.stats.total_terms,
+                rigid_modes: rigid,
+                sharp_tip: sharp,
+            };
+            (modes, stopped, t)
+        }
+        None => (
+            Vec::new(),
+            Some(failure.unwrap_or_else(|| "no pass completed".into())),
+            TruncationBound {
+                bound: Rational::new(),
+                scale: Rational::new(),
+                lambda1_range: lambda.clone(),
+                lambda1_degree: 0,
+                precision: prec,
+                steps: 0,
+                max_terms: 0,
+                total_terms: 0,
+                rigid_modes: rigid,
+                sharp_tip: sharp,
+            },
+        ),
+    };
+    Certificate {
+        modes,
+        stopped,
+        truncation,
+        passes,
+    }
+}

@@ -1,0 +1,250 @@
+//! Analytic continuation of the solutions along [0, 1] with rigorous bounds:
+//! the AMDM series is re-expanded at interior points, each step short enough
+//! that the recurrence's geometric majorant converges fast (docs/method.md §5.1),
+//! and at a sharp tip the bounded Frobenius solutions are expanded about the tip.
+//!
+//! A state is (φ, φ', φ'', φ''') at one point, each a [`TaylorModel`] in λ1, so
+//! every value carries its own proof: the series tails beyond the order used
+//! are bounded by [`super::tail`] and added to the remainders.
+
+use super::tail::{geometric_ratio, tail_bounds};
+use crate::model::OdeCoefficients;
+use crate::series::{
+    CoefficientRing, TaylorModel, TaylorModelRing, Term, extend_taylor_coefficients, majorant_ratios, tip_coefficients,
+    tip_majorant_ratios,
+};
+use rug::float::Round;
+use rug::{Float, Rational};
+
+/// (φ, φ', φ'', φ''') at one point, as Taylor models in λ1.
+pub type State = [TaylorModel; 4];
+
+/// Resolution of the step lengths: h = k / 2^STEP_BITS.
+const STEP_BITS: u32 = 20;
+
+/// Limits and statistics of a continuation.
+#[derive(Clone, Debug, Default)]
+pub struct ContinuationStats {
+    pub steps: usize,
+    /// Largest order n used in one step.
+    pub max_terms: usize,
+    /// Sum of the orders over steps (the work done).
+    pub total_terms: usize,
+}
+
+/// The stiffness part of the majorant at R = 1/3: Σ_{k≥1} |p̃_k/p̃_0| 3^k with
+/// p̃(t) = p(c + h t).  Steps keep it ≤ 1/2, leaving the other half of
+/// Σ ρ_s R^-s ≤ 1 to the λ terms, which decay like n^-2…n^-4.
+fn stiffness_load(taylor_at_c: &[Rational], h: &Rational) -> Rational {
+    let three_h = Rational::from(h * 3u32);
+    let mut pow = Rational::from(1);
+    let mut sum = Rational::new();
+    for t in taylor_at_c.iter().skip(1) {
+        pow *= &three_h;
+        sum += Rational::from(t.abs_ref()) * &pow;
+    }
+    sum / Rational::from(taylor_at_c[0].abs_ref())
+}
+
+/// The longest step h = k/2^20 ≤ `remaining` from `center` whose stiffness
+/// load is at most 1/2; `None` if even 2^-20 is too long (a zero of p nearby).
+pub fn choose_step(ode: &OdeCoefficients, center: &Rational, remaining: &Rational) -> Option<Rational> {
+    let taylor = ode.recentred(center, &Rational::from(1)).p;
+    if taylor.first().is_none_or(|c| c.is_zero()) {
+        return None;
+    }
+    let half = Rational::from((1, 2));
+    let fits = |h: &Rational| stiffness_load(&taylor, h) <= half;
+    if fits(remaining) {
+        return Some(remaining.clone());
+    }
+    let scale = Rational::from(1u64 << STEP_BITS);
+    let top = Rational::from(remaining * &scale).floor().numer().to_u64().unwrap_or(u64::MAX);
+    let at = |k: u64| Rational::from((k, 1u64 << STEP_BITS));
+    if top == 0 || !fits(&at(1)) {
+        return None;
+    }
+    let (mut lo, mut hi) = (1u64, top);
+    while hi - lo > 1 {
+        let mid = lo + (hi - lo) / 2;
+        if fits(&at(mid)) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(at(lo))
+}
+
+fn term<'a>(weight: Rational, poly: &'a TaylorModel) -> Term<'a, TaylorModel> {
+    Term {
+        weight,
+        lambda1: false,
+        lambda2: false,
+        poly,
+    }
+}
+
+/// (Σ_m m^(d) C_m / h^d)_{d=0..3}: the η-derivatives at the end of a step of
+/// signed length h, from the local coefficients (tails not included).
+fn end_values(ring: &TaylorModelRing, coeffs: &[TaylorModel], h: &Rational) -> State {
+    let inv = Rational::from(h.recip_ref());
+    std::array::from_fn(|d| {
+        let mut scale = Rational::from(1);
+        for _ in 0..d {
+            scale *= &inv;
+        }
+        let terms: Vec<Term<'_, TaylorModel>> = coeffs
+            .iter()
+            .enumerate()
+            .skip(d)
+            .map(|(m, c)| {
+                let falling: u64 = (0..d as u64).map(|i| m as u64 - i).product();
+                term(Rational::from(&scale * falling), c)
+            })
+            .collect();
+        ring.combine(&terms)
+    })
+}
+
+/// Add the tail bounds T_d / |h|^d to the state.
+fn widen_by_tails(state: &mut State, tails: &[Float; 4], h: &Rational) {
+    let inv = Float::with_val_round(64, &Rational::from(h.recip_ref()).abs(), Round::Up).0;
+    let mut scale = Float::with_val(64, 1);
+    for (v, t) in state.iter_mut().zip(tails) {
+        v.widen(&Float::with_val_round(64, t * &scale, Round::Up).0);
+        scale = Float::with_val_round(64, &scale * &inv, Round::Up).0;
+    }
+}
+
+fn sup_window(coeffs: &[TaylorModel], width: usize) -> Vec<Float> {
+    coeffs[coeffs.len() - width..].iter().map(TaylorModel::sup_bound).collect()
+}
+
+/// The tolerance for a series tail: 2^-prec of the size of the data.
+fn tolerance(ring: &TaylorModelRing, data: &[TaylorModel]) -> Float {
+    let mut size = Float::with_val(64, 0);
+    for d in data {
+        let s = d.sup_bound();
+        if s > size {
+            size = s;
+        }
+    }
+    if size == 0 {
+        size = Float::with_val(64, 1);
+    }
+    size >> ring.prec as i32
+}
+
+/// Carry `states` (at η = `from`) to η = `to` > `from` by re-expansion.
+/// `lambda2_abs` is |λ2|; `max_terms` caps the order of one step.
+pub fn continue_states(
+    ode: &OdeCoefficients,
+    ring: &TaylorModelRing,
+    mut states: Vec<State>,
+    from: &Rational,
+    to: &Rational,
+    max_terms: usize,
+    stats: &mut ContinuationStats,
+) -> Result<Vec<State>, String> {
+    let lambda2_abs = Rational::from(ring.lambda2.abs_ref());
+    let mut center = from.clone();
+    let mut order = 24usize;
+    while center < *to {
+        let remaining = Rational::from(to - &center);
+        let h = choose_step(ode, &center, &remaining)
+            .ok_or_else(|| format!("no admissible step at η = {center}: the section vanishes nearby"))?;
+        let local = ode.recentred(&center, &h);
+        let mut next_states = Vec::with_capacity(states.len());
+        let mut step_order = order;
+        for state in &states {
+            // C_0..C_3 = φ, hφ', h²φ''/2, h³φ'''/6 (Eq. 32 in the local variable)
+            let h2 = Rational::from(&h * &h);
+            let h3 = Rational::from(&h2 * &h);
+            let init: State = [
+                state[0].clone(),
+                ring.combine(&[term(h.clone(), &state[1])]),
+                ring.combine(&[term(h2 / 2u32, &state[2])]),
+                ring.combine(&[term(h3 / 6u32, &state[3])]),
+            ];
+            let tol = tolerance(ring, &init);
+            let mut coeffs: Vec<TaylorModel> = init.into_iter().collect();
+            let mut n = step_order.max(16);
+            let tails = loop {
+                if n > max_terms {
+                    return Err(format!(
+                        "the series tail at η = {center} did not fall below 2^-{} within {max_terms} terms per step",
+                        ring.prec
+                    ));
+                }
+                extend_taylor_coefficients(&local, ring, &mut coeffs, n);
+                let rho = majorant_ratios(&local, &ring.lambda1_scale, &lambda2_abs, n - 4);
+                if let Some(r) = geometric_ratio(&rho, n) {
+                    let tails = tail_bounds(&sup_window(&coeffs, rho.len() - 1), &r, n);
+                    if tails.iter().all(|t| *t <= tol) {
+                        break tails;
+                    }
+                }
+                n += (n / 4).max(8);
+            };
+            step_order = step_order.max(n);
+            let mut next = end_values(ring, &coeffs, &h);
+            widen_by_tails(&mut next, &tails, &h);
+            next_states.push(next);
+        }
+        stats.steps += 1;
+        stats.max_terms = stats.max_terms.max(step_order);
+        stats.total_terms += step_order;
+        // the next step is similar: start a little below this order
+        order = step_order.saturating_sub(8);
+        states = next_states;
+        center += h;
+    }
+    Ok(states)
+}
+
+/// The two solutions bounded at a sharp tip η = 1 (C_0 = 1, C_1 = 0 and
+/// C_0 = 0, C_1 = 1 in x = (1 − η)/(1 − η_m)), evaluated at η = `matching`.
+pub fn tip_states(
+    ode: &OdeCoefficients,
+    ring: &TaylorModelRing,
+    matching: &Rational,
+    max_terms: usize,
+    stats: &mut ContinuationStats,
+) -> Result<[State; 2], String> {
+    let h = Rational::from(matching - 1u32); // η = 1 + h x, h < 0
+    let local = ode.recentred(&Rational::from(1), &h);
+    let one = ring.constant(&Rational::from(1));
+    let zero = ring.constant(&Rational::new());
+    let mut out = Vec::with_capacity(2);
+    for init in [[one.clone(), zero.clone()], [zero, one]] {
+        let tol = tolerance(ring, &init);
+        let mut n = 24usize;
+        let (coeffs, tails) = loop {
+            if n > max_terms {
+                return Err(format!(
+                    "the tip series did not converge within {max_terms} terms (tolerance {tol})"
+                ));
+            }
+            let coeffs = tip_coefficients(&local, ring, init.clone(), n)
+                .ok_or_else(|| "the tip η = 1 is not a sharp cone or wedge tip".to_string())?;
+            let rho = tip_majorant_ratios(&local, &ring.lambda1_scale, n).expect("checked by tip_coefficients");
+            if let Some(r) = geometric_ratio(&rho, n) {
+                let tails = tail_bounds(&sup_window(&coeffs, rho.len() - 1), &r, n);
+                if tails.iter().all(|t| *t <= tol) {
+                    break (coeffs, tails);
+                }
+            }
+            n += (n / 4).max(8);
+        };
+        stats.max_terms = stats.max_terms.max(n);
+        stats.total_terms += n;
+        let mut state = end_values(ring, &coeffs, &h);
+        widen_by_tails(&mut state, &tails, &h);
+        out.push(state);
+    }
+    let second = out.pop().expect("two states");
+    let first = out.pop().expect("two states");
+    Ok([first, second])
+}
+

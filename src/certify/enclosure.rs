@@ -1,0 +1,116 @@
+//! The true frequency determinant D(λ1) of Eq. (17) as one Taylor model: an
+//! exact polynomial in u = λ1/Λ (dyadic coefficients) plus a proved bound of
+//! everything the truncations and roundings left out, valid for |λ1| ≤ Λ.
+//!
+//! - Ordinary far end: the two basis solutions of the conditions at η = 0
+//!   (`boundary::initial_basis`) are continued to η = 1 and the 2×2
+//!   determinant of the conditions there is formed (Eq. 34–36).
+//! - Sharp tip (β = 1, paper Table 2): they are continued to η = 1/2 and
+//!   matched with the two solutions bounded at the tip, D = det[Y1 Y2 Z1 Z2].
+
+use super::continuation::{ContinuationStats, State, continue_states, tip_states};
+use crate::boundary::{End, EndCondition, Problem, initial_basis, stiffness_slope};
+use crate::model::Taper;
+use crate::series::{CoefficientRing, TaylorModel, TaylorModelRing, Term};
+use rug::Rational;
+
+/// Whether the beam ends in a sharp tip at η = 1 (cone or wedge with β = 1).
+pub fn has_sharp_tip(problem: &Problem) -> bool {
+    matches!(problem.beam.taper(), Some(Taper::Cone | Taper::Wedge)) && *problem.beam.beta() == 1
+}
+
+fn weighted<'a>(weight: &Rational, poly: &'a TaylorModel) -> Term<'a, TaylorModel> {
+    Term {
+        weight: weight.clone(),
+        lambda1: false,
+        lambda2: false,
+        poly,
+    }
+}
+
+/// The determinant of a 4×4 matrix of models, columns given, by Laplace
+/// expansion along the first two columns (six 2×2 minors of each pair).
+fn determinant_4x4(ring: &TaylorModelRing, cols: [&State; 4]) -> TaylorModel {
+    let minor = |a: &State, b: &State, i: usize, j: usize| {
+        let x = ring.mul(&a[i], &b[j]);
+        let y = ring.mul(&a[j], &b[i]);
+        ring.combine(&[weighted(&Rational::from(1), &x), weighted(&Rational::from(-1), &y)])
+    };
+    let pairs = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
+    let mut products = Vec::with_capacity(6);
+    let mut signs = Vec::with_capacity(6);
+    for &(i, j) in &pairs {
+        let (k, l) = {
+            let rest: Vec<usize> = (0..4).filter(|r| *r != i && *r != j).collect();
+            (rest[0], rest[1])
+        };
+        // sign of the permutation (i j k l) of (0 1 2 3)
+        let perm = [i, j, k, l];
+        let inversions = (0..4).flat_map(|a| (a + 1..4).map(move |b| (a, b))).filter(|&(a, b)| perm[a] > perm[b]).count();
+        signs.push(if inversions % 2 == 0 { 1 } else { -1 });
+        let left = minor(cols[0], cols[1], i, j);
+        let right = minor(cols[2], cols[3], k, l);
+        products.push(ring.mul(&left, &right));
+    }
+    let terms: Vec<Term<'_, TaylorModel>> =
+        products.iter().zip(&signs).map(|(p, s)| weighted(&Rational::from(*s), p)).collect();
+    ring.combine(&terms)
+}
+
+/// D(λ1) as a Taylor model in `ring` (valid for |λ1| ≤ Λ = `ring.lambda1_scale`),
+/// or the reason it cannot be formed.  `max_terms` caps the order per step.
+pub fn determinant_model(
+    problem: &Problem,
+    ring: &TaylorModelRing,
+    max_terms: usize,
+    stats: &mut ContinuationStats,
+) -> Result<TaylorModel, String> {
+    let sharp = has_sharp_tip(problem);
+    if sharp {
+        if problem.right != EndCondition::Free {
+            return Err("a sharp tip (β = 1) has zero section: only a free tip (--right free) is meaningful".into());
+        }
+        if ring.lambda2 != 0 {
+            return Err(
+                "under thrust the sharp tip is an irregular singular point (N(1) ≠ 0 while p, q vanish); certified only for λ2 = 0"
+                    .into(),
+            );
+        }
+    }
+    // initial_basis gives Taylor coefficients C_k; states hold φ^(k)(0) = k! C_k.
+    let fact = [1u32, 1, 2, 6];
+    let start: Vec<State> = initial_basis(&problem.beam, &problem.left)
+        .iter()
+        .map(|c| std::array::from_fn(|k| ring.constant(&Rational::from(&c[k] * fact[k]))))
+        .collect();
+    let zero = Rational::new();
+    if sharp {
+        let matching = Rational::from((1, 2));
+        let y = continue_states(&problem.ode, ring, start, &zero, &matching, max_terms, stats)?;
+        let z = tip_states(&problem.ode, ring, &matching, max_terms, stats)?;
+        return Ok(determinant_4x4(ring, [&y[0], &y[1], &z[0], &z[1]]));
+    }
+    let one = Rational::from(1);
+    let y = continue_states(&problem.ode, ring, start, &zero, &one, max_terms, stats)?;
+    let rows = problem.right.rows(End::Right, &stiffness_slope(&problem.beam, &one));
+    // f[r][b] = condition r applied to solution b
+    let f: Vec<Vec<TaylorModel>> = rows
+        .iter()
+        .map(|row| {
+            y.iter()
+                .map(|state| {
+                    let terms: Vec<Term<'_, TaylorModel>> = row
+                        .iter()
+                        .zip(state.iter())
+                        .filter(|(w, _)| !w.is_zero())
+                        .map(|(w, v)| weighted(w, v))
+                        .collect();
+                    ring.combine(&terms)
+                })
+                .collect()
+        })
+        .collect();
+    let ad = ring.mul(&f[0][0], &f[1][1]);
+    let bc = ring.mul(&f[0][1], &f[1][0]);
+    Ok(ring.combine(&[weighted(&one, &ad), weighted(&Rational::from(-1), &bc)]))
+}

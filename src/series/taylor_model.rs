@@ -1,0 +1,242 @@
+//! Taylor models in λ1: the coefficient ring of the certified path.
+//!
+//! A [`TaylorModel`] stands for an analytic function f(λ1) on the closed
+//! complex disc |λ1| ≤ Λ.  With u = λ1/Λ it holds MPFR coefficients a_0..a_c
+//! and a bound `rem` such that
+//!
+//! ```text
+//! |f(Λu) − Σ_k a_k u^k| ≤ rem     for every complex u with |u| ≤ 1.
+//! ```
+//!
+//! Every operation of [`TaylorModelRing`] keeps this true: rounding errors of
+//! the coefficient arithmetic, the terms above u^c that a product or a shift by
+//! λ1 drops, and the remainders of the operands are all added to `rem`, with
+//! the bounds themselves rounded up.  Nothing is estimated; the scaling by Λ
+//! makes the sup-norm of a polynomial on the disc at most Σ|a_k|.
+
+use super::{CoefficientRing, Term};
+use rug::float::Round;
+use rug::{Assign, Float, Rational};
+
+/// Precision of the bounds (they only need to be upper bounds).
+const BOUND_PREC: u32 = 64;
+
+/// A polynomial in u = λ1/Λ with MPFR coefficients plus a rigorous remainder
+/// bound valid on |u| ≤ 1.
+#[derive(Clone, Debug)]
+pub struct TaylorModel {
+    /// a_0..a_c, the coefficients of u^k.
+    pub coeffs: Vec<Float>,
+    /// Upper bound of |f − Σ a_k u^k| on the unit disc.
+    pub rem: Float,
+    /// Upper bound of Σ|a_k|.
+    pub norm: Float,
+}
+
+impl TaylorModel {
+    /// Upper bound of |f(u)| on the unit disc: Σ|a_k| + rem.
+    ///
+    /// ```
+    /// use amdm::series::{CoefficientRing, TaylorModelRing};
+    /// use rug::Rational;
+    /// let ring = TaylorModelRing::new(128, 8, Rational::from(1), Rational::new());
+    /// let t = ring.constant(&Rational::from((-3, 2)));
+    /// assert_eq!(t.sup_bound(), 1.5);
+    /// ```
+    pub fn sup_bound(&self) -> Float {
+        up_add(&self.norm, &self.rem)
+    }
+
+    /// Add `bound` to the remainder (for a term bounded elsewhere, such as a
+    /// series tail).
+    pub fn widen(&mut self, bound: &Float) {
+        self.rem = up_add(&self.rem, bound);
+    }
+}
+
+fn up_abs(x: &Float) -> Float {
+    Float::with_val_round(BOUND_PREC, &*x.as_abs(), Round::Up).0
+}
+
+fn up_add(a: &Float, b: &Float) -> Float {
+    Float::with_val_round(BOUND_PREC, a + b, Round::Up).0
+}
+
+fn up_mul(a: &Float, b: &Float) -> Float {
+    Float::with_val_round(BOUND_PREC, a * b, Round::Up).0
+}
+
+fn abs_sum_up(v: &[Float]) -> Float {
+    let mut s = Float::new(BOUND_PREC);
+    for x in v {
+        s = up_add(&s, &up_abs(x));
+    }
+    s
+}
+
+/// 2^(2−prec)·(count + 2): a bound on the relative error of a sum of `count`
+/// products computed with rounding to nearest at `prec` bits (each product
+/// and each addition contributes at most 2^-prec relative to the sum of
+/// absolute values; the factor 2 covers the rounding of that sum itself).
+fn rounding_factor(prec: u32, count: usize) -> Float {
+    let mut f = Float::with_val(BOUND_PREC, count as u64 + 2);
+    f >>= prec as i32 - 2;
+    f
+}
+
+/// The ring of [`TaylorModel`]s: λ1 = Λu, λ2 a fixed rational, truncation at
+/// u^`degree`, working precision `prec` bits.
+#[derive(Clone, Debug)]
+pub struct TaylorModelRing {
+    pub prec: u32,
+    pub degree: usize,
+    /// Λ: the models are valid for |λ1| ≤ Λ.
+    pub lambda1_scale: Rational,
+    pub lambda2: Rational,
+}
+
+impl TaylorModelRing {
+    /// A ring valid for |λ1| ≤ `lambda1_scale`.
+    pub fn new(prec: u32, degree: usize, lambda1_scale: Rational, lambda2: Rational) -> Self {
+        TaylorModelRing {
+            prec,
+            degree,
+            lambda1_scale,
+            lambda2,
+        }
+    }
+
+    fn model(&self, coeffs: Vec<Float>, rem: Float) -> TaylorModel {
+        let norm = abs_sum_up(&coeffs);
+        TaylorModel { coeffs, rem, norm }
+    }
+}
+
+impl CoefficientRing for TaylorModelRing {
+    type Poly = TaylorModel;
+
+    fn constant(&self, c: &Rational) -> TaylorModel {
+        let (v, dir) = Float::with_val_round(self.prec, c, Round::Nearest);
+        let mut rem = Float::new(BOUND_PREC);
+        if dir != std::cmp::Ordering::Equal {
+            rem = up_mul(&up_abs(&v), &rounding_factor(self.prec, 0));
+        }
+        self.model(vec![v], rem)
+    }
+
+    fn combine(&self, terms: &[Term<'_, TaylorModel>]) -> TaylorModel {
+        let prec = self.prec;
+        // exact weights W_i = weight · λ2^b · Λ^a, then rounded to prec bits
+        let weights: Vec<Float> = terms
+            .iter()
+            .map(|t| {
+                let mut w = t.weight.clone();
+                if t.lambda2 {
+                    w *= &self.lambda2;
+                }
+                if t.lambda1 {
+                    w *= &self.lambda1_scale;
+                }
+                Float::with_val(prec, &w)
+            })
+            .collect();
+        let len = terms
+            .iter()
+            .map(|t| t.poly.coeffs.len() + usize::from(t.lambda1))
+            .max()
+            .unwrap_or(0);
+        let mut out: Vec<Float> = (0..len).map(|_| Float::new(prec)).collect();
+        let mut tmp = Float::new(prec);
+        for (t, w) in terms.iter().zip(&weights) {
+            let shift = usize::from(t.lambda1);
+            for (k, x) in t.poly.coeffs.iter().enumerate() {
+                tmp.assign(w * x);
+                out[k + shift] += &tmp;
+            }
+        }
+        // rem = Σ|W_i|·rem_i + rounding of the coefficients and of the weights
+        let mut rem = Float::new(BOUND_PREC);
+        let mut mass = Float::new(BOUND_PREC);
+        for (t, w) in terms.iter().zip(&weights) {
+            let aw = up_abs(w);
+            rem = up_add(&rem, &up_mul(&aw, &t.poly.rem));
+            mass = up_add(&mass, &up_mul(&aw, &t.poly.sup_bound()));
+        }
+        let factor = rounding_factor(prec, 2 * terms.len() + 2);
+        rem = up_add(&rem, &up_mul(&mass, &factor));
+        // the term of degree c+1 (from a shift by λ1) leaves the model
+        if out.len() > self.degree + 1 {
+            let dropped = abs_sum_up(&out[self.degree + 1..]);
+            rem = up_add(&rem, &dropped);
+            out.truncate(self.degree + 1);
+        }
+        self.model(out, rem)
+    }
+
+    fn mul(&self, a: &TaylorModel, b: &TaylorModel) -> TaylorModel {
+        let prec = self.prec;
+        let keep = (a.coeffs.len() + b.coeffs.len()).saturating_sub(1).min(self.degree + 1);
+        let mut out: Vec<Float> = (0..keep).map(|_| Float::new(prec)).collect();
+        let mut tmp = Float::new(prec);
+        for (i, x) in a.coeffs.iter().enumerate() {
+            for (j, y) in b.coeffs.iter().enumerate() {
+                if i + j >= keep {
+                    break;
+                }
+                tmp.assign(x * y);
+                out[i + j] += &tmp;
+            }
+        }
+        // dropped part: Σ_{i+j>c} |a_i||b_j|, from suffix sums of |b|
+        let babs: Vec<Float> = b.coeffs.iter().map(up_abs).collect();
+        let mut suffix = vec![Float::new(BOUND_PREC); babs.len() + 1];
+        for j in (0..babs.len()).rev() {
+            suffix[j] = up_add(&suffix[j + 1], &babs[j]);
+        }
+        let mut dropped = Float::new(BOUND_PREC);
+        for (i, x) in a.coeffs.iter().enumerate() {
+            let from = (self.degree + 1).saturating_sub(i);
+            if from < suffix.len() {
+                dropped = up_add(&dropped, &up_mul(&up_abs(x), &suffix[from]));
+            }
+        }
+        let mut rem = up_add(&up_mul(&a.norm, &b.rem), &up_mul(&b.norm, &a.rem));
+        rem = up_add(&rem, &up_mul(&a.rem, &b.rem));
+        rem = up_add(&rem, &dropped);
+        let factor = rounding_factor(prec, 2 * keep + 2);
+        rem = up_add(&rem, &up_mul(&up_mul(&a.norm, &b.norm), &factor));
+        self.model(out, rem)
+    }
+}
+
+/// An upper bound of a rational at [`BOUND_PREC`] bits.
+pub fn bound_of(r: &Rational) -> Float {
+    Float::with_val_round(BOUND_PREC, r, Round::Up).0
+}
+
+/// An upper bound of |x|.
+pub fn bound_abs(x: &Float) -> Float {
+    up_abs(x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn models_enclose_exact_arithmetic() {
+        // (1/3 + λ1/3)² with Λ = 3: (1/3 + u)² = 1/9 + 2u/3 + u², degree 1 kept.
+        let ring = TaylorModelRing::new(64, 1, Rational::from(3), Rational::new());
+        let third = ring.constant(&Rational::from((1, 3)));
+        let x = ring.combine(&[
+            Term { weight: Rational::from(1), lambda1: false, lambda2: false, poly: &third },
+            Term { weight: Rational::from(1), lambda1: true, lambda2: false, poly: &third },
+        ]);
+        let sq = ring.mul(&x, &x);
+        // at u = 1 the true value is 16/9; the model must enclose it
+        let val = Float::with_val(64, &sq.coeffs[0] + &sq.coeffs[1]);
+        let err = Float::with_val(64, &val - &Float::with_val(64, &Rational::from((16, 9))));
+        assert!(*err.as_abs() <= sq.rem);
+        assert!(sq.rem >= 1.0 && sq.rem < 1.0001); // the dropped u² term
+    }
+}
