@@ -1,7 +1,7 @@
 //! Output: readable tables and one JSON object per run.
 
 use crate::boundary::{FrequencyDeterminant, Problem};
-use crate::certify::{ConvergenceRow, Mode, RootBounds, Solution};
+use crate::certify::{Certificate, ConvergenceRow, Mode, RootBounds, Solution};
 use crate::model::{TaperInput, ThrustModel};
 use rug::float::Round;
 use rug::{Float, Rational};
@@ -91,6 +91,9 @@ fn bounds_json(b: &RootBounds, digits: u32) -> Value {
     })
 }
 
+/// Why a result of the plain AMDM series is not certified.
+const UNCERTIFIED_SERIES: &str = "estimated: the enclosure is of a root of the truncated determinant D_{n,c}; successive orders agree, but no truncation bound was computed (omit --terms/--uncertified for a certificate)";
+
 fn mode_json(m: &Mode, digits: u32) -> Value {
     let mut v = bounds_json(&m.bounds, digits);
     let obj = v.as_object_mut().expect("object");
@@ -100,6 +103,10 @@ fn mode_json(m: &Mode, digits: u32) -> Value {
     obj.insert("converged".into(), json!(m.converged));
     obj.insert("certified".into(), json!(false));
     obj.insert(
+        "reason".into(),
+        json!(m.reason.clone().unwrap_or_else(|| UNCERTIFIED_SERIES.to_string())),
+    );
+    obj.insert(
         "status".into(),
         json!(if m.converged {
             "converged (estimated: successive orders agree)"
@@ -107,9 +114,6 @@ fn mode_json(m: &Mode, digits: u32) -> Value {
             "not converged"
         }),
     );
-    if let Some(r) = &m.reason {
-        obj.insert("reason".into(), json!(r));
-    }
     if let Some((n, b)) = &m.previous {
         obj.insert("compared_with_terms".into(), json!(n));
         obj.insert(
@@ -260,4 +264,94 @@ pub fn determinant_json(input: &InputEcho, det: &FrequencyDeterminant) -> Value 
         "removed_factors": det.removed,
         "relation": "raw = content · λ1^lambda1_power · reduced",
     })
+}
+
+/// The JSON object printed by `solve --json` on the certified path.
+pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> Value {
+    let t = &cert.truncation;
+    let modes: Vec<Value> = cert
+        .modes
+        .iter()
+        .map(|m| {
+            let mut v = bounds_json(&m.bounds, digits);
+            let obj = v.as_object_mut().expect("object");
+            obj.insert("index".into(), json!(m.index));
+            obj.insert("certified".into(), json!(m.certified));
+            if let Some(r) = &m.reason {
+                obj.insert("reason".into(), json!(r));
+            }
+            v
+        })
+        .collect();
+    let all = cert.modes.iter().all(|m| m.certified) && cert.stopped.is_none();
+    json!({
+        "input": input,
+        "digits": digits,
+        "method": "certified",
+        "enclosure_of": "eigenvalues of Eq. (17) itself: each [lower, upper] is proved to hold exactly one eigenvalue, and the i-th is the i-th above the rigid-body modes",
+        "certified": all,
+        "reason": cert.stopped,
+        "truncation_bound": {
+            "statement": "|D(λ1)/λ1^k − P(λ1)| ≤ bound for every complex λ1 with |λ1| ≤ lambda1_range, P the exact polynomial whose band |P| ≤ bound is isolated by Sturm sequences; all series tails, λ1-truncations and roundings included",
+            "bound": decimal(&Float::with_val(64, &t.bound), 6, Round::Up),
+            "relative_to_sup_of_p": decimal(&(Float::with_val(64, &t.bound) / Float::with_val(64, &t.scale)), 6, Round::Up),
+            "lambda1_range": t.lambda1_range.to_string(),
+            "rigid_modes_removed": t.rigid_modes,
+            "lambda1_degree": t.lambda1_degree,
+            "precision_bits": t.precision,
+            "steps": t.steps,
+            "max_terms_per_step": t.max_terms,
+            "total_terms": t.total_terms,
+            "sharp_tip": t.sharp_tip,
+            "passes": cert.passes,
+        },
+        "modes": modes,
+    })
+}
+
+/// The readable table printed by `solve` on the certified path.
+pub fn certificate_table(input: &InputEcho, cert: &Certificate, digits: u32) -> String {
+    let t = &cert.truncation;
+    let mut out = String::new();
+    out.push_str(&format!(
+        "amdm solve: {} taper, α = {}, β = {} (given: {}), λ2 = {}, ends {}–{}, model {}\n",
+        input.taper, input.alpha, input.beta, input.given, input.thrust_lambda2, input.left, input.right, input.model
+    ));
+    if let Some(note) = &input.model_note {
+        out.push_str(&format!("note: {note}\n"));
+    }
+    out.push_str(&format!(
+        "proof: |D/λ1^{} − P| ≤ {} on |λ1| ≤ {} ({} steps, n ≤ {} per step, c = {}, {} bits){}\n",
+        t.rigid_modes,
+        decimal(&Float::with_val(64, &t.bound), 3, Round::Up),
+        t.lambda1_range,
+        t.steps,
+        t.max_terms,
+        t.lambda1_degree,
+        t.precision,
+        if t.sharp_tip { ", Frobenius expansion at the sharp tip" } else { "" }
+    ));
+    out.push_str(&format!(
+        "{:>4}  {:<w$}  status\n",
+        "mode",
+        "Ω = √λ1",
+        w = digits as usize + 2
+    ));
+    for m in &cert.modes {
+        let omega = decimal(&midpoint(&m.bounds.omega_lo, &m.bounds.omega_hi), digits, Round::Nearest);
+        let status = if m.certified {
+            format!(
+                "certified: Ω ∈ [{}, {}]",
+                decimal(&m.bounds.omega_lo, digits + 2, Round::Down),
+                decimal(&m.bounds.omega_hi, digits + 2, Round::Up)
+            )
+        } else {
+            format!("NOT CERTIFIED: {}", m.reason.clone().unwrap_or_default())
+        };
+        out.push_str(&format!("{:>4}  {:<w$}  {}\n", m.index, omega, status, w = digits as usize + 2));
+    }
+    if let Some(why) = &cert.stopped {
+        out.push_str(&format!("NOT CERTIFIED beyond mode {}: {why}\n", cert.modes.len()));
+    }
+    out
 }

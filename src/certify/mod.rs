@@ -95,6 +95,18 @@ fn choose_lambda1_degree(full: &crate::poly::QPoly, lambda: &Float, digits: u32,
     c.min(d)
 }
 
+/// The plain series about η = 0 reaches η = 1 only when the section does not
+/// vanish there: a sharp tip (β = 1) is singular and needs [`certify`].
+pub fn check_series_reaches_end(problem: &Problem) -> Result<()> {
+    if has_sharp_tip(problem) {
+        return Err(AmdmError::invalid(
+            "--beta",
+            "the plain AMDM series about η = 0 cannot be evaluated at a sharp tip (β = 1, section zero at η = 1); use `amdm solve` without --terms/--uncertified (certified, Frobenius expansion at the tip)",
+        ));
+    }
+    Ok(())
+}
+
 /// Enclose the first `modes` positive roots of the truncated determinant at
 /// order `n` to `digits` significant digits.  `lambda1_degree` fixes c; `None`
 /// chooses it (see [`choose_lambda1_degree`]).

@@ -1,7 +1,7 @@
 //! Command-line front end (thin: parse, call the library, print).
 
 use amdm::boundary::{EndCondition, Problem, determinant_in, frequency_determinant};
-use amdm::certify::{self, SolveOptions};
+use amdm::certify::{self, CertifyOptions, SolveOptions};
 use amdm::error::{AmdmError, Result};
 use amdm::exact::parse_rational;
 use amdm::model::{Beam, Taper, TaperInput, ThrustModel};
@@ -23,7 +23,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Frequencies Ω_i = √λ1 of the first modes (default: the paper's rocket).
+    /// Certified frequencies Ω_i = √λ1 of the first modes (default: the paper's rocket).
     Solve(SolveArgs),
     /// Ω_i[n] for a range of truncation orders and the n at which Eq. (37) holds.
     Convergence(ConvergenceArgs),
@@ -39,7 +39,7 @@ struct ModelArgs {
     /// Diameter ratio α = b1/b0 = 1 − β (the label of the paper's Tables 3–4).
     #[arg(long, conflicts_with = "beta", allow_hyphen_values = true)]
     alpha: Option<String>,
-    /// The paper's taper parameter β (Eq. 11–12), in [0, 1).
+    /// The paper's taper parameter β (Eq. 11–12), in [0, 1]; 1 is the sharp tip.
     #[arg(long, allow_hyphen_values = true)]
     beta: Option<String>,
     /// Nondimensional thrust λ2 (Eq. 16), any rational; negative allowed.
@@ -66,15 +66,23 @@ struct SolveArgs {
     /// Significant digits.
     #[arg(long, default_value_t = 20)]
     digits: u32,
-    /// Fixed truncation order n (default: chosen automatically).
+    /// Fixed truncation order n of the plain AMDM series (not certified: Eq. 37 only).
     #[arg(long)]
     terms: Option<usize>,
-    /// Fixed λ1-degree c of the determinant (default: chosen automatically).
+    /// The plain AMDM series about η = 0 with n chosen by convergence (issue 2's
+    /// estimate), instead of the certified path.
+    #[arg(long, conflicts_with = "terms")]
+    uncertified: bool,
+    /// Fixed λ1-degree c (default: chosen automatically).
     #[arg(long)]
     lambda1_degree: Option<usize>,
-    /// Ceiling of the automatic search in n.
-    #[arg(long, default_value_t = certify::DEFAULT_MAX_TERMS)]
-    max_terms: usize,
+    /// Cap on the series order: per re-expansion step when certifying (default
+    /// 400), or the ceiling of the search in n with --uncertified (default 600).
+    #[arg(long)]
+    max_terms: Option<usize>,
+    /// Exit with code 3 unless every requested mode is certified.
+    #[arg(long)]
+    require_certified: bool,
     /// Print one JSON object.
     #[arg(long)]
     json: bool,
@@ -136,12 +144,10 @@ fn build(m: &ModelArgs) -> Result<Built> {
     let (beta, given) = match (&m.alpha, &m.beta) {
         (Some(a), _) => {
             let alpha = parse_rational(a, "--alpha")?;
-            if alpha <= 0 || alpha > 1 {
+            if alpha < 0 || alpha > 1 {
                 return Err(AmdmError::invalid(
                     "--alpha",
-                    format!(
-                        "α = {alpha} must lie in (0, 1] (α = b1/b0 = 1 − β; the sharp cone α = 0 is not supported)"
-                    ),
+                    format!("α = {alpha} must lie in [0, 1] (α = b1/b0 = 1 − β; α = 0 is the sharp tip)"),
                 ));
             }
             (Rational::from(1) - alpha, Some(TaperInput::Alpha))
@@ -180,27 +186,48 @@ fn echo(b: &Built) -> InputEcho {
     InputEcho::new(&b.problem, b.given, &b.lambda2, b.model)
 }
 
-fn solve(a: &SolveArgs) -> Result<()> {
+/// Exit code of `solve --require-certified` when a mode is not certified.
+const EXIT_NOT_CERTIFIED: i32 = 3;
+
+fn solve(a: &SolveArgs) -> Result<i32> {
     let b = build(&a.model)?;
-    let opts = SolveOptions {
+    let input = echo(&b);
+    if a.terms.is_some() || a.uncertified {
+        certify::check_series_reaches_end(&b.problem)?;
+        let opts = SolveOptions {
+            modes: a.modes,
+            digits: a.digits,
+            terms: a.terms,
+            lambda1_degree: a.lambda1_degree,
+            max_terms: a.max_terms.unwrap_or(certify::DEFAULT_MAX_TERMS),
+        };
+        let sol = certify::solve(&b.problem, &b.lambda2, &opts)?;
+        if a.json {
+            println!("{}", report::solve_json(&input, &sol, a.digits));
+        } else {
+            print!("{}", report::solve_table(&input, &sol, a.digits));
+        }
+        return Ok(if a.require_certified { EXIT_NOT_CERTIFIED } else { 0 });
+    }
+    let opts = CertifyOptions {
         modes: a.modes,
         digits: a.digits,
-        terms: a.terms,
+        max_terms: a.max_terms.unwrap_or(certify::DEFAULT_MAX_STEP_TERMS),
         lambda1_degree: a.lambda1_degree,
-        max_terms: a.max_terms,
     };
-    let sol = certify::solve(&b.problem, &b.lambda2, &opts)?;
-    let input = echo(&b);
+    let cert = certify::certify(&b.problem, &b.lambda2, &opts)?;
     if a.json {
-        println!("{}", report::solve_json(&input, &sol, a.digits));
+        println!("{}", report::certificate_json(&input, &cert, a.digits));
     } else {
-        print!("{}", report::solve_table(&input, &sol, a.digits));
+        print!("{}", report::certificate_table(&input, &cert, a.digits));
     }
-    Ok(())
+    let all = cert.modes.len() == a.modes && cert.modes.iter().all(|m| m.certified);
+    Ok(if a.require_certified && !all { EXIT_NOT_CERTIFIED } else { 0 })
 }
 
 fn convergence(a: &ConvergenceArgs) -> Result<()> {
     let b = build(&a.model)?;
+    certify::check_series_reaches_end(&b.problem)?;
     if a.from < 8 || a.from > a.to {
         return Err(AmdmError::invalid("--from", "need 8 ≤ --from ≤ --to"));
     }
@@ -232,6 +259,7 @@ fn convergence(a: &ConvergenceArgs) -> Result<()> {
 
 fn determinant(a: &DeterminantArgs) -> Result<()> {
     let b = build(&a.model)?;
+    certify::check_series_reaches_end(&b.problem)?;
     if a.terms < 4 || a.terms > certify::MAX_TERMS {
         return Err(AmdmError::invalid(
             "--terms",
@@ -284,15 +312,15 @@ pub fn run() -> i32 {
     let cli = Cli::parse();
     let result = match &cli.command {
         Some(Command::Solve(a)) => solve(a),
-        Some(Command::Convergence(a)) => convergence(a),
-        Some(Command::Determinant(a)) => determinant(a),
+        Some(Command::Convergence(a)) => convergence(a).map(|()| 0),
+        Some(Command::Determinant(a)) => determinant(a).map(|()| 0),
         None => {
             let a = SolveArgs::parse_default();
             solve(&a)
         }
     };
     match result {
-        Ok(()) => 0,
+        Ok(code) => code,
         Err(e) => {
             eprintln!("amdm: error: {e}");
             2
