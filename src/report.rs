@@ -283,7 +283,7 @@ pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> V
             v
         })
         .collect();
-    let all = cert.modes.iter().all(|m| m.certified) && cert.stopped.is_none();
+    let all = cert.modes.len() >= cert.requested && cert.modes.iter().all(|m| m.certified);
     json!({
         "input": input,
         "digits": digits,
@@ -293,8 +293,8 @@ pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> V
         "reason": cert.stopped,
         "truncation_bound": {
             "statement": "|D(λ1)/λ1^k − P(λ1)| ≤ bound for every complex λ1 with |λ1| ≤ lambda1_range, P the exact polynomial whose band |P| ≤ bound is isolated by Sturm sequences; all series tails, λ1-truncations and roundings included",
-            "bound": decimal(&Float::with_val(64, &t.bound), 6, Round::Up),
-            "relative_to_sup_of_p": decimal(&(Float::with_val(64, &t.bound) / Float::with_val(64, &t.scale)), 6, Round::Up),
+            "bound": format!("{:.6e}", Float::with_val(64, &t.bound)),
+            "relative_to_sup_of_p": format!("{:.6e}", Float::with_val(64, &t.bound) / Float::with_val(64, &t.scale)),
             "lambda1_range": t.lambda1_range.to_string(),
             "rigid_modes_removed": t.rigid_modes,
             "lambda1_degree": t.lambda1_degree,
@@ -320,17 +320,21 @@ pub fn certificate_table(input: &InputEcho, cert: &Certificate, digits: u32) -> 
     if let Some(note) = &input.model_note {
         out.push_str(&format!("note: {note}\n"));
     }
-    out.push_str(&format!(
-        "proof: |D/λ1^{} − P| ≤ {} on |λ1| ≤ {} ({} steps, n ≤ {} per step, c = {}, {} bits){}\n",
-        t.rigid_modes,
-        decimal(&Float::with_val(64, &t.bound), 3, Round::Up),
-        t.lambda1_range,
-        t.steps,
-        t.max_terms,
-        t.lambda1_degree,
-        t.precision,
-        if t.sharp_tip { ", Frobenius expansion at the sharp tip" } else { "" }
-    ));
+    if t.steps == 0 && !t.sharp_tip {
+        out.push_str("proof: no pass completed\n");
+    } else {
+        out.push_str(&format!(
+            "proof: |D/λ1^{} − P| ≤ {:.3e} on |λ1| ≤ {} ({} steps, n ≤ {} per step, c = {}, {} bits){}\n",
+            t.rigid_modes,
+            Float::with_val(64, &t.bound),
+            t.lambda1_range,
+            t.steps,
+            t.max_terms,
+            t.lambda1_degree,
+            t.precision,
+            if t.sharp_tip { ", Frobenius expansion at the sharp tip" } else { "" }
+        ));
+    }
     out.push_str(&format!(
         "{:>4}  {:<w$}  status\n",
         "mode",
@@ -350,8 +354,11 @@ pub fn certificate_table(input: &InputEcho, cert: &Certificate, digits: u32) -> 
         };
         out.push_str(&format!("{:>4}  {:<w$}  {}\n", m.index, omega, status, w = digits as usize + 2));
     }
-    if let Some(why) = &cert.stopped {
-        out.push_str(&format!("NOT CERTIFIED beyond mode {}: {why}\n", cert.modes.len()));
+    let proved = cert.modes.iter().filter(|m| m.certified).count();
+    if let Some(why) = &cert.stopped
+        && proved < cert.requested
+    {
+        out.push_str(&format!("not certified beyond mode {proved}: {why}\n"));
     }
     out
 }

@@ -69,6 +69,8 @@ pub struct TruncationBound {
 /// Result of [`certify`].
 #[derive(Clone, Debug)]
 pub struct Certificate {
+    /// The number of modes asked for.
+    pub requested: usize,
     pub modes: Vec<CertifiedMode>,
     /// Why modes beyond the certified ones are missing (`None`: all certified).
     pub stopped: Option<String>,
@@ -219,8 +221,9 @@ pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
 
 /// Certified enclosures of the first `o.modes` eigenvalues Ω_i = √λ1 of
 /// Eq. (17), each at relative width ≤ 10^-digits, with the mode index proved.
-/// Modes that cannot be certified within the limits are returned with
-/// `certified = false` and the reason (and no enclosure if none was proved).
+/// What cannot be certified within the limits is not an error: modes proved
+/// only to a wider enclosure have `certified = false` and a reason, and modes
+/// with no proved enclosure are left out, with `stopped` saying why.
 ///
 /// ```
 /// use amdm::boundary::{EndCondition, Problem};
@@ -256,15 +259,21 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
     let mut lambda = first_range(o.modes);
     let mut coarse_prec = 96u32;
     let mut coarse = None;
+    let mut why_not = String::new();
     for _ in 0..10 {
         let degree = o.lambda1_degree.unwrap_or_else(|| choose_degree(problem, &lambda, coarse_prec));
-        let pass = run_pass(problem, lambda2, &lambda, coarse_prec, degree, rigid, o, 12).map_err(|why| {
-            AmdmError::invalid("problem", format!("cannot form the certified determinant: {why}"))
-        })?;
+        let pass = match run_pass(problem, lambda2, &lambda, coarse_prec, degree, rigid, o, 12) {
+            Ok(p) => p,
+            Err(why) => {
+                why_not = why;
+                break;
+            }
+        };
         if pass.proof.roots.len() >= o.modes {
             coarse = Some(pass);
             break;
         }
+        why_not = pass.proof.stopped.clone().unwrap_or_default();
         if pass.proof.range_exhausted {
             lambda *= 4u32;
         } else {
@@ -272,10 +281,8 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
         }
     }
     let Some(coarse) = coarse else {
-        return Err(AmdmError::too_large(
-            "--modes",
-            format!("{} eigenvalues could not be separated below λ1 = {lambda}", o.modes),
-        ));
+        let why = format!("the eigenvalues could not be separated in the first pass: {why_not}");
+        return Ok(finish(None, &lambda, coarse_prec, rigid, sharp, 1, o, Some(why)));
     };
     let lost = lost_bits(&coarse.proof, coarse_prec);
     let top = Float::with_val(64, &Rational::from(&lambda * &coarse.proof.roots[o.modes - 1].hi));
@@ -388,6 +395,7 @@ fn finish(
         ),
     };
     Certificate {
+        requested: o.modes,
         modes,
         stopped,
         truncation,

@@ -215,7 +215,10 @@ fn solve(a: &SolveArgs) -> Result<i32> {
         max_terms: a.max_terms.unwrap_or(certify::DEFAULT_MAX_STEP_TERMS),
         lambda1_degree: a.lambda1_degree,
     };
-    let cert = certify::certify(&b.problem, &b.lambda2, &opts)?;
+    let mut cert = certify::certify(&b.problem, &b.lambda2, &opts)?;
+    if cert.modes.len() < a.modes {
+        estimate_missing(&b, a, &mut cert);
+    }
     if a.json {
         println!("{}", report::certificate_json(&input, &cert, a.digits));
     } else {
@@ -223,6 +226,38 @@ fn solve(a: &SolveArgs) -> Result<i32> {
     }
     let all = cert.modes.len() == a.modes && cert.modes.iter().all(|m| m.certified);
     Ok(if a.require_certified && !all { EXIT_NOT_CERTIFIED } else { 0 })
+}
+
+/// Modes the certified path could not reach are estimated by the plain AMDM
+/// series (issue 2's convergence check) and labelled as such, so the user gets
+/// a value and the reason it is not certified.
+fn estimate_missing(b: &Built, a: &SolveArgs, cert: &mut certify::Certificate) {
+    let why = cert.stopped.clone().unwrap_or_default();
+    if certify::check_series_reaches_end(&b.problem).is_err() {
+        return;
+    }
+    let opts = SolveOptions {
+        modes: a.modes,
+        digits: a.digits,
+        terms: None,
+        lambda1_degree: None,
+        max_terms: certify::DEFAULT_MAX_TERMS,
+    };
+    let Ok(sol) = certify::solve(&b.problem, &b.lambda2, &opts) else {
+        return;
+    };
+    for m in sol.modes.into_iter().skip(cert.modes.len()) {
+        let status = if m.converged { "converged" } else { "NOT converged" };
+        cert.modes.push(certify::CertifiedMode {
+            index: m.index,
+            bounds: m.bounds,
+            certified: false,
+            reason: Some(format!(
+                "estimated by the plain AMDM series ({status} at n = {}); no certificate: {why}",
+                m.terms
+            )),
+        });
+    }
 }
 
 fn convergence(a: &ConvergenceArgs) -> Result<()> {

@@ -813,13 +813,54 @@ pub fn tapered_free_free_determinant(n: u32, beta: &Rational, x: &Float) -> Floa
     Float::with_val(x.prec(), det(vec![ma, va, mb, vb]))
 }
 
-fn tapered_free_free_omegas(n: u32, beta: &Rational, count: usize, prec: u32) -> Vec<Float> {
+/// Clamped-base rows at argument z for order n: φ ∝ z^-n Z_n(z) gives
+/// φ = 0 → [J_n, Y_n, I_n, K_n] and, from d/dz(z^-n J_n) = −z^-n J_{n+1}
+/// (the same for Y), d/dz(z^-n I_n) = z^-n I_{n+1} and
+/// d/dz(z^-n K_n) = −z^-n K_{n+1}, φ' = 0 → [J_{n+1}, Y_{n+1}, −I_{n+1}, K_{n+1}].
+fn tapered_clamped_rows(n: u32, z: &Float, p: u32, with_singular: bool) -> [Vec<Float>; 2] {
+    let zz = Float::with_val(p, z);
+    let j0 = Float::with_val(p, &zz).jn(n as i32);
+    let j1 = Float::with_val(p, &zz).jn((n + 1) as i32);
+    let i0 = bessel_i(n, &zz, p);
+    let i1 = bessel_i(n + 1, &zz, p);
+    if !with_singular {
+        return [vec![j0, i0], vec![j1, -i1]];
+    }
+    let y0 = Float::with_val(p, &zz).yn(n as i32);
+    let y1 = Float::with_val(p, &zz).yn((n + 1) as i32);
+    let k0 = bessel_k(n, &zz, p);
+    let k1 = bessel_k(n + 1, &zz, p);
+    [vec![j0, y0, i0, k0], vec![j1, y1, -i1, k1]]
+}
+
+/// Clamped (η = 0, the wide end) – free (η = 1) determinant of the tapered
+/// beam of order n as a function of x = √Ω; β = 1 keeps only J and I, the
+/// solutions bounded at the sharp tip.
+pub fn tapered_clamped_free_determinant(n: u32, beta: &Rational, x: &Float) -> Float {
+    assert!(*beta > 0 && *beta <= 1, "tapered beam needs 0 < β ≤ 1");
+    let zb = 2.0 * x.to_f64() / beta.to_f64();
+    let p = x.prec() + 64 + (4.5 * zb).ceil() as u32 + rational_bits(beta);
+    let b = Float::with_val(p, beta);
+    let z_b = Float::with_val(p, Float::with_val(p, x) / &b) * 2u32;
+    if *beta == 1 {
+        let [m, v] = tapered_clamped_rows(n, &z_b, p, false);
+        let d = Float::with_val(p, &m[0] * &v[1]) - Float::with_val(p, &m[1] * &v[0]);
+        return Float::with_val(x.prec(), d);
+    }
+    let one_minus = Float::with_val(p, 1u32 - b);
+    let z_a = Float::with_val(p, &z_b * one_minus.sqrt());
+    let [ma, va] = tapered_free_rows(n, &z_a, p, true);
+    let [mb, vb] = tapered_clamped_rows(n, &z_b, p, true);
+    Float::with_val(x.prec(), det(vec![ma, va, mb, vb]))
+}
+
+/// Roots Ω = x² of `f(x)` for x > 1/2, by a scan of step 1/4 and refinement.
+fn scan_omegas<F: Fn(&Float) -> Float + Copy>(f: F, count: usize, prec: u32) -> Vec<Float> {
     let wp = prec + 8 + WORK_GUARD;
     let sp = 96u32;
     // Scan x = √Ω from 0.5 (the rigid-body roots sit at x = 0) with step
     // 1/4; consecutive elastic roots are ≳ 1.5 apart in x (asymptotically π/2
     // for the sharp cone, π for truncated beams).
-    let f = |t: &Float| tapered_free_free_determinant(n, beta, t);
     let mut a = Float::with_val(sp, 0.5);
     let mut fa = f(&a);
     let mut out = Vec::with_capacity(count);
@@ -834,9 +875,24 @@ fn tapered_free_free_omegas(n: u32, beta: &Rational, count: usize, prec: u32) ->
         a = b;
         fa = fb;
         steps += 1;
-        assert!(steps < 100_000, "tapered_free_free_omegas: scan ran away");
+        assert!(steps < 100_000, "scan_omegas: scan ran away");
     }
     out
+}
+
+fn tapered_free_free_omegas(n: u32, beta: &Rational, count: usize, prec: u32) -> Vec<Float> {
+    scan_omegas(|t: &Float| tapered_free_free_determinant(n, beta, t), count, prec)
+}
+
+/// First `count` Ω of the clamped-free cone (clamped at the wide end η = 0),
+/// 0 < β ≤ 1, λ2 = 0.
+pub fn cone_clamped_free_omegas(beta: &Rational, count: usize, prec: u32) -> Vec<Float> {
+    scan_omegas(|t: &Float| tapered_clamped_free_determinant(2, beta, t), count, prec)
+}
+
+/// First `count` Ω of the clamped-free wedge, 0 < β ≤ 1, λ2 = 0.
+pub fn wedge_clamped_free_omegas(beta: &Rational, count: usize, prec: u32) -> Vec<Float> {
+    scan_omegas(|t: &Float| tapered_clamped_free_determinant(1, beta, t), count, prec)
 }
 
 /// First `count` elastic Ω of the free-free cone (q = (1−βη)², p = (1−βη)⁴,
