@@ -253,6 +253,32 @@ pub fn rigid_mode_count(problem: &Problem, lambda2: &Rational, sharp_tip: bool) 
     2 - rank_2_columns(&conditions)
 }
 
+/// A proved lower bound on the order of λ1 = 0 as a root of the frequency
+/// determinant: [`rigid_mode_count`], raised to 2 for the free–free beam under
+/// thrust with Eq. (17).  There translation is the only rigid mode, but λ1 = 0
+/// is still a double root (a Jordan chain): with N = 3∫q (so N' = 3q), the
+/// λ1-derivative of the translation solution is Z = (η − W)/(3λ2), W the λ1 = 0
+/// solution with W'(0) = 1, and the once- and twice-integrated equation give
+/// (pφ'')'(1) and pφ''(1) of both columns in terms of N(1)W'(1) and ∫NW', whose
+/// 2×2 determinant at order λ1 cancels identically (docs/method.md §5.4).
+///
+/// ```
+/// use amdm::boundary::{zero_root_order, EndCondition, Problem};
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Cone, Rational::from((3, 4))).unwrap();
+/// let free = Problem { ode: beam.ode(ThrustModel::Eq17), beam, left: EndCondition::Free, right: EndCondition::Free };
+/// assert_eq!(zero_root_order(&free, &Rational::from(1), false), 2);
+/// ```
+pub fn zero_root_order(problem: &Problem, lambda2: &Rational, sharp_tip: bool) -> usize {
+    let rigid = rigid_mode_count(problem, lambda2, sharp_tip);
+    let eq17_thrust = *lambda2 != 0 && problem.ode.a1.iter().any(|c| !c.is_zero());
+    if eq17_thrust && !sharp_tip && problem.left == EndCondition::Free && problem.right == EndCondition::Free {
+        return rigid.max(2);
+    }
+    rigid
+}
+
 /// Rank of a matrix with two columns, exactly.
 fn rank_2_columns(rows: &[[Rational; 2]]) -> usize {
     let nonzero: Vec<&[Rational; 2]> = rows.iter().filter(|r| !r[0].is_zero() || !r[1].is_zero()).collect();

@@ -245,7 +245,7 @@ impl Beam {
                 "the uniform taper has β = 0 (α = 1); give a cone or wedge for a tapered beam",
             ));
         }
-        if beta < 0 || beta > 1 {
+        if !(0..=1).contains(&beta) {
             return Err(AmdmError::invalid(
                 "--beta",
                 format!("β = {beta} is outside [0, 1] (α = 1 − β must lie in [0, 1]; β = 1 is the sharp tip)"),

@@ -32,29 +32,68 @@ fn solve_json_has_the_documented_fields() {
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["input"]["beta"], "0");
     assert_eq!(v["input"]["alpha"], "1");
-    assert_eq!(v["removed_factors"]["lambda1_power"], 2);
+    assert_eq!(v["certified"], true);
+    assert!(v["reason"].is_null());
+    let t = &v["truncation_bound"];
+    assert_eq!(t["rigid_modes_removed"], 2);
+    for key in ["bound", "lambda1_range", "lambda1_degree", "precision_bits", "steps", "max_terms_per_step"] {
+        assert!(!t[key].is_null(), "truncation_bound.{key} missing");
+    }
     let m = &v["modes"][0];
-    for key in [
-        "index",
-        "omega",
-        "omega_lower",
-        "omega_upper",
-        "lambda1",
-        "terms",
-        "converged",
-    ] {
+    for key in ["index", "omega", "omega_lower", "omega_upper", "lambda1", "certified"] {
         assert!(!m[key].is_null(), "missing {key}");
     }
     assert_eq!(m["omega"], "22.3732854481");
-    assert_eq!(m["certified"], false);
-    // rigorous bounds around the closed form 22.37328544806132392295…
+    assert_eq!(m["certified"], true);
+    // proved bounds around the closed form 22.37328544806132392295…
     let lo = m["omega_lower"].as_str().unwrap();
     let hi = m["omega_upper"].as_str().unwrap();
-    assert!(
-        lo.starts_with("22.3732854480613") && hi.starts_with("22.3732854480613"),
-        "{lo} {hi}"
-    );
+    assert!(lo.starts_with("22.373285448061") && hi.starts_with("22.373285448061"), "{lo} {hi}");
     assert!(lo < hi);
+}
+
+#[test]
+fn plain_series_results_say_why_they_are_not_certified() {
+    let (code, out, _) = amdm(&["solve", "--taper", "uniform", "--modes", "2", "--digits", "12", "--uncertified", "--json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["removed_factors"]["lambda1_power"], 2);
+    let m = &v["modes"][0];
+    assert_eq!(m["certified"], false);
+    assert!(m["reason"].as_str().unwrap().contains("no truncation bound"));
+    assert_eq!(m["omega"], "22.3732854481");
+    // a deliberately small fixed order: an enclosure of the truncated determinant only
+    let (code, out, _) = amdm(&["solve", "--terms", "30", "--json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["modes"][0]["certified"], false);
+    assert_eq!(v["modes"][0]["converged"], false);
+}
+
+#[test]
+fn require_certified_exits_3_when_the_proof_fails() {
+    // 16 terms per step cannot bound the tails: no certificate, exit 0 …
+    let (code, out, _) = amdm(&["solve", "--max-terms", "16", "--json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["certified"], false);
+    assert!(v["reason"].as_str().unwrap().contains("16 terms"));
+    assert!(v["modes"].as_array().unwrap().iter().all(|m| m["certified"] == false));
+    // … and 3 with --require-certified; a certified run still exits 0
+    let (code, _, _) = amdm(&["solve", "--max-terms", "16", "--require-certified"]);
+    assert_eq!(code, 3);
+    let (code, _, _) = amdm(&["solve", "--digits", "8", "--require-certified"]);
+    assert_eq!(code, 0);
+    let (code, _, _) = amdm(&["solve", "--terms", "40", "--require-certified"]);
+    assert_eq!(code, 3);
+}
+
+#[test]
+fn the_complete_cone_is_certified() {
+    let (code, out, _) = amdm(&["solve", "--alpha", "0", "--modes", "2", "--digits", "12"]);
+    assert_eq!(code, 0, "{out}");
+    assert!(out.contains("17.4164576742") && out.contains("35.0269759567"), "{out}");
+    assert!(out.contains("sharp tip"));
 }
 
 #[test]
@@ -104,9 +143,14 @@ fn determinant_divides_out_the_rigid_body_factor() {
 fn bad_input_gives_one_line_and_exit_code_2() {
     let cases: &[(&[&str], &str)] = &[
         (&["solve", "--beta", "0.2.5"], "--beta"),
-        (&["solve", "--beta", "1"], "--beta"),
+        (&["solve", "--beta", "1", "--thrust", "1"], "--thrust"),
+        (&["solve", "--beta", "1", "--right", "clamped"], "--right"),
+        (&["solve", "--beta", "1", "--terms", "40"], "--beta"),
+        (&["determinant", "--beta", "1", "--terms", "40"], "--beta"),
+        (&["solve", "--digits", "301"], "--digits"),
+        (&["solve", "--max-terms", "3"], "--max-terms"),
         (&["solve", "--beta", "-1/2"], "--beta"),
-        (&["solve", "--alpha", "0"], "--alpha"),
+        (&["solve", "--alpha", "-0.01"], "--alpha"),
         (&["solve", "--alpha", "-3"], "--alpha"),
         (&["solve", "--left", "spring:kt=-1"], "--left"),
         (&["solve", "--right", "hinged"], "--right"),
@@ -115,7 +159,7 @@ fn bad_input_gives_one_line_and_exit_code_2() {
         (&["solve", "--terms", "12", "--modes", "5"], "--terms"),
         (&["solve", "--terms", "100000"], "--terms"),
         (&["solve", "--digits", "100000"], "--digits"),
-        (&["solve", "--digits", "1000"], "--digits"),
+        (&["solve", "--digits", "1000", "--uncertified"], "--digits"),
         (&["solve", "--thrust", "1e999999"], "--thrust"),
         (&["solve", "--taper", "sphere"], "--taper"),
         (&["solve", "--model", "eq19"], "--model"),

@@ -12,15 +12,19 @@ use super::continuation::ContinuationStats;
 use super::enclosure::{determinant_model, has_sharp_tip};
 use super::proof::{RootProof, prove_roots};
 use super::{MAX_DIGITS, MAX_MODES, MAX_TERMS, RootBounds};
-use crate::boundary::{EndCondition, Problem, rigid_mode_count};
+use crate::boundary::{EndCondition, Problem, zero_root_order};
 use crate::error::{AmdmError, Result};
 use crate::series::TaylorModelRing;
 use rug::float::Round;
 use rug::ops::Pow;
 use rug::{Float, Rational};
 
-/// Default cap on the order of one re-expansion step.
-pub const DEFAULT_MAX_STEP_TERMS: usize = 400;
+/// Default cap on the order of one re-expansion step (300 digits need ≈ 700).
+pub const DEFAULT_MAX_STEP_TERMS: usize = 1000;
+/// Most digits the certified path accepts: 300 digits take about a minute on
+/// the reference machine (Sturm chains of degree ≈ 115 with 1000-bit
+/// coefficients dominate), and the cost grows like digits³.
+pub const MAX_CERTIFIED_DIGITS: u32 = 300;
 /// Passes at rising precision before giving up.
 const MAX_PASSES: usize = 4;
 /// The proofs cover u = λ1/Λ ∈ [0, 7/8] (Cauchy's estimate degrades near 1).
@@ -99,7 +103,7 @@ fn first_range(modes: usize) -> Rational {
 }
 
 /// λ1-degree c for `bits` of accuracy on |λ1| ≤ Λ: the solutions are entire in
-/// λ1 of order 1/4, with coefficients ≲ X^{4k}/(4k)! for X = 1.25 L Λ^{1/4},
+/// λ1 of order 1/4, with coefficients ≲ X^{4k}/(4k)! for X = 1.5 L Λ^{1/4},
 /// L = ∫₀¹ (q/p)^{1/4} dη (≤ 2 for the presets) — a choice, not a bound: the
 /// models bound what c leaves out, and a too-small c only widens E.
 fn choose_degree(problem: &Problem, lambda: &Rational, bits: u32) -> usize {
@@ -111,7 +115,7 @@ fn choose_degree(problem: &Problem, lambda: &Rational, bits: u32) -> usize {
         let one_minus = Float::with_val(prec, 1 - &beta).sqrt();
         Float::with_val(prec, 2 * (1 - one_minus)) / &beta
     };
-    let x = Float::with_val(prec, Float::with_val(prec, lambda).sqrt().sqrt() * length) * 1.25f64;
+    let x = Float::with_val(prec, Float::with_val(prec, lambda).sqrt().sqrt() * length) * 1.5f64;
     let log2x = x.log2();
     let target = -f64::from(bits + 16);
     for c in 4..MAX_TERMS {
@@ -119,7 +123,8 @@ fn choose_degree(problem: &Problem, lambda: &Rational, bits: u32) -> usize {
         let lg = Float::with_val(prec, j + 1).ln_gamma() / Float::with_val(prec, 2).ln();
         let v = Float::with_val(prec, &log2x * j) - lg;
         if v < target {
-            return c;
+            // the bound X^{4k}/(4k)! misses a polynomial factor in k: a margin
+            return c + c / 8 + 2;
         }
     }
     MAX_TERMS
@@ -131,16 +136,28 @@ struct Pass {
     stats: ContinuationStats,
 }
 
-fn run_pass(
-    problem: &Problem,
-    lambda2: &Rational,
-    lambda: &Rational,
+/// What one pass fixes: the λ1 range Λ, the precision and the λ1-degree.
+struct PassSettings<'a> {
+    lambda: &'a Rational,
     prec: u32,
     degree: usize,
     rigid: usize,
-    o: &CertifyOptions,
     rel_bits: u32,
+}
+
+fn run_pass(
+    problem: &Problem,
+    lambda2: &Rational,
+    o: &CertifyOptions,
+    set: PassSettings<'_>,
 ) -> std::result::Result<Pass, String> {
+    let PassSettings {
+        lambda,
+        prec,
+        degree,
+        rigid,
+        rel_bits,
+    } = set;
     let ring = TaylorModelRing::new(prec, degree, lambda.clone(), lambda2.clone());
     let mut stats = ContinuationStats::default();
     let det = determinant_model(problem, &ring, o.max_terms, &mut stats)?;
@@ -205,14 +222,19 @@ pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
     if o.digits == 0 {
         return Err(AmdmError::invalid("--digits", "must be at least 1"));
     }
-    if o.digits > MAX_DIGITS {
-        return Err(AmdmError::too_large("--digits", format!("at most {MAX_DIGITS} digits")));
+    if o.digits > MAX_CERTIFIED_DIGITS {
+        return Err(AmdmError::too_large(
+            "--digits",
+            format!(
+                "at most {MAX_CERTIFIED_DIGITS} certified digits (the cost grows like digits³); --uncertified allows up to {MAX_DIGITS}"
+            ),
+        ));
     }
     if o.max_terms < 16 || o.max_terms > MAX_TERMS {
         return Err(AmdmError::invalid("--max-terms", format!("must lie in 16..={MAX_TERMS}")));
     }
     if let Some(c) = o.lambda1_degree
-        && (c < 2 || c > MAX_TERMS)
+        && !(2..=MAX_TERMS).contains(&c)
     {
         return Err(AmdmError::invalid("--lambda1-degree", format!("must lie in 2..={MAX_TERMS}")));
     }
@@ -234,9 +256,9 @@ pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
 /// let problem = Problem { ode: beam.ode(ThrustModel::Eq17), beam, left: EndCondition::Clamped, right: EndCondition::Free };
 /// let o = CertifyOptions { modes: 1, digits: 10, max_terms: 400, lambda1_degree: None };
 /// let c = certify(&problem, &Rational::new(), &o).unwrap();
-/// // the cantilever: Ω_1 = 1.8751040687…² = 3.5160152…
+/// // the cantilever: Ω_1 = 1.8751040687…² = 3.51601526850…
 /// assert!(c.modes[0].certified);
-/// assert!(c.modes[0].bounds.omega_lo < 3.51601528 && c.modes[0].bounds.omega_hi > 3.51601527);
+/// assert!(c.modes[0].bounds.omega_lo > 3.5160152684 && c.modes[0].bounds.omega_hi < 3.5160152686);
 /// ```
 pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Result<Certificate> {
     check_certify_options(o)?;
@@ -253,7 +275,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
             "the sharp tip (β = 1) is an irregular singular point under thrust (N(1) ≠ 0 while p and q vanish); only λ2 = 0 is supported there",
         ));
     }
-    let rigid = rigid_mode_count(problem, lambda2, sharp);
+    let rigid = zero_root_order(problem, lambda2, sharp);
     let target_bits = (f64::from(o.digits) * std::f64::consts::LOG2_10).ceil() as u32 + 1;
     // coarse passes: find Λ with λ_K ≤ Λ/2 and the bits the cancellation costs
     let mut lambda = first_range(o.modes);
@@ -262,7 +284,14 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
     let mut why_not = String::new();
     for _ in 0..10 {
         let degree = o.lambda1_degree.unwrap_or_else(|| choose_degree(problem, &lambda, coarse_prec));
-        let pass = match run_pass(problem, lambda2, &lambda, coarse_prec, degree, rigid, o, 12) {
+        let set = PassSettings {
+            lambda: &lambda,
+            prec: coarse_prec,
+            degree,
+            rigid,
+            rel_bits: coarse_prec,
+        };
+        let pass = match run_pass(problem, lambda2, o, set) {
             Ok(p) => p,
             Err(why) => {
                 why_not = why;
@@ -284,17 +313,33 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
         let why = format!("the eigenvalues could not be separated in the first pass: {why_not}");
         return Ok(finish(None, &lambda, coarse_prec, rigid, sharp, 1, o, Some(why)));
     };
-    let lost = lost_bits(&coarse.proof, coarse_prec);
+    // the widths the coarse pass reached tell the bits the fine pass needs
+    let achieved = coarse
+        .proof
+        .roots
+        .iter()
+        .take(o.modes)
+        .map(|r| -width_bits(&r.lo, &r.hi))
+        .min()
+        .unwrap_or(0)
+        .max(0) as u32;
     let top = Float::with_val(64, &Rational::from(&lambda * &coarse.proof.roots[o.modes - 1].hi));
     lambda = power_of_two_at_least(&Float::with_val(64, &top * 2u32));
     // fine passes
-    let mut prec = target_bits + 48 + lost;
+    let mut prec = coarse_prec + target_bits.saturating_sub(achieved) + 24;
     let mut passes = 1;
     let mut last: Option<Pass> = None;
     for _ in 0..MAX_PASSES {
         passes += 1;
         let degree = o.lambda1_degree.unwrap_or_else(|| choose_degree(problem, &lambda, prec));
-        let pass = run_pass(problem, lambda2, &lambda, prec, degree, rigid, o, target_bits + 1);
+        let set = PassSettings {
+            lambda: &lambda,
+            prec,
+            degree,
+            rigid,
+            rel_bits: target_bits + 1,
+        };
+        let pass = run_pass(problem, lambda2, o, set);
         let pass = match pass {
             Ok(p) => p,
             Err(why) => {

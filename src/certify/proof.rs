@@ -116,10 +116,23 @@ fn scaled_polynomial(det: &TaylorModel, rigid: usize) -> Result<Scaled, String> 
         scale += Rational::from(c.abs_ref());
         n.push(q.numer().clone());
     }
+    let mut ebar = Rational::from(&e / &step).ceil().numer().clone();
+    // trailing coefficients far below E only add Sturm work: move them into E
+    // (|Σ_{k>d} N_k u^k| ≤ Σ_{k>d} |N_k| on the disc), up to a quarter of E
+    let budget = Integer::from(&ebar / 4u32);
+    let mut dropped = Integer::new();
+    while n.len() > 2 {
+        let last = Integer::from(n[n.len() - 1].abs_ref());
+        if Integer::from(&dropped + &last) > budget {
+            break;
+        }
+        dropped += last;
+        n.pop();
+    }
+    ebar += dropped;
     while n.last().is_some_and(|c| c.is_zero()) {
         n.pop();
     }
-    let ebar = Rational::from(&e / &step).ceil().numer().clone();
     let _ = g;
     Ok(Scaled {
         bound: Rational::from(&ebar * &step),
@@ -191,7 +204,7 @@ pub fn prove_roots(det: &TaylorModel, rigid: usize, wanted: usize, u_end: &Ratio
     let (bound, scale) = (s.bound.clone(), s.scale.clone());
     let zero = Rational::new();
     let p0 = eval(&s.n, &zero);
-    if Rational::from(p0.abs_ref()) <= Rational::from(&s.ebar) {
+    if Rational::from(p0.abs_ref()) <= s.ebar {
         return fail(
             bound,
             scale,
@@ -225,7 +238,7 @@ pub fn prove_roots(det: &TaylorModel, rigid: usize, wanted: usize, u_end: &Ratio
     }
     // make the brackets pairwise disjoint (roots of P − E and P + E differ)
     loop {
-        events.sort_by(|a, b| a.lo.to_rational().cmp(&b.lo.to_rational()));
+        events.sort_by_key(|a| a.lo.to_rational());
         let overlap = (0..events.len().saturating_sub(1)).find(|&i| lt(&events[i + 1].lo, &events[i].hi));
         let Some(i) = overlap else { break };
         for j in [i, i + 1] {
@@ -296,8 +309,8 @@ pub fn prove_roots(det: &TaylorModel, rigid: usize, wanted: usize, u_end: &Ratio
         let (l, _) = refine(enter);
         let (_, r) = refine(exit);
         let ebar = Rational::from(&s.ebar);
-        let at_l = Rational::from(eval(&s.n, &l) * sign);
-        let at_r = Rational::from(eval(&s.n, &r) * -sign);
+        let at_l = eval(&s.n, &l) * sign;
+        let at_r = eval(&s.n, &r) * -sign;
         if at_l <= ebar || at_r <= ebar {
             return RootProof {
                 roots,
@@ -308,8 +321,8 @@ pub fn prove_roots(det: &TaylorModel, rigid: usize, wanted: usize, u_end: &Ratio
             };
         }
         let slope = eval(&deriv, &l).abs();
-        let drift = Rational::from(&m2 * Rational::from(&r - &l));
-        let cauchy = Rational::from(&ebar / Rational::from(1 - Rational::from(&r)));
+        let drift = &m2 * Rational::from(&r - &l);
+        let cauchy = &ebar / (1 - Rational::from(&r));
         if slope - drift <= cauchy {
             return RootProof {
                 roots,

@@ -55,7 +55,7 @@ pub fn geometric_ratio(rho: &[Rational], n: usize) -> Option<Rational> {
     };
     // the largest k with (k/1024)(1 + 1/n)^3 < 1
     let mut top = scale - 1;
-    while top > 0 && Rational::from(Rational::from((top, scale)) * &growth) >= 1 {
+    while top > 0 && (Rational::from((top, scale)) * &growth) >= 1 {
         top -= 1;
     }
     if top == 0 || !ok(top) {
@@ -105,7 +105,7 @@ pub fn tail_bounds(window: &[Float], r: &Rational, n: usize) -> [Float; 4] {
     std::array::from_fn(|d| {
         let growth = Rational::from((n as u64 + 1, n as u64)).pow(d as u32);
         let ratio = Rational::from(r * &growth);
-        let gap = Float::with_val_round(PREC, &Rational::from(1 - ratio), Round::Down).0;
+        let gap = Float::with_val_round(PREC, &(1 - ratio), Round::Down).0;
         let nd = Float::with_val_round(PREC, (n as u64).pow(d as u32), Round::Up).0;
         let t = Float::with_val_round(PREC, &first * &nd, Round::Up).0;
         Float::with_val_round(PREC, &t / &gap, Round::Up).0

@@ -144,7 +144,7 @@ fn build(m: &ModelArgs) -> Result<Built> {
     let (beta, given) = match (&m.alpha, &m.beta) {
         (Some(a), _) => {
             let alpha = parse_rational(a, "--alpha")?;
-            if alpha < 0 || alpha > 1 {
+            if !(0..=1).contains(&alpha) {
                 return Err(AmdmError::invalid(
                     "--alpha",
                     format!("α = {alpha} must lie in [0, 1] (α = b1/b0 = 1 − β; α = 0 is the sharp tip)"),

@@ -394,8 +394,8 @@ pub fn majorant_ratios(ode: &OdeCoefficients, lambda1_bound: &Rational, lambda2_
     rho
 }
 
-/// The order i0 of a sharp tip at x = 0 of a local ODE (no thrust): p = p_i0 x^i0
-/// + higher with i0 ∈ {3, 4} (wedge, cone) and q starting at x^(i0−2).
+/// The order i0 of a sharp tip at x = 0 of a local ODE (no thrust): p starts at
+/// p_i0 x^i0 with i0 ∈ {3, 4} (wedge, cone) and q at x^(i0−2).
 /// Then the solutions bounded at the tip are the power series with C_0, C_1
 /// free (the indicial roots are 0, 1 and two roots ≤ 0 whose solutions carry
 /// x^-1, x^-2 or log x); `None` if the point is not such a tip.
