@@ -234,12 +234,16 @@ pub fn rigid_mode_count(problem: &Problem, lambda2: &Rational, sharp_tip: bool) 
         ]
     };
     let mut ends = vec![(
-        problem.left.rows(End::Left, &stiffness_slope(&problem.beam, &Rational::new())),
+        problem
+            .left
+            .rows(End::Left, &stiffness_slope(&problem.beam, &Rational::new())),
         state_at(0),
     )];
     if !sharp_tip {
         ends.push((
-            problem.right.rows(End::Right, &stiffness_slope(&problem.beam, &Rational::from(1))),
+            problem
+                .right
+                .rows(End::Right, &stiffness_slope(&problem.beam, &Rational::from(1))),
             state_at(1),
         ));
     }

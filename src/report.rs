@@ -332,7 +332,11 @@ pub fn certificate_table(input: &InputEcho, cert: &Certificate, digits: u32) -> 
             t.max_terms,
             t.lambda1_degree,
             t.precision,
-            if t.sharp_tip { ", Frobenius expansion at the sharp tip" } else { "" }
+            if t.sharp_tip {
+                ", Frobenius expansion at the sharp tip"
+            } else {
+                ""
+            }
         ));
     }
     out.push_str(&format!(
@@ -342,7 +346,11 @@ pub fn certificate_table(input: &InputEcho, cert: &Certificate, digits: u32) -> 
         w = digits as usize + 2
     ));
     for m in &cert.modes {
-        let omega = decimal(&midpoint(&m.bounds.omega_lo, &m.bounds.omega_hi), digits, Round::Nearest);
+        let omega = decimal(
+            &midpoint(&m.bounds.omega_lo, &m.bounds.omega_hi),
+            digits,
+            Round::Nearest,
+        );
         let status = if m.certified {
             format!(
                 "certified: Ω ∈ [{}, {}]",
@@ -352,7 +360,13 @@ pub fn certificate_table(input: &InputEcho, cert: &Certificate, digits: u32) -> 
         } else {
             format!("NOT CERTIFIED: {}", m.reason.clone().unwrap_or_default())
         };
-        out.push_str(&format!("{:>4}  {:<w$}  {}\n", m.index, omega, status, w = digits as usize + 2));
+        out.push_str(&format!(
+            "{:>4}  {:<w$}  {}\n",
+            m.index,
+            omega,
+            status,
+            w = digits as usize + 2
+        ));
     }
     let proved = cert.modes.iter().filter(|m| m.certified).count();
     if let Some(why) = &cert.stopped

@@ -35,7 +35,11 @@ fn assert_encloses(c: &Certificate, exact: &[Float], digits: u32, what: &str) {
     for (m, e) in c.modes.iter().zip(exact) {
         assert!(m.certified, "{what} mode {}: not certified: {:?}", m.index, m.reason);
         let (lo, hi) = (&m.bounds.omega_lo, &m.bounds.omega_hi);
-        assert!(lo <= e && e <= hi, "{what} mode {}: closed form {e} outside [{lo}, {hi}]", m.index);
+        assert!(
+            lo <= e && e <= hi,
+            "{what} mode {}: closed form {e} outside [{lo}, {hi}]",
+            m.index
+        );
         let width = Float::with_val(hi.prec(), hi - lo).to_rational().unwrap();
         let rel = width / e.to_rational().unwrap();
         assert!(rel <= tol, "{what} mode {}: enclosure too wide", m.index);
@@ -85,7 +89,12 @@ fn clamped_free_cones_30_digits() {
 #[test]
 fn wedges_30_digits() {
     let c = certified(Taper::Wedge, "1/2", "clamped", "free", 3, 30);
-    assert_encloses(&c, &wedge_clamped_free_omegas(&q("1/2"), 3, 160), 30, "clamped-free wedge");
+    assert_encloses(
+        &c,
+        &wedge_clamped_free_omegas(&q("1/2"), 3, 160),
+        30,
+        "clamped-free wedge",
+    );
     let c = certified(Taper::Wedge, "1", "free", "free", 3, 30);
     assert_encloses(&c, &wedge_free_free_omegas(&q("1"), 3, 160), 30, "sharp wedge");
 }
@@ -99,7 +108,12 @@ fn uniform_beams_40_digits() {
         ("pinned", "pinned", UniformEnds::PinnedPinned),
     ] {
         let c = certified(Taper::Uniform, "0", left, right, 4, 40);
-        assert_encloses(&c, &uniform_omegas(ends, 4, 200), 40, &format!("uniform {left}-{right}"));
+        assert_encloses(
+            &c,
+            &uniform_omegas(ends, 4, 200),
+            40,
+            &format!("uniform {left}-{right}"),
+        );
     }
 }
 
@@ -115,7 +129,11 @@ fn too_small_an_order_is_reported_not_certified() {
     };
     let c = certify(&p, &Rational::new(), &o).unwrap();
     assert!(c.modes.iter().all(|m| !m.certified));
-    assert!(c.stopped.as_deref().unwrap_or("").contains("16 terms"), "{:?}", c.stopped);
+    assert!(
+        c.stopped.as_deref().unwrap_or("").contains("16 terms"),
+        "{:?}",
+        c.stopped
+    );
     // A λ1-degree far too small leaves E too large to separate the roots.
     let o = CertifyOptions {
         modes: 3,
@@ -124,7 +142,10 @@ fn too_small_an_order_is_reported_not_certified() {
         lambda1_degree: Some(3),
     };
     let c = certify(&p, &Rational::new(), &o).unwrap();
-    assert!(c.modes.len() < 3 || c.modes.iter().any(|m| !m.certified), "c = 3 cannot certify 3 modes");
+    assert!(
+        c.modes.len() < 3 || c.modes.iter().any(|m| !m.certified),
+        "c = 3 cannot certify 3 modes"
+    );
 }
 
 #[test]
@@ -139,14 +160,18 @@ fn certified_under_thrust_agrees_with_the_plain_series() {
         lambda1_degree: None,
     };
     let c = certify(&p, &q("1"), &o).unwrap();
-    assert_eq!(c.truncation.rigid_modes, 2, "λ1 = 0 stays a double root under thrust (Jordan chain)");
+    assert_eq!(
+        c.truncation.rigid_modes, 2,
+        "λ1 = 0 stays a double root under thrust (Jordan chain)"
+    );
     let s = solve_auto(&p, "1", 3, 15);
     for (i, m) in c.modes.iter().enumerate() {
         assert!(m.certified);
         let w = omega(&s, i);
         let slack = Float::with_val(128, &w * 1e-14);
         assert!(
-            Float::with_val(128, &m.bounds.omega_lo - &slack) <= w && w <= Float::with_val(128, &m.bounds.omega_hi + &slack),
+            Float::with_val(128, &m.bounds.omega_lo - &slack) <= w
+                && w <= Float::with_val(128, &m.bounds.omega_hi + &slack),
             "mode {}: plain series {w} vs certified [{}, {}]",
             i + 1,
             m.bounds.omega_lo,

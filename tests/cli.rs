@@ -36,7 +36,14 @@ fn solve_json_has_the_documented_fields() {
     assert!(v["reason"].is_null());
     let t = &v["truncation_bound"];
     assert_eq!(t["rigid_modes_removed"], 2);
-    for key in ["bound", "lambda1_range", "lambda1_degree", "precision_bits", "steps", "max_terms_per_step"] {
+    for key in [
+        "bound",
+        "lambda1_range",
+        "lambda1_degree",
+        "precision_bits",
+        "steps",
+        "max_terms_per_step",
+    ] {
         assert!(!t[key].is_null(), "truncation_bound.{key} missing");
     }
     let m = &v["modes"][0];
@@ -48,13 +55,26 @@ fn solve_json_has_the_documented_fields() {
     // proved bounds around the closed form 22.37328544806132392295…
     let lo = m["omega_lower"].as_str().unwrap();
     let hi = m["omega_upper"].as_str().unwrap();
-    assert!(lo.starts_with("22.373285448061") && hi.starts_with("22.373285448061"), "{lo} {hi}");
+    assert!(
+        lo.starts_with("22.373285448061") && hi.starts_with("22.373285448061"),
+        "{lo} {hi}"
+    );
     assert!(lo < hi);
 }
 
 #[test]
 fn plain_series_results_say_why_they_are_not_certified() {
-    let (code, out, _) = amdm(&["solve", "--taper", "uniform", "--modes", "2", "--digits", "12", "--uncertified", "--json"]);
+    let (code, out, _) = amdm(&[
+        "solve",
+        "--taper",
+        "uniform",
+        "--modes",
+        "2",
+        "--digits",
+        "12",
+        "--uncertified",
+        "--json",
+    ]);
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["removed_factors"]["lambda1_power"], 2);

@@ -6,6 +6,7 @@
 
 mod common;
 use amdm::model::{Taper, ThrustModel};
+use amdm::report::midpoint;
 use common::closed_form::{cone_free_free_omegas, wedge_free_free_omegas};
 use common::engine::*;
 use rug::Float;
@@ -162,6 +163,7 @@ fn stored_table4_values_are_what_the_engine_computes() {
     let mut checked = 0;
     for line in text.lines().skip(1) {
         let f: Vec<&str> = line.split(',').collect();
+        assert_eq!(f[8], "true", "every stored row is certified: {line}");
         if f[0] != "0.25" || f[2] != "2" {
             continue;
         }
@@ -170,9 +172,22 @@ fn stored_table4_values_are_what_the_engine_computes() {
         } else {
             ThrustModel::PaperEq18
         };
-        let s = solve_auto(&problem(Taper::Cone, "0.75", "free", "free", model), "2", 3, 8);
+        let o = amdm::certify::CertifyOptions {
+            modes: 3,
+            digits: 8,
+            max_terms: amdm::certify::DEFAULT_MAX_STEP_TERMS,
+            lambda1_degree: None,
+        };
+        let p = problem(Taper::Cone, "0.75", "free", "free", model);
+        let c = amdm::certify::certify(&p, &q("2"), &o).unwrap();
         let mode: usize = f[3].parse().unwrap();
-        let ours = amdm::report::decimal(&omega(&s, mode - 1), 8, rug::float::Round::Nearest);
+        let m = &c.modes[mode - 1];
+        assert!(m.certified);
+        let ours = amdm::report::decimal(
+            &midpoint(&m.bounds.omega_lo, &m.bounds.omega_hi),
+            8,
+            rug::float::Round::Nearest,
+        );
         assert_eq!(ours, f[5], "{line}");
         checked += 1;
     }

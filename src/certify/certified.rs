@@ -231,12 +231,18 @@ pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
         ));
     }
     if o.max_terms < 16 || o.max_terms > MAX_TERMS {
-        return Err(AmdmError::invalid("--max-terms", format!("must lie in 16..={MAX_TERMS}")));
+        return Err(AmdmError::invalid(
+            "--max-terms",
+            format!("must lie in 16..={MAX_TERMS}"),
+        ));
     }
     if let Some(c) = o.lambda1_degree
         && !(2..=MAX_TERMS).contains(&c)
     {
-        return Err(AmdmError::invalid("--lambda1-degree", format!("must lie in 2..={MAX_TERMS}")));
+        return Err(AmdmError::invalid(
+            "--lambda1-degree",
+            format!("must lie in 2..={MAX_TERMS}"),
+        ));
     }
     Ok(())
 }
@@ -283,7 +289,9 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
     let mut coarse = None;
     let mut why_not = String::new();
     for _ in 0..10 {
-        let degree = o.lambda1_degree.unwrap_or_else(|| choose_degree(problem, &lambda, coarse_prec));
+        let degree = o
+            .lambda1_degree
+            .unwrap_or_else(|| choose_degree(problem, &lambda, coarse_prec));
         let set = PassSettings {
             lambda: &lambda,
             prec: coarse_prec,
@@ -331,7 +339,9 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
     let mut last: Option<Pass> = None;
     for _ in 0..MAX_PASSES {
         passes += 1;
-        let degree = o.lambda1_degree.unwrap_or_else(|| choose_degree(problem, &lambda, prec));
+        let degree = o
+            .lambda1_degree
+            .unwrap_or_else(|| choose_degree(problem, &lambda, prec));
         let set = PassSettings {
             lambda: &lambda,
             prec,

@@ -59,7 +59,11 @@ pub fn choose_step(ode: &OdeCoefficients, center: &Rational, remaining: &Rationa
         return Some(remaining.clone());
     }
     let scale = Rational::from(1u64 << STEP_BITS);
-    let top = Rational::from(remaining * &scale).floor().numer().to_u64().unwrap_or(u64::MAX);
+    let top = Rational::from(remaining * &scale)
+        .floor()
+        .numer()
+        .to_u64()
+        .unwrap_or(u64::MAX);
     let at = |k: u64| Rational::from((k, 1u64 << STEP_BITS));
     if top == 0 || !fits(&at(1)) {
         return None;
@@ -118,7 +122,10 @@ fn widen_by_tails(state: &mut State, tails: &[Float; 4], h: &Rational) {
 }
 
 fn sup_window(coeffs: &[TaylorModel], width: usize) -> Vec<Float> {
-    coeffs[coeffs.len() - width..].iter().map(TaylorModel::sup_bound).collect()
+    coeffs[coeffs.len() - width..]
+        .iter()
+        .map(TaylorModel::sup_bound)
+        .collect()
 }
 
 /// The tolerance for a series tail: 2^-prec of the size of the data.
@@ -247,4 +254,3 @@ pub fn tip_states(
     let first = out.pop().expect("two states");
     Ok([first, second])
 }
-

@@ -46,14 +46,20 @@ fn determinant_4x4(ring: &TaylorModelRing, cols: [&State; 4]) -> TaylorModel {
         };
         // sign of the permutation (i j k l) of (0 1 2 3)
         let perm = [i, j, k, l];
-        let inversions = (0..4).flat_map(|a| (a + 1..4).map(move |b| (a, b))).filter(|&(a, b)| perm[a] > perm[b]).count();
+        let inversions = (0..4)
+            .flat_map(|a| (a + 1..4).map(move |b| (a, b)))
+            .filter(|&(a, b)| perm[a] > perm[b])
+            .count();
         signs.push(if inversions % 2 == 0 { 1 } else { -1 });
         let left = minor(cols[0], cols[1], i, j);
         let right = minor(cols[2], cols[3], k, l);
         products.push(ring.mul(&left, &right));
     }
-    let terms: Vec<Term<'_, TaylorModel>> =
-        products.iter().zip(&signs).map(|(p, s)| weighted(&Rational::from(*s), p)).collect();
+    let terms: Vec<Term<'_, TaylorModel>> = products
+        .iter()
+        .zip(&signs)
+        .map(|(p, s)| weighted(&Rational::from(*s), p))
+        .collect();
     ring.combine(&terms)
 }
 

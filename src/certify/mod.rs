@@ -14,7 +14,8 @@ mod proof;
 mod tail;
 
 pub use certified::{
-    CertifiedMode, Certificate, CertifyOptions, DEFAULT_MAX_STEP_TERMS, MAX_CERTIFIED_DIGITS, TruncationBound, certify, check_certify_options,
+    Certificate, CertifiedMode, CertifyOptions, DEFAULT_MAX_STEP_TERMS, MAX_CERTIFIED_DIGITS, TruncationBound, certify,
+    check_certify_options,
 };
 pub use continuation::{ContinuationStats, State, choose_step, continue_states, tip_states};
 pub use enclosure::{determinant_model, has_sharp_tip};

@@ -46,6 +46,11 @@ pub struct RootProof {
     pub scale: Rational,
 }
 
+/// A short decimal for messages (6 significant digits).
+fn approx(x: &Rational) -> String {
+    format!("{:.6}", rug::Float::with_val(64, x))
+}
+
 fn eval(p: &[Integer], x: &Rational) -> Rational {
     let mut acc = Rational::new();
     for c in p.iter().rev() {
@@ -56,7 +61,11 @@ fn eval(p: &[Integer], x: &Rational) -> Rational {
 }
 
 fn derivative(p: &[Integer]) -> Vec<Integer> {
-    p.iter().enumerate().skip(1).map(|(k, c)| Integer::from(c * k as u32)).collect()
+    p.iter()
+        .enumerate()
+        .skip(1)
+        .map(|(k, c)| Integer::from(c * k as u32))
+        .collect()
 }
 
 fn dyadic_of(r: &Rational) -> Option<Dyadic> {
@@ -84,7 +93,10 @@ fn scaled_polynomial(det: &TaylorModel, rigid: usize) -> Result<Scaled, String> 
     let coeffs: Vec<Rational> = det
         .coeffs
         .iter()
-        .map(|c| c.to_rational().ok_or_else(|| "the determinant model is not finite".to_string()))
+        .map(|c| {
+            c.to_rational()
+                .ok_or_else(|| "the determinant model is not finite".to_string())
+        })
         .collect::<Result<_, _>>()?;
     let mut e = det.rem.to_rational().ok_or("the remainder bound is not finite")?;
     for c in coeffs.iter().take(rigid) {
@@ -208,7 +220,9 @@ pub fn prove_roots(det: &TaylorModel, rigid: usize, wanted: usize, u_end: &Ratio
         return fail(
             bound,
             scale,
-            format!("|D| is not separated from 0 at λ1 = 0 (the bound is too large, or λ1 = 0 has order above {rigid})"),
+            format!(
+                "|D| is not separated from 0 at λ1 = 0 (the bound is too large, or λ1 = 0 has order above {rigid})"
+            ),
         );
     }
     let mut upper = s.n.clone();
@@ -223,7 +237,11 @@ pub fn prove_roots(det: &TaylorModel, rigid: usize, wanted: usize, u_end: &Ratio
     for (b, kind) in bands.iter().zip([1, -1]) {
         let sturm = SturmSequence::new(&b.poly);
         if sturm.polynomial().len() != b.poly.len() {
-            return fail(bound, scale, "P ∓ E has a multiple root (P touches the band edge)".into());
+            return fail(
+                bound,
+                scale,
+                "P ∓ E has a multiple root (P touches the band edge)".into(),
+            );
         }
         if b.sign(&end) == 0 {
             return fail(bound, scale, "the band edge meets the end of the range".into());
@@ -252,7 +270,11 @@ pub fn prove_roots(det: &TaylorModel, rigid: usize, wanted: usize, u_end: &Ratio
     let mut roots = Vec::new();
     let mut k = 0;
     let deriv = derivative(&s.n);
-    let m2: Integer = s.n.iter().enumerate().map(|(k, c)| Integer::from(c.abs_ref()) * (k * k.saturating_sub(1)) as u64).sum();
+    let m2: Integer =
+        s.n.iter()
+            .enumerate()
+            .map(|(k, c)| Integer::from(c.abs_ref()) * (k * k.saturating_sub(1)) as u64)
+            .sum();
     while roots.len() < wanted {
         let Some(enter) = events.get(k) else {
             return RootProof {
@@ -286,7 +308,7 @@ pub fn prove_roots(det: &TaylorModel, rigid: usize, wanted: usize, u_end: &Ratio
                 roots,
                 stopped: Some(format!(
                     "near λ1 ≈ {} Λ, |P| dips below the bound without crossing: two close eigenvalues or none, so the mode index above is not proved",
-                    enter.lo.to_rational().to_f64()
+                    approx(&enter.lo.to_rational())
                 )),
                 range_exhausted: false,
                 bound,
@@ -301,10 +323,7 @@ pub fn prove_roots(det: &TaylorModel, rigid: usize, wanted: usize, u_end: &Ratio
                 hi: e.hi.clone(),
             };
             let r = refine_root(&band.poly, &iso, rel_bits + 4);
-            (
-                r.lo.to_rational().expect("finite"),
-                r.hi.to_rational().expect("finite"),
-            )
+            (r.lo.to_rational().expect("finite"), r.hi.to_rational().expect("finite"))
         };
         let (l, _) = refine(enter);
         let (_, r) = refine(exit);
@@ -328,7 +347,7 @@ pub fn prove_roots(det: &TaylorModel, rigid: usize, wanted: usize, u_end: &Ratio
                 roots,
                 stopped: Some(format!(
                     "near λ1 ≈ {} Λ the slope of P does not dominate the bound: uniqueness not proved",
-                    l.to_f64()
+                    approx(&l)
                 )),
                 range_exhausted: false,
                 bound,

@@ -225,7 +225,11 @@ fn solve(a: &SolveArgs) -> Result<i32> {
         print!("{}", report::certificate_table(&input, &cert, a.digits));
     }
     let all = cert.modes.len() == a.modes && cert.modes.iter().all(|m| m.certified);
-    Ok(if a.require_certified && !all { EXIT_NOT_CERTIFIED } else { 0 })
+    Ok(if a.require_certified && !all {
+        EXIT_NOT_CERTIFIED
+    } else {
+        0
+    })
 }
 
 /// Modes the certified path could not reach are estimated by the plain AMDM

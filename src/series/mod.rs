@@ -367,7 +367,12 @@ pub fn extend_taylor_coefficients<R: CoefficientRing>(ode: &OdeCoefficients, rin
 /// assert_eq!(rho[4], Rational::from(1));
 /// assert!(rho[1..4].iter().all(|r| *r == 0));
 /// ```
-pub fn majorant_ratios(ode: &OdeCoefficients, lambda1_bound: &Rational, lambda2_abs: &Rational, j0: usize) -> Vec<Rational> {
+pub fn majorant_ratios(
+    ode: &OdeCoefficients,
+    lambda1_bound: &Rational,
+    lambda2_abs: &Rational,
+    j0: usize,
+) -> Vec<Rational> {
     let p0 = Rational::from(ode.p[0].abs_ref());
     let j = j0 as u64;
     let d2 = Rational::from((j + 4) * (j + 3)) * &p0;

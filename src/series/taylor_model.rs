@@ -229,8 +229,18 @@ mod tests {
         let ring = TaylorModelRing::new(64, 1, Rational::from(3), Rational::new());
         let third = ring.constant(&Rational::from((1, 3)));
         let x = ring.combine(&[
-            Term { weight: Rational::from(1), lambda1: false, lambda2: false, poly: &third },
-            Term { weight: Rational::from(1), lambda1: true, lambda2: false, poly: &third },
+            Term {
+                weight: Rational::from(1),
+                lambda1: false,
+                lambda2: false,
+                poly: &third,
+            },
+            Term {
+                weight: Rational::from(1),
+                lambda1: true,
+                lambda2: false,
+                poly: &third,
+            },
         ]);
         let sq = ring.mul(&x, &x);
         // at u = 1 the true value is 16/9; the model must enclose it

@@ -1,0 +1,63 @@
+//! Criterion benchmarks of the certified path (issue 3's speed targets):
+//! 30 certified digits for the first 3 modes at α = 0.05, the complete cone,
+//! and how the default rocket's cost grows with the digits asked (10, 30, 100).
+//!
+//! Run with `cargo bench --bench certify`; the figures quoted in the README
+//! came from here.
+
+use amdm::boundary::{EndCondition, Problem};
+use amdm::certify::{CertifyOptions, DEFAULT_MAX_STEP_TERMS, certify};
+use amdm::model::{Beam, Taper, ThrustModel};
+use criterion::{Criterion, criterion_group, criterion_main};
+use rug::Rational;
+
+fn cone(beta: Rational, left: EndCondition) -> Problem {
+    let beam = Beam::preset(Taper::Cone, beta).unwrap();
+    Problem {
+        ode: beam.ode(ThrustModel::Eq17),
+        beam,
+        left,
+        right: EndCondition::Free,
+    }
+}
+
+fn options(modes: usize, digits: u32) -> CertifyOptions {
+    CertifyOptions {
+        modes,
+        digits,
+        max_terms: DEFAULT_MAX_STEP_TERMS,
+        lambda1_degree: None,
+    }
+}
+
+fn run(p: &Problem, o: &CertifyOptions) {
+    let c = certify(p, &Rational::new(), o).unwrap();
+    assert!(c.modes.iter().all(|m| m.certified));
+}
+
+fn benches(c: &mut Criterion) {
+    let mut g = c.benchmark_group("certify");
+    g.sample_size(10);
+    let alpha_005 = cone(Rational::from((19, 20)), EndCondition::Free);
+    g.bench_function("alpha 0.05, 3 modes, 30 digits", |b| {
+        b.iter(|| run(&alpha_005, &options(3, 30)))
+    });
+    let complete = cone(Rational::from(1), EndCondition::Free);
+    g.bench_function("complete cone, 4 modes, 30 digits", |b| {
+        b.iter(|| run(&complete, &options(4, 30)))
+    });
+    let cantilever = cone(Rational::from(1), EndCondition::Clamped);
+    g.bench_function("complete cone clamped-free, 4 modes, 30 digits", |b| {
+        b.iter(|| run(&cantilever, &options(4, 30)))
+    });
+    let rocket = cone(Rational::from((3, 4)), EndCondition::Free);
+    for digits in [10, 30, 100] {
+        g.bench_function(format!("alpha 1/4, 3 modes, {digits} digits"), |b| {
+            b.iter(|| run(&rocket, &options(3, digits)))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(certify_benches, benches);
+criterion_main!(certify_benches);
