@@ -15,3 +15,4 @@ pub mod poly;
 pub mod report;
 pub mod roots;
 pub mod series;
+pub mod stability;

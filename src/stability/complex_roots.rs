@@ -1,0 +1,1 @@
+//! Complex eigenvalue pairs past a coalescence.

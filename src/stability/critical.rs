@@ -1,0 +1,635 @@
+//! The first critical thrust: where two eigenvalue branches coalesce into a
+//! complex pair (flutter) or one reaches λ1 = 0 (divergence).
+//!
+//! The route (docs/method.md §6):
+//! 1. **Candidates, exactly.** The real roots in (0, B] of the discriminant
+//!    Δ(λ2) of a coarse bivariate truncation D_{n1,W}(λ1, λ2)
+//!    ([`super::discriminant`]), isolated by a Sturm sequence; for divergence,
+//!    the real roots of its λ1⁰ coefficient.  The truncation keeps the
+//!    weighted degree 4i + 3j ≤ W with W the largest value whose Δ has degree
+//!    ≤ [`DISCRIMINANT_DEGREE_BUDGET`] (the Sturm chain of Δ is the cost).
+//! 2. **Confirmation at full accuracy.** Around each candidate, in increasing
+//!    order, the univariate D_{n,c}(λ1) of `solve` at exact dyadic λ2 gives the
+//!    exact sign of its discriminant (flutter) or constant term (divergence) at
+//!    the two ends of a bracket; a sign change proves a coalescence of the
+//!    truncated determinant inside.  Sturm counts of the real roots in a λ1
+//!    window at both ends classify it: two real roots lost = flutter (modes
+//!    i, i+1 meet), one lost at λ1 = 0 = divergence.
+//! 3. **Refinement** of the bracket by the Illinois variant of regula falsi,
+//!    every sign exact, until its width is 2^−bits of λ2.
+//! 4. **Convergence in n** as for a frequency: orders n < n' < … until two
+//!    successive brackets agree to the requested digits.
+//!
+//! [`critical_by_root_count`] is a second, independent computation of the
+//! same coalescence (bisection in λ2 on the number of real roots counted by
+//! Sturm in a λ1 window; no resultant), used by the tests.
+
+use super::discriminant::ThrustDeterminant;
+use super::resultant::discriminant;
+use crate::boundary::{Problem, frequency_determinant};
+use crate::certify::{self, SolveOptions, precision_for};
+use crate::error::{AmdmError, Result};
+use crate::poly::{QPoly, zpoly_derivative};
+use crate::roots::{Dyadic, SturmSequence, isolate_positive_roots, refine_root};
+use rug::ops::Pow;
+use rug::{Float, Integer, Rational};
+
+/// Largest degree of the coarse discriminant Δ(λ2) (its Sturm chain costs
+/// about 0.5 s at degree 74 and 6 s at degree 120 for the uniform beam).
+pub const DISCRIMINANT_DEGREE_BUDGET: usize = 80;
+
+/// What to search for.
+#[derive(Clone, Debug)]
+pub struct CriticalOptions {
+    /// Significant digits of the critical λ2.
+    pub digits: u32,
+    /// Search (0, max_thrust] in λ2.
+    pub max_thrust: Rational,
+    /// Coalescences among the first `modes` modes count.
+    pub modes: usize,
+    /// Ceiling of the order n.
+    pub max_terms: usize,
+}
+
+/// Flutter (a real pair becomes complex) or divergence (a branch reaches λ1 = 0).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CriticalKind {
+    Flutter,
+    Divergence,
+}
+
+impl CriticalKind {
+    /// Lower-case name.
+    pub fn name(self) -> &'static str {
+        match self {
+            CriticalKind::Flutter => "flutter",
+            CriticalKind::Divergence => "divergence",
+        }
+    }
+}
+
+/// The critical λ2 at one truncation (n, c): an exact dyadic bracket with a
+/// proved sign change of Δ (or of the λ1⁰ coefficient) of D_{n,c}.
+#[derive(Clone, Debug)]
+pub struct CriticalAtOrder {
+    pub terms: usize,
+    pub lambda1_degree: usize,
+    pub lambda2_lo: Rational,
+    pub lambda2_hi: Rational,
+    /// λ1 where the branches meet: the root of ∂D/∂λ1 between the merging
+    /// pair at `lambda2_lo` (0 for divergence), enclosed.
+    pub lambda1_lo: Float,
+    pub lambda1_hi: Float,
+}
+
+/// The first critical thrust, converged in n.
+#[derive(Clone, Debug)]
+pub struct CriticalThrust {
+    pub kind: CriticalKind,
+    /// The modes that meet (1-based, counted below the critical thrust); for
+    /// divergence both are the mode that reaches λ1 = 0.
+    pub modes: (usize, usize),
+    pub last: CriticalAtOrder,
+    pub previous: Option<CriticalAtOrder>,
+    pub converged: bool,
+    /// 3 ∫₀¹ q: the factor with P l²/(E I0) = λ2 · 3∫q (docs/method.md §1).
+    pub load_factor: Rational,
+    /// What the coarse discriminant stage used: (n1, W, deg Δ, candidates).
+    pub coarse: CoarseInfo,
+}
+
+/// The candidate stage, for the report.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct CoarseInfo {
+    pub terms: usize,
+    pub weight: usize,
+    pub discriminant_degree: usize,
+    /// Candidate λ2 values (flutter and divergence) in (0, B], ≈ 10 digits.
+    pub candidates: Vec<String>,
+}
+
+/// The factor 3∫₀¹ q with P l²/(E I0) = 3 λ2 ∫₀¹ q.
+pub fn load_factor(problem: &Problem) -> Rational {
+    let mut s = Rational::new();
+    for (i, c) in problem.beam.mass().iter().enumerate() {
+        s += Rational::from(c / (i as u32 + 1));
+    }
+    s * 3u32
+}
+
+/// D_{n,c}(λ1) at an exact λ2 with λ1^k removed, unnormalised: the same
+/// polynomial (up to a constant) whose roots `solve` encloses.
+pub fn fine_poly(problem: &Problem, lambda2: &Rational, n: usize, c: usize, k: usize) -> QPoly {
+    frequency_determinant(problem, lambda2, n, Some(c + k)).raw.shift_down(k)
+}
+
+/// Exact sign and an MPFR value (round-to-nearest, used only to steer the
+/// secant steps) of the discriminant of `p` in λ1.
+fn disc_value(p: &QPoly, prec: u32) -> (i32, Float) {
+    let num = p.numerators();
+    if num.len() < 2 {
+        return (0, Float::new(prec));
+    }
+    let d = discriminant(num);
+    let e = 2 * (num.len() as u32 - 1) - 2;
+    let scale = Float::with_val(prec, p.denominator()).pow(e);
+    (d.cmp0() as i32, Float::with_val(prec, &d) / scale)
+}
+
+/// Exact sign and MPFR value of the λ1⁰ coefficient (divergence).
+fn constant_value(p: &QPoly, prec: u32) -> (i32, Float) {
+    let c = p.coeff(0);
+    (c.cmp0() as i32, Float::with_val(prec, &c))
+}
+
+/// Refine a bracket [a, b] of a sign change of `f` (exact signs) by the
+/// Illinois variant of regula falsi, with a bisection step whenever the
+/// bracket did not halve in three steps, until b − a ≤ 2^−bits |a|.
+fn refine_bracket<F: Fn(&Rational) -> (i32, Float)>(
+    f: &F,
+    mut a: Rational,
+    mut b: Rational,
+    bits: u32,
+    prec: u32,
+) -> (Rational, Rational) {
+    let (sa, mut fa) = f(&a);
+    let (_, mut fb) = f(&b);
+    let mut side = 0i32;
+    let mut width = Rational::from(&b - &a);
+    let mut stale = 0;
+    loop {
+        let w = Rational::from(&b - &a);
+        let scale = Rational::from(a.abs_ref()).max(Rational::from(b.abs_ref()));
+        if w <= scale >> bits || w.is_zero() {
+            return (a, b);
+        }
+        let af = Float::with_val(prec, &a);
+        let bf = Float::with_val(prec, &b);
+        let mut x = if stale >= 3 || fa == fb {
+            stale = 0;
+            Float::with_val(prec, &af + &bf) / 2u32
+        } else {
+            // x = b − f(b)(b − a)/(f(b) − f(a))
+            let num = Float::with_val(prec, &fb * Float::with_val(prec, &bf - &af));
+            Float::with_val(prec, &bf - num / Float::with_val(prec, &fb - &fa))
+        };
+        if !(x > af && x < bf) {
+            x = Float::with_val(prec, &af + &bf) / 2u32;
+        }
+        let xr = Rational::from(x.to_rational().expect("finite"));
+        let (sx, fx) = f(&xr);
+        if sx == 0 {
+            return (xr.clone(), xr);
+        }
+        if sx == sa {
+            a = xr;
+            fa = fx;
+            if side == 1 {
+                fb /= 2u32;
+            }
+            side = 1;
+        } else {
+            b = xr;
+            fb = fx;
+            if side == -1 {
+                fa /= 2u32;
+            }
+            side = -1;
+        }
+        let nw = Rational::from(&b - &a);
+        if nw * 2u32 <= width {
+            width = Rational::from(&b - &a);
+            stale = 0;
+        } else {
+            stale += 1;
+        }
+    }
+}
+
+/// Real positive roots of `p`, the first `count`, enclosed to `bits`.
+fn positive_roots(p: &QPoly, count: usize, bits: u32) -> (SturmSequence, Vec<(Float, Float)>) {
+    let (_, prim) = p.content_and_primitive();
+    let s = SturmSequence::new(&prim);
+    let iso = isolate_positive_roots(&s, count);
+    let r = iso
+        .iter()
+        .map(|it| {
+            let e = refine_root(s.polynomial(), it, bits);
+            (e.lo, e.hi)
+        })
+        .collect();
+    (s, r)
+}
+
+/// A dyadic point at or just above the rational x (for Sturm counts).
+fn dyadic_above(x: &Float) -> Dyadic {
+    let mut y = Float::with_val(64, x);
+    y.next_up();
+    let (m, e) = y.to_integer_exp().expect("finite");
+    Dyadic {
+        mantissa: m,
+        exponent: e,
+    }
+}
+
+fn mid(a: &(Float, Float)) -> Float {
+    Float::with_val(a.0.prec(), &a.0 + &a.1) / 2u32
+}
+
+/// The classification of a confirmed bracket: kind and 1-based modes.
+fn classify(
+    problem: &Problem,
+    a: &Rational,
+    b: &Rational,
+    n: usize,
+    c: usize,
+    k: usize,
+    modes: usize,
+    kind: CriticalKind,
+) -> Option<(usize, usize)> {
+    let pa = fine_poly(problem, a, n, c, k);
+    let pb = fine_poly(problem, b, n, c, k);
+    let (sa, ra) = positive_roots(&pa, modes + 2, 24);
+    let (sb, _) = positive_roots(&pb, modes + 2, 24);
+    match kind {
+        CriticalKind::Flutter => {
+            // the merging pair: the adjacent pair of smallest relative gap
+            // among the first `modes` at the real side a
+            let m = ra.len().min(modes);
+            let i = (0..m.saturating_sub(1)).min_by(|&x, &y| {
+                let gx = Float::with_val(64, mid(&ra[x + 1]) / mid(&ra[x]));
+                let gy = Float::with_val(64, mid(&ra[y + 1]) / mid(&ra[y]));
+                gx.partial_cmp(&gy).expect("finite")
+            })?;
+            // a window that holds the pair and nothing above it
+            let top = if i + 2 < ra.len() {
+                Float::with_val(64, mid(&ra[i + 1]) + mid(&ra[i + 2])) / 2u32
+            } else {
+                Float::with_val(64, mid(&ra[i + 1]) * 2u32)
+            };
+            let x = dyadic_above(&top);
+            let count_a = sa.variations_at(&Dyadic::zero()) - sa.variations_at(&x);
+            let count_b = sb.variations_at(&Dyadic::zero()) - sb.variations_at(&x);
+            (count_a == count_b + 2).then_some((i + 1, i + 2))
+        }
+        CriticalKind::Divergence => {
+            if ra.is_empty() {
+                return None;
+            }
+            let top = if ra.len() > 1 {
+                Float::with_val(64, mid(&ra[0]) + mid(&ra[1])) / 2u32
+            } else {
+                Float::with_val(64, mid(&ra[0]) * 2u32)
+            };
+            let x = dyadic_above(&top);
+            let count_a = sa.variations_at(&Dyadic::zero()) - sa.variations_at(&x);
+            let count_b = sb.variations_at(&Dyadic::zero()) - sb.variations_at(&x);
+            (count_a == count_b + 1).then_some((1, 1))
+        }
+    }
+}
+
+/// Where the branches meet: the root of ∂D/∂λ1 between the merging roots
+/// r_i < r_{i+1} of D_{n,c} at the real side `a` (Rolle), enclosed.
+fn meeting_lambda1(p: &QPoly, i: usize, bits: u32) -> Option<(Float, Float)> {
+    // the pair is only ~2^(−bits/2) apart this close to the fold
+    let (_, roots) = positive_roots(p, i + 1, bits + 8);
+    let (lo, hi) = (roots.get(i - 1)?.1.clone(), roots.get(i)?.0.clone());
+    let (_, prim) = p.content_and_primitive();
+    let dp = zpoly_derivative(&prim);
+    let (_, droots) = positive_roots(&QPoly::from_integers(dp), i + 2, bits);
+    droots.into_iter().find(|r| r.0 >= lo && r.1 <= hi)
+}
+
+/// The sign-change function of `kind` at one truncation.
+fn kind_value(problem: &Problem, n: usize, c: usize, k: usize, kind: CriticalKind, prec: u32) -> impl Fn(&Rational) -> (i32, Float) + '_ {
+    move |x: &Rational| {
+        let p = fine_poly(problem, x, n, c, k);
+        match kind {
+            CriticalKind::Flutter => disc_value(&p, prec),
+            CriticalKind::Divergence => constant_value(&p, prec),
+        }
+    }
+}
+
+/// Confirm, classify and refine one candidate at the truncation (n, c); None
+/// if the full-accuracy determinant shows no coalescence of the wanted kind
+/// among the first `modes` modes near it.
+#[allow(clippy::too_many_arguments)]
+fn confirm_at_order(
+    problem: &Problem,
+    centre: &Rational,
+    start_width: &Rational,
+    n: usize,
+    c: usize,
+    k: usize,
+    kind: CriticalKind,
+    o: &CriticalOptions,
+) -> Option<(CriticalAtOrder, (usize, usize))> {
+    let prec = precision_for(o.digits) + 32;
+    let f = kind_value(problem, n, c, k, kind, prec);
+    let mut w = start_width.clone();
+    for _ in 0..8 {
+        let a = Rational::from(centre - &w);
+        let b = Rational::from(centre + &w);
+        if a <= 0 {
+            break;
+        }
+        let (sa, _) = f(&a);
+        let (sb, _) = f(&b);
+        if sa != 0 && sb != 0 && sa != sb {
+            let modes = classify(problem, &a, &b, n, c, k, o.modes, kind)?;
+            let bits = precision_for(o.digits) + 8;
+            let (lo, hi) = refine_bracket(&f, a, b, bits, prec);
+            let (l1lo, l1hi) = match kind {
+                CriticalKind::Flutter => {
+                    let p = fine_poly(problem, &lo, n, c, k);
+                    meeting_lambda1(&p, modes.0, bits)?
+                }
+                CriticalKind::Divergence => (Float::new(prec), Float::new(prec)),
+            };
+            return Some((
+                CriticalAtOrder {
+                    terms: n,
+                    lambda1_degree: c,
+                    lambda2_lo: lo,
+                    lambda2_hi: hi,
+                    lambda1_lo: l1lo,
+                    lambda1_hi: l1hi,
+                },
+                modes,
+            ));
+        }
+        w *= 4u32;
+        if w > Rational::from(centre.abs_ref()) / 4u32 {
+            break;
+        }
+    }
+    None
+}
+
+/// A first guess of the order for `digits` digits (as `solve` does: the series
+/// about η = 0 converges like β^m; a step-size heuristic only).
+fn order_guess(beta: &Rational, digits: u32, modes: usize) -> usize {
+    let base = 24 + 4 * modes;
+    if *beta == 0 {
+        return base + 2 * digits as usize;
+    }
+    let b = beta.to_f64();
+    base + 24 + (f64::from(digits) * std::f64::consts::LN_10 / -b.ln()) as usize
+}
+
+/// The coarse candidates: (λ2 approximations as rationals, kind), sorted.
+fn coarse_candidates(problem: &Problem, o: &CriticalOptions) -> (CoarseInfo, Vec<(Rational, CriticalKind)>) {
+    // the largest weight W whose discriminant fits the degree budget
+    let mut weight = 16;
+    let det;
+    for w in (16..=200).step_by(2) {
+        let k_guess = 2usize.min(w / 8);
+        let c = (w - 4 * k_guess) / 4;
+        let bound = ((2 * c).saturating_sub(1) * (w - 4 * k_guess)).saturating_sub(4 * c * c) / 3;
+        if bound > DISCRIMINANT_DEGREE_BUDGET {
+            break;
+        }
+        weight = w;
+    }
+    let n1 = (weight + 2).max(order_guess(problem.beam.beta(), 8, o.modes));
+    let mut t = ThrustDeterminant::new(problem, n1, weight / 4, weight / 3);
+    // if fewer λ1 powers were removed than guessed, shrink W to stay in budget
+    loop {
+        let mut tt = t.clone();
+        tt.truncate_weight(weight);
+        let c = tt.degree_lambda1();
+        let wk = weight as i64 - 4 * tt.lambda1_power as i64;
+        let bound = ((2 * c as i64 - 1) * wk - 4 * (c * c) as i64).max(0) as usize / 3;
+        if bound <= DISCRIMINANT_DEGREE_BUDGET || weight <= 12 {
+            det = Some(tt);
+            break;
+        }
+        weight -= 2;
+        t = ThrustDeterminant::new(problem, n1, weight / 4, weight / 3);
+    }
+    let det = det.expect("set in the loop");
+    let disc = det.discriminant_in_lambda2();
+    let mut cands: Vec<(Rational, CriticalKind)> = Vec::new();
+    let bmax = Rational::from(&o.max_thrust * Rational::from((21, 20)));
+    let mut push_roots = |p: &[Integer], kind: CriticalKind| {
+        if p.len() < 2 {
+            return;
+        }
+        let s = SturmSequence::new(p);
+        let total = s.count_positive();
+        for it in isolate_positive_roots(&s, total) {
+            if it.lo.to_rational() > bmax {
+                break;
+            }
+            let e = refine_root(s.polynomial(), &it, 40);
+            let x = Rational::from(Float::with_val(64, &e.lo + &e.hi).to_rational().expect("finite")) / 2u32;
+            cands.push((x, kind));
+        }
+    };
+    push_roots(&disc, CriticalKind::Flutter);
+    if let Some(a0) = det.coeffs.first() {
+        let mut a0 = a0.clone();
+        let z = a0.iter().take_while(|c| c.is_zero()).count();
+        a0.drain(..z);
+        push_roots(&a0, CriticalKind::Divergence);
+    }
+    cands.sort_by(|x, y| x.0.cmp(&y.0));
+    let info = CoarseInfo {
+        terms: n1,
+        weight,
+        discriminant_degree: disc.len().saturating_sub(1),
+        candidates: cands
+            .iter()
+            .map(|(x, k)| format!("{} ({})", Float::with_val(40, x).to_string_radix(10, Some(10)), k.name()))
+            .collect(),
+    };
+    (info, cands)
+}
+
+/// Validate the options.
+pub fn check_options(o: &CriticalOptions) -> Result<()> {
+    if o.max_thrust <= 0 {
+        return Err(AmdmError::invalid("--max-thrust", "must be positive"));
+    }
+    if o.max_thrust > 100_000 {
+        return Err(AmdmError::too_large("--max-thrust", "at most 100000"));
+    }
+    certify::check_options(&SolveOptions {
+        modes: o.modes,
+        digits: o.digits,
+        terms: None,
+        lambda1_degree: None,
+        max_terms: o.max_terms,
+    })?;
+    if o.modes < 2 {
+        return Err(AmdmError::invalid("--modes", "a coalescence needs at least 2 modes"));
+    }
+    Ok(())
+}
+
+/// (n, c, k) of `solve` at λ2 = x for `modes` modes at `digits` digits: the
+/// order at which the frequencies there converged, its λ1-degree c and the
+/// removed power k of λ1.
+fn solve_orders(problem: &Problem, x: &Rational, modes: usize, o: &CriticalOptions) -> Result<Vec<(usize, usize, usize)>> {
+    let so = SolveOptions {
+        modes,
+        digits: o.digits,
+        terms: None,
+        lambda1_degree: None,
+        max_terms: o.max_terms,
+    };
+    let sol = certify::solve(problem, x, &so)?;
+    let k = sol.removed.lambda1_power;
+    let tried = &sol.orders_tried;
+    let tail = &tried[tried.len().saturating_sub(2)..];
+    Ok(tail
+        .iter()
+        .map(|&n| {
+            let r = certify::roots_at_order(problem, x, n, None, modes, o.digits);
+            (n, r.lambda1_degree, k)
+        })
+        .collect())
+}
+
+fn agree(a: &CriticalAtOrder, b: &CriticalAtOrder, digits: u32) -> bool {
+    let lo = a.lambda2_lo.clone().min(b.lambda2_lo.clone());
+    let hi = a.lambda2_hi.clone().max(b.lambda2_hi.clone());
+    let spread = Float::with_val(precision_for(digits), &(hi - &lo));
+    let l = Float::with_val(precision_for(digits), &lo);
+    let e = l.clone().log10().floor().to_i32_saturating().unwrap_or(0);
+    let unit = Float::with_val(precision_for(digits), 10).pow(e - digits as i32 + 1) / 2u32;
+    spread <= unit
+}
+
+/// The first critical thrust in (0, B], or `None` if there is none.
+///
+/// ```no_run
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use amdm::stability::critical::{first_critical, CriticalOptions};
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+/// let p = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
+///     left: EndCondition::Free, right: EndCondition::Free };
+/// let o = CriticalOptions { digits: 12, max_thrust: Rational::from(100), modes: 3, max_terms: 600 };
+/// let c = first_critical(&p, &o).unwrap().unwrap();
+/// // Beal (1965): P l²/(EI) ≈ 109.9 = 3 λ2 for the uniform beam
+/// assert!(c.last.lambda2_lo > 36 && c.last.lambda2_hi < 37);
+/// ```
+pub fn first_critical(problem: &Problem, o: &CriticalOptions) -> Result<Option<CriticalThrust>> {
+    check_options(o)?;
+    let (info, cands) = coarse_candidates(problem, o);
+    for (x, kind) in cands {
+        // the real side: a little below the candidate
+        let below = Rational::from(&x * Rational::from((63, 64)));
+        let orders = match solve_orders(problem, &below, o.modes + 1, o) {
+            Ok(v) => v,
+            Err(_) => continue,
+        };
+        let width = Rational::from(&x >> 12u32);
+        let (n0, c0, k) = orders[0];
+        let Some((first, modes)) = confirm_at_order(problem, &x, &width, n0, c0, k, kind, o) else {
+            continue;
+        };
+        if first.lambda2_lo > o.max_thrust {
+            continue;
+        }
+        // converge in n: the next orders as `solve` steps them
+        let mut prev = first;
+        let mut rest: Vec<(usize, usize)> = orders[1..].iter().map(|&(n, c, _)| (n, c)).collect();
+        let mut converged = false;
+        let mut last = prev.clone();
+        let mut previous = None;
+        loop {
+            let (n, c) = match rest.pop() {
+                Some(v) => v,
+                None => {
+                    let n = last.terms + (last.terms / 10).max(8);
+                    if n > o.max_terms {
+                        break;
+                    }
+                    let mid = Rational::from(&last.lambda2_lo + &last.lambda2_hi) / 2u32;
+                    let r = certify::roots_at_order(problem, &mid, n, None, o.modes + 1, o.digits);
+                    (n, r.lambda1_degree.max(last.lambda1_degree))
+                }
+            };
+            let centre = Rational::from(&prev.lambda2_lo + &prev.lambda2_hi) / 2u32;
+            let w = Rational::from(&centre >> 20u32);
+            let Some((cur, _)) = confirm_at_order(problem, &centre, &w, n, c, k, kind, o) else {
+                break;
+            };
+            previous = Some(prev.clone());
+            last = cur.clone();
+            if agree(&prev, &cur, o.digits) {
+                converged = true;
+                break;
+            }
+            prev = cur;
+        }
+        return Ok(Some(CriticalThrust {
+            kind,
+            modes,
+            last,
+            previous,
+            converged,
+            load_factor: load_factor(problem),
+            coarse: info,
+        }));
+    }
+    Ok(None)
+}
+
+/// A second computation of a flutter coalescence, independent of resultants:
+/// bisection in λ2 on the number of real roots of D_{n,c} that Sturm counts in
+/// the λ1 window (0, top], between `lo` (where the count is `count_lo`) and
+/// `hi` (where it is lower), to `bits` relative bits.
+///
+/// ```
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use amdm::stability::critical::critical_by_root_count;
+/// use rug::{Float, Rational};
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+/// let p = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
+///     left: EndCondition::Free, right: EndCondition::Free };
+/// // modes 1 and 2 (λ1 ≈ 500 and 3800 at λ2 = 0) lie below λ1 = 5000
+/// let (lo, hi) = critical_by_root_count(&p, 64, 16, 2, &Rational::from(36), &Rational::from(37),
+///     &Float::with_val(64, 5000), 20);
+/// assert!(lo > 36.5 && hi < 36.7);
+/// ```
+#[allow(clippy::too_many_arguments)]
+pub fn critical_by_root_count(
+    problem: &Problem,
+    n: usize,
+    c: usize,
+    k: usize,
+    lo: &Rational,
+    hi: &Rational,
+    top: &Float,
+    bits: u32,
+) -> (Rational, Rational) {
+    let x = dyadic_above(top);
+    let count = |l2: &Rational| {
+        let p = fine_poly(problem, l2, n, c, k);
+        let (_, prim) = p.content_and_primitive();
+        let s = SturmSequence::new(&prim);
+        s.variations_at(&Dyadic::zero()) - s.variations_at(&x)
+    };
+    let (mut a, mut b) = (lo.clone(), hi.clone());
+    let ca = count(&a);
+    loop {
+        let w = Rational::from(&b - &a);
+        if w <= Rational::from(&a >> bits) {
+            return (a, b);
+        }
+        let m = Rational::from(&a + &b) / 2u32;
+        if count(&m) == ca {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+}

@@ -1,0 +1,1 @@
+//! Frequency–thrust curves on an exact rational grid.
