@@ -1,5 +1,8 @@
 //! Command-line front end (thin: parse, call the library, print).
 
+mod critical;
+mod sweep;
+
 use amdm::boundary::{EndCondition, Problem, determinant_in, frequency_determinant};
 use amdm::certify::{self, SolveOptions};
 use amdm::error::{AmdmError, Result};
@@ -29,6 +32,10 @@ enum Command {
     Convergence(ConvergenceArgs),
     /// The exact frequency determinant and the factors divided out.
     Determinant(DeterminantArgs),
+    /// Frequency–thrust curves Ω_i(λ2) on an exact grid; complex pairs past a coalescence.
+    Sweep(sweep::SweepArgs),
+    /// The first critical thrust (flutter or divergence), from the exact discriminant.
+    Critical(critical::CriticalArgs),
 }
 
 #[derive(Args, Clone)]
@@ -286,6 +293,8 @@ pub fn run() -> i32 {
         Some(Command::Solve(a)) => solve(a),
         Some(Command::Convergence(a)) => convergence(a),
         Some(Command::Determinant(a)) => determinant(a),
+        Some(Command::Sweep(a)) => sweep::run(a),
+        Some(Command::Critical(a)) => critical::run(a),
         None => {
             let a = SolveArgs::parse_default();
             solve(&a)

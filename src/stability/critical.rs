@@ -158,6 +158,7 @@ fn refine_bracket<F: Fn(&Rational) -> (i32, Float)>(
     let mut side = 0i32;
     let mut width = Rational::from(&b - &a);
     let mut stale = 0;
+    let mut last_guess: Option<Rational> = None;
     loop {
         let w = Rational::from(&b - &a);
         let scale = Rational::from(a.abs_ref()).max(Rational::from(b.abs_ref()));
@@ -178,6 +179,30 @@ fn refine_bracket<F: Fn(&Rational) -> (i32, Float)>(
             x = Float::with_val(prec, &af + &bf) / 2u32;
         }
         let xr = Rational::from(x.to_rational().expect("finite"));
+        // Once the secant estimates settle, try a bracket of twice their last
+        // move around the new one: two exact signs, and when they differ the
+        // bracket collapses at once (regula falsi alone ends linearly here).
+        if let Some(prev) = &last_guess {
+            let moved = Rational::from(&xr - prev).abs();
+            if Rational::from(&moved * 8u32) < Rational::from(&b - &a) {
+                let target = Rational::from(&xr >> bits).abs();
+                let e = (moved * 2u32).max(target / 2u32);
+                let (lo, hi) = (Rational::from(&xr - &e), Rational::from(&xr + &e));
+                if lo > a && hi < b {
+                    let (sl, fl) = f(&lo);
+                    let (sh, fh) = f(&hi);
+                    if sl == sa && sh != sa && sh != 0 {
+                        (a, fa, b, fb) = (lo, fl, hi, fh);
+                        last_guess = Some(xr);
+                        width = Rational::from(&b - &a);
+                        stale = 0;
+                        side = 0;
+                        continue;
+                    }
+                }
+            }
+        }
+        last_guess = Some(xr.clone());
         let (sx, fx) = f(&xr);
         if sx == 0 {
             return (xr.clone(), xr);
@@ -306,10 +331,11 @@ fn meeting_lambda1(p: &QPoly, i: usize, bits: u32) -> Option<(Float, Float)> {
 fn kind_value(problem: &Problem, n: usize, c: usize, k: usize, kind: CriticalKind, prec: u32) -> impl Fn(&Rational) -> (i32, Float) + '_ {
     move |x: &Rational| {
         let p = fine_poly(problem, x, n, c, k);
-        match kind {
+        let r = match kind {
             CriticalKind::Flutter => disc_value(&p, prec),
             CriticalKind::Divergence => constant_value(&p, prec),
-        }
+        };
+        r
     }
 }
 
@@ -525,7 +551,7 @@ pub fn first_critical(problem: &Problem, o: &CriticalOptions) -> Result<Option<C
     for (x, kind) in cands {
         // the real side: a little below the candidate
         let below = Rational::from(&x * Rational::from((63, 64)));
-        let orders = match solve_orders(problem, &below, o.modes + 1, o) {
+        let orders = match solve_orders(problem, &below, o.modes, o) {
             Ok(v) => v,
             Err(_) => continue,
         };

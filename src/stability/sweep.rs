@@ -1,1 +1,312 @@
-//! Frequency–thrust curves on an exact rational grid.
+//! Frequency–thrust curves Ω_i(λ2) on an exact rational grid, in parallel.
+//!
+//! At each grid point λ2_k = A + k(B − A)/K (exact rationals) the real modes
+//! come from `solve` (rigorous Sturm enclosures, converged in n) through
+//! [`frequencies_at`], the one place to switch to issue 3's certified solver.
+//! Past a coalescence two real branches are missing; the complex pair that
+//! replaced them is taken from all roots of the same exact D_{n,c}(λ1)
+//! ([`super::complex_roots`], MPFR, estimated) and followed by Newton to the
+//! previous order to check that it has converged.  A branch through λ1 = 0
+//! (divergence) appears as a negative λ1: Ω = i√|λ1|.
+
+use super::complex_roots::{Complex, all_roots, newton_polish};
+use super::critical::fine_poly;
+use crate::boundary::Problem;
+use crate::certify::{self, RootBounds, Solution, SolveOptions, precision_for};
+use crate::error::{AmdmError, Result};
+use rayon::prelude::*;
+use rug::ops::Pow;
+use rug::{Float, Rational};
+
+/// Largest number of grid steps K.
+pub const MAX_STEPS: usize = 10_000;
+/// Largest |λ2| accepted in a sweep (the series needs ever more terms).
+pub const MAX_SWEEP_THRUST: u32 = 10_000;
+
+/// The grid and what to compute at each point.
+#[derive(Clone, Debug)]
+pub struct SweepOptions {
+    pub from: Rational,
+    pub to: Rational,
+    pub steps: usize,
+    pub modes: usize,
+    pub digits: u32,
+    pub max_terms: usize,
+}
+
+/// What a mode is at one thrust.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ModeKind {
+    /// A real positive λ1: a vibration, Ω real.
+    Real,
+    /// One of a complex-conjugate pair λ1 (flutter): Ω = x ± iy.
+    ComplexPair,
+    /// A negative λ1 (divergence): Ω = i√|λ1|.
+    Negative,
+}
+
+/// One mode at one grid point.
+#[derive(Clone, Debug)]
+pub struct SweepMode {
+    pub index: usize,
+    pub kind: ModeKind,
+    /// Re Ω.
+    pub omega_re: Float,
+    /// Growth rate: |Im Ω| for the growing member of a pair (and for a
+    /// negative λ1), −|Im Ω| for the decaying one, 0 for a real mode.
+    pub growth_rate: Float,
+    /// Rigorous Ω enclosure (real modes only).
+    pub bounds: Option<RootBounds>,
+    /// Successive orders agree (real: to the digits; complex: Newton from
+    /// order n to order n′ moves the root by less than a unit in the digits).
+    pub converged: bool,
+}
+
+/// All modes at one grid point.
+#[derive(Clone, Debug)]
+pub struct SweepPoint {
+    pub lambda2: Rational,
+    pub terms: usize,
+    pub lambda1_degree: usize,
+    pub modes: Vec<SweepMode>,
+}
+
+/// The frequencies at one thrust: today `certify::solve` (converged in n);
+/// issue 3's certified solver replaces it here.
+pub fn frequencies_at(problem: &Problem, lambda2: &Rational, o: &SolveOptions) -> Result<Solution> {
+    certify::solve(problem, lambda2, o)
+}
+
+/// The exact grid A + k(B − A)/K, k = 0..=K.
+///
+/// ```
+/// use amdm::stability::sweep::grid;
+/// use rug::Rational;
+/// let g = grid(&Rational::from(1), &Rational::from(2), 3);
+/// assert_eq!(g[1], Rational::from((4, 3)));
+/// assert_eq!(g.len(), 4);
+/// ```
+pub fn grid(a: &Rational, b: &Rational, k: usize) -> Vec<Rational> {
+    let step = Rational::from(b - a) / k as u32;
+    (0..=k).map(|i| Rational::from(a + Rational::from(&step * i as u32))).collect()
+}
+
+/// Validate the options.
+pub fn check_options(o: &SweepOptions) -> Result<()> {
+    if o.steps == 0 {
+        return Err(AmdmError::invalid("--steps", "must be at least 1 (K = 0 gives no grid)"));
+    }
+    if o.steps > MAX_STEPS {
+        return Err(AmdmError::too_large("--steps", format!("at most {MAX_STEPS}")));
+    }
+    if o.from >= o.to {
+        return Err(AmdmError::invalid(
+            "--thrust-to",
+            format!(
+                "the range must increase: --thrust-from {} is not below --thrust-to {}",
+                o.from, o.to
+            ),
+        ));
+    }
+    for (x, name) in [(&o.from, "--thrust-from"), (&o.to, "--thrust-to")] {
+        if Rational::from(x.abs_ref()) > MAX_SWEEP_THRUST {
+            return Err(AmdmError::too_large(
+                name,
+                format!("|λ2| ≤ {MAX_SWEEP_THRUST}: beyond it the series about η = 0 needs more than --max-terms terms"),
+            ));
+        }
+        if x.numer().significant_bits() > 4096 || x.denom().significant_bits() > 4096 {
+            return Err(AmdmError::too_large(name, "numerator and denominator are limited to 4096 bits"));
+        }
+    }
+    certify::check_options(&solve_options(o))
+}
+
+fn solve_options(o: &SweepOptions) -> SolveOptions {
+    SolveOptions {
+        modes: o.modes,
+        digits: o.digits,
+        terms: None,
+        lambda1_degree: None,
+        max_terms: o.max_terms,
+    }
+}
+
+fn mid(lo: &Float, hi: &Float) -> Float {
+    Float::with_val(lo.prec().max(hi.prec()), lo + hi) / 2u32
+}
+
+/// The modes at one thrust (real from `solve`, complex and negative from the
+/// roots of the same D_{n,c}).
+pub fn point(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<SweepPoint> {
+    let sol = frequencies_at(problem, lambda2, &solve_options(o)).map_err(|e| {
+        AmdmError::too_large("--thrust-to", format!("at λ2 = {lambda2}: {e}"))
+    })?;
+    let prec = precision_for(o.digits) + 32;
+    let first = &sol.modes[0];
+    let (n, c, k) = (first.terms, first.lambda1_degree, sol.removed.lambda1_power);
+    let p = fine_poly(problem, lambda2, n, c, k);
+    let (_, prim) = p.content_and_primitive();
+    // Re Ω of the highest real mode found: complex ones above it are not
+    // among the first `modes`
+    let top = sol
+        .modes
+        .last()
+        .map(|m| mid(&m.bounds.omega_lo, &m.bounds.omega_hi))
+        .unwrap_or_else(|| Float::with_val(prec, 0));
+    let previous = first.previous.as_ref().map(|(pn, _)| *pn);
+    let prev_poly = previous.map(|pn| {
+        let q = fine_poly(problem, lambda2, pn, c, k);
+        q.content_and_primitive().1
+    });
+    let mut extra: Vec<(Float, Float, ModeKind, bool)> = Vec::new();
+    for z in all_roots(&prim, prec) {
+        let tiny = Float::with_val(prec, z.abs() >> (prec as i32 / 2));
+        let is_real = Float::with_val(prec, z.im.abs_ref()) <= tiny;
+        if is_real && z.re > 0 {
+            continue; // the real positive roots come enclosed from `solve`
+        }
+        if !is_real && z.im < 0 {
+            continue; // one member of each conjugate pair
+        }
+        let w = z.sqrt();
+        if w.re > top && !(is_real && z.re < 0) {
+            continue;
+        }
+        let converged = prev_poly.as_ref().is_some_and(|q| {
+            let y = newton_polish(q, &z, 60);
+            let d = z.sub_abs(&y);
+            let unit = Float::with_val(prec, z.abs()) / Float::with_val(prec, 10u32).pow(o.digits);
+            d <= unit
+        });
+        if is_real {
+            // λ1 < 0: Ω = i√|λ1|, a divergent (exponentially growing) mode
+            let g = Float::with_val(prec, z.re.abs_ref()).sqrt();
+            extra.push((Float::with_val(prec, 0), g, ModeKind::Negative, converged));
+        } else {
+            let g = Float::with_val(prec, w.im.abs_ref());
+            extra.push((w.re.clone(), g, ModeKind::ComplexPair, converged));
+        }
+    }
+    // merge by Re Ω
+    let mut all: Vec<SweepMode> = sol
+        .modes
+        .iter()
+        .map(|m| SweepMode {
+            index: 0,
+            kind: ModeKind::Real,
+            omega_re: mid(&m.bounds.omega_lo, &m.bounds.omega_hi),
+            growth_rate: Float::with_val(prec, 0),
+            bounds: Some(m.bounds.clone()),
+            converged: m.converged,
+        })
+        .collect();
+    for (re, g, kind, converged) in extra {
+        let mk = |growth: Float| SweepMode {
+            index: 0,
+            kind,
+            omega_re: re.clone(),
+            growth_rate: growth,
+            bounds: None,
+            converged,
+        };
+        all.push(mk(g.clone()));
+        if kind == ModeKind::ComplexPair {
+            all.push(mk(-g));
+        }
+    }
+    all.sort_by(|a, b| {
+        a.omega_re
+            .partial_cmp(&b.omega_re)
+            .unwrap_or(std::cmp::Ordering::Equal)
+            .then(b.growth_rate.partial_cmp(&a.growth_rate).unwrap_or(std::cmp::Ordering::Equal))
+    });
+    all.truncate(o.modes);
+    for (i, m) in all.iter_mut().enumerate() {
+        m.index = i + 1;
+    }
+    Ok(SweepPoint {
+        lambda2: lambda2.clone(),
+        terms: n,
+        lambda1_degree: c,
+        modes: all,
+    })
+}
+
+impl Complex {
+    /// |self − other|.
+    fn sub_abs(&self, other: &Complex) -> Float {
+        let p = self.re.prec();
+        let re = Float::with_val(p, &self.re - &other.re);
+        let im = Float::with_val(p, &self.im - &other.im);
+        Complex { re, im }.abs()
+    }
+}
+
+/// The sweep over the whole grid, in parallel (rayon); `progress` is called
+/// once per finished point (for a progress bar).
+///
+/// ```no_run
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use amdm::stability::sweep::{sweep, SweepOptions};
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+/// let p = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
+///     left: EndCondition::Free, right: EndCondition::Free };
+/// let o = SweepOptions { from: Rational::from(30), to: Rational::from(40), steps: 10,
+///     modes: 3, digits: 8, max_terms: 600 };
+/// let points = sweep(&p, &o, &|| {}).unwrap();
+/// assert_eq!(points.len(), 11);
+/// ```
+pub fn sweep(problem: &Problem, o: &SweepOptions, progress: &(dyn Fn() + Sync)) -> Result<Vec<SweepPoint>> {
+    check_options(o)?;
+    let g = grid(&o.from, &o.to, o.steps);
+    g.par_iter()
+        .map(|x| {
+            let r = point(problem, x, o);
+            progress();
+            r
+        })
+        .collect()
+}
+
+/// The data a stability-map plot needs, one row per (grid point, mode): λ2
+/// (exact and decimal), the mode index, its kind, Re Ω (solid line) and the
+/// growth rate (dashed line).  The plot itself is left to the plotting module
+/// (issue 4): `stability_map_rows` is what it should draw, with the critical
+/// thrust of [`super::critical::first_critical`] marked.
+pub fn stability_map_rows(points: &[SweepPoint], digits: u32) -> Vec<[String; 8]> {
+    use crate::report::decimal;
+    use rug::float::Round;
+    let mut rows = Vec::new();
+    for p in points {
+        let l2 = decimal(&Float::with_val(precision_for(digits), &p.lambda2), digits, Round::Nearest);
+        for m in &p.modes {
+            let (lo, hi) = match &m.bounds {
+                Some(b) => (
+                    decimal(&b.omega_lo, digits + 3, Round::Down),
+                    decimal(&b.omega_hi, digits + 3, Round::Up),
+                ),
+                None => (String::new(), String::new()),
+            };
+            rows.push([
+                p.lambda2.to_string(),
+                l2.clone(),
+                m.index.to_string(),
+                match m.kind {
+                    ModeKind::Real => "real",
+                    ModeKind::ComplexPair => "complex-pair",
+                    ModeKind::Negative => "negative",
+                }
+                .to_string(),
+                decimal(&m.omega_re, digits, Round::Nearest),
+                decimal(&m.growth_rate, digits, Round::Nearest),
+                lo,
+                hi,
+            ]);
+        }
+    }
+    rows
+}

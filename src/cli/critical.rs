@@ -1,0 +1,145 @@
+//! `amdm critical`: the first critical thrust (flutter or divergence).
+
+use super::{ModelArgs, build, echo};
+use amdm::certify;
+use amdm::error::{AmdmError, Result};
+use amdm::exact::parse_rational;
+use amdm::report::decimal;
+use amdm::stability::critical::{CriticalOptions, CriticalThrust, first_critical};
+use clap::Args;
+use rug::Float;
+use rug::float::Round;
+use serde_json::json;
+
+#[derive(Args)]
+pub(crate) struct CriticalArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Significant digits of the critical λ2.
+    #[arg(long, default_value_t = 20)]
+    digits: u32,
+    /// Search 0 < λ2 ≤ B.
+    #[arg(long, default_value = "100", allow_hyphen_values = true)]
+    max_thrust: String,
+    /// Coalescences among the first M modes count.
+    #[arg(long, default_value_t = 3)]
+    modes: usize,
+    /// Ceiling of the truncation order n.
+    #[arg(long, default_value_t = certify::DEFAULT_MAX_TERMS)]
+    max_terms: usize,
+    /// Print one JSON object.
+    #[arg(long)]
+    json: bool,
+}
+
+fn value(c: &CriticalThrust, digits: u32) -> (Float, Float, Float) {
+    let prec = certify::precision_for(digits) + 16;
+    let lo = Float::with_val(prec, &c.last.lambda2_lo);
+    let hi = Float::with_val(prec, &c.last.lambda2_hi);
+    let mid = Float::with_val(prec, &lo + &hi) / 2u32;
+    (lo, hi, mid)
+}
+
+pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
+    if a.model.thrust != "0" {
+        return Err(AmdmError::invalid("--thrust", "critical searches λ2 itself; give --max-thrust instead"));
+    }
+    let b = build(&a.model)?;
+    let max_thrust = parse_rational(&a.max_thrust, "--max-thrust")?;
+    let o = CriticalOptions {
+        digits: a.digits,
+        max_thrust: max_thrust.clone(),
+        modes: a.modes,
+        max_terms: a.max_terms,
+    };
+    let found = first_critical(&b.problem, &o)?;
+    let input = echo(&b);
+    let Some(c) = found else {
+        if a.json {
+            println!("{}", json!({"input": input, "max_thrust": max_thrust.to_string(), "critical": null,
+                "message": format!("no critical thrust below {max_thrust}")}));
+        } else {
+            println!("no critical thrust below {max_thrust}");
+        }
+        return Ok(());
+    };
+    let d = a.digits;
+    let (lo, hi, mid) = value(&c, d);
+    let prec = mid.prec();
+    let load = Float::with_val(prec, &mid * &c.load_factor);
+    let l1 = Float::with_val(prec, &c.last.lambda1_lo + &c.last.lambda1_hi) / 2u32;
+    let omega = Float::with_val(prec, l1.sqrt_ref());
+    let prev = c.previous.as_ref().map(|p| {
+        let m = Float::with_val(prec, &rug::Rational::from(&p.lambda2_lo + &p.lambda2_hi)) / 2u32;
+        (p.terms, decimal(&m, d, Round::Nearest))
+    });
+    if a.json {
+        let v = json!({
+            "input": input,
+            "kind": c.kind,
+            "modes": [c.modes.0, c.modes.1],
+            "lambda2": decimal(&mid, d, Round::Nearest),
+            "lambda2_lower": decimal(&lo, d + 5, Round::Down),
+            "lambda2_upper": decimal(&hi, d + 5, Round::Up),
+            "load_factor_3_int_q": c.load_factor.to_string(),
+            "p_l2_over_ei0": decimal(&load, d, Round::Nearest),
+            "lambda1": decimal(&l1, d.min(15), Round::Nearest),
+            "omega": decimal(&omega, d.min(15), Round::Nearest),
+            "terms": c.last.terms,
+            "lambda1_degree": c.last.lambda1_degree,
+            "compared_with": prev.as_ref().map(|p| json!({"terms": p.0, "lambda2": p.1})),
+            "converged": c.converged,
+            "certified": false,
+            "enclosure_of": "a sign change of the discriminant (flutter) or of the λ1⁰ coefficient (divergence) of the truncated D_{n,c}, proved exactly; agreement of successive n is evidence, not proof",
+            "coarse_discriminant": c.coarse,
+        });
+        println!("{v}");
+        return Ok(());
+    }
+    println!(
+        "amdm critical: {} taper, α = {}, β = {} (given: {}), ends {}–{}, model {}",
+        input.taper, input.alpha, input.beta, input.given, input.left, input.right, input.model
+    );
+    if let Some(note) = &input.model_note {
+        println!("note: {note}");
+    }
+    match c.kind {
+        amdm::stability::critical::CriticalKind::Flutter => println!(
+            "first critical thrust: flutter — modes {} and {} meet and become a complex pair",
+            c.modes.0, c.modes.1
+        ),
+        amdm::stability::critical::CriticalKind::Divergence => {
+            println!("first critical thrust: divergence — mode {} reaches λ1 = 0", c.modes.0)
+        }
+    }
+    println!("λ2          = {}", decimal(&mid, d, Round::Nearest));
+    println!(
+        "P l²/(E I0) = 3 λ2 ∫q = {}   (3∫₀¹q = {})",
+        decimal(&load, d, Round::Nearest),
+        c.load_factor
+    );
+    println!(
+        "Ω = √λ1     = {} at the meeting point (λ1 = {})",
+        decimal(&omega, d.min(15), Round::Nearest),
+        decimal(&l1, d.min(15), Round::Nearest)
+    );
+    match (&prev, c.converged) {
+        (Some((n, _)), true) => println!(
+            "n = {}, c = {}: converged (n = {n} agrees; an estimate, not a certificate)",
+            c.last.terms, c.last.lambda1_degree
+        ),
+        (Some((n, v)), false) => println!(
+            "n = {}, c = {}: NOT CONVERGED (n = {n} gives {v})",
+            c.last.terms, c.last.lambda1_degree
+        ),
+        (None, _) => println!("n = {}, c = {}: NOT CONVERGED (no second order)", c.last.terms, c.last.lambda1_degree),
+    }
+    println!(
+        "candidates from the exact discriminant of D_{{{},W={}}} (degree {} in λ2): {}",
+        c.coarse.terms,
+        c.coarse.weight,
+        c.coarse.discriminant_degree,
+        c.coarse.candidates.join(", ")
+    );
+    Ok(())
+}

@@ -1,0 +1,71 @@
+//! `amdm sweep` and `amdm critical`: output shapes and bad input.
+
+use std::process::Command;
+
+fn amdm(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_amdm")).args(args).output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn sweep_csv_and_json() {
+    let base = [
+        "sweep", "--taper", "uniform", "--thrust-from", "36", "--thrust-to", "37", "--steps", "2", "--modes", "3",
+        "--digits", "8",
+    ];
+    let (code, out, err) = amdm(&[&base[..], &["--csv"]].concat());
+    assert_eq!(code, 0, "{err}");
+    assert!(err.is_empty(), "no progress bar when stderr is piped: {err}");
+    let lines: Vec<&str> = out.lines().collect();
+    assert!(lines[0].starts_with("lambda2_exact,lambda2,mode,kind,omega_re,growth_rate"));
+    assert_eq!(lines.len(), 1 + 3 * 3);
+    assert!(lines.iter().any(|l| l.starts_with("73/2,") && l.contains(",real,")));
+    assert!(lines.iter().any(|l| l.starts_with("37,") && l.contains(",complex-pair,")));
+    let (code, out, _) = amdm(&[&base[..], &["--json"]].concat());
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["points"].as_array().unwrap().len(), 3);
+    assert_eq!(v["points"][2]["modes"][0]["kind"], "complex-pair");
+    assert_eq!(v["points"][2]["modes"][0]["status"], "estimated");
+}
+
+#[test]
+fn critical_json_and_none_below_bound() {
+    let (code, out, err) = amdm(&["critical", "--taper", "uniform", "--digits", "10", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["kind"], "flutter");
+    assert_eq!(v["modes"], serde_json::json!([1, 2]));
+    assert_eq!(v["lambda2"], "36.56306399");
+    let (code, out, _) = amdm(&["critical", "--taper", "uniform", "--max-thrust", "10", "--digits", "8"]);
+    assert_eq!(code, 0);
+    assert_eq!(out.trim(), "no critical thrust below 10");
+}
+
+#[test]
+fn bad_input_gives_one_line_and_exit_code_2() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["sweep", "--thrust-from", "0", "--thrust-to", "1", "--steps", "0"], "--steps"),
+        (&["sweep", "--thrust-from", "5", "--thrust-to", "1", "--steps", "4"], "--thrust-to"),
+        (&["sweep", "--thrust-from", "1", "--thrust-to", "1", "--steps", "4"], "--thrust-to"),
+        (&["sweep", "--thrust-from", "0", "--thrust-to", "1e9", "--steps", "4"], "--thrust-to"),
+        (&["sweep", "--thrust-from", "x", "--thrust-to", "1", "--steps", "4"], "--thrust-from"),
+        (&["sweep", "--thrust-from", "0", "--thrust-to", "1", "--steps", "4", "--thrust", "2"], "--thrust"),
+        (&["critical", "--max-thrust", "-3"], "--max-thrust"),
+        (&["critical", "--max-thrust", "0"], "--max-thrust"),
+        (&["critical", "--modes", "1"], "--modes"),
+        (&["critical", "--digits", "0"], "--digits"),
+    ];
+    for (args, name) in cases {
+        let (code, out, err) = amdm(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty(), "{args:?} printed to stdout");
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("amdm: error: ") && err.contains(name), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}

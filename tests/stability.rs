@@ -1,0 +1,113 @@
+//! Critical thrust and sweep against the literature and against each other.
+
+mod common;
+
+use amdm::model::{Taper, ThrustModel};
+use amdm::stability::critical::{CriticalKind, CriticalOptions, critical_by_root_count, first_critical};
+use amdm::stability::sweep::{ModeKind, SweepOptions, point};
+use common::engine::{problem, q, solve_auto};
+use rug::{Float, Rational};
+
+fn uniform(model: ThrustModel) -> amdm::boundary::Problem {
+    problem(Taper::Uniform, "0", "free", "free", model)
+}
+
+fn opts(digits: u32) -> CriticalOptions {
+    CriticalOptions {
+        digits,
+        max_thrust: Rational::from(100),
+        modes: 3,
+        max_terms: 600,
+    }
+}
+
+fn mid(lo: &Rational, hi: &Rational) -> Float {
+    Float::with_val(256, &Rational::from(lo + hi)) / 2u32
+}
+
+#[test]
+fn beal_flutter_of_the_uniform_free_free_beam_two_routes() {
+    let p = uniform(ThrustModel::Eq17);
+    let c = first_critical(&p, &opts(12)).unwrap().expect("a critical thrust below 100");
+    assert_eq!(c.kind, CriticalKind::Flutter);
+    assert_eq!(c.modes, (1, 2));
+    assert!(c.converged);
+    // Beal (1965), Galerkin: P l²/(EI) ≈ 109.9 = 3 λ2 for the uniform beam (ERRATA 6)
+    let load = mid(&c.last.lambda2_lo, &c.last.lambda2_hi) * 3u32;
+    let rel = Float::with_val(64, &load - 109.9f64).abs() / 109.9f64;
+    assert!(rel < 0.005, "3 λ2 = {load}, {rel} from Beal's 109.9");
+    // second route: bisection on the Sturm count of real roots below λ1 = 5000
+    // (modes 1 and 2 meet at λ1 ≈ 532; mode 3 is near 9000), same n and c.
+    let lo = Rational::from(&c.last.lambda2_lo - Rational::from((1, 100)));
+    let hi = Rational::from(&c.last.lambda2_hi + Rational::from((1, 100)));
+    let (a, b) = critical_by_root_count(
+        &p,
+        c.last.terms,
+        c.last.lambda1_degree,
+        2,
+        &lo,
+        &hi,
+        &Float::with_val(64, 5000),
+        70,
+    );
+    assert!(a <= c.last.lambda2_hi && b >= c.last.lambda2_lo, "the two brackets must overlap");
+    let d = Float::with_val(256, &(mid(&a, &b) - mid(&c.last.lambda2_lo, &c.last.lambda2_hi))).abs();
+    assert!(d < 1e-18, "routes differ by {d}");
+}
+
+#[test]
+fn both_thrust_models_give_a_critical_value_and_they_differ() {
+    let a = first_critical(&uniform(ThrustModel::Eq17), &opts(8)).unwrap().unwrap();
+    let b = first_critical(&uniform(ThrustModel::PaperEq18), &opts(8)).unwrap().unwrap();
+    let (x, y) = (
+        mid(&a.last.lambda2_lo, &a.last.lambda2_hi),
+        mid(&b.last.lambda2_lo, &b.last.lambda2_hi),
+    );
+    // Eq. (17): flutter near 36.56; the paper's Eq. (18) drops N'φ' and diverges earlier
+    assert!(x > 36.5 && x < 36.6, "{x}");
+    assert!(Float::with_val(64, &x - &y).abs() > 1, "{x} vs {y}");
+    assert_eq!(b.kind, CriticalKind::Divergence);
+}
+
+#[test]
+fn no_critical_thrust_below_a_low_bound() {
+    let mut o = opts(8);
+    o.max_thrust = Rational::from(10);
+    assert!(first_critical(&uniform(ThrustModel::Eq17), &o).unwrap().is_none());
+}
+
+#[test]
+fn sweep_agrees_with_solve_real_below_complex_above() {
+    let p = uniform(ThrustModel::Eq17);
+    let o = SweepOptions {
+        from: q("30"),
+        to: q("40"),
+        steps: 10,
+        modes: 3,
+        digits: 10,
+        max_terms: 600,
+    };
+    for l2 in ["30", "36", "73/2"] {
+        let pt = point(&p, &q(l2), &o).unwrap();
+        let s = solve_auto(&p, l2, 3, 10);
+        for (i, m) in pt.modes.iter().enumerate() {
+            assert_eq!(m.kind, ModeKind::Real, "λ2 = {l2} mode {}", i + 1);
+            let b = m.bounds.as_ref().unwrap();
+            assert_eq!(b.omega_lo, s.modes[i].bounds.omega_lo);
+            assert_eq!(b.omega_hi, s.modes[i].bounds.omega_hi);
+        }
+    }
+    // just above the coalescence at λ2 ≈ 36.5631: modes 1 and 2 are a complex pair
+    for l2 in ["36.57", "37", "40"] {
+        let pt = point(&p, &q(l2), &o).unwrap();
+        assert_eq!(pt.modes[0].kind, ModeKind::ComplexPair, "λ2 = {l2}");
+        assert_eq!(pt.modes[1].kind, ModeKind::ComplexPair, "λ2 = {l2}");
+        assert!(pt.modes[0].growth_rate > 0 && pt.modes[1].growth_rate < 0);
+        assert_eq!(pt.modes[0].omega_re, pt.modes[1].omega_re);
+        assert!(pt.modes[0].converged, "λ2 = {l2}");
+        assert_eq!(pt.modes[2].kind, ModeKind::Real);
+        // the third mode is solve's first real root there
+        let s = solve_auto(&p, l2, 1, 10);
+        assert_eq!(pt.modes[2].bounds.as_ref().unwrap().omega_lo, s.modes[0].bounds.omega_lo);
+    }
+}
