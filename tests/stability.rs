@@ -106,8 +106,9 @@ fn sweep_agrees_with_solve_real_below_complex_above() {
         assert_eq!(pt.modes[0].omega_re, pt.modes[1].omega_re);
         assert!(pt.modes[0].converged, "λ2 = {l2}");
         assert_eq!(pt.modes[2].kind, ModeKind::Real);
-        // the third mode is solve's first real root there
+        // the third mode is solve's first real root there (solve for one mode
+        // stops at its own order, so compare to the 10 digits asked for)
         let s = solve_auto(&p, l2, 1, 10);
-        assert_eq!(pt.modes[2].bounds.as_ref().unwrap().omega_lo, s.modes[0].bounds.omega_lo);
+        assert!(common::engine::close(&pt.modes[2].omega_re, &common::engine::omega(&s, 0), "1e-9"));
     }
 }

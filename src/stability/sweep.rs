@@ -180,6 +180,11 @@ pub fn point(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<
             let unit = Float::with_val(prec, z.abs()) / Float::with_val(prec, 10u32).pow(o.digits);
             d <= unit
         });
+        if !converged {
+            // a root that moves between orders n′ and n is an artefact of the
+            // truncation (D_{n,c} has c roots, only the low ones converge)
+            continue;
+        }
         if is_real {
             // λ1 < 0: Ω = i√|λ1|, a divergent (exponentially growing) mode
             let g = Float::with_val(prec, z.re.abs_ref()).sqrt();
