@@ -82,7 +82,8 @@ pub struct Certificate {
     pub passes: usize,
 }
 
-fn power_of_two_at_least(x: &Float) -> Rational {
+/// The least power of two (as an exact rational, ≥ 1) at or above `x`.
+pub fn power_of_two_at_least(x: &Float) -> Rational {
     let mut r = Rational::from(1);
     let mut p = Float::with_val(64, 1);
     while p < *x {
@@ -106,7 +107,7 @@ fn first_range(modes: usize) -> Rational {
 /// λ1 of order 1/4, with coefficients ≲ X^{4k}/(4k)! for X = 1.5 L Λ^{1/4},
 /// L = ∫₀¹ (q/p)^{1/4} dη (≤ 2 for the presets) — a choice, not a bound: the
 /// models bound what c leaves out, and a too-small c only widens E.
-fn choose_degree(problem: &Problem, lambda: &Rational, bits: u32) -> usize {
+pub fn choose_degree(problem: &Problem, lambda: &Rational, bits: u32) -> usize {
     let prec = 64;
     let beta = Float::with_val(prec, problem.beam.beta());
     let length = if beta == 0 {

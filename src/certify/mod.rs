@@ -15,7 +15,7 @@ mod tail;
 
 pub use certified::{
     Certificate, CertifiedMode, CertifyOptions, DEFAULT_MAX_STEP_TERMS, MAX_CERTIFIED_DIGITS, TruncationBound, certify,
-    check_certify_options,
+    check_certify_options, choose_degree, power_of_two_at_least,
 };
 pub use continuation::{ContinuationStats, State, choose_step, continue_states, tip_states};
 pub use enclosure::{determinant_model, has_sharp_tip};

@@ -7,10 +7,13 @@
 //! - [`complex_roots`]: the complex eigenvalue pairs past a coalescence (MPFR);
 //! - [`critical`]: the first critical thrust (flutter or divergence), refined
 //!   and converged in n;
+//! - [`scan`]: the first critical thrust by following the certified spectrum
+//!   in λ2, refined on the Taylor model of the true determinant;
 //! - [`sweep`]: frequency–thrust curves on an exact rational grid, in parallel.
 
 pub mod complex_roots;
 pub mod critical;
 pub mod discriminant;
 pub mod resultant;
+pub mod scan;
 pub mod sweep;

@@ -1,0 +1,347 @@
+//! The first critical thrust found by following the certified spectrum in λ2,
+//! then refined on the Taylor model of the true determinant (docs/method.md §6.4).
+//!
+//! 1. **Scan.** From λ2 = 0 upward, the certified solver gives the first real
+//!    eigenvalues λ1 (each enclosure proved, the mode index proved) at grid
+//!    points.  A step is accepted when every tracked eigenvalue moved by less
+//!    than a third of its distance to its neighbours, so the branches are
+//!    matched unambiguously; otherwise the step is halved.  Near a coalescence
+//!    the merging pair moves like √(λ2* − λ2), the steps shrink onto it, and
+//!    the cell where two neighbours disappear together is the flutter bracket;
+//!    the lowest eigenvalue falling to 0 and disappearing is divergence.
+//! 2. **Refinement.** In the bracket the determinant is formed as a Taylor
+//!    model in λ1 (`certify::determinant_model`: every series tail and
+//!    rounding bounded), and the secant (Illinois) method is run on
+//!    h(λ2) = P(u_e)/P''(u_e), u_e the critical point of P between the merging
+//!    pair: h < 0 while the pair is real, h > 0 past the coalescence, h = 0
+//!    where P = P' = 0.  For divergence h is the constant term of P with the
+//!    rigid-body order divided out.
+//! 3. **Convergence.** The refinement is repeated at 1.5 times the precision;
+//!    the two results must agree to the digits asked.
+//!
+//! This route follows the true determinant (no truncation in n), so it finds
+//! the first coalescence also where the series about η = 0 converges slowly
+//! (cones); it is an estimate (the secant's last bracket is not a proof).
+
+use super::critical::CriticalKind;
+use crate::boundary::{Problem, zero_root_order};
+use crate::certify::{
+    CertifyOptions, ContinuationStats, DEFAULT_MAX_STEP_TERMS, choose_degree, determinant_model, has_sharp_tip,
+    power_of_two_at_least,
+};
+use crate::error::{AmdmError, Result};
+use crate::series::{TaylorModel, TaylorModelRing};
+use rug::{Float, Rational};
+
+/// Digits of the scan's spectra (enough to match branches).
+const SCAN_DIGITS: u32 = 8;
+/// The scan's largest step is B / STEPS_PER_RANGE.
+const STEPS_PER_RANGE: u32 = 256;
+/// Cells narrower than 2^-CELL_BITS · λ2 end the scan's bisection.
+const CELL_BITS: u32 = 24;
+
+/// The first change of the real spectrum found by the scan.
+#[derive(Clone, Debug)]
+pub struct Event {
+    pub kind: CriticalKind,
+    /// The modes that meet (1-based, below the event); (i, i) for divergence.
+    pub modes: (usize, usize),
+    /// The cell [lo, hi] of λ2 that holds it.
+    pub lo: Rational,
+    pub hi: Rational,
+    /// λ1 of the merging pair at `lo` (its midpoint; 0 for divergence).
+    pub lambda1: Float,
+    /// λ1 of the mode above the pair at `lo` (the scale of the window).
+    pub lambda1_above: Float,
+    /// Grid points evaluated.
+    pub evaluations: usize,
+}
+
+/// The certified real eigenvalues λ1 (midpoints of proved enclosures) of the
+/// first `count` modes at `lambda2`; fewer if the proof stopped (as it does
+/// when two eigenvalues are closer than its resolution).
+pub fn certified_spectrum(problem: &Problem, lambda2: &Rational, count: usize) -> Result<Vec<Float>> {
+    let o = CertifyOptions {
+        modes: count,
+        digits: SCAN_DIGITS,
+        max_terms: DEFAULT_MAX_STEP_TERMS,
+        lambda1_degree: None,
+    };
+    let c = crate::certify::certify(problem, lambda2, &o)?;
+    Ok(c.modes
+        .iter()
+        .take_while(|m| m.certified)
+        .map(|m| Float::with_val(128, &m.bounds.lambda1_lo + &m.bounds.lambda1_hi) / 2u32)
+        .collect())
+}
+
+/// Distance from a[j] to its nearest neighbour (0 counts below a[0]).
+fn spacing(a: &[Float], j: usize) -> Float {
+    let below = if j == 0 { a[0].clone() } else { Float::with_val(128, &a[j] - &a[j - 1]) };
+    match a.get(j + 1) {
+        Some(next) => {
+            let above = Float::with_val(128, next - &a[j]);
+            if above < below { above } else { below }
+        }
+        None => below,
+    }
+}
+
+/// True when `b` continues `a` branch by branch on the first `track` modes.
+fn continues(a: &[Float], b: &[Float], track: usize) -> bool {
+    if a.len() < track || b.len() < track {
+        return false;
+    }
+    (0..track).all(|j| {
+        let moved = Float::with_val(128, &b[j] - &a[j]).abs();
+        moved * 3u32 < spacing(a, j)
+    })
+}
+
+/// Follow the certified spectrum from λ2 = 0 to `max_thrust` and return the
+/// first cell where two of the first `modes` eigenvalues vanish together
+/// (flutter) or the lowest vanishes at λ1 = 0 (divergence); `None` if the
+/// spectrum continues to the end.
+pub fn first_event(problem: &Problem, modes: usize, max_thrust: &Rational) -> Result<Option<Event>> {
+    if has_sharp_tip(problem) {
+        return Err(AmdmError::invalid(
+            "--beta",
+            "the sharp tip (β = 1) is certified only without thrust",
+        ));
+    }
+    let track = modes + 1;
+    let count = modes + 2;
+    let mut evaluations = 1;
+    let mut a = Rational::new();
+    let mut spec_a = certified_spectrum(problem, &a, count)?;
+    if spec_a.len() < track {
+        return Err(AmdmError::too_large(
+            "--modes",
+            format!("only {} eigenvalues were certified at λ2 = 0", spec_a.len()),
+        ));
+    }
+    let h_max = Rational::from(max_thrust / STEPS_PER_RANGE);
+    let mut h = h_max.clone();
+    while a < *max_thrust {
+        let b = Rational::from(&a + &h).min(max_thrust.clone());
+        let spec_b = certified_spectrum(problem, &b, count)?;
+        evaluations += 1;
+        if continues(&spec_a, &spec_b, track) {
+            a = b;
+            spec_a = spec_b;
+            h = Rational::from(&h * 2u32).min(h_max.clone());
+            continue;
+        }
+        let scale = Rational::from(b.abs_ref()).max(Rational::from(1));
+        if Rational::from(&b - &a) > scale >> CELL_BITS {
+            h /= 2u32;
+            continue;
+        }
+        // a cell too narrow to split further: classify what changed
+        let j = (0..track)
+            .find(|&j| {
+                spec_b
+                    .get(j)
+                    .is_none_or(|x| Float::with_val(128, x - &spec_a[j]).abs() * 3u32 >= spacing(&spec_a, j))
+            })
+            .unwrap_or(0);
+        let near = |x: &Float, y: &Float| Float::with_val(128, x - y).abs() * 3u32 < spacing(&spec_a, j + 2);
+        let lost_pair = spec_a.len() > j + 2 && spec_b.get(j).is_none_or(|x| near(x, &spec_a[j + 2]));
+        if j == 0 && spec_b.first().is_none_or(|x| x > &spec_a[0]) && !lost_pair {
+            return Ok(Some(Event {
+                kind: CriticalKind::Divergence,
+                modes: (1, 1),
+                lo: a,
+                hi: b,
+                lambda1: Float::with_val(128, 0),
+                lambda1_above: spec_a[1].clone(),
+                evaluations,
+            }));
+        }
+        if lost_pair && j + 1 < modes {
+            let pair = Float::with_val(128, &spec_a[j] + &spec_a[j + 1]) / 2u32;
+            return Ok(Some(Event {
+                kind: CriticalKind::Flutter,
+                modes: (j + 1, j + 2),
+                lo: a,
+                hi: b,
+                lambda1: pair,
+                lambda1_above: spec_a[j + 2].clone(),
+                evaluations,
+            }));
+        }
+        // a pair appearing, or a change above the tracked modes: go on
+        a = b;
+        spec_a = spec_b;
+        h = h_max.clone();
+        if spec_a.len() < track {
+            return Err(AmdmError::too_large(
+                "--max-thrust",
+                format!("at λ2 = {a} fewer than {track} real eigenvalues could be followed"),
+            ));
+        }
+    }
+    Ok(None)
+}
+
+/// P and its first two derivatives at u (MPFR, round to nearest: steering only).
+fn eval3(p: &[Float], u: &Float, prec: u32) -> [Float; 3] {
+    let mut v = [Float::new(prec), Float::new(prec), Float::new(prec)];
+    for c in p.iter().rev() {
+        v[2] = Float::with_val(prec, &v[2] * u) + Float::with_val(prec, &v[1] * 2u32);
+        v[1] = Float::with_val(prec, &v[1] * u) + &v[0];
+        v[0] = Float::with_val(prec, &v[0] * u) + c;
+    }
+    v
+}
+
+/// What the refinement needs at one λ2: Λ, the precision, the λ1-degree.
+struct Model<'a> {
+    problem: &'a Problem,
+    lambda: Rational,
+    prec: u32,
+    degree: usize,
+    rigid: usize,
+}
+
+impl Model<'_> {
+    fn determinant(&self, lambda2: &Rational) -> Result<TaylorModel> {
+        let ring = TaylorModelRing::new(self.prec, self.degree, self.lambda.clone(), lambda2.clone());
+        let mut stats = ContinuationStats::default();
+        determinant_model(self.problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats)
+            .map_err(|why| AmdmError::too_large("--digits", format!("the determinant model failed: {why}")))
+    }
+
+    /// h(λ2) and the critical point u_e (see the module notes).
+    fn h(&self, lambda2: &Rational, kind: CriticalKind, u_guess: &Float) -> Result<(Float, Float)> {
+        let det = self.determinant(lambda2)?;
+        let p: Vec<Float> = det.coeffs[self.rigid.min(det.coeffs.len())..].to_vec();
+        let prec = self.prec;
+        if kind == CriticalKind::Divergence {
+            let scale = p.iter().fold(Float::new(prec), |s, c| s + Float::with_val(prec, c.abs_ref()));
+            return Ok((Float::with_val(prec, &p[0] / &scale), Float::new(prec)));
+        }
+        // Newton on P'(u) = 0 from the guess
+        let mut u = u_guess.clone();
+        for _ in 0..200 {
+            let [_, d1, d2] = eval3(&p, &u, prec);
+            if d2.is_zero() {
+                break;
+            }
+            let step = Float::with_val(prec, &d1 / &d2);
+            u -= &step;
+            if step.is_zero() || step.abs() < Float::with_val(prec, u.abs_ref()) >> (prec as i32 - 8) {
+                break;
+            }
+        }
+        let [v, _, d2] = eval3(&p, &u, prec);
+        let h = Float::with_val(prec, &v / &d2) / Float::with_val(prec, u.square_ref());
+        Ok((h, u))
+    }
+}
+
+/// A refined critical thrust.
+#[derive(Clone, Debug)]
+pub struct Refined {
+    pub lambda2_lo: Rational,
+    pub lambda2_hi: Rational,
+    /// λ1 where the branches meet (0 for divergence).
+    pub lambda1: Float,
+    pub precision: u32,
+    pub iterations: usize,
+}
+
+/// Refine the event's cell to 2^-bits relative by Illinois on h(λ2) at
+/// working precision `prec`.
+fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32) -> Result<Refined> {
+    let top = Float::with_val(64, &e.lambda1_above * 2u32);
+    let lambda = power_of_two_at_least(&top);
+    let sharp = has_sharp_tip(problem);
+    let model = Model {
+        problem,
+        degree: choose_degree(problem, &lambda, prec),
+        lambda: lambda.clone(),
+        prec,
+        rigid: zero_root_order(problem, &e.lo, sharp).max(zero_root_order(problem, &e.hi, sharp)),
+    };
+    let mut u = Float::with_val(prec, &e.lambda1) / Float::with_val(prec, &lambda);
+    let (mut a, mut b) = (e.lo.clone(), e.hi.clone());
+    let (mut fa, ua) = model.h(&a, e.kind, &u)?;
+    u = ua;
+    let (mut fb, _) = model.h(&b, e.kind, &u)?;
+    if fa.is_sign_negative() == fb.is_sign_negative() {
+        return Err(AmdmError::too_large(
+            "--digits",
+            "the refinement lost the sign change of h in the scan's cell",
+        ));
+    }
+    let mut side = 0;
+    let mut iterations = 0;
+    while Rational::from(&b - &a) > Rational::from(b.abs_ref()) >> bits && iterations < 200 {
+        iterations += 1;
+        let af = Float::with_val(prec, &a);
+        let bf = Float::with_val(prec, &b);
+        let mut x = Float::with_val(prec, &bf - Float::with_val(prec, &fb * Float::with_val(prec, &bf - &af)) / Float::with_val(prec, &fb - &fa));
+        if !(x > af && x < bf) {
+            x = Float::with_val(prec, &af + &bf) / 2u32;
+        }
+        let xr = x.to_rational().expect("finite");
+        let (fx, ux) = model.h(&xr, e.kind, &u)?;
+        u = ux;
+        if fx.is_zero() {
+            a = xr.clone();
+            b = xr;
+            break;
+        }
+        if fx.is_sign_negative() == fa.is_sign_negative() {
+            a = xr;
+            fa = fx;
+            if side == 1 {
+                fb /= 2u32;
+            }
+            side = 1;
+        } else {
+            b = xr;
+            fb = fx;
+            if side == -1 {
+                fa /= 2u32;
+            }
+            side = -1;
+        }
+        // the secant alone ends linearly: once h is nearly linear, bracket the
+        // estimate tightly and test both ends
+        if iterations % 3 == 0 {
+            let w = Rational::from(&b - &a);
+            let target = Rational::from(b.abs_ref()) >> bits;
+            let e2 = target.clone();
+            let (lo, hi) = (Rational::from(&a + &b) / 2u32 - &e2, Rational::from(&a + &b) / 2u32 + &e2);
+            if w > target && lo > a && hi < b {
+                let (fl, _) = model.h(&lo, e.kind, &u)?;
+                let (fh, _) = model.h(&hi, e.kind, &u)?;
+                if fl.is_sign_negative() == fa.is_sign_negative() && fh.is_sign_negative() == fb.is_sign_negative() {
+                    (a, fa, b, fb) = (lo, fl, hi, fh);
+                }
+            }
+        }
+    }
+    Ok(Refined {
+        lambda2_lo: a,
+        lambda2_hi: b,
+        lambda1: Float::with_val(prec, &u * Float::with_val(prec, &lambda)),
+        precision: prec,
+        iterations,
+    })
+}
+
+/// Refine `e` to `digits` significant digits, twice (at precision p and 1.5 p);
+/// returns both and whether they agree.
+pub fn refine(problem: &Problem, e: &Event, digits: u32) -> Result<(Refined, Refined, bool)> {
+    let bits = (f64::from(digits) * std::f64::consts::LOG2_10).ceil() as u32 + 4;
+    let prec = 2 * bits + 96;
+    let first = refine_at(problem, e, bits, prec)?;
+    let second = refine_at(problem, e, bits, prec + prec / 2)?;
+    let centre = |r: &Refined| Rational::from(&r.lambda2_lo + &r.lambda2_hi) / 2u32;
+    let diff = Rational::from(centre(&first) - centre(&second)).abs();
+    let agree = diff <= Rational::from(centre(&second).abs_ref()) >> (bits - 2);
+    Ok((first, second, agree))
+}
