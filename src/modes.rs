@@ -1,0 +1,664 @@
+//! Mode shapes: the eigenfunction polynomial of Eq. (39) at a computed
+//! eigenvalue, with the coefficient pair of Eq. (38) and the normalisation of
+//! Eq. (40).
+//!
+//! For mode i, λ1 is fixed to an exact rational inside the mode's enclosure
+//! (the midpoint of the λ1 enclosure, which is a dyadic rational). With λ1 and
+//! λ2 both rational, the recurrence of [`crate::series`] gives the Taylor
+//! coefficients of the two basis solutions of [`crate::boundary::initial_basis`]
+//! as exact rationals. The two conditions at η = 1 applied to the truncated
+//! series form the 2×2 matrix F of Eq. (34)–(36); at an eigenvalue it is
+//! singular, and Eq. (38) takes the null vector from one of its rows,
+//! (w0, w1) = (F_r1, −F_r0). amdm uses the row with the larger entry (exact
+//! comparison), so a row that vanishes identically is never used. Then
+//!
+//! ```text
+//! φ_i[n](η) = Σ_{m<n} (w0 C_m^(0) + w1 C_m^(1)) η^m            (Eq. 39)
+//! ```
+//!
+//! is scaled exactly so that its first non-zero initial value among φ(0),
+//! φ'(0), φ''(0), φ'''(0) equals 1. That is the **sign convention**: the first
+//! of these that is not zero is positive (φ(0) > 0 at a free base, φ''(0) > 0
+//! at a clamped one). The normalised shape of Eq. (40) is
+//!
+//! ```text
+//! φ̄_i = φ_i / √N,   N = ∫₀¹ φ_i² dη,
+//! ```
+//!
+//! where N is exact over Q (the integral of a polynomial with rational
+//! coefficients) and √N is computed in MPFR with 32 guard bits and then
+//! rounded to nearest, so it is within one unit in the last place of the
+//! requested precision. Values on a grid are MPFR Horner evaluations at a
+//! working precision chosen from Higham's a-priori error bound for Horner's
+//! rule (see [`ModeShape::sample`]).
+
+use crate::boundary::{End, Problem, initial_basis};
+use crate::certify::{RootBounds, Solution};
+use crate::error::{AmdmError, Result};
+use crate::model::{poly_derivative, poly_eval};
+use crate::poly::{QPoly, QTerm};
+use crate::series::{CoefficientRing, Term, taylor_coefficients, values_at_one};
+use rug::float::Round;
+use rug::{Float, Integer, Rational};
+
+/// Largest grid accepted by [`ModeShape::sample`] (and `--samples`).
+pub const MAX_SAMPLES: usize = 100_000;
+
+/// A solved mode as this module needs it.
+///
+/// [`solved_modes`] is the only place that reads [`crate::certify::Solution`],
+/// so a change in what the solver returns (for example a `certified` flag)
+/// is absorbed there.
+#[derive(Clone, Debug)]
+pub struct SolvedMode {
+    /// Mode number, from 1.
+    pub index: usize,
+    /// Rigorous enclosures of λ1 and Ω for the truncated determinant.
+    pub bounds: RootBounds,
+    /// Truncation order n of the determinant the enclosure belongs to.
+    pub terms: usize,
+    /// Whether two successive orders agreed to the requested digits.
+    pub converged: bool,
+    /// A short status for tables: "converged" or the reason it is not.
+    pub status: String,
+}
+
+/// The modes of a solution, in order.
+pub fn solved_modes(sol: &Solution) -> Vec<SolvedMode> {
+    sol.modes
+        .iter()
+        .map(|m| SolvedMode {
+            index: m.index,
+            bounds: m.bounds.clone(),
+            terms: m.terms,
+            converged: m.converged,
+            status: if m.converged {
+                "converged".to_string()
+            } else {
+                format!("not converged: {}", m.reason.clone().unwrap_or_default())
+            },
+        })
+        .collect()
+}
+
+/// The midpoint of the λ1 enclosure as an exact rational.
+///
+/// ```
+/// use amdm::certify::RootBounds;
+/// use amdm::modes::lambda1_midpoint;
+/// use rug::{Float, Rational};
+/// let f = |x: f64| Float::with_val(53, x);
+/// let b = RootBounds { lambda1_lo: f(1.0), lambda1_hi: f(1.5), omega_lo: f(1.0), omega_hi: f(1.25) };
+/// assert_eq!(lambda1_midpoint(&b), Rational::from((5, 4)));
+/// ```
+pub fn lambda1_midpoint(b: &RootBounds) -> Rational {
+    let lo = b.lambda1_lo.to_rational().expect("finite enclosure");
+    let hi = b.lambda1_hi.to_rational().expect("finite enclosure");
+    (lo + hi) / 2u32
+}
+
+/// The coefficient ring with λ1 and λ2 both fixed to exact rationals: the
+/// "polynomials" are plain rational numbers.
+///
+/// ```
+/// use amdm::modes::AtLambda;
+/// use amdm::series::{CoefficientRing, Term};
+/// use rug::Rational;
+/// let ring = AtLambda { lambda1: Rational::from(2), lambda2: Rational::from(3) };
+/// let one = ring.constant(&Rational::from(1));
+/// let x = ring.combine(&[
+///     Term { weight: Rational::from(5), lambda1: true, lambda2: false, poly: &one },
+///     Term { weight: Rational::from(1), lambda1: false, lambda2: true, poly: &one },
+/// ]);
+/// assert_eq!(x, Rational::from(13)); // 5·λ1 + λ2
+/// ```
+#[derive(Clone, Debug)]
+pub struct AtLambda {
+    pub lambda1: Rational,
+    pub lambda2: Rational,
+}
+
+impl CoefficientRing for AtLambda {
+    type Poly = Rational;
+
+    fn constant(&self, c: &Rational) -> Rational {
+        c.clone()
+    }
+
+    fn combine(&self, terms: &[Term<'_, Rational>]) -> Rational {
+        let mut acc = Rational::new();
+        for t in terms {
+            if t.weight.is_zero() || t.poly.is_zero() {
+                continue;
+            }
+            let mut x = Rational::from(&t.weight * t.poly);
+            if t.lambda1 {
+                x *= &self.lambda1;
+            }
+            if t.lambda2 {
+                x *= &self.lambda2;
+            }
+            acc += x;
+        }
+        acc
+    }
+
+    fn mul(&self, a: &Rational, b: &Rational) -> Rational {
+        Rational::from(a * b)
+    }
+}
+
+/// ∫₀¹ p(η) dη, exactly.
+///
+/// ```
+/// use amdm::modes::integral_01;
+/// use amdm::poly::QPoly;
+/// use rug::Rational;
+/// let p = QPoly::from_rationals(&[Rational::from(1), Rational::from(0), Rational::from(3)]);
+/// assert_eq!(integral_01(&p), Rational::from(2)); // ∫ 1 + 3η² = 2
+/// ```
+pub fn integral_01(p: &QPoly) -> Rational {
+    let nums = p.numerators();
+    if nums.is_empty() {
+        return Rational::new();
+    }
+    // one common denominator L = lcm(1, …, len) keeps the sum in integers
+    let mut l = Integer::from(1);
+    for k in 1..=nums.len() as u64 {
+        l.lcm_mut(&Integer::from(k));
+    }
+    let mut s = Integer::new();
+    for (k, c) in nums.iter().enumerate() {
+        let f = Integer::from(&l / (k as u64 + 1));
+        s += Integer::from(c * &f);
+    }
+    Rational::from((s, Integer::from(&l * p.denominator())))
+}
+
+/// The exact product of two polynomials over Q by Kronecker substitution:
+/// both integer numerator vectors are packed into one integer each (base
+/// 2^k, k a multiple of 64 above twice the largest product coefficient),
+/// multiplied once by GMP, and unpacked. For the degree-250 polynomials with
+/// 13 000-bit coefficients of a mode shape this is far faster than the
+/// schoolbook product (one GMP multiplication instead of 60 000).
+///
+/// ```
+/// use amdm::modes::product;
+/// use amdm::poly::QPoly;
+/// use rug::Rational;
+/// let a = QPoly::from_rationals(&[Rational::from(-3), Rational::from((1, 2))]);
+/// let b = QPoly::from_rationals(&[Rational::from(5), Rational::from(0), Rational::from(-7)]);
+/// assert_eq!(product(&a, &b), a.mul(&b));
+/// ```
+pub fn product(a: &QPoly, b: &QPoly) -> QPoly {
+    use rug::integer::Order;
+    if a.is_zero() || b.is_zero() {
+        return QPoly::zero();
+    }
+    let (x, y) = (a.numerators(), b.numerators());
+    let bits = |v: &[Integer]| v.iter().map(|c| c.significant_bits()).max().unwrap_or(0);
+    let len = x.len() + y.len() - 1;
+    let guard = usize::BITS - x.len().min(y.len()).leading_zeros();
+    // every product coefficient is below 2^(k−1) in absolute value
+    let need = bits(x) + bits(y) + guard + 2;
+    let limbs = need.div_ceil(64) as usize;
+    let k = 64 * limbs as u32;
+    let pack = |v: &[Integer]| {
+        let mut acc = Integer::new();
+        for c in v.iter().rev() {
+            acc <<= k;
+            acc += c;
+        }
+        acc
+    };
+    let mut c = pack(x) * pack(y);
+    // add 2^(k−1) to every digit, so that all digits are non-negative and are
+    // read off limb by limb without borrows
+    let mut offset = vec![0u64; limbs * len];
+    for i in 0..len {
+        offset[(i + 1) * limbs - 1] = 1u64 << 63;
+    }
+    c += Integer::from_digits(&offset, Order::Lsf);
+    let digits = c.to_digits::<u64>(Order::Lsf);
+    let half = Integer::from(1) << (k - 1);
+    let num: Vec<Integer> = (0..len)
+        .map(|i| {
+            let lo = (i * limbs).min(digits.len());
+            let hi = ((i + 1) * limbs).min(digits.len());
+            Integer::from_digits(&digits[lo..hi], Order::Lsf) - &half
+        })
+        .collect();
+    // numerators over the product of the denominators; canonicalised by the
+    // linear combination (content gcd, trailing zeros)
+    let den = Integer::from(a.denominator() * b.denominator());
+    let p = QPoly::from_integers(num);
+    let scale = Rational::from((Integer::from(1), den));
+    QPoly::linear_combination(&[QTerm {
+        weight: &scale,
+        shift: 0,
+        poly: &p,
+    }])
+}
+
+/// Σ |coefficients|: a bound for sup |p| on [0, 1].
+fn abs_coefficient_sum(p: &QPoly) -> Rational {
+    let mut s = Integer::new();
+    for c in p.numerators() {
+        s += Integer::from(c.abs_ref());
+    }
+    Rational::from((s, p.denominator().clone()))
+}
+
+/// φ, φ', φ'', φ''' of an exact polynomial at η = 1 or η = 0.
+fn end_values(p: &QPoly, end: End) -> [Rational; 4] {
+    match end {
+        End::Left => std::array::from_fn(|d| {
+            let fact: u32 = (1..=d as u32).product();
+            p.coeff(d) * fact
+        }),
+        End::Right => {
+            let mut v: [Rational; 4] = std::array::from_fn(|_| Rational::new());
+            let mut q = p.clone();
+            for slot in v.iter_mut() {
+                *slot = q.eval(&Rational::from(1));
+                q = q.derivative();
+            }
+            v
+        }
+    }
+}
+
+/// p'(η)/p(η) of the beam's stiffness at an end (the φ'' coefficient of the
+/// shear condition, as in [`crate::boundary`]).
+fn stiffness_slope(problem: &Problem, at: &Rational) -> Rational {
+    let s = problem.beam.stiffness();
+    poly_eval(&poly_derivative(s), at) / poly_eval(s, at)
+}
+
+/// One sample of a mode shape on the grid.
+#[derive(Clone, Debug)]
+pub struct Sample {
+    /// η, exactly.
+    pub eta: Rational,
+    /// φ̄(η), φ̄'(η), φ̄''(η), rounded to nearest at the shape's precision.
+    pub values: [Float; 3],
+}
+
+/// Residuals of the exported (normalised, truncated) polynomial.
+#[derive(Clone, Debug)]
+pub struct Residuals {
+    /// An upper bound of sup_{[0,1]} |(p φ̄'')'' + λ2 (a2 φ̄'' + a1 φ̄') − λ1 q φ̄|:
+    /// the sum of the absolute values of the residual's exact coefficients,
+    /// rounded up.
+    pub ode: Float,
+    /// |row · (φ̄, φ̄', φ̄'', φ̄''')| for the two conditions at η = 0 (exactly 0
+    /// by construction) and at η = 1 (non-zero only because λ1 is a rational
+    /// approximation and the series is truncated), rounded up.
+    pub left: [Float; 2],
+    pub right: [Float; 2],
+}
+
+/// The normalised i-th mode shape (Eq. 38–40); see the module documentation.
+///
+/// ```
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use amdm::modes::ModeShape;
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+/// let problem = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
+///     left: EndCondition::Clamped, right: EndCondition::Free };
+/// // λ1 near (1.8751040687)^4 = 12.3623630…, clamped–free mode 1
+/// let lambda1 = Rational::from((123623630, 10000000));
+/// let s = ModeShape::at(&problem, &Rational::new(), &lambda1, 1, 60, 64).unwrap();
+/// let [phi0, slope0, curv0] = s.values_at(&Rational::new());
+/// assert!(phi0.is_zero() && slope0.is_zero() && curv0 > 0); // clamped, sign convention
+/// let r = s.residuals(&problem);
+/// assert!(r.right[0] < 1e-5 && r.right[1] < 1e-5);
+/// ```
+#[derive(Clone, Debug)]
+pub struct ModeShape {
+    /// Mode number.
+    pub index: usize,
+    /// The exact λ1 at which the coefficients were evaluated.
+    pub lambda1: Rational,
+    /// The exact thrust λ2.
+    pub lambda2: Rational,
+    /// Truncation order n: φ has the coefficients C_0 … C_{n−1}.
+    pub terms: usize,
+    /// Which condition at η = 1 (0 or 1, the order of
+    /// [`crate::boundary::EndCondition::rows`]) gave the null vector of Eq. (38).
+    pub row: usize,
+    /// φ_i[n] of Eq. (39), exact, scaled so that its first non-zero initial
+    /// value is 1.
+    pub polynomial: QPoly,
+    /// N = ∫₀¹ φ_i² dη, exact.
+    pub norm_squared: Rational,
+    /// √N, rounded to nearest at `prec` bits: φ̄ = φ_i / √N (Eq. 40).
+    pub norm: Float,
+    /// Output precision in bits.
+    pub prec: u32,
+}
+
+impl ModeShape {
+    /// The shape of mode `index` at an exact `lambda1`, truncation order
+    /// `terms`, output precision `prec` bits.
+    pub fn at(
+        problem: &Problem,
+        lambda2: &Rational,
+        lambda1: &Rational,
+        index: usize,
+        terms: usize,
+        prec: u32,
+    ) -> Result<ModeShape> {
+        if terms < 8 {
+            return Err(AmdmError::invalid("--terms", "at least 8 terms are needed"));
+        }
+        let ring = AtLambda {
+            lambda1: lambda1.clone(),
+            lambda2: lambda2.clone(),
+        };
+        let basis = initial_basis(&problem.beam, &problem.left);
+        let series: Vec<Vec<Rational>> = basis
+            .iter()
+            .map(|b| taylor_coefficients(&problem.ode, &ring, [&b[0], &b[1], &b[2], &b[3]], terms))
+            .collect();
+        let rows = problem
+            .right
+            .rows(End::Right, &stiffness_slope(problem, &Rational::from(1)));
+        let vals: Vec<[Rational; 4]> = series.iter().map(|c| values_at_one(&ring, c, terms)).collect();
+        let dot = |row: &[Rational; 4], v: &[Rational; 4]| -> Rational {
+            row.iter().zip(v).map(|(a, b)| Rational::from(a * b)).sum()
+        };
+        // F[r][b]: condition r at η = 1 applied to basis solution b (Eq. 34–35).
+        let f: Vec<[Rational; 2]> = rows.iter().map(|r| [dot(r, &vals[0]), dot(r, &vals[1])]).collect();
+        let size = |r: &[Rational; 2]| -> Rational {
+            let (a, b) = (Rational::from(r[0].abs_ref()), Rational::from(r[1].abs_ref()));
+            if a > b { a } else { b }
+        };
+        let row = usize::from(size(&f[1]) > size(&f[0]));
+        if size(&f[row]).is_zero() {
+            return Err(AmdmError::invalid(
+                "--mode",
+                "both end conditions at η = 1 vanish for both basis solutions (a double eigenvalue); the shape is not unique",
+            ));
+        }
+        // Eq. (38): (w0, w1) = (F_r1, −F_r0) makes row r vanish.
+        // The combination runs over one common denominator (QPoly), not
+        // coefficient by coefficient.
+        let (w0, w1) = (f[row][1].clone(), -f[row][0].clone());
+        let (b0, b1) = (QPoly::from_rationals(&series[0]), QPoly::from_rationals(&series[1]));
+        let combined = QPoly::linear_combination(&[
+            QTerm {
+                weight: &w0,
+                shift: 0,
+                poly: &b0,
+            },
+            QTerm {
+                weight: &w1,
+                shift: 0,
+                poly: &b1,
+            },
+        ]);
+        // Sign convention and scale: the first non-zero initial value is 1.
+        // C_0..C_3 are φ(0), φ'(0), φ''(0)/2, φ'''(0)/6 (Eq. 32), so their
+        // signs are those of the derivatives.
+        let Some(lead) = (0..4).map(|k| combined.coeff(k)).find(|c| !c.is_zero()) else {
+            return Err(AmdmError::invalid("--mode", "the combined initial data vanish"));
+        };
+        let inverse = Rational::from(lead.recip_ref());
+        let polynomial = QPoly::linear_combination(&[QTerm {
+            weight: &inverse,
+            shift: 0,
+            poly: &combined,
+        }]);
+        let norm_squared = integral_01(&product(&polynomial, &polynomial));
+        let guard = Float::with_val(prec + 32, &norm_squared).sqrt();
+        let norm = Float::with_val(prec, &guard);
+        Ok(ModeShape {
+            index,
+            lambda1: lambda1.clone(),
+            lambda2: lambda2.clone(),
+            terms,
+            row,
+            polynomial,
+            norm_squared,
+            norm,
+            prec,
+        })
+    }
+
+    /// The shape of the `index`-th mode of a solution (1-based), at the
+    /// midpoint of its λ1 enclosure and its truncation order, unless `terms`
+    /// overrides the order.
+    pub fn from_solution(
+        problem: &Problem,
+        lambda2: &Rational,
+        sol: &Solution,
+        index: usize,
+        terms: Option<usize>,
+        prec: u32,
+    ) -> Result<ModeShape> {
+        let modes = solved_modes(sol);
+        let Some(m) = modes.iter().find(|m| m.index == index) else {
+            return Err(AmdmError::invalid(
+                "--mode",
+                format!("mode {index} was not solved ({} mode(s) available)", modes.len()),
+            ));
+        };
+        let n = terms.unwrap_or(m.terms);
+        ModeShape::at(problem, lambda2, &lambda1_midpoint(&m.bounds), index, n, prec)
+    }
+
+    /// The coefficients of φ̄ = Σ c̄_m η^m, each c_m/√N with 32 guard bits,
+    /// rounded to nearest at `prec` bits.
+    pub fn coefficients(&self) -> Vec<Float> {
+        self.scaled_coefficients(self.prec)
+    }
+
+    fn scaled_coefficients(&self, prec: u32) -> Vec<Float> {
+        let wp = prec + 32;
+        let norm = Float::with_val(wp, &self.norm_squared).sqrt();
+        (0..self.terms)
+            .map(|m| Float::with_val(prec, Float::with_val(wp, &self.polynomial.coeff(m)) / &norm))
+            .collect()
+    }
+
+    /// The working precision of the grid evaluation. Higham's bound for
+    /// Horner's rule at η ∈ [0, 1] is |error| ≤ γ_{2n} Σ_m |c̄_m| m^d with
+    /// γ_{2n} ≈ 2n·2^−W for the d-th derivative; with S = Σ |c̄_m| m³ (which
+    /// also covers the rounding of η, through φ̄''') and
+    /// W = prec + log2(2n) + log2(S) + 8, the absolute error of every sampled
+    /// value stays below 2^−prec, and the normalised values are of order 1.
+    fn working_precision(&self) -> u32 {
+        let mut s = Integer::new();
+        for (m, c) in self.polynomial.numerators().iter().enumerate() {
+            let m3 = (m as u64).max(1).pow(3);
+            s += Integer::from(c.abs_ref()) * m3;
+        }
+        let sum = Float::with_val(64, &Rational::from((s, self.polynomial.denominator().clone())));
+        let n2 = Float::with_val(64, &self.norm_squared);
+        let log_s = (sum.log2() - n2.log2() / 2u32).to_f64().max(0.0).ceil() as u32;
+        let log_n = (usize::BITS - (2 * self.terms).leading_zeros()) + 1;
+        self.prec + log_n + log_s + 8
+    }
+
+    /// φ̄, φ̄', φ̄'' at an exact η (evaluated as at a grid point).
+    pub fn values_at(&self, eta: &Rational) -> [Float; 3] {
+        let wp = self.working_precision();
+        let c = self.scaled_coefficients(wp);
+        let d = Horner::new(c);
+        d.eval(eta, wp, self.prec)
+    }
+
+    /// φ̄, φ̄', φ̄'' on the grid η_k = k/(K − 1), k = 0 … K − 1, with K =
+    /// `samples` (2 ≤ K ≤ [`MAX_SAMPLES`]). Each value is an MPFR Horner sum at
+    /// the working precision above (η rounded to nearest), rounded to nearest
+    /// at `prec` bits.
+    pub fn sample(&self, samples: usize) -> Result<Vec<Sample>> {
+        check_samples(samples)?;
+        let wp = self.working_precision();
+        let h = Horner::new(self.scaled_coefficients(wp));
+        let last = samples as u64 - 1;
+        Ok((0..=last)
+            .map(|k| {
+                let eta = Rational::from((k, last));
+                let values = h.eval(&eta, wp, self.prec);
+                Sample { eta, values }
+            })
+            .collect())
+    }
+
+    /// Residuals of the ODE and the end conditions of the exported polynomial.
+    pub fn residuals(&self, problem: &Problem) -> Residuals {
+        let p = &self.polynomial;
+        let d1 = p.derivative();
+        let d2 = d1.derivative();
+        let qp = |v: &[Rational]| QPoly::from_rationals(v);
+        let bending = qp(&problem.ode.p).mul(&d2).derivative().derivative();
+        let axial2 = qp(&problem.ode.a2).mul(&d2);
+        let axial1 = qp(&problem.ode.a1).mul(&d1);
+        let inertia = qp(&problem.ode.q).mul(p);
+        let one = Rational::from(1);
+        let minus_l1 = -self.lambda1.clone();
+        let r = QPoly::linear_combination(&[
+            QTerm {
+                weight: &one,
+                shift: 0,
+                poly: &bending,
+            },
+            QTerm {
+                weight: &self.lambda2,
+                shift: 0,
+                poly: &axial2,
+            },
+            QTerm {
+                weight: &self.lambda2,
+                shift: 0,
+                poly: &axial1,
+            },
+            QTerm {
+                weight: &minus_l1,
+                shift: 0,
+                poly: &inertia,
+            },
+        ]);
+        let ode = self.bound_over_norm(&abs_coefficient_sum(&r));
+        let ends = |end: End, at: Rational, cond: &crate::boundary::EndCondition| -> [Float; 2] {
+            let rows = cond.rows(end, &stiffness_slope(problem, &at));
+            let v = end_values(p, end);
+            rows.map(|row| {
+                let x: Rational = row.iter().zip(&v).map(|(a, b)| Rational::from(a * b)).sum();
+                self.bound_over_norm(&Rational::from(x.abs_ref()))
+            })
+        };
+        Residuals {
+            ode,
+            left: ends(End::Left, Rational::new(), &problem.left),
+            right: ends(End::Right, Rational::from(1), &problem.right),
+        }
+    }
+
+    /// x / √N rounded up (√N rounded down), for bounds.
+    fn bound_over_norm(&self, x: &Rational) -> Float {
+        let p = self.prec.max(64);
+        let (n, _) = Float::with_val_round(p, &self.norm_squared, Round::Down);
+        let (n, _) = Float::with_val_round(p, n.sqrt_ref(), Round::Down);
+        let (x, _) = Float::with_val_round(p, x, Round::Up);
+        let (q, _) = Float::with_val_round(p, &x / &n, Round::Up);
+        q
+    }
+}
+
+/// Validate a grid size.
+pub fn check_samples(samples: usize) -> Result<()> {
+    if samples < 2 {
+        return Err(AmdmError::invalid(
+            "--samples",
+            format!("must be at least 2 (got {samples}): the grid includes both ends"),
+        ));
+    }
+    if samples > MAX_SAMPLES {
+        return Err(AmdmError::too_large(
+            "--samples",
+            format!("at most {MAX_SAMPLES} (got {samples})"),
+        ));
+    }
+    Ok(())
+}
+
+/// Horner evaluation of a polynomial and its first two derivatives.
+struct Horner {
+    c: Vec<Float>,
+}
+
+impl Horner {
+    fn new(c: Vec<Float>) -> Self {
+        Horner { c }
+    }
+
+    /// (p, p', p'') at η, at `wp` bits, each rounded to nearest at `prec`.
+    fn eval(&self, eta: &Rational, wp: u32, prec: u32) -> [Float; 3] {
+        let x = Float::with_val(wp, eta);
+        let mut p0 = Float::new(wp);
+        let mut p1 = Float::new(wp);
+        let mut p2 = Float::new(wp);
+        // the usual simultaneous Horner scheme: p2 ← p2·x + p1, p1 ← p1·x + p0,
+        // p0 ← p0·x + c; at the end p'' = 2·p2.
+        for c in self.c.iter().rev() {
+            p2 *= &x;
+            p2 += &p1;
+            p1 *= &x;
+            p1 += &p0;
+            p0 *= &x;
+            p0 += c;
+        }
+        p2 *= 2u32;
+        [Float::with_val(prec, &p0), Float::with_val(prec, &p1), Float::with_val(prec, &p2)]
+    }
+}
+
+/// ∫₀¹ w φ̄_a φ̄_b dη, with w a polynomial weight (the mass q(η) for the
+/// orthogonality of Eq. 17 at λ2 = 0); exact up to the final division by the
+/// two norms, which is rounded to nearest at `prec` bits.
+///
+/// ```
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use amdm::modes::{ModeShape, weighted_inner_product};
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+/// let problem = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
+///     left: EndCondition::Pinned, right: EndCondition::Pinned };
+/// // pinned–pinned: λ1 = (kπ)^4, k = 1, 2 (rational approximations)
+/// let l1 = Rational::from((974090910, 10000000));
+/// let l2 = Rational::from((1558545457, 1000000));
+/// let a = ModeShape::at(&problem, &Rational::new(), &l1, 1, 80, 64).unwrap();
+/// let b = ModeShape::at(&problem, &Rational::new(), &l2, 2, 80, 64).unwrap();
+/// let q = problem.beam.mass().to_vec();
+/// assert!(weighted_inner_product(&a, &b, &q, 64).abs() < 1e-6);
+/// assert!((weighted_inner_product(&a, &a, &q, 64) - 1u32).abs() < 1e-15);
+/// ```
+pub fn weighted_inner_product(a: &ModeShape, b: &ModeShape, weight: &[Rational], prec: u32) -> Float {
+    let w = QPoly::from_rationals(weight);
+    let exact = integral_01(&product(&product(&w, &a.polynomial), &b.polynomial));
+    let wp = prec + 32;
+    let denom = Float::with_val(wp, &a.norm_squared).sqrt() * Float::with_val(wp, &b.norm_squared).sqrt();
+    Float::with_val(prec, Float::with_val(wp, &exact) / denom)
+}
+
+/// max_k |φ̄_a(η_k) − φ̄_b(η_k)| over the grid of `samples` points (rounded to
+/// nearest), e.g. to compare the same mode at two truncation orders.
+pub fn sup_difference(a: &ModeShape, b: &ModeShape, samples: usize) -> Result<Float> {
+    let sa = a.sample(samples)?;
+    let sb = b.sample(samples)?;
+    let prec = a.prec.max(b.prec);
+    let mut max = Float::new(prec);
+    for (x, y) in sa.iter().zip(&sb) {
+        let d = Float::with_val(prec, &x.values[0] - &y.values[0]).abs();
+        if d > max {
+            max = d;
+        }
+    }
+    Ok(max)
+}

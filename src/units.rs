@@ -1,0 +1,297 @@
+//! Dimensional frequencies: the nondimensional Ω = √λ1 turned into ω (rad/s)
+//! and f (Hz) for a beam of given length, material and base section.
+//!
+//! The paper's nondimensionalisation (Eq. 16 and the definition of ω_i after
+//! Eq. 40) is λ1 = ρ A0 ω² l⁴ / (E I0), so
+//!
+//! ```text
+//! ω = Ω · √(E I0 / (ρ A0 l⁴)),      f = ω / (2π).
+//! ```
+//!
+//! Only the ratio I0/A0 of the section at η = 0 enters. It is rational for
+//! every section offered here (d²/16 for a solid circle, s²/12 for a square),
+//! so the scale E I0/(ρ A0 l⁴) is an exact rational; the square root and the
+//! division by 2π are done in MPFR with outward rounding, so an enclosure of Ω
+//! becomes an enclosure of ω and f.
+//!
+//! This module sits beside [`crate::model`] rather than inside it: the model is
+//! nondimensional throughout, and the physical units are needed only when a
+//! result is reported.
+
+use crate::error::{AmdmError, Result};
+use rug::float::{Constant, Round};
+use rug::{Float, Rational};
+use serde_json::{Value, json};
+
+/// The cross-section at η = 0 (the base, x = 0), in SI units.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Section {
+    /// Area A0 (m²) and second moment of area I0 (m⁴), as given.
+    AreaAndSecondMoment { area: Rational, second_moment: Rational },
+    /// Solid circle of diameter d (m): A0 = π d²/4, I0 = π d⁴/64.
+    SolidCircle { diameter: Rational },
+    /// Square of side s (m): A0 = s², I0 = s⁴/12.
+    Square { side: Rational },
+}
+
+impl Section {
+    /// I0 / A0 in m², exactly (π cancels for the circle).
+    ///
+    /// ```
+    /// use amdm::units::Section;
+    /// use rug::Rational;
+    /// let c = Section::SolidCircle { diameter: Rational::from((1, 2)) };
+    /// assert_eq!(c.inertia_over_area(), Rational::from((1, 64)));
+    /// let s = Section::Square { side: Rational::from(3) };
+    /// assert_eq!(s.inertia_over_area(), Rational::from((3, 4)));
+    /// ```
+    pub fn inertia_over_area(&self) -> Rational {
+        match self {
+            Section::AreaAndSecondMoment { area, second_moment } => Rational::from(second_moment / area),
+            Section::SolidCircle { diameter } => Rational::from(diameter.square_ref()) / 16u32,
+            Section::Square { side } => Rational::from(side.square_ref()) / 12u32,
+        }
+    }
+
+    /// A0 (m²) rounded to nearest at `prec` bits (exact but for π).
+    pub fn area(&self, prec: u32) -> Float {
+        match self {
+            Section::AreaAndSecondMoment { area, .. } => Float::with_val(prec, area),
+            Section::SolidCircle { diameter } => {
+                Float::with_val(prec, Constant::Pi) * Float::with_val(prec, &Rational::from(diameter.square_ref())) / 4u32
+            }
+            Section::Square { side } => Float::with_val(prec, &Rational::from(side.square_ref())),
+        }
+    }
+
+    /// I0 (m⁴) rounded to nearest at `prec` bits.
+    pub fn second_moment(&self, prec: u32) -> Float {
+        let r = self.inertia_over_area();
+        self.area(prec) * Float::with_val(prec, &r)
+    }
+
+    fn describe(&self) -> Value {
+        match self {
+            Section::AreaAndSecondMoment { area, second_moment } => json!({
+                "kind": "area and second moment",
+                "area_m2": area.to_string(),
+                "second_moment_m4": second_moment.to_string(),
+            }),
+            Section::SolidCircle { diameter } => json!({
+                "kind": "solid circle",
+                "diameter_m": diameter.to_string(),
+            }),
+            Section::Square { side } => json!({
+                "kind": "square",
+                "side_m": side.to_string(),
+            }),
+        }
+    }
+}
+
+/// Length, material and base section of a beam, in SI units.
+///
+/// ```
+/// use amdm::units::{PhysicalBeam, Section};
+/// use rug::{Float, Rational};
+/// // The paper's Figure 6 beam: E = 70 GPa, ρ = 2700 kg/m³, l = 3 m, square
+/// // section of area 0.03 m² (I0 = A0²/12).
+/// let b = PhysicalBeam::new(
+///     Rational::from(3),
+///     Rational::from(70_000_000_000u64),
+///     Rational::from(2700),
+///     Section::AreaAndSecondMoment {
+///         area: Rational::from((3, 100)),
+///         second_moment: Rational::from((3, 40000)),
+///     },
+/// )
+/// .unwrap();
+/// // E I0 / (ρ A0 l⁴) = 70e9 · 0.0025 / (2700 · 81) s⁻²
+/// assert_eq!(b.frequency_scale(), Rational::from((175_000_000, 218_700)));
+/// let w = Float::with_val(64, 22.3732854480613);
+/// let f = b.frequencies(&w, &w, 64);
+/// assert!(f.hertz_lo < f.hertz_hi);
+/// assert_eq!(amdm::report::decimal(&f.hertz_lo, 6, rug::float::Round::Down), "100.723");
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PhysicalBeam {
+    /// l (m).
+    pub length: Rational,
+    /// E (Pa).
+    pub youngs_modulus: Rational,
+    /// ρ (kg/m³).
+    pub density: Rational,
+    /// Section at η = 0.
+    pub section: Section,
+}
+
+/// Enclosures of one dimensional frequency.
+#[derive(Clone, Debug)]
+pub struct Frequency {
+    /// ω lower and upper bounds (rad/s).
+    pub omega_lo: Float,
+    pub omega_hi: Float,
+    /// f = ω/(2π) lower and upper bounds (Hz).
+    pub hertz_lo: Float,
+    pub hertz_hi: Float,
+}
+
+impl PhysicalBeam {
+    /// A beam with every quantity positive.
+    pub fn new(length: Rational, youngs_modulus: Rational, density: Rational, section: Section) -> Result<PhysicalBeam> {
+        let positive = |x: &Rational, name: &str| {
+            if *x > 0 {
+                Ok(())
+            } else {
+                Err(AmdmError::invalid(name, format!("must be positive (got {x})")))
+            }
+        };
+        positive(&length, "--length")?;
+        positive(&youngs_modulus, "--youngs-modulus")?;
+        positive(&density, "--density")?;
+        match &section {
+            Section::AreaAndSecondMoment { area, second_moment } => {
+                positive(area, "--area")?;
+                positive(second_moment, "--second-moment")?;
+            }
+            Section::SolidCircle { diameter } => positive(diameter, "--diameter")?,
+            Section::Square { side } => positive(side, "--side")?,
+        }
+        Ok(PhysicalBeam {
+            length,
+            youngs_modulus,
+            density,
+            section,
+        })
+    }
+
+    /// E I0 / (ρ A0 l⁴) in s⁻², exactly: ω² = λ1 times this.
+    pub fn frequency_scale(&self) -> Rational {
+        let l2 = Rational::from(self.length.square_ref());
+        let l4 = Rational::from(l2.square_ref());
+        Rational::from(&self.youngs_modulus * &self.section.inertia_over_area()) / (Rational::from(&self.density * &l4))
+    }
+
+    /// ω and f enclosures from an enclosure [Ω_lo, Ω_hi] (both ≥ 0), at `prec`
+    /// bits: every lower bound rounded down and every upper bound up, so the
+    /// result encloses the image of the Ω enclosure.
+    pub fn frequencies(&self, omega_lo: &Float, omega_hi: &Float, prec: u32) -> Frequency {
+        let k = self.frequency_scale();
+        let (sk_lo, _) = Float::with_val_round(prec, &k, Round::Down);
+        let (sk_lo, _) = Float::with_val_round(prec, sk_lo.sqrt_ref(), Round::Down);
+        let (sk_hi, _) = Float::with_val_round(prec, &k, Round::Up);
+        let (sk_hi, _) = Float::with_val_round(prec, sk_hi.sqrt_ref(), Round::Up);
+        let (w_lo, _) = Float::with_val_round(prec, omega_lo * &sk_lo, Round::Down);
+        let (w_hi, _) = Float::with_val_round(prec, omega_hi * &sk_hi, Round::Up);
+        // 2π: π rounded each way, doubling is exact.
+        let (pi_lo, _) = Float::with_val_round(prec, Constant::Pi, Round::Down);
+        let (pi_hi, _) = Float::with_val_round(prec, Constant::Pi, Round::Up);
+        let (f_lo, _) = Float::with_val_round(prec, &w_lo / Float::with_val(prec, &pi_hi * 2u32), Round::Down);
+        let (f_hi, _) = Float::with_val_round(prec, &w_hi / Float::with_val(prec, &pi_lo * 2u32), Round::Up);
+        Frequency {
+            omega_lo: w_lo,
+            omega_hi: w_hi,
+            hertz_lo: f_lo,
+            hertz_hi: f_hi,
+        }
+    }
+
+    /// The inputs, exactly, with units: the `dimensional.beam` object of the JSON.
+    pub fn describe(&self) -> Value {
+        json!({
+            "length_m": self.length.to_string(),
+            "youngs_modulus_pa": self.youngs_modulus.to_string(),
+            "density_kg_per_m3": self.density.to_string(),
+            "section": self.section.describe(),
+            "inertia_over_area_m2": self.section.inertia_over_area().to_string(),
+            "frequency_scale_per_s2": self.frequency_scale().to_string(),
+            "relation": "omega = Omega * sqrt(E I0 / (rho A0 l^4)) (Eq. 16), f = omega / (2 pi)",
+        })
+    }
+}
+
+/// Parse the optional dimensional flags into a [`PhysicalBeam`]: `None` when none of
+/// them is given; an error naming the missing or conflicting flag otherwise.
+///
+/// ```
+/// use amdm::units::from_flags;
+/// let b = from_flags(Some("3"), Some("70e9"), Some("2700"), None, None, None, Some("0.1")).unwrap();
+/// assert!(b.is_some());
+/// assert!(from_flags(None, None, None, None, None, None, None).unwrap().is_none());
+/// assert!(from_flags(Some("3"), None, Some("2700"), None, None, None, Some("0.1")).is_err());
+/// ```
+#[allow(clippy::too_many_arguments)]
+pub fn from_flags(
+    length: Option<&str>,
+    youngs_modulus: Option<&str>,
+    density: Option<&str>,
+    area: Option<&str>,
+    second_moment: Option<&str>,
+    diameter: Option<&str>,
+    side: Option<&str>,
+) -> Result<Option<PhysicalBeam>> {
+    use crate::exact::parse_rational;
+    let any = [length, youngs_modulus, density, area, second_moment, diameter, side]
+        .iter()
+        .any(Option::is_some);
+    if !any {
+        return Ok(None);
+    }
+    let need = |v: Option<&str>, name: &str| -> Result<Rational> {
+        match v {
+            Some(s) => parse_rational(s, name),
+            None => Err(AmdmError::invalid(
+                name,
+                "needed for dimensional frequencies (give --length, --youngs-modulus, --density and one section)",
+            )),
+        }
+    };
+    let l = need(length, "--length")?;
+    let e = need(youngs_modulus, "--youngs-modulus")?;
+    let rho = need(density, "--density")?;
+    let section = match (area, second_moment, diameter, side) {
+        (Some(a), Some(i), None, None) => Section::AreaAndSecondMoment {
+            area: parse_rational(a, "--area")?,
+            second_moment: parse_rational(i, "--second-moment")?,
+        },
+        (None, None, Some(d), None) => Section::SolidCircle {
+            diameter: parse_rational(d, "--diameter")?,
+        },
+        (None, None, None, Some(s)) => Section::Square {
+            side: parse_rational(s, "--side")?,
+        },
+        (Some(_), None, None, None) => {
+            return Err(AmdmError::invalid("--second-moment", "--area needs --second-moment"));
+        }
+        (None, Some(_), None, None) => {
+            return Err(AmdmError::invalid("--area", "--second-moment needs --area"));
+        }
+        (None, None, None, None) => {
+            return Err(AmdmError::invalid(
+                "--area",
+                "give one section: --area with --second-moment, --diameter, or --side",
+            ));
+        }
+        _ => {
+            return Err(AmdmError::invalid(
+                "--area",
+                "give only one section: --area with --second-moment, --diameter, or --side",
+            ));
+        }
+    };
+    PhysicalBeam::new(l, e, rho, section).map(Some)
+}
+
+/// The Hz value rounded for display, with `digits` significant digits.
+pub fn hertz_string(f: &Frequency, digits: u32) -> String {
+    let prec = f.hertz_lo.prec().max(f.hertz_hi.prec());
+    let mid = Float::with_val(prec, &f.hertz_lo + &f.hertz_hi) / 2u32;
+    crate::report::decimal(&mid, digits, Round::Nearest)
+}
+
+/// The rad/s value rounded for display, with `digits` significant digits.
+pub fn rad_per_s_string(f: &Frequency, digits: u32) -> String {
+    let prec = f.omega_lo.prec().max(f.omega_hi.prec());
+    let mid = Float::with_val(prec, &f.omega_lo + &f.omega_hi) / 2u32;
+    crate::report::decimal(&mid, digits, Round::Nearest)
+}

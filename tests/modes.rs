@@ -1,0 +1,166 @@
+//! Mode shapes (Eq. 38–40): the exported polynomial against the ODE and both
+//! end conditions, orthogonality at λ2 = 0, convergence in n, and the uniform
+//! beam against its closed-form (cosh/cos) mode shapes.
+
+mod common;
+use amdm::boundary::Problem;
+use amdm::certify::{Solution, precision_for};
+use amdm::model::{Taper, ThrustModel};
+use amdm::modes::{ModeShape, lambda1_midpoint, solved_modes, sup_difference, weighted_inner_product};
+use common::closed_form::{UniformEnds, uniform_roots};
+use common::engine::*;
+use rug::{Float, Rational};
+
+const PREC: u32 = 96;
+
+fn shapes(p: &Problem, lambda2: &str, sol: &Solution, count: usize) -> Vec<ModeShape> {
+    (1..=count)
+        .map(|i| ModeShape::from_solution(p, &q(lambda2), sol, i, None, PREC).unwrap())
+        .collect()
+}
+
+fn f(x: &str) -> Float {
+    Float::with_val(PREC, Float::parse(x).unwrap())
+}
+
+/// The exported polynomial meets the end conditions and the ODE. The
+/// residual bound is the sum of the absolute values of the residual's exact
+/// coefficients, relative to λ1 (the size of the λ1 q φ̄ term).
+fn assert_small_residuals(p: &Problem, shape: &ModeShape, tol: &str, what: &str) {
+    let r = shape.residuals(p);
+    let l1 = Float::with_val(PREC, &shape.lambda1);
+    let rel = Float::with_val(PREC, &r.ode / &l1);
+    assert!(rel < f(tol), "{what} mode {}: ODE residual {} (relative {rel})", shape.index, r.ode);
+    for v in &r.left {
+        // η = 0 holds exactly: the basis of initial data satisfies it over Q.
+        assert!(v.is_zero(), "{what} mode {}: left residual {v}", shape.index);
+    }
+    for v in &r.right {
+        assert!(*v < f(tol), "{what} mode {}: right residual {v}", shape.index);
+    }
+}
+
+#[test]
+fn cone_shapes_meet_ode_and_end_conditions() {
+    // the paper's rocket, free–free, and a clamped–pinned cone under thrust
+    let ff = problem(Taper::Cone, "3/4", "free", "free", ThrustModel::Eq17);
+    let sol = solve_auto(&ff, "0", 3, 20);
+    for s in shapes(&ff, "0", &sol, 3) {
+        assert_small_residuals(&ff, &s, "1e-15", "α = 1/4 free–free");
+    }
+    let cp = problem(Taper::Cone, "1/2", "clamped", "pinned", ThrustModel::Eq17);
+    let sol = solve_auto(&cp, "3/2", 2, 16);
+    for s in shapes(&cp, "3/2", &sol, 2) {
+        assert_small_residuals(&cp, &s, "1e-12", "α = 1/2 clamped–pinned, λ2 = 3/2");
+    }
+}
+
+#[test]
+fn modes_are_orthogonal_in_the_mass_at_zero_thrust() {
+    for (taper, beta, left, right) in [
+        (Taper::Cone, "3/4", "free", "free"),
+        (Taper::Wedge, "1/2", "clamped", "free"),
+    ] {
+        let p = problem(taper, beta, left, right, ThrustModel::Eq17);
+        let sol = solve_auto(&p, "0", 4, 20);
+        let s = shapes(&p, "0", &sol, 4);
+        let mass = p.beam.mass().to_vec();
+        for i in 0..4 {
+            for j in 0..4 {
+                let ip = weighted_inner_product(&s[i], &s[j], &mass, PREC);
+                if i == j {
+                    // normalised in ∫ φ̄² (Eq. 40), not in ∫ q φ̄²: only positive
+                    assert!(ip > 0, "{taper:?} ({i},{i}): {ip}");
+                } else {
+                    assert!(ip.clone().abs() < f("1e-14"), "{taper:?} ({i},{j}): {ip}");
+                }
+            }
+            // Eq. (40) normalisation
+            let unit = weighted_inner_product(&s[i], &s[i], &[Rational::from(1)], PREC);
+            assert!(Float::with_val(PREC, &unit - 1u32).abs() < f("1e-25"), "{unit}");
+        }
+    }
+}
+
+#[test]
+fn shape_converges_in_the_truncation_order() {
+    // sup-norm difference of φ̄ at n and 2n, the same λ1
+    let p = problem(Taper::Cone, "3/4", "free", "free", ThrustModel::Eq17);
+    let sol = solve_auto(&p, "0", 3, 20);
+    for m in solved_modes(&sol) {
+        let l1 = lambda1_midpoint(&m.bounds);
+        let n = m.terms;
+        let a = ModeShape::at(&p, &q("0"), &l1, m.index, n, PREC).unwrap();
+        let b = ModeShape::at(&p, &q("0"), &l1, m.index, 2 * n, PREC).unwrap();
+        let d = sup_difference(&a, &b, 201).unwrap();
+        assert!(d < f("1e-18"), "mode {}: |φ[{n}] − φ[{}]| = {d}", m.index, 2 * n);
+        // and a much shorter series is visibly different (the test can fail)
+        let c = ModeShape::at(&p, &q("0"), &l1, m.index, 40, PREC).unwrap();
+        let d40 = sup_difference(&c, &b, 201).unwrap();
+        assert!(d40 > f("1e-6"), "mode {}: n = 40 already within {d40}", m.index);
+    }
+}
+
+/// Closed-form uniform mode shape at η, normalised so that ∫₀¹ φ² = 1 (for
+/// these three end pairs the classical form below has unit mean square).
+///   clamped–free:    cosh xη − cos xη − σ (sinh xη − sin xη), σ = (cosh x + cos x)/(sinh x + sin x)
+///   clamped–clamped: cosh xη − cos xη − σ (sinh xη − sin xη), σ = (cosh x − cos x)/(sinh x − sin x)
+///   free–free:       cosh xη + cos xη − σ (sinh xη + sin xη), σ = (cosh x − cos x)/(sinh x − sin x)
+fn uniform_shape(ends: UniformEnds, x: &Float, eta: &Rational) -> Float {
+    let p = x.prec();
+    let (sx, cx) = x.clone().sin_cos(Float::new(p));
+    let (shx, chx) = x.clone().sinh_cosh(Float::new(p));
+    let xe = Float::with_val(p, x * Float::with_val(p, eta));
+    let (s, c) = xe.clone().sin_cos(Float::new(p));
+    let (sh, ch) = xe.sinh_cosh(Float::new(p));
+    match ends {
+        UniformEnds::ClampedFree => {
+            let sigma = Float::with_val(p, &chx + &cx) / Float::with_val(p, &shx + &sx);
+            Float::with_val(p, &ch - &c) - sigma * Float::with_val(p, &sh - &s)
+        }
+        UniformEnds::ClampedClamped => {
+            let sigma = Float::with_val(p, &chx - &cx) / Float::with_val(p, &shx - &sx);
+            Float::with_val(p, &ch - &c) - sigma * Float::with_val(p, &sh - &s)
+        }
+        UniformEnds::FreeFree => {
+            let sigma = Float::with_val(p, &chx - &cx) / Float::with_val(p, &shx - &sx);
+            Float::with_val(p, &ch + &c) - sigma * Float::with_val(p, &sh + &s)
+        }
+        _ => unreachable!(),
+    }
+}
+
+#[test]
+fn uniform_shapes_match_the_closed_form() {
+    for (ends, left, right) in [
+        (UniformEnds::ClampedFree, "clamped", "free"),
+        (UniformEnds::ClampedClamped, "clamped", "clamped"),
+        (UniformEnds::FreeFree, "free", "free"),
+    ] {
+        let p = problem(Taper::Uniform, "0", left, right, ThrustModel::Eq17);
+        let sol = solve_auto(&p, "0", 4, 24);
+        let xs = uniform_roots(ends, 4, 160);
+        for (i, x) in xs.iter().enumerate() {
+            let s = ModeShape::from_solution(&p, &q("0"), &sol, i + 1, None, precision_for(24)).unwrap();
+            let mut worst = Float::new(64);
+            for sample in s.sample(41).unwrap() {
+                let exact = uniform_shape(ends, x, &sample.eta);
+                let d = Float::with_val(160, &sample.values[0] - &exact).abs();
+                if d > worst {
+                    worst = Float::with_val(64, &d);
+                }
+            }
+            // both are normalised to ∫φ² = 1 and have the same sign convention
+            // (φ''(0) = 2x² > 0 clamped, φ(0) = 2 > 0 free)
+            assert!(worst < 1e-18, "{ends:?} mode {}: sup |amdm − closed form| = {worst}", i + 1);
+        }
+    }
+}
+
+#[test]
+fn mode_index_beyond_the_solution_is_an_error() {
+    let p = problem(Taper::Cone, "3/4", "free", "free", ThrustModel::Eq17);
+    let sol = solve_auto(&p, "0", 2, 10);
+    let e = ModeShape::from_solution(&p, &q("0"), &sol, 3, None, 64).unwrap_err();
+    assert!(e.to_string().starts_with("--mode"), "{e}");
+}
