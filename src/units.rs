@@ -281,17 +281,3 @@ pub fn from_flags(
     };
     PhysicalBeam::new(l, e, rho, section).map(Some)
 }
-
-/// The Hz value rounded for display, with `digits` significant digits.
-pub fn hertz_string(f: &Frequency, digits: u32) -> String {
-    let prec = f.hertz_lo.prec().max(f.hertz_hi.prec());
-    let mid = Float::with_val(prec, &f.hertz_lo + &f.hertz_hi) / 2u32;
-    crate::report::decimal(&mid, digits, Round::Nearest)
-}
-
-/// The rad/s value rounded for display, with `digits` significant digits.
-pub fn rad_per_s_string(f: &Frequency, digits: u32) -> String {
-    let prec = f.omega_lo.prec().max(f.omega_hi.prec());
-    let mid = Float::with_val(prec, &f.omega_lo + &f.omega_hi) / 2u32;
-    crate::report::decimal(&mid, digits, Round::Nearest)
-}

@@ -1,5 +1,9 @@
 //! Command-line front end (thin: parse, call the library, print).
 
+mod dimensional;
+mod mode;
+mod reproduce;
+
 use amdm::boundary::{EndCondition, Problem, determinant_in, frequency_determinant};
 use amdm::certify::{self, SolveOptions};
 use amdm::error::{AmdmError, Result};
@@ -29,6 +33,10 @@ enum Command {
     Convergence(ConvergenceArgs),
     /// The exact frequency determinant and the factors divided out.
     Determinant(DeterminantArgs),
+    /// The normalised shape of one mode (Eq. 38–40): summary, JSON, CSV, SVG or PNG.
+    Mode(mode::ModeArgs),
+    /// Regenerate every table and figure of the paper, beside amdm's values.
+    Reproduce(reproduce::ReproduceArgs),
 }
 
 #[derive(Args, Clone)]
@@ -78,6 +86,8 @@ struct SolveArgs {
     /// Print one JSON object.
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    dimensional: dimensional::DimensionalArgs,
 }
 
 #[derive(Args)]
@@ -182,6 +192,7 @@ fn echo(b: &Built) -> InputEcho {
 
 fn solve(a: &SolveArgs) -> Result<()> {
     let b = build(&a.model)?;
+    let dims = a.dimensional.parse()?;
     let opts = SolveOptions {
         modes: a.modes,
         digits: a.digits,
@@ -191,10 +202,18 @@ fn solve(a: &SolveArgs) -> Result<()> {
     };
     let sol = certify::solve(&b.problem, &b.lambda2, &opts)?;
     let input = echo(&b);
+    let solved = dims.as_ref().map(|_| amdm::modes::solved_modes(&sol));
     if a.json {
-        println!("{}", report::solve_json(&input, &sol, a.digits));
+        let mut v = report::solve_json(&input, &sol, a.digits);
+        if let (Some(d), Some(m)) = (&dims, &solved) {
+            v["dimensional"] = report::dimensional::dimensional_json(d, m, a.digits);
+        }
+        println!("{v}");
     } else {
         print!("{}", report::solve_table(&input, &sol, a.digits));
+        if let (Some(d), Some(m)) = (&dims, &solved) {
+            print!("{}", report::dimensional::dimensional_table(d, m, a.digits));
+        }
     }
     Ok(())
 }
@@ -286,6 +305,8 @@ pub fn run() -> i32 {
         Some(Command::Solve(a)) => solve(a),
         Some(Command::Convergence(a)) => convergence(a),
         Some(Command::Determinant(a)) => determinant(a),
+        Some(Command::Mode(a)) => mode::run(a),
+        Some(Command::Reproduce(a)) => reproduce::run(a),
         None => {
             let a = SolveArgs::parse_default();
             solve(&a)

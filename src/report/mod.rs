@@ -1,4 +1,13 @@
 //! Output: readable tables and one JSON object per run.
+//!
+//! Submodules: [`files`] (writing through a temporary file), [`plot`] (SVG and
+//! PNG figures), [`mode`] (mode-shape exports) and [`dimensional`] (ω and f
+//! beside Ω).
+
+pub mod dimensional;
+pub mod files;
+pub mod mode;
+pub mod plot;
 
 use crate::boundary::{FrequencyDeterminant, Problem};
 use crate::certify::{ConvergenceRow, Mode, RootBounds, Solution};

@@ -1,0 +1,232 @@
+//! Exports of one mode shape (`amdm mode`): JSON, CSV, a readable summary and
+//! a figure.
+
+use crate::modes::{ModeShape, Residuals, Sample, SolvedMode};
+use crate::report::plot::{Figure, Panel, Series, Style};
+use crate::report::{InputEcho, decimal, midpoint};
+use rug::float::Round;
+use serde_json::{Value, json};
+
+/// The sign convention, as stated in every export.
+pub const SIGN_CONVENTION: &str = "the first non-zero of φ(0), φ'(0), φ''(0), φ'''(0) is positive";
+
+/// The normalisation, as stated in every export.
+pub const NORMALISATION: &str = "Eq. (40): φ̄ = φ/√N with N = ∫₀¹ φ² dη exact over Q; √N and each coefficient c_m/√N computed in MPFR with 32 guard bits, rounded to nearest";
+
+/// `x` with `digits` significant digits: plain decimal notation from 10⁻⁶ up,
+/// scientific below (so a value that is 0 to the working precision, such as
+/// φ̄''(1) at a free end, does not print as a long run of zeros), rounded in
+/// the given direction.
+///
+/// ```
+/// use amdm::report::mode::number;
+/// use rug::{Float, float::Round};
+/// assert_eq!(number(&Float::with_val(64, 0.25), 3, Round::Nearest), "0.250");
+/// assert_eq!(number(&Float::with_val(64, -6.9e-24), 2, Round::Nearest), "-6.9e-24");
+/// assert_eq!(number(&Float::with_val(64, 0), 2, Round::Nearest), "0");
+/// ```
+pub fn number(x: &rug::Float, digits: u32, round: Round) -> String {
+    let tiny = rug::Float::with_val(64, 1e-6);
+    if x.is_zero() || x.clone().abs() >= tiny {
+        return decimal(x, digits, round);
+    }
+    let (negative, s, exp) = x.to_sign_string_exp_round(10, Some(digits.max(1) as usize), round);
+    let exp = exp.unwrap_or(0) - 1;
+    let (head, tail) = s.split_at(1);
+    let mantissa = if tail.is_empty() { head.to_string() } else { format!("{head}.{tail}") };
+    format!("{}{mantissa}e{exp}", if negative { "-" } else { "" })
+}
+
+fn residuals_json(r: &Residuals) -> Value {
+    let up = |x: &rug::Float| number(x, 3, Round::Up);
+    json!({
+        "ode_sup_bound": up(&r.ode),
+        "left": r.left.iter().map(up).collect::<Vec<_>>(),
+        "right": r.right.iter().map(up).collect::<Vec<_>>(),
+        "meaning": "upper bounds: sup over [0,1] of |(pφ̄'')'' + λ2(a2φ̄'' + a1φ̄') − λ1 qφ̄| (sum of |exact residual coefficients|), and |condition| at each end for the normalised polynomial",
+    })
+}
+
+/// The `mode --export json` object: the mode, the exact λ1 the coefficients
+/// were evaluated at, the normalisation constant √N, the coefficients of φ̄ as
+/// decimal strings with `digits` significant digits, and the residuals.
+pub fn mode_json(
+    input: &InputEcho,
+    solved: &SolvedMode,
+    shape: &ModeShape,
+    residuals: &Residuals,
+    digits: u32,
+    dimensional: Option<Value>,
+) -> Value {
+    let b = &solved.bounds;
+    let mut v = json!({
+        "input": input,
+        "mode": {
+            "index": shape.index,
+            "omega": decimal(&midpoint(&b.omega_lo, &b.omega_hi), digits, Round::Nearest),
+            "omega_lower": decimal(&b.omega_lo, digits + 5, Round::Down),
+            "omega_upper": decimal(&b.omega_hi, digits + 5, Round::Up),
+            "determinant_terms": solved.terms,
+            "status": solved.status,
+        },
+        "lambda1_exact": shape.lambda1.to_string(),
+        "lambda1": decimal(&rug::Float::with_val(shape.prec, &shape.lambda1), digits, Round::Nearest),
+        "lambda1_is": "the midpoint of the mode's λ1 enclosure, an exact (dyadic) rational",
+        "terms": shape.terms,
+        "boundary_row_used": shape.row,
+        "normalisation_constant": decimal(&shape.norm, digits, Round::Nearest),
+        "normalisation_constant_is": "√N for φ scaled so that its first non-zero initial value is 1 (φ̄ = φ/√N)",
+        "normalisation": NORMALISATION,
+        "sign_convention": SIGN_CONVENTION,
+        "variable": "eta",
+        "coefficients": shape.coefficients().iter().map(|c| number(c, digits, Round::Nearest)).collect::<Vec<_>>(),
+        "residuals": residuals_json(residuals),
+    });
+    if let Some(d) = dimensional {
+        v.as_object_mut().expect("object").insert("dimensional".into(), d);
+    }
+    v
+}
+
+/// `mode --export csv`: η, φ̄, φ̄', φ̄'' (the curvature is what strain gauges
+/// and IMUs respond to), `digits` significant digits each.
+///
+/// ```
+/// use amdm::modes::Sample;
+/// use amdm::report::mode::mode_csv;
+/// use rug::{Float, Rational};
+/// let s = Sample { eta: Rational::from((1, 2)), values: [Float::with_val(53, 1.5), Float::with_val(53, -2), Float::with_val(53, 0.25)] };
+/// assert_eq!(mode_csv(&[s], 3), "eta,phi,dphi_deta,d2phi_deta2\n0.5,1.50,-2.00,0.250\n");
+/// ```
+pub fn mode_csv(samples: &[Sample], digits: u32) -> String {
+    let mut out = String::from("eta,phi,dphi_deta,d2phi_deta2\n");
+    for s in samples {
+        let eta = rug::Float::with_val(64, &s.eta);
+        let eta = if s.eta.is_zero() {
+            "0".to_string()
+        } else {
+            trim_decimal(&decimal(&eta, 17, Round::Nearest))
+        };
+        out.push_str(&eta);
+        for v in &s.values {
+            out.push(',');
+            out.push_str(&number(v, digits, Round::Nearest));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+fn trim_decimal(s: &str) -> String {
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s.to_string()
+    }
+}
+
+/// The readable summary printed by `amdm mode` without `--export`.
+pub fn mode_summary(
+    input: &InputEcho,
+    solved: &SolvedMode,
+    shape: &ModeShape,
+    residuals: &Residuals,
+    samples: &[Sample],
+    digits: u32,
+) -> String {
+    let b = &solved.bounds;
+    let mut out = format!(
+        "amdm mode {}: {} taper, α = {}, β = {}, λ2 = {}, ends {}–{}, model {}\n",
+        shape.index, input.taper, input.alpha, input.beta, input.thrust_lambda2, input.left, input.right, input.model
+    );
+    out.push_str(&format!(
+        "Ω = {} ({}), λ1 = {} (exact rational at which C_m were evaluated: {})\n",
+        decimal(&midpoint(&b.omega_lo, &b.omega_hi), digits, Round::Nearest),
+        solved.status,
+        decimal(&rug::Float::with_val(shape.prec, &shape.lambda1), digits, Round::Nearest),
+        abbreviate(&shape.lambda1.to_string())
+    ));
+    out.push_str(&format!(
+        "φ̄ = Σ_{{m<{}}} c̄_m η^m, normalised ∫₀¹ φ̄² dη = 1 (√N = {}); sign: {}\n",
+        shape.terms,
+        decimal(&shape.norm, digits.min(12), Round::Nearest),
+        SIGN_CONVENTION
+    ));
+    let up = |x: &rug::Float| number(x, 3, Round::Up);
+    out.push_str(&format!(
+        "residual bounds: ODE ≤ {}, η = 0: {} {}, η = 1: {} {}\n",
+        up(&residuals.ode),
+        up(&residuals.left[0]),
+        up(&residuals.left[1]),
+        up(&residuals.right[0]),
+        up(&residuals.right[1])
+    ));
+    let w = digits as usize + 4;
+    out.push_str(&format!("{:>6}  {:<w$}  {:<w$}  {:<w$}\n", "η", "φ̄", "φ̄'", "φ̄''"));
+    for s in samples {
+        let eta = rug::Float::with_val(64, &s.eta);
+        out.push_str(&format!(
+            "{:>6}  {:<w$}  {:<w$}  {:<w$}\n",
+            trim_decimal(&decimal(&eta, 4, Round::Nearest)),
+            number(&s.values[0], digits, Round::Nearest),
+            number(&s.values[1], digits, Round::Nearest),
+            number(&s.values[2], digits, Round::Nearest),
+        ));
+    }
+    out
+}
+
+fn abbreviate(s: &str) -> String {
+    if s.len() > 60 {
+        format!("{}…({} chars; full value in --export json)", &s[..30], s.len())
+    } else {
+        s.to_string()
+    }
+}
+
+/// Drawing coordinates of φ̄ (or a derivative, `which` = 0, 1, 2) on a grid.
+pub fn curve(samples: &[Sample], which: usize) -> Vec<(f64, f64)> {
+    samples
+        .iter()
+        .map(|s| (s.eta.to_f64(), s.values[which].to_f64()))
+        .collect()
+}
+
+/// `mode --export svg|png`: φ̄, and φ̄''/λ1^{1/2} (the curvature, scaled by
+/// 1/Ω to the size of φ̄) on the same axes.
+pub fn mode_figure(input: &InputEcho, solved: &SolvedMode, shape: &ModeShape, samples: &[Sample]) -> Figure {
+    let b = &solved.bounds;
+    let omega = decimal(&midpoint(&b.omega_lo, &b.omega_hi), 8, Round::Nearest);
+    let omega_f = midpoint(&b.omega_lo, &b.omega_hi);
+    let curvature: Vec<(f64, f64)> = samples
+        .iter()
+        .map(|s| (s.eta.to_f64(), rug::Float::with_val(64, &s.values[2] / &omega_f).to_f64()))
+        .collect();
+    Figure {
+        title: format!(
+            "Mode {} of the {} beam, α = {}, λ2 = {}, {}–{}",
+            shape.index, input.taper, input.alpha, input.thrust_lambda2, input.left, input.right
+        ),
+        panels: vec![Panel {
+            title: format!("Ω{} = {omega}, n = {} terms, ∫₀¹ φ̄² dη = 1", shape.index, shape.terms),
+            x_label: "η = x/l".into(),
+            y_label: "normalised deflection".into(),
+            series: vec![
+                Series {
+                    label: format!("φ̄{}(η)", shape.index),
+                    points: curve(samples, 0),
+                    style: Style::Line,
+                    colour: 0,
+                },
+                Series {
+                    label: format!("φ̄{}''(η) / Ω{}", shape.index, shape.index),
+                    points: curvature,
+                    style: Style::Dashed,
+                    colour: 1,
+                },
+            ],
+            ..Default::default()
+        }],
+        size: (900, 620),
+    }
+}
