@@ -614,7 +614,11 @@ impl Horner {
             p0 += c;
         }
         p2 *= 2u32;
-        [Float::with_val(prec, &p0), Float::with_val(prec, &p1), Float::with_val(prec, &p2)]
+        [
+            Float::with_val(prec, &p0),
+            Float::with_val(prec, &p1),
+            Float::with_val(prec, &p2),
+        ]
     }
 }
 

@@ -58,7 +58,8 @@ impl Section {
         match self {
             Section::AreaAndSecondMoment { area, .. } => Float::with_val(prec, area),
             Section::SolidCircle { diameter } => {
-                Float::with_val(prec, Constant::Pi) * Float::with_val(prec, &Rational::from(diameter.square_ref())) / 4u32
+                Float::with_val(prec, Constant::Pi) * Float::with_val(prec, &Rational::from(diameter.square_ref()))
+                    / 4u32
             }
             Section::Square { side } => Float::with_val(prec, &Rational::from(side.square_ref())),
         }
@@ -138,7 +139,12 @@ pub struct Frequency {
 
 impl PhysicalBeam {
     /// A beam with every quantity positive.
-    pub fn new(length: Rational, youngs_modulus: Rational, density: Rational, section: Section) -> Result<PhysicalBeam> {
+    pub fn new(
+        length: Rational,
+        youngs_modulus: Rational,
+        density: Rational,
+        section: Section,
+    ) -> Result<PhysicalBeam> {
         let positive = |x: &Rational, name: &str| {
             if *x > 0 {
                 Ok(())

@@ -30,7 +30,12 @@ fn assert_small_residuals(p: &Problem, shape: &ModeShape, tol: &str, what: &str)
     let r = shape.residuals(p);
     let l1 = Float::with_val(PREC, &shape.lambda1);
     let rel = Float::with_val(PREC, &r.ode / &l1);
-    assert!(rel < f(tol), "{what} mode {}: ODE residual {} (relative {rel})", shape.index, r.ode);
+    assert!(
+        rel < f(tol),
+        "{what} mode {}: ODE residual {} (relative {rel})",
+        shape.index,
+        r.ode
+    );
     for v in &r.left {
         // η = 0 holds exactly: the basis of initial data satisfies it over Q.
         assert!(v.is_zero(), "{what} mode {}: left residual {v}", shape.index);
@@ -152,7 +157,11 @@ fn uniform_shapes_match_the_closed_form() {
             }
             // both are normalised to ∫φ² = 1 and have the same sign convention
             // (φ''(0) = 2x² > 0 clamped, φ(0) = 2 > 0 free)
-            assert!(worst < 1e-18, "{ends:?} mode {}: sup |amdm − closed form| = {worst}", i + 1);
+            assert!(
+                worst < 1e-18,
+                "{ends:?} mode {}: sup |amdm − closed form| = {worst}",
+                i + 1
+            );
         }
     }
 }

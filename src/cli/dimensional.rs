@@ -9,25 +9,53 @@ use clap::Args;
 #[derive(Args, Clone, Debug, Default)]
 pub(super) struct DimensionalArgs {
     /// Beam length l in m (dimensional output).
-    #[arg(long, help_heading = "Dimensional frequencies (SI units)")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        help_heading = "Dimensional frequencies (SI units)"
+    )]
     length: Option<String>,
     /// Young's modulus E in Pa, e.g. 70e9.
-    #[arg(long, help_heading = "Dimensional frequencies (SI units)")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        help_heading = "Dimensional frequencies (SI units)"
+    )]
     youngs_modulus: Option<String>,
     /// Density ρ in kg/m³.
-    #[arg(long, help_heading = "Dimensional frequencies (SI units)")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        help_heading = "Dimensional frequencies (SI units)"
+    )]
     density: Option<String>,
     /// Base section area A0 in m² (with --second-moment).
-    #[arg(long, help_heading = "Dimensional frequencies (SI units)")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        help_heading = "Dimensional frequencies (SI units)"
+    )]
     area: Option<String>,
     /// Base section second moment of area I0 in m⁴ (with --area).
-    #[arg(long, help_heading = "Dimensional frequencies (SI units)")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        help_heading = "Dimensional frequencies (SI units)"
+    )]
     second_moment: Option<String>,
     /// Base diameter in m of a solid circular section.
-    #[arg(long, help_heading = "Dimensional frequencies (SI units)")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        help_heading = "Dimensional frequencies (SI units)"
+    )]
     diameter: Option<String>,
     /// Base side in m of a square section.
-    #[arg(long, help_heading = "Dimensional frequencies (SI units)")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        help_heading = "Dimensional frequencies (SI units)"
+    )]
     side: Option<String>,
 }
 

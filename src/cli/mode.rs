@@ -98,7 +98,11 @@ fn check_output(path: &Path) -> Result<()> {
     if !parent.is_dir() {
         return Err(AmdmError::invalid(
             "--output",
-            format!("cannot write '{}': directory '{}' does not exist", path.display(), parent.display()),
+            format!(
+                "cannot write '{}': directory '{}' does not exist",
+                path.display(),
+                parent.display()
+            ),
         ));
     }
     let probe = parent.join(format!(".amdm-probe-{}", std::process::id()));
@@ -124,7 +128,10 @@ pub(super) fn run(a: &ModeArgs) -> Result<()> {
         return Err(AmdmError::invalid("--mode", "modes are numbered from 1"));
     }
     if a.mode > certify::MAX_MODES {
-        return Err(AmdmError::too_large("--mode", format!("at most mode {}", certify::MAX_MODES)));
+        return Err(AmdmError::too_large(
+            "--mode",
+            format!("at most mode {}", certify::MAX_MODES),
+        ));
     }
     let opts = SolveOptions {
         modes: a.mode,
@@ -134,9 +141,10 @@ pub(super) fn run(a: &ModeArgs) -> Result<()> {
         max_terms: a.max_terms,
     };
     let sol = certify::solve(&b.problem, &b.lambda2, &opts).map_err(|e| match e {
-        // the solver counts modes with --modes; here the request was --mode
+        // The solver names --modes (or --terms, when a fixed order has too
+        // few roots); here the request was for mode --mode.
         AmdmError::TooLarge { argument, message } | AmdmError::Invalid { argument, message }
-            if argument == "--modes" =>
+            if argument == "--modes" || (argument == "--terms" && message.contains("positive root")) =>
         {
             AmdmError::too_large("--mode", format!("mode {} could not be solved: {message}", a.mode))
         }
@@ -169,7 +177,10 @@ pub(super) fn run(a: &ModeArgs) -> Result<()> {
             let d = dims
                 .as_ref()
                 .map(|d| dimensional_json(d, std::slice::from_ref(solved), a.digits));
-            Some(format!("{}\n", mode_json(&input, solved, &shape, &residuals, a.digits, d)))
+            Some(format!(
+                "{}\n",
+                mode_json(&input, solved, &shape, &residuals, a.digits, d)
+            ))
         }
         Export::Csv => Some(mode_csv(&grid, a.digits)),
         Export::Image(ImageFormat::Svg) => Some(mode_figure(&input, solved, &shape, &grid).to_svg()?),

@@ -76,10 +76,16 @@ fn paper_rows() -> Vec<PaperRow> {
         .collect()
 }
 
-fn find<'a>(rows: &'a [PaperRow], table: u32, alpha: &str, lambda2: &str, mode: usize, source: &str) -> Option<&'a PaperRow> {
-    rows.iter().find(|r| {
-        r.table == table && r.alpha == alpha && r.lambda2 == lambda2 && r.mode == mode && r.source == source
-    })
+fn find<'a>(
+    rows: &'a [PaperRow],
+    table: u32,
+    alpha: &str,
+    lambda2: &str,
+    mode: usize,
+    source: &str,
+) -> Option<&'a PaperRow> {
+    rows.iter()
+        .find(|r| r.table == table && r.alpha == alpha && r.lambda2 == lambda2 && r.mode == mode && r.source == source)
 }
 
 fn q(s: &str) -> Rational {
@@ -285,7 +291,15 @@ fn table1(rows: &[PaperRow], solver: &mut Solver) -> Table {
     Table {
         file: "table1",
         title: "Table 1: uniform free–free beam (α = 1), λ2 = 0".into(),
-        columns: vec!["mode", "paper", "reference [26]", "amdm", "digits (paper)", "digits (reference)", "note"],
+        columns: vec![
+            "mode",
+            "paper",
+            "reference [26]",
+            "amdm",
+            "digits (paper)",
+            "digits (reference)",
+            "note",
+        ],
         rows: out,
         notes: vec![DIGITS_NOTE.into()],
     }
@@ -524,7 +538,15 @@ fn figure3() -> (Figure, String) {
     let case = Case::free_free("0.25");
     let eps = q("1e-5");
     let (from, to, digits) = (16, 100, 12);
-    let (rows, met) = convergence_study(&case.problem(ThrustModel::Eq17), &Rational::new(), from, to, 3, digits, &eps);
+    let (rows, met) = convergence_study(
+        &case.problem(ThrustModel::Eq17),
+        &Rational::new(),
+        from,
+        to,
+        3,
+        digits,
+        &eps,
+    );
     let mut values: Vec<Series> = Vec::new();
     let mut diffs: Vec<Series> = Vec::new();
     let mut csv = String::from("n,omega1,omega2,omega3\n");
@@ -538,12 +560,12 @@ fn figure3() -> (Figure, String) {
         }
         csv.push('\n');
     }
-    for i in 0..3 {
+    for (i, met_i) in met.iter().enumerate() {
         let pts: Vec<(usize, Float)> = rows
             .iter()
             .filter_map(|r| r.omegas.get(i).map(|b| (r.terms, midpoint(&b.omega_lo, &b.omega_hi))))
             .collect();
-        let met_at = met[i].map_or("not met".to_string(), |n| format!("met at n = {n}"));
+        let met_at = met_i.map_or("not met".to_string(), |n| format!("met at n = {n}"));
         values.push(Series {
             label: format!("Ω{}[n]", i + 1),
             points: pts.iter().map(|(n, w)| (*n as f64, w.to_f64())).collect(),
@@ -625,7 +647,11 @@ fn curves_csv(curves: &[(String, Vec<Sample>)]) -> String {
     s.push('\n');
     let n = curves.iter().map(|c| c.1.len()).max().unwrap_or(0);
     for k in 0..n {
-        let eta = curves.iter().find_map(|c| c.1.get(k)).map(|p| p.eta.clone()).unwrap_or_default();
+        let eta = curves
+            .iter()
+            .find_map(|c| c.1.get(k))
+            .map(|p| p.eta.clone())
+            .unwrap_or_default();
         s.push_str(&eta.to_string());
         for (_, c) in curves {
             s.push(',');
@@ -652,7 +678,12 @@ fn figure4(solver: &mut Solver) -> (Figure, String) {
         .iter()
         .enumerate()
         .map(|(k, (_, samples))| Series {
-            label: format!("mode {}, Ω{} = {}", k + 1, k + 1, decimal(&omega(&modes[k]), 6, Round::Nearest)),
+            label: format!(
+                "mode {}, Ω{} = {}",
+                k + 1,
+                k + 1,
+                decimal(&omega(&modes[k]), 6, Round::Nearest)
+            ),
             points: curve(samples, 0),
             style: Style::Line,
             colour: k,
@@ -727,7 +758,10 @@ fn table4_curves(rows: &[PaperRow], solver: &mut Solver) -> Figure {
             (0..=12).map(|k| Rational::from((k, 4))).collect()
         };
         let mut series = Vec::new();
-        for (model, style) in [(ThrustModel::Eq17, Style::Line), (ThrustModel::PaperEq18, Style::Dashed)] {
+        for (model, style) in [
+            (ThrustModel::Eq17, Style::Line),
+            (ThrustModel::PaperEq18, Style::Dashed),
+        ] {
             let sols: Vec<(f64, Option<Vec<SolvedMode>>)> = thrusts
                 .iter()
                 .map(|l2| (l2.to_f64(), solver.modes(&case, l2, model, 3)))
@@ -817,12 +851,14 @@ and their provenance are in `data/paper_tables.csv` (see `data/README.md`); ERRA
         s.push_str(&format!("- [{}]({}.md) ([CSV]({}.csv))\n", t.title, t.file, t.file));
     }
     s.push_str(
-        "\n## Figures (SVG and PNG)\n\n\
-- Figure 3, convergence in n: [figure3.svg](figure3.svg), [figure3.png](figure3.png) (data: figure3.csv)\n\
-- Figure 4, the first four mode shapes: [figure4.svg](figure4.svg), [figure4.png](figure4.png) (data: figure4.csv)\n\
-- Figure 5, mode 1 under thrust: [figure5.svg](figure5.svg), [figure5.png](figure5.png) (data: figure5.csv)\n\
-- Figure 6, dimensional frequencies: [figure6.svg](figure6.svg), [figure6.png](figure6.png)\n\
-- Table 4 as curves: [table4_curves.svg](table4_curves.svg), [table4_curves.png](table4_curves.png)\n\
+        "\n## Figures\n\n\
+Each figure is written as SVG and PNG; the SVG is shown here (the copy under `docs/reproduce/` keeps \
+only the SVG).\n\n\
+- Figure 3, convergence in n (data: figure3.csv): ![Figure 3](figure3.svg)\n\
+- Figure 4, the first four mode shapes (data: figure4.csv): ![Figure 4](figure4.svg)\n\
+- Figure 5, mode 1 under thrust (data: figure5.csv): ![Figure 5](figure5.svg)\n\
+- Figure 6, dimensional frequencies (data: figure6.csv): ![Figure 6](figure6.svg)\n\
+- Table 4 as curves: ![Table 4 as curves](table4_curves.svg)\n\
 \n## Where amdm and the paper differ, and why\n\n\
 1. **What is solved.** amdm solves Eq. (17) as written, with (N φ′)′ kept whole. The paper's expanded \
 form, Eq. (18), loses the N′φ′ part of that derivative, and its recurrence, Eq. (33), still contains η, \
@@ -899,7 +935,10 @@ pub(super) fn run(a: &ReproduceArgs) -> Result<()> {
     let tc = table4_curves(&rows, &mut solver);
     write_figure(dir, "table4_curves", &tc)?;
     write_atomic(&dir.join("index.md"), index(&[&t1, &t2, &t3, &t4, &t6]).as_bytes())?;
-    println!("amdm reproduce: wrote the paper's tables, figures and index.md to {}", dir.display());
+    println!(
+        "amdm reproduce: wrote the paper's tables, figures and index.md to {}",
+        dir.display()
+    );
     for t in [&t1, &t2, &t3, &t4, &t6] {
         println!("  {}.md, {}.csv: {}", t.file, t.file, t.title);
     }

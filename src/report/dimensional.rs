@@ -69,7 +69,10 @@ pub fn dimensional_table(beam: &PhysicalBeam, modes: &[SolvedMode], digits: u32)
         d["section"]["kind"].as_str().unwrap_or("")
     );
     let w = digits as usize + 2;
-    out.push_str(&format!("{:>4}  {:<w$}  {:<w$}  {:<w$}\n", "mode", "Ω", "ω [rad/s]", "f [Hz]"));
+    out.push_str(&format!(
+        "{:>4}  {:<w$}  {:<w$}  {:<w$}\n",
+        "mode", "Ω", "ω [rad/s]", "f [Hz]"
+    ));
     for m in modes {
         let f = frequency_of(beam, m, digits);
         out.push_str(&format!(

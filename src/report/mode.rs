@@ -33,7 +33,11 @@ pub fn number(x: &rug::Float, digits: u32, round: Round) -> String {
     let (negative, s, exp) = x.to_sign_string_exp_round(10, Some(digits.max(1) as usize), round);
     let exp = exp.unwrap_or(0) - 1;
     let (head, tail) = s.split_at(1);
-    let mantissa = if tail.is_empty() { head.to_string() } else { format!("{head}.{tail}") };
+    let mantissa = if tail.is_empty() {
+        head.to_string()
+    } else {
+        format!("{head}.{tail}")
+    };
     format!("{}{mantissa}e{exp}", if negative { "-" } else { "" })
 }
 
@@ -143,7 +147,11 @@ pub fn mode_summary(
         "Ω = {} ({}), λ1 = {} (exact rational at which C_m were evaluated: {})\n",
         decimal(&midpoint(&b.omega_lo, &b.omega_hi), digits, Round::Nearest),
         solved.status,
-        decimal(&rug::Float::with_val(shape.prec, &shape.lambda1), digits, Round::Nearest),
+        decimal(
+            &rug::Float::with_val(shape.prec, &shape.lambda1),
+            digits,
+            Round::Nearest
+        ),
         abbreviate(&shape.lambda1.to_string())
     ));
     out.push_str(&format!(
@@ -192,15 +200,21 @@ pub fn curve(samples: &[Sample], which: usize) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// `mode --export svg|png`: φ̄, and φ̄''/λ1^{1/2} (the curvature, scaled by
-/// 1/Ω to the size of φ̄) on the same axes.
+/// `mode --export svg|png`: φ̄, and φ̄''/Ω (the curvature, scaled by 1/Ω to
+/// the size of φ̄) on the same axes. Drawn labels avoid the combining macron
+/// of φ̄, which the embedded font renderer does not compose.
 pub fn mode_figure(input: &InputEcho, solved: &SolvedMode, shape: &ModeShape, samples: &[Sample]) -> Figure {
     let b = &solved.bounds;
     let omega = decimal(&midpoint(&b.omega_lo, &b.omega_hi), 8, Round::Nearest);
     let omega_f = midpoint(&b.omega_lo, &b.omega_hi);
     let curvature: Vec<(f64, f64)> = samples
         .iter()
-        .map(|s| (s.eta.to_f64(), rug::Float::with_val(64, &s.values[2] / &omega_f).to_f64()))
+        .map(|s| {
+            (
+                s.eta.to_f64(),
+                rug::Float::with_val(64, &s.values[2] / &omega_f).to_f64(),
+            )
+        })
         .collect();
     Figure {
         title: format!(
@@ -208,18 +222,21 @@ pub fn mode_figure(input: &InputEcho, solved: &SolvedMode, shape: &ModeShape, sa
             shape.index, input.taper, input.alpha, input.thrust_lambda2, input.left, input.right
         ),
         panels: vec![Panel {
-            title: format!("Ω{} = {omega}, n = {} terms, ∫₀¹ φ̄² dη = 1", shape.index, shape.terms),
+            title: format!(
+                "Ω{} = {omega}, n = {} terms, normalised ∫₀¹ φ² dη = 1",
+                shape.index, shape.terms
+            ),
             x_label: "η = x/l".into(),
             y_label: "normalised deflection".into(),
             series: vec![
                 Series {
-                    label: format!("φ̄{}(η)", shape.index),
+                    label: format!("φ{}(η)", shape.index),
                     points: curve(samples, 0),
                     style: Style::Line,
                     colour: 0,
                 },
                 Series {
-                    label: format!("φ̄{}''(η) / Ω{}", shape.index, shape.index),
+                    label: format!("curvature φ{}''(η) / Ω{}", shape.index, shape.index),
                     points: curvature,
                     style: Style::Dashed,
                     colour: 1,

@@ -134,11 +134,18 @@ fn data_range(panel: &Panel) -> ((f64, f64), (f64, f64)) {
         x1 = x0 + 1.0;
     }
     let x = panel.x_range.unwrap_or((x0, x1));
+    // room for the legend above (or below) the data, one line per entry
+    let entries = panel.series.iter().filter(|s| !s.label.is_empty()).count() as f64;
+    let upper = matches!(panel.legend, Legend::UpperLeft | Legend::UpperRight);
+    let room = 0.06 + 0.07 * entries;
     let y = panel.y_range.unwrap_or(if panel.log_y {
-        (y0 / 3.0, y1 * 3.0)
+        let span = (y1 / y0).log10().max(1.0);
+        let f = 10f64.powf(span * room);
+        if upper { (y0 / 2.0, y1 * f) } else { (y0 / f, y1 * 2.0) }
     } else {
-        let pad = ((y1 - y0) * 0.06).max(1e-12);
-        (y0 - pad, y1 + pad)
+        let span = (y1 - y0).max(1e-12);
+        let (lo, hi) = if upper { (0.06, room) } else { (room, 0.06) };
+        (y0 - span * lo, y1 + span * hi)
     });
     (x, y)
 }

@@ -1,0 +1,239 @@
+//! `amdm mode` and the dimensional flags through the binary: the exports,
+//! and bad input (one `amdm: error:` line on stderr, exit code 2, nothing
+//! half-written left behind).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn amdm(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_amdm")).args(args).output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// A fresh scratch directory for one test.
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("amdm-cli-modes-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn entries(d: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(d)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn json_export_has_the_exact_lambda1_and_the_normalisation() {
+    let (code, out, err) = amdm(&["mode", "--mode", "1", "--export", "json", "--digits", "12"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["mode"]["index"], 1);
+    assert_eq!(v["mode"]["omega"], "15.1266096080");
+    let l1 = v["lambda1_exact"].as_str().unwrap();
+    assert!(l1.contains('/'), "{l1}");
+    assert!(v["normalisation_constant"].as_str().is_some());
+    assert!(v["sign_convention"].as_str().unwrap().contains("positive"));
+    let c = v["coefficients"].as_array().unwrap();
+    assert_eq!(c.len(), v["terms"].as_u64().unwrap() as usize);
+    // free base: φ''(0) = φ'''(0) = 0 exactly (ERRATA 3), and φ(0) > 0
+    assert_eq!(c[2], "0");
+    assert_eq!(c[3], "0");
+    assert!(!c[0].as_str().unwrap().starts_with('-'));
+}
+
+#[test]
+fn csv_export_is_the_grid() {
+    let (code, out, err) = amdm(&[
+        "mode",
+        "--taper",
+        "uniform",
+        "--left",
+        "clamped",
+        "--right",
+        "free",
+        "--mode",
+        "1",
+        "--export",
+        "csv",
+        "--samples",
+        "5",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines[0], "eta,phi,dphi_deta,d2phi_deta2");
+    assert_eq!(lines.len(), 6);
+    assert!(lines[1].starts_with("0,0,0,"), "{}", lines[1]);
+    // the normalised clamped–free first mode has φ̄(1) = 2 (classical result)
+    let tip: Vec<&str> = lines[5].split(',').collect();
+    assert_eq!(tip[0], "1");
+    assert!(tip[1].starts_with("2.0000000000000"), "{}", lines[5]);
+}
+
+#[test]
+fn figures_are_written_through_a_temporary_file() {
+    let d = scratch("figures");
+    let svg = d.join("m.svg");
+    let png = d.join("m.png");
+    let (code, _, err) = amdm(&["mode", "--mode", "2", "--output", svg.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let (code, _, err) = amdm(&[
+        "mode",
+        "--mode",
+        "2",
+        "--export",
+        "png",
+        "--output",
+        png.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    // only the two files: no temporary left over
+    assert_eq!(entries(&d), vec!["m.png", "m.svg"]);
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+#[test]
+fn solve_prints_dimensional_frequencies_with_units() {
+    let args = [
+        "solve",
+        "--taper",
+        "uniform",
+        "--left",
+        "clamped",
+        "--right",
+        "free",
+        "--modes",
+        "2",
+        "--digits",
+        "10",
+        "--length",
+        "3",
+        "--youngs-modulus",
+        "70e9",
+        "--density",
+        "2700",
+        "--area",
+        "0.03",
+        "--second-moment",
+        "7.5e-5",
+    ];
+    let (code, out, err) = amdm(&args);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("ω [rad/s]") && out.contains("f [Hz]"), "{out}");
+    let mut json_args = args.to_vec();
+    json_args.push("--json");
+    let (code, out, _) = amdm(&json_args);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let d = &v["dimensional"];
+    assert_eq!(d["units"]["frequency"], "Hz");
+    assert_eq!(d["beam"]["inertia_over_area_m2"], "1/400");
+    // f1 = 1.8751040687² / (2π l²) · √(E I / ρA) = 15.829439… Hz
+    assert!(
+        d["modes"][0]["frequency_hz"].as_str().unwrap().starts_with("15.82943"),
+        "{d}"
+    );
+}
+
+#[test]
+fn bad_input_gives_one_line_and_exit_code_2() {
+    let d = scratch("bad");
+    let missing_dir = d.join("no/such/dir/x.json");
+    let missing = missing_dir.to_str().unwrap();
+    let is_dir = d.to_str().unwrap();
+    let unknown_ext = d.join("x.pdf");
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["mode", "--mode", "1", "--export", "pdf"], "--export"),
+        (
+            vec!["mode", "--mode", "1", "--export", "json", "--output", missing],
+            "--output",
+        ),
+        (
+            vec!["mode", "--mode", "1", "--export", "json", "--output", is_dir],
+            "--output",
+        ),
+        (
+            vec!["mode", "--mode", "1", "--output", unknown_ext.to_str().unwrap()],
+            "--output",
+        ),
+        (vec!["mode", "--mode", "1", "--export", "png"], "--output"),
+        (vec!["mode", "--mode", "1", "--samples", "0"], "--samples"),
+        (vec!["mode", "--mode", "1", "--samples", "1"], "--samples"),
+        (vec!["mode", "--mode", "1", "--samples", "100000000"], "--samples"),
+        (vec!["mode", "--mode", "0"], "--mode"),
+        (vec!["mode", "--mode", "51"], "--mode"),
+        (vec!["mode", "--mode", "9", "--terms", "12"], "--mode"),
+        (vec!["mode", "--mode", "1", "--length", "3"], "--youngs-modulus"),
+        (
+            vec![
+                "mode",
+                "--mode",
+                "1",
+                "--length",
+                "3",
+                "--youngs-modulus",
+                "1",
+                "--density",
+                "1",
+            ],
+            "--area",
+        ),
+        (
+            vec![
+                "solve",
+                "--length",
+                "-3",
+                "--youngs-modulus",
+                "1",
+                "--density",
+                "1",
+                "--side",
+                "1",
+            ],
+            "--length",
+        ),
+        (
+            vec![
+                "solve",
+                "--length",
+                "3",
+                "--youngs-modulus",
+                "1",
+                "--density",
+                "1",
+                "--side",
+                "1",
+                "--diameter",
+                "1",
+            ],
+            "--area",
+        ),
+        (
+            vec!["reproduce", "--output", "/proc/amdm-cannot-write-here"],
+            "--output",
+        ),
+    ];
+    for (args, name) in &cases {
+        let (code, out, err) = amdm(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty(), "{args:?} printed to stdout: {out}");
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("amdm: error: "), "{args:?}: {err}");
+        assert!(err.contains(name), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+    // nothing was left in the scratch directory by the failed runs
+    assert!(entries(&d).is_empty(), "{:?}", entries(&d));
+    std::fs::remove_dir_all(&d).unwrap();
+}

@@ -1,0 +1,57 @@
+//! `amdm reproduce`: the committed tables under docs/reproduce/ are what the
+//! command prints now, and every table and figure is written (SVG and PNG),
+//! with nothing half-written left behind.
+
+use std::path::Path;
+use std::process::Command;
+
+const DOCS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/reproduce");
+
+#[test]
+fn reproduce_writes_every_table_and_figure_and_matches_the_committed_docs() {
+    let dir = std::env::temp_dir().join(format!("amdm-reproduce-test-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = Command::new(env!("CARGO_BIN_EXE_amdm"))
+        .args(["reproduce", "--output", dir.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+
+    let tables = ["table1", "table2", "table3", "table4", "figure6"];
+    for t in tables {
+        for ext in ["md", "csv"] {
+            let name = format!("{t}.{ext}");
+            let now = std::fs::read_to_string(dir.join(&name)).unwrap();
+            let committed = std::fs::read_to_string(Path::new(DOCS).join(&name))
+                .unwrap_or_else(|e| panic!("docs/reproduce/{name}: {e}"));
+            assert_eq!(
+                now, committed,
+                "docs/reproduce/{name} is stale: run `amdm reproduce --output docs/reproduce`"
+            );
+        }
+    }
+    let index = std::fs::read_to_string(dir.join("index.md")).unwrap();
+    assert_eq!(
+        index,
+        std::fs::read_to_string(Path::new(DOCS).join("index.md")).unwrap()
+    );
+    assert!(index.contains("Where amdm and the paper differ"));
+
+    for f in ["figure3", "figure4", "figure5", "figure6", "table4_curves"] {
+        let svg = std::fs::read_to_string(dir.join(format!("{f}.svg"))).unwrap();
+        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"), "{f}.svg");
+        let png = std::fs::read(dir.join(format!("{f}.png"))).unwrap();
+        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{f}.png");
+    }
+
+    // Table 1 against the closed form cos x cosh x = 1 (ERRATA 7's exception)
+    let t1 = std::fs::read_to_string(dir.join("table1.csv")).unwrap();
+    assert!(t1.contains(",120.90339,"), "{t1}");
+
+    // no temporary file is left
+    for e in std::fs::read_dir(&dir).unwrap() {
+        let name = e.unwrap().file_name().to_string_lossy().into_owned();
+        assert!(!name.starts_with('.'), "left over: {name}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
