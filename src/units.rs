@@ -109,10 +109,10 @@ impl Section {
 /// .unwrap();
 /// // E I0 / (ρ A0 l⁴) = 70e9 · 0.0025 / (2700 · 81) s⁻²
 /// assert_eq!(b.frequency_scale(), Rational::from((175_000_000, 218_700)));
-/// let w = Float::with_val(64, 22.3732854480613);
+/// let w = Float::with_val(64, Float::parse("22.3732854480613").unwrap());
 /// let f = b.frequencies(&w, &w, 64);
 /// assert!(f.hertz_lo < f.hertz_hi);
-/// assert_eq!(amdm::report::decimal(&f.hertz_lo, 6, rug::float::Round::Down), "100.723");
+/// assert_eq!(amdm::report::decimal(&f.hertz_lo, 6, rug::float::Round::Down), "100.726");
 /// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct PhysicalBeam {
