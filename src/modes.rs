@@ -114,7 +114,9 @@ pub fn lambda1_midpoint(b: &RootBounds) -> Rational {
 /// ```
 #[derive(Clone, Debug)]
 pub struct AtLambda {
+    /// The eigenvalue parameter λ1 = Ω².
     pub lambda1: Rational,
+    /// The thrust λ2.
     pub lambda2: Rational,
 }
 
@@ -295,6 +297,7 @@ pub struct Residuals {
     /// by construction) and at η = 1 (non-zero only because λ1 is a rational
     /// approximation and the series is truncated), rounded up.
     pub left: [Float; 2],
+    /// The two conditions at η = 1, as for `left`.
     pub right: [Float; 2],
 }
 

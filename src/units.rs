@@ -27,11 +27,22 @@ use serde_json::{Value, json};
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Section {
     /// Area A0 (m²) and second moment of area I0 (m⁴), as given.
-    AreaAndSecondMoment { area: Rational, second_moment: Rational },
+    AreaAndSecondMoment {
+        /// A0 (m²).
+        area: Rational,
+        /// I0 (m⁴).
+        second_moment: Rational,
+    },
     /// Solid circle of diameter d (m): A0 = π d²/4, I0 = π d⁴/64.
-    SolidCircle { diameter: Rational },
+    SolidCircle {
+        /// d (m).
+        diameter: Rational,
+    },
     /// Square of side s (m): A0 = s², I0 = s⁴/12.
-    Square { side: Rational },
+    Square {
+        /// s (m).
+        side: Rational,
+    },
 }
 
 impl Section {
@@ -129,11 +140,13 @@ pub struct PhysicalBeam {
 /// Enclosures of one dimensional frequency.
 #[derive(Clone, Debug)]
 pub struct Frequency {
-    /// ω lower and upper bounds (rad/s).
+    /// ω lower bound (rad/s), rounded down.
     pub omega_lo: Float,
+    /// ω upper bound (rad/s), rounded up.
     pub omega_hi: Float,
-    /// f = ω/(2π) lower and upper bounds (Hz).
+    /// f = ω/(2π) lower bound (Hz), rounded down.
     pub hertz_lo: Float,
+    /// f upper bound (Hz), rounded up.
     pub hertz_hi: Float,
 }
 

@@ -33,7 +33,9 @@ pub struct Series {
     /// Legend text; an empty label leaves the series out of the legend, and a
     /// series without points gives a legend entry only.
     pub label: String,
+    /// Drawing coordinates (x, y).
     pub points: Vec<(f64, f64)>,
+    /// Line, dashed line or markers.
     pub style: Style,
     /// Index into the colour cycle (series that belong together share one).
     pub colour: usize,
@@ -42,9 +44,13 @@ pub struct Series {
 /// One set of axes.
 #[derive(Clone, Debug, Default)]
 pub struct Panel {
+    /// Caption above the axes.
     pub title: String,
+    /// Axis descriptions, with units.
     pub x_label: String,
+    /// See `x_label`.
     pub y_label: String,
+    /// The curves, drawn in order.
     pub series: Vec<Series>,
     /// Logarithmic y axis (non-positive points are left out).
     pub log_y: bool,
@@ -61,17 +67,23 @@ pub struct Panel {
 /// Legend placement.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Legend {
+    /// Top right corner (the default).
     #[default]
     UpperRight,
+    /// Top left corner.
     UpperLeft,
+    /// Bottom right corner.
     LowerRight,
+    /// Bottom left corner.
     LowerLeft,
 }
 
 /// A figure: a title and panels side by side.
 #[derive(Clone, Debug, Default)]
 pub struct Figure {
+    /// Title above all panels (empty: none).
     pub title: String,
+    /// The panels, left to right.
     pub panels: Vec<Panel>,
     /// Size in pixels (SVG user units).
     pub size: (u32, u32),
@@ -80,7 +92,9 @@ pub struct Figure {
 /// Output formats for figures.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ImageFormat {
+    /// Scalable vector graphics (text left to the viewer's sans-serif font).
     Svg,
+    /// PNG, text rendered with the embedded DejaVu Sans.
     Png,
 }
 
