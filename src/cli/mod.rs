@@ -2,6 +2,9 @@
 
 mod critical;
 mod sweep;
+mod dimensional;
+mod mode;
+mod reproduce;
 
 use amdm::boundary::{EndCondition, Problem, determinant_in, frequency_determinant};
 use amdm::certify::{self, CertifyOptions, SolveOptions};
@@ -36,6 +39,10 @@ enum Command {
     Sweep(sweep::SweepArgs),
     /// The first critical thrust (flutter or divergence), from the exact discriminant.
     Critical(critical::CriticalArgs),
+    /// The normalised shape of one mode (Eq. 38–40): summary, JSON, CSV, SVG or PNG.
+    Mode(mode::ModeArgs),
+    /// Regenerate every table and figure of the paper, beside amdm's values.
+    Reproduce(reproduce::ReproduceArgs),
 }
 
 #[derive(Args, Clone)]
@@ -93,6 +100,8 @@ struct SolveArgs {
     /// Print one JSON object.
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    dimensional: dimensional::DimensionalArgs,
 }
 
 #[derive(Args)]
@@ -198,6 +207,7 @@ const EXIT_NOT_CERTIFIED: i32 = 3;
 
 fn solve(a: &SolveArgs) -> Result<i32> {
     let b = build(&a.model)?;
+    let dims = a.dimensional.parse()?;
     let input = echo(&b);
     if a.terms.is_some() || a.uncertified {
         certify::check_series_reaches_end(&b.problem)?;
@@ -209,10 +219,18 @@ fn solve(a: &SolveArgs) -> Result<i32> {
             max_terms: a.max_terms.unwrap_or(certify::DEFAULT_MAX_TERMS),
         };
         let sol = certify::solve(&b.problem, &b.lambda2, &opts)?;
+        let solved = amdm::modes::solved_modes(&sol);
         if a.json {
-            println!("{}", report::solve_json(&input, &sol, a.digits));
+            let mut v = report::solve_json(&input, &sol, a.digits);
+            if let Some(d) = &dims {
+                v["dimensional"] = report::dimensional::dimensional_json(d, &solved, a.digits);
+            }
+            println!("{v}");
         } else {
             print!("{}", report::solve_table(&input, &sol, a.digits));
+            if let Some(d) = &dims {
+                print!("{}", report::dimensional::dimensional_table(d, &solved, a.digits));
+            }
         }
         return Ok(if a.require_certified { EXIT_NOT_CERTIFIED } else { 0 });
     }
@@ -226,10 +244,18 @@ fn solve(a: &SolveArgs) -> Result<i32> {
     if cert.modes.len() < a.modes {
         estimate_missing(&b, a, &mut cert);
     }
+    let solved = amdm::modes::certified_modes(&cert);
     if a.json {
-        println!("{}", report::certificate_json(&input, &cert, a.digits));
+        let mut v = report::certificate_json(&input, &cert, a.digits);
+        if let Some(d) = &dims {
+            v["dimensional"] = report::dimensional::dimensional_json(d, &solved, a.digits);
+        }
+        println!("{v}");
     } else {
         print!("{}", report::certificate_table(&input, &cert, a.digits));
+        if let Some(d) = &dims {
+            print!("{}", report::dimensional::dimensional_table(d, &solved, a.digits));
+        }
     }
     let all = cert.modes.len() == a.modes && cert.modes.iter().all(|m| m.certified);
     Ok(if a.require_certified && !all {
@@ -362,6 +388,8 @@ pub fn run() -> i32 {
         Some(Command::Determinant(a)) => determinant(a).map(|()| 0),
         Some(Command::Sweep(a)) => sweep::run(a).map(|()| 0),
         Some(Command::Critical(a)) => critical::run(a).map(|()| 0),
+        Some(Command::Mode(a)) => mode::run(a).map(|()| 0),
+        Some(Command::Reproduce(a)) => reproduce::run(a).map(|()| 0),
         None => {
             let a = SolveArgs::parse_default();
             solve(&a)
