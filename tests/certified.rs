@@ -63,12 +63,14 @@ fn complete_cone_free_free_30_digits() {
     assert!(c.truncation.sharp_tip);
     let exact = cone_free_free_omegas(&q("1"), 4, 160);
     assert_encloses(&c, &exact, 30, "complete cone");
-    // Naguleswaran's values as printed (paper Table 2 reference column, 6 digits)
-    for (m, printed) in c.modes.iter().zip(["17.4165", "35.0270", "57.3796", "84.6028"]) {
+    // Naguleswaran's values as the paper prints them (Table 2 reference column,
+    // data/paper_tables.csv): within one unit of the last place.  Mode 1,
+    // 17.4164, is 17.41645767… truncated rather than rounded (0.58 units off).
+    for (m, printed) in c.modes.iter().zip(["17.4164", "35.0270", "57.3796", "84.6028"]) {
         let mid = omega_of(m);
         let p = Float::with_val(64, Float::parse(printed).unwrap());
         let diff = Float::with_val(64, &mid - &p).abs();
-        assert!(diff <= 0.00005, "mode {}: {mid} vs Naguleswaran {printed}", m.index);
+        assert!(diff <= 0.0001, "mode {}: {mid} vs Naguleswaran {printed}", m.index);
     }
 }
 

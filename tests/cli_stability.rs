@@ -14,8 +14,19 @@ fn amdm(args: &[&str]) -> (i32, String, String) {
 #[test]
 fn sweep_csv_and_json() {
     let base = [
-        "sweep", "--taper", "uniform", "--thrust-from", "36", "--thrust-to", "37", "--steps", "2", "--modes", "3",
-        "--digits", "8",
+        "sweep",
+        "--taper",
+        "uniform",
+        "--thrust-from",
+        "36",
+        "--thrust-to",
+        "37",
+        "--steps",
+        "2",
+        "--modes",
+        "3",
+        "--digits",
+        "8",
     ];
     let (code, out, err) = amdm(&[&base[..], &["--csv"]].concat());
     assert_eq!(code, 0, "{err}");
@@ -24,7 +35,11 @@ fn sweep_csv_and_json() {
     assert!(lines[0].starts_with("lambda2_exact,lambda2,mode,kind,omega_re,growth_rate"));
     assert_eq!(lines.len(), 1 + 3 * 3);
     assert!(lines.iter().any(|l| l.starts_with("73/2,") && l.contains(",real,")));
-    assert!(lines.iter().any(|l| l.starts_with("37,") && l.contains(",complex-pair,")));
+    assert!(
+        lines
+            .iter()
+            .any(|l| l.starts_with("37,") && l.contains(",complex-pair,"))
+    );
     let (code, out, _) = amdm(&[&base[..], &["--json"]].concat());
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
@@ -49,12 +64,40 @@ fn critical_json_and_none_below_bound() {
 #[test]
 fn bad_input_gives_one_line_and_exit_code_2() {
     let cases: &[(&[&str], &str)] = &[
-        (&["sweep", "--thrust-from", "0", "--thrust-to", "1", "--steps", "0"], "--steps"),
-        (&["sweep", "--thrust-from", "5", "--thrust-to", "1", "--steps", "4"], "--thrust-to"),
-        (&["sweep", "--thrust-from", "1", "--thrust-to", "1", "--steps", "4"], "--thrust-to"),
-        (&["sweep", "--thrust-from", "0", "--thrust-to", "1e9", "--steps", "4"], "--thrust-to"),
-        (&["sweep", "--thrust-from", "x", "--thrust-to", "1", "--steps", "4"], "--thrust-from"),
-        (&["sweep", "--thrust-from", "0", "--thrust-to", "1", "--steps", "4", "--thrust", "2"], "--thrust"),
+        (
+            &["sweep", "--thrust-from", "0", "--thrust-to", "1", "--steps", "0"],
+            "--steps",
+        ),
+        (
+            &["sweep", "--thrust-from", "5", "--thrust-to", "1", "--steps", "4"],
+            "--thrust-to",
+        ),
+        (
+            &["sweep", "--thrust-from", "1", "--thrust-to", "1", "--steps", "4"],
+            "--thrust-to",
+        ),
+        (
+            &["sweep", "--thrust-from", "0", "--thrust-to", "1e9", "--steps", "4"],
+            "--thrust-to",
+        ),
+        (
+            &["sweep", "--thrust-from", "x", "--thrust-to", "1", "--steps", "4"],
+            "--thrust-from",
+        ),
+        (
+            &[
+                "sweep",
+                "--thrust-from",
+                "0",
+                "--thrust-to",
+                "1",
+                "--steps",
+                "4",
+                "--thrust",
+                "2",
+            ],
+            "--thrust",
+        ),
         (&["critical", "--max-thrust", "-3"], "--max-thrust"),
         (&["critical", "--max-thrust", "0"], "--max-thrust"),
         (&["critical", "--modes", "1"], "--modes"),
@@ -65,7 +108,10 @@ fn bad_input_gives_one_line_and_exit_code_2() {
         assert_eq!(code, 2, "{args:?}: {err}");
         assert!(out.is_empty(), "{args:?} printed to stdout");
         assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
-        assert!(err.starts_with("amdm: error: ") && err.contains(name), "{args:?}: {err}");
+        assert!(
+            err.starts_with("amdm: error: ") && err.contains(name),
+            "{args:?}: {err}"
+        );
         assert!(!err.contains("panicked"), "{args:?}: {err}");
     }
 }

@@ -28,7 +28,9 @@ fn mid(lo: &Rational, hi: &Rational) -> Float {
 #[test]
 fn beal_flutter_of_the_uniform_free_free_beam_two_routes() {
     let p = uniform(ThrustModel::Eq17);
-    let c = first_critical(&p, &opts(12)).unwrap().expect("a critical thrust below 100");
+    let c = first_critical(&p, &opts(12))
+        .unwrap()
+        .expect("a critical thrust below 100");
     assert_eq!(c.kind, CriticalKind::Flutter);
     assert_eq!(c.modes, (1, 2));
     assert!(c.converged);
@@ -50,7 +52,10 @@ fn beal_flutter_of_the_uniform_free_free_beam_two_routes() {
         &Float::with_val(64, 5000),
         70,
     );
-    assert!(a <= c.last.lambda2_hi && b >= c.last.lambda2_lo, "the two brackets must overlap");
+    assert!(
+        a <= c.last.lambda2_hi && b >= c.last.lambda2_lo,
+        "the two brackets must overlap"
+    );
     let d = Float::with_val(256, &(mid(&a, &b) - mid(&c.last.lambda2_lo, &c.last.lambda2_hi))).abs();
     assert!(d < 1e-18, "routes differ by {d}");
 }
@@ -58,7 +63,9 @@ fn beal_flutter_of_the_uniform_free_free_beam_two_routes() {
 #[test]
 fn both_thrust_models_give_a_critical_value_and_they_differ() {
     let a = first_critical(&uniform(ThrustModel::Eq17), &opts(8)).unwrap().unwrap();
-    let b = first_critical(&uniform(ThrustModel::PaperEq18), &opts(8)).unwrap().unwrap();
+    let b = first_critical(&uniform(ThrustModel::PaperEq18), &opts(8))
+        .unwrap()
+        .unwrap();
     let (x, y) = (
         mid(&a.last.lambda2_lo, &a.last.lambda2_hi),
         mid(&b.last.lambda2_lo, &b.last.lambda2_hi),
@@ -109,6 +116,10 @@ fn sweep_agrees_with_solve_real_below_complex_above() {
         // the third mode is solve's first real root there (solve for one mode
         // stops at its own order, so compare to the 10 digits asked for)
         let s = solve_auto(&p, l2, 1, 10);
-        assert!(common::engine::close(&pt.modes[2].omega_re, &common::engine::omega(&s, 0), "1e-9"));
+        assert!(common::engine::close(
+            &pt.modes[2].omega_re,
+            &common::engine::omega(&s, 0),
+            "1e-9"
+        ));
     }
 }

@@ -42,7 +42,10 @@ fn value(c: &CriticalThrust, digits: u32) -> (Float, Float, Float) {
 
 pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
     if a.model.thrust != "0" {
-        return Err(AmdmError::invalid("--thrust", "critical searches λ2 itself; give --max-thrust instead"));
+        return Err(AmdmError::invalid(
+            "--thrust",
+            "critical searches λ2 itself; give --max-thrust instead",
+        ));
     }
     let b = build(&a.model)?;
     let max_thrust = parse_rational(&a.max_thrust, "--max-thrust")?;
@@ -56,8 +59,11 @@ pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
     let input = echo(&b);
     let Some(c) = found else {
         if a.json {
-            println!("{}", json!({"input": input, "max_thrust": max_thrust.to_string(), "critical": null,
-                "message": format!("no critical thrust below {max_thrust}")}));
+            println!(
+                "{}",
+                json!({"input": input, "max_thrust": max_thrust.to_string(), "critical": null,
+                "message": format!("no critical thrust below {max_thrust}")})
+            );
         } else {
             println!("no critical thrust below {max_thrust}");
         }
@@ -132,7 +138,10 @@ pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
             "n = {}, c = {}: NOT CONVERGED (n = {n} gives {v})",
             c.last.terms, c.last.lambda1_degree
         ),
-        (None, _) => println!("n = {}, c = {}: NOT CONVERGED (no second order)", c.last.terms, c.last.lambda1_degree),
+        (None, _) => println!(
+            "n = {}, c = {}: NOT CONVERGED (no second order)",
+            c.last.terms, c.last.lambda1_degree
+        ),
     }
     println!(
         "candidates from the exact discriminant of D_{{{},W={}}} (degree {} in λ2): {}",

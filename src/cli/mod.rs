@@ -1,10 +1,10 @@
 //! Command-line front end (thin: parse, call the library, print).
 
 mod critical;
-mod sweep;
 mod dimensional;
 mod mode;
 mod reproduce;
+mod sweep;
 
 use amdm::boundary::{EndCondition, Problem, determinant_in, frequency_determinant};
 use amdm::certify::{self, CertifyOptions, SolveOptions};

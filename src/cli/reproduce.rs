@@ -10,11 +10,11 @@
 //! machine is shared.
 
 use amdm::boundary::{EndCondition, Problem};
-use amdm::certify::{self, SolveOptions, convergence_study, precision_for};
+use amdm::certify::{self, CertifyOptions, SolveOptions, convergence_study, precision_for};
 use amdm::error::{AmdmError, Result};
 use amdm::exact::parse_rational;
 use amdm::model::{Beam, Taper, ThrustModel};
-use amdm::modes::{ModeShape, Sample, SolvedMode, solved_modes};
+use amdm::modes::{ModeShape, Sample, SolvedMode, certified_modes, solved_modes};
 use amdm::report::files::{ensure_directory, write_atomic};
 use amdm::report::mode::curve;
 use amdm::report::plot::{Figure, ImageFormat, Legend, Panel, Series, Style};
@@ -39,9 +39,6 @@ const PAPER_TABLES: &str = include_str!("../../data/paper_tables.csv");
 /// Digits amdm computes every table entry to (the paper prints 6 significant
 /// digits; 8 is what data/table4_amdm.csv holds).
 const DIGITS: u32 = 8;
-
-/// The order at which α = 0.05 is computed (see [`Solver::modes`]).
-const SLOW_ORDER: usize = 556;
 
 /// Samples of each mode-shape curve.
 const SHAPE_SAMPLES: usize = 201;
@@ -156,27 +153,7 @@ impl Solver {
         if let Some(v) = self.memo.get(&key) {
             return v.clone();
         }
-        let v = if case.beta == Rational::from((19, 20)) {
-            // α = 0.05: the series about η = 0 converges like 0.95^m and the
-            // automatic search ends at n = 556 below the 600-term ceiling
-            // without settling every mode (data/table4_amdm.csv). Computing
-            // that one order directly gives the same enclosures in a third of
-            // the time and claims no convergence.
-            let r = certify::roots_at_order(&case.problem(model), lambda2, SLOW_ORDER, None, modes, DIGITS);
-            (r.roots.len() >= modes).then(|| {
-                r.roots
-                    .into_iter()
-                    .enumerate()
-                    .map(|(i, bounds)| SolvedMode {
-                        index: i + 1,
-                        bounds,
-                        terms: SLOW_ORDER,
-                        converged: false,
-                        status: format!("single order n = {SLOW_ORDER}"),
-                    })
-                    .collect()
-            })
-        } else {
+        let v = {
             let o = SolveOptions {
                 modes,
                 digits: DIGITS,
@@ -193,19 +170,44 @@ impl Solver {
     }
 }
 
+impl Solver {
+    /// The first `modes` eigenvalues, certified (docs/method.md §5): the
+    /// tables' values.  Modes whose proof did not finish are returned
+    /// uncertified (and marked `*`); `None` when fewer were found.
+    fn certified(
+        &mut self,
+        case: &Case,
+        lambda2: &Rational,
+        model: ThrustModel,
+        modes: usize,
+    ) -> Option<Vec<SolvedMode>> {
+        let model = if lambda2.is_zero() { ThrustModel::Eq17 } else { model };
+        let key = format!("certified {}", case.key(lambda2, model, modes, DIGITS));
+        if let Some(v) = self.memo.get(&key) {
+            return v.clone();
+        }
+        let o = CertifyOptions {
+            modes,
+            digits: DIGITS,
+            max_terms: certify::DEFAULT_MAX_STEP_TERMS,
+            lambda1_degree: None,
+        };
+        let v = certify::certify(&case.problem(model), lambda2, &o)
+            .ok()
+            .map(|c| certified_modes(&c))
+            .filter(|m| m.len() >= modes);
+        self.memo.insert(key, v.clone());
+        v
+    }
+}
+
 fn omega(m: &SolvedMode) -> Float {
     midpoint(&m.bounds.omega_lo, &m.bounds.omega_hi)
 }
 
 fn shown(m: &SolvedMode) -> String {
     let v = decimal(&omega(m), DIGITS, Round::Nearest);
-    if m.converged {
-        v
-    } else if m.status.starts_with("single order") {
-        format!("{v}†")
-    } else {
-        format!("{v}*")
-    }
+    if m.converged { v } else { format!("{v}*") }
 }
 
 /// Significant digits in a printed decimal.
@@ -277,10 +279,10 @@ impl Table {
     }
 }
 
-const DIGITS_NOTE: &str = "\"Digits\" counts the significant digits in which a printed value agrees with amdm's: ⌊−log10(|printed − amdm| / amdm)⌋, or all printed digits when the printed value is amdm's value correctly rounded. amdm's values are midpoints of rigorous enclosures for the truncated determinant, at 8 significant digits; a `*` marks a value whose two successive truncation orders did not agree to 8 digits within `--max-terms` 600. A `†` marks α = 0.05, computed at the single order n = 556 where the automatic search stops (the series converges like 0.95^m there); it claims no convergence, and `data/table4_amdm.csv` records which of these values settle to 8 digits.";
+const DIGITS_NOTE: &str = "\"Digits\" counts the significant digits in which a printed value agrees with amdm's: ⌊−log10(|printed − amdm| / amdm)⌋, or all printed digits when the printed value is amdm's value correctly rounded. amdm's values are certified eigenvalues of Eq. (17) at 8 significant digits (the midpoint of a proved enclosure no wider than 10⁻⁸ relative, docs/method.md §5); a `*` would mark a value whose proof did not finish.";
 
 fn table1(rows: &[PaperRow], solver: &mut Solver) -> Table {
-    let m = solver.modes(&Case::free_free("1"), &Rational::new(), ThrustModel::Eq17, 3);
+    let m = solver.certified(&Case::free_free("1"), &Rational::new(), ThrustModel::Eq17, 3);
     let mut out = Vec::new();
     for i in 1..=3 {
         let paper = find(rows, 1, "1", "0", i, "paper");
@@ -333,17 +335,17 @@ fn row_with_reference(
     ]
 }
 
-fn table2(rows: &[PaperRow]) -> Table {
+fn table2(rows: &[PaperRow], solver: &mut Solver) -> Table {
+    let m = solver.certified(&Case::free_free("0"), &Rational::new(), ThrustModel::Eq17, 4);
     let out = (1..=4)
         .map(|i| {
-            let mut r = row_with_reference(
+            let ours = m.as_ref().and_then(|m| m.get(i - 1));
+            row_with_reference(
                 i.to_string(),
                 find(rows, 2, "0", "0", i, "paper"),
                 find(rows, 2, "0", "0", i, "reference"),
-                None,
-            );
-            r[6] = "sharp tip (β = 1): singular end, not supported".into();
-            r
+                ours,
+            )
         })
         .collect();
     Table {
@@ -352,7 +354,8 @@ fn table2(rows: &[PaperRow]) -> Table {
         columns: vec!["mode", "paper", "reference [27]", "amdm", "digits (paper)", "digits (reference)", "note"],
         rows: out,
         notes: vec![
-            "amdm does not compute this table. At β = 1 the section vanishes at η = 1, a singular point of Eq. (17) on the boundary; the power series about η = 0 converges there too slowly to give digits that can be trusted, and amdm rejects β = 1 rather than print them (ERRATA 5). The paper's own values differ from Naguleswaran's in the 4th digit.".into(),
+            "At β = 1 the section vanishes at η = 1, a regular singular point of Eq. (17). A series about η = 0 converges there too slowly to give trustworthy digits (the paper's own values differ from Naguleswaran's in the 4th digit, ERRATA 5). amdm expands the two solutions bounded at the tip by Frobenius and matches them at η = 1/2 with the base solutions continued from η = 0 (docs/method.md §5.5); the values are certified. Naguleswaran's mode 1, 17.4164, is the certified 17.41645767… truncated rather than rounded.".into(),
+            DIGITS_NOTE.into(),
         ],
     }
 }
@@ -362,7 +365,7 @@ fn table3(rows: &[PaperRow], solver: &mut Solver) -> Table {
     alphas.dedup();
     let mut out = Vec::new();
     for alpha in &alphas {
-        let m = solver.modes(&Case::free_free(alpha), &Rational::new(), ThrustModel::Eq17, 3);
+        let m = solver.certified(&Case::free_free(alpha), &Rational::new(), ThrustModel::Eq17, 3);
         for i in 1..=3 {
             let mut r = row_with_reference(
                 i.to_string(),
@@ -400,8 +403,8 @@ fn table4(rows: &[PaperRow], solver: &mut Solver) -> Table {
     for alpha in TABLE4_ALPHAS {
         let case = Case::free_free(alpha);
         for l2 in TABLE4_THRUSTS {
-            let e17 = solver.modes(&case, &q(l2), ThrustModel::Eq17, 3);
-            let e18 = solver.modes(&case, &q(l2), ThrustModel::PaperEq18, 3);
+            let e17 = solver.certified(&case, &q(l2), ThrustModel::Eq17, 3);
+            let e18 = solver.certified(&case, &q(l2), ThrustModel::PaperEq18, 3);
             for i in 1..=3 {
                 let paper = find(rows, 4, alpha, l2, i, "paper");
                 let a = e17.as_ref().and_then(|m| m.get(i - 1));
@@ -764,7 +767,7 @@ fn table4_curves(rows: &[PaperRow], solver: &mut Solver) -> Figure {
         ] {
             let sols: Vec<(f64, Option<Vec<SolvedMode>>)> = thrusts
                 .iter()
-                .map(|l2| (l2.to_f64(), solver.modes(&case, l2, model, 3)))
+                .map(|l2| (l2.to_f64(), solver.certified(&case, l2, model, 3)))
                 .collect();
             for i in 0..3 {
                 let pts = sols
@@ -875,8 +878,10 @@ and two third modes (α = 0.55 and 0.65) are low by 2.5 % and 5.4 %. amdm agrees
 reference values, except three reference values that are themselves off in the last printed digit: \
 120.9030 (Table 1; the root of cos x cosh x = 1 gives 120.90339…), 56.5484 (α = 0.05; 56.54835) and \
 34.8535 (α = 0.15; 34.85345) (ERRATA 5, 7).\n\
-5. **Table 2** (a cone with a sharp tip) is not computed: the tip is a singular end, where a series \
-about η = 0 converges too slowly to certify anything (ERRATA 5).\n\
+5. **Table 2** (a cone with a sharp tip): the tip is a singular end, where a series about η = 0 \
+converges too slowly to give trustworthy digits (ERRATA 5); amdm expands the bounded solutions about \
+the tip by Frobenius instead and certifies all four values. Naguleswaran's 17.4164 is the exact \
+17.41645767… truncated, not rounded.\n\
 6. **Table 4 and thrust.** No reading of the paper's equations gives its thrust values. The paper \
 prints all three frequencies falling steeply with thrust (Ω1 at α = 0.25 from 15.13 to 5.99 at λ2 = 3). \
 Under Eq. (17), at α = 0.05 and 0.25 the first frequency rises instead (at α = 0.25 to 26.55) while the \
@@ -885,8 +890,7 @@ second stays near 36–38, so the lowest two approach each other, towards the me
 i.e. P l²/(EI) ≈ 110, as Beal found. At α = 0.65 all three fall, but by a few per cent. The paper's \
 printed Eq. (18) stays within a few per cent of Eq. (17) and is as far from the printed table. Both \
 amdm columns are shown beside the paper's, and the curves make the difference visible (ERRATA 6). \
-The α = 0.05 values are marked `†`: the series about η = 0 converges like 0.95^m there, and most of \
-them do not settle to 8 digits within 600 terms.\n\
+Every amdm value in the tables is certified, α = 0.05 included.\n\
 7. **Figure 3.** The truncated series is the Taylor polynomial of the exact solution, so every correct \
 recurrence gives the same Ω[n]. At n = 42 Ω1 is still about 15.18, not the paper's 15.1278, and \
 |Ω[n] − Ω[n−1]| ≤ 10⁻⁵ holds only well past n = 60 (the figure's legend gives the n). Eq. (37) is also a \
@@ -915,7 +919,7 @@ pub(super) fn run(a: &ReproduceArgs) -> Result<()> {
     }
     let mut solver = Solver::default();
     let t1 = table1(&rows, &mut solver);
-    let t2 = table2(&rows);
+    let t2 = table2(&rows, &mut solver);
     let t3 = table3(&rows, &mut solver);
     let t4 = table4(&rows, &mut solver);
     let (t6, f6) = figure6(&mut solver);

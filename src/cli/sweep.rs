@@ -53,7 +53,10 @@ const HEADER: [&str; 8] = [
 
 pub(crate) fn run(a: &SweepArgs) -> Result<()> {
     if a.model.thrust != "0" {
-        return Err(AmdmError::invalid("--thrust", "sweep takes --thrust-from and --thrust-to instead"));
+        return Err(AmdmError::invalid(
+            "--thrust",
+            "sweep takes --thrust-from and --thrust-to instead",
+        ));
     }
     let b = build(&a.model)?;
     let o = SweepOptions {
@@ -112,7 +115,10 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
         }
     } else {
         let w = a.digits as usize + 3;
-        println!("{:>w$}  {:>4}  {:<12}  {:<w$}  {:<w$}", "λ2", "mode", "kind", "Re Ω", "growth");
+        println!(
+            "{:>w$}  {:>4}  {:<12}  {:<w$}  {:<w$}",
+            "λ2", "mode", "kind", "Re Ω", "growth"
+        );
         for r in &rows {
             println!("{:>w$}  {:>4}  {:<12}  {:<w$}  {:<w$}", r[1], r[2], r[3], r[4], r[5]);
         }

@@ -146,7 +146,9 @@ fn initial_guesses(coeffs: &[Float], prec: u32) -> Vec<Complex> {
         let r = Float::with_val(prec, &slope).exp2();
         for t in 0..m {
             // an angle offset (0.7) keeps the guesses off the real axis
-            let ang = Float::with_val(prec, &two_pi * t) / m + Float::with_val(prec, 0.7) + Float::with_val(prec, i as u32) / 10u32;
+            let ang = Float::with_val(prec, &two_pi * t) / m
+                + Float::with_val(prec, 0.7)
+                + Float::with_val(prec, i as u32) / 10u32;
             let (s, c) = ang.sin_cos(Float::new(prec));
             out.push(Complex {
                 re: Float::with_val(prec, &r * &c),

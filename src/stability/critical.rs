@@ -121,7 +121,9 @@ pub fn load_factor(problem: &Problem) -> Rational {
 /// D_{n,c}(λ1) at an exact λ2 with λ1^k removed, unnormalised: the same
 /// polynomial (up to a constant) whose roots `solve` encloses.
 pub fn fine_poly(problem: &Problem, lambda2: &Rational, n: usize, c: usize, k: usize) -> QPoly {
-    frequency_determinant(problem, lambda2, n, Some(c + k)).raw.shift_down(k)
+    frequency_determinant(problem, lambda2, n, Some(c + k))
+        .raw
+        .shift_down(k)
 }
 
 /// Exact sign and an MPFR value (round-to-nearest, used only to steer the
@@ -328,7 +330,14 @@ fn meeting_lambda1(p: &QPoly, i: usize, bits: u32) -> Option<(Float, Float)> {
 }
 
 /// The sign-change function of `kind` at one truncation.
-fn kind_value(problem: &Problem, n: usize, c: usize, k: usize, kind: CriticalKind, prec: u32) -> impl Fn(&Rational) -> (i32, Float) + '_ {
+fn kind_value(
+    problem: &Problem,
+    n: usize,
+    c: usize,
+    k: usize,
+    kind: CriticalKind,
+    prec: u32,
+) -> impl Fn(&Rational) -> (i32, Float) + '_ {
     move |x: &Rational| {
         let p = fine_poly(problem, x, n, c, k);
         let r = match kind {
@@ -469,7 +478,13 @@ fn coarse_candidates(problem: &Problem, o: &CriticalOptions) -> (CoarseInfo, Vec
         discriminant_degree: disc.len().saturating_sub(1),
         candidates: cands
             .iter()
-            .map(|(x, k)| format!("{} ({})", Float::with_val(40, x).to_string_radix(10, Some(10)), k.name()))
+            .map(|(x, k)| {
+                format!(
+                    "{} ({})",
+                    Float::with_val(40, x).to_string_radix(10, Some(10)),
+                    k.name()
+                )
+            })
             .collect(),
     };
     (info, cands)
@@ -499,7 +514,12 @@ pub fn check_options(o: &CriticalOptions) -> Result<()> {
 /// (n, c, k) of `solve` at λ2 = x for `modes` modes at `digits` digits: the
 /// order at which the frequencies there converged, its λ1-degree c and the
 /// removed power k of λ1.
-fn solve_orders(problem: &Problem, x: &Rational, modes: usize, o: &CriticalOptions) -> Result<Vec<(usize, usize, usize)>> {
+fn solve_orders(
+    problem: &Problem,
+    x: &Rational,
+    modes: usize,
+    o: &CriticalOptions,
+) -> Result<Vec<(usize, usize, usize)>> {
     let so = SolveOptions {
         modes,
         digits: o.digits,

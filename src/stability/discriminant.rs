@@ -362,7 +362,11 @@ mod tests {
             lambda1_degree: 2,
             lambda2_degree: 1,
             lambda1_power: 0,
-            coeffs: vec![vec![Integer::from(1)], vec![Integer::new(), Integer::from(-1)], vec![Integer::from(1)]],
+            coeffs: vec![
+                vec![Integer::from(1)],
+                vec![Integer::new(), Integer::from(-1)],
+                vec![Integer::from(1)],
+            ],
             weight: None,
         };
         let want: Vec<Integer> = [-4, 0, 1].iter().map(|&c| Integer::from(c)).collect();

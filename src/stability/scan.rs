@@ -77,7 +77,11 @@ pub fn certified_spectrum(problem: &Problem, lambda2: &Rational, count: usize) -
 
 /// Distance from a[j] to its nearest neighbour (0 counts below a[0]).
 fn spacing(a: &[Float], j: usize) -> Float {
-    let below = if j == 0 { a[0].clone() } else { Float::with_val(128, &a[j] - &a[j - 1]) };
+    let below = if j == 0 {
+        a[0].clone()
+    } else {
+        Float::with_val(128, &a[j] - &a[j - 1])
+    };
     match a.get(j + 1) {
         Some(next) => {
             let above = Float::with_val(128, next - &a[j]);
@@ -218,7 +222,9 @@ impl Model<'_> {
         let p: Vec<Float> = det.coeffs[self.rigid.min(det.coeffs.len())..].to_vec();
         let prec = self.prec;
         if kind == CriticalKind::Divergence {
-            let scale = p.iter().fold(Float::new(prec), |s, c| s + Float::with_val(prec, c.abs_ref()));
+            let scale = p
+                .iter()
+                .fold(Float::new(prec), |s, c| s + Float::with_val(prec, c.abs_ref()));
             return Ok((Float::with_val(prec, &p[0] / &scale), Float::new(prec)));
         }
         // Newton on P'(u) = 0 from the guess
@@ -281,7 +287,10 @@ fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32) -> Result<Refin
         iterations += 1;
         let af = Float::with_val(prec, &a);
         let bf = Float::with_val(prec, &b);
-        let mut x = Float::with_val(prec, &bf - Float::with_val(prec, &fb * Float::with_val(prec, &bf - &af)) / Float::with_val(prec, &fb - &fa));
+        let mut x = Float::with_val(
+            prec,
+            &bf - Float::with_val(prec, &fb * Float::with_val(prec, &bf - &af)) / Float::with_val(prec, &fb - &fa),
+        );
         if !(x > af && x < bf) {
             x = Float::with_val(prec, &af + &bf) / 2u32;
         }
@@ -314,7 +323,10 @@ fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32) -> Result<Refin
             let w = Rational::from(&b - &a);
             let target = Rational::from(b.abs_ref()) >> bits;
             let e2 = target.clone();
-            let (lo, hi) = (Rational::from(&a + &b) / 2u32 - &e2, Rational::from(&a + &b) / 2u32 + &e2);
+            let (lo, hi) = (
+                Rational::from(&a + &b) / 2u32 - &e2,
+                Rational::from(&a + &b) / 2u32 + &e2,
+            );
             if w > target && lo > a && hi < b {
                 let (fl, _) = model.h(&lo, e.kind, &u)?;
                 let (fh, _) = model.h(&hi, e.kind, &u)?;

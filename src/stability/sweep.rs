@@ -89,13 +89,18 @@ pub fn frequencies_at(problem: &Problem, lambda2: &Rational, o: &SolveOptions) -
 /// ```
 pub fn grid(a: &Rational, b: &Rational, k: usize) -> Vec<Rational> {
     let step = Rational::from(b - a) / k as u32;
-    (0..=k).map(|i| Rational::from(a + Rational::from(&step * i as u32))).collect()
+    (0..=k)
+        .map(|i| Rational::from(a + Rational::from(&step * i as u32)))
+        .collect()
 }
 
 /// Validate the options.
 pub fn check_options(o: &SweepOptions) -> Result<()> {
     if o.steps == 0 {
-        return Err(AmdmError::invalid("--steps", "must be at least 1 (K = 0 gives no grid)"));
+        return Err(AmdmError::invalid(
+            "--steps",
+            "must be at least 1 (K = 0 gives no grid)",
+        ));
     }
     if o.steps > MAX_STEPS {
         return Err(AmdmError::too_large("--steps", format!("at most {MAX_STEPS}")));
@@ -113,11 +118,16 @@ pub fn check_options(o: &SweepOptions) -> Result<()> {
         if Rational::from(x.abs_ref()) > MAX_SWEEP_THRUST {
             return Err(AmdmError::too_large(
                 name,
-                format!("|λ2| ≤ {MAX_SWEEP_THRUST}: beyond it the series about η = 0 needs more than --max-terms terms"),
+                format!(
+                    "|λ2| ≤ {MAX_SWEEP_THRUST}: beyond it the series about η = 0 needs more than --max-terms terms"
+                ),
             ));
         }
         if x.numer().significant_bits() > 4096 || x.denom().significant_bits() > 4096 {
-            return Err(AmdmError::too_large(name, "numerator and denominator are limited to 4096 bits"));
+            return Err(AmdmError::too_large(
+                name,
+                "numerator and denominator are limited to 4096 bits",
+            ));
         }
     }
     certify::check_options(&solve_options(o))
@@ -140,9 +150,8 @@ fn mid(lo: &Float, hi: &Float) -> Float {
 /// The modes at one thrust (real from `solve`, complex and negative from the
 /// roots of the same D_{n,c}).
 pub fn point(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<SweepPoint> {
-    let sol = frequencies_at(problem, lambda2, &solve_options(o)).map_err(|e| {
-        AmdmError::too_large("--thrust-to", format!("at λ2 = {lambda2}: {e}"))
-    })?;
+    let sol = frequencies_at(problem, lambda2, &solve_options(o))
+        .map_err(|e| AmdmError::too_large("--thrust-to", format!("at λ2 = {lambda2}: {e}")))?;
     let prec = precision_for(o.digits) + 32;
     let first = &sol.modes[0];
     let (n, c, k) = (first.terms, first.lambda1_degree, sol.removed.lambda1_power);
@@ -225,7 +234,11 @@ pub fn point(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<
         a.omega_re
             .partial_cmp(&b.omega_re)
             .unwrap_or(std::cmp::Ordering::Equal)
-            .then(b.growth_rate.partial_cmp(&a.growth_rate).unwrap_or(std::cmp::Ordering::Equal))
+            .then(
+                b.growth_rate
+                    .partial_cmp(&a.growth_rate)
+                    .unwrap_or(std::cmp::Ordering::Equal),
+            )
     });
     all.truncate(o.modes);
     for (i, m) in all.iter_mut().enumerate() {
@@ -287,7 +300,11 @@ pub fn stability_map_rows(points: &[SweepPoint], digits: u32) -> Vec<[String; 8]
     use rug::float::Round;
     let mut rows = Vec::new();
     for p in points {
-        let l2 = decimal(&Float::with_val(precision_for(digits), &p.lambda2), digits, Round::Nearest);
+        let l2 = decimal(
+            &Float::with_val(precision_for(digits), &p.lambda2),
+            digits,
+            Round::Nearest,
+        );
         for m in &p.modes {
             let (lo, hi) = match &m.bounds {
                 Some(b) => (
