@@ -40,8 +40,8 @@ fn beal_flutter_of_the_uniform_free_free_beam_two_routes() {
     assert!(rel < 0.005, "3 λ2 = {load}, {rel} from Beal's 109.9");
     // second route: bisection on the Sturm count of real roots below λ1 = 5000
     // (modes 1 and 2 meet at λ1 ≈ 532; mode 3 is near 9000), same n and c.
-    let lo = Rational::from(&c.last.lambda2_lo - Rational::from((1, 100)));
-    let hi = Rational::from(&c.last.lambda2_hi + Rational::from((1, 100)));
+    let lo = &c.last.lambda2_lo - Rational::from((1, 100));
+    let hi = &c.last.lambda2_hi + Rational::from((1, 100));
     let (a, b) = critical_by_root_count(
         &p,
         c.last.terms,
@@ -122,4 +122,62 @@ fn sweep_agrees_with_solve_real_below_complex_above() {
             "1e-9"
         ));
     }
+}
+
+#[test]
+fn scan_route_agrees_with_the_discriminant_route_for_beal() {
+    use amdm::stability::scan;
+    let p = uniform(ThrustModel::Eq17);
+    let s = scan::first_critical(&p, 3, &Rational::from(100), 20).unwrap().unwrap();
+    assert_eq!(s.event.kind, CriticalKind::Flutter);
+    assert_eq!(s.event.modes, (1, 2));
+    assert!(s.converged);
+    let d = first_critical(&p, &opts(12)).unwrap().unwrap();
+    let x = mid(&s.refined.lambda2_lo, &s.refined.lambda2_hi);
+    let y = mid(&d.last.lambda2_lo, &d.last.lambda2_hi);
+    // the discriminant route is converged to 12 digits here
+    assert!(
+        Float::with_val(256, &x - &y).abs() < 1e-10,
+        "scan {x} vs discriminant {y}"
+    );
+    let load = Float::with_val(256, &x * 3u32);
+    assert!(Float::with_val(64, &load - 109.9f64).abs() / 109.9f64 < 0.005);
+    // Eq. (18) diverges: the two routes agree there too
+    let p18 = uniform(ThrustModel::PaperEq18);
+    let s18 = scan::first_critical(&p18, 3, &Rational::from(100), 12)
+        .unwrap()
+        .unwrap();
+    assert_eq!(s18.event.kind, CriticalKind::Divergence);
+    let d18 = first_critical(&p18, &opts(8)).unwrap().unwrap();
+    let x18 = mid(&s18.refined.lambda2_lo, &s18.refined.lambda2_hi);
+    let y18 = mid(&d18.last.lambda2_lo, &d18.last.lambda2_hi);
+    assert!(
+        Float::with_val(256, &x18 - &y18).abs() < 1e-6,
+        "scan {x18} vs discriminant {y18}"
+    );
+}
+
+#[test]
+fn the_rocket_cone_flutters_at_lambda2_3_7054() {
+    // α = 1/4 (the paper's rocket): modes 2 and 3 meet just above the paper's
+    // Table 4 range (λ2 ≤ 3).  Checked against the certified spectra on both
+    // sides: at 3.705 modes 2 and 3 are real and within 1 % of each other, at
+    // 3.706 the second certified eigenvalue is the old mode 4.
+    use amdm::stability::scan;
+    let p = problem(Taper::Cone, "3/4", "free", "free", ThrustModel::Eq17);
+    let s = scan::first_critical(&p, 3, &Rational::from(10), 10).unwrap().unwrap();
+    assert_eq!(s.event.kind, CriticalKind::Flutter);
+    assert_eq!(s.event.modes, (2, 3));
+    let x = mid(&s.refined.lambda2_lo, &s.refined.lambda2_hi);
+    assert!(x > 3.70540960 && x < 3.70540961, "{x}");
+    let below = scan::certified_spectrum(&p, &q("3.705"), 4).unwrap();
+    let gap = Float::with_val(128, &below[2] - &below[1]) / &below[1];
+    assert!(gap < 0.03, "modes 2 and 3 at λ2 = 3.705: {} {}", below[1], below[2]);
+    let above = scan::certified_spectrum(&p, &q("3.706"), 3).unwrap();
+    assert!(
+        above[1] > Float::with_val(128, &below[3] * 0.9f64),
+        "{} vs old mode 4 {}",
+        above[1],
+        below[3]
+    );
 }

@@ -322,6 +322,11 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
         let why = format!("the eigenvalues could not be separated in the first pass: {why_not}");
         return Ok(finish(None, &lambda, coarse_prec, rigid, sharp, 1, o, Some(why)));
     };
+    // a coarse pass that already reached the digits asked is the answer
+    let coarse_roots = &coarse.proof.roots[..o.modes];
+    if coarse_roots.iter().all(|r| narrow_enough(&r.lo, &r.hi, o.digits)) {
+        return Ok(finish(Some(coarse), &lambda, coarse_prec, rigid, sharp, 1, o, None));
+    }
     // the widths the coarse pass reached tell the bits the fine pass needs
     let achieved = coarse
         .proof

@@ -1,6 +1,6 @@
 //! `amdm critical`: the first critical thrust (flutter or divergence).
 
-use super::{ModelArgs, build, echo};
+use super::{Built, ModelArgs, build, echo};
 use amdm::certify;
 use amdm::error::{AmdmError, Result};
 use amdm::exact::parse_rational;
@@ -24,9 +24,14 @@ pub(crate) struct CriticalArgs {
     /// Coalescences among the first M modes count.
     #[arg(long, default_value_t = 3)]
     modes: usize,
-    /// Ceiling of the truncation order n.
+    /// Ceiling of the truncation order n (discriminant route).
     #[arg(long, default_value_t = certify::DEFAULT_MAX_TERMS)]
     max_terms: usize,
+    /// scan (default: follow the certified spectrum, refine on the true
+    /// determinant) or discriminant (the exact discriminant of the truncated
+    /// D_n, for comparison).
+    #[arg(long, default_value = "scan")]
+    route: String,
     /// Print one JSON object.
     #[arg(long)]
     json: bool,
@@ -49,6 +54,16 @@ pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
     }
     let b = build(&a.model)?;
     let max_thrust = parse_rational(&a.max_thrust, "--max-thrust")?;
+    match a.route.as_str() {
+        "scan" => return run_scan(a, &b, &max_thrust),
+        "discriminant" => {}
+        other => {
+            return Err(AmdmError::invalid(
+                "--route",
+                format!("unknown route '{other}' (scan, discriminant)"),
+            ));
+        }
+    }
     let o = CriticalOptions {
         digits: a.digits,
         max_thrust: max_thrust.clone(),
@@ -149,6 +164,111 @@ pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
         c.coarse.weight,
         c.coarse.discriminant_degree,
         c.coarse.candidates.join(", ")
+    );
+    Ok(())
+}
+
+fn no_critical(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) {
+    if a.json {
+        println!(
+            "{}",
+            json!({"input": echo(b), "max_thrust": max_thrust.to_string(), "critical": null,
+            "message": format!("no critical thrust below {max_thrust}")})
+        );
+    } else {
+        println!("no critical thrust below {max_thrust}");
+    }
+}
+
+/// The default route: follow the certified spectrum, refine on the Taylor
+/// model of the true determinant (`amdm::stability::scan`).
+fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<()> {
+    let o = CriticalOptions {
+        digits: a.digits,
+        max_thrust: max_thrust.clone(),
+        modes: a.modes,
+        max_terms: a.max_terms,
+    };
+    amdm::stability::critical::check_options(&o)?;
+    let Some(c) = amdm::stability::scan::first_critical(&b.problem, a.modes, max_thrust, a.digits)? else {
+        no_critical(a, b, max_thrust);
+        return Ok(());
+    };
+    let d = a.digits;
+    let prec = certify::precision_for(d) + 16;
+    let centre = |lo: &rug::Rational, hi: &rug::Rational| Float::with_val(prec, &rug::Rational::from(lo + hi)) / 2u32;
+    let mid = centre(&c.refined.lambda2_lo, &c.refined.lambda2_hi);
+    let other = centre(&c.check.lambda2_lo, &c.check.lambda2_hi);
+    let load = Float::with_val(prec, &mid * &c.load_factor);
+    let l1 = Float::with_val(prec, &c.refined.lambda1);
+    let omega = Float::with_val(prec, l1.sqrt_ref());
+    let input = echo(b);
+    if a.json {
+        let v = json!({
+            "input": input,
+            "route": "scan",
+            "kind": c.event.kind,
+            "modes": [c.event.modes.0, c.event.modes.1],
+            "lambda2": decimal(&mid, d, Round::Nearest),
+            "load_factor_3_int_q": c.load_factor.to_string(),
+            "p_l2_over_ei0": decimal(&load, d, Round::Nearest),
+            "lambda1": decimal(&l1, d.min(15), Round::Nearest),
+            "omega": decimal(&omega, d.min(15), Round::Nearest),
+            "precision_bits": c.refined.precision,
+            "compared_with": {"precision_bits": c.check.precision, "lambda2": decimal(&other, d, Round::Nearest)},
+            "converged": c.converged,
+            "certified": false,
+            "scan": {"cell": [c.event.lo.to_string(), c.event.hi.to_string()], "evaluations": c.event.evaluations},
+            "enclosure_of": "the spectrum is certified at every scan point; the crossing point is the root of h(λ2) = P(u_e)/P''(u_e) on the Taylor model of the true determinant (all tails bounded), refined by the secant method: an estimate, checked at two precisions",
+        });
+        println!("{v}");
+        return Ok(());
+    }
+    println!(
+        "amdm critical: {} taper, α = {}, β = {} (given: {}), ends {}–{}, model {}",
+        input.taper, input.alpha, input.beta, input.given, input.left, input.right, input.model
+    );
+    if let Some(note) = &input.model_note {
+        println!("note: {note}");
+    }
+    match c.event.kind {
+        amdm::stability::critical::CriticalKind::Flutter => println!(
+            "first critical thrust: flutter — modes {} and {} meet and become a complex pair",
+            c.event.modes.0, c.event.modes.1
+        ),
+        amdm::stability::critical::CriticalKind::Divergence => {
+            println!(
+                "first critical thrust: divergence — mode {} reaches λ1 = 0",
+                c.event.modes.0
+            )
+        }
+    }
+    println!("λ2          = {}", decimal(&mid, d, Round::Nearest));
+    println!(
+        "P l²/(E I0) = 3 λ2 ∫q = {}   (3∫₀¹q = {})",
+        decimal(&load, d, Round::Nearest),
+        c.load_factor
+    );
+    println!(
+        "Ω = √λ1     = {} at the meeting point (λ1 = {})",
+        decimal(&omega, d.min(15), Round::Nearest),
+        decimal(&l1, d.min(15), Round::Nearest)
+    );
+    println!(
+        "found between λ2 = {} and {} by following the certified spectrum ({} points); refined on the true determinant at {} and {} bits: {}",
+        decimal(&Float::with_val(64, &c.event.lo), 8, Round::Down),
+        decimal(&Float::with_val(64, &c.event.hi), 8, Round::Up),
+        c.event.evaluations,
+        c.check.precision,
+        c.refined.precision,
+        if c.converged {
+            "they agree (an estimate, not a certificate)".to_string()
+        } else {
+            format!(
+                "NOT CONVERGED (the lower precision gives {})",
+                decimal(&other, d, Round::Nearest)
+            )
+        }
     );
     Ok(())
 }

@@ -180,7 +180,7 @@ fn refine_bracket<F: Fn(&Rational) -> (i32, Float)>(
         if !(x > af && x < bf) {
             x = Float::with_val(prec, &af + &bf) / 2u32;
         }
-        let xr = Rational::from(x.to_rational().expect("finite"));
+        let xr = x.to_rational().expect("finite");
         // Once the secant estimates settle, try a bracket of twice their last
         // move around the new one: two exact signs, and when they differ the
         // bracket collapses at once (regula falsi alone ends linearly here).
@@ -265,6 +265,7 @@ fn mid(a: &(Float, Float)) -> Float {
 }
 
 /// The classification of a confirmed bracket: kind and 1-based modes.
+#[allow(clippy::too_many_arguments)]
 fn classify(
     problem: &Problem,
     a: &Rational,
@@ -340,11 +341,11 @@ fn kind_value(
 ) -> impl Fn(&Rational) -> (i32, Float) + '_ {
     move |x: &Rational| {
         let p = fine_poly(problem, x, n, c, k);
-        let r = match kind {
+
+        match kind {
             CriticalKind::Flutter => disc_value(&p, prec),
             CriticalKind::Divergence => constant_value(&p, prec),
-        };
-        r
+        }
     }
 }
 
@@ -448,7 +449,7 @@ fn coarse_candidates(problem: &Problem, o: &CriticalOptions) -> (CoarseInfo, Vec
     let det = det.expect("set in the loop");
     let disc = det.discriminant_in_lambda2();
     let mut cands: Vec<(Rational, CriticalKind)> = Vec::new();
-    let bmax = Rational::from(&o.max_thrust * Rational::from((21, 20)));
+    let bmax = &o.max_thrust * Rational::from((21, 20));
     let mut push_roots = |p: &[Integer], kind: CriticalKind| {
         if p.len() < 2 {
             return;
@@ -460,7 +461,7 @@ fn coarse_candidates(problem: &Problem, o: &CriticalOptions) -> (CoarseInfo, Vec
                 break;
             }
             let e = refine_root(s.polynomial(), &it, 40);
-            let x = Rational::from(Float::with_val(64, &e.lo + &e.hi).to_rational().expect("finite")) / 2u32;
+            let x = Float::with_val(64, &e.lo + &e.hi).to_rational().expect("finite") / 2u32;
             cands.push((x, kind));
         }
     };
@@ -570,7 +571,7 @@ pub fn first_critical(problem: &Problem, o: &CriticalOptions) -> Result<Option<C
     let (info, cands) = coarse_candidates(problem, o);
     for (x, kind) in cands {
         // the real side: a little below the candidate
-        let below = Rational::from(&x * Rational::from((63, 64)));
+        let below = &x * Rational::from((63, 64));
         let orders = match solve_orders(problem, &below, o.modes, o) {
             Ok(v) => v,
             Err(_) => continue,

@@ -66,7 +66,7 @@ pub fn resultant(a: &[Integer], b: &[Integer]) -> Integer {
             return Integer::new(); // a common factor: the resultant vanishes
         }
         let mut next = r;
-        let divisor = Integer::from(&g * (&h).pow(delta).complete());
+        let divisor = &g * (&h).pow(delta).complete();
         zvec_divexact(&mut next, &divisor);
         a = std::mem::replace(&mut b, next);
         g = a[degree(&a)].clone();

@@ -38,7 +38,7 @@ const SCAN_DIGITS: u32 = 8;
 /// The scan's largest step is B / STEPS_PER_RANGE.
 const STEPS_PER_RANGE: u32 = 256;
 /// Cells narrower than 2^-CELL_BITS · λ2 end the scan's bisection.
-const CELL_BITS: u32 = 24;
+const CELL_BITS: u32 = 12;
 
 /// The first change of the real spectrum found by the scan.
 #[derive(Clone, Debug)]
@@ -113,8 +113,8 @@ pub fn first_event(problem: &Problem, modes: usize, max_thrust: &Rational) -> Re
             "the sharp tip (β = 1) is certified only without thrust",
         ));
     }
-    let track = modes + 1;
-    let count = modes + 2;
+    let track = modes;
+    let count = modes + 1;
     let mut evaluations = 1;
     let mut a = Rational::new();
     let mut spec_a = certified_spectrum(problem, &a, count)?;
@@ -260,7 +260,12 @@ pub struct Refined {
 /// Refine the event's cell to 2^-bits relative by Illinois on h(λ2) at
 /// working precision `prec`.
 fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32) -> Result<Refined> {
-    let top = Float::with_val(64, &e.lambda1_above * 2u32);
+    // Λ only has to hold the meeting point (no proof is drawn here)
+    let top = if e.kind == CriticalKind::Divergence {
+        Float::with_val(64, &e.lambda1_above)
+    } else {
+        Float::with_val(64, &e.lambda1 * 1.5f64)
+    };
     let lambda = power_of_two_at_least(&top);
     let sharp = has_sharp_tip(problem);
     let model = Model {
@@ -349,11 +354,60 @@ fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32) -> Result<Refin
 /// returns both and whether they agree.
 pub fn refine(problem: &Problem, e: &Event, digits: u32) -> Result<(Refined, Refined, bool)> {
     let bits = (f64::from(digits) * std::f64::consts::LOG2_10).ceil() as u32 + 4;
-    let prec = 2 * bits + 96;
+    let prec = bits + 80;
     let first = refine_at(problem, e, bits, prec)?;
     let second = refine_at(problem, e, bits, prec + prec / 2)?;
     let centre = |r: &Refined| Rational::from(&r.lambda2_lo + &r.lambda2_hi) / 2u32;
-    let diff = Rational::from(centre(&first) - centre(&second)).abs();
+    let diff = (centre(&first) - centre(&second)).abs();
     let agree = diff <= Rational::from(centre(&second).abs_ref()) >> (bits - 2);
     Ok((first, second, agree))
+}
+
+/// The first critical thrust by the scan route.
+#[derive(Clone, Debug)]
+pub struct ScannedCritical {
+    pub event: Event,
+    /// The refinement at the higher precision (the printed value).
+    pub refined: Refined,
+    /// The refinement at the lower precision (the comparison).
+    pub check: Refined,
+    /// The two refinements agree to the digits asked.
+    pub converged: bool,
+    /// 3 ∫₀¹ q: P l²/(E I0) = λ2 · 3∫q.
+    pub load_factor: Rational,
+}
+
+/// The first critical thrust below `max_thrust` among the first `modes`
+/// modes, to `digits` digits (module notes); `None` if the spectrum
+/// continues to `max_thrust`.
+///
+/// ```
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use amdm::stability::scan::first_critical;
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+/// let p = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
+///     left: EndCondition::Free, right: EndCondition::Free };
+/// let c = first_critical(&p, 3, &Rational::from(100), 10).unwrap().unwrap();
+/// // Beal (1965): P l²/(EI) ≈ 109.9 = 3 λ2 for the uniform beam
+/// assert!(c.refined.lambda2_lo > 36.56 && c.refined.lambda2_hi < 36.57);
+/// ```
+pub fn first_critical(
+    problem: &Problem,
+    modes: usize,
+    max_thrust: &Rational,
+    digits: u32,
+) -> Result<Option<ScannedCritical>> {
+    let Some(event) = first_event(problem, modes, max_thrust)? else {
+        return Ok(None);
+    };
+    let (check, refined, converged) = refine(problem, &event, digits)?;
+    Ok(Some(ScannedCritical {
+        event,
+        refined,
+        check,
+        converged,
+        load_factor: super::critical::load_factor(problem),
+    }))
 }

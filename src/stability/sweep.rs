@@ -89,9 +89,7 @@ pub fn frequencies_at(problem: &Problem, lambda2: &Rational, o: &SolveOptions) -
 /// ```
 pub fn grid(a: &Rational, b: &Rational, k: usize) -> Vec<Rational> {
     let step = Rational::from(b - a) / k as u32;
-    (0..=k)
-        .map(|i| Rational::from(a + Rational::from(&step * i as u32)))
-        .collect()
+    (0..=k).map(|i| a + Rational::from(&step * i as u32)).collect()
 }
 
 /// Validate the options.
