@@ -1,31 +1,34 @@
-//! Criterion benchmark: the first critical thrust of the uniform free-free
-//! beam (Beal's flutter) to 20 digits.  The 200-point sweep is timed with
+//! Criterion benchmarks: the first critical thrust of the uniform free-free
+//! beam (Beal's flutter) to 20 digits by the default scan route, and the
+//! rocket cone's (α = 1/4) to 12 digits.  The 200-point sweep is timed with
 //! /usr/bin/time instead (README), being too long for repeated sampling.
 
 use amdm::boundary::{EndCondition, Problem};
 use amdm::model::{Beam, Taper, ThrustModel};
-use amdm::stability::critical::{CriticalOptions, first_critical};
+use amdm::stability::scan::first_critical;
 use criterion::{Criterion, criterion_group, criterion_main};
 use rug::Rational;
 
-fn benches(c: &mut Criterion) {
-    let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
-    let p = Problem {
+fn free_free(taper: Taper, beta: Rational) -> Problem {
+    let beam = Beam::preset(taper, beta).unwrap();
+    Problem {
         ode: beam.ode(ThrustModel::Eq17),
         beam,
         left: EndCondition::Free,
         right: EndCondition::Free,
-    };
+    }
+}
+
+fn benches(c: &mut Criterion) {
     let mut g = c.benchmark_group("stability");
     g.sample_size(10);
+    let uniform = free_free(Taper::Uniform, Rational::new());
     g.bench_function("first critical thrust, uniform free-free, 20 digits", |b| {
-        let o = CriticalOptions {
-            digits: 20,
-            max_thrust: Rational::from(100),
-            modes: 3,
-            max_terms: 600,
-        };
-        b.iter(|| first_critical(&p, &o).unwrap().unwrap())
+        b.iter(|| first_critical(&uniform, 3, &Rational::from(100), 20).unwrap().unwrap())
+    });
+    let rocket = free_free(Taper::Cone, Rational::from((3, 4)));
+    g.bench_function("first critical thrust, cone alpha 1/4, 12 digits", |b| {
+        b.iter(|| first_critical(&rocket, 3, &Rational::from(100), 12).unwrap().unwrap())
     });
     g.finish();
 }

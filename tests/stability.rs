@@ -96,12 +96,27 @@ fn sweep_agrees_with_solve_real_below_complex_above() {
     };
     for l2 in ["30", "36", "73/2"] {
         let pt = point(&p, &q(l2), &o).unwrap();
+        let c = amdm::certify::certify(
+            &p,
+            &q(l2),
+            &amdm::certify::CertifyOptions {
+                modes: 3,
+                digits: 10,
+                max_terms: 600,
+                lambda1_degree: None,
+            },
+        )
+        .unwrap();
+        // and the plain series, converged in n, lies inside the sweep's proved enclosures
         let s = solve_auto(&p, l2, 3, 10);
         for (i, m) in pt.modes.iter().enumerate() {
             assert_eq!(m.kind, ModeKind::Real, "λ2 = {l2} mode {}", i + 1);
+            assert!(m.converged, "certified");
             let b = m.bounds.as_ref().unwrap();
-            assert_eq!(b.omega_lo, s.modes[i].bounds.omega_lo);
-            assert_eq!(b.omega_hi, s.modes[i].bounds.omega_hi);
+            assert_eq!(b.omega_lo, c.modes[i].bounds.omega_lo);
+            assert_eq!(b.omega_hi, c.modes[i].bounds.omega_hi);
+            let w = common::engine::omega(&s, i);
+            assert!(common::engine::close(&w, &amdm::report::midpoint(&b.omega_lo, &b.omega_hi), "1e-9"));
         }
     }
     // just above the coalescence at λ2 ≈ 36.5631: modes 1 and 2 are a complex pair
@@ -111,7 +126,6 @@ fn sweep_agrees_with_solve_real_below_complex_above() {
         assert_eq!(pt.modes[1].kind, ModeKind::ComplexPair, "λ2 = {l2}");
         assert!(pt.modes[0].growth_rate > 0 && pt.modes[1].growth_rate < 0);
         assert_eq!(pt.modes[0].omega_re, pt.modes[1].omega_re);
-        assert!(pt.modes[0].converged, "λ2 = {l2}");
         assert_eq!(pt.modes[2].kind, ModeKind::Real);
         // the third mode is solve's first real root there (solve for one mode
         // stops at its own order, so compare to the 10 digits asked for)

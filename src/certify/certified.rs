@@ -14,7 +14,7 @@ use super::proof::{RootProof, prove_roots};
 use super::{MAX_DIGITS, MAX_MODES, MAX_TERMS, RootBounds};
 use crate::boundary::{EndCondition, Problem, zero_root_order};
 use crate::error::{AmdmError, Result};
-use crate::series::TaylorModelRing;
+use crate::series::{TaylorModel, TaylorModelRing};
 use rug::float::Round;
 use rug::ops::Pow;
 use rug::{Float, Rational};
@@ -80,6 +80,9 @@ pub struct Certificate {
     pub stopped: Option<String>,
     pub truncation: TruncationBound,
     pub passes: usize,
+    /// The Taylor model of D(Λu) the proof ran on (λ1^k not divided out),
+    /// for callers that need more than the real roots (complex pairs).
+    pub determinant: Option<TaylorModel>,
 }
 
 /// The least power of two (as an exact rational, ≥ 1) at or above `x`.
@@ -135,6 +138,7 @@ struct Pass {
     proof: RootProof,
     degree: usize,
     stats: ContinuationStats,
+    determinant: TaylorModel,
 }
 
 /// What one pass fixes: the λ1 range Λ, the precision and the λ1-degree.
@@ -163,7 +167,12 @@ fn run_pass(
     let mut stats = ContinuationStats::default();
     let det = determinant_model(problem, &ring, o.max_terms, &mut stats)?;
     let proof = prove_roots(&det, rigid, o.modes, &Rational::from(U_END), rel_bits);
-    Ok(Pass { proof, degree, stats })
+    Ok(Pass {
+        proof,
+        degree,
+        stats,
+        determinant: det,
+    })
 }
 
 /// Bits of the working precision that the cancellation in D cost in a pass:
@@ -396,6 +405,7 @@ fn finish(
 ) -> Certificate {
     let target_bits = (f64::from(o.digits) * std::f64::consts::LOG2_10).ceil() as i64 + 1;
     let out_prec = target_bits as u32 + 64;
+    let determinant = pass.as_ref().map(|p| p.determinant.clone());
     let (modes, stopped, truncation) = match pass {
         Some(p) => {
             let modes: Vec<CertifiedMode> = p
@@ -461,5 +471,6 @@ fn finish(
         stopped,
         truncation,
         passes,
+        determinant,
     }
 }

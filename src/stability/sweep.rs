@@ -1,22 +1,20 @@
 //! Frequency–thrust curves Ω_i(λ2) on an exact rational grid, in parallel.
 //!
 //! At each grid point λ2_k = A + k(B − A)/K (exact rationals) the real modes
-//! come from `solve` (rigorous Sturm enclosures, converged in n) through
-//! [`frequencies_at`], the one place to switch to issue 3's certified solver.
-//! Past a coalescence two real branches are missing; the complex pair that
-//! replaced them is taken from all roots of the same exact D_{n,c}(λ1)
-//! ([`super::complex_roots`], MPFR, estimated) and followed by Newton to the
-//! previous order to check that it has converged.  A branch through λ1 = 0
-//! (divergence) appears as a negative λ1: Ω = i√|λ1|.
+//! are certified ([`frequencies_at`]: each enclosure and the mode index
+//! proved, docs/method.md §5).  Past a coalescence two real branches are
+//! missing; the complex pair that replaced them is taken from all roots of the
+//! Taylor model of the true determinant on the same λ1 disc
+//! ([`super::complex_roots`], MPFR, estimated: the model is within E of D
+//! there, so its roots inside the disc approximate D's).  A branch through
+//! λ1 = 0 (divergence) appears as a negative λ1: Ω = i√|λ1|.
 
-use super::complex_roots::{Complex, all_roots, newton_polish};
-use super::critical::fine_poly;
+use super::complex_roots::{Complex, all_roots};
 use crate::boundary::Problem;
-use crate::certify::{self, RootBounds, Solution, SolveOptions, precision_for};
+use crate::certify::{self, Certificate, CertifyOptions, RootBounds, precision_for};
 use crate::error::{AmdmError, Result};
 use rayon::prelude::*;
-use rug::ops::Pow;
-use rug::{Float, Rational};
+use rug::{Float, Integer, Rational};
 
 /// Largest number of grid steps K.
 pub const MAX_STEPS: usize = 10_000;
@@ -72,10 +70,9 @@ pub struct SweepPoint {
     pub modes: Vec<SweepMode>,
 }
 
-/// The frequencies at one thrust: today `certify::solve` (converged in n);
-/// issue 3's certified solver replaces it here.
-pub fn frequencies_at(problem: &Problem, lambda2: &Rational, o: &SolveOptions) -> Result<Solution> {
-    certify::solve(problem, lambda2, o)
+/// The real frequencies at one thrust, certified (`certify::certify`).
+pub fn frequencies_at(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<Certificate> {
+    certify::certify(problem, lambda2, &certify_options(o))
 }
 
 /// The exact grid A + k(B − A)/K, k = 0..=K.
@@ -128,81 +125,110 @@ pub fn check_options(o: &SweepOptions) -> Result<()> {
             ));
         }
     }
-    certify::check_options(&solve_options(o))
+    certify::check_certify_options(&certify_options(o))
 }
 
-fn solve_options(o: &SweepOptions) -> SolveOptions {
-    SolveOptions {
+fn certify_options(o: &SweepOptions) -> CertifyOptions {
+    CertifyOptions {
         modes: o.modes,
         digits: o.digits,
-        terms: None,
-        lambda1_degree: None,
         max_terms: o.max_terms,
+        lambda1_degree: None,
     }
+}
+
+/// The determinant's Taylor model on the certificate's λ1 range, with the
+/// rigid-body order divided out, as an integer polynomial in v = 4λ1/(3Λ).
+fn model_polynomial(lambda2: &Rational, cert: &Certificate) -> Result<Vec<Integer>> {
+    let t = &cert.truncation;
+    let det = cert
+        .determinant
+        .as_ref()
+        .ok_or_else(|| AmdmError::too_large("--thrust-to", format!("at λ2 = {lambda2}: no determinant model")))?;
+    let coeffs = &det.coeffs[t.rigid_modes.min(det.coeffs.len())..];
+    // Only roots with |u| ≤ 3/4 are used: scale u = 3v/4, drop the tail that
+    // is negligible on |v| ≤ 1, and round to `prec` bits below the largest
+    // term (an estimate only; the real roots come certified).
+    let prec = coeffs.first().map_or(64, |c| c.prec());
+    let mut scaled: Vec<Float> = Vec::with_capacity(coeffs.len());
+    let mut w = Float::with_val(prec, 1);
+    for c in coeffs {
+        scaled.push(Float::with_val(prec, c * &w));
+        w *= 0.75f64;
+    }
+    let big = scaled.iter().map(|c| c.get_exp().unwrap_or(i32::MIN)).max().unwrap_or(0);
+    let floor = big - prec as i32;
+    while scaled.len() > 2 && scaled.last().is_some_and(|c| c.get_exp().unwrap_or(i32::MIN) < floor) {
+        scaled.pop();
+    }
+    let ints: Vec<Integer> = scaled
+        .iter()
+        .map(|c| {
+            let mut x = c.clone();
+            x >>= floor;
+            x.to_integer().unwrap_or_default()
+        })
+        .collect();
+    Ok(ints)
 }
 
 fn mid(lo: &Float, hi: &Float) -> Float {
     Float::with_val(lo.prec().max(hi.prec()), lo + hi) / 2u32
 }
 
-/// The modes at one thrust (real from `solve`, complex and negative from the
-/// roots of the same D_{n,c}).
+/// The modes at one thrust: the real ones certified (`certify::certify`), the
+/// complex pairs and negative λ1 estimated from all roots of the same Taylor
+/// model of the true determinant (MPFR, [`super::complex_roots`]) that lie
+/// well inside its disc |λ1| ≤ Λ, where the model is within E of D.
 pub fn point(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<SweepPoint> {
-    let sol = frequencies_at(problem, lambda2, &solve_options(o))
+    let cert = frequencies_at(problem, lambda2, o)
         .map_err(|e| AmdmError::too_large("--thrust-to", format!("at λ2 = {lambda2}: {e}")))?;
     let prec = precision_for(o.digits) + 32;
-    let first = &sol.modes[0];
-    let (n, c, k) = (first.terms, first.lambda1_degree, sol.removed.lambda1_power);
-    let p = fine_poly(problem, lambda2, n, c, k);
-    let (_, prim) = p.content_and_primitive();
-    // Re Ω of the highest real mode found: complex ones above it are not
+    let lambda = Float::with_val(prec, &cert.truncation.lambda1_range);
+    let prim = model_polynomial(lambda2, &cert)?;
+    // Re Ω of the highest certified mode: complex ones above it are not
     // among the first `modes`
-    let top = sol
+    let top = cert
         .modes
         .last()
         .map(|m| mid(&m.bounds.omega_lo, &m.bounds.omega_hi))
         .unwrap_or_else(|| Float::with_val(prec, 0));
-    let previous = first.previous.as_ref().map(|(pn, _)| *pn);
-    let prev_poly = previous.map(|pn| {
-        let q = fine_poly(problem, lambda2, pn, c, k);
-        q.content_and_primitive().1
-    });
     let mut extra: Vec<(Float, Float, ModeKind, bool)> = Vec::new();
-    for z in all_roots(&prim, prec) {
-        let tiny = Float::with_val(prec, z.abs() >> (prec as i32 / 2));
-        let is_real = Float::with_val(prec, z.im.abs_ref()) <= tiny;
-        if is_real && z.re > 0 {
-            continue; // the real positive roots come enclosed from `solve`
+    for v in all_roots(&prim, prec) {
+        if v.abs() > 1 {
+            continue; // |u| > 3/4: near the edge of the disc the model says little
         }
-        if !is_real && z.im < 0 {
+        let u = Complex {
+            re: Float::with_val(prec, &v.re * 0.75f64),
+            im: Float::with_val(prec, &v.im * 0.75f64),
+        };
+        let tiny = Float::with_val(prec, u.abs() >> (prec as i32 / 2));
+        let is_real = Float::with_val(prec, u.im.abs_ref()) <= tiny;
+        if is_real && u.re > 0 {
+            continue; // the real positive roots come certified
+        }
+        if !is_real && u.im < 0 {
             continue; // one member of each conjugate pair
         }
+        let z = Complex {
+            re: Float::with_val(prec, &u.re * &lambda),
+            im: Float::with_val(prec, &u.im * &lambda),
+        };
         let w = z.sqrt();
         if w.re > top && !(is_real && z.re < 0) {
-            continue;
-        }
-        let converged = prev_poly.as_ref().is_some_and(|q| {
-            let y = newton_polish(q, &z, 60);
-            let d = z.sub_abs(&y);
-            let unit = Float::with_val(prec, z.abs()) / Float::with_val(prec, 10u32).pow(o.digits);
-            d <= unit
-        });
-        if !converged {
-            // a root that moves between orders n′ and n is an artefact of the
-            // truncation (D_{n,c} has c roots, only the low ones converge)
             continue;
         }
         if is_real {
             // λ1 < 0: Ω = i√|λ1|, a divergent (exponentially growing) mode
             let g = Float::with_val(prec, z.re.abs_ref()).sqrt();
-            extra.push((Float::with_val(prec, 0), g, ModeKind::Negative, converged));
+            extra.push((Float::with_val(prec, 0), g, ModeKind::Negative, false));
         } else {
             let g = Float::with_val(prec, w.im.abs_ref());
-            extra.push((w.re.clone(), g, ModeKind::ComplexPair, converged));
+            extra.push((w.re.clone(), g, ModeKind::ComplexPair, false));
         }
     }
     // merge by Re Ω
-    let mut all: Vec<SweepMode> = sol
+    let mut all: Vec<SweepMode> = cert
         .modes
         .iter()
         .map(|m| SweepMode {
@@ -211,7 +237,7 @@ pub fn point(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<
             omega_re: mid(&m.bounds.omega_lo, &m.bounds.omega_hi),
             growth_rate: Float::with_val(prec, 0),
             bounds: Some(m.bounds.clone()),
-            converged: m.converged,
+            converged: m.certified,
         })
         .collect();
     for (re, g, kind, converged) in extra {
@@ -244,21 +270,12 @@ pub fn point(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<
     }
     Ok(SweepPoint {
         lambda2: lambda2.clone(),
-        terms: n,
-        lambda1_degree: c,
+        terms: cert.truncation.max_terms,
+        lambda1_degree: cert.truncation.lambda1_degree,
         modes: all,
     })
 }
 
-impl Complex {
-    /// |self − other|.
-    fn sub_abs(&self, other: &Complex) -> Float {
-        let p = self.re.prec();
-        let re = Float::with_val(p, &self.re - &other.re);
-        let im = Float::with_val(p, &self.im - &other.im);
-        Complex { re, im }.abs()
-    }
-}
 
 /// The sweep over the whole grid, in parallel (rayon); `progress` is called
 /// once per finished point (for a progress bar).
