@@ -102,6 +102,29 @@ fn bad_input_gives_one_line_and_exit_code_2() {
         (&["critical", "--max-thrust", "0"], "--max-thrust"),
         (&["critical", "--modes", "1"], "--modes"),
         (&["critical", "--digits", "0"], "--digits"),
+        (&["critical", "--route", "bisection"], "--route"),
+        (&["critical", "--alphas", "0.25,2"], "--alphas"),
+        (&["critical", "--alphas", "0.25", "--plot", "map.txt"], "--plot"),
+        (
+            &["critical", "--alphas", "0.25", "--plot", "/nonexistent/dir/map.svg"],
+            "--plot",
+        ),
+        (
+            &[
+                "sweep",
+                "--taper",
+                "uniform",
+                "--thrust-from",
+                "0",
+                "--thrust-to",
+                "1",
+                "--steps",
+                "2",
+                "--plot",
+                "map.pdf",
+            ],
+            "--plot",
+        ),
     ];
     for (args, name) in cases {
         let (code, out, err) = amdm(args);
@@ -114,4 +137,37 @@ fn bad_input_gives_one_line_and_exit_code_2() {
         );
         assert!(!err.contains("panicked"), "{args:?}: {err}");
     }
+}
+
+#[test]
+fn sweep_draws_the_stability_map() {
+    let dir = std::env::temp_dir().join(format!("amdm-map-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let svg = dir.join("map.svg");
+    let (code, _, err) = amdm(&[
+        "sweep",
+        "--taper",
+        "uniform",
+        "--thrust-from",
+        "30",
+        "--thrust-to",
+        "40",
+        "--steps",
+        "10",
+        "--modes",
+        "3",
+        "--csv",
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.contains("<svg") && text.contains("growth rate") && text.contains("first coalescence"));
+    // only the figure is left in the directory (written through a temporary file)
+    let names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names.len(), 1, "{names:?}");
+    std::fs::remove_dir_all(&dir).unwrap();
 }

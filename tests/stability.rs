@@ -116,7 +116,11 @@ fn sweep_agrees_with_solve_real_below_complex_above() {
             assert_eq!(b.omega_lo, c.modes[i].bounds.omega_lo);
             assert_eq!(b.omega_hi, c.modes[i].bounds.omega_hi);
             let w = common::engine::omega(&s, i);
-            assert!(common::engine::close(&w, &amdm::report::midpoint(&b.omega_lo, &b.omega_hi), "1e-9"));
+            assert!(common::engine::close(
+                &w,
+                &amdm::report::midpoint(&b.omega_lo, &b.omega_hi),
+                "1e-9"
+            ));
         }
     }
     // just above the coalescence at λ2 ≈ 36.5631: modes 1 and 2 are a complex pair

@@ -32,6 +32,13 @@ pub(crate) struct CriticalArgs {
     /// D_n, for comparison).
     #[arg(long, default_value = "scan")]
     route: String,
+    /// A map instead of one value: the first critical thrust for each α in
+    /// this comma-separated list (same taper and ends; scan route).
+    #[arg(long, conflicts_with_all = ["alpha", "beta"])]
+    alphas: Option<String>,
+    /// With --alphas: draw the map to PATH (.svg or .png).
+    #[arg(long, requires = "alphas")]
+    plot: Option<std::path::PathBuf>,
     /// Print one JSON object.
     #[arg(long)]
     json: bool,
@@ -52,8 +59,11 @@ pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
             "critical searches λ2 itself; give --max-thrust instead",
         ));
     }
-    let b = build(&a.model)?;
     let max_thrust = parse_rational(&a.max_thrust, "--max-thrust")?;
+    if let Some(list) = &a.alphas {
+        return run_map(a, list, &max_thrust);
+    }
+    let b = build(&a.model)?;
     match a.route.as_str() {
         "scan" => return run_scan(a, &b, &max_thrust),
         "discriminant" => {}
@@ -270,5 +280,91 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
             )
         }
     );
+    Ok(())
+}
+
+/// `--alphas`: the first critical thrust against α, as a table (and a plot).
+fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<()> {
+    amdm::stability::critical::check_options(&CriticalOptions {
+        digits: a.digits,
+        max_thrust: max_thrust.clone(),
+        modes: a.modes,
+        max_terms: a.max_terms,
+    })?;
+    let alphas: Vec<String> = list.split(',').map(|t| t.trim().to_string()).collect();
+    if alphas.is_empty() || alphas.len() > 50 {
+        return Err(AmdmError::invalid("--alphas", "give 1 to 50 comma-separated values"));
+    }
+    let plot = match &a.plot {
+        Some(p) => {
+            let format = match p.extension().and_then(|e| e.to_str()) {
+                Some("svg") => amdm::report::plot::ImageFormat::Svg,
+                Some("png") => amdm::report::plot::ImageFormat::Png,
+                _ => {
+                    return Err(AmdmError::invalid(
+                        "--plot",
+                        format!("'{}' must end in .svg or .png", p.display()),
+                    ));
+                }
+            };
+            super::mode::check_output(p).map_err(|e| AmdmError::invalid("--plot", e.to_string()))?;
+            Some((p, format))
+        }
+        None => None,
+    };
+    // validate every α before any work
+    let mut builts = Vec::with_capacity(alphas.len());
+    for alpha in &alphas {
+        let mut m = a.model.clone();
+        m.alpha = Some(alpha.clone());
+        builts.push(build(&m).map_err(|e| AmdmError::invalid("--alphas", e.to_string()))?);
+    }
+    let mut rows = Vec::new();
+    let mut out = Vec::new();
+    for (alpha, b) in alphas.iter().zip(&builts) {
+        let found = amdm::stability::scan::first_critical(&b.problem, a.modes, max_thrust, a.digits)?;
+        let alpha_f = Float::with_val(64, &parse_rational(alpha, "--alphas")?);
+        match found {
+            Some(c) => {
+                let prec = certify::precision_for(a.digits) + 16;
+                let mid = Float::with_val(
+                    prec,
+                    &rug::Rational::from(&c.refined.lambda2_lo + &c.refined.lambda2_hi),
+                ) / 2u32;
+                rows.push((alpha_f.to_f64(), mid.to_f64(), c.event.kind.name().to_string()));
+                out.push(json!({
+                    "alpha": alpha, "kind": c.event.kind, "modes": [c.event.modes.0, c.event.modes.1],
+                    "lambda2": decimal(&mid, a.digits, Round::Nearest), "converged": c.converged,
+                }));
+            }
+            None => out.push(
+                json!({"alpha": alpha, "kind": null, "message": format!("no critical thrust below {max_thrust}")}),
+            ),
+        }
+    }
+    if let Some((path, format)) = plot {
+        let title = format!(
+            "First critical thrust, {} taper, ends {}–{}, model {}",
+            a.model.taper, a.model.left, a.model.right, a.model.model
+        );
+        amdm::report::stability_map::critical_map(&rows, &title).write(path, format)?;
+    }
+    if a.json {
+        println!("{}", json!({"max_thrust": max_thrust.to_string(), "map": out}));
+    } else {
+        println!("{:>8}  {:<11}  {:<7}  λ2", "α", "kind", "modes");
+        for v in &out {
+            println!(
+                "{:>8}  {:<11}  {:<7}  {}",
+                v["alpha"].as_str().unwrap_or(""),
+                v["kind"].as_str().unwrap_or("none"),
+                v["modes"]
+                    .as_array()
+                    .map(|m| format!("{}, {}", m[0], m[1]))
+                    .unwrap_or_default(),
+                v["lambda2"].as_str().or(v["message"].as_str()).unwrap_or("")
+            );
+        }
+    }
     Ok(())
 }

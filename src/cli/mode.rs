@@ -84,7 +84,7 @@ fn export_of(a: &ModeArgs) -> Result<Export> {
 }
 
 /// Refuse an output path that cannot be written before any work is done.
-fn check_output(path: &Path) -> Result<()> {
+pub(super) fn check_output(path: &Path) -> Result<()> {
     if path.is_dir() {
         return Err(AmdmError::invalid(
             "--output",

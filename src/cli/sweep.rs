@@ -4,6 +4,8 @@ use super::{ModelArgs, build, echo};
 use amdm::certify;
 use amdm::error::{AmdmError, Result};
 use amdm::exact::parse_rational;
+use amdm::report::plot::ImageFormat;
+use amdm::report::stability_map::stability_map;
 use amdm::stability::sweep::{SweepOptions, stability_map_rows, sweep};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -29,12 +31,16 @@ pub(crate) struct SweepArgs {
     /// Significant digits.
     #[arg(long, default_value_t = 10)]
     digits: u32,
-    /// Ceiling of the truncation order n.
-    #[arg(long, default_value_t = certify::DEFAULT_MAX_TERMS)]
+    /// Cap on the order of one re-expansion step (certified path).
+    #[arg(long, default_value_t = certify::DEFAULT_MAX_STEP_TERMS)]
     max_terms: usize,
     /// Print one JSON object.
     #[arg(long, conflicts_with = "csv")]
     json: bool,
+    /// Also draw the stability map (Re Ω solid, growth rate dashed) to PATH
+    /// (.svg or .png).
+    #[arg(long)]
+    plot: Option<std::path::PathBuf>,
     /// Print CSV, one row per (thrust, mode).
     #[arg(long)]
     csv: bool,
@@ -68,6 +74,23 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
         max_terms: a.max_terms,
     };
     amdm::stability::sweep::check_options(&o)?;
+    let plot = match &a.plot {
+        Some(p) => {
+            let format = match p.extension().and_then(|e| e.to_str()) {
+                Some("svg") => ImageFormat::Svg,
+                Some("png") => ImageFormat::Png,
+                _ => {
+                    return Err(AmdmError::invalid(
+                        "--plot",
+                        format!("'{}' must end in .svg or .png", p.display()),
+                    ));
+                }
+            };
+            super::mode::check_output(p).map_err(|e| AmdmError::invalid("--plot", e.to_string()))?;
+            Some((p, format))
+        }
+        None => None,
+    };
     // a bar only on a terminal: piped or redirected stderr stays clean
     let bar = if std::io::stderr().is_terminal() {
         let pb = ProgressBar::new(a.steps as u64 + 1);
@@ -81,13 +104,21 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
     let points = sweep(&b.problem, &o, &|| bar.inc(1))?;
     bar.finish_and_clear();
     let rows = stability_map_rows(&points, a.digits);
+    if let Some((path, format)) = plot {
+        let input = echo(&b);
+        let title = format!(
+            "Stability map: {} taper, α = {}, ends {}–{}, model {}",
+            input.taper, input.alpha, input.left, input.right, input.model
+        );
+        stability_map(&points, &title).write(path, format)?;
+    }
     if a.json {
         let v = json!({
             "input": echo(&b),
             "grid": {"from": o.from.to_string(), "to": o.to.to_string(), "steps": o.steps},
             "digits": a.digits,
             "columns": HEADER,
-            "note": "real modes: rigorous Ω enclosures of the truncated determinant, converged in n; complex-pair and negative modes: estimated (MPFR Aberth–Ehrlich, round to nearest)",
+            "note": "real modes: certified Ω enclosures of the eigenvalues of Eq. (17) (mode index proved); complex-pair and negative modes: estimated from the roots of the same Taylor model (MPFR Aberth–Ehrlich, round to nearest)",
             "points": points.iter().map(|p| json!({
                 "lambda2": p.lambda2.to_string(),
                 "terms": p.terms,
@@ -102,7 +133,7 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
                         "omega_lower": m.bounds.as_ref().map(|_| r.map(|r| r[6].clone())),
                         "omega_upper": m.bounds.as_ref().map(|_| r.map(|r| r[7].clone())),
                         "converged": m.converged,
-                        "status": if m.bounds.is_some() { "enclosed" } else { "estimated" },
+                        "status": if m.bounds.is_some() { if m.converged { "certified" } else { "not certified" } } else { "estimated" },
                     })
                 }).collect::<Vec<_>>(),
             })).collect::<Vec<_>>(),
@@ -122,7 +153,7 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
         for r in &rows {
             println!("{:>w$}  {:>4}  {:<12}  {:<w$}  {:<w$}", r[1], r[2], r[3], r[4], r[5]);
         }
-        println!("real modes: enclosures of the truncated determinant; complex pairs: estimated");
+        println!("real modes: certified enclosures; complex pairs and negative λ1: estimated");
     }
     Ok(())
 }

@@ -8,6 +8,7 @@ pub mod dimensional;
 pub mod files;
 pub mod mode;
 pub mod plot;
+pub mod stability_map;
 
 use crate::boundary::{FrequencyDeterminant, Problem};
 use crate::certify::{Certificate, ConvergenceRow, Mode, RootBounds, Solution};

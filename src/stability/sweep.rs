@@ -156,7 +156,11 @@ fn model_polynomial(lambda2: &Rational, cert: &Certificate) -> Result<Vec<Intege
         scaled.push(Float::with_val(prec, c * &w));
         w *= 0.75f64;
     }
-    let big = scaled.iter().map(|c| c.get_exp().unwrap_or(i32::MIN)).max().unwrap_or(0);
+    let big = scaled
+        .iter()
+        .map(|c| c.get_exp().unwrap_or(i32::MIN))
+        .max()
+        .unwrap_or(0);
     let floor = big - prec as i32;
     while scaled.len() > 2 && scaled.last().is_some_and(|c| c.get_exp().unwrap_or(i32::MIN) < floor) {
         scaled.pop();
@@ -275,7 +279,6 @@ pub fn point(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<
         modes: all,
     })
 }
-
 
 /// The sweep over the whole grid, in parallel (rayon); `progress` is called
 /// once per finished point (for a progress bar).
