@@ -298,7 +298,7 @@ pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> V
         "input": input,
         "digits": digits,
         "method": "certified",
-        "enclosure_of": "eigenvalues of Eq. (17) itself: each [lower, upper] is proved to hold exactly one eigenvalue, and the i-th is the i-th above the rigid-body modes",
+        "enclosure_of": "eigenvalues of Eq. (17) itself: each [lower, upper] is proved to hold exactly one eigenvalue, and the i-th is the i-th real eigenvalue above the rigid-body modes (under thrust complex pairs are not counted)",
         "certified": all,
         "reason": cert.stopped,
         "truncation_bound": {
@@ -377,6 +377,11 @@ pub fn certificate_table(input: &InputEcho, cert: &Certificate, digits: u32) -> 
             status,
             w = digits as usize + 2
         ));
+    }
+    if input.thrust_lambda2 != "0" {
+        out.push_str(
+            "under thrust the problem is not self-adjoint: modes are numbered among the real eigenvalues; complex pairs (past a coalescence) are not listed here (see `amdm sweep` and `amdm critical`)\n",
+        );
     }
     let proved = cert.modes.iter().filter(|m| m.certified).count();
     if let Some(why) = &cert.stopped

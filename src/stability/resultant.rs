@@ -156,11 +156,11 @@ mod tests {
             }
             let piv = rows[col][col].clone();
             det *= &piv;
-            for r in col + 1..size {
-                let f = Rational::from(&rows[r][col] / &piv);
-                for c in col..size {
-                    let t = Rational::from(&f * &rows[col][c]);
-                    rows[r][c] -= t;
+            let pivot_row = rows[col].clone();
+            for row in rows.iter_mut().skip(col + 1) {
+                let f = Rational::from(&row[col] / &piv);
+                for (x, p) in row.iter_mut().zip(&pivot_row).skip(col) {
+                    *x -= Rational::from(&f * p);
                 }
             }
         }
