@@ -5,7 +5,7 @@ use super::dimensional::DimensionalArgs;
 use super::{ModelArgs, build, echo};
 use amdm::certify::{self, SolveOptions, precision_for};
 use amdm::error::{AmdmError, Result};
-use amdm::modes::{ModeShape, check_samples, solved_modes};
+use amdm::modes::{ModeShape, certified_modes, check_samples, solved_modes};
 use amdm::report::dimensional::dimensional_json;
 use amdm::report::files::write_atomic;
 use amdm::report::mode::{mode_csv, mode_figure, mode_json, mode_summary};
@@ -151,13 +151,43 @@ pub(super) fn run(a: &ModeArgs) -> Result<()> {
         other => other,
     })?;
     let modes = solved_modes(&sol);
-    let Some(solved) = modes.iter().find(|m| m.index == a.mode) else {
+    let Some(series_mode) = modes.iter().find(|m| m.index == a.mode) else {
         return Err(AmdmError::too_large(
             "--mode",
             format!("mode {} was not solved: only {} mode(s) found", a.mode, modes.len()),
         ));
     };
-    let shape = ModeShape::from_solution(&b.problem, &b.lambda2, &sol, a.mode, None, precision_for(a.digits))?;
+    // The eigenvalue the shape is evaluated at is the certified one (issue 3);
+    // a mode the proof does not reach is refused rather than shaped.
+    let cert = certify::certify(
+        &b.problem,
+        &b.lambda2,
+        &certify::CertifyOptions {
+            modes: a.mode,
+            digits: a.digits,
+            max_terms: certify::DEFAULT_MAX_STEP_TERMS,
+            lambda1_degree: None,
+        },
+    )?;
+    let certified = certified_modes(&cert);
+    let Some(solved) = certified.iter().find(|m| m.index == a.mode && m.converged) else {
+        return Err(AmdmError::too_large(
+            "--mode",
+            format!(
+                "mode {} is not certified: {}",
+                a.mode,
+                cert.stopped.clone().unwrap_or_else(|| "its enclosure is too wide".into())
+            ),
+        ));
+    };
+    let shape = ModeShape::at(
+        &b.problem,
+        &b.lambda2,
+        &amdm::modes::lambda1_midpoint(&solved.bounds),
+        a.mode,
+        series_mode.terms,
+        precision_for(a.digits),
+    )?;
     let residuals = shape.residuals(&b.problem);
     let grid = shape.sample(samples)?;
     let input = echo(&b);
