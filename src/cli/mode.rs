@@ -176,7 +176,9 @@ pub(super) fn run(a: &ModeArgs) -> Result<()> {
             format!(
                 "mode {} is not certified: {}",
                 a.mode,
-                cert.stopped.clone().unwrap_or_else(|| "its enclosure is too wide".into())
+                cert.stopped
+                    .clone()
+                    .unwrap_or_else(|| "its enclosure is too wide".into())
             ),
         ));
     };
