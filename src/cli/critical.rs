@@ -83,15 +83,7 @@ pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
     let found = first_critical(&b.problem, &o)?;
     let input = echo(&b);
     let Some(c) = found else {
-        if a.json {
-            println!(
-                "{}",
-                json!({"input": input, "max_thrust": max_thrust.to_string(), "critical": null,
-                "message": format!("no critical thrust below {max_thrust}")})
-            );
-        } else {
-            println!("no critical thrust below {max_thrust}");
-        }
+        no_critical(a, &b, &max_thrust);
         return Ok(());
     };
     let d = a.digits;
@@ -127,33 +119,7 @@ pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
         println!("{v}");
         return Ok(());
     }
-    println!(
-        "amdm critical: {} taper, α = {}, β = {} (given: {}), ends {}–{}, model {}",
-        input.taper, input.alpha, input.beta, input.given, input.left, input.right, input.model
-    );
-    if let Some(note) = &input.model_note {
-        println!("note: {note}");
-    }
-    match c.kind {
-        amdm::stability::critical::CriticalKind::Flutter => println!(
-            "first critical thrust: flutter — modes {} and {} meet and become a complex pair",
-            c.modes.0, c.modes.1
-        ),
-        amdm::stability::critical::CriticalKind::Divergence => {
-            println!("first critical thrust: divergence — mode {} reaches λ1 = 0", c.modes.0)
-        }
-    }
-    println!("λ2          = {}", decimal(&mid, d, Round::Nearest));
-    println!(
-        "P l²/(E I0) = 3 λ2 ∫q = {}   (3∫₀¹q = {})",
-        decimal(&load, d, Round::Nearest),
-        c.load_factor
-    );
-    println!(
-        "Ω = √λ1     = {} at the meeting point (λ1 = {})",
-        decimal(&omega, d.min(15), Round::Nearest),
-        decimal(&l1, d.min(15), Round::Nearest)
-    );
+    print_common(&input, c.kind, c.modes, &mid, &load, &c.load_factor, &omega, &l1, d);
     match (&prev, c.converged) {
         (Some((n, _)), true) => println!(
             "n = {}, c = {}: converged (n = {n} agrees; an estimate, not a certificate)",
@@ -234,35 +200,16 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
         println!("{v}");
         return Ok(());
     }
-    println!(
-        "amdm critical: {} taper, α = {}, β = {} (given: {}), ends {}–{}, model {}",
-        input.taper, input.alpha, input.beta, input.given, input.left, input.right, input.model
-    );
-    if let Some(note) = &input.model_note {
-        println!("note: {note}");
-    }
-    match c.event.kind {
-        amdm::stability::critical::CriticalKind::Flutter => println!(
-            "first critical thrust: flutter — modes {} and {} meet and become a complex pair",
-            c.event.modes.0, c.event.modes.1
-        ),
-        amdm::stability::critical::CriticalKind::Divergence => {
-            println!(
-                "first critical thrust: divergence — mode {} reaches λ1 = 0",
-                c.event.modes.0
-            )
-        }
-    }
-    println!("λ2          = {}", decimal(&mid, d, Round::Nearest));
-    println!(
-        "P l²/(E I0) = 3 λ2 ∫q = {}   (3∫₀¹q = {})",
-        decimal(&load, d, Round::Nearest),
-        c.load_factor
-    );
-    println!(
-        "Ω = √λ1     = {} at the meeting point (λ1 = {})",
-        decimal(&omega, d.min(15), Round::Nearest),
-        decimal(&l1, d.min(15), Round::Nearest)
+    print_common(
+        &input,
+        c.event.kind,
+        c.event.modes,
+        &mid,
+        &load,
+        &c.load_factor,
+        &omega,
+        &l1,
+        d,
     );
     println!(
         "found between λ2 = {} and {} by following the certified spectrum ({} points); refined on the true determinant at {} and {} bits: {}",
@@ -296,20 +243,7 @@ fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<(
         return Err(AmdmError::invalid("--alphas", "give 1 to 50 comma-separated values"));
     }
     let plot = match &a.plot {
-        Some(p) => {
-            let format = match p.extension().and_then(|e| e.to_str()) {
-                Some("svg") => amdm::report::plot::ImageFormat::Svg,
-                Some("png") => amdm::report::plot::ImageFormat::Png,
-                _ => {
-                    return Err(AmdmError::invalid(
-                        "--plot",
-                        format!("'{}' must end in .svg or .png", p.display()),
-                    ));
-                }
-            };
-            super::mode::check_output(p).map_err(|e| AmdmError::invalid("--plot", e.to_string()))?;
-            Some((p, format))
-        }
+        Some(p) => Some((p, super::mode::image_target(p, "--plot")?)),
         None => None,
     };
     // validate every α before any work
@@ -367,4 +301,46 @@ fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<(
         }
     }
     Ok(())
+}
+
+/// The lines both routes print: header, kind, λ2, the load and Ω at the
+/// meeting point.
+#[allow(clippy::too_many_arguments)]
+fn print_common(
+    input: &amdm::report::InputEcho,
+    kind: amdm::stability::critical::CriticalKind,
+    modes: (usize, usize),
+    mid: &Float,
+    load: &Float,
+    load_factor: &rug::Rational,
+    omega: &Float,
+    l1: &Float,
+    d: u32,
+) {
+    println!(
+        "amdm critical: {} taper, α = {}, β = {} (given: {}), ends {}–{}, model {}",
+        input.taper, input.alpha, input.beta, input.given, input.left, input.right, input.model
+    );
+    if let Some(note) = &input.model_note {
+        println!("note: {note}");
+    }
+    match kind {
+        amdm::stability::critical::CriticalKind::Flutter => println!(
+            "first critical thrust: flutter — modes {} and {} meet and become a complex pair",
+            modes.0, modes.1
+        ),
+        amdm::stability::critical::CriticalKind::Divergence => {
+            println!("first critical thrust: divergence — mode {} reaches λ1 = 0", modes.0)
+        }
+    }
+    println!("λ2          = {}", decimal(mid, d, Round::Nearest));
+    println!(
+        "P l²/(E I0) = 3 λ2 ∫q = {}   (3∫₀¹q = {load_factor})",
+        decimal(load, d, Round::Nearest)
+    );
+    println!(
+        "Ω = √λ1     = {} at the meeting point (λ1 = {})",
+        decimal(omega, d.min(15), Round::Nearest),
+        decimal(l1, d.min(15), Round::Nearest)
+    );
 }

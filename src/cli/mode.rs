@@ -84,6 +84,23 @@ fn export_of(a: &ModeArgs) -> Result<Export> {
 }
 
 /// Refuse an output path that cannot be written before any work is done.
+/// The image format of a figure path (.svg or .png) after checking that the
+/// path can be written; errors name `argument`.
+pub(super) fn image_target(path: &Path, argument: &str) -> Result<ImageFormat> {
+    let format = match path.extension().and_then(|e| e.to_str()) {
+        Some("svg") => ImageFormat::Svg,
+        Some("png") => ImageFormat::Png,
+        _ => {
+            return Err(AmdmError::invalid(
+                argument,
+                format!("'{}' must end in .svg or .png", path.display()),
+            ));
+        }
+    };
+    check_output(path).map_err(|e| AmdmError::invalid(argument, e.to_string()))?;
+    Ok(format)
+}
+
 pub(super) fn check_output(path: &Path) -> Result<()> {
     if path.is_dir() {
         return Err(AmdmError::invalid(

@@ -4,7 +4,6 @@ use super::{ModelArgs, build, echo};
 use amdm::certify;
 use amdm::error::{AmdmError, Result};
 use amdm::exact::parse_rational;
-use amdm::report::plot::ImageFormat;
 use amdm::report::stability_map::stability_map;
 use amdm::stability::sweep::{SweepOptions, stability_map_rows, sweep};
 use clap::Args;
@@ -75,20 +74,7 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
     };
     amdm::stability::sweep::check_options(&o)?;
     let plot = match &a.plot {
-        Some(p) => {
-            let format = match p.extension().and_then(|e| e.to_str()) {
-                Some("svg") => ImageFormat::Svg,
-                Some("png") => ImageFormat::Png,
-                _ => {
-                    return Err(AmdmError::invalid(
-                        "--plot",
-                        format!("'{}' must end in .svg or .png", p.display()),
-                    ));
-                }
-            };
-            super::mode::check_output(p).map_err(|e| AmdmError::invalid("--plot", e.to_string()))?;
-            Some((p, format))
-        }
+        Some(p) => Some((p, super::mode::image_target(p, "--plot")?)),
         None => None,
     };
     // a bar only on a terminal: piped or redirected stderr stays clean

@@ -146,16 +146,22 @@ pub fn solve_json(input: &InputEcho, sol: &Solution, digits: u32) -> Value {
     })
 }
 
-/// The readable table printed by `solve`.
-pub fn solve_table(input: &InputEcho, sol: &Solution, digits: u32) -> String {
-    let mut out = String::new();
-    out.push_str(&format!(
+/// The first lines of `solve`'s table: the problem, and the model's note.
+fn solve_header(input: &InputEcho) -> String {
+    let mut out = format!(
         "amdm solve: {} taper, α = {}, β = {} (given: {}), λ2 = {}, ends {}–{}, model {}\n",
         input.taper, input.alpha, input.beta, input.given, input.thrust_lambda2, input.left, input.right, input.model
-    ));
+    );
     if let Some(note) = &input.model_note {
         out.push_str(&format!("note: {note}\n"));
     }
+    out
+}
+
+/// The readable table printed by `solve`.
+pub fn solve_table(input: &InputEcho, sol: &Solution, digits: u32) -> String {
+    let mut out = String::new();
+    out.push_str(&solve_header(input));
     if sol.removed.lambda1_power > 0 {
         out.push_str(&format!(
             "removed from the determinant: λ1^{} (rigid-body modes at λ1 = 0) and the constant {}\n",
@@ -323,13 +329,7 @@ pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> V
 pub fn certificate_table(input: &InputEcho, cert: &Certificate, digits: u32) -> String {
     let t = &cert.truncation;
     let mut out = String::new();
-    out.push_str(&format!(
-        "amdm solve: {} taper, α = {}, β = {} (given: {}), λ2 = {}, ends {}–{}, model {}\n",
-        input.taper, input.alpha, input.beta, input.given, input.thrust_lambda2, input.left, input.right, input.model
-    ));
-    if let Some(note) = &input.model_note {
-        out.push_str(&format!("note: {note}\n"));
-    }
+    out.push_str(&solve_header(input));
     if t.steps == 0 && !t.sharp_tip {
         out.push_str("proof: no pass completed\n");
     } else {

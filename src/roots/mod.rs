@@ -122,15 +122,19 @@ pub fn isolate_positive_roots(sturm: &SturmSequence, count: usize) -> Vec<Isolat
         k += 1;
         hi = Dyadic::power_of_two(k);
     }
-    let vhi = sturm.variations_at(&hi);
-    let mut out = Vec::with_capacity(want);
-    // Depth-first with the left half on top, so intervals come out in order.
-    let mut stack = vec![(zero, v0, hi, vhi)];
+    bisect_isolate(sturm, &zero, &hi, Some(want))
+}
+
+/// Depth-first bisection of (lo, hi] on Sturm counts, left half first, so the
+/// intervals come out in increasing order; stops after `limit` roots.
+fn bisect_isolate(sturm: &SturmSequence, lo: &Dyadic, hi: &Dyadic, limit: Option<usize>) -> Vec<IsolatingInterval> {
+    let mut out = Vec::new();
+    let mut stack = vec![(lo.clone(), sturm.variations_at(lo), hi.clone(), sturm.variations_at(hi))];
     while let Some((a, va, b, vb)) = stack.pop() {
-        if out.len() == want {
+        if limit.is_some_and(|l| out.len() >= l) {
             break;
         }
-        match va - vb {
+        match va.saturating_sub(vb) {
             0 => continue,
             1 => {
                 out.push(IsolatingInterval { lo: a, hi: b });
@@ -163,28 +167,7 @@ pub fn isolate_positive_roots(sturm: &SturmSequence, count: usize) -> Vec<Isolat
 /// assert_eq!(roots.len(), 2);
 /// ```
 pub fn isolate_roots_in(sturm: &SturmSequence, lo: &Dyadic, hi: &Dyadic) -> Vec<IsolatingInterval> {
-    let va = sturm.variations_at(lo);
-    let vb = sturm.variations_at(hi);
-    let mut out = Vec::new();
-    let mut stack = vec![(lo.clone(), va, hi.clone(), vb)];
-    while let Some((a, va, b, vb)) = stack.pop() {
-        match va.saturating_sub(vb) {
-            0 => continue,
-            1 => {
-                out.push(IsolatingInterval { lo: a, hi: b });
-                continue;
-            }
-            _ => {}
-        }
-        let mut m = a.midpoint(&b);
-        while sturm.sign_at(0, &m) == 0 {
-            m = m.midpoint(&b);
-        }
-        let vm = sturm.variations_at(&m);
-        stack.push((m.clone(), vm, b, vb));
-        stack.push((a, va, m, vm));
-    }
-    out
+    bisect_isolate(sturm, lo, hi, None)
 }
 
 /// An outward-rounded enclosure `[lo, hi]` of one real root.
