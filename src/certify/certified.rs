@@ -11,7 +11,7 @@
 use super::continuation::ContinuationStats;
 use super::enclosure::{determinant_model, has_sharp_tip};
 use super::proof::{RootProof, prove_roots};
-use super::{MAX_DIGITS, MAX_MODES, MAX_TERMS, RootBounds};
+use super::{MAX_DIGITS, MAX_TERMS, RootBounds};
 use crate::boundary::{EndCondition, Problem, zero_root_order};
 use crate::error::{AmdmError, Result};
 use crate::series::{TaylorModel, TaylorModelRing};
@@ -223,15 +223,7 @@ fn bounds_of(lambda: &Rational, lo: &Rational, hi: &Rational, prec: u32) -> Root
 
 /// Check the options of [`certify`].
 pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
-    if o.modes == 0 {
-        return Err(AmdmError::invalid("--modes", "must be at least 1"));
-    }
-    if o.modes > MAX_MODES {
-        return Err(AmdmError::too_large("--modes", format!("at most {MAX_MODES} modes")));
-    }
-    if o.digits == 0 {
-        return Err(AmdmError::invalid("--digits", "must be at least 1"));
-    }
+    super::check_modes_and_digits(o.modes, o.digits)?;
     if o.digits > MAX_CERTIFIED_DIGITS {
         return Err(AmdmError::too_large(
             "--digits",

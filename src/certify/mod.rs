@@ -234,17 +234,23 @@ pub struct Solution {
     pub orders_tried: Vec<usize>,
 }
 
-/// Validate the options (limits documented in the README).
-pub fn check_options(o: &SolveOptions) -> Result<()> {
-    if o.modes == 0 {
+/// The limits both solvers share: 1 ≤ modes ≤ MAX_MODES and digits ≥ 1.
+fn check_modes_and_digits(modes: usize, digits: u32) -> Result<()> {
+    if modes == 0 {
         return Err(AmdmError::invalid("--modes", "must be at least 1"));
     }
-    if o.modes > MAX_MODES {
+    if modes > MAX_MODES {
         return Err(AmdmError::too_large("--modes", format!("at most {MAX_MODES} modes")));
     }
-    if o.digits == 0 {
+    if digits == 0 {
         return Err(AmdmError::invalid("--digits", "must be at least 1"));
     }
+    Ok(())
+}
+
+/// Validate the options (limits documented in the README).
+pub fn check_options(o: &SolveOptions) -> Result<()> {
+    check_modes_and_digits(o.modes, o.digits)?;
     if o.digits > MAX_DIGITS {
         return Err(AmdmError::too_large("--digits", format!("at most {MAX_DIGITS} digits")));
     }

@@ -278,22 +278,7 @@ pub fn extend_taylor_coefficients<R: CoefficientRing>(ode: &OdeCoefficients, rin
         let mut terms: Vec<Term<'_, R::Poly>> = Vec::with_capacity(16);
         let jj = j as i64;
         // −(j+2)(j+1) Σ_{k≥1} p_k (j+4−k)(j+3−k) C_{j+4−k}
-        for (k, pk) in ode.p.iter().enumerate().skip(1) {
-            let idx = jj + 4 - k as i64;
-            if pk.is_zero() || idx < 0 {
-                continue;
-            }
-            let f = (jj + 2) * (jj + 1) * idx * (idx - 1);
-            if f == 0 {
-                continue;
-            }
-            terms.push(Term {
-                weight: -Rational::from(pk * f) / &lead,
-                lambda1: false,
-                lambda2: false,
-                poly: &c[idx as usize],
-            });
-        }
+        stiffness_terms(&ode.p, 1, jj, &lead, c, &mut terms);
         // −λ2 Σ_k a2_k (j+2−k)(j+1−k) C_{j+2−k}
         for (k, ak) in ode.a2.iter().enumerate() {
             let idx = jj + 2 - k as i64;
@@ -325,18 +310,7 @@ pub fn extend_taylor_coefficients<R: CoefficientRing>(ode: &OdeCoefficients, rin
             });
         }
         // +λ1 Σ_k q_k C_{j−k}
-        for (k, qk) in ode.q.iter().enumerate() {
-            let idx = jj - k as i64;
-            if qk.is_zero() || idx < 0 {
-                continue;
-            }
-            terms.push(Term {
-                weight: Rational::from(qk / &lead),
-                lambda1: true,
-                lambda2: false,
-                poly: &c[idx as usize],
-            });
-        }
+        mass_terms(&ode.q, jj, &lead, c, &mut terms);
         let next = ring.combine(&terms);
         c.push(next);
     }
@@ -444,33 +418,8 @@ pub fn tip_coefficients<R: CoefficientRing>(
         let ii = i as i64;
         let lead = Rational::from(&ode.p[i0] * ((j + 2) * (j + 1) * ii * (ii - 1)));
         let mut terms: Vec<Term<'_, R::Poly>> = Vec::with_capacity(8);
-        for (k, pk) in ode.p.iter().enumerate().skip(i0 + 1) {
-            let idx = j + 4 - k as i64;
-            if pk.is_zero() || idx < 0 {
-                continue;
-            }
-            let f = (j + 2) * (j + 1) * idx * (idx - 1);
-            if f != 0 {
-                terms.push(Term {
-                    weight: -Rational::from(pk * f) / &lead,
-                    lambda1: false,
-                    lambda2: false,
-                    poly: &c[idx as usize],
-                });
-            }
-        }
-        for (k, qk) in ode.q.iter().enumerate() {
-            let idx = j - k as i64;
-            if qk.is_zero() || idx < 0 {
-                continue;
-            }
-            terms.push(Term {
-                weight: Rational::from(qk / &lead),
-                lambda1: true,
-                lambda2: false,
-                poly: &c[idx as usize],
-            });
-        }
+        stiffness_terms(&ode.p, i0 + 1, j, &lead, &c, &mut terms);
+        mass_terms(&ode.q, j, &lead, &c, &mut terms);
         let next = ring.combine(&terms);
         c.push(next);
     }
@@ -499,6 +448,49 @@ pub fn tip_majorant_ratios(ode: &OdeCoefficients, lambda1_bound: &Rational, i_st
         }
     }
     Some(rho)
+}
+
+/// The stiffness terms of M3 at index j, divided by `lead`:
+/// −(j+2)(j+1) p_k (j+4−k)(j+3−k) C_{j+4−k} for k ≥ `from`.
+fn stiffness_terms<'a, P>(
+    p: &[Rational],
+    from: usize,
+    j: i64,
+    lead: &Rational,
+    c: &'a [P],
+    terms: &mut Vec<Term<'a, P>>,
+) {
+    for (k, pk) in p.iter().enumerate().skip(from) {
+        let idx = j + 4 - k as i64;
+        if pk.is_zero() || idx < 0 {
+            continue;
+        }
+        let f = (j + 2) * (j + 1) * idx * (idx - 1);
+        if f != 0 {
+            terms.push(Term {
+                weight: -Rational::from(pk * f) / lead,
+                lambda1: false,
+                lambda2: false,
+                poly: &c[idx as usize],
+            });
+        }
+    }
+}
+
+/// The mass terms of M3 at index j, divided by `lead`: +λ1 q_k C_{j−k}.
+fn mass_terms<'a, P>(q: &[Rational], j: i64, lead: &Rational, c: &'a [P], terms: &mut Vec<Term<'a, P>>) {
+    for (k, qk) in q.iter().enumerate() {
+        let idx = j - k as i64;
+        if qk.is_zero() || idx < 0 {
+            continue;
+        }
+        terms.push(Term {
+            weight: Rational::from(qk / lead),
+            lambda1: true,
+            lambda2: false,
+            poly: &c[idx as usize],
+        });
+    }
 }
 
 /// φ, φ', φ'', φ''' of the truncated series Σ_{m<n} C_m η^m at η = 1:
