@@ -160,6 +160,15 @@ fn scan_route_agrees_with_the_discriminant_route_for_beal() {
     );
     let load = Float::with_val(256, &x * 3u32);
     assert!(Float::with_val(64, &load - 109.9f64).abs() / 109.9f64 < 0.005);
+    // the proved bracket holds the discriminant route's value too
+    let b = s.bracket.as_ref().expect("a certified bracket");
+    assert!(b.lo < b.hi && Rational::from(&b.hi - &b.lo) < Rational::from((1, 1_000_000_000_000_000u64)));
+    assert!(
+        b.lo <= d.last.lambda2_hi && b.hi >= d.last.lambda2_lo,
+        "bracket [{}, {}] vs discriminant",
+        b.lo,
+        b.hi
+    );
     // Eq. (18) diverges: the two routes agree there too
     let p18 = uniform(ThrustModel::PaperEq18);
     let s18 = scan::first_critical(&p18, 3, &Rational::from(100), 12)
@@ -188,6 +197,13 @@ fn the_rocket_cone_flutters_at_lambda2_3_7054() {
     assert_eq!(s.event.modes, (2, 3));
     let x = mid(&s.refined.lambda2_lo, &s.refined.lambda2_hi);
     assert!(x > 3.70540960 && x < 3.70540961, "{x}");
+    let b = s.bracket.as_ref().expect("a certified bracket");
+    assert!(
+        b.lo > q("3.705409604") && b.hi < q("3.705409605"),
+        "[{}, {}]",
+        b.lo,
+        b.hi
+    );
     let below = scan::certified_spectrum(&p, &q("3.705"), 4).unwrap();
     let gap = Float::with_val(128, &below[2] - &below[1]) / &below[1];
     assert!(gap < 0.03, "modes 2 and 3 at λ2 = 3.705: {} {}", below[1], below[2]);

@@ -154,7 +154,7 @@ pub fn continue_states(
     max_terms: usize,
     stats: &mut ContinuationStats,
 ) -> Result<Vec<State>, String> {
-    let lambda2_abs = Rational::from(ring.lambda2.abs_ref());
+    let lambda2_abs = Rational::from(ring.lambda2.abs_ref()) + &ring.lambda2_radius;
     let mut center = from.clone();
     let mut order = 24usize;
     while center < *to {

@@ -76,7 +76,7 @@ pub fn determinant_model(
         if problem.right != EndCondition::Free {
             return Err("a sharp tip (β = 1) has zero section: only a free tip (--right free) is meaningful".into());
         }
-        if ring.lambda2 != 0 {
+        if ring.lambda2 != 0 || ring.lambda2_radius != 0 {
             return Err(
                 "under thrust the sharp tip is an irregular singular point (N(1) ≠ 0 while p, q vanish); certified only for λ2 = 0"
                     .into(),

@@ -219,7 +219,7 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
         c.check.precision,
         c.refined.precision,
         if c.converged {
-            "they agree (an estimate, not a certificate)".to_string()
+            "they agree".to_string()
         } else {
             format!(
                 "NOT CONVERGED (the lower precision gives {})",
@@ -227,6 +227,18 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
             )
         }
     );
+    match &c.bracket {
+        Ok(br) => println!(
+            "certified: modes {} and {} meet at some λ2 in [{}, {}] (spectra proved at both ends; no eigenvalue crosses λ1 = {} or {} in between); that it is the first is the scan's finding, not proved",
+            c.event.modes.0,
+            c.event.modes.1,
+            decimal(&Float::with_val(prec, &br.lo), d + 2, Round::Down),
+            decimal(&Float::with_val(prec, &br.hi), d + 2, Round::Up),
+            decimal(&Float::with_val(64, &br.window.0), 6, Round::Down),
+            decimal(&Float::with_val(64, &br.window.1), 6, Round::Up),
+        ),
+        Err(why) => println!("not certified: {why}"),
+    }
     Ok(())
 }
 

@@ -92,7 +92,11 @@ pub struct TaylorModelRing {
     pub degree: usize,
     /// Λ: the models are valid for |λ1| ≤ Λ.
     pub lambda1_scale: Rational,
+    /// The centre of λ2.
     pub lambda2: Rational,
+    /// The models are valid for every λ2 with |λ2 − lambda2| ≤ this radius
+    /// (0: λ2 exactly `lambda2`).
+    pub lambda2_radius: Rational,
 }
 
 impl TaylorModelRing {
@@ -103,7 +107,25 @@ impl TaylorModelRing {
             degree,
             lambda1_scale,
             lambda2,
+            lambda2_radius: Rational::new(),
         }
+    }
+
+    /// The same ring valid for every λ2 in [λ2 − radius, λ2 + radius]: each
+    /// λ2 term adds |weight|·radius·sup|poly| to the remainder.
+    ///
+    /// ```
+    /// use amdm::series::{CoefficientRing, TaylorModelRing, Term};
+    /// use rug::Rational;
+    /// let ring = TaylorModelRing::new(64, 4, Rational::from(1), Rational::from(2)).with_lambda2_radius(Rational::from((1, 8)));
+    /// let one = ring.constant(&Rational::from(1));
+    /// let t = ring.combine(&[Term { weight: Rational::from(1), lambda1: false, lambda2: true, poly: &one }]);
+    /// assert_eq!(t.coeffs[0], 2); // centre 2·1, and λ2 ∈ [15/8, 17/8]
+    /// assert!(t.rem >= 0.125 && t.rem < 0.1251);
+    /// ```
+    pub fn with_lambda2_radius(mut self, radius: Rational) -> Self {
+        self.lambda2_radius = radius.abs();
+        self
     }
 
     fn model(&self, coeffs: Vec<Float>, rem: Float) -> TaylorModel {
@@ -157,10 +179,21 @@ impl CoefficientRing for TaylorModelRing {
         // rem = Σ|W_i|·rem_i + rounding of the coefficients and of the weights
         let mut rem = Float::new(BOUND_PREC);
         let mut mass = Float::new(BOUND_PREC);
+        let radius =
+            (self.lambda2_radius != 0).then(|| Float::with_val_round(BOUND_PREC, &self.lambda2_radius, Round::Up).0);
         for (t, w) in terms.iter().zip(&weights) {
             let aw = up_abs(w);
             rem = up_add(&rem, &up_mul(&aw, &t.poly.rem));
             mass = up_add(&mass, &up_mul(&aw, &t.poly.sup_bound()));
+            if let (true, Some(r)) = (t.lambda2, &radius) {
+                // (λ2 − centre)·weight·f, bounded by radius·|weight|·sup|f|
+                let mut plain = t.weight.clone();
+                if t.lambda1 {
+                    plain *= &self.lambda1_scale;
+                }
+                let pw = Float::with_val_round(BOUND_PREC, &plain.abs(), Round::Up).0;
+                rem = up_add(&rem, &up_mul(&up_mul(&pw, r), &t.poly.sup_bound()));
+            }
         }
         let factor = rounding_factor(prec, 2 * terms.len() + 2);
         rem = up_add(&rem, &up_mul(&mass, &factor));

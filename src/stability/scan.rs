@@ -363,6 +363,127 @@ pub fn refine(problem: &Problem, e: &Event, digits: u32) -> Result<(Refined, Ref
     Ok((first, second, agree))
 }
 
+/// A proved enclosure of one coalescence (docs/method.md §6.5): for every λ2
+/// in [lo, hi] D(a, λ2) ≠ 0 and D(b, λ2) ≠ 0; at `lo` exactly two real
+/// eigenvalues lie in (a, b) and at `hi` none.  A real analytic family loses
+/// real zeros only by a collision, so two eigenvalues meet in (a, b) at some
+/// λ2 ∈ (lo, hi).
+#[derive(Clone, Debug)]
+pub struct CertifiedBracket {
+    pub lo: Rational,
+    pub hi: Rational,
+    /// The λ1 window (a, b).
+    pub window: (Rational, Rational),
+}
+
+fn centre_of(r: &Refined) -> Rational {
+    Rational::from(&r.lambda2_lo + &r.lambda2_hi) / 2u32
+}
+
+fn mid_rational(b: &crate::certify::RootBounds) -> (Rational, Rational) {
+    (
+        b.lambda1_lo.to_rational().unwrap_or_default(),
+        b.lambda1_hi.to_rational().unwrap_or_default(),
+    )
+}
+
+/// Prove that the flutter coalescence of `e` lies in a bracket of relative
+/// width 10^-digits around the refined value, or say why not.
+///
+/// The model over the λ2 interval widens with its radius (first order, no
+/// cancellation), so when an edge check fails the value is refined to six more
+/// digits and the narrower bracket is tried, twice at most.
+pub fn certify_bracket(
+    problem: &Problem,
+    e: &Event,
+    r: &Refined,
+    digits: u32,
+) -> std::result::Result<CertifiedBracket, String> {
+    if e.kind != CriticalKind::Flutter {
+        return Err("only flutter brackets are certified (a divergence meets the rigid-body root at λ1 = 0)".into());
+    }
+    let mut last = String::new();
+    for extra in [0u32, 6, 12] {
+        let refined;
+        let r = if extra == 0 {
+            r
+        } else {
+            let bits = (f64::from(digits + extra) * std::f64::consts::LOG2_10).ceil() as u32 + 4;
+            refined = refine_at(problem, e, bits, bits + 80).map_err(|e| e.to_string())?;
+            &refined
+        };
+        match bracket_at(problem, e, r, digits + extra) {
+            Ok(b) => return Ok(b),
+            Err(why) => last = why,
+        }
+    }
+    Err(last)
+}
+
+fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> std::result::Result<CertifiedBracket, String> {
+    let c = centre_of(r);
+    let ten = Rational::from(rug::Integer::from(rug::Integer::u_pow_u(10, digits)));
+    let half = Rational::from(c.abs_ref()) / ten / 2u32;
+    let w = half.max(Rational::from(&r.lambda2_hi - &r.lambda2_lo));
+    let (lo, hi) = (Rational::from(&c - &w), Rational::from(&c + &w));
+    let p = e.modes.0;
+    let run = |l2: &Rational, modes: usize, digits: u32| {
+        let o = CertifyOptions {
+            modes,
+            digits,
+            max_terms: DEFAULT_MAX_STEP_TERMS,
+            lambda1_degree: None,
+        };
+        let cert = crate::certify::certify(problem, l2, &o).map_err(|e| e.to_string())?;
+        if cert.modes.len() < modes || cert.modes.iter().any(|m| !m.certified) {
+            return Err(format!(
+                "the spectrum at λ2 = {:.10} was not certified: {}",
+                Float::with_val(64, l2),
+                cert.stopped.unwrap_or_default()
+            ));
+        }
+        Ok(cert.modes.iter().map(|m| mid_rational(&m.bounds)).collect::<Vec<_>>())
+    };
+    // below: modes p, p+1 real, inside (a, b), with their neighbours outside
+    let below = run(&lo, p + 2, digits + 6)?;
+    let a = if p == 1 {
+        Rational::from(&below[0].0 / 2u32)
+    } else {
+        Rational::from(&below[p - 2].1 + &below[p - 1].0) / 2u32
+    };
+    let b = Rational::from(&below[p].1 + &below[p + 1].0) / 2u32;
+    // above: no real eigenvalue in (a, b)
+    let above = run(&hi, p, 8)?;
+    if (p >= 2 && above[p - 2].1 >= a) || above[p - 1].0 <= b {
+        return Err("at the upper end the window (a, b) is not empty".into());
+    }
+    // and no eigenvalue crosses a or b for any λ2 in [lo, hi]
+    // the disc only has to hold the window (no Cauchy estimate is used here),
+    // and the smaller Λ the less the λ2 interval widens the model
+    let lambda = power_of_two_at_least(&Float::with_val(64, &b));
+    let prec = 160;
+    let ring = TaylorModelRing::new(prec, choose_degree(problem, &lambda, prec), lambda.clone(), c.clone())
+        .with_lambda2_radius(w.clone());
+    let mut stats = ContinuationStats::default();
+    let det = determinant_model(problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats)?;
+    let rem = det.rem.to_rational().ok_or("the model's bound is not finite")?;
+    for edge in [&a, &b] {
+        let u = Rational::from(edge / &lambda);
+        let mut value = Rational::new();
+        for coeff in det.coeffs.iter().rev() {
+            value *= &u;
+            value += coeff.to_rational().ok_or("a coefficient is not finite")?;
+        }
+        if value.abs() <= rem {
+            return Err(format!(
+                "|D| is not proved away from 0 at the window edge λ1 = {:.8} over the bracket",
+                Float::with_val(64, edge)
+            ));
+        }
+    }
+    Ok(CertifiedBracket { lo, hi, window: (a, b) })
+}
+
 /// The first critical thrust by the scan route.
 #[derive(Clone, Debug)]
 pub struct ScannedCritical {
@@ -375,6 +496,8 @@ pub struct ScannedCritical {
     pub converged: bool,
     /// 3 ∫₀¹ q: P l²/(E I0) = λ2 · 3∫q.
     pub load_factor: Rational,
+    /// The proved bracket of this coalescence, or why there is none.
+    pub bracket: std::result::Result<CertifiedBracket, String>,
 }
 
 /// The first critical thrust below `max_thrust` among the first `modes`
@@ -403,11 +526,13 @@ pub fn first_critical(
         return Ok(None);
     };
     let (check, refined, converged) = refine(problem, &event, digits)?;
+    let bracket = certify_bracket(problem, &event, &refined, digits);
     Ok(Some(ScannedCritical {
         event,
         refined,
         check,
         converged,
         load_factor: super::critical::load_factor(problem),
+        bracket,
     }))
 }
