@@ -21,7 +21,7 @@ use rug::{Float, Rational};
 
 /// Default cap on the order of one re-expansion step (300 digits need ≈ 700).
 pub const DEFAULT_MAX_STEP_TERMS: usize = 1000;
-/// Most digits the certified path accepts: 300 digits take about a minute on
+/// Most digits the certified path accepts: 300 digits take about 27 s on
 /// the reference machine (Sturm chains of degree ≈ 115 with 1000-bit
 /// coefficients dominate), and the cost grows like digits³.
 pub const MAX_CERTIFIED_DIGITS: u32 = 300;
