@@ -187,6 +187,28 @@ impl QPoly {
         }
     }
 
+    /// The sum of `parts`, exactly (one common denominator, one normalisation).
+    ///
+    /// ```
+    /// use amdm::poly::QPoly;
+    /// use rug::Rational;
+    /// let a = QPoly::from_rationals(&[Rational::from(1), Rational::from((1, 2))]);
+    /// let b = QPoly::from_rationals(&[Rational::from((1, 3))]);
+    /// assert_eq!(QPoly::sum(&[a, b]).coefficients(), vec![Rational::from((4, 3)), Rational::from((1, 2))]);
+    /// ```
+    pub fn sum(parts: &[QPoly]) -> QPoly {
+        let one = Rational::from(1);
+        let terms: Vec<QTerm> = parts
+            .iter()
+            .map(|p| QTerm {
+                weight: &one,
+                shift: 0,
+                poly: p,
+            })
+            .collect();
+        QPoly::linear_combination(&terms)
+    }
+
     /// Polynomial from rational coefficients (constant term first).
     pub fn from_rationals(coeffs: &[Rational]) -> Self {
         let one = Rational::from(1);

@@ -120,7 +120,8 @@ pub struct BiPoly {
 }
 
 impl BiPoly {
-    fn normalised(mut self) -> Self {
+    /// Drop trailing zero λ2-coefficients (the canonical form).
+    pub fn normalised(mut self) -> Self {
         while self.by_lambda2.last().is_some_and(QPoly::is_zero) {
             self.by_lambda2.pop();
         }
@@ -189,7 +190,6 @@ impl CoefficientRing for Bivariate {
         if a.by_lambda2.is_empty() || b.by_lambda2.is_empty() {
             return BiPoly { by_lambda2: Vec::new() };
         }
-        let one = Rational::from(1);
         let len = a.by_lambda2.len() + b.by_lambda2.len() - 1;
         let mut products: Vec<Vec<QPoly>> = vec![Vec::new(); len];
         for (i, pa) in a.by_lambda2.iter().enumerate() {
@@ -197,20 +197,7 @@ impl CoefficientRing for Bivariate {
                 products[i + j].push(pa.mul(pb));
             }
         }
-        let by_lambda2 = products
-            .iter()
-            .map(|ps| {
-                let q: Vec<QTerm> = ps
-                    .iter()
-                    .map(|p| QTerm {
-                        weight: &one,
-                        shift: 0,
-                        poly: p,
-                    })
-                    .collect();
-                QPoly::linear_combination(&q)
-            })
-            .collect();
+        let by_lambda2 = products.iter().map(|ps| QPoly::sum(ps)).collect();
         BiPoly { by_lambda2 }.normalised()
     }
 }

@@ -45,18 +45,11 @@ pub struct TruncatedBivariate {
     pub lambda2_degree: usize,
 }
 
-fn normalised(mut p: BiPoly) -> BiPoly {
-    while p.by_lambda2.last().is_some_and(QPoly::is_zero) {
-        p.by_lambda2.pop();
-    }
-    p
-}
-
 impl CoefficientRing for TruncatedBivariate {
     type Poly = BiPoly;
 
     fn constant(&self, c: &Rational) -> BiPoly {
-        normalised(BiPoly {
+        BiPoly::normalised(BiPoly {
             by_lambda2: vec![QPoly::constant(c)],
         })
     }
@@ -84,7 +77,7 @@ impl CoefficientRing for TruncatedBivariate {
                 QPoly::linear_combination(&q).truncate(self.lambda1_degree)
             })
             .collect();
-        normalised(BiPoly { by_lambda2 })
+        BiPoly::normalised(BiPoly { by_lambda2 })
     }
 
     fn mul(&self, a: &BiPoly, b: &BiPoly) -> BiPoly {
@@ -92,7 +85,6 @@ impl CoefficientRing for TruncatedBivariate {
             return BiPoly { by_lambda2: Vec::new() };
         }
         let len = (a.by_lambda2.len() + b.by_lambda2.len() - 1).min(self.lambda2_degree + 1);
-        let one = Rational::from(1);
         let by_lambda2 = (0..len)
             .map(|s| {
                 let products: Vec<QPoly> = (0..=s)
@@ -101,18 +93,10 @@ impl CoefficientRing for TruncatedBivariate {
                         Some(pa.mul(pb).truncate(self.lambda1_degree))
                     })
                     .collect();
-                let q: Vec<QTerm> = products
-                    .iter()
-                    .map(|p| QTerm {
-                        weight: &one,
-                        shift: 0,
-                        poly: p,
-                    })
-                    .collect();
-                QPoly::linear_combination(&q)
+                QPoly::sum(&products)
             })
             .collect();
-        normalised(BiPoly { by_lambda2 })
+        BiPoly::normalised(BiPoly { by_lambda2 })
     }
 }
 
