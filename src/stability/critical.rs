@@ -148,7 +148,7 @@ fn constant_value(p: &QPoly, prec: u32) -> (i32, Float) {
 /// Refine a bracket [a, b] of a sign change of `f` (exact signs) by the
 /// Illinois variant of regula falsi, with a bisection step whenever the
 /// bracket did not halve in three steps, until b − a ≤ 2^−bits |a|.
-fn refine_bracket<F: Fn(&Rational) -> (i32, Float)>(
+pub(super) fn refine_bracket<F: Fn(&Rational) -> (i32, Float)>(
     f: &F,
     mut a: Rational,
     mut b: Rational,

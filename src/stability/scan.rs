@@ -23,7 +23,7 @@
 //! the first coalescence also where the series about η = 0 converges slowly
 //! (cones); it is an estimate (the secant's last bracket is not a proof).
 
-use super::critical::CriticalKind;
+use super::critical::{CriticalKind, refine_bracket};
 use crate::boundary::{Problem, zero_root_order};
 use crate::certify::{
     CertifyOptions, ContinuationStats, DEFAULT_MAX_STEP_TERMS, choose_degree, determinant_model, has_sharp_tip,
@@ -32,6 +32,7 @@ use crate::certify::{
 use crate::error::{AmdmError, Result};
 use crate::series::{TaylorModel, TaylorModelRing};
 use rug::{Float, Rational};
+use std::cell::RefCell;
 
 /// Digits of the scan's spectra (enough to match branches).
 const SCAN_DIGITS: u32 = 8;
@@ -254,7 +255,6 @@ pub struct Refined {
     /// λ1 where the branches meet (0 for divergence).
     pub lambda1: Float,
     pub precision: u32,
-    pub iterations: usize,
 }
 
 /// Refine the event's cell to 2^-bits relative by Illinois on h(λ2) at
@@ -275,78 +275,45 @@ fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32) -> Result<Refin
         prec,
         rigid: zero_root_order(problem, &e.lo, sharp).max(zero_root_order(problem, &e.hi, sharp)),
     };
-    let mut u = Float::with_val(prec, &e.lambda1) / Float::with_val(prec, &lambda);
-    let (mut a, mut b) = (e.lo.clone(), e.hi.clone());
-    let (mut fa, ua) = model.h(&a, e.kind, &u)?;
-    u = ua;
-    let (mut fb, _) = model.h(&b, e.kind, &u)?;
-    if fa.is_sign_negative() == fb.is_sign_negative() {
+    let u = RefCell::new(Float::with_val(prec, &e.lambda1) / Float::with_val(prec, &lambda));
+    let failure: RefCell<Option<AmdmError>> = RefCell::new(None);
+    // h with its exact sign for the shared Illinois refinement; the critical
+    // point u_e found at one λ2 starts Newton at the next.  An error ends the
+    // refinement (sign 0) and is reported below.
+    let h = |x: &Rational| -> (i32, Float) {
+        let guess = u.borrow().clone();
+        match model.h(x, e.kind, &guess) {
+            Ok((v, ue)) => {
+                *u.borrow_mut() = ue;
+                (v.cmp0().map_or(0, |o| o as i32), v)
+            }
+            Err(err) => {
+                *failure.borrow_mut() = Some(err);
+                (0, Float::new(prec))
+            }
+        }
+    };
+    let (sa, _) = h(&e.lo);
+    let (sb, _) = h(&e.hi);
+    if let Some(err) = failure.borrow_mut().take() {
+        return Err(err);
+    }
+    if sa == 0 || sa == sb {
         return Err(AmdmError::too_large(
             "--digits",
             "the refinement lost the sign change of h in the scan's cell",
         ));
     }
-    let mut side = 0;
-    let mut iterations = 0;
-    while Rational::from(&b - &a) > Rational::from(b.abs_ref()) >> bits && iterations < 200 {
-        iterations += 1;
-        let af = Float::with_val(prec, &a);
-        let bf = Float::with_val(prec, &b);
-        let mut x = Float::with_val(
-            prec,
-            &bf - Float::with_val(prec, &fb * Float::with_val(prec, &bf - &af)) / Float::with_val(prec, &fb - &fa),
-        );
-        if !(x > af && x < bf) {
-            x = Float::with_val(prec, &af + &bf) / 2u32;
-        }
-        let xr = x.to_rational().expect("finite");
-        let (fx, ux) = model.h(&xr, e.kind, &u)?;
-        u = ux;
-        if fx.is_zero() {
-            a = xr.clone();
-            b = xr;
-            break;
-        }
-        if fx.is_sign_negative() == fa.is_sign_negative() {
-            a = xr;
-            fa = fx;
-            if side == 1 {
-                fb /= 2u32;
-            }
-            side = 1;
-        } else {
-            b = xr;
-            fb = fx;
-            if side == -1 {
-                fa /= 2u32;
-            }
-            side = -1;
-        }
-        // the secant alone ends linearly: once h is nearly linear, bracket the
-        // estimate tightly and test both ends
-        if iterations % 3 == 0 {
-            let w = Rational::from(&b - &a);
-            let target = Rational::from(b.abs_ref()) >> bits;
-            let e2 = target.clone();
-            let (lo, hi) = (
-                Rational::from(&a + &b) / 2u32 - &e2,
-                Rational::from(&a + &b) / 2u32 + &e2,
-            );
-            if w > target && lo > a && hi < b {
-                let (fl, _) = model.h(&lo, e.kind, &u)?;
-                let (fh, _) = model.h(&hi, e.kind, &u)?;
-                if fl.is_sign_negative() == fa.is_sign_negative() && fh.is_sign_negative() == fb.is_sign_negative() {
-                    (a, fa, b, fb) = (lo, fl, hi, fh);
-                }
-            }
-        }
+    let (a, b) = refine_bracket(&h, e.lo.clone(), e.hi.clone(), bits, prec);
+    if let Some(err) = failure.borrow_mut().take() {
+        return Err(err);
     }
+    let u = u.into_inner();
     Ok(Refined {
         lambda2_lo: a,
         lambda2_hi: b,
         lambda1: Float::with_val(prec, &u * Float::with_val(prec, &lambda)),
         precision: prec,
-        iterations,
     })
 }
 
