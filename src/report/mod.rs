@@ -90,9 +90,14 @@ impl InputEcho {
     }
 }
 
+/// Ω as printed: the enclosure's midpoint to `digits` significant digits.
+fn omega_text(b: &RootBounds, digits: u32) -> String {
+    decimal(&midpoint(&b.omega_lo, &b.omega_hi), digits, Round::Nearest)
+}
+
 fn bounds_json(b: &RootBounds, digits: u32) -> Value {
     json!({
-        "omega": decimal(&midpoint(&b.omega_lo, &b.omega_hi), digits, Round::Nearest),
+        "omega": omega_text(b, digits),
         "omega_lower": decimal(&b.omega_lo, digits + 5, Round::Down),
         "omega_upper": decimal(&b.omega_hi, digits + 5, Round::Up),
         "lambda1": decimal(&midpoint(&b.lambda1_lo, &b.lambda1_hi), digits, Round::Nearest),
@@ -178,11 +183,7 @@ pub fn solve_table(input: &InputEcho, sol: &Solution, digits: u32) -> String {
         w = digits as usize + 2
     ));
     for m in &sol.modes {
-        let omega = decimal(
-            &midpoint(&m.bounds.omega_lo, &m.bounds.omega_hi),
-            digits,
-            Round::Nearest,
-        );
+        let omega = omega_text(&m.bounds, digits);
         let status = if m.converged {
             format!("converged: n = {} agrees", m.previous.as_ref().map_or(0, |p| p.0))
         } else {
@@ -356,11 +357,7 @@ pub fn certificate_table(input: &InputEcho, cert: &Certificate, digits: u32) -> 
         w = digits as usize + 2
     ));
     for m in &cert.modes {
-        let omega = decimal(
-            &midpoint(&m.bounds.omega_lo, &m.bounds.omega_hi),
-            digits,
-            Round::Nearest,
-        );
+        let omega = omega_text(&m.bounds, digits);
         let status = if m.certified {
             format!(
                 "certified: Ω ∈ [{}, {}]",
