@@ -13,12 +13,7 @@ use rug::Rational;
 
 fn cone(beta: Rational, left: EndCondition) -> Problem {
     let beam = Beam::preset(Taper::Cone, beta).unwrap();
-    Problem {
-        ode: beam.ode(ThrustModel::Eq17),
-        beam,
-        left,
-        right: EndCondition::Free,
-    }
+    Problem::new(beam, ThrustModel::Eq17, left, EndCondition::Free)
 }
 
 fn options(modes: usize, digits: u32) -> CertifyOptions {

@@ -15,12 +15,7 @@ use rug::Rational;
 
 fn rocket() -> Problem {
     let beam = Beam::preset(Taper::Cone, Rational::from((3, 4))).unwrap();
-    Problem {
-        ode: beam.ode(ThrustModel::Eq17),
-        beam,
-        left: EndCondition::Free,
-        right: EndCondition::Free,
-    }
+    Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free)
 }
 
 fn benches(c: &mut Criterion) {

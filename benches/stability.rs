@@ -11,12 +11,7 @@ use rug::Rational;
 
 fn free_free(taper: Taper, beta: Rational) -> Problem {
     let beam = Beam::preset(taper, beta).unwrap();
-    Problem {
-        ode: beam.ode(ThrustModel::Eq17),
-        beam,
-        left: EndCondition::Free,
-        right: EndCondition::Free,
-    }
+    Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free)
 }
 
 fn benches(c: &mut Criterion) {

@@ -17,7 +17,7 @@
 
 use crate::error::{AmdmError, Result};
 use crate::exact::parse_rational;
-use crate::model::{Beam, OdeCoefficients, poly_derivative, poly_eval};
+use crate::model::{Beam, LoadLaw, OdeCoefficients, ThrustModel, poly_derivative, poly_eval};
 use crate::poly::QPoly;
 use crate::series::{CoefficientRing, Term, Univariate, taylor_coefficients, values_at_one};
 use rug::Rational;
@@ -137,10 +137,16 @@ impl fmt::Display for EndCondition {
     }
 }
 
-/// p'(η)/p(η) at an end: the φ'' coefficient of the shear divided by p.
+/// p'(η)/p(η) at an end: the φ'' coefficient of the shear divided by p (the
+/// first piece's p at η = 0, the last piece's elsewhere).
 pub fn stiffness_slope(beam: &Beam, at: &Rational) -> Rational {
-    let p = poly_eval(beam.stiffness(), at);
-    let dp = poly_eval(&poly_derivative(beam.stiffness()), at);
+    let piece = if *at == 0 {
+        &beam.pieces()[0]
+    } else {
+        beam.pieces().last().expect("one piece at least")
+    };
+    let p = poly_eval(&piece.stiffness, at);
+    let dp = poly_eval(&poly_derivative(&piece.stiffness), at);
     dp / p
 }
 
@@ -198,11 +204,204 @@ fn null_space_2x4(rows: &[[Rational; 4]; 2]) -> [[Rational; 4]; 2] {
     })
 }
 
+/// c + c₁ λ1 + c₂ λ2: an entry of a [`Jump`].
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct LinearInLambda {
+    /// c.
+    pub constant: Rational,
+    /// c₁, the λ1 coefficient.
+    pub lambda1: Rational,
+    /// c₂, the λ2 coefficient.
+    pub lambda2: Rational,
+}
+
+impl LinearInLambda {
+    fn constant(c: Rational) -> Self {
+        LinearInLambda {
+            constant: c,
+            ..Default::default()
+        }
+    }
+
+    /// The value at λ1 = 0 and the given λ2.
+    pub fn at_zero(&self, lambda2: &Rational) -> Rational {
+        Rational::from(&self.constant + &Rational::from(&self.lambda2 * lambda2))
+    }
+}
+
+/// p, p′ and N on one side of a station.
+#[derive(Clone, Debug)]
+pub struct SideValues {
+    /// p at the station.
+    pub p: Rational,
+    /// p′ at the station.
+    pub dp: Rational,
+    /// N at the station (0 outside the beam).
+    pub n: Rational,
+}
+
+impl SideValues {
+    fn of_piece(beam: &Beam, piece: usize, at: &Rational) -> SideValues {
+        let pc = &beam.pieces()[piece];
+        SideValues {
+            p: poly_eval(&pc.stiffness, at),
+            dp: poly_eval(&poly_derivative(&pc.stiffness), at),
+            n: poly_eval(&pc.axial, at),
+        }
+    }
+
+    /// Outside the beam next to `inside`: the same p and p′ (the end rows of
+    /// Eq. 21–23 are written with them), no axial force.
+    fn outside(inside: &SideValues) -> SideValues {
+        SideValues {
+            n: Rational::new(),
+            ..inside.clone()
+        }
+    }
+}
+
+/// The map ψ⁺ = J ψ⁻ of (φ, φ′, φ″, φ‴) across a station, from the jump
+/// conditions of [`crate::model::Station`]: with M = pφ″ and
+/// S = pφ‴ + p′φ″ + λ2 N φ′ on each side,
+/// [M] = (k_r − λ1 J) φ′ and [S] = (λ1 m − k_t) φ + λ2 F φ′.  At the ends the
+/// outer side has N = 0 and the end conditions of Eq. 21–23 apply to it.
+/// `None` from [`station_jump`] means J = I.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Jump {
+    /// J[row][column].
+    pub entries: [[LinearInLambda; 4]; 4],
+}
+
+/// The jump across `station` between the sides `before` (smaller η) and
+/// `after`; `None` when it is the identity (no arithmetic to do).
+///
+/// ```
+/// use amdm::boundary::{station_jump, SideValues};
+/// use amdm::model::Station;
+/// use rug::Rational;
+/// let side = SideValues { p: Rational::from(1), dp: Rational::new(), n: Rational::new() };
+/// assert!(station_jump(&Station::at(Rational::new()), &side, &side).is_none());
+/// let mass = Station { mass: Rational::from(2), ..Station::at(Rational::new()) };
+/// let j = station_jump(&mass, &side, &side).unwrap();
+/// assert_eq!(j.entries[3][0].lambda1, Rational::from(2)); // φ‴ jumps by λ1 m φ / p
+/// ```
+pub fn station_jump(station: &crate::model::Station, before: &SideValues, after: &SideValues) -> Option<Jump> {
+    let same = before.p == after.p && before.dp == after.dp;
+    let axial = Rational::from(&before.n + &station.follower) - &after.n;
+    if same && axial == 0 && station.mass == 0 && station.rotary_inertia == 0 && !station.has_spring() {
+        return None;
+    }
+    let inv = Rational::from(after.p.recip_ref());
+    let ratio = Rational::from(&before.p * &inv);
+    let z = LinearInLambda::default;
+    let c = LinearInLambda::constant;
+    // (k_r − λ1 J)/p⁺: the φ′ coefficient of φ″⁺
+    let moment = LinearInLambda {
+        constant: Rational::from(&station.kr * &inv),
+        lambda1: -Rational::from(&station.rotary_inertia * &inv),
+        lambda2: Rational::new(),
+    };
+    // φ‴⁺ = (S⁺ − λ2 N⁺ φ′ − p′⁺ φ″⁺)/p⁺
+    let dp_after_over_p = Rational::from(&after.dp * &inv);
+    let phi3_from_phi = LinearInLambda {
+        constant: -Rational::from(&station.kt * &inv),
+        lambda1: Rational::from(&station.mass * &inv),
+        lambda2: Rational::new(),
+    };
+    let phi3_from_dphi = LinearInLambda {
+        constant: -Rational::from(&dp_after_over_p * &moment.constant),
+        lambda1: -Rational::from(&dp_after_over_p * &moment.lambda1),
+        lambda2: Rational::from(&axial * &inv),
+    };
+    let phi3_from_phi2 = c(Rational::from(&before.dp - &Rational::from(&dp_after_over_p * &before.p)) * &inv);
+    let entries = [
+        [c(Rational::from(1)), z(), z(), z()],
+        [z(), c(Rational::from(1)), z(), z()],
+        [z(), moment, c(ratio.clone()), z()],
+        [phi3_from_phi, phi3_from_dphi, phi3_from_phi2, c(ratio)],
+    ];
+    Some(Jump { entries })
+}
+
+/// The jumps at every station of the beam, in order: `[0]` from outside into
+/// the first piece, the last from the last piece to outside.
+pub fn beam_jumps(beam: &Beam) -> Vec<Option<Jump>> {
+    let pieces = beam.pieces().len();
+    beam.stations()
+        .iter()
+        .enumerate()
+        .map(|(i, st)| {
+            let after = (i < pieces).then(|| SideValues::of_piece(beam, i, &st.at));
+            let before = (i > 0).then(|| SideValues::of_piece(beam, i - 1, &st.at));
+            let before = before.unwrap_or_else(|| SideValues::outside(after.as_ref().expect("one piece at least")));
+            let after = after.unwrap_or_else(|| SideValues::outside(&before));
+            station_jump(st, &before, &after)
+        })
+        .collect()
+}
+
+/// Whether the plain series about η = 0 solves `problem`: one piece, and the
+/// jumps at both ends are the identity (the end rows of Eq. 21–23 then apply
+/// to the series itself).
+pub fn plain_series_applies(problem: &Problem) -> bool {
+    problem.beam.pieces().len() == 1 && beam_jumps(&problem.beam).iter().all(Option::is_none)
+}
+
+/// ψ⁺ = J ψ⁻ over any coefficient ring (λ1 and λ2 as the ring's parameters).
+pub fn apply_jump<R: CoefficientRing>(ring: &R, jump: &Jump, state: &[R::Poly; 4]) -> [R::Poly; 4] {
+    std::array::from_fn(|row| {
+        let mut terms: Vec<Term<'_, R::Poly>> = Vec::with_capacity(12);
+        for (entry, v) in jump.entries[row].iter().zip(state) {
+            for (w, l1, l2) in [
+                (&entry.constant, false, false),
+                (&entry.lambda1, true, false),
+                (&entry.lambda2, false, true),
+            ] {
+                if !w.is_zero() {
+                    terms.push(Term {
+                        weight: w.clone(),
+                        lambda1: l1,
+                        lambda2: l2,
+                        poly: v,
+                    });
+                }
+            }
+        }
+        ring.combine(&terms)
+    })
+}
+
+/// The jump at λ1 = 0 as a rational matrix.
+fn jump_at_zero(jump: &Option<Jump>, lambda2: &Rational) -> [[Rational; 4]; 4] {
+    std::array::from_fn(|r| {
+        std::array::from_fn(|c| match jump {
+            Some(j) => j.entries[r][c].at_zero(lambda2),
+            None => Rational::from(u32::from(r == c)),
+        })
+    })
+}
+
+/// Solve J x = y for the triangular-by-blocks jump at λ1 = 0 (rows 0, 1 are
+/// the identity, J[2][2] and J[3][3] are p⁻/p⁺ ≠ 0).
+fn solve_jump(j: &[[Rational; 4]; 4], y: &[Rational; 4]) -> [Rational; 4] {
+    let x0 = y[0].clone();
+    let x1 = y[1].clone();
+    let x2 = (Rational::from(&y[2] - &Rational::from(&j[2][1] * &x1)) - Rational::from(&j[2][0] * &x0)) / &j[2][2];
+    let rest = Rational::from(&j[3][0] * &x0) + Rational::from(&j[3][1] * &x1) + Rational::from(&j[3][2] * &x2);
+    let x3 = Rational::from(&y[3] - &rest) / &j[3][3];
+    [x0, x1, x2, x3]
+}
+
+fn mat_vec(j: &[[Rational; 4]; 4], v: &[Rational; 4]) -> [Rational; 4] {
+    std::array::from_fn(|r| j[r].iter().zip(v).map(|(a, b)| Rational::from(a * b)).sum())
+}
+
 /// The number of independent rigid-body modes φ = a + bη that are exact
-/// eigenfunctions at λ1 = 0: they satisfy Eq. (17) at λ1 = 0 (the bending term
-/// vanishes; the thrust term leaves λ2 b N'(η), so rotation survives only
-/// without thrust or without N'φ') and both end conditions.  With
-/// `sharp_tip`, η = 1 is a sharp tip and only boundedness is asked there.
+/// eigenfunctions at λ1 = 0: they satisfy Eq. (17) at λ1 = 0 on every piece
+/// (the bending term vanishes; the thrust term leaves λ2 b N'(η), so rotation
+/// survives only without thrust or without N'φ'), every station's jump
+/// conditions and both end conditions.  With `sharp_tip`, η = 1 is a sharp
+/// tip and only boundedness is asked there.
 ///
 /// Each such mode is a null vector of the determinant's matrix at λ1 = 0, so
 /// λ1 = 0 is a root of order at least this count (`crate::certify` divides it
@@ -213,44 +412,51 @@ fn null_space_2x4(rows: &[[Rational; 4]; 2]) -> [[Rational; 4]; 2] {
 /// use amdm::model::{Beam, Taper, ThrustModel};
 /// use rug::Rational;
 /// let beam = Beam::preset(Taper::Cone, Rational::from((3, 4))).unwrap();
-/// let free = Problem { ode: beam.ode(ThrustModel::Eq17), beam: beam.clone(), left: EndCondition::Free, right: EndCondition::Free };
+/// let free = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
 /// assert_eq!(rigid_mode_count(&free, &Rational::new(), false), 2);
 /// assert_eq!(rigid_mode_count(&free, &Rational::from(1), false), 1); // rotation needs N'φ' = 0
 /// let clamped = Problem { left: EndCondition::Clamped, ..free };
 /// assert_eq!(rigid_mode_count(&clamped, &Rational::new(), false), 0);
 /// ```
 pub fn rigid_mode_count(problem: &Problem, lambda2: &Rational, sharp_tip: bool) -> usize {
-    // rows of the linear conditions on (a, b)
+    let beam = &problem.beam;
+    // each condition is linear in (a, b): evaluate it on φ = 1 and on φ = η
     let mut conditions: Vec<[Rational; 2]> = Vec::new();
-    if *lambda2 != 0 && problem.ode.a1.iter().any(|c| !c.is_zero()) {
+    if *lambda2 != 0 && problem.piece_odes().iter().any(|o| o.a1.iter().any(|c| !c.is_zero())) {
         conditions.push([Rational::new(), Rational::from(1)]);
     }
-    // the states (φ, φ', φ'', φ''') of φ = 1 and of φ = η at η
-    let state_at = |eta: i32| -> [[Rational; 4]; 2] {
+    let linear = |eta: &Rational, which: usize| -> [Rational; 4] {
         let z = Rational::new;
-        [
-            [Rational::from(1), z(), z(), z()],
-            [Rational::from(eta), Rational::from(1), z(), z()],
-        ]
+        if which == 0 {
+            [Rational::from(1), z(), z(), z()]
+        } else {
+            [eta.clone(), Rational::from(1), z(), z()]
+        }
     };
-    let mut ends = vec![(
-        problem
-            .left
-            .rows(End::Left, &stiffness_slope(&problem.beam, &Rational::new())),
-        state_at(0),
-    )];
-    if !sharp_tip {
-        ends.push((
-            problem
-                .right
-                .rows(End::Right, &stiffness_slope(&problem.beam, &Rational::from(1))),
-            state_at(1),
-        ));
-    }
-    for (rows, states) in &ends {
-        for row in rows {
-            let apply =
-                |st: &[Rational; 4]| -> Rational { row.iter().zip(st).map(|(w, v)| Rational::from(w * v)).sum() };
+    let jumps = beam_jumps(beam);
+    let last = jumps.len() - 1;
+    for (i, (st, jump)) in beam.stations().iter().zip(&jumps).enumerate() {
+        let j = jump_at_zero(jump, lambda2);
+        let mut rows: Vec<[Rational; 4]> = Vec::new();
+        let states: [[Rational; 4]; 2];
+        if i == 0 {
+            rows.extend(problem.left.rows(End::Left, &stiffness_slope(beam, &st.at)));
+            states = [0, 1].map(|w| solve_jump(&j, &linear(&st.at, w)));
+        } else if i == last {
+            if sharp_tip {
+                continue;
+            }
+            rows.extend(problem.right.rows(End::Right, &stiffness_slope(beam, &st.at)));
+            states = [0, 1].map(|w| mat_vec(&j, &linear(&st.at, w)));
+        } else {
+            // ψ⁺ − ψ⁻ must vanish: rows 2 and 3 of (J − I)ψ⁻
+            let z = Rational::new;
+            rows.push([z(), z(), Rational::from(1), z()]);
+            rows.push([z(), z(), z(), Rational::from(1)]);
+            states = [0, 1].map(|w| mat_vec(&j, &linear(&st.at, w)));
+        }
+        for row in &rows {
+            let apply = |v: &[Rational; 4]| -> Rational { row.iter().zip(v).map(|(w, x)| Rational::from(w * x)).sum() };
             conditions.push([apply(&states[0]), apply(&states[1])]);
         }
     }
@@ -258,26 +464,36 @@ pub fn rigid_mode_count(problem: &Problem, lambda2: &Rational, sharp_tip: bool) 
 }
 
 /// A proved lower bound on the order of λ1 = 0 as a root of the frequency
-/// determinant: [`rigid_mode_count`], raised to 2 for the free–free beam under
-/// thrust with Eq. (17).  There translation is the only rigid mode, but λ1 = 0
-/// is still a double root (a Jordan chain): with N = 3∫q (so N' = 3q), the
-/// λ1-derivative of the translation solution is Z = (η − W)/(3λ2), W the λ1 = 0
-/// solution with W'(0) = 1, and the once- and twice-integrated equation give
-/// (pφ'')'(1) and pφ''(1) of both columns in terms of N(1)W'(1) and ∫NW', whose
-/// 2×2 determinant at order λ1 cancels identically (docs/method.md §5.4).
+/// determinant: [`rigid_mode_count`], raised to 2 for a free–free body under
+/// inertia-relief thrust with Eq. (17).  There translation is the only rigid
+/// mode, but λ1 = 0 is still a double root (a Jordan chain): with
+/// N′ = ∓3q (distributionally, point masses included), the λ1-derivative of the
+/// translation solution is Z = (±η − W)/(3λ2), W the λ1 = 0 solution with
+/// W'(0) = 1; Z meets every jump condition (the follower part of [N] is what
+/// [S] asks of ±η/(3λ2), a point mass's [S] = m is its dead jump of N), and
+/// the conditions at the far end applied to Z are those of W, so the order-λ1
+/// term of the determinant cancels (docs/method.md §5.4).
 ///
 /// ```
 /// use amdm::boundary::{zero_root_order, EndCondition, Problem};
 /// use amdm::model::{Beam, Taper, ThrustModel};
 /// use rug::Rational;
 /// let beam = Beam::preset(Taper::Cone, Rational::from((3, 4))).unwrap();
-/// let free = Problem { ode: beam.ode(ThrustModel::Eq17), beam, left: EndCondition::Free, right: EndCondition::Free };
+/// let free = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
 /// assert_eq!(zero_root_order(&free, &Rational::from(1), false), 2);
 /// ```
 pub fn zero_root_order(problem: &Problem, lambda2: &Rational, sharp_tip: bool) -> usize {
     let rigid = rigid_mode_count(problem, lambda2, sharp_tip);
-    let eq17_thrust = *lambda2 != 0 && problem.ode.a1.iter().any(|c| !c.is_zero());
-    if eq17_thrust && !sharp_tip && problem.left == EndCondition::Free && problem.right == EndCondition::Free {
+    let eq17_thrust = *lambda2 != 0 && problem.model == ThrustModel::Eq17;
+    let inertia_relief = matches!(problem.beam.load(), LoadLaw::InertiaRelief(_));
+    let no_springs = problem.beam.stations().iter().all(|s| !s.has_spring());
+    if eq17_thrust
+        && inertia_relief
+        && no_springs
+        && !sharp_tip
+        && problem.left == EndCondition::Free
+        && problem.right == EndCondition::Free
+    {
         return rigid.max(2);
     }
     rigid
@@ -298,10 +514,45 @@ fn rank_2_columns(rows: &[[Rational; 2]]) -> usize {
 /// Everything that fixes the frequency determinant of a beam.
 #[derive(Clone, Debug)]
 pub struct Problem {
+    /// The beam: pieces, stations, load law.
     pub beam: Beam,
+    /// Which form of the thrust term is solved.
+    pub model: ThrustModel,
+    /// The ODE of the first piece (the one the plain series about η = 0 solves).
     pub ode: OdeCoefficients,
+    /// The support at η = 0.
     pub left: EndCondition,
+    /// The support at η = 1.
     pub right: EndCondition,
+}
+
+impl Problem {
+    /// The problem of `beam` under the thrust form `model` with the given ends.
+    ///
+    /// ```
+    /// use amdm::boundary::{EndCondition, Problem};
+    /// use amdm::model::{Beam, Taper, ThrustModel};
+    /// use rug::Rational;
+    /// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+    /// let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Clamped, EndCondition::Free);
+    /// assert_eq!(p.ode.q, vec![Rational::from(1)]);
+    /// ```
+    pub fn new(beam: Beam, model: ThrustModel, left: EndCondition, right: EndCondition) -> Problem {
+        Problem {
+            ode: beam.ode(model),
+            beam,
+            model,
+            left,
+            right,
+        }
+    }
+
+    /// The ODE of every piece, in order.
+    pub fn piece_odes(&self) -> Vec<OdeCoefficients> {
+        (0..self.beam.pieces().len())
+            .map(|i| self.beam.piece_ode(i, self.model))
+            .collect()
+    }
 }
 
 /// Factors divided out of the determinant because they are not frequencies.
@@ -396,8 +647,7 @@ pub fn determinant_in<R: CoefficientRing>(problem: &Problem, ring: &R, n: usize)
 /// use amdm::model::{Beam, Taper, ThrustModel};
 /// use rug::Rational;
 /// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
-/// let problem = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
-///     left: EndCondition::Free, right: EndCondition::Free };
+/// let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
 /// let d = frequency_determinant(&problem, &Rational::new(), 40, None);
 /// assert_eq!(d.removed.lambda1_power, 2); // the two rigid-body modes
 /// ```

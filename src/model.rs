@@ -108,14 +108,245 @@ pub enum TaperInput {
 /// A polynomial with rational coefficients, constant term first.
 pub type RationalPoly = Vec<Rational>;
 
-/// The beam of Eq. (17): stiffness p, mass q and axial force shape N, all
-/// polynomials in η with rational coefficients, plus the taper parameter.
+/// Where a thrust acts (docs/method.md §7).  η = 0 is the base (the aft
+/// end, section A0), η = 1 the nose.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ThrustAt {
+    /// The base, η = 0, pushing towards the nose: the engine of a rocket.
+    Base,
+    /// The nose, η = 1, pushing towards the base: the paper's load (its Eq. 13).
+    Nose,
+    /// An interior station η_T ∈ (0, 1), pushing towards the nose.
+    Station(Rational),
+}
+
+impl ThrustAt {
+    /// Parse `base`, `nose` or a station η_T ∈ [0, 1] (an exact number).
+    ///
+    /// ```
+    /// use amdm::model::ThrustAt;
+    /// use rug::Rational;
+    /// assert_eq!(ThrustAt::parse("base").unwrap(), ThrustAt::Base);
+    /// assert_eq!(ThrustAt::parse("1/2").unwrap(), ThrustAt::Station(Rational::from((1, 2))));
+    /// assert_eq!(ThrustAt::parse("1").unwrap(), ThrustAt::Nose);
+    /// assert!(ThrustAt::parse("3/2").is_err());
+    /// ```
+    pub fn parse(s: &str) -> Result<ThrustAt> {
+        match s {
+            "base" => return Ok(ThrustAt::Base),
+            "nose" => return Ok(ThrustAt::Nose),
+            _ => {}
+        }
+        let eta = crate::exact::parse_rational(s, "--thrust-at").map_err(|_| {
+            AmdmError::invalid(
+                "--thrust-at",
+                format!("'{s}' is not base, nose or a station η in [0, 1]"),
+            )
+        })?;
+        ThrustAt::station(eta)
+    }
+
+    /// The thrust at station η_T: `Base` for 0, `Nose` for 1 (which then pushes
+    /// towards the base, the paper's load), `Station` inside.
+    pub fn station(eta: Rational) -> Result<ThrustAt> {
+        if eta == 0 {
+            Ok(ThrustAt::Base)
+        } else if eta == 1 {
+            Ok(ThrustAt::Nose)
+        } else if eta > 0 && eta < 1 {
+            Ok(ThrustAt::Station(eta))
+        } else {
+            Err(AmdmError::invalid(
+                "--thrust-at",
+                format!("station η = {eta} lies outside [0, 1]"),
+            ))
+        }
+    }
+
+    /// The station η_T.
+    pub fn eta(&self) -> Rational {
+        match self {
+            ThrustAt::Base => Rational::new(),
+            ThrustAt::Nose => Rational::from(1),
+            ThrustAt::Station(e) => e.clone(),
+        }
+    }
+
+    /// Short name for outputs: `base`, `nose` or the station.
+    pub fn name(&self) -> String {
+        match self {
+            ThrustAt::Base => "base".into(),
+            ThrustAt::Nose => "nose".into(),
+            ThrustAt::Station(e) => e.to_string(),
+        }
+    }
+}
+
+/// The law that gives the axial compression C(η) = λ2 N(η) E I_ref / l²
+/// (the paper's Eq. 9–13 generalised, docs/method.md §7).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum LoadLaw {
+    /// A free-flying body pushed by a follower thrust P at one station, held
+    /// by its own inertia (inertia relief): the section at η carries the
+    /// inertia of the mass on the far side of it from the thrust,
+    /// N(η) = 3·(that mass)/(ρA_ref l), so that P l²/(E I_ref) = 3 λ2 M̄ with
+    /// M̄ the whole mass (point masses included) over ρA_ref l — the paper's λ2
+    /// for every taper.  The follower's sideways part cancels N φ′ where it
+    /// acts, so a thrusting end stays plainly free.
+    InertiaRelief(ThrustAt),
+    /// A constant compression N = 1 from a force at one end (`Base` or `Nose`),
+    /// reacted at the other end: λ2 = P l²/(E I_ref).  `follower: true` is a
+    /// tangential force (Beck's column: clamped at the base, follower force at
+    /// the free nose); `false` a dead load of fixed direction, for which the
+    /// shear at the loaded end includes N φ′.
+    EndForce { at: ThrustAt, follower: bool },
+    /// A given shape N(η) (compression positive, exact polynomial), a dead
+    /// load: λ2 N(η) is C(η) l²/(E I_ref).
+    Given(RationalPoly),
+}
+
+impl LoadLaw {
+    /// The paper's load: inertia relief with the thrust at the nose (Eq. 13).
+    pub fn paper() -> LoadLaw {
+        LoadLaw::InertiaRelief(ThrustAt::Nose)
+    }
+
+    /// A sentence for outputs: where the load acts and how it is carried.
+    pub fn describe(&self) -> String {
+        match self {
+            LoadLaw::InertiaRelief(ThrustAt::Base) => "thrust at the base (η = 0), inertia relief".into(),
+            LoadLaw::InertiaRelief(ThrustAt::Nose) => {
+                "thrust at the nose (η = 1), inertia relief: the paper's load (Eq. 13)".into()
+            }
+            LoadLaw::InertiaRelief(at) => format!("thrust at η = {}, inertia relief", at.name()),
+            LoadLaw::EndForce { at, follower } => format!(
+                "constant {} force at the {}",
+                if *follower { "follower" } else { "dead" },
+                if *at == ThrustAt::Base {
+                    "base (η = 0)"
+                } else {
+                    "nose (η = 1)"
+                }
+            ),
+            LoadLaw::Given(_) => "given axial force N(η), dead load".into(),
+        }
+    }
+}
+
+impl Default for LoadLaw {
+    /// Thrust at the base with inertia relief: the rocket's engine.
+    fn default() -> Self {
+        LoadLaw::InertiaRelief(ThrustAt::Base)
+    }
+}
+
+/// One piece of the beam on [start, end] ⊂ [0, 1], with polynomial stiffness,
+/// mass and axial force in the global η (nondimensional: EI/EI_ref,
+/// ρA/ρA_ref, λ2-scaled compression).  Pieces meet at [`Station`]s.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Piece {
+    /// Left end η_a.
+    pub start: Rational,
+    /// Right end η_b > η_a.
+    pub end: Rational,
+    /// p(η) = EI(η)/EI_ref.
+    pub stiffness: RationalPoly,
+    /// q(η) = ρA(η)/ρA_ref, non-structural mass (propellant) included.
+    pub mass: RationalPoly,
+    /// N(η) on this piece.
+    pub axial: RationalPoly,
+}
+
+/// What sits at one station η_s (an end, a junction of pieces, or a point
+/// inside a segment): a point mass m with rotary inertia J, springs to ground
+/// (translational k_t, rotational k_r), and the part of the jump of N carried
+/// by a follower force there.  All nondimensional: m in ρA_ref l, J in
+/// ρA_ref l³, k_t in E I_ref / l³, k_r in E I_ref / l.  The jump conditions
+/// (docs/method.md §7) are, with M = p φ″ and S = (p φ″)′ + λ2 N φ′,
+///
+/// ```text
+/// [φ] = [φ′] = 0,   [M] = (k_r − λ1 J) φ′,   [S] = (λ1 m − k_t) φ + λ2 F φ′,
+/// ```
+///
+/// F the follower part of [N] (a dead jump, e.g. the inertia of a point mass
+/// under inertia relief, sits inside S and needs no term).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Station {
+    /// η_s.
+    pub at: Rational,
+    /// Point mass m.
+    pub mass: Rational,
+    /// Rotary inertia J.
+    pub rotary_inertia: Rational,
+    /// Translational spring to ground k_t.
+    pub kt: Rational,
+    /// Rotational spring to ground k_r.
+    pub kr: Rational,
+    /// F: the jump of N (going towards larger η) carried by a follower force.
+    pub follower: Rational,
+}
+
+impl Station {
+    /// A bare junction at η.
+    pub fn at(eta: Rational) -> Station {
+        Station {
+            at: eta,
+            ..Station::default()
+        }
+    }
+
+    /// True when the station changes nothing: no mass, inertia, springs or
+    /// follower force.
+    pub fn is_trivial(&self) -> bool {
+        self.mass == 0 && self.rotary_inertia == 0 && self.kt == 0 && self.kr == 0 && self.follower == 0
+    }
+
+    /// True when the station carries a spring to ground.
+    pub fn has_spring(&self) -> bool {
+        self.kt != 0 || self.kr != 0
+    }
+}
+
+/// A segment of a general beam as a user gives it: stiffness and mass
+/// polynomials in the global η on [start, end].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Segment {
+    /// η_a.
+    pub start: Rational,
+    /// η_b.
+    pub end: Rational,
+    /// p(η) = EI/EI_ref, positive on [η_a, η_b].
+    pub stiffness: RationalPoly,
+    /// Structural mass ρA/ρA_ref, positive on [η_a, η_b].
+    pub mass: RationalPoly,
+    /// Non-structural mass (propellant, equipment), ≥ 0: mass without stiffness.
+    pub added_mass: RationalPoly,
+}
+
+/// A point mass, rotary inertia or spring at a station, as a user gives it.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Attachment {
+    /// η ∈ [0, 1].
+    pub at: Rational,
+    /// Point mass m (ρA_ref l).
+    pub mass: Rational,
+    /// Rotary inertia J (ρA_ref l³).
+    pub rotary_inertia: Rational,
+    /// Translational spring k_t (E I_ref / l³).
+    pub kt: Rational,
+    /// Rotational spring k_r (E I_ref / l).
+    pub kr: Rational,
+}
+
+/// The beam of Eq. (17): pieces with polynomial stiffness p, mass q and axial
+/// force N, the stations between them, and the load law that gave N.  A
+/// preset is one piece with bare stations at its ends.
 ///
 /// ```
-/// use amdm::model::{Beam, Taper};
+/// use amdm::model::{Beam, LoadLaw, Taper};
 /// use rug::Rational;
-/// let beam = Beam::preset(Taper::Cone, Rational::from((3, 4))).unwrap();
-/// // N(η) = 3η − 3βη² + β²η³ (Eq. 13, 17)
+/// let beam = Beam::preset(Taper::Cone, Rational::from((3, 4))).unwrap().with_load(LoadLaw::paper()).unwrap();
+/// // the paper's load: N(η) = 3η − 3βη² + β²η³ (Eq. 13, 17)
 /// assert_eq!(beam.axial_force()[1], Rational::from(3));
 /// assert_eq!(beam.axial_force()[2], Rational::from((-9, 4)));
 /// assert_eq!(beam.axial_force()[3], Rational::from((9, 16)));
@@ -124,9 +355,11 @@ pub type RationalPoly = Vec<Rational>;
 pub struct Beam {
     taper: Option<Taper>,
     beta: Rational,
-    stiffness: RationalPoly,
-    mass: RationalPoly,
-    axial: RationalPoly,
+    segments: Vec<Segment>,
+    attachments: Vec<Attachment>,
+    load: LoadLaw,
+    pieces: Vec<Piece>,
+    stations: Vec<Station>,
 }
 
 /// Coefficients of the ODE in the form used by the recurrence:
@@ -173,7 +406,7 @@ impl OdeCoefficients {
 }
 
 /// The coefficients of `poly(a + b·t)` in t, exactly (Horner on polynomials).
-fn compose_affine(poly: &[Rational], a: &Rational, b: &Rational) -> RationalPoly {
+pub fn compose_affine(poly: &[Rational], a: &Rational, b: &Rational) -> RationalPoly {
     let mut out: RationalPoly = Vec::new();
     for c in poly.iter().rev() {
         // out ← out·(a + b t) + c
@@ -205,13 +438,34 @@ fn one_minus_beta_eta_pow(beta: &Rational, k: u32) -> RationalPoly {
     poly
 }
 
-/// `3 ∫₀^η q(s) ds`: the inertia-relief axial force shape.
-fn inertia_relief(q: &[Rational]) -> RationalPoly {
-    let mut n = vec![Rational::new()];
-    for (i, c) in q.iter().enumerate() {
-        n.push(Rational::from(c * 3u32) / (i as u32 + 1));
+/// The antiderivative ∫₀^η poly, exactly.
+fn antiderivative(poly: &[Rational]) -> RationalPoly {
+    let mut out = vec![Rational::new()];
+    for (i, c) in poly.iter().enumerate() {
+        out.push(Rational::from(c / (i as u32 + 1)));
     }
-    n
+    out
+}
+
+/// `a·x + b·y` of two polynomials.
+fn poly_axpby(a: &Rational, x: &[Rational], b: &Rational, y: &[Rational]) -> RationalPoly {
+    let n = x.len().max(y.len());
+    let mut out: RationalPoly = (0..n)
+        .map(|i| {
+            let mut c = Rational::new();
+            if let Some(v) = x.get(i) {
+                c += Rational::from(a * v);
+            }
+            if let Some(v) = y.get(i) {
+                c += Rational::from(b * v);
+            }
+            c
+        })
+        .collect();
+    while out.last().is_some_and(|c| c.is_zero()) {
+        out.pop();
+    }
+    out
 }
 
 /// Value of a rational polynomial at `x`.
@@ -233,11 +487,76 @@ pub fn poly_derivative(poly: &[Rational]) -> RationalPoly {
         .collect()
 }
 
+/// Most subdivisions [`positive_on`] tries before giving up.
+const POSITIVITY_DEPTH: u32 = 24;
+
+/// Whether `poly > 0` on [a, b], proved exactly: the Bernstein coefficients of
+/// poly(a + (b − a)t) on [0, 1], subdivided by de Casteljau until all are
+/// positive (then poly > 0) or a sampled value is ≤ 0 (then it is not).
+/// `None` if neither is settled within 2^24 pieces (a root very close to the
+/// interval).
+///
+/// ```
+/// use amdm::model::positive_on;
+/// use rug::Rational;
+/// let p = vec![Rational::from(1), Rational::from(-2), Rational::from(1)]; // (1 − η)²
+/// assert_eq!(positive_on(&p, &Rational::new(), &Rational::from((1, 2))), Some(true));
+/// assert_eq!(positive_on(&p, &Rational::new(), &Rational::from(1)), Some(false));
+/// ```
+pub fn positive_on(poly: &[Rational], a: &Rational, b: &Rational) -> Option<bool> {
+    let local = compose_affine(poly, a, &Rational::from(b - a));
+    if local.is_empty() {
+        return Some(false);
+    }
+    // power basis → Bernstein basis: b_i = Σ_{k≤i} C(i,k)/C(n,k) c_k
+    let n = local.len() - 1;
+    let binom = |n: usize, k: usize| -> rug::Integer { rug::Integer::from(n).binomial(k as u32) };
+    let bern: Vec<Rational> = (0..=n)
+        .map(|i| {
+            (0..=i)
+                .map(|k| Rational::from((binom(i, k), binom(n, k))) * &local[k])
+                .sum()
+        })
+        .collect();
+    let mut stack = vec![(bern, 0u32)];
+    while let Some((b, depth)) = stack.pop() {
+        if b[0] <= 0 || b[n] <= 0 {
+            return Some(false); // the values at the piece's ends
+        }
+        if b.iter().all(|c| *c > 0) {
+            continue;
+        }
+        if depth >= POSITIVITY_DEPTH {
+            return None;
+        }
+        // de Casteljau at t = 1/2
+        let mut work = b.clone();
+        let mut left = vec![work[0].clone()];
+        let mut right = vec![work[n].clone()];
+        for level in 1..=n {
+            for i in 0..=(n - level) {
+                work[i] = Rational::from(&work[i] + &work[i + 1]) / 2u32;
+            }
+            left.push(work[0].clone());
+            right.push(work[n - level].clone());
+        }
+        right.reverse();
+        stack.push((left, depth + 1));
+        stack.push((right, depth + 1));
+    }
+    Some(true)
+}
+
+/// The largest flare accepted for the presets: α = 1 − β ≤ 16 (β ≥ −15).
+pub const MIN_PRESET_BETA: i32 = -15;
+
 impl Beam {
-    /// One of the preset tapers with exact β ∈ [0, 1].  β = 1 is the sharp tip
-    /// (complete cone, paper Table 2): the section vanishes at η = 1, a regular
-    /// singular point that only the certified path handles (Frobenius expansion
-    /// at the tip, docs/method.md §5); the uniform beam needs β = 0.
+    /// One of the preset tapers with exact β ∈ [−15, 1], thrust at the base
+    /// ([`LoadLaw::default`]; [`Beam::with_load`] changes it).  β = 1 is the
+    /// sharp tip (complete cone, paper Table 2): the section vanishes at
+    /// η = 1, a regular singular point that only the certified path handles
+    /// (Frobenius expansion at the tip, docs/method.md §5); β < 0 (α > 1) is a
+    /// body that flares towards η = 1; the uniform beam needs β = 0.
     pub fn preset(taper: Taper, beta: Rational) -> Result<Beam> {
         if taper == Taper::Uniform && beta != 0 {
             return Err(AmdmError::invalid(
@@ -245,45 +564,213 @@ impl Beam {
                 "the uniform taper has β = 0 (α = 1); give a cone or wedge for a tapered beam",
             ));
         }
-        if !(0..=1).contains(&beta) {
+        if beta > 1 || beta < MIN_PRESET_BETA {
             return Err(AmdmError::invalid(
                 "--beta",
-                format!("β = {beta} is outside [0, 1] (α = 1 − β must lie in [0, 1]; β = 1 is the sharp tip)"),
+                format!(
+                    "β = {beta} is outside [{MIN_PRESET_BETA}, 1] (α = 1 − β must lie in [0, {}]; β = 1 is the sharp tip)",
+                    1 - MIN_PRESET_BETA
+                ),
             ));
         }
         let (kq, kp) = taper.exponents();
-        let mass = one_minus_beta_eta_pow(&beta, kq);
-        let stiffness = one_minus_beta_eta_pow(&beta, kp);
-        let axial = inertia_relief(&mass);
-        Ok(Beam {
-            taper: Some(taper),
-            beta,
-            stiffness,
-            mass,
-            axial,
-        })
+        let segment = Segment {
+            start: Rational::new(),
+            end: Rational::from(1),
+            stiffness: one_minus_beta_eta_pow(&beta, kp),
+            mass: one_minus_beta_eta_pow(&beta, kq),
+            added_mass: Vec::new(),
+        };
+        let mut beam = Beam::assemble(vec![segment], Vec::new(), LoadLaw::default(), true)?;
+        beam.taper = Some(taper);
+        beam.beta = beta;
+        Ok(beam)
     }
 
-    /// A general beam with polynomial stiffness `p` and mass `q` (rational
-    /// coefficients, constant term first).  Both must be positive on [0, 1]; this
-    /// is checked at the ends and by requiring p(0) = q(0) = 1 (the normalisation
-    /// of Eq. 16), and positivity inside is the caller's responsibility.
+    /// A one-piece beam with polynomial stiffness `p` and mass `q` (rational
+    /// coefficients, constant term first), both proved positive on [0, 1],
+    /// normalised p(0) = q(0) = 1 (Eq. 16); thrust at the base.
     pub fn general(stiffness: RationalPoly, mass: RationalPoly) -> Result<Beam> {
-        let at = |p: &[Rational], x: i32| poly_eval(p, &Rational::from(x));
-        if at(&stiffness, 0) != 1 || at(&mass, 0) != 1 {
+        let at0 = |p: &[Rational]| poly_eval(p, &Rational::new());
+        if at0(&stiffness) != 1 || at0(&mass) != 1 {
             return Err(AmdmError::invalid("stiffness/mass", "p(0) and q(0) must equal 1"));
         }
-        if at(&stiffness, 1) <= 0 || at(&mass, 1) <= 0 {
-            return Err(AmdmError::invalid("stiffness/mass", "p(1) and q(1) must be positive"));
-        }
-        let axial = inertia_relief(&mass);
-        Ok(Beam {
-            taper: None,
-            beta: Rational::new(),
+        let segment = Segment {
+            start: Rational::new(),
+            end: Rational::from(1),
             stiffness,
             mass,
-            axial,
-        })
+            added_mass: Vec::new(),
+        };
+        Beam::assemble(vec![segment], Vec::new(), LoadLaw::default(), false)
+    }
+
+    /// A general beam: segments covering [0, 1] in order, point masses and
+    /// springs at any stations, and the load law.  Every stiffness and mass is
+    /// proved positive on its segment (added mass ≥ 0); the pieces are the
+    /// segments split at every attachment and at the thrust station, and N is
+    /// formed on each piece from the load law (docs/method.md §7).
+    ///
+    /// ```
+    /// use amdm::model::{Attachment, Beam, LoadLaw, Segment};
+    /// use rug::Rational;
+    /// let r = |a: i32, b: i32| Rational::from((a, b));
+    /// // a uniform beam with half its mass at the nose, thrust at the base
+    /// let seg = Segment { start: r(0, 1), end: r(1, 1), stiffness: vec![r(1, 1)], mass: vec![r(1, 1)], added_mass: vec![] };
+    /// let tip = Attachment { at: r(1, 1), mass: r(1, 2), ..Attachment::default() };
+    /// let beam = Beam::from_segments(vec![seg], vec![tip], LoadLaw::default()).unwrap();
+    /// // N(η) = 3·(mass ahead) = 3(1 − η + 1/2)
+    /// assert_eq!(beam.pieces()[0].axial, vec![r(9, 2), r(-3, 1)]);
+    /// assert_eq!(beam.total_mass(), r(3, 2));
+    /// ```
+    pub fn from_segments(segments: Vec<Segment>, attachments: Vec<Attachment>, load: LoadLaw) -> Result<Beam> {
+        Beam::assemble(segments, attachments, load, false)
+    }
+
+    /// The same beam under another load law.
+    pub fn with_load(&self, load: LoadLaw) -> Result<Beam> {
+        let mut beam = Beam::assemble(
+            self.segments.clone(),
+            self.attachments.clone(),
+            load,
+            self.taper.is_some(),
+        )?;
+        beam.taper = self.taper;
+        beam.beta = self.beta.clone();
+        Ok(beam)
+    }
+
+    fn assemble(segments: Vec<Segment>, attachments: Vec<Attachment>, load: LoadLaw, preset: bool) -> Result<Beam> {
+        check_segments(&segments, preset)?;
+        for a in &attachments {
+            if a.at < 0 || a.at > 1 {
+                return Err(AmdmError::invalid(
+                    "attachment",
+                    format!("station η = {} lies outside [0, 1]", a.at),
+                ));
+            }
+            for (name, v) in [
+                ("mass", &a.mass),
+                ("rotary inertia", &a.rotary_inertia),
+                ("kt", &a.kt),
+                ("kr", &a.kr),
+            ] {
+                if *v < 0 {
+                    return Err(AmdmError::invalid(
+                        "attachment",
+                        format!("{name} = {v} at η = {} must be ≥ 0", a.at),
+                    ));
+                }
+            }
+        }
+        // the stations: ends, segment junctions, attachments, thrust station
+        let mut cuts: Vec<Rational> = vec![Rational::new(), Rational::from(1)];
+        cuts.extend(segments.iter().map(|s| s.start.clone()));
+        cuts.extend(attachments.iter().map(|a| a.at.clone()));
+        if let LoadLaw::InertiaRelief(ThrustAt::Station(e)) = &load {
+            cuts.push(e.clone());
+        }
+        cuts.sort();
+        cuts.dedup();
+        let mut stations: Vec<Station> = cuts.iter().cloned().map(Station::at).collect();
+        for a in &attachments {
+            let s = stations
+                .iter_mut()
+                .find(|s| s.at == a.at)
+                .expect("every attachment is a cut");
+            s.mass += &a.mass;
+            s.rotary_inertia += &a.rotary_inertia;
+            s.kt += &a.kt;
+            s.kr += &a.kr;
+        }
+        let mut pieces = Vec::with_capacity(cuts.len() - 1);
+        for w in cuts.windows(2) {
+            let seg = segments
+                .iter()
+                .find(|s| s.start <= w[0] && w[1] <= s.end)
+                .expect("segments cover [0, 1]");
+            pieces.push(Piece {
+                start: w[0].clone(),
+                end: w[1].clone(),
+                stiffness: seg.stiffness.clone(),
+                mass: poly_axpby(&Rational::from(1), &seg.mass, &Rational::from(1), &seg.added_mass),
+                axial: Vec::new(),
+            });
+        }
+        let mut beam = Beam {
+            taper: None,
+            beta: Rational::new(),
+            segments,
+            attachments,
+            load,
+            pieces,
+            stations,
+        };
+        beam.form_axial_force()?;
+        Ok(beam)
+    }
+
+    /// N on every piece and the follower parts of its jumps, from the load law.
+    fn form_axial_force(&mut self) -> Result<()> {
+        let three = Rational::from(3);
+        match self.load.clone() {
+            LoadLaw::InertiaRelief(at) => {
+                // B(η) = mass behind η (point masses at stations < η included)
+                let eta_t = at.eta();
+                let total = self.total_mass();
+                let mut behind_at_start = Rational::new();
+                let toward_nose = at != ThrustAt::Nose;
+                for (i, piece) in self.pieces.iter_mut().enumerate() {
+                    behind_at_start += &self.stations[i].mass;
+                    // B(η) = behind_at_start + ∫_{start}^{η} q on this piece
+                    let big_q = antiderivative(&piece.mass);
+                    let offset = Rational::from(&behind_at_start - &poly_eval(&big_q, &piece.start));
+                    let behind = poly_axpby(&Rational::from(1), &big_q, &Rational::from(1), &[offset]);
+                    behind_at_start +=
+                        Rational::from(&poly_eval(&big_q, &piece.end) - &poly_eval(&big_q, &piece.start));
+                    piece.axial = if toward_nose && piece.start >= eta_t {
+                        // ahead of a forward thrust: the mass ahead, M − B(η)
+                        poly_axpby(&Rational::from(-3), &behind, &three, &[total.clone()])
+                    } else if toward_nose {
+                        // behind a forward thrust: in tension, −3 B(η)
+                        poly_axpby(&Rational::from(-3), &behind, &Rational::new(), &[])
+                    } else {
+                        // pushed at the nose towards the base: 3 B(η) (Eq. 13)
+                        poly_axpby(&three, &behind, &Rational::new(), &[])
+                    };
+                }
+                let f = Rational::from(&three * &total);
+                let s = self
+                    .stations
+                    .iter_mut()
+                    .find(|s| s.at == eta_t)
+                    .expect("the thrust station is a cut");
+                s.follower = if toward_nose { f } else { -f };
+            }
+            LoadLaw::EndForce { at, follower } => {
+                for piece in &mut self.pieces {
+                    piece.axial = vec![Rational::from(1)];
+                }
+                if follower {
+                    match at {
+                        ThrustAt::Base => self.stations[0].follower = Rational::from(1),
+                        ThrustAt::Nose => self.stations.last_mut().expect("two ends").follower = Rational::from(-1),
+                        ThrustAt::Station(_) => {
+                            return Err(AmdmError::invalid(
+                                "load",
+                                "an end force acts at the base or the nose, not inside",
+                            ));
+                        }
+                    }
+                }
+            }
+            LoadLaw::Given(n) => {
+                for piece in &mut self.pieces {
+                    piece.axial = n.clone();
+                }
+            }
+        }
+        Ok(())
     }
 
     /// The preset this beam came from, if any.
@@ -296,55 +783,248 @@ impl Beam {
         &self.beta
     }
 
-    /// Stiffness p(η), constant term first.
+    /// The load law N came from.
+    pub fn load(&self) -> &LoadLaw {
+        &self.load
+    }
+
+    /// The pieces, in order along [0, 1].
+    pub fn pieces(&self) -> &[Piece] {
+        &self.pieces
+    }
+
+    /// The stations: `stations()[i]` is the left end of piece i, the last one η = 1.
+    pub fn stations(&self) -> &[Station] {
+        &self.stations
+    }
+
+    /// The segments as given.
+    pub fn segments(&self) -> &[Segment] {
+        &self.segments
+    }
+
+    /// The attachments as given.
+    pub fn attachments(&self) -> &[Attachment] {
+        &self.attachments
+    }
+
+    /// True for one piece with nothing at its ends but the load law's
+    /// follower force: the beams the plain series about η = 0 can solve.
+    pub fn is_single_piece(&self) -> bool {
+        self.pieces.len() == 1
+            && self
+                .stations
+                .iter()
+                .all(|s| s.mass == 0 && s.rotary_inertia == 0 && !s.has_spring())
+    }
+
+    /// M̄ = ∫₀¹ q + Σ m: the whole mass over ρA_ref l.
+    pub fn total_mass(&self) -> Rational {
+        let mut m: Rational = self.stations.iter().map(|s| s.mass.clone()).sum();
+        for p in &self.pieces {
+            let big_q = antiderivative(&p.mass);
+            m += poly_eval(&big_q, &p.end) - poly_eval(&big_q, &p.start);
+        }
+        m
+    }
+
+    /// The factor F with P l²/(E I_ref) = F λ2: 3 M̄ under inertia relief
+    /// (3∫₀¹q for the presets), 1 for an end force or a given N.
+    pub fn load_factor(&self) -> Rational {
+        match self.load {
+            LoadLaw::InertiaRelief(_) => self.total_mass() * 3u32,
+            _ => Rational::from(1),
+        }
+    }
+
+    /// Stiffness p(η) of the first piece, constant term first.
     pub fn stiffness(&self) -> &[Rational] {
-        &self.stiffness
+        &self.pieces[0].stiffness
     }
 
-    /// Mass q(η), constant term first.
+    /// Mass q(η) of the first piece, constant term first.
     pub fn mass(&self) -> &[Rational] {
-        &self.mass
+        &self.pieces[0].mass
     }
 
-    /// Axial force shape N(η) = 3 ∫₀^η q, constant term first.
+    /// Axial force shape N(η) of the first piece, constant term first.
     pub fn axial_force(&self) -> &[Rational] {
-        &self.axial
+        &self.pieces[0].axial
     }
 
-    /// The ODE coefficients for the chosen thrust model.
+    /// The ODE coefficients of the first piece for the chosen thrust model.
     pub fn ode(&self, model: ThrustModel) -> OdeCoefficients {
+        self.piece_ode(0, model)
+    }
+
+    /// The ODE coefficients of piece `i` (global η) for the chosen thrust model.
+    pub fn piece_ode(&self, i: usize, model: ThrustModel) -> OdeCoefficients {
+        let piece = &self.pieces[i];
         let a1 = match model {
-            ThrustModel::Eq17 => poly_derivative(&self.axial),
+            ThrustModel::Eq17 => poly_derivative(&piece.axial),
             ThrustModel::PaperEq18 => Vec::new(),
         };
         OdeCoefficients {
-            p: self.stiffness.clone(),
-            a2: self.axial.clone(),
+            p: piece.stiffness.clone(),
+            a2: piece.axial.clone(),
             a1,
-            q: self.mass.clone(),
+            q: piece.mass.clone(),
         }
     }
+}
+
+/// Segments must cover [0, 1] in order, with positive stiffness and mass.
+fn check_segments(segments: &[Segment], allow_sharp_tip: bool) -> Result<()> {
+    let Some(first) = segments.first() else {
+        return Err(AmdmError::invalid("segments", "a beam needs at least one segment"));
+    };
+    if first.start != 0 {
+        return Err(AmdmError::invalid(
+            "segments",
+            format!("the first segment starts at η = {}, not 0", first.start),
+        ));
+    }
+    for (i, s) in segments.iter().enumerate() {
+        if s.end <= s.start {
+            return Err(AmdmError::invalid(
+                "segments",
+                format!("segment {} has end {} ≤ start {}", i + 1, s.end, s.start),
+            ));
+        }
+        if let Some(next) = segments.get(i + 1)
+            && next.start != s.end
+        {
+            return Err(AmdmError::invalid(
+                "segments",
+                format!(
+                    "segment {} ends at η = {} but segment {} starts at η = {}",
+                    i + 1,
+                    s.end,
+                    i + 2,
+                    next.start
+                ),
+            ));
+        }
+        let positive = |p: &[Rational], what: &str| -> Result<()> {
+            match positive_on(p, &s.start, &s.end) {
+                Some(true) => Ok(()),
+                Some(false) => Err(AmdmError::invalid(
+                    "segments",
+                    format!(
+                        "segment {}: the {what} is not positive on [{}, {}]",
+                        i + 1,
+                        s.start,
+                        s.end
+                    ),
+                )),
+                None => Err(AmdmError::invalid(
+                    "segments",
+                    format!(
+                        "segment {}: could not prove the {what} positive on [{}, {}]",
+                        i + 1,
+                        s.start,
+                        s.end
+                    ),
+                )),
+            }
+        };
+        // a preset's sharp tip: the section vanishes at η = 1 and only there
+        let sharp_end = allow_sharp_tip && i + 1 == segments.len() && poly_eval(&s.stiffness, &s.end) == 0;
+        if !sharp_end {
+            positive(&s.stiffness, "stiffness EI")?;
+            positive(&s.mass, "mass ρA")?;
+        }
+        if !s.added_mass.iter().all(|c| c.is_zero()) {
+            positive(&s.added_mass, "added mass")?;
+        }
+    }
+    if segments.last().expect("non-empty").end != 1 {
+        return Err(AmdmError::invalid("segments", "the last segment must end at η = 1"));
+    }
+    Ok(())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    fn r(a: i64, b: i64) -> Rational {
+        Rational::from((a, b))
+    }
+
     #[test]
-    fn wedge_axial_force() {
-        let b = Beam::preset(Taper::Wedge, Rational::from((1, 2))).unwrap();
-        // 3 ∫ (1 − η/2) = 3η − 3η²/4
-        assert_eq!(
-            b.axial_force(),
-            &[Rational::new(), Rational::from(3), Rational::from((-3, 4))]
-        );
+    fn wedge_axial_force_both_ends() {
+        let b = Beam::preset(Taper::Wedge, r(1, 2)).unwrap();
+        // base thrust: 3 ∫_η^1 (1 − s/2) ds = 9/4 − 3η + 3η²/4
+        assert_eq!(b.axial_force(), &[r(9, 4), r(-3, 1), r(3, 4)]);
+        assert_eq!(b.stations()[0].follower, r(9, 4));
+        // the paper's: 3 ∫₀^η (1 − s/2) ds = 3η − 3η²/4
+        let p = b.with_load(LoadLaw::paper()).unwrap();
+        assert_eq!(p.axial_force(), &[r(0, 1), r(3, 1), r(-3, 4)]);
+        assert_eq!(p.stations()[1].follower, r(-9, 4));
         assert_eq!(b.stiffness().len(), 4);
+        assert_eq!(b.load_factor(), r(9, 4));
+    }
+
+    #[test]
+    fn interior_thrust_splits_and_jumps() {
+        let b = Beam::preset(Taper::Uniform, Rational::new())
+            .unwrap()
+            .with_load(LoadLaw::InertiaRelief(ThrustAt::Station(r(1, 4))))
+            .unwrap();
+        assert_eq!(b.pieces().len(), 2);
+        // behind: −3η (tension); ahead: 3(1 − η)
+        assert_eq!(b.pieces()[0].axial, vec![r(0, 1), r(-3, 1)]);
+        assert_eq!(b.pieces()[1].axial, vec![r(3, 1), r(-3, 1)]);
+        assert_eq!(b.stations()[1].follower, r(3, 1));
+        assert!(!b.is_single_piece());
+    }
+
+    #[test]
+    fn point_mass_jumps_n_under_inertia_relief() {
+        let seg = Segment {
+            start: r(0, 1),
+            end: r(1, 1),
+            stiffness: vec![r(1, 1)],
+            mass: vec![r(1, 1)],
+            added_mass: vec![r(1, 2)],
+        };
+        let m = Attachment {
+            at: r(1, 2),
+            mass: r(1, 4),
+            ..Attachment::default()
+        };
+        let b = Beam::from_segments(vec![seg], vec![m], LoadLaw::default()).unwrap();
+        assert_eq!(b.total_mass(), r(7, 4));
+        // N = 3(M − B): at η = 1/2 from below 3(7/4 − 3/4) = 3, above 3(7/4 − 1) = 9/4
+        let n0 = &b.pieces()[0].axial;
+        let n1 = &b.pieces()[1].axial;
+        assert_eq!(poly_eval(n0, &r(1, 2)), r(3, 1));
+        assert_eq!(poly_eval(n1, &r(1, 2)), r(9, 4));
+        assert_eq!(poly_eval(n1, &r(1, 1)), r(0, 1));
+    }
+
+    #[test]
+    fn rejects_bad_segments() {
+        let seg = |a: i64, b: i64, p: Vec<Rational>| Segment {
+            start: r(a, 2),
+            end: r(b, 2),
+            stiffness: p,
+            mass: vec![r(1, 1)],
+            added_mass: vec![],
+        };
+        let law = LoadLaw::default;
+        assert!(Beam::from_segments(vec![seg(0, 1, vec![r(1, 1)])], vec![], law()).is_err()); // gap
+        assert!(Beam::from_segments(vec![seg(0, 2, vec![r(1, 1), r(-2, 1)])], vec![], law()).is_err()); // EI < 0
+        assert!(Beam::from_segments(vec![seg(0, 2, vec![r(1, 1), r(-1, 1)])], vec![], law()).is_err()); // EI(1) = 0
+        assert!(Beam::from_segments(vec![seg(0, 2, vec![r(1, 1)])], vec![], law()).is_ok());
     }
 
     #[test]
     fn rejects_out_of_range_beta() {
         assert!(Beam::preset(Taper::Cone, Rational::from(2)).is_err());
-        assert!(Beam::preset(Taper::Cone, Rational::from(-1)).is_err());
+        assert!(Beam::preset(Taper::Cone, Rational::from(-16)).is_err());
+        assert!(Beam::preset(Taper::Cone, Rational::from(-3)).is_ok()); // α = 4, flaring
         assert!(Beam::preset(Taper::Uniform, Rational::from((1, 2))).is_err());
     }
 }

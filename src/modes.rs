@@ -329,8 +329,7 @@ pub struct Residuals {
 /// use amdm::modes::ModeShape;
 /// use rug::Rational;
 /// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
-/// let problem = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
-///     left: EndCondition::Clamped, right: EndCondition::Free };
+/// let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Clamped, EndCondition::Free);
 /// // λ1 near (1.8751040687)^4 = 12.3623630…, clamped–free mode 1
 /// let lambda1 = Rational::from((123623630, 10000000));
 /// let s = ModeShape::at(&problem, &Rational::new(), &lambda1, 1, 60, 64).unwrap();
@@ -655,8 +654,7 @@ impl Horner {
 /// use amdm::modes::{ModeShape, weighted_inner_product};
 /// use rug::Rational;
 /// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
-/// let problem = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
-///     left: EndCondition::Pinned, right: EndCondition::Pinned };
+/// let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Pinned, EndCondition::Pinned);
 /// // pinned–pinned: λ1 = (kπ)^4, k = 1, 2 (rational approximations)
 /// let l1 = Rational::from((974090910, 10000000));
 /// let l2 = Rational::from((1558545457, 1000000));

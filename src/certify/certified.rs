@@ -113,7 +113,9 @@ fn first_range(modes: usize) -> Rational {
 pub fn choose_degree(problem: &Problem, lambda: &Rational, bits: u32) -> usize {
     let prec = 64;
     let beta = Float::with_val(prec, problem.beam.beta());
-    let length = if beta == 0 {
+    let length = if problem.beam.taper().is_none() {
+        wave_length(&problem.beam, prec)
+    } else if beta == 0 {
         Float::with_val(prec, 1)
     } else {
         let one_minus = Float::with_val(prec, 1 - &beta).sqrt();
@@ -132,6 +134,30 @@ pub fn choose_degree(problem: &Problem, lambda: &Rational, bits: u32) -> usize {
         }
     }
     MAX_TERMS
+}
+
+/// L = ∫₀¹ (q/p)^{1/4} dη of a general beam by the midpoint rule on each piece,
+/// plus (Σ m + Σ J)^{1/4} for the point masses: an estimate for
+/// [`choose_degree`], not a bound.
+fn wave_length(beam: &crate::model::Beam, prec: u32) -> Float {
+    const POINTS: u32 = 32;
+    let mut total = Float::with_val(prec, 0);
+    for piece in beam.pieces() {
+        let h = Rational::from(&piece.end - &piece.start) / POINTS;
+        for k in 0..POINTS {
+            let at = Rational::from(&piece.start + &Rational::from(&h * k)) + Rational::from(&h / 2u32);
+            let q = Float::with_val(prec, &crate::model::poly_eval(&piece.mass, &at));
+            let p = Float::with_val(prec, &crate::model::poly_eval(&piece.stiffness, &at));
+            let ratio = Float::with_val(prec, &q / &p).sqrt().sqrt();
+            total += ratio * Float::with_val(prec, &h);
+        }
+    }
+    let lumped: Rational = beam
+        .stations()
+        .iter()
+        .map(|s| Rational::from(&s.mass + &s.rotary_inertia))
+        .sum();
+    total + Float::with_val(prec, &lumped).sqrt().sqrt()
 }
 
 struct Pass {
@@ -261,7 +287,7 @@ pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
 /// use amdm::model::{Beam, Taper, ThrustModel};
 /// use rug::Rational;
 /// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
-/// let problem = Problem { ode: beam.ode(ThrustModel::Eq17), beam, left: EndCondition::Clamped, right: EndCondition::Free };
+/// let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Clamped, EndCondition::Free);
 /// let o = CertifyOptions { modes: 1, digits: 10, max_terms: 400, lambda1_degree: None };
 /// let c = certify(&problem, &Rational::new(), &o).unwrap();
 /// // the cantilever: Ω_1 = 1.8751040687…² = 3.51601526850…

@@ -3,13 +3,15 @@
 //! everything the truncations and roundings left out, valid for |λ1| ≤ Λ.
 //!
 //! - Ordinary far end: the two basis solutions of the conditions at η = 0
-//!   (`boundary::initial_basis`) are continued to η = 1 and the 2×2
-//!   determinant of the conditions there is formed (Eq. 34–36).
+//!   (`boundary::initial_basis`) are carried into the first piece, continued
+//!   along each piece, across each station by its jump conditions
+//!   (`boundary::station_jump`, docs/method.md §7) and out of the last piece,
+//!   and the 2×2 determinant of the conditions at η = 1 is formed (Eq. 34–36).
 //! - Sharp tip (β = 1, paper Table 2): they are continued to η = 1/2 and
 //!   matched with the two solutions bounded at the tip, D = det[Y1 Y2 Z1 Z2].
 
 use super::continuation::{ContinuationStats, State, continue_states, tip_states};
-use crate::boundary::{End, EndCondition, Problem, initial_basis, stiffness_slope};
+use crate::boundary::{End, EndCondition, Jump, Problem, apply_jump, beam_jumps, initial_basis, stiffness_slope};
 use crate::model::Taper;
 use crate::series::{CoefficientRing, TaylorModel, TaylorModelRing, Term};
 use rug::Rational;
@@ -85,19 +87,30 @@ pub fn determinant_model(
     }
     // initial_basis gives Taylor coefficients C_k; states hold φ^(k)(0) = k! C_k.
     let fact = [1u32, 1, 2, 6];
-    let start: Vec<State> = initial_basis(&problem.beam, &problem.left)
+    let mut states: Vec<State> = initial_basis(&problem.beam, &problem.left)
         .iter()
         .map(|c| std::array::from_fn(|k| ring.constant(&Rational::from(&c[k] * fact[k]))))
         .collect();
     let zero = Rational::new();
+    let jumps = beam_jumps(&problem.beam);
+    let across = |states: Vec<State>, jump: &Option<Jump>| match jump {
+        Some(j) => states.iter().map(|s| apply_jump(ring, j, s)).collect(),
+        None => states,
+    };
     if sharp {
         let matching = Rational::from((1, 2));
-        let y = continue_states(&problem.ode, ring, start, &zero, &matching, max_terms, stats)?;
+        let y = continue_states(&problem.ode, ring, states, &zero, &matching, max_terms, stats)?;
         let z = tip_states(&problem.ode, ring, &matching, max_terms, stats)?;
         return Ok(determinant_4x4(ring, [&y[0], &y[1], &z[0], &z[1]]));
     }
+    // outside → first piece, along each piece, across each station, → outside
+    states = across(states, &jumps[0]);
+    for (i, (piece, ode)) in problem.beam.pieces().iter().zip(problem.piece_odes()).enumerate() {
+        states = continue_states(&ode, ring, states, &piece.start, &piece.end, max_terms, stats)?;
+        states = across(states, &jumps[i + 1]);
+    }
+    let y = states;
     let one = Rational::from(1);
-    let y = continue_states(&problem.ode, ring, start, &zero, &one, max_terms, stats)?;
     let rows = problem.right.rows(End::Right, &stiffness_slope(&problem.beam, &one));
     // f[r][b] = condition r applied to solution b
     let f: Vec<Vec<TaylorModel>> = rows

@@ -105,6 +105,12 @@ pub fn check_series_reaches_end(problem: &Problem) -> Result<()> {
             "the plain AMDM series about η = 0 cannot be evaluated at a sharp tip (β = 1, section zero at η = 1); use `amdm solve` without --terms/--uncertified (certified, Frobenius expansion at the tip)",
         ));
     }
+    if !crate::boundary::plain_series_applies(problem) {
+        return Err(AmdmError::invalid(
+            "--beam",
+            "the plain AMDM series about η = 0 covers one piece with plain ends; this beam has several pieces, point masses, springs or a dead end load: use the certified path (omit --terms/--uncertified)",
+        ));
+    }
     Ok(())
 }
 

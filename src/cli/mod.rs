@@ -10,7 +10,7 @@ use amdm::boundary::{EndCondition, Problem, determinant_in, frequency_determinan
 use amdm::certify::{self, CertifyOptions, SolveOptions};
 use amdm::error::{AmdmError, Result};
 use amdm::exact::parse_rational;
-use amdm::model::{Beam, Taper, TaperInput, ThrustModel};
+use amdm::model::{Beam, LoadLaw, MIN_PRESET_BETA, Taper, TaperInput, ThrustAt, ThrustModel};
 use amdm::report::{self, InputEcho};
 use amdm::series::Bivariate;
 use clap::{Args, Parser, Subcommand};
@@ -68,6 +68,17 @@ struct ModelArgs {
     /// Thrust model: eq17 (default) or paper-eq18 (drops N'φ', for comparison).
     #[arg(long, default_value = "eq17")]
     model: String,
+    /// Where the thrust acts: base (η = 0, the engine; default), nose (η = 1,
+    /// the paper's Eq. 13 load; the default with --model paper-eq18) or a
+    /// station η in (0, 1).
+    #[arg(long)]
+    thrust_at: Option<String>,
+    /// How the axial force is carried: inertia-relief (a free-flying body,
+    /// default), follower (a constant tangential end force, Beck's column) or
+    /// dead (a constant end force of fixed direction); the end forces act at
+    /// --thrust-at (base or nose) and λ2 = P l²/(E I0).
+    #[arg(long, default_value = "inertia-relief")]
+    load: String,
 }
 
 #[derive(Args)]
@@ -160,10 +171,13 @@ fn build(m: &ModelArgs) -> Result<Built> {
     let (beta, given) = match (&m.alpha, &m.beta) {
         (Some(a), _) => {
             let alpha = parse_rational(a, "--alpha")?;
-            if !(0..=1).contains(&alpha) {
+            let max_alpha = 1 - MIN_PRESET_BETA;
+            if alpha < 0 || alpha > max_alpha {
                 return Err(AmdmError::invalid(
                     "--alpha",
-                    format!("α = {alpha} must lie in [0, 1] (α = b1/b0 = 1 − β; α = 0 is the sharp tip)"),
+                    format!(
+                        "α = {alpha} must lie in [0, {max_alpha}] (α = b1/b0 = 1 − β; α = 0 is the sharp tip, α > 1 flares)"
+                    ),
                 ));
             }
             (Rational::from(1) - alpha, Some(TaperInput::Alpha))
@@ -174,8 +188,8 @@ fn build(m: &ModelArgs) -> Result<Built> {
             _ => (Rational::from((3, 4)), None),
         },
     };
-    let beam = Beam::preset(taper, beta)?;
     let model = ThrustModel::parse(&m.model)?;
+    let beam = Beam::preset(taper, beta)?.with_load(load_law(m, model)?)?;
     let lambda2 = parse_rational(&m.thrust, "--thrust")?;
     if lambda2.numer().significant_bits() > 4096 || lambda2.denom().significant_bits() > 4096 {
         return Err(AmdmError::too_large(
@@ -186,16 +200,39 @@ fn build(m: &ModelArgs) -> Result<Built> {
     let left = EndCondition::parse(&m.left, "--left")?;
     let right = EndCondition::parse(&m.right, "--right")?;
     Ok(Built {
-        problem: Problem {
-            ode: beam.ode(model),
-            beam,
-            left,
-            right,
-        },
+        problem: Problem::new(beam, model, left, right),
         lambda2,
         given,
         model,
     })
+}
+
+/// The load law of `--load` and `--thrust-at`.
+fn load_law(m: &ModelArgs, model: ThrustModel) -> Result<LoadLaw> {
+    let at = match &m.thrust_at {
+        Some(s) => ThrustAt::parse(s)?,
+        None if model == ThrustModel::PaperEq18 => ThrustAt::Nose,
+        None => ThrustAt::Base,
+    };
+    match m.load.as_str() {
+        "inertia-relief" => Ok(LoadLaw::InertiaRelief(at)),
+        "follower" | "dead" => {
+            if matches!(at, ThrustAt::Station(_)) {
+                return Err(AmdmError::invalid(
+                    "--thrust-at",
+                    "an end force acts at the base or the nose",
+                ));
+            }
+            Ok(LoadLaw::EndForce {
+                at,
+                follower: m.load == "follower",
+            })
+        }
+        other => Err(AmdmError::invalid(
+            "--load",
+            format!("unknown load '{other}' (inertia-relief, follower, dead)"),
+        )),
+    }
 }
 
 fn echo(b: &Built) -> InputEcho {

@@ -13,7 +13,7 @@ use amdm::boundary::{EndCondition, Problem};
 use amdm::certify::{self, CertifyOptions, SolveOptions, convergence_study, precision_for};
 use amdm::error::{AmdmError, Result};
 use amdm::exact::parse_rational;
-use amdm::model::{Beam, Taper, ThrustModel};
+use amdm::model::{Beam, LoadLaw, Taper, ThrustModel};
 use amdm::modes::{ModeShape, Sample, SolvedMode, certified_modes, solved_modes};
 use amdm::report::files::{ensure_directory, write_atomic};
 use amdm::report::mode::curve;
@@ -115,13 +115,10 @@ impl Case {
     }
 
     fn problem(&self, model: ThrustModel) -> Problem {
-        let beam = Beam::preset(self.taper, self.beta.clone()).expect("the paper's cases are valid");
-        Problem {
-            ode: beam.ode(model),
-            beam,
-            left: self.left.clone(),
-            right: self.right.clone(),
-        }
+        let beam = Beam::preset(self.taper, self.beta.clone())
+            .and_then(|b| b.with_load(LoadLaw::paper()))
+            .expect("the paper's cases are valid");
+        Problem::new(beam, model, self.left.clone(), self.right.clone())
     }
 
     fn key(&self, lambda2: &Rational, model: ThrustModel, modes: usize, digits: u32) -> String {

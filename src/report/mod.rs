@@ -62,6 +62,10 @@ pub struct InputEcho {
     pub right: String,
     pub model: String,
     pub model_note: Option<String>,
+    /// Where the thrust acts and how the axial force is carried.
+    pub load: String,
+    /// F with P l²/(E I0) = F λ2 (3 M̄ under inertia relief).
+    pub load_factor: String,
 }
 
 impl InputEcho {
@@ -83,6 +87,8 @@ impl InputEcho {
             left: problem.left.to_string(),
             right: problem.right.to_string(),
             model: model.name().to_string(),
+            load: problem.beam.load().describe(),
+            load_factor: problem.beam.load_factor().to_string(),
             model_note: (model == ThrustModel::PaperEq18).then(|| {
                 "paper-eq18: the paper's printed Eq. (18), which drops the N'φ' term of Eq. (17) (ERRATA 1); for comparison only".to_string()
             }),
@@ -159,6 +165,12 @@ fn solve_header(input: &InputEcho) -> String {
     );
     if let Some(note) = &input.model_note {
         out.push_str(&format!("note: {note}\n"));
+    }
+    if input.thrust_lambda2 != "0" {
+        out.push_str(&format!(
+            "load: {}; P l²/(E I0) = {} λ2\n",
+            input.load, input.load_factor
+        ));
     }
     out
 }

@@ -559,8 +559,7 @@ fn agree(a: &CriticalAtOrder, b: &CriticalAtOrder, digits: u32) -> bool {
 /// use amdm::stability::critical::{first_critical, CriticalOptions};
 /// use rug::Rational;
 /// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
-/// let p = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
-///     left: EndCondition::Free, right: EndCondition::Free };
+/// let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
 /// let o = CriticalOptions { digits: 12, max_thrust: Rational::from(100), modes: 3, max_terms: 600 };
 /// let c = first_critical(&p, &o).unwrap().unwrap();
 /// // Beal (1965): P l²/(EI) ≈ 109.9 = 3 λ2 for the uniform beam
@@ -640,8 +639,7 @@ pub fn first_critical(problem: &Problem, o: &CriticalOptions) -> Result<Option<C
 /// use amdm::stability::critical::critical_by_root_count;
 /// use rug::{Float, Rational};
 /// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
-/// let p = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
-///     left: EndCondition::Free, right: EndCondition::Free };
+/// let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
 /// // modes 1 and 2 (λ1 ≈ 500 and 3800 at λ2 = 0) lie below λ1 = 5000
 /// let (lo, hi) = critical_by_root_count(&p, 64, 16, 2, &Rational::from(36), &Rational::from(37),
 ///     &Float::with_val(64, 5000), 20);

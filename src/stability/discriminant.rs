@@ -129,8 +129,7 @@ impl ThrustDeterminant {
     /// use amdm::stability::discriminant::ThrustDeterminant;
     /// use rug::Rational;
     /// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
-    /// let p = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
-    ///     left: EndCondition::Free, right: EndCondition::Free };
+    /// let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
     /// let d = ThrustDeterminant::new(&p, 40, 6, 8);
     /// assert_eq!(d.lambda1_power, 2); // free-free: both rigid-body modes stay at λ1 = 0
     /// ```

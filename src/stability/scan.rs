@@ -477,8 +477,7 @@ pub struct ScannedCritical {
 /// use amdm::stability::scan::first_critical;
 /// use rug::Rational;
 /// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
-/// let p = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
-///     left: EndCondition::Free, right: EndCondition::Free };
+/// let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
 /// let c = first_critical(&p, 3, &Rational::from(100), 10).unwrap().unwrap();
 /// // Beal (1965): P l²/(EI) ≈ 109.9 = 3 λ2 for the uniform beam
 /// assert!(c.refined.lambda2_lo > 36.56 && c.refined.lambda2_hi < 36.57);

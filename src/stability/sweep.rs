@@ -289,8 +289,7 @@ pub fn point(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<
 /// use amdm::stability::sweep::{sweep, SweepOptions};
 /// use rug::Rational;
 /// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
-/// let p = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
-///     left: EndCondition::Free, right: EndCondition::Free };
+/// let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
 /// let o = SweepOptions { from: Rational::from(30), to: Rational::from(40), steps: 10,
 ///     modes: 3, digits: 8, max_terms: 600 };
 /// let points = sweep(&p, &o, &|| {}).unwrap();

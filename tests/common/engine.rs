@@ -2,7 +2,7 @@
 
 use amdm::boundary::{EndCondition, Problem};
 use amdm::certify::{Solution, SolveOptions, solve};
-use amdm::model::{Beam, Taper, ThrustModel};
+use amdm::model::{Beam, LoadLaw, Taper, ThrustModel};
 use amdm::report::{decimal, midpoint};
 use rug::float::Round;
 use rug::{Float, Rational};
@@ -12,13 +12,17 @@ pub fn q(s: &str) -> Rational {
 }
 
 pub fn problem(taper: Taper, beta: &str, left: &str, right: &str, model: ThrustModel) -> Problem {
-    let beam = Beam::preset(taper, q(beta)).unwrap();
-    Problem {
-        ode: beam.ode(model),
+    // the paper's load (thrust at the nose), which the published values use
+    let beam = Beam::preset(taper, q(beta))
+        .unwrap()
+        .with_load(LoadLaw::paper())
+        .unwrap();
+    Problem::new(
         beam,
-        left: EndCondition::parse(left, "--left").unwrap(),
-        right: EndCondition::parse(right, "--right").unwrap(),
-    }
+        model,
+        EndCondition::parse(left, "--left").unwrap(),
+        EndCondition::parse(right, "--right").unwrap(),
+    )
 }
 
 pub fn solve_auto(p: &Problem, lambda2: &str, modes: usize, digits: u32) -> Solution {
