@@ -33,11 +33,14 @@
 //! rule (see [`ModeShape::sample`]).
 
 use crate::boundary::{End, Problem, initial_basis};
+
+mod piecewise;
 use crate::certify::{Certificate, RootBounds, Solution};
 use crate::error::{AmdmError, Result};
 use crate::model::{poly_derivative, poly_eval};
 use crate::poly::{QPoly, QTerm};
 use crate::series::{CoefficientRing, Term, taylor_coefficients, values_at_one};
+pub use piecewise::{PiecewiseResiduals, PiecewiseShape, ShapePiece, certified_piecewise_shape};
 use rug::float::Round;
 use rug::{Float, Integer, Rational};
 
@@ -375,6 +378,12 @@ impl ModeShape {
     ) -> Result<ModeShape> {
         if terms < 8 {
             return Err(AmdmError::invalid("--terms", "at least 8 terms are needed"));
+        }
+        if !crate::boundary::plain_series_applies(problem) {
+            return Err(AmdmError::invalid(
+                "--beam",
+                "the shape polynomial of Eq. (39) is one series about η = 0: beams with several pieces, point masses, springs or a dead end load have no shape export (their frequencies are certified by `amdm solve`)",
+            ));
         }
         let ring = AtLambda {
             lambda1: lambda1.clone(),

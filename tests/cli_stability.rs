@@ -103,7 +103,7 @@ fn bad_input_gives_one_line_and_exit_code_2() {
         (&["critical", "--modes", "1"], "--modes"),
         (&["critical", "--digits", "0"], "--digits"),
         (&["critical", "--route", "bisection"], "--route"),
-        (&["critical", "--alphas", "0.25,2"], "--alphas"),
+        (&["critical", "--alphas", "0.25,17"], "--alphas"),
         (&["critical", "--alphas", "0.25", "--plot", "map.txt"], "--plot"),
         (
             &["critical", "--alphas", "0.25", "--plot", "/nonexistent/dir/map.svg"],

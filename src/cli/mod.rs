@@ -159,7 +159,7 @@ const MAX_BIVARIATE_TERMS: usize = 120;
 /// Largest span of a convergence study.
 const MAX_CONVERGENCE_ROWS: usize = 400;
 
-struct Built {
+pub(super) struct Built {
     problem: Problem,
     lambda2: Rational,
     given: Option<TaperInput>,

@@ -150,6 +150,9 @@ pub(super) fn run(a: &ModeArgs) -> Result<()> {
             format!("at most mode {}", certify::MAX_MODES),
         ));
     }
+    if !amdm::boundary::plain_series_applies(&b.problem) {
+        return run_general(a, &b, export, samples, dims.as_ref());
+    }
     let opts = SolveOptions {
         modes: a.mode,
         digits: a.digits,
@@ -242,6 +245,54 @@ pub(super) fn run(a: &ModeArgs) -> Result<()> {
             Ok(())
         }
         (Some(p), None) => mode_figure(&input, solved, &shape, &grid).write(p, ImageFormat::Png),
+        (None, None) => unreachable!("PNG without --output is refused above"),
+    }
+}
+
+/// `amdm mode` for a beam with several pieces, point masses, springs or a dead
+/// end load: the piecewise shape of [`amdm::modes::PiecewiseShape`].
+fn run_general(
+    a: &ModeArgs,
+    b: &super::Built,
+    export: Export,
+    samples: usize,
+    dims: Option<&amdm::units::PhysicalBeam>,
+) -> Result<()> {
+    use amdm::report::mode_pieces::{piecewise_figure, piecewise_json, piecewise_summary};
+    let (solved, shape) = amdm::modes::certified_piecewise_shape(&b.problem, &b.lambda2, a.mode, a.digits)?;
+    let residuals = shape.residuals(&b.problem);
+    let grid = shape.sample(samples)?;
+    let input = echo(b);
+    let text = match export {
+        Export::Summary => {
+            let mut s = piecewise_summary(&input, &solved, &shape, &residuals, &grid, a.digits);
+            if let Some(d) = dims {
+                s.push_str(&amdm::report::dimensional::dimensional_table(
+                    d,
+                    std::slice::from_ref(&solved),
+                    a.digits,
+                ));
+            }
+            Some(s)
+        }
+        Export::Json => {
+            let d = dims.map(|d| dimensional_json(d, std::slice::from_ref(&solved), a.digits));
+            Some(format!(
+                "{}\n",
+                piecewise_json(&input, &solved, &shape, &residuals, a.digits, d)
+            ))
+        }
+        Export::Csv => Some(mode_csv(&grid, a.digits)),
+        Export::Image(ImageFormat::Svg) => Some(piecewise_figure(&input, &solved, &shape, &grid).to_svg()?),
+        Export::Image(ImageFormat::Png) => None,
+    };
+    match (&a.output, text) {
+        (Some(p), Some(t)) => write_atomic(p, t.as_bytes()),
+        (None, Some(t)) => {
+            print!("{t}");
+            Ok(())
+        }
+        (Some(p), None) => piecewise_figure(&input, &solved, &shape, &grid).write(p, ImageFormat::Png),
         (None, None) => unreachable!("PNG without --output is refused above"),
     }
 }

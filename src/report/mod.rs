@@ -7,6 +7,7 @@
 pub mod dimensional;
 pub mod files;
 pub mod mode;
+pub mod mode_pieces;
 pub mod plot;
 pub mod stability_map;
 

@@ -169,8 +169,14 @@ pub fn mode_summary(
         up(&residuals.right[0]),
         up(&residuals.right[1])
     ));
+    out.push_str(&sample_table(samples, digits));
+    out
+}
+
+/// The table of η, φ̄, φ̄', φ̄'' printed by `amdm mode`.
+pub fn sample_table(samples: &[Sample], digits: u32) -> String {
     let w = digits as usize + 4;
-    out.push_str(&format!("{:>6}  {:<w$}  {:<w$}  {:<w$}\n", "η", "φ̄", "φ̄'", "φ̄''"));
+    let mut out = format!("{:>6}  {:<w$}  {:<w$}  {:<w$}\n", "η", "φ̄", "φ̄'", "φ̄''");
     for s in samples {
         let eta = rug::Float::with_val(64, &s.eta);
         out.push_str(&format!(

@@ -1,0 +1,526 @@
+//! Mode shapes of general beams: several pieces, stations with point masses,
+//! rotary inertia and springs, dead end loads (docs/modes.md, "General beams").
+//!
+//! One series about η = 0 (Eq. 39) cannot cross a station, so the shape is
+//! built the way the certified path carries its solutions (docs/method.md §5.1,
+//! §7): at an exact rational λ1 inside the mode's certified enclosure, the two
+//! basis solutions of the conditions at η = 0 are expanded on sub-pieces short
+//! enough for the series to converge fast, carried across each station by its
+//! jump conditions, and combined at η = 1 by the null vector of the end
+//! conditions (Eq. 38).  Each sub-piece's coefficients are exact; the state
+//! handed from one sub-piece to the next is rounded to a dyadic rational of
+//! `prec + 64` bits (so the numbers stay small), and what that and the
+//! truncation leave is reported as residuals, never hidden.
+
+use super::{AtLambda, Sample, check_samples, integral_01, product};
+use crate::boundary::{End, Problem, apply_jump, beam_jumps, initial_basis, stiffness_slope};
+use crate::certify::choose_step;
+use crate::error::{AmdmError, Result};
+use crate::model::OdeCoefficients;
+use crate::poly::{QPoly, QTerm};
+use crate::series::{extend_taylor_coefficients, values_at_one};
+use rug::float::Round;
+use rug::{Float, Rational};
+
+/// Largest order of one sub-piece's series.
+const MAX_SUB_TERMS: usize = 2000;
+
+/// One sub-piece: φ(η) = Σ_m c_m t^m with η = start + (end − start)·t, t ∈ [0, 1].
+#[derive(Clone, Debug)]
+pub struct ShapePiece {
+    /// η at t = 0.
+    pub start: Rational,
+    /// η at t = 1.
+    pub end: Rational,
+    /// The (unnormalised) shape in t, exact.
+    pub polynomial: QPoly,
+}
+
+/// Residuals of a [`PiecewiseShape`], all for the normalised shape φ̄ and
+/// rounded up.
+#[derive(Clone, Debug)]
+pub struct PiecewiseResiduals {
+    /// max over sub-pieces of Σ|r_k| / h⁴, r the exact residual polynomial of
+    /// Eq. (17) in the local variable (a bound of its sup on the sub-piece).
+    pub ode: Float,
+    /// |row · ψ| of the two conditions at η = 0 (outside the first station).
+    pub left: [Float; 2],
+    /// The two conditions at η = 1 (outside the last station).
+    pub right: [Float; 2],
+    /// max over sub-piece boundaries of |ψ carried − ψ started| (the rounding
+    /// of the handed-over state, after the station's jump).
+    pub continuity: Float,
+}
+
+/// The normalised shape of one mode of a general beam.
+///
+/// ```
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::model::{Attachment, Beam, LoadLaw, Segment};
+/// use amdm::modes::PiecewiseShape;
+/// use rug::Rational;
+/// let r = |a: i64, b: i64| Rational::from((a, b));
+/// let seg = Segment { start: r(0, 1), end: r(1, 1), stiffness: vec![r(1, 1)], mass: vec![r(1, 1)], added_mass: vec![] };
+/// let tip = Attachment { at: r(1, 1), mass: r(1, 2), ..Attachment::default() };
+/// let beam = Beam::from_segments(vec![seg], vec![tip], LoadLaw::default()).unwrap();
+/// let problem = Problem::new(beam, amdm::model::ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
+/// // near the first flexible λ1 of the beam with half its mass at the tip
+/// let s = PiecewiseShape::at(&problem, &Rational::new(), &r(2346, 10), 1, 64).unwrap();
+/// let [phi0, _, curv0] = s.values_at(&Rational::new());
+/// assert!(phi0 > 0 && curv0.is_zero()); // free end: no moment
+/// ```
+#[derive(Clone, Debug)]
+pub struct PiecewiseShape {
+    /// Mode number.
+    pub index: usize,
+    /// The exact λ1 the series were evaluated at.
+    pub lambda1: Rational,
+    /// The exact thrust λ2.
+    pub lambda2: Rational,
+    /// The sub-pieces in order along [0, 1].
+    pub pieces: Vec<ShapePiece>,
+    /// Largest order of one sub-piece's series.
+    pub terms: usize,
+    /// Which condition at η = 1 gave the null vector of Eq. (38).
+    pub row: usize,
+    /// N = ∫₀¹ φ² dη, exact.
+    pub norm_squared: Rational,
+    /// √N rounded to nearest at `prec` bits: φ̄ = φ/√N (Eq. 40).
+    pub norm: Float,
+    /// Output precision in bits.
+    pub prec: u32,
+    /// The end states outside the beam of the combined (unnormalised) shape:
+    /// for the end residuals.
+    outer: [[Rational; 4]; 2],
+    /// max |ψ carried − ψ started| at the boundaries (unnormalised).
+    handover: Rational,
+}
+
+/// Round `x` to a multiple of 2^-bits.
+fn round_dyadic(x: &Rational, bits: u32) -> Rational {
+    let scaled = Rational::from(x << bits).round();
+    Rational::from(scaled) >> bits
+}
+
+/// A state at a boundary, in η-derivatives, rounded relative to its size.
+fn rounded_state(state: [Rational; 4], prec: u32) -> [Rational; 4] {
+    let size = state
+        .iter()
+        .map(|x| Rational::from(x.abs_ref()))
+        .max()
+        .unwrap_or_default();
+    if size == 0 {
+        return state;
+    }
+    let magnitude = Float::with_val(64, &size).get_exp().unwrap_or(0);
+    let bits = (i64::from(prec) + 64 - i64::from(magnitude)).clamp(0, 1 << 20) as u32;
+    state.map(|x| round_dyadic(&x, bits))
+}
+
+/// The series of one sub-piece with initial η-derivatives `psi`, in the local
+/// variable t of η = start + h t, to the order where the last four
+/// coefficients fall below 2^-(prec+40) of the largest.
+fn sub_series(
+    local: &OdeCoefficients,
+    ring: &AtLambda,
+    psi: &[Rational; 4],
+    h: &Rational,
+    prec: u32,
+) -> Result<Vec<Rational>> {
+    let mut scale = Rational::from(1);
+    let fact = [1u32, 1, 2, 6];
+    let mut c: Vec<Rational> = (0..4)
+        .map(|k| {
+            let v = Rational::from(&psi[k] * &scale) / fact[k];
+            scale *= h;
+            v
+        })
+        .collect();
+    let mut n = 24;
+    loop {
+        extend_taylor_coefficients(local, ring, &mut c, n);
+        let size = c.iter().map(|x| Rational::from(x.abs_ref())).max().unwrap_or_default();
+        let tail = c[n - 4..]
+            .iter()
+            .map(|x| Rational::from(x.abs_ref()))
+            .max()
+            .unwrap_or_default();
+        if size == 0 || tail <= Rational::from(&size >> (prec + 40)) {
+            return Ok(c);
+        }
+        if n >= MAX_SUB_TERMS {
+            return Err(AmdmError::too_large(
+                "--terms",
+                format!("the shape series of a sub-piece did not converge within {MAX_SUB_TERMS} terms"),
+            ));
+        }
+        n = (n + n / 2).min(MAX_SUB_TERMS);
+    }
+}
+
+/// η-derivatives at t = 1 from the coefficients in t: ψ_d = (d^d φ/dt^d)(1) / h^d.
+fn end_state(ring: &AtLambda, c: &[Rational], h: &Rational) -> [Rational; 4] {
+    let v = values_at_one(ring, c, c.len());
+    let inv = Rational::from(h.recip_ref());
+    let mut scale = Rational::from(1);
+    v.map(|x| {
+        let out = x * &scale;
+        scale *= &inv;
+        out
+    })
+}
+
+fn dot(row: &[Rational; 4], v: &[Rational; 4]) -> Rational {
+    row.iter().zip(v).map(|(a, b)| Rational::from(a * b)).sum()
+}
+
+fn combine2(w: &[Rational; 2], a: &[Rational; 4], b: &[Rational; 4]) -> [Rational; 4] {
+    std::array::from_fn(|k| Rational::from(&w[0] * &a[k]) + Rational::from(&w[1] * &b[k]))
+}
+
+impl PiecewiseShape {
+    /// The shape of mode `index` at the exact `lambda1`, output precision
+    /// `prec` bits.
+    pub fn at(
+        problem: &Problem,
+        lambda2: &Rational,
+        lambda1: &Rational,
+        index: usize,
+        prec: u32,
+    ) -> Result<PiecewiseShape> {
+        if crate::certify::has_sharp_tip(problem) {
+            return Err(AmdmError::invalid(
+                "--beta",
+                "the sharp tip (β = 1) has no exported shape: the series about the tip is not carried to a shape",
+            ));
+        }
+        let ring = AtLambda {
+            lambda1: lambda1.clone(),
+            lambda2: lambda2.clone(),
+        };
+        let beam = &problem.beam;
+        let jumps = beam_jumps(beam);
+        let across = |s: [Rational; 4], j: &Option<crate::boundary::Jump>| match j {
+            Some(j) => apply_jump(&ring, j, &s),
+            None => s,
+        };
+        // outer basis states at η = 0, then into the first piece
+        let fact = [1u32, 1, 2, 6];
+        let outer_left: Vec<[Rational; 4]> = initial_basis(beam, &problem.left)
+            .iter()
+            .map(|c| std::array::from_fn(|k| Rational::from(&c[k] * fact[k])))
+            .collect();
+        let mut states: Vec<[Rational; 4]> = outer_left.iter().map(|s| across(s.clone(), &jumps[0])).collect();
+        // per sub-piece: (start, end, series of each basis solution)
+        let mut subs: Vec<(Rational, Rational, [Vec<Rational>; 2])> = Vec::new();
+        let mut handover = Rational::new();
+        let mut terms = 0;
+        for (i, (piece, ode)) in beam.pieces().iter().zip(problem.piece_odes()).enumerate() {
+            let mut center = piece.start.clone();
+            while center < piece.end {
+                let remaining = Rational::from(&piece.end - &center);
+                let h = choose_step(&ode, &center, &remaining).ok_or_else(|| {
+                    AmdmError::invalid(
+                        "--beam",
+                        format!("no admissible step at η = {center}: the section vanishes nearby"),
+                    )
+                })?;
+                let local = ode.recentred(&center, &h);
+                let mut series: Vec<Vec<Rational>> = Vec::with_capacity(2);
+                let mut next = Vec::with_capacity(2);
+                for psi in &states {
+                    let c = sub_series(&local, &ring, psi, &h, prec)?;
+                    terms = terms.max(c.len());
+                    let exact_end = end_state(&ring, &c, &h);
+                    let carried = rounded_state(exact_end.clone(), prec);
+                    for (a, b) in exact_end.iter().zip(&carried) {
+                        let d = Rational::from(a - b).abs();
+                        if d > handover {
+                            handover = d;
+                        }
+                    }
+                    next.push(carried);
+                    series.push(c);
+                }
+                let [s0, s1]: [Vec<Rational>; 2] = series.try_into().expect("two basis solutions");
+                let end = Rational::from(&center + &h);
+                subs.push((center.clone(), end.clone(), [s0, s1]));
+                states = next;
+                center = end;
+            }
+            states = states.into_iter().map(|s| across(s, &jumps[i + 1])).collect();
+        }
+        // Eq. (38): the null vector of the condition at η = 1 that is larger
+        let one = Rational::from(1);
+        let rows = problem.right.rows(End::Right, &stiffness_slope(beam, &one));
+        let f: Vec<[Rational; 2]> = rows.iter().map(|r| [dot(r, &states[0]), dot(r, &states[1])]).collect();
+        let size = |r: &[Rational; 2]| -> Rational {
+            let (a, b) = (Rational::from(r[0].abs_ref()), Rational::from(r[1].abs_ref()));
+            if a > b { a } else { b }
+        };
+        let row = usize::from(size(&f[1]) > size(&f[0]));
+        if size(&f[row]).is_zero() {
+            return Err(AmdmError::invalid(
+                "--mode",
+                "both end conditions at η = 1 vanish for both basis solutions (a double eigenvalue); the shape is not unique",
+            ));
+        }
+        let mut w = [f[row][1].clone(), -f[row][0].clone()];
+        // sign and scale: the first non-zero of φ(0), φ'(0), φ''(0), φ'''(0) is 1
+        let inside0 = combine2(
+            &w,
+            &across(outer_left[0].clone(), &jumps[0]),
+            &across(outer_left[1].clone(), &jumps[0]),
+        );
+        let Some(lead) = inside0.iter().find(|c| !c.is_zero()).cloned() else {
+            return Err(AmdmError::invalid("--mode", "the combined initial data vanish"));
+        };
+        let inv = Rational::from(lead.recip_ref());
+        w = w.map(|x| x * &inv);
+        let pieces: Vec<ShapePiece> = subs
+            .iter()
+            .map(|(a, b, [s0, s1])| {
+                let (p0, p1) = (QPoly::from_rationals(s0), QPoly::from_rationals(s1));
+                ShapePiece {
+                    start: a.clone(),
+                    end: b.clone(),
+                    polynomial: QPoly::linear_combination(&[
+                        QTerm {
+                            weight: &w[0],
+                            shift: 0,
+                            poly: &p0,
+                        },
+                        QTerm {
+                            weight: &w[1],
+                            shift: 0,
+                            poly: &p1,
+                        },
+                    ]),
+                }
+            })
+            .collect();
+        let mut norm_squared = Rational::new();
+        for p in &pieces {
+            let h = Rational::from(&p.end - &p.start);
+            norm_squared += integral_01(&product(&p.polynomial, &p.polynomial)) * h;
+        }
+        let norm = Float::with_val(prec, &Float::with_val(prec + 32, &norm_squared).sqrt());
+        let outer = [
+            combine2(&w, &outer_left[0], &outer_left[1]),
+            combine2(&w, &states[0], &states[1]),
+        ];
+        let weight = Rational::from(w[0].abs_ref()) + Rational::from(w[1].abs_ref());
+        Ok(PiecewiseShape {
+            index,
+            lambda1: lambda1.clone(),
+            lambda2: lambda2.clone(),
+            pieces,
+            terms,
+            row,
+            norm_squared,
+            norm,
+            prec,
+            outer,
+            handover: handover * weight,
+        })
+    }
+
+    /// The sub-piece holding η (the left one at a boundary, the last at η = 1).
+    fn piece_of(&self, eta: &Rational) -> &ShapePiece {
+        self.pieces
+            .iter()
+            .find(|p| *eta <= p.end)
+            .unwrap_or_else(|| self.pieces.last().expect("one piece at least"))
+    }
+
+    /// φ̄(η), φ̄'(η), φ̄''(η), by MPFR Horner sums with 32 guard bits, rounded
+    /// to nearest at the shape's precision.
+    pub fn values_at(&self, eta: &Rational) -> [Float; 3] {
+        let p = self.piece_of(eta);
+        let h = Rational::from(&p.end - &p.start);
+        let t = Rational::from(eta - &p.start) / &h;
+        let wp = self.prec + 32;
+        let tf = Float::with_val(wp, &t);
+        let coeffs: Vec<Float> = p
+            .polynomial
+            .coefficients()
+            .iter()
+            .map(|c| Float::with_val(wp, c))
+            .collect();
+        // value, d/dt and d²/dt² by Horner
+        let (mut v, mut d1, mut d2) = (Float::new(wp), Float::new(wp), Float::new(wp));
+        for c in coeffs.iter().rev() {
+            d2 = Float::with_val(wp, &d2 * &tf) + Float::with_val(wp, &d1 * 2u32);
+            d1 = Float::with_val(wp, &d1 * &tf) + &v;
+            v = Float::with_val(wp, &v * &tf) + c;
+        }
+        let norm = Float::with_val(wp, &Float::with_val(wp + 32, &self.norm_squared).sqrt());
+        let hf = Float::with_val(wp, &h);
+        let out = [
+            Float::with_val(wp, &v / &norm),
+            Float::with_val(wp, &d1 / &hf) / &norm,
+            Float::with_val(wp, &d2 / Float::with_val(wp, &hf * &hf)) / &norm,
+        ];
+        out.map(|x| Float::with_val_round(self.prec, &x, Round::Nearest).0)
+    }
+
+    /// φ̄, φ̄', φ̄'' on the grid η_k = k/(K − 1), k = 0..K−1.
+    pub fn sample(&self, samples: usize) -> Result<Vec<Sample>> {
+        check_samples(samples)?;
+        let last = samples as u64 - 1;
+        Ok((0..=last)
+            .map(|k| {
+                let eta = Rational::from((k, last));
+                Sample {
+                    values: self.values_at(&eta),
+                    eta,
+                }
+            })
+            .collect())
+    }
+
+    /// The residuals of the normalised shape (see [`PiecewiseResiduals`]).
+    pub fn residuals(&self, problem: &Problem) -> PiecewiseResiduals {
+        let up = |x: &Rational| {
+            let mut n = Float::with_val_round(64, &self.norm_squared, Round::Down).0;
+            n.sqrt_round(Round::Down);
+            Float::with_val_round(64, Float::with_val_round(64, x, Round::Up).0 / &n, Round::Up).0
+        };
+        let mut ode_sup = Rational::new();
+        for p in &self.pieces {
+            let h = Rational::from(&p.end - &p.start);
+            let k = problem
+                .beam
+                .pieces()
+                .iter()
+                .position(|pc| pc.start <= p.start && p.end <= pc.end)
+                .expect("sub-pieces lie in pieces");
+            let local = problem.beam.piece_ode(k, problem.model).recentred(&p.start, &h);
+            let r = local_residual(&local, &self.lambda1, &self.lambda2, &p.polynomial);
+            let h4 = Rational::from(&h * &h) * Rational::from(&h * &h);
+            let sup = r
+                .coefficients()
+                .iter()
+                .map(|c| Rational::from(c.abs_ref()))
+                .sum::<Rational>()
+                / h4;
+            if sup > ode_sup {
+                ode_sup = sup;
+            }
+        }
+        let slope = |at: i32| stiffness_slope(&problem.beam, &Rational::from(at));
+        let left = problem.left.rows(End::Left, &slope(0));
+        let right = problem.right.rows(End::Right, &slope(1));
+        PiecewiseResiduals {
+            ode: up(&ode_sup),
+            left: left.map(|r| up(&dot(&r, &self.outer[0]).abs())),
+            right: right.map(|r| up(&dot(&r, &self.outer[1]).abs())),
+            continuity: up(&self.handover),
+        }
+    }
+}
+
+/// (p φ'')'' + λ2 (a2 φ'' + a1 φ') − λ1 q φ for the local coefficients, exactly.
+fn local_residual(ode: &OdeCoefficients, lambda1: &Rational, lambda2: &Rational, phi: &QPoly) -> QPoly {
+    let poly = |c: &[Rational]| QPoly::from_rationals(c);
+    let d1 = phi.derivative();
+    let d2 = d1.derivative();
+    let bending = product(&poly(&ode.p), &d2).derivative().derivative();
+    let thrust_a = product(&poly(&ode.a2), &d2);
+    let thrust_b = product(&poly(&ode.a1), &d1);
+    let inertia = product(&poly(&ode.q), phi);
+    let minus_l1 = -lambda1.clone();
+    let one = Rational::from(1);
+    QPoly::linear_combination(&[
+        QTerm {
+            weight: &one,
+            shift: 0,
+            poly: &bending,
+        },
+        QTerm {
+            weight: lambda2,
+            shift: 0,
+            poly: &thrust_a,
+        },
+        QTerm {
+            weight: lambda2,
+            shift: 0,
+            poly: &thrust_b,
+        },
+        QTerm {
+            weight: &minus_l1,
+            shift: 0,
+            poly: &inertia,
+        },
+    ])
+}
+
+/// Certify mode `index` of `problem` at thrust `lambda2` to `digits` digits
+/// and build its [`PiecewiseShape`] at the midpoint of the certified λ1
+/// enclosure; a mode the proof does not reach is refused.
+pub fn certified_piecewise_shape(
+    problem: &Problem,
+    lambda2: &Rational,
+    index: usize,
+    digits: u32,
+) -> Result<(super::SolvedMode, PiecewiseShape)> {
+    let cert = crate::certify::certify(
+        problem,
+        lambda2,
+        &crate::certify::CertifyOptions {
+            modes: index,
+            digits,
+            max_terms: crate::certify::DEFAULT_MAX_STEP_TERMS,
+            lambda1_degree: None,
+        },
+    )?;
+    let modes = super::certified_modes(&cert);
+    let Some(solved) = modes.into_iter().find(|m| m.index == index && m.converged) else {
+        return Err(AmdmError::too_large(
+            "--mode",
+            format!(
+                "mode {index} is not certified: {}",
+                cert.stopped
+                    .clone()
+                    .unwrap_or_else(|| "its enclosure is too wide".into())
+            ),
+        ));
+    };
+    let lambda1 = super::lambda1_midpoint(&solved.bounds);
+    let shape = PiecewiseShape::at(problem, lambda2, &lambda1, index, crate::certify::precision_for(digits))?;
+    Ok((solved, shape))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::boundary::EndCondition;
+    use crate::model::{Beam, LoadLaw, Taper, ThrustModel};
+
+    /// On a preset the piecewise shape is the one series of Eq. (39): both
+    /// agree on a grid to far below the printed digits.
+    #[test]
+    fn agrees_with_the_single_series_on_a_cone() {
+        let beam = Beam::preset(Taper::Cone, Rational::from((1, 2)))
+            .unwrap()
+            .with_load(LoadLaw::paper())
+            .unwrap();
+        let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Clamped, EndCondition::Free);
+        let lambda2 = Rational::from((1, 3));
+        let lambda1 = Rational::from((2117, 100)); // near mode 1
+        let single = super::super::ModeShape::at(&problem, &lambda2, &lambda1, 1, 120, 96).unwrap();
+        let pieces = PiecewiseShape::at(&problem, &lambda2, &lambda1, 1, 96).unwrap();
+        assert!(pieces.pieces.len() > 1);
+        for k in 0..=10 {
+            let eta = Rational::from((k, 10));
+            let a = single.values_at(&eta);
+            let b = pieces.values_at(&eta);
+            for (x, y) in a.iter().zip(&b) {
+                let d = Float::with_val(96, x - y).abs();
+                assert!(d < 1e-20, "η = {eta}: {x} vs {y}");
+            }
+        }
+        let r = pieces.residuals(&problem);
+        assert!(r.continuity < 1e-25 && r.ode < 1e-20, "{r:?}");
+    }
+}
