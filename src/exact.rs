@@ -6,7 +6,7 @@ use rug::{Integer, Rational};
 
 /// Largest decimal exponent accepted in input (keeps `1e999999999` from
 /// allocating a gigantic integer).
-pub const MAX_EXPONENT: i64 = 10_000;
+pub const MAX_EXPONENT: i64 = crate::limits::MAX_EXPONENT;
 
 /// Parse an exact rational from `text`; `argument` names the option in errors.
 ///
@@ -23,11 +23,54 @@ pub const MAX_EXPONENT: i64 = 10_000;
 /// assert!(parse_rational("0.2.5", "--beta").is_err());
 /// ```
 pub fn parse_rational(text: &str, argument: &str) -> Result<Rational> {
+    parse_rational_within(text, argument, crate::limits::MAX_INPUT_BITS)
+}
+
+/// [`parse_rational`] with another limit on the size of the numerator and of
+/// the denominator, for a value that only is compared (a tolerance), never
+/// enters the exact series.
+///
+/// ```
+/// use amdm::exact::{parse_rational, parse_rational_within};
+/// assert!(parse_rational("1e-100", "--x").is_err());
+/// assert!(parse_rational_within("1e-100", "--x", 4096).is_ok());
+/// ```
+pub fn parse_rational_within(text: &str, argument: &str, max_bits: u32) -> Result<Rational> {
+    let r = parse_rational_unbounded(text, argument)?;
+    let bits = r.numer().significant_bits().max(r.denom().significant_bits());
+    if bits > max_bits {
+        return Err(AmdmError::too_large(
+            argument,
+            format!(
+                "'{}' needs {bits} bits in its numerator or denominator; the limit is {max_bits} bits (about {} digits)",
+                shorten(text),
+                max_bits * 30103 / 100000
+            ),
+        ));
+    }
+    Ok(r)
+}
+
+/// The start of a long input, for error messages.
+fn shorten(text: &str) -> String {
+    match text.char_indices().nth(40) {
+        Some((i, _)) => format!("{}…", &text[..i]),
+        None => text.to_string(),
+    }
+}
+
+fn parse_rational_unbounded(text: &str, argument: &str) -> Result<Rational> {
+    if text.len() > crate::limits::MAX_INPUT_CHARS {
+        return Err(AmdmError::too_large(
+            argument,
+            format!("the value is {} characters long; the limit is {}", text.len(), crate::limits::MAX_INPUT_CHARS),
+        ));
+    }
     let s = text.trim();
     let bad = || {
         AmdmError::invalid(
             argument,
-            format!("'{text}' is not an exact number (use forms like 1/4, 0.25 or 25e-2)"),
+            format!("'{}' is not an exact number (use forms like 1/4, 0.25 or 25e-2)", shorten(text)),
         )
     };
     if s.is_empty() {
@@ -37,7 +80,7 @@ pub fn parse_rational(text: &str, argument: &str) -> Result<Rational> {
         let n = parse_integer(n).ok_or_else(bad)?;
         let d = parse_integer(d).ok_or_else(bad)?;
         if d.is_zero() {
-            return Err(AmdmError::invalid(argument, format!("'{text}' has a zero denominator")));
+            return Err(AmdmError::invalid(argument, format!("'{}' has a zero denominator", shorten(text))));
         }
         return Ok(Rational::from((n, d)));
     }
@@ -51,7 +94,7 @@ pub fn parse_rational(text: &str, argument: &str) -> Result<Rational> {
     if exponent.abs() > MAX_EXPONENT {
         return Err(AmdmError::too_large(
             argument,
-            format!("exponent in '{text}' exceeds the limit of {MAX_EXPONENT}"),
+            format!("exponent in '{}' exceeds the limit of {MAX_EXPONENT}", shorten(text)),
         ));
     }
     let (negative, digits) = match mantissa.strip_prefix('-') {
@@ -127,5 +170,9 @@ mod tests {
             assert!(p(bad).is_err(), "{bad} should be rejected");
         }
         assert!(matches!(p("1e100000"), Err(AmdmError::TooLarge { .. })));
+        // 2^128 fits no longer: the input-size limit
+        assert!(p("340282366920938463463374607431768211455").is_ok());
+        assert!(matches!(p("340282366920938463463374607431768211456"), Err(AmdmError::TooLarge { .. })));
+        assert!(matches!(p(&"1".repeat(20_000)), Err(AmdmError::TooLarge { .. })));
     }
 }

@@ -6,12 +6,14 @@
 //! (square-free part, Sturm isolation, MPFR refinement) → [`certify`]
 //! (convergence in the truncation order n) → [`report`] (tables, JSON, plots).
 //! [`modes`] gives the mode shapes of Eq. (38)–(40) and [`units`] the
-//! dimensional frequencies ω (rad/s) and f (Hz).
+//! dimensional frequencies ω (rad/s) and f (Hz); [`limits`] holds every
+//! limit on a request.
 
 pub mod boundary;
 pub mod certify;
 pub mod error;
 pub mod exact;
+pub mod limits;
 pub mod model;
 pub mod modes;
 pub mod poly;

@@ -42,7 +42,7 @@ use rug::float::Round;
 use rug::{Float, Integer, Rational};
 
 /// Largest grid accepted by [`ModeShape::sample`] (and `--samples`).
-pub const MAX_SAMPLES: usize = 100_000;
+pub const MAX_SAMPLES: usize = crate::limits::MAX_SAMPLES;
 
 /// A solved mode as this module needs it.
 ///

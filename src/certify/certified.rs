@@ -24,7 +24,7 @@ pub const DEFAULT_MAX_STEP_TERMS: usize = 1000;
 /// Most digits the certified path accepts: 300 digits take about 27 s on
 /// the reference machine (Sturm chains of degree ≈ 115 with 1000-bit
 /// coefficients dominate), and the cost grows like digits³.
-pub const MAX_CERTIFIED_DIGITS: u32 = 300;
+pub const MAX_CERTIFIED_DIGITS: u32 = crate::limits::MAX_CERTIFIED_DIGITS;
 /// Passes at rising precision before giving up.
 const MAX_PASSES: usize = 4;
 /// The proofs cover u = λ1/Λ ∈ [0, 7/8] (Cauchy's estimate degrades near 1).
@@ -232,10 +232,10 @@ pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
             ),
         ));
     }
-    if o.max_terms < 16 || o.max_terms > MAX_TERMS {
+    if o.max_terms < 16 || o.max_terms > crate::limits::MAX_STEP_TERMS {
         return Err(AmdmError::invalid(
             "--max-terms",
-            format!("must lie in 16..={MAX_TERMS}"),
+            format!("must lie in 16..={}", crate::limits::MAX_STEP_TERMS),
         ));
     }
     if let Some(c) = o.lambda1_degree

@@ -31,11 +31,11 @@ use rug::{Float, Rational};
 
 /// Largest truncation order accepted (a documented limit: the determinant at
 /// n = 2000 takes minutes).
-pub const MAX_TERMS: usize = 2000;
+pub const MAX_TERMS: usize = crate::limits::MAX_TERMS;
 /// Largest number of significant digits accepted.
-pub const MAX_DIGITS: u32 = 1000;
+pub const MAX_DIGITS: u32 = crate::limits::MAX_DIGITS;
 /// Largest number of modes accepted.
-pub const MAX_MODES: usize = 50;
+pub const MAX_MODES: usize = crate::limits::MAX_MODES;
 /// Default ceiling of the automatic search in n.
 pub const DEFAULT_MAX_TERMS: usize = 600;
 

@@ -52,28 +52,49 @@ fn value(c: &CriticalThrust, digits: u32) -> (Float, Float, Float) {
     (lo, hi, mid)
 }
 
-pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
-    if a.model.thrust != "0" {
+pub(crate) fn run(a: &CriticalArgs, thrust_given: bool) -> Result<()> {
+    if thrust_given {
         return Err(AmdmError::invalid(
             "--thrust",
             "critical searches λ2 itself; give --max-thrust instead",
         ));
     }
     let max_thrust = parse_rational(&a.max_thrust, "--max-thrust")?;
-    if let Some(list) = &a.alphas {
-        return run_map(a, list, &max_thrust);
+    super::check_thrust(&max_thrust, "--max-thrust")?;
+    let (min_n, min_d) = amdm::limits::MIN_CRITICAL_WINDOW;
+    if max_thrust > 0 && max_thrust < rug::Rational::from((min_n, min_d)) {
+        return Err(AmdmError::invalid(
+            "--max-thrust",
+            format!("the search window 0 < λ2 ≤ {max_thrust} is below the smallest allowed, {min_n}/{min_d}"),
+        ));
     }
-    let b = build(&a.model)?;
-    match a.route.as_str() {
-        "scan" => return run_scan(a, &b, &max_thrust),
-        "discriminant" => {}
+    let discriminant = match a.route.as_str() {
+        "scan" => false,
+        "discriminant" => true,
         other => {
             return Err(AmdmError::invalid(
                 "--route",
                 format!("unknown route '{other}' (scan, discriminant)"),
             ));
         }
+    };
+    if let Some(list) = &a.alphas {
+        if discriminant {
+            return Err(AmdmError::invalid(
+                "--route",
+                "--alphas maps the critical thrust by the scan route only",
+            ));
+        }
+        return run_map(a, list, &max_thrust);
     }
+    if a.plot.is_some() {
+        return Err(AmdmError::invalid("--plot", "a plot is drawn only for a map (--alphas)"));
+    }
+    let b = build(&a.model)?;
+    if !discriminant {
+        return run_scan(a, &b, &max_thrust);
+    }
+    super::check_not_sharp(&a.model, &b, "--route discriminant")?;
     let o = CriticalOptions {
         digits: a.digits,
         max_thrust: max_thrust.clone(),
@@ -116,25 +137,25 @@ pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
             "enclosure_of": "a sign change of the discriminant (flutter) or of the λ1⁰ coefficient (divergence) of the truncated D_{n,c}, proved exactly; agreement of successive n is evidence, not proof",
             "coarse_discriminant": c.coarse,
         });
-        println!("{v}");
+        outln!("{v}");
         return Ok(());
     }
     print_common(&input, c.kind, c.modes, &mid, &load, &c.load_factor, &omega, &l1, d);
     match (&prev, c.converged) {
-        (Some((n, _)), true) => println!(
+        (Some((n, _)), true) => outln!(
             "n = {}, c = {}: converged (n = {n} agrees; an estimate, not a certificate)",
             c.last.terms, c.last.lambda1_degree
         ),
-        (Some((n, v)), false) => println!(
+        (Some((n, v)), false) => outln!(
             "n = {}, c = {}: NOT CONVERGED (n = {n} gives {v})",
             c.last.terms, c.last.lambda1_degree
         ),
-        (None, _) => println!(
+        (None, _) => outln!(
             "n = {}, c = {}: NOT CONVERGED (no second order)",
             c.last.terms, c.last.lambda1_degree
         ),
     }
-    println!(
+    outln!(
         "candidates from the exact discriminant of D_{{{},W={}}} (degree {} in λ2): {}",
         c.coarse.terms,
         c.coarse.weight,
@@ -146,13 +167,13 @@ pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
 
 fn no_critical(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) {
     if a.json {
-        println!(
+        outln!(
             "{}",
             json!({"input": echo(b), "max_thrust": max_thrust.to_string(), "critical": null,
             "message": format!("no critical thrust below {max_thrust}")})
         );
     } else {
-        println!("no critical thrust below {max_thrust}");
+        outln!("no critical thrust below {max_thrust}");
     }
 }
 
@@ -197,7 +218,7 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
             "scan": {"cell": [c.event.lo.to_string(), c.event.hi.to_string()], "evaluations": c.event.evaluations},
             "enclosure_of": "the spectrum is certified at every scan point; the crossing point is the root of h(λ2) = P(u_e)/P''(u_e) on the Taylor model of the true determinant (all tails bounded), refined by the secant method: an estimate, checked at two precisions",
         });
-        println!("{v}");
+        outln!("{v}");
         return Ok(());
     }
     print_common(
@@ -211,7 +232,7 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
         &l1,
         d,
     );
-    println!(
+    outln!(
         "found between λ2 = {} and {} by following the certified spectrum ({} points); refined on the true determinant at {} and {} bits: {}",
         decimal(&Float::with_val(64, &c.event.lo), 8, Round::Down),
         decimal(&Float::with_val(64, &c.event.hi), 8, Round::Up),
@@ -228,7 +249,7 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
         }
     );
     match &c.bracket {
-        Ok(br) => println!(
+        Ok(br) => outln!(
             "certified: modes {} and {} meet at some λ2 in [{}, {}] (spectra proved at both ends; no eigenvalue crosses λ1 = {} or {} in between); that it is the first is the scan's finding, not proved",
             c.event.modes.0,
             c.event.modes.1,
@@ -237,7 +258,7 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
             decimal(&Float::with_val(64, &br.window.0), 6, Round::Down),
             decimal(&Float::with_val(64, &br.window.1), 6, Round::Up),
         ),
-        Err(why) => println!("not certified: {why}"),
+        Err(why) => outln!("not certified: {why}"),
     }
     Ok(())
 }
@@ -251,11 +272,14 @@ fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<(
         max_terms: a.max_terms,
     })?;
     let alphas: Vec<String> = list.split(',').map(|t| t.trim().to_string()).collect();
-    if alphas.is_empty() || alphas.len() > 50 {
-        return Err(AmdmError::invalid("--alphas", "give 1 to 50 comma-separated values"));
+    if alphas.is_empty() || alphas.len() > amdm::limits::MAX_ALPHAS {
+        return Err(AmdmError::too_large(
+            "--alphas",
+            format!("give 1 to {} comma-separated values", amdm::limits::MAX_ALPHAS),
+        ));
     }
     let plot = match &a.plot {
-        Some(p) => Some((p, super::mode::image_target(p, "--plot")?)),
+        Some(p) => Some(super::mode::image_target(p, "--plot")?),
         None => None,
     };
     // validate every α before any work
@@ -288,19 +312,19 @@ fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<(
             ),
         }
     }
-    if let Some((path, format)) = plot {
+    if let Some((out, format)) = plot {
         let title = format!(
             "First critical thrust, {} taper, ends {}–{}, model {}",
             a.model.taper, a.model.left, a.model.right, a.model.model
         );
-        amdm::report::stability_map::critical_map(&rows, &title).write(path, format)?;
+        out.write(&amdm::report::stability_map::critical_map(&rows, &title).to_bytes(format)?)?;
     }
     if a.json {
-        println!("{}", json!({"max_thrust": max_thrust.to_string(), "map": out}));
+        outln!("{}", json!({"max_thrust": max_thrust.to_string(), "map": out}));
     } else {
-        println!("{:>8}  {:<11}  {:<7}  λ2", "α", "kind", "modes");
+        outln!("{:>8}  {:<11}  {:<7}  λ2", "α", "kind", "modes");
         for v in &out {
-            println!(
+            outln!(
                 "{:>8}  {:<11}  {:<7}  {}",
                 v["alpha"].as_str().unwrap_or(""),
                 v["kind"].as_str().unwrap_or("none"),
@@ -329,28 +353,28 @@ fn print_common(
     l1: &Float,
     d: u32,
 ) {
-    println!(
+    outln!(
         "amdm critical: {} taper, α = {}, β = {} (given: {}), ends {}–{}, model {}",
         input.taper, input.alpha, input.beta, input.given, input.left, input.right, input.model
     );
     if let Some(note) = &input.model_note {
-        println!("note: {note}");
+        outln!("note: {note}");
     }
     match kind {
-        amdm::stability::critical::CriticalKind::Flutter => println!(
+        amdm::stability::critical::CriticalKind::Flutter => outln!(
             "first critical thrust: flutter — modes {} and {} meet and become a complex pair",
             modes.0, modes.1
         ),
         amdm::stability::critical::CriticalKind::Divergence => {
-            println!("first critical thrust: divergence — mode {} reaches λ1 = 0", modes.0)
+            outln!("first critical thrust: divergence — mode {} reaches λ1 = 0", modes.0)
         }
     }
-    println!("λ2          = {}", decimal(mid, d, Round::Nearest));
-    println!(
+    outln!("λ2          = {}", decimal(mid, d, Round::Nearest));
+    outln!(
         "P l²/(E I0) = 3 λ2 ∫q = {}   (3∫₀¹q = {load_factor})",
         decimal(load, d, Round::Nearest)
     );
-    println!(
+    outln!(
         "Ω = √λ1     = {} at the meeting point (λ1 = {})",
         decimal(omega, d.min(15), Round::Nearest),
         decimal(l1, d.min(15), Round::Nearest)

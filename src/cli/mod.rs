@@ -1,4 +1,20 @@
 //! Command-line front end (thin: parse, call the library, print).
+//!
+//! Standard output is written through [`write_stdout`]: a reader that closes
+//! the pipe early ends amdm quietly with exit code 141 (as if by SIGPIPE),
+//! any other write error (a full disk, a closed descriptor) prints one line
+//! and exits with 1, so a result is never lost silently.
+
+/// `print!` to standard output through [`write_stdout`].
+macro_rules! out {
+    ($($t:tt)*) => { $crate::cli::write_stdout(format_args!($($t)*)) };
+}
+
+/// `println!` to standard output through [`write_stdout`].
+macro_rules! outln {
+    () => { $crate::cli::write_stdout(format_args!("\n")) };
+    ($($t:tt)*) => { $crate::cli::write_stdout(format_args!("{}\n", format_args!($($t)*))) };
+}
 
 mod critical;
 mod dimensional;
@@ -13,8 +29,9 @@ use amdm::exact::parse_rational;
 use amdm::model::{Beam, Taper, TaperInput, ThrustModel};
 use amdm::report::{self, InputEcho};
 use amdm::series::Bivariate;
-use clap::{Args, Parser, Subcommand};
+use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand};
 use rug::Rational;
+use std::io::Write;
 
 #[derive(Parser)]
 #[command(
@@ -143,10 +160,7 @@ struct DeterminantArgs {
     json: bool,
 }
 
-/// Largest order for the bivariate determinant (its size grows like n³).
-const MAX_BIVARIATE_TERMS: usize = 120;
-/// Largest span of a convergence study.
-const MAX_CONVERGENCE_ROWS: usize = 400;
+use amdm::limits::{MAX_BIVARIATE_TERMS, MAX_CONVERGENCE_ROWS};
 
 struct Built {
     problem: Problem,
@@ -177,12 +191,7 @@ fn build(m: &ModelArgs) -> Result<Built> {
     let beam = Beam::preset(taper, beta)?;
     let model = ThrustModel::parse(&m.model)?;
     let lambda2 = parse_rational(&m.thrust, "--thrust")?;
-    if lambda2.numer().significant_bits() > 4096 || lambda2.denom().significant_bits() > 4096 {
-        return Err(AmdmError::too_large(
-            "--thrust",
-            "numerator and denominator are limited to 4096 bits",
-        ));
-    }
+    check_thrust(&lambda2, "--thrust")?;
     let left = EndCondition::parse(&m.left, "--left")?;
     let right = EndCondition::parse(&m.right, "--right")?;
     Ok(Built {
@@ -198,6 +207,44 @@ fn build(m: &ModelArgs) -> Result<Built> {
     })
 }
 
+/// |λ2| ≤ [`amdm::limits::MAX_THRUST`] for any thrust the user gives.
+fn check_thrust(lambda2: &Rational, argument: &str) -> Result<()> {
+    if Rational::from(lambda2.abs_ref()) > amdm::limits::MAX_THRUST {
+        return Err(AmdmError::too_large(
+            argument,
+            format!(
+                "|λ2| = {} is above the limit of {}: beyond it the series needs orders past {}",
+                report::decimal(&rug::Float::with_val(64, lambda2), 6, rug::float::Round::Nearest),
+                amdm::limits::MAX_THRUST,
+                amdm::limits::MAX_TERMS
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The plain AMDM series about η = 0 cannot reach a sharp tip; `what` says
+/// which request needed it, and the error names the taper argument the user
+/// gave.
+fn check_not_sharp(m: &ModelArgs, b: &Built, what: &str) -> Result<()> {
+    if certify::check_series_reaches_end(&b.problem).is_err() {
+        let argument = if m.alpha.is_some() {
+            "--alpha"
+        } else if m.beta.is_some() {
+            "--beta"
+        } else {
+            "--taper"
+        };
+        return Err(AmdmError::invalid(
+            argument,
+            format!(
+                "{what} uses the plain AMDM series about η = 0, which does not converge up to a sharp tip (α = 0, β = 1, section zero at η = 1)"
+            ),
+        ));
+    }
+    Ok(())
+}
+
 fn echo(b: &Built) -> InputEcho {
     InputEcho::new(&b.problem, b.given, &b.lambda2, b.model)
 }
@@ -210,7 +257,7 @@ fn solve(a: &SolveArgs) -> Result<i32> {
     let dims = a.dimensional.parse()?;
     let input = echo(&b);
     if a.terms.is_some() || a.uncertified {
-        certify::check_series_reaches_end(&b.problem)?;
+        check_not_sharp(&a.model, &b, "--terms or --uncertified")?;
         let opts = SolveOptions {
             modes: a.modes,
             digits: a.digits,
@@ -225,11 +272,11 @@ fn solve(a: &SolveArgs) -> Result<i32> {
             if let Some(d) = &dims {
                 v["dimensional"] = report::dimensional::dimensional_json(d, &solved, a.digits);
             }
-            println!("{v}");
+            outln!("{v}");
         } else {
-            print!("{}", report::solve_table(&input, &sol, a.digits));
+            out!("{}", report::solve_table(&input, &sol, a.digits));
             if let Some(d) = &dims {
-                print!("{}", report::dimensional::dimensional_table(d, &solved, a.digits));
+                out!("{}", report::dimensional::dimensional_table(d, &solved, a.digits));
             }
         }
         return Ok(if a.require_certified { EXIT_NOT_CERTIFIED } else { 0 });
@@ -250,11 +297,11 @@ fn solve(a: &SolveArgs) -> Result<i32> {
         if let Some(d) = &dims {
             v["dimensional"] = report::dimensional::dimensional_json(d, &solved, a.digits);
         }
-        println!("{v}");
+        outln!("{v}");
     } else {
-        print!("{}", report::certificate_table(&input, &cert, a.digits));
+        out!("{}", report::certificate_table(&input, &cert, a.digits));
         if let Some(d) = &dims {
-            print!("{}", report::dimensional::dimensional_table(d, &solved, a.digits));
+            out!("{}", report::dimensional::dimensional_table(d, &solved, a.digits));
         }
     }
     let all = cert.modes.len() == a.modes && cert.modes.iter().all(|m| m.certified);
@@ -299,14 +346,17 @@ fn estimate_missing(b: &Built, a: &SolveArgs, cert: &mut certify::Certificate) {
 
 fn convergence(a: &ConvergenceArgs) -> Result<()> {
     let b = build(&a.model)?;
-    certify::check_series_reaches_end(&b.problem)?;
+    check_not_sharp(&a.model, &b, "convergence")?;
     if a.from < 8 || a.from > a.to {
         return Err(AmdmError::invalid("--from", "need 8 ≤ --from ≤ --to"));
     }
-    if a.to > certify::MAX_TERMS || a.to - a.from > MAX_CONVERGENCE_ROWS {
+    if a.to > certify::MAX_TERMS || a.to - a.from + 1 > MAX_CONVERGENCE_ROWS {
         return Err(AmdmError::too_large(
             "--to",
-            format!("at most {} terms and {MAX_CONVERGENCE_ROWS} rows", certify::MAX_TERMS),
+            format!(
+                "at most {} terms and {MAX_CONVERGENCE_ROWS} rows (--to − --from + 1)",
+                certify::MAX_TERMS
+            ),
         ));
     }
     certify::check_options(&SolveOptions {
@@ -316,22 +366,23 @@ fn convergence(a: &ConvergenceArgs) -> Result<()> {
         lambda1_degree: None,
         max_terms: a.to,
     })?;
-    let eps = parse_rational(&a.epsilon, "--epsilon")?;
+    // ε is only compared with relative changes, never enters the series
+    let eps = amdm::exact::parse_rational_within(&a.epsilon, "--epsilon", amdm::limits::MAX_TOLERANCE_BITS)?;
     if eps <= 0 {
         return Err(AmdmError::invalid("--epsilon", "must be positive"));
     }
     let (rows, met) = certify::convergence_study(&b.problem, &b.lambda2, a.from, a.to, a.modes, a.digits, &eps);
     if a.json {
-        println!("{}", report::convergence_json(&echo(&b), &rows, &met, &eps, a.digits));
+        outln!("{}", report::convergence_json(&echo(&b), &rows, &met, &eps, a.digits));
     } else {
-        print!("{}", report::convergence_table(&rows, &met, &eps, a.digits));
+        out!("{}", report::convergence_table(&rows, &met, &eps, a.digits));
     }
     Ok(())
 }
 
 fn determinant(a: &DeterminantArgs) -> Result<()> {
     let b = build(&a.model)?;
-    certify::check_series_reaches_end(&b.problem)?;
+    check_not_sharp(&a.model, &b, "determinant")?;
     if a.terms < 4 || a.terms > certify::MAX_TERMS {
         return Err(AmdmError::invalid(
             "--terms",
@@ -358,14 +409,23 @@ fn determinant(a: &DeterminantArgs) -> Result<()> {
             "variables": ["lambda1", "lambda2"],
             "coefficients_by_lambda2_then_lambda1": rows,
         });
-        println!("{v}");
+        outln!("{v}");
         return Ok(());
     }
     let det = frequency_determinant(&b.problem, &b.lambda2, a.terms, a.lambda1_degree);
+    if det.reduced.degree().is_none() {
+        return Err(AmdmError::invalid(
+            "--terms",
+            format!(
+                "D_n is identically zero at n = {}: the truncated series is too short for these end conditions; use a larger --terms",
+                a.terms
+            ),
+        ));
+    }
     if a.json {
-        println!("{}", report::determinant_json(&input, &det));
+        outln!("{}", report::determinant_json(&input, &det));
     } else {
-        println!(
+        outln!(
             "D_n(λ1) for n = {}: degree {:?} after removing λ1^{} and the constant {}",
             a.terms,
             det.reduced.degree(),
@@ -373,21 +433,123 @@ fn determinant(a: &DeterminantArgs) -> Result<()> {
             det.removed.content
         );
         for (k, c) in det.reduced.coefficients().iter().enumerate() {
-            println!("λ1^{k}: {c}");
+            outln!("λ1^{k}: {c}");
         }
     }
     Ok(())
 }
 
+/// Exit code when standard output or an output file cannot be written.
+const EXIT_OUTPUT_FAILED: i32 = 1;
+/// Exit code when the reader of standard output went away (128 + SIGPIPE,
+/// what a shell reports for a process ended by the signal).
+const EXIT_BROKEN_PIPE: i32 = 141;
+
+/// Set when the process started with descriptor 1 closed (see [`run`]).
+static STDOUT_CLOSED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Write to standard output; on failure end the process (see the module
+/// documentation): nothing after a failed write can reach the user anyway.
+pub(crate) fn write_stdout(args: std::fmt::Arguments) {
+    let result = if STDOUT_CLOSED.load(std::sync::atomic::Ordering::Relaxed) {
+        Err(std::io::Error::from_raw_os_error(libc::EBADF))
+    } else {
+        std::io::stdout().lock().write_fmt(args)
+    };
+    if let Err(e) = result {
+        stdout_failed(&e);
+    }
+}
+
+fn stdout_failed(e: &std::io::Error) -> ! {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        std::process::exit(EXIT_BROKEN_PIPE);
+    }
+    let why = e.to_string();
+    let why = why.split(" (os error").next().unwrap_or_default();
+    let _ = writeln!(std::io::stderr(), "amdm: error: cannot write to standard output: {why}");
+    std::process::exit(EXIT_OUTPUT_FAILED);
+}
+
+/// Descriptors 0–2 that are closed at start are opened on /dev/null, so that
+/// no output file is ever opened as descriptor 1 and receives what is meant
+/// for standard output; a closed standard output is remembered and reported
+/// at the first write.
+fn guard_standard_descriptors() {
+    for fd in 0..3 {
+        // SAFETY: fcntl(F_GETFD) only queries the descriptor.
+        if unsafe { libc::fcntl(fd, libc::F_GETFD) } == -1 {
+            if fd == 1 {
+                STDOUT_CLOSED.store(true, std::sync::atomic::Ordering::Relaxed);
+            }
+            let flags = if fd == 0 { libc::O_RDONLY } else { libc::O_WRONLY };
+            // SAFETY: a NUL-terminated constant path; the lowest free
+            // descriptor, which is `fd`, is taken.
+            unsafe { libc::open(c"/dev/null".as_ptr(), flags) };
+        }
+    }
+}
+
+/// One line from clap's error: its first paragraph (which names the
+/// argument) and its tip, without the usage block.
+fn one_line(e: &clap::Error) -> String {
+    let text = e.render().to_string();
+    let mut paragraphs = text.split("\n\n");
+    let first = paragraphs.next().unwrap_or_default();
+    let mut line = first
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .collect::<Vec<_>>()
+        .join(" ");
+    if let Some(rest) = line.strip_prefix("error: ") {
+        line = rest.to_string();
+    }
+    for p in paragraphs {
+        for l in p.lines().map(str::trim) {
+            if let Some(tip) = l.strip_prefix("tip: ") {
+                line.push_str(&format!(" ({tip})"));
+            }
+        }
+    }
+    format!("{line}; see 'amdm --help'")
+}
+
+/// The command line with the limits at the end of every help page.
+fn command() -> clap::Command {
+    let limits = amdm::limits::summary();
+    Cli::command()
+        .after_help(limits.clone())
+        .mut_subcommands(|s| s.after_help(limits.clone()))
+}
+
+/// Options given on the command line, for the checks clap cannot express
+/// (an option whose default is a value but whose presence matters).
+fn given(matches: &clap::ArgMatches, id: &str) -> bool {
+    matches
+        .subcommand()
+        .and_then(|(_, m)| m.try_contains_id(id).ok().filter(|&c| c).map(|_| m))
+        .is_some_and(|m| m.value_source(id) == Some(clap::parser::ValueSource::CommandLine))
+}
+
 /// Run the CLI; returns the process exit code (2 for any user error).
 pub fn run() -> i32 {
-    let cli = Cli::parse();
+    guard_standard_descriptors();
+    let matches = match command().try_get_matches() {
+        Ok(m) => m,
+        Err(e) => return clap_exit(&e),
+    };
+    let cli = match Cli::from_arg_matches(&matches) {
+        Ok(c) => c,
+        Err(e) => return clap_exit(&e),
+    };
+    let thrust_given = given(&matches, "thrust");
     let result = match &cli.command {
         Some(Command::Solve(a)) => solve(a),
         Some(Command::Convergence(a)) => convergence(a).map(|()| 0),
         Some(Command::Determinant(a)) => determinant(a).map(|()| 0),
-        Some(Command::Sweep(a)) => sweep::run(a).map(|()| 0),
-        Some(Command::Critical(a)) => critical::run(a).map(|()| 0),
+        Some(Command::Sweep(a)) => sweep::run(a, thrust_given).map(|()| 0),
+        Some(Command::Critical(a)) => critical::run(a, thrust_given).map(|()| 0),
         Some(Command::Mode(a)) => mode::run(a).map(|()| 0),
         Some(Command::Reproduce(a)) => reproduce::run(a).map(|()| 0),
         None => {
@@ -395,10 +557,36 @@ pub fn run() -> i32 {
             solve(&a)
         }
     };
-    match result {
+    let code = match result {
         Ok(code) => code,
         Err(e) => {
-            eprintln!("amdm: error: {e}");
+            let _ = writeln!(std::io::stderr(), "amdm: error: {e}");
+            match e {
+                AmdmError::OutputFailed { .. } => EXIT_OUTPUT_FAILED,
+                _ => 2,
+            }
+        }
+    };
+    if let Err(e) = std::io::stdout().flush() {
+        stdout_failed(&e);
+    }
+    code
+}
+
+/// Help and version go to standard output with exit 0; a usage error is
+/// one line on standard error with exit 2.
+fn clap_exit(e: &clap::Error) -> i32 {
+    use clap::error::ErrorKind;
+    match e.kind() {
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            outln!("{}", e.render().to_string().trim_end());
+            if let Err(w) = std::io::stdout().flush() {
+                stdout_failed(&w);
+            }
+            if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand { 2 } else { 0 }
+        }
+        _ => {
+            let _ = writeln!(std::io::stderr(), "amdm: error: {}", one_line(e));
             2
         }
     }

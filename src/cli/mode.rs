@@ -7,7 +7,7 @@ use amdm::certify::{self, SolveOptions, precision_for};
 use amdm::error::{AmdmError, Result};
 use amdm::modes::{ModeShape, certified_modes, check_samples, solved_modes};
 use amdm::report::dimensional::dimensional_json;
-use amdm::report::files::write_atomic;
+use amdm::report::files::OutputFile;
 use amdm::report::mode::{mode_csv, mode_figure, mode_json, mode_summary};
 use amdm::report::plot::ImageFormat;
 use clap::Args;
@@ -33,10 +33,12 @@ pub(super) struct ModeArgs {
     /// with --output, the file's extension).
     #[arg(long)]
     export: Option<String>,
-    /// Write the export to PATH (through a temporary file and a rename).
+    /// Write the export to PATH (a regular file is replaced by a rename of a
+    /// new file; a device or FIFO is written directly; links are refused).
     #[arg(long)]
     output: Option<PathBuf>,
-    /// Grid points η_k = k/(K−1), k = 0 … K−1 (default 11 for the summary, 101 otherwise).
+    /// Grid points η_k = k/(K−1), k = 0 … K−1 (default 11 for the summary, 101
+    /// for CSV and figures; the JSON export lists them only when given).
     #[arg(long)]
     samples: Option<usize>,
     #[command(flatten)]
@@ -64,30 +66,47 @@ fn parse_export(name: &str, argument: &str) -> Result<Export> {
     }
 }
 
+/// The format an extension names, if it names one.
+fn format_of_extension(path: &Path) -> Option<Export> {
+    let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+    parse_export(&ext, "--output").ok()
+}
+
 fn export_of(a: &ModeArgs) -> Result<Export> {
     match (&a.export, &a.output) {
-        (Some(e), _) => parse_export(e, "--export"),
-        (None, Some(p)) => {
-            let ext = p.extension().and_then(|e| e.to_str()).unwrap_or("");
-            parse_export(ext, "--output").map_err(|_| {
-                AmdmError::invalid(
+        (Some(e), p) => {
+            let export = parse_export(e, "--export")?;
+            // a file named .csv that holds a PNG would mislead whoever opens it
+            if let Some(named) = p.as_deref().and_then(format_of_extension)
+                && named != export
+            {
+                return Err(AmdmError::invalid(
                     "--output",
                     format!(
-                        "cannot tell the format of '{}' from its extension; give --export json|csv|svg|png",
-                        p.display()
+                        "'{}' names another format than --export {e}; give a matching extension",
+                        p.as_deref().unwrap_or(Path::new("")).display()
                     ),
-                )
-            })
+                ));
+            }
+            Ok(export)
         }
+        (None, Some(p)) => format_of_extension(p).ok_or_else(|| {
+            AmdmError::invalid(
+                "--output",
+                format!(
+                    "cannot tell the format of '{}' from its extension; give --export json|csv|svg|png",
+                    p.display()
+                ),
+            )
+        }),
         (None, None) => Ok(Export::Summary),
     }
 }
 
-/// Refuse an output path that cannot be written before any work is done.
-/// The image format of a figure path (.svg or .png) after checking that the
-/// path can be written; errors name `argument`.
-pub(super) fn image_target(path: &Path, argument: &str) -> Result<ImageFormat> {
-    let format = match path.extension().and_then(|e| e.to_str()) {
+/// The image format of a figure path (.svg or .png) and the checked output,
+/// before any work is done; errors name `argument`.
+pub(super) fn image_target(path: &Path, argument: &str) -> Result<(OutputFile, ImageFormat)> {
+    let format = match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
         Some("svg") => ImageFormat::Svg,
         Some("png") => ImageFormat::Png,
         _ => {
@@ -97,36 +116,8 @@ pub(super) fn image_target(path: &Path, argument: &str) -> Result<ImageFormat> {
             ));
         }
     };
-    check_output(path).map_err(|e| AmdmError::invalid(argument, e.to_string()))?;
-    Ok(format)
-}
-
-pub(super) fn check_output(path: &Path) -> Result<()> {
-    if path.is_dir() {
-        return Err(AmdmError::invalid(
-            "--output",
-            format!("'{}' is a directory", path.display()),
-        ));
-    }
-    let parent = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    if !parent.is_dir() {
-        return Err(AmdmError::invalid(
-            "--output",
-            format!(
-                "cannot write '{}': directory '{}' does not exist",
-                path.display(),
-                parent.display()
-            ),
-        ));
-    }
-    let probe = parent.join(format!(".amdm-probe-{}", std::process::id()));
-    std::fs::write(&probe, b"")
-        .map_err(|e| AmdmError::invalid("--output", format!("cannot write '{}': {e}", path.display())))?;
-    let _ = std::fs::remove_file(&probe);
-    Ok(())
+    let out = OutputFile::check(path).map_err(|e| e.for_argument(argument))?;
+    Ok((out, format))
 }
 
 pub(super) fn run(a: &ModeArgs) -> Result<()> {
@@ -137,10 +128,12 @@ pub(super) fn run(a: &ModeArgs) -> Result<()> {
     if export == Export::Image(ImageFormat::Png) && a.output.is_none() {
         return Err(AmdmError::invalid("--output", "a PNG export needs --output PATH"));
     }
-    if let Some(p) = &a.output {
-        check_output(p)?;
-    }
+    let output = match &a.output {
+        Some(p) => Some(OutputFile::check(p).map_err(|e| e.for_argument("--output"))?),
+        None => None,
+    };
     let dims = a.dimensional.parse()?;
+    super::check_not_sharp(&a.model, &b, "the mode shape")?;
     if a.mode == 0 {
         return Err(AmdmError::invalid("--mode", "modes are numbered from 1"));
     }
@@ -220,28 +213,35 @@ pub(super) fn run(a: &ModeArgs) -> Result<()> {
                     a.digits,
                 ));
             }
-            Some(s)
+            s.into_bytes()
         }
         Export::Json => {
             let d = dims
                 .as_ref()
                 .map(|d| dimensional_json(d, std::slice::from_ref(solved), a.digits));
-            Some(format!(
-                "{}\n",
-                mode_json(&input, solved, &shape, &residuals, a.digits, d)
-            ))
+            let mut v = mode_json(&input, solved, &shape, &residuals, a.digits, d);
+            if a.samples.is_some() {
+                v["samples"] = samples_json(&mode_csv(&grid, a.digits));
+            }
+            format!("{v}\n").into_bytes()
         }
-        Export::Csv => Some(mode_csv(&grid, a.digits)),
-        Export::Image(ImageFormat::Svg) => Some(mode_figure(&input, solved, &shape, &grid).to_svg()?),
-        Export::Image(ImageFormat::Png) => None,
+        Export::Csv => mode_csv(&grid, a.digits).into_bytes(),
+        Export::Image(format) => mode_figure(&input, solved, &shape, &grid).to_bytes(format)?,
     };
-    match (&a.output, text) {
-        (Some(p), Some(t)) => write_atomic(p, t.as_bytes()),
-        (None, Some(t)) => {
-            print!("{t}");
+    match &output {
+        Some(out) => out.write(&text),
+        None => {
+            // a PNG without --output is refused above: the bytes are text
+            out!("{}", String::from_utf8_lossy(&text));
             Ok(())
         }
-        (Some(p), None) => mode_figure(&input, solved, &shape, &grid).write(p, ImageFormat::Png),
-        (None, None) => unreachable!("PNG without --output is refused above"),
     }
+}
+
+/// The sampled shape in JSON: the CSV's columns and rows (the same rounding).
+fn samples_json(csv: &str) -> serde_json::Value {
+    let mut lines = csv.lines();
+    let columns: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    serde_json::json!({"columns": columns, "rows": rows})
 }

@@ -15,7 +15,7 @@ use amdm::error::{AmdmError, Result};
 use amdm::exact::parse_rational;
 use amdm::model::{Beam, Taper, ThrustModel};
 use amdm::modes::{ModeShape, Sample, SolvedMode, certified_modes, solved_modes};
-use amdm::report::files::{ensure_directory, write_atomic};
+use amdm::report::files::{replace_directory, write_atomic};
 use amdm::report::mode::curve;
 use amdm::report::plot::{Figure, ImageFormat, Legend, Panel, Series, Style};
 use amdm::report::{decimal, midpoint};
@@ -28,7 +28,8 @@ use std::path::{Path, PathBuf};
 
 #[derive(Args)]
 pub(super) struct ReproduceArgs {
-    /// Directory for the tables (Markdown, CSV), figures (SVG, PNG) and index.md.
+    /// Directory for the tables (Markdown, CSV), figures (SVG, PNG) and
+    /// index.md; it is replaced as a whole when the set is complete.
     #[arg(long, default_value = "reproduce")]
     output: PathBuf,
 }
@@ -910,9 +911,16 @@ finite-element values are only plotted, so they are not compared here (ERRATA 9)
     s
 }
 
+/// The names this command writes: an existing output directory holding
+/// anything else is not replaced.
+fn is_reproduce_output(name: &str) -> bool {
+    let known_stem = name.starts_with("table") || name.starts_with("figure") || name == "index.md";
+    known_stem && [".md", ".csv", ".svg", ".png"].iter().any(|e| name.ends_with(e))
+}
+
 pub(super) fn run(a: &ReproduceArgs) -> Result<()> {
-    let dir = &a.output;
-    ensure_directory(dir)?;
+    let staging = replace_directory(&a.output, &is_reproduce_output).map_err(|e| e.for_argument("--output"))?;
+    let dir = staging.path();
     let rows = paper_rows();
     if rows.is_empty() {
         return Err(AmdmError::invalid("data", "the embedded paper tables are empty"));
@@ -939,13 +947,14 @@ pub(super) fn run(a: &ReproduceArgs) -> Result<()> {
     let tc = table4_curves(&rows, &mut solver);
     write_figure(dir, "table4_curves", &tc)?;
     write_atomic(&dir.join("index.md"), index(&[&t1, &t2, &t3, &t4, &t6]).as_bytes())?;
-    println!(
+    staging.commit()?;
+    outln!(
         "amdm reproduce: wrote the paper's tables, figures and index.md to {}",
-        dir.display()
+        a.output.display()
     );
     for t in [&t1, &t2, &t3, &t4, &t6] {
-        println!("  {}.md, {}.csv: {}", t.file, t.file, t.title);
+        outln!("  {}.md, {}.csv: {}", t.file, t.file, t.title);
     }
-    println!("  figure3, figure4, figure5, figure6, table4_curves: .svg and .png");
+    outln!("  figure3, figure4, figure5, figure6, table4_curves: .svg and .png");
     Ok(())
 }

@@ -56,8 +56,8 @@ const HEADER: [&str; 8] = [
     "omega_upper",
 ];
 
-pub(crate) fn run(a: &SweepArgs) -> Result<()> {
-    if a.model.thrust != "0" {
+pub(crate) fn run(a: &SweepArgs, thrust_given: bool) -> Result<()> {
+    if thrust_given {
         return Err(AmdmError::invalid(
             "--thrust",
             "sweep takes --thrust-from and --thrust-to instead",
@@ -74,7 +74,7 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
     };
     amdm::stability::sweep::check_options(&o)?;
     let plot = match &a.plot {
-        Some(p) => Some((p, super::mode::image_target(p, "--plot")?)),
+        Some(p) => Some(super::mode::image_target(p, "--plot")?),
         None => None,
     };
     // a bar only on a terminal: piped or redirected stderr stays clean
@@ -90,13 +90,13 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
     let points = sweep(&b.problem, &o, &|| bar.inc(1))?;
     bar.finish_and_clear();
     let rows = stability_map_rows(&points, a.digits);
-    if let Some((path, format)) = plot {
+    if let Some((out, format)) = plot {
         let input = echo(&b);
         let title = format!(
             "Stability map: {} taper, α = {}, ends {}–{}, model {}",
             input.taper, input.alpha, input.left, input.right, input.model
         );
-        stability_map(&points, &title).write(path, format)?;
+        out.write(&stability_map(&points, &title).to_bytes(format)?)?;
     }
     if a.json {
         let v = json!({
@@ -124,22 +124,22 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
                 }).collect::<Vec<_>>(),
             })).collect::<Vec<_>>(),
         });
-        println!("{v}");
+        outln!("{v}");
     } else if a.csv {
-        println!("{}", HEADER.join(","));
+        outln!("{}", HEADER.join(","));
         for r in &rows {
-            println!("{}", r.join(","));
+            outln!("{}", r.join(","));
         }
     } else {
         let w = a.digits as usize + 3;
-        println!(
+        outln!(
             "{:>w$}  {:>4}  {:<12}  {:<w$}  {:<w$}",
             "λ2", "mode", "kind", "Re Ω", "growth"
         );
         for r in &rows {
-            println!("{:>w$}  {:>4}  {:<12}  {:<w$}  {:<w$}", r[1], r[2], r[3], r[4], r[5]);
+            outln!("{:>w$}  {:>4}  {:<12}  {:<w$}  {:<w$}", r[1], r[2], r[3], r[4], r[5]);
         }
-        println!("real modes: certified enclosures; complex pairs and negative λ1: estimated");
+        outln!("real modes: certified enclosures; complex pairs and negative λ1: estimated");
     }
     Ok(())
 }

@@ -1,70 +1,368 @@
-//! Writing output files so that nothing half-written is left behind: every
-//! file is written to a temporary file in the same directory and renamed into
-//! place (a rename within one file system replaces the target atomically).
+//! Writing output files so that an interrupted or failed run leaves the old
+//! result or the new one, never half a file, and never writes through a link
+//! planted at the output path.
+//!
+//! Everything about an output path is checked by [`OutputFile::check`] before
+//! any work is done; [`OutputFile::write`] then writes the finished bytes:
+//!
+//! - a missing or regular target is written to a temporary file created in
+//!   the same directory with `O_EXCL` and an unpredictable name (the
+//!   `tempfile` crate), synced to disk, given the permissions of the file it
+//!   replaces (a new file gets the usual mode, 0666 less the umask) and
+//!   renamed over the target, which a rename within one file system replaces
+//!   atomically; the directory is synced after the rename;
+//! - a character device or FIFO (`/dev/null`, `/dev/stdout`, a named pipe) is
+//!   written directly, never replaced; a write error such as "no space left
+//!   on device" or "broken pipe" is reported;
+//! - a symbolic link at the path is refused unless it leads to a character
+//!   device or FIFO (so `/dev/stdout` works): replacing the link would lose
+//!   it, and following it to a regular file would let whoever planted it
+//!   choose which file is overwritten;
+//! - a directory, a block device or a socket is refused.
+//!
+//! Ownership of a replaced file is not kept (the new file belongs to the user
+//! who ran amdm), nor are hard links to it (they keep the old content).
+//!
+//! [`replace_directory`] does the same for a whole directory of results.
 
 use crate::error::{AmdmError, Result};
+use crate::limits::MAX_FILE_NAME_BYTES;
+use std::ffi::OsStr;
+use std::fs::{File, Metadata, OpenOptions, Permissions};
+use std::io::Write;
+use std::os::unix::fs::{FileTypeExt, PermissionsExt};
 use std::path::{Path, PathBuf};
 
-/// A temporary path beside `path`, keeping its extension (the PNG encoder
-/// picks the format from it): `dir/.name.amdm-tmp-PID.ext`.
-fn temporary_beside(path: &Path) -> Result<PathBuf> {
-    let name = path
-        .file_name()
-        .and_then(|n| n.to_str())
-        .ok_or_else(|| AmdmError::invalid("--output", format!("'{}' is not a file name", path.display())))?;
-    let (stem, ext) = match name.rsplit_once('.') {
-        Some((s, e)) if !s.is_empty() => (s, format!(".{e}")),
-        _ => (name, String::new()),
-    };
-    let tmp = format!(".{stem}.amdm-tmp-{}{ext}", std::process::id());
-    Ok(path.with_file_name(tmp))
+/// What is at an output path when it is checked.
+#[derive(Clone, Debug)]
+enum Target {
+    /// Nothing: a new file is created (by a rename).
+    Absent,
+    /// A regular file, replaced by a rename; its permissions are kept.
+    Regular(Permissions),
+    /// A character device or FIFO, written directly.
+    Special,
 }
 
-fn io_error(path: &Path, e: impl std::fmt::Display) -> AmdmError {
-    AmdmError::invalid("--output", format!("cannot write '{}': {e}", path.display()))
-}
-
-/// Let `write` produce the file at a temporary path, then rename it to
-/// `path`. On any error the temporary file is removed and `path` is left as
-/// it was.
+/// An output path that has passed every check that can be made before the
+/// work is done.
 ///
 /// ```
-/// use amdm::report::files::with_temporary;
-/// let dir = std::env::temp_dir().join(format!("amdm-doc-{}", std::process::id()));
-/// std::fs::create_dir_all(&dir).unwrap();
-/// let out = dir.join("x.txt");
-/// with_temporary(&out, |tmp| std::fs::write(tmp, "hi").map_err(|e| amdm::error::AmdmError::invalid("--output", e.to_string()))).unwrap();
-/// assert_eq!(std::fs::read_to_string(&out).unwrap(), "hi");
-/// std::fs::remove_dir_all(&dir).unwrap();
+/// use amdm::report::files::OutputFile;
+/// let dir = tempfile::tempdir().unwrap();
+/// let out = OutputFile::check(&dir.path().join("x.csv")).unwrap();
+/// out.write(b"a,b\n").unwrap();
+/// assert_eq!(std::fs::read(dir.path().join("x.csv")).unwrap(), b"a,b\n");
 /// ```
-pub fn with_temporary(path: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
-    if path.is_dir() {
-        return Err(io_error(path, "it is a directory"));
+#[derive(Clone, Debug)]
+pub struct OutputFile {
+    path: PathBuf,
+    target: Target,
+}
+
+fn refused(path: &Path, message: impl Into<String>) -> AmdmError {
+    AmdmError::output_refused(&path.display().to_string(), message)
+}
+
+fn failed(path: &Path, e: &std::io::Error) -> AmdmError {
+    AmdmError::output_failed(&path.display().to_string(), describe(e))
+}
+
+/// The OS's reason without Rust's "(os error N)" suffix.
+fn describe(e: &std::io::Error) -> String {
+    let s = e.to_string();
+    match s.find(" (os error") {
+        Some(i) => s[..i].to_string(),
+        None => s,
     }
-    let tmp = temporary_beside(path)?;
-    match write(&tmp) {
-        Ok(()) => std::fs::rename(&tmp, path).map_err(|e| {
-            let _ = std::fs::remove_file(&tmp);
-            io_error(path, e)
-        }),
-        Err(e) => {
-            let _ = std::fs::remove_file(&tmp);
-            Err(e)
+}
+
+/// The directory a path's file lives in (`.` for a bare name).
+fn parent_of(path: &Path) -> PathBuf {
+    match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    }
+}
+
+/// A temporary file beside the target: created with `O_EXCL` under a random
+/// name, so a link planted in advance can neither be followed nor guessed.
+fn temporary_in(dir: &Path, suffix: &OsStr) -> std::io::Result<tempfile::NamedTempFile> {
+    tempfile::Builder::new()
+        .prefix(".amdm-")
+        .suffix(suffix)
+        .permissions(Permissions::from_mode(0o666))
+        .tempfile_in(dir)
+}
+
+fn is_special(meta: &Metadata) -> bool {
+    let t = meta.file_type();
+    t.is_char_device() || t.is_fifo()
+}
+
+impl OutputFile {
+    /// Check `path` before any work: its name, what is there now, and that
+    /// its directory exists and takes new files (probed with a temporary
+    /// file that is removed again).
+    pub fn check(path: &Path) -> Result<OutputFile> {
+        let Some(name) = path.file_name() else {
+            return Err(refused(path, "it does not name a file"));
+        };
+        if name.len() > MAX_FILE_NAME_BYTES {
+            return Err(refused(
+                path,
+                format!(
+                    "the file name is {} bytes long; file systems allow {MAX_FILE_NAME_BYTES}",
+                    name.len()
+                ),
+            ));
+        }
+        let target = match std::fs::symlink_metadata(path) {
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Target::Absent,
+            Err(e) => return Err(refused(path, describe(&e))),
+            Ok(meta) if meta.file_type().is_symlink() => match std::fs::metadata(path) {
+                Ok(real) if is_special(&real) => Target::Special,
+                _ => {
+                    return Err(refused(
+                        path,
+                        "it is a symbolic link; amdm does not write through links to files (give the link's target)",
+                    ));
+                }
+            },
+            Ok(meta) if meta.is_dir() => return Err(refused(path, "it is a directory")),
+            Ok(meta) if meta.is_file() => {
+                if meta.permissions().readonly() {
+                    return Err(refused(path, "it is read-only"));
+                }
+                Target::Regular(meta.permissions())
+            }
+            Ok(meta) if is_special(&meta) => Target::Special,
+            Ok(_) => return Err(refused(path, "it is a block device or a socket")),
+        };
+        let out = OutputFile {
+            path: path.to_path_buf(),
+            target,
+        };
+        match out.target {
+            Target::Special => {
+                // a FIFO would block until a reader comes: only a device is
+                // opened now, to check the permission
+                if std::fs::metadata(path).is_ok_and(|m| m.file_type().is_char_device()) {
+                    OpenOptions::new()
+                        .write(true)
+                        .open(path)
+                        .map_err(|e| refused(path, describe(&e)))?;
+                }
+            }
+            Target::Absent | Target::Regular(_) => {
+                let dir = parent_of(path);
+                if !dir.is_dir() {
+                    return Err(refused(
+                        path,
+                        format!("directory '{}' does not exist", dir.display()),
+                    ));
+                }
+                temporary_in(&dir, OsStr::new("")).map_err(|e| refused(path, describe(&e)))?;
+            }
+        }
+        Ok(out)
+    }
+
+    /// The path as given.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Write `bytes` as the whole content of the output (see the module
+    /// documentation for how each kind of target is written).
+    pub fn write(&self, bytes: &[u8]) -> Result<()> {
+        let path = &self.path;
+        match &self.target {
+            Target::Special => {
+                let mut f = OpenOptions::new().write(true).open(path).map_err(|e| failed(path, &e))?;
+                // the path was a device or FIFO when checked; if it has been
+                // replaced by a regular file since, do not overwrite that
+                let meta = f.metadata().map_err(|e| failed(path, &e))?;
+                if !is_special(&meta) {
+                    return Err(AmdmError::output_failed(
+                        &path.display().to_string(),
+                        "it was replaced by a regular file while amdm ran",
+                    ));
+                }
+                f.write_all(bytes).and_then(|()| f.flush()).map_err(|e| failed(path, &e))
+            }
+            Target::Absent | Target::Regular(_) => {
+                let dir = parent_of(path);
+                let suffix = path.extension().map(|e| {
+                    let mut s = std::ffi::OsString::from(".");
+                    s.push(e);
+                    s
+                });
+                let mut tmp = temporary_in(&dir, suffix.as_deref().unwrap_or(OsStr::new("")))
+                    .map_err(|e| failed(path, &e))?;
+                if let Target::Regular(perms) = &self.target {
+                    tmp.as_file().set_permissions(perms.clone()).map_err(|e| failed(path, &e))?;
+                }
+                tmp.write_all(bytes)
+                    .and_then(|()| tmp.as_file().sync_all())
+                    .map_err(|e| failed(path, &e))?;
+                tmp.persist(path).map_err(|e| failed(path, &e.error))?;
+                sync_directory(&dir);
+                Ok(())
+            }
         }
     }
 }
 
-/// Write `bytes` to `path` through a temporary file and a rename.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    with_temporary(path, |tmp| std::fs::write(tmp, bytes).map_err(|e| io_error(path, e)))
+/// Make a rename in `dir` durable; a file system that cannot sync a
+/// directory has already made the rename as durable as it can.
+fn sync_directory(dir: &Path) {
+    if let Ok(d) = File::open(dir) {
+        let _ = d.sync_all();
+    }
 }
 
-/// Create `dir` (and its parents) or fail with a `--output` error.
-pub fn ensure_directory(dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).map_err(|e| io_error(dir, e))?;
-    // probe that the directory takes files before any work is done
-    let probe = dir.join(format!(".amdm-probe-{}", std::process::id()));
-    std::fs::write(&probe, b"").map_err(|e| io_error(dir, e))?;
-    let _ = std::fs::remove_file(&probe);
-    Ok(())
+/// Write `bytes` to `path` after [`OutputFile::check`].
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    OutputFile::check(path)?.write(bytes)
+}
+
+/// A directory of results that replaces `dir` as a whole: the files are
+/// written into a temporary sibling directory, which is then exchanged with
+/// `dir` in one step, so `dir` holds either the old set or the new one.
+#[derive(Debug)]
+pub struct DirectoryOutput {
+    dir: PathBuf,
+    staging: tempfile::TempDir,
+}
+
+/// Check `dir` before any work and open a staging directory beside it.
+///
+/// An existing `dir` is replaced only when every entry in it is a regular
+/// file whose name `ours` accepts (an earlier set of the same results);
+/// anything else is refused, so a user's own files are never deleted.
+///
+/// ```
+/// use amdm::report::files::replace_directory;
+/// let root = tempfile::tempdir().unwrap();
+/// let dir = root.path().join("out");
+/// let staging = replace_directory(&dir, &|n| n == "index.md").unwrap();
+/// std::fs::write(staging.path().join("index.md"), "new").unwrap();
+/// staging.commit().unwrap();
+/// assert_eq!(std::fs::read_to_string(dir.join("index.md")).unwrap(), "new");
+/// ```
+pub fn replace_directory(dir: &Path, ours: &dyn Fn(&str) -> bool) -> Result<DirectoryOutput> {
+    if dir.file_name().is_none() {
+        return Err(refused(dir, "it does not name a directory"));
+    }
+    let mut permissions = Permissions::from_mode(0o777);
+    match std::fs::symlink_metadata(dir) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+        Err(e) => return Err(refused(dir, describe(&e))),
+        Ok(meta) if !meta.is_dir() => {
+            return Err(refused(dir, "it exists and is not a directory (or is a symbolic link)"));
+        }
+        Ok(meta) => {
+            permissions = meta.permissions();
+            let entries = std::fs::read_dir(dir).map_err(|e| refused(dir, describe(&e)))?;
+            for entry in entries {
+                let entry = entry.map_err(|e| refused(dir, describe(&e)))?;
+                let name = entry.file_name();
+                let regular = entry.file_type().is_ok_and(|t| t.is_file());
+                if !regular || !name.to_str().is_some_and(ours) {
+                    return Err(refused(
+                        dir,
+                        format!(
+                            "it holds '{}', which amdm did not write; give a new or empty directory",
+                            name.to_string_lossy()
+                        ),
+                    ));
+                }
+            }
+        }
+    }
+    let parent = parent_of(dir);
+    if !parent.is_dir() {
+        std::fs::create_dir_all(&parent).map_err(|e| refused(dir, describe(&e)))?;
+    }
+    let staging = tempfile::Builder::new()
+        .prefix(".amdm-")
+        .permissions(Permissions::from_mode(0o777))
+        .tempdir_in(&parent)
+        .map_err(|e| refused(dir, describe(&e)))?;
+    if std::fs::symlink_metadata(dir).is_ok() {
+        std::fs::set_permissions(staging.path(), permissions).map_err(|e| refused(dir, describe(&e)))?;
+    }
+    Ok(DirectoryOutput {
+        dir: dir.to_path_buf(),
+        staging,
+    })
+}
+
+impl DirectoryOutput {
+    /// The staging directory to write the new files into.
+    pub fn path(&self) -> &Path {
+        self.staging.path()
+    }
+
+    /// Sync the new files and put the staging directory in place of the
+    /// target; the old set, if any, is removed after the exchange.
+    pub fn commit(self) -> Result<()> {
+        let staging = self.staging.keep();
+        let fail = |e: &std::io::Error| failed(&self.dir, e);
+        for entry in std::fs::read_dir(&staging).map_err(|e| fail(&e))? {
+            let entry = entry.map_err(|e| fail(&e))?;
+            File::open(entry.path()).and_then(|f| f.sync_all()).map_err(|e| fail(&e))?;
+        }
+        sync_directory(&staging);
+        let result = if std::fs::symlink_metadata(&self.dir).is_ok() {
+            exchange(&staging, &self.dir).map(|()| {
+                // `staging` now holds the old set
+                let _ = std::fs::remove_dir_all(&staging);
+            })
+        } else {
+            std::fs::rename(&staging, &self.dir)
+        };
+        if let Err(e) = result {
+            let _ = std::fs::remove_dir_all(&staging);
+            return Err(fail(&e));
+        }
+        sync_directory(&parent_of(&self.dir));
+        Ok(())
+    }
+}
+
+/// Exchange two directories in one step (Linux `renameat2` with
+/// `RENAME_EXCHANGE`); where that is not available, the old directory is
+/// first moved aside, which leaves a short window without `b`.
+fn exchange(a: &Path, b: &Path) -> std::io::Result<()> {
+    #[cfg(target_os = "linux")]
+    {
+        use std::os::unix::ffi::OsStrExt;
+        let ca = std::ffi::CString::new(a.as_os_str().as_bytes())?;
+        let cb = std::ffi::CString::new(b.as_os_str().as_bytes())?;
+        // SAFETY: both arguments are NUL-terminated paths that live across
+        // the call; AT_FDCWD resolves them as relative paths would be.
+        let r = unsafe {
+            libc::renameat2(
+                libc::AT_FDCWD,
+                ca.as_ptr(),
+                libc::AT_FDCWD,
+                cb.as_ptr(),
+                libc::RENAME_EXCHANGE,
+            )
+        };
+        if r == 0 {
+            return Ok(());
+        }
+        let e = std::io::Error::last_os_error();
+        if !matches!(e.raw_os_error(), Some(libc::EINVAL) | Some(libc::ENOSYS)) {
+            return Err(e);
+        }
+    }
+    let aside = tempfile::Builder::new().prefix(".amdm-old-").tempdir_in(parent_of(b))?.keep();
+    std::fs::remove_dir(&aside)?;
+    std::fs::rename(b, &aside)?;
+    std::fs::rename(a, b)?;
+    std::fs::rename(&aside, a)
 }

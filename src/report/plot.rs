@@ -10,7 +10,7 @@
 //! have readable labels on a machine without any system fonts or fontconfig.
 
 use crate::error::{AmdmError, Result};
-use crate::report::files::with_temporary;
+use crate::report::files::OutputFile;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
@@ -125,7 +125,7 @@ fn register_fonts() {
 }
 
 fn draw_error(e: impl std::fmt::Display) -> AmdmError {
-    AmdmError::invalid("--output", format!("cannot draw the figure: {e}"))
+    AmdmError::invalid("figure", format!("cannot draw the figure: {e}"))
 }
 
 fn data_range(panel: &Panel) -> ((f64, f64), (f64, f64)) {
@@ -348,21 +348,36 @@ impl Figure {
         Ok(s)
     }
 
-    /// Write the figure to `path` in `format`, through a temporary file.
-    pub fn write(&self, path: &Path, format: ImageFormat) -> Result<()> {
-        match format {
-            ImageFormat::Svg => {
-                let svg = self.to_svg()?;
-                crate::report::files::write_atomic(path, svg.as_bytes())
-            }
-            ImageFormat::Png => {
-                register_fonts();
-                let size = self.pixels();
-                with_temporary(path, |tmp| {
-                    let root = BitMapBackend::new(tmp, size).into_drawing_area();
-                    draw(root, self)
-                })
-            }
+    /// The figure as a PNG file, encoded in memory (so the bytes can be
+    /// written to any target, and the format never depends on a file name).
+    pub fn to_png(&self) -> Result<Vec<u8>> {
+        use image::ImageEncoder;
+        register_fonts();
+        let (w, h) = self.pixels();
+        let mut rgb = vec![0u8; w as usize * h as usize * 3];
+        {
+            let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
+            draw(root, self)?;
         }
+        let mut png = Vec::new();
+        image::codecs::png::PngEncoder::new(&mut png)
+            .write_image(&rgb, w, h, image::ColorType::Rgb8)
+            .map_err(draw_error)?;
+        Ok(png)
+    }
+
+    /// The figure's file in `format`.
+    pub fn to_bytes(&self, format: ImageFormat) -> Result<Vec<u8>> {
+        match format {
+            ImageFormat::Svg => self.to_svg().map(String::into_bytes),
+            ImageFormat::Png => self.to_png(),
+        }
+    }
+
+    /// Write the figure to `path` in `format` (see
+    /// [`crate::report::files`] for how the file is replaced).
+    pub fn write(&self, path: &Path, format: ImageFormat) -> Result<()> {
+        let out = OutputFile::check(path)?;
+        out.write(&self.to_bytes(format)?)
     }
 }

@@ -17,9 +17,9 @@ use rayon::prelude::*;
 use rug::{Float, Integer, Rational};
 
 /// Largest number of grid steps K.
-pub const MAX_STEPS: usize = 10_000;
+pub const MAX_STEPS: usize = crate::limits::MAX_SWEEP_STEPS;
 /// Largest |λ2| accepted in a sweep (the series needs ever more terms).
-pub const MAX_SWEEP_THRUST: u32 = 10_000;
+pub const MAX_SWEEP_THRUST: u32 = crate::limits::MAX_THRUST;
 
 /// The grid and what to compute at each point.
 #[derive(Clone, Debug)]

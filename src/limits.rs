@@ -1,0 +1,91 @@
+//! Every limit on a request, in one place.
+//!
+//! Each limit keeps the largest accepted request of its kind within minutes
+//! at most on one core and within a few hundred megabytes (the measured times
+//! are in the README's "Limits" section); a request beyond a limit is refused
+//! before any work, with the limit in the message. The other modules refer to
+//! these constants, and `amdm --help` prints [`summary`].
+
+/// Largest truncation order n of the plain AMDM series (`--terms`,
+/// `--max-terms` with `--uncertified`, `convergence --to`, `mode --max-terms`).
+pub const MAX_TERMS: usize = 1000;
+
+/// Largest order of one re-expansion step on the certified path.
+pub const MAX_STEP_TERMS: usize = 1000;
+
+/// Largest number of significant digits of the plain AMDM series.
+pub const MAX_DIGITS: u32 = 1000;
+
+/// Largest number of significant digits of a certified result (solve, mode,
+/// sweep, critical).
+pub const MAX_CERTIFIED_DIGITS: u32 = 300;
+
+/// Largest number of modes of one request (solve, convergence, sweep,
+/// critical) and the highest mode number of `mode --mode`.
+pub const MAX_MODES: usize = 20;
+
+/// Largest |λ2| of any thrust (`--thrust`, the sweep's ends, `critical
+/// --max-thrust`): beyond it the series needs orders past [`MAX_TERMS`].
+pub const MAX_THRUST: u32 = 1000;
+
+/// Smallest positive end of the critical-thrust search window.
+pub const MIN_CRITICAL_WINDOW: (u32, u32) = (1, 100);
+
+/// Largest number of bits of the numerator and of the denominator of any
+/// rational input (α, β, λ2, spring stiffnesses, ε, dimensional values):
+/// every exact coefficient of the series grows with them.
+pub const MAX_INPUT_BITS: u32 = 128;
+
+/// Largest number of bits of a tolerance (`convergence --epsilon`), which
+/// is only compared, never enters the series.
+pub const MAX_TOLERANCE_BITS: u32 = 4096;
+
+/// Longest text of one numeric input.
+pub const MAX_INPUT_CHARS: usize = 1000;
+
+/// Largest decimal exponent written in a number (`1e-300`).
+pub const MAX_EXPONENT: i64 = 10_000;
+
+/// Largest span `--to − --from` of a convergence study.
+pub const MAX_CONVERGENCE_ROWS: usize = 400;
+
+/// Largest order of the bivariate determinant D_n(λ1, λ2) (its size grows
+/// like n³).
+pub const MAX_BIVARIATE_TERMS: usize = 120;
+
+/// Largest number of grid points of a mode shape (`--samples`).
+pub const MAX_SAMPLES: usize = 100_000;
+
+/// Largest number of steps of a sweep.
+pub const MAX_SWEEP_STEPS: usize = 400;
+
+/// Largest number of α values of `critical --alphas`.
+pub const MAX_ALPHAS: usize = 12;
+
+/// Longest file name of an output (bytes; the usual `NAME_MAX`).
+pub const MAX_FILE_NAME_BYTES: usize = 255;
+
+/// The limits as printed at the end of `amdm --help`.
+///
+/// ```
+/// assert!(amdm::limits::summary().contains("--modes"));
+/// ```
+pub fn summary() -> String {
+    let (wn, wd) = MIN_CRITICAL_WINDOW;
+    format!(
+        "Limits (a request beyond one is refused before any work, exit 2):\n\
+  --modes, --mode            ≤ {MAX_MODES}\n\
+  --digits                   ≤ {MAX_CERTIFIED_DIGITS} certified, ≤ {MAX_DIGITS} with --terms/--uncertified\n\
+  --terms, --max-terms       ≤ {MAX_TERMS} (series order); ≤ {MAX_STEP_TERMS} per certified step\n\
+  --thrust, sweep ends       |λ2| ≤ {MAX_THRUST}\n\
+  critical --max-thrust      {wn}/{wd} ≤ B ≤ {MAX_THRUST}\n\
+  every rational input       numerator and denominator ≤ {MAX_INPUT_BITS} bits, exponent ≤ {MAX_EXPONENT}\n\
+  convergence                --to − --from ≤ {MAX_CONVERGENCE_ROWS}\n\
+  determinant --bivariate    --terms ≤ {MAX_BIVARIATE_TERMS}\n\
+  sweep --steps              ≤ {MAX_SWEEP_STEPS}\n\
+  critical --alphas          ≤ {MAX_ALPHAS} values\n\
+  mode --samples             ≤ {MAX_SAMPLES}\n\
+Exit codes: 0 done, 1 an output could not be written, 2 bad or too large a request,\n\
+3 not certified (solve --require-certified), 141 stdout closed by its reader."
+    )
+}
