@@ -101,6 +101,12 @@ impl EndCondition {
                 }
             }
         }
+        // both stiffnesses zero give the rows of the free end exactly; one
+        // name for one condition keeps the tests on `Free` (rigid-body modes
+        // under thrust) from treating them differently
+        if kt.is_zero() && kr.is_zero() {
+            return Ok(EndCondition::Free);
+        }
         Ok(EndCondition::Spring { kt, kr })
     }
 

@@ -62,6 +62,13 @@ pub const MAX_SWEEP_STEPS: usize = 400;
 /// Largest number of α values of `critical --alphas`.
 pub const MAX_ALPHAS: usize = 12;
 
+/// Wall time after which a request is stopped unless `--time-limit` says
+/// otherwise (seconds).
+pub const DEFAULT_TIME_LIMIT_SECONDS: u64 = 600;
+
+/// Largest `--time-limit` (seconds; one day).
+pub const MAX_TIME_LIMIT_SECONDS: u64 = 86_400;
+
 /// Longest file name of an output (bytes; the usual `NAME_MAX`).
 pub const MAX_FILE_NAME_BYTES: usize = 255;
 
@@ -72,20 +79,39 @@ pub const MAX_FILE_NAME_BYTES: usize = 255;
 /// ```
 pub fn summary() -> String {
     let (wn, wd) = MIN_CRITICAL_WINDOW;
-    format!(
-        "Limits (a request beyond one is refused before any work, exit 2):\n\
-  --modes, --mode            ≤ {MAX_MODES}\n\
-  --digits                   ≤ {MAX_CERTIFIED_DIGITS} certified, ≤ {MAX_DIGITS} with --terms/--uncertified\n\
-  --terms, --max-terms       ≤ {MAX_TERMS} (series order); ≤ {MAX_STEP_TERMS} per certified step\n\
-  --thrust, sweep ends       |λ2| ≤ {MAX_THRUST}\n\
-  critical --max-thrust      {wn}/{wd} ≤ B ≤ {MAX_THRUST}\n\
-  every rational input       numerator and denominator ≤ {MAX_INPUT_BITS} bits, exponent ≤ {MAX_EXPONENT}\n\
-  convergence                --to − --from ≤ {MAX_CONVERGENCE_ROWS}\n\
-  determinant --bivariate    --terms ≤ {MAX_BIVARIATE_TERMS}\n\
-  sweep --steps              ≤ {MAX_SWEEP_STEPS}\n\
-  critical --alphas          ≤ {MAX_ALPHAS} values\n\
-  mode --samples             ≤ {MAX_SAMPLES}\n\
-Exit codes: 0 done, 1 an output could not be written, 2 bad or too large a request,\n\
-3 not certified (solve --require-certified), 141 stdout closed by its reader."
-    )
+    let rows = [
+        ("--modes, --mode".to_string(), format!("≤ {MAX_MODES}")),
+        (
+            "--digits".into(),
+            format!("≤ {MAX_CERTIFIED_DIGITS} certified, ≤ {MAX_DIGITS} with --terms/--uncertified"),
+        ),
+        (
+            "--terms, --max-terms".into(),
+            format!("≤ {MAX_TERMS} (series order); ≤ {MAX_STEP_TERMS} per certified step"),
+        ),
+        ("--thrust, sweep ends".into(), format!("|λ2| ≤ {MAX_THRUST}")),
+        ("critical --max-thrust".into(), format!("{wn}/{wd} ≤ B ≤ {MAX_THRUST}")),
+        (
+            "every number".into(),
+            format!("numerator, denominator ≤ {MAX_INPUT_BITS} bits; ≤ {MAX_INPUT_CHARS} characters"),
+        ),
+        ("convergence".into(), format!("--to − --from + 1 ≤ {MAX_CONVERGENCE_ROWS} rows")),
+        ("determinant --bivariate".into(), format!("--terms ≤ {MAX_BIVARIATE_TERMS}")),
+        ("sweep --steps".into(), format!("≤ {MAX_SWEEP_STEPS}")),
+        ("critical --alphas".into(), format!("≤ {MAX_ALPHAS} values")),
+        ("mode --samples".into(), format!("≤ {MAX_SAMPLES}")),
+        (
+            "--time-limit".into(),
+            format!("default {DEFAULT_TIME_LIMIT_SECONDS} s, at most {MAX_TIME_LIMIT_SECONDS} s of wall time"),
+        ),
+    ];
+    let mut s = String::from("Limits (a request beyond one is refused before any work, exit 2):\n");
+    for (what, limit) in rows {
+        s.push_str(&format!("  {what:<25}  {limit}\n"));
+    }
+    s.push_str(
+        "Exit codes: 0 done; 1 an output could not be written; 2 a bad or too large request;\n  \
+         3 not certified (solve --require-certified); 141 standard output closed by its reader.",
+    );
+    s
 }

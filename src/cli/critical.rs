@@ -78,6 +78,15 @@ pub(crate) fn run(a: &CriticalArgs, thrust_given: bool) -> Result<()> {
             ));
         }
     };
+    if a.digits > certify::MAX_CERTIFIED_DIGITS {
+        return Err(AmdmError::too_large(
+            "--digits",
+            format!(
+                "at most {} digits (the critical thrust is found on the certified spectrum)",
+                certify::MAX_CERTIFIED_DIGITS
+            ),
+        ));
+    }
     if let Some(list) = &a.alphas {
         if discriminant {
             return Err(AmdmError::invalid(

@@ -42,6 +42,12 @@ use std::io::Write;
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// Stop with exit code 2 if the request has not finished after this
+    /// many seconds of wall time (temporary files are removed; no output is
+    /// replaced).
+    #[arg(long, global = true, default_value_t = amdm::limits::DEFAULT_TIME_LIMIT_SECONDS,
+          value_parser = clap::value_parser!(u64).range(1..=amdm::limits::MAX_TIME_LIMIT_SECONDS))]
+    time_limit: u64,
 }
 
 #[derive(Subcommand)]
@@ -213,14 +219,25 @@ fn check_thrust(lambda2: &Rational, argument: &str) -> Result<()> {
         return Err(AmdmError::too_large(
             argument,
             format!(
-                "|λ2| = {} is above the limit of {}: beyond it the series needs orders past {}",
-                report::decimal(&rug::Float::with_val(64, lambda2), 6, rug::float::Round::Nearest),
+                "|λ2| = {} is above the limit of {} (the series about η = 0 needs ever more terms as |λ2| grows)",
+                report::decimal(&rug::Float::with_val(64, &Rational::from(lambda2.abs_ref())), 6, rug::float::Round::Nearest),
                 amdm::limits::MAX_THRUST,
-                amdm::limits::MAX_TERMS
             ),
         ));
     }
     Ok(())
+}
+
+/// The taper argument the user gave (what to name when the taper makes a
+/// request impossible or too large).
+fn taper_argument(m: &ModelArgs) -> &'static str {
+    if m.alpha.is_some() {
+        "--alpha"
+    } else if m.beta.is_some() {
+        "--beta"
+    } else {
+        "--taper"
+    }
 }
 
 /// The plain AMDM series about η = 0 cannot reach a sharp tip; `what` says
@@ -228,15 +245,8 @@ fn check_thrust(lambda2: &Rational, argument: &str) -> Result<()> {
 /// gave.
 fn check_not_sharp(m: &ModelArgs, b: &Built, what: &str) -> Result<()> {
     if certify::check_series_reaches_end(&b.problem).is_err() {
-        let argument = if m.alpha.is_some() {
-            "--alpha"
-        } else if m.beta.is_some() {
-            "--beta"
-        } else {
-            "--taper"
-        };
         return Err(AmdmError::invalid(
-            argument,
+            taper_argument(m),
             format!(
                 "{what} uses the plain AMDM series about η = 0, which does not converge up to a sharp tip (α = 0, β = 1, section zero at η = 1)"
             ),
@@ -451,6 +461,7 @@ static STDOUT_CLOSED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicB
 /// Write to standard output; on failure end the process (see the module
 /// documentation): nothing after a failed write can reach the user anyway.
 pub(crate) fn write_stdout(args: std::fmt::Arguments) {
+    clear_spinner();
     let result = if STDOUT_CLOSED.load(std::sync::atomic::Ordering::Relaxed) {
         Err(std::io::Error::from_raw_os_error(libc::EBADF))
     } else {
@@ -488,6 +499,78 @@ fn guard_standard_descriptors() {
             unsafe { libc::open(c"/dev/null".as_ptr(), flags) };
         }
     }
+}
+
+/// The "still working" line shown on a terminal while a command runs.
+static SPINNER: std::sync::Mutex<Option<indicatif::ProgressBar>> = std::sync::Mutex::new(None);
+
+/// On a terminal, show the command's name and the elapsed time until the
+/// first output (a sweep shows its own bar instead).
+fn start_spinner(name: &str) {
+    use std::io::IsTerminal;
+    if !std::io::stderr().is_terminal() {
+        return;
+    }
+    let bar = indicatif::ProgressBar::new_spinner();
+    if let Ok(style) = indicatif::ProgressStyle::with_template("{spinner} amdm {msg}: working ({elapsed}; Ctrl-C stops cleanly)") {
+        bar.set_style(style);
+    }
+    bar.set_message(name.to_string());
+    bar.enable_steady_tick(std::time::Duration::from_millis(200));
+    if let Ok(mut s) = SPINNER.lock() {
+        *s = Some(bar);
+    }
+}
+
+fn clear_spinner() {
+    if let Ok(mut s) = SPINNER.lock()
+        && let Some(bar) = s.take()
+    {
+        bar.finish_and_clear();
+    }
+}
+
+/// SIGINT, SIGTERM and SIGHUP are taken by one thread (blocked in every
+/// other, which inherit the mask), which removes the temporary files and
+/// staging directories and exits with 128 + the signal: an interrupted run
+/// leaves every output as it was.
+fn handle_interrupts() {
+    // SAFETY: plain libc signal-mask calls on a local, zero-initialised set;
+    // sigwait runs in an ordinary thread, so the cleanup after it may
+    // allocate and take locks.
+    unsafe {
+        let mut set: libc::sigset_t = std::mem::zeroed();
+        libc::sigemptyset(&mut set);
+        for sig in [libc::SIGINT, libc::SIGTERM, libc::SIGHUP] {
+            libc::sigaddset(&mut set, sig);
+        }
+        if libc::pthread_sigmask(libc::SIG_BLOCK, &set, std::ptr::null_mut()) != 0 {
+            return;
+        }
+        std::thread::spawn(move || {
+            let mut sig = 0;
+            if libc::sigwait(&set, &mut sig) == 0 {
+                clear_spinner();
+                amdm::report::files::remove_temporaries();
+                std::process::exit(128 + sig);
+            }
+        });
+    }
+}
+
+/// After `seconds`, stop the process: one line, the temporaries removed,
+/// exit 2 (the request was too large for the time allowed).
+fn start_watchdog(seconds: u64) {
+    std::thread::spawn(move || {
+        std::thread::sleep(std::time::Duration::from_secs(seconds));
+        clear_spinner();
+        amdm::report::files::remove_temporaries();
+        let _ = writeln!(
+            std::io::stderr(),
+            "amdm: error: --time-limit: the request did not finish within {seconds} s; ask for less (fewer modes, digits, steps or values) or raise --time-limit"
+        );
+        std::process::exit(2);
+    });
 }
 
 /// One line from clap's error: its first paragraph (which names the
@@ -544,13 +627,19 @@ pub fn run() -> i32 {
         Err(e) => return clap_exit(&e),
     };
     let thrust_given = given(&matches, "thrust");
+    handle_interrupts();
+    start_watchdog(cli.time_limit);
+    match matches.subcommand_name() {
+        Some("sweep") => {}
+        name => start_spinner(name.unwrap_or("solve")),
+    }
     let result = match &cli.command {
         Some(Command::Solve(a)) => solve(a),
         Some(Command::Convergence(a)) => convergence(a).map(|()| 0),
         Some(Command::Determinant(a)) => determinant(a).map(|()| 0),
         Some(Command::Sweep(a)) => sweep::run(a, thrust_given).map(|()| 0),
         Some(Command::Critical(a)) => critical::run(a, thrust_given).map(|()| 0),
-        Some(Command::Mode(a)) => mode::run(a).map(|()| 0),
+        Some(Command::Mode(a)) => mode::run(a, given(&matches, "digits")).map(|()| 0),
         Some(Command::Reproduce(a)) => reproduce::run(a).map(|()| 0),
         None => {
             let a = SolveArgs::parse_default();
@@ -560,6 +649,7 @@ pub fn run() -> i32 {
     let code = match result {
         Ok(code) => code,
         Err(e) => {
+            clear_spinner();
             let _ = writeln!(std::io::stderr(), "amdm: error: {e}");
             match e {
                 AmdmError::OutputFailed { .. } => EXIT_OUTPUT_FAILED,
@@ -567,6 +657,7 @@ pub fn run() -> i32 {
             }
         }
     };
+    clear_spinner();
     if let Err(e) = std::io::stdout().flush() {
         stdout_failed(&e);
     }

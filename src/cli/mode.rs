@@ -120,7 +120,7 @@ pub(super) fn image_target(path: &Path, argument: &str) -> Result<(OutputFile, I
     Ok((out, format))
 }
 
-pub(super) fn run(a: &ModeArgs) -> Result<()> {
+pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
     let b = build(&a.model)?;
     let export = export_of(a)?;
     let samples = a.samples.unwrap_or(if export == Export::Summary { 11 } else { 101 });
@@ -157,6 +157,15 @@ pub(super) fn run(a: &ModeArgs) -> Result<()> {
             if argument == "--modes" || (argument == "--terms" && message.contains("positive root")) =>
         {
             AmdmError::too_large("--mode", format!("mode {} could not be solved: {message}", a.mode))
+        }
+        // the order the digits need grows as the taper nears the sharp tip;
+        // name --digits only when the user gave it
+        AmdmError::TooLarge { argument, message } if argument == "--digits" && message.contains("terms") => {
+            let named = if digits_given { "--digits" } else { super::taper_argument(&a.model) };
+            AmdmError::too_large(
+                named,
+                format!("the mode shape uses the plain AMDM series about η = 0: {message}"),
+            )
         }
         other => other,
     })?;

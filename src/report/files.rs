@@ -33,6 +33,37 @@ use std::io::Write;
 use std::os::unix::fs::{FileTypeExt, PermissionsExt};
 use std::path::{Path, PathBuf};
 
+/// Temporary files and staging directories that exist now: what an
+/// interrupted run must remove (see [`remove_temporaries`]).
+static TEMPORARIES: std::sync::Mutex<Vec<PathBuf>> = std::sync::Mutex::new(Vec::new());
+
+fn register(path: &Path) {
+    if let Ok(mut t) = TEMPORARIES.lock() {
+        t.push(path.to_path_buf());
+    }
+}
+
+fn unregister(path: &Path) {
+    if let Ok(mut t) = TEMPORARIES.lock() {
+        t.retain(|p| p != path);
+    }
+}
+
+/// Remove every temporary file and staging directory this process has
+/// open, for a clean stop on an interrupt (the targets are left as they
+/// were: a rename either happened or did not).
+pub fn remove_temporaries() {
+    if let Ok(t) = TEMPORARIES.lock() {
+        for p in t.iter() {
+            if p.is_dir() {
+                let _ = std::fs::remove_dir_all(p);
+            } else {
+                let _ = std::fs::remove_file(p);
+            }
+        }
+    }
+}
+
 /// What is at an output path when it is checked.
 #[derive(Clone, Debug)]
 enum Target {
@@ -200,17 +231,26 @@ impl OutputFile {
                 });
                 let mut tmp = temporary_in(&dir, suffix.as_deref().unwrap_or(OsStr::new("")))
                     .map_err(|e| failed(path, &e))?;
-                if let Target::Regular(perms) = &self.target {
-                    tmp.as_file().set_permissions(perms.clone()).map_err(|e| failed(path, &e))?;
-                }
-                tmp.write_all(bytes)
-                    .and_then(|()| tmp.as_file().sync_all())
-                    .map_err(|e| failed(path, &e))?;
-                tmp.persist(path).map_err(|e| failed(path, &e.error))?;
+                let tmp_path = tmp.path().to_path_buf();
+                register(&tmp_path);
+                let result = Self::fill(tmp.as_file_mut(), &self.target, bytes)
+                    .map_err(|e| failed(path, &e))
+                    .and_then(|()| tmp.persist(path).map(|_| ()).map_err(|e| failed(path, &e.error)));
+                unregister(&tmp_path);
+                result?;
                 sync_directory(&dir);
                 Ok(())
             }
         }
+    }
+
+    /// The new file's content, permissions and sync to disk.
+    fn fill(file: &mut File, target: &Target, bytes: &[u8]) -> std::io::Result<()> {
+        if let Target::Regular(perms) = target {
+            file.set_permissions(perms.clone())?;
+        }
+        file.write_all(bytes)?;
+        file.sync_all()
     }
 }
 
@@ -293,6 +333,7 @@ pub fn replace_directory(dir: &Path, ours: &dyn Fn(&str) -> bool) -> Result<Dire
     if std::fs::symlink_metadata(dir).is_ok() {
         std::fs::set_permissions(staging.path(), permissions).map_err(|e| refused(dir, describe(&e)))?;
     }
+    register(staging.path());
     Ok(DirectoryOutput {
         dir: dir.to_path_buf(),
         staging,
@@ -309,25 +350,32 @@ impl DirectoryOutput {
     /// target; the old set, if any, is removed after the exchange.
     pub fn commit(self) -> Result<()> {
         let staging = self.staging.keep();
-        let fail = |e: &std::io::Error| failed(&self.dir, e);
+        let result = Self::put_in_place(&staging, &self.dir);
+        unregister(&staging);
+        result
+    }
+
+    fn put_in_place(staging: &Path, dir: &Path) -> Result<()> {
+        let staging = staging.to_path_buf();
+        let fail = |e: &std::io::Error| failed(dir, e);
         for entry in std::fs::read_dir(&staging).map_err(|e| fail(&e))? {
             let entry = entry.map_err(|e| fail(&e))?;
             File::open(entry.path()).and_then(|f| f.sync_all()).map_err(|e| fail(&e))?;
         }
         sync_directory(&staging);
-        let result = if std::fs::symlink_metadata(&self.dir).is_ok() {
-            exchange(&staging, &self.dir).map(|()| {
+        let result = if std::fs::symlink_metadata(dir).is_ok() {
+            exchange(&staging, dir).map(|()| {
                 // `staging` now holds the old set
                 let _ = std::fs::remove_dir_all(&staging);
             })
         } else {
-            std::fs::rename(&staging, &self.dir)
+            std::fs::rename(&staging, dir)
         };
         if let Err(e) = result {
             let _ = std::fs::remove_dir_all(&staging);
             return Err(fail(&e));
         }
-        sync_directory(&parent_of(&self.dir));
+        sync_directory(&parent_of(dir));
         Ok(())
     }
 }

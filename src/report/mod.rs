@@ -308,7 +308,7 @@ pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> V
         "enclosure_of": "eigenvalues of Eq. (17) itself: each [lower, upper] is proved to hold exactly one eigenvalue, and the i-th is the i-th real eigenvalue above the rigid-body modes (under thrust complex pairs are not counted)",
         "certified": all,
         "reason": cert.stopped,
-        "truncation_bound": {
+        "truncation_bound": if t.steps == 0 && !t.sharp_tip { Value::Null } else { json!({
             "statement": "|D(λ1)/λ1^k − P(λ1)| ≤ bound for every complex λ1 with |λ1| ≤ lambda1_range, P the exact polynomial whose band |P| ≤ bound is isolated by Sturm sequences; all series tails, λ1-truncations and roundings included",
             "bound": format!("{:.6e}", Float::with_val(64, &t.bound)),
             "relative_to_sup_of_p": format!("{:.6e}", Float::with_val(64, &t.bound) / Float::with_val(64, &t.scale)),
@@ -321,6 +321,11 @@ pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> V
             "total_terms": t.total_terms,
             "sharp_tip": t.sharp_tip,
             "passes": cert.passes,
+        })},
+        "truncation_bound_reason": if t.steps == 0 && !t.sharp_tip {
+            json!(format!("no pass of the proof completed: {}", cert.stopped.as_deref().unwrap_or("it was not run")))
+        } else {
+            Value::Null
         },
         "modes": modes,
     })
