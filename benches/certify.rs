@@ -1,4 +1,4 @@
-//! Criterion benchmarks of the certified path (issue 3's speed targets):
+//! Criterion benchmarks of the certified path (the speeds quoted in the README):
 //! 30 certified digits for the first 3 modes at α = 0.05, the complete cone,
 //! and how the default rocket's cost grows with the digits asked (10, 30, 100).
 //!

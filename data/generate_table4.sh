@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates data/table4_amdm.csv: amdm's own certified values for the paper's
-# Table 4 (α read as the printed "β", ERRATA items 4 and 6), both thrust models.
+# Table 4 (α read as the printed "β", docs/paper-errata.md §4 and §6), both thrust models.
 set -euo pipefail
 bin=${AMDM:-target/release/amdm}
 echo "alpha,beta,lambda2,mode,model,omega,omega_lower,omega_upper,certified"

@@ -147,7 +147,7 @@ pub fn stiffness_slope(beam: &Beam, at: &Rational) -> Rational {
 /// A basis of the initial data (φ(0), φ'(0), φ''(0), φ'''(0)) that satisfy the
 /// two conditions at η = 0, as Taylor coefficients C_0..C_3 (Eq. 32).
 ///
-/// For free-free this is C_0, C_1 free and C_2 = C_3 = 0 (ERRATA item 3).
+/// For free-free this is C_0, C_1 free and C_2 = C_3 = 0 (docs/paper-errata.md §3).
 pub fn initial_basis(beam: &Beam, left: &EndCondition) -> [[Rational; 4]; 2] {
     let rows = left.rows(End::Left, &stiffness_slope(beam, &Rational::new()));
     let null = null_space_2x4(&rows);

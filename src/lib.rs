@@ -16,6 +16,7 @@ pub mod model;
 pub mod modes;
 pub mod poly;
 pub mod report;
+pub mod reproduce;
 pub mod roots;
 pub mod series;
 pub mod stability;

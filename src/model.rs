@@ -6,8 +6,8 @@
 //! d²/dη² [ p(η) φ'' ] + λ2 d/dη [ N(η) φ' ] − λ1 q(η) φ = 0,   0 ≤ η ≤ 1,
 //! ```
 //!
-//! is kept with polynomial coefficients (nothing is divided by (1 − βη)^k, ERRATA
-//! item 2), so the recurrence of [`crate::series`] has a fixed number of terms.
+//! is kept with polynomial coefficients (nothing is divided by (1 − βη)^k,
+//! docs/paper-errata.md §2), so the recurrence of [`crate::series`] has a fixed number of terms.
 //! The axial force is the thrust's inertia relief, `N(η) = 3 ∫₀^η q`, which for
 //! the cone is the paper's `3η − 3βη² + β²η³` (Eq. 13); `λ2 = P l² / (3 E I0 ∫₀¹ q)`
 //! for every taper (docs/method.md).
@@ -67,7 +67,7 @@ pub enum ThrustModel {
     /// The paper's Eq. (17): λ2 (N φ')' = λ2 (N φ'' + N' φ').  The default.
     #[serde(rename = "eq17")]
     Eq17,
-    /// The paper's printed expansion Eq. (18), which drops N' φ' (ERRATA item 1).
+    /// The paper's printed expansion Eq. (18), which drops N' φ' (docs/paper-errata.md §1).
     /// Offered only for comparison with the paper.
     #[serde(rename = "paper-eq18")]
     PaperEq18,
@@ -101,7 +101,7 @@ impl ThrustModel {
 pub enum TaperInput {
     /// The paper's β (Eq. 11–12).
     Beta,
-    /// α = b1/b0 = 1 − β (the label of the paper's Tables 3–4, ERRATA item 4).
+    /// α = b1/b0 = 1 − β (the label of the paper's Tables 3–4, docs/paper-errata.md §4).
     Alpha,
 }
 

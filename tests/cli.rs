@@ -142,7 +142,7 @@ fn convergence_reports_eq37() {
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["rows"].as_array().unwrap().len(), 5);
-    // ERRATA item 8: at n = 42 Ω1 is still ≈ 15.18, not the paper's 15.1278
+    // docs/paper-errata.md §8: at n = 42 Ω1 is still ≈ 15.18, not the paper's 15.1278
     let w: f64 = v["rows"][2]["omegas"][0].as_str().unwrap().parse().unwrap();
     assert!((w - 15.18).abs() < 0.03, "{w}");
 }

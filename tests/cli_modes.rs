@@ -44,7 +44,7 @@ fn json_export_has_the_exact_lambda1_and_the_normalisation() {
     assert!(v["sign_convention"].as_str().unwrap().contains("positive"));
     let c = v["coefficients"].as_array().unwrap();
     assert_eq!(c.len(), v["terms"].as_u64().unwrap() as usize);
-    // free base: φ''(0) = φ'''(0) = 0 exactly (ERRATA 3), and φ(0) > 0
+    // free base: φ''(0) = φ'''(0) = 0 exactly (docs/paper-errata.md §3), and φ(0) > 0
     assert_eq!(c[2], "0");
     assert_eq!(c[3], "0");
     assert!(!c[0].as_str().unwrap().starts_with('-'));

@@ -7,41 +7,13 @@
 mod common;
 use amdm::model::{Taper, ThrustModel};
 use amdm::report::midpoint;
+use amdm::reproduce::paper::{PaperRow as Row, rows};
 use common::closed_form::{cone_free_free_omegas, wedge_free_free_omegas};
 use common::engine::*;
 use rug::Float;
 
-struct Row {
-    table: u32,
-    alpha: String,
-    lambda2: String,
-    mode: usize,
-    source: String,
-    value: String,
-    note: String,
-}
-
-fn rows() -> Vec<Row> {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/data/paper_tables.csv")).unwrap();
-    text.lines()
-        .skip(1)
-        .map(|l| {
-            let f: Vec<&str> = l.split(',').collect();
-            Row {
-                table: f[0].parse().unwrap(),
-                alpha: f[1].to_string(),
-                lambda2: f[3].to_string(),
-                mode: f[4].parse().unwrap(),
-                source: f[5].to_string(),
-                value: f[6].to_string(),
-                note: f.get(7).unwrap_or(&"").to_string(),
-            }
-        })
-        .collect()
-}
-
 /// Every reference digit of `table` agrees after rounding, except the three
-/// published values ERRATA item 7 shows to be off in the last place, which are
+/// published values docs/paper-errata.md §7 shows to be off in the last place, which are
 /// checked against the closed-form value recorded in the data file's note.
 fn check_reference_table(table: u32) {
     let rows: Vec<Row> = rows()
@@ -63,7 +35,7 @@ fn check_reference_table(table: u32) {
             let decimals = r.value.split('.').nth(1).unwrap().len();
             let ours = rounded(&w, decimals);
             if let Some(closed) = r.note.strip_prefix("last digit off: closed form ") {
-                // ERRATA 7: the published value is off in its last place; ours must
+                // docs/paper-errata.md §7: the published value is off in its last place; ours must
                 // agree with the closed-form value quoted (to its digits), and the
                 // published one must still be near (120.9030 is 3.9 units away
                 // from 120.90339, so "near" is 4 units of the last place).
@@ -145,7 +117,7 @@ fn table4_thrust_zero_is_table3_and_the_models_differ_under_thrust() {
             i + 1
         );
     }
-    // and neither reproduces the paper's Table 4 row λ2 = 1 (ERRATA item 6)
+    // and neither reproduces the paper's Table 4 row λ2 = 1 (docs/paper-errata.md §6)
     let paper = rows();
     for r in paper
         .iter()

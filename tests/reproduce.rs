@@ -1,6 +1,6 @@
 //! `amdm reproduce`: the committed tables under docs/reproduce/ are what the
 //! command prints now, and every table and figure is written (SVG and PNG),
-//! with nothing half-written left behind.
+//! with nothing half-written left behind; an earlier set is replaced whole.
 
 use std::path::Path;
 use std::process::Command;
@@ -11,6 +11,10 @@ const DOCS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/reproduce");
 fn reproduce_writes_every_table_and_figure_and_matches_the_committed_docs() {
     let dir = std::env::temp_dir().join(format!("amdm-reproduce-test-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
+    // an earlier set is replaced as a whole
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("table1.md"), "an earlier set").unwrap();
+    std::fs::write(dir.join("figure9.svg"), "a file the new set does not have").unwrap();
     let out = Command::new(env!("CARGO_BIN_EXE_amdm"))
         .args(["reproduce", "--output", dir.to_str().unwrap()])
         .output()
@@ -44,14 +48,47 @@ fn reproduce_writes_every_table_and_figure_and_matches_the_committed_docs() {
         assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{f}.png");
     }
 
-    // Table 1 against the closed form cos x cosh x = 1 (ERRATA 7's exception)
+    // Table 1 against the closed form cos x cosh x = 1 (docs/paper-errata.md §7's exception)
     let t1 = std::fs::read_to_string(dir.join("table1.csv")).unwrap();
     assert!(t1.contains(",120.90339,"), "{t1}");
 
-    // no temporary file is left
+    // no temporary file is left, nothing of the earlier set survives, and no
+    // staging directory is left beside the output
     for e in std::fs::read_dir(&dir).unwrap() {
         let name = e.unwrap().file_name().to_string_lossy().into_owned();
         assert!(!name.starts_with('.'), "left over: {name}");
     }
+    assert!(!dir.join("figure9.svg").exists());
+    let stem = dir.file_name().unwrap().to_string_lossy().into_owned();
+    for e in std::fs::read_dir(dir.parent().unwrap()).unwrap() {
+        let name = e.unwrap().file_name().to_string_lossy().into_owned();
+        assert!(
+            !name.starts_with(&format!(".{stem}.")),
+            "left beside the output: {name}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn reproduce_refuses_a_directory_holding_other_files_and_leaves_it_as_it_was() {
+    let dir = std::env::temp_dir().join(format!("amdm-reproduce-foreign-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("notes.txt"), "mine").unwrap();
+    std::fs::write(dir.join("table1.md"), "an earlier set").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_amdm"))
+        .args(["reproduce", "--output", dir.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("notes.txt") && err.lines().count() == 1, "{err}");
+    assert_eq!(std::fs::read_to_string(dir.join("notes.txt")).unwrap(), "mine");
+    assert_eq!(
+        std::fs::read_to_string(dir.join("table1.md")).unwrap(),
+        "an earlier set"
+    );
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2);
     std::fs::remove_dir_all(&dir).unwrap();
 }

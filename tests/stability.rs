@@ -34,7 +34,7 @@ fn beal_flutter_of_the_uniform_free_free_beam_two_routes() {
     assert_eq!(c.kind, CriticalKind::Flutter);
     assert_eq!(c.modes, (1, 2));
     assert!(c.converged);
-    // Beal (1965), Galerkin: P l²/(EI) ≈ 109.9 = 3 λ2 for the uniform beam (ERRATA 6)
+    // Beal (1965), Galerkin: P l²/(EI) ≈ 109.9 = 3 λ2 for the uniform beam (docs/paper-errata.md §6)
     let load = mid(&c.last.lambda2_lo, &c.last.lambda2_hi) * 3u32;
     let rel = Float::with_val(64, &load - 109.9f64).abs() / 109.9f64;
     assert!(rel < 0.005, "3 λ2 = {load}, {rel} from Beal's 109.9");

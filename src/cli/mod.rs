@@ -37,7 +37,7 @@ enum Command {
     Determinant(DeterminantArgs),
     /// Frequency–thrust curves Ω_i(λ2) on an exact grid; complex pairs past a coalescence.
     Sweep(sweep::SweepArgs),
-    /// The first critical thrust (flutter or divergence), from the exact discriminant.
+    /// The first critical thrust (flutter or divergence), found along the certified spectrum.
     Critical(critical::CriticalArgs),
     /// The normalised shape of one mode (Eq. 38–40): summary, JSON, CSV, SVG or PNG.
     Mode(mode::ModeArgs),
@@ -83,16 +83,18 @@ struct SolveArgs {
     /// Fixed truncation order n of the plain AMDM series (not certified: Eq. 37 only).
     #[arg(long)]
     terms: Option<usize>,
-    /// The plain AMDM series about η = 0 with n chosen by convergence (issue 2's
-    /// estimate), instead of the certified path.
+    /// The plain AMDM series about η = 0 with n chosen by convergence (not
+    /// certified), instead of the certified path.
     #[arg(long, conflicts_with = "terms")]
     uncertified: bool,
     /// Fixed λ1-degree c (default: chosen automatically).
     #[arg(long)]
     lambda1_degree: Option<usize>,
-    /// Cap on the series order: per re-expansion step when certifying (default
-    /// 400), or the ceiling of the search in n with --uncertified (default 600).
-    #[arg(long)]
+    #[arg(long, help = format!(
+        "Cap on the series order: per re-expansion step when certifying (default {}), or the ceiling of the search in n with --uncertified (default {})",
+        certify::DEFAULT_MAX_STEP_TERMS,
+        certify::DEFAULT_MAX_TERMS
+    ))]
     max_terms: Option<usize>,
     /// Exit with code 3 unless every requested mode is certified.
     #[arg(long)]
@@ -266,7 +268,7 @@ fn solve(a: &SolveArgs) -> Result<i32> {
 }
 
 /// Modes the certified path could not reach are estimated by the plain AMDM
-/// series (issue 2's convergence check) and labelled as such, so the user gets
+/// series (its convergence check in n) and labelled as such, so the user gets
 /// a value and the reason it is not certified.
 fn estimate_missing(b: &Built, a: &SolveArgs, cert: &mut certify::Certificate) {
     let why = cert.stopped.clone().unwrap_or_default();
@@ -366,9 +368,11 @@ fn determinant(a: &DeterminantArgs) -> Result<()> {
         println!("{}", report::determinant_json(&input, &det));
     } else {
         println!(
-            "D_n(λ1) for n = {}: degree {:?} after removing λ1^{} and the constant {}",
+            "D_n(λ1) for n = {}: degree {} after removing λ1^{} and the constant {}",
             a.terms,
-            det.reduced.degree(),
+            det.reduced
+                .degree()
+                .map_or("−∞ (D_n is 0)".to_string(), |d| d.to_string()),
             det.removed.lambda1_power,
             det.removed.content
         );

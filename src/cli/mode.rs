@@ -174,7 +174,7 @@ pub(super) fn run(a: &ModeArgs) -> Result<()> {
             format!("mode {} was not solved: only {} mode(s) found", a.mode, modes.len()),
         ));
     };
-    // The eigenvalue the shape is evaluated at is the certified one (issue 3);
+    // The eigenvalue the shape is evaluated at is the certified one (docs/method.md §5);
     // a mode the proof does not reach is refused rather than shaped.
     let cert = certify::certify(
         &b.problem,

@@ -84,7 +84,7 @@ impl InputEcho {
             right: problem.right.to_string(),
             model: model.name().to_string(),
             model_note: (model == ThrustModel::PaperEq18).then(|| {
-                "paper-eq18: the paper's printed Eq. (18), which drops the N'φ' term of Eq. (17) (ERRATA 1); for comparison only".to_string()
+                "paper-eq18: the paper's printed Eq. (18), which drops the N'φ' term of Eq. (17) (docs/paper-errata.md §1); for comparison only".to_string()
             }),
         }
     }

@@ -310,8 +310,8 @@ pub fn sweep(problem: &Problem, o: &SweepOptions, progress: &(dyn Fn() + Sync)) 
 
 /// The data a stability-map plot needs, one row per (grid point, mode): λ2
 /// (exact and decimal), the mode index, its kind, Re Ω (solid line) and the
-/// growth rate (dashed line).  The plot itself is left to the plotting module
-/// (issue 4): `stability_map_rows` is what it should draw, with the critical
+/// growth rate (dashed line).  The plot (`report::stability_map`) draws these
+/// rows, with the critical
 /// thrust of [`super::critical::first_critical`] marked.
 pub fn stability_map_rows(points: &[SweepPoint], digits: u32) -> Vec<[String; 8]> {
     use crate::report::decimal;
