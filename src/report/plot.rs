@@ -8,12 +8,21 @@
 //! Text is laid out with the DejaVu Sans font embedded in the binary (the
 //! `dejavu` crate) through plotters' pure-Rust `ab_glyph` renderer, so PNGs
 //! have readable labels on a machine without any system fonts or fontconfig.
+//!
+//! The figure types are always available; drawing them ([`Figure::to_svg`],
+//! [`Figure::write`]) needs the `plot` feature (on by default).
 
+#[cfg(feature = "plot")]
 use crate::error::{AmdmError, Result};
+#[cfg(feature = "plot")]
 use crate::report::files::with_temporary;
+#[cfg(feature = "plot")]
 use plotters::coord::Shift;
+#[cfg(feature = "plot")]
 use plotters::prelude::*;
+#[cfg(feature = "plot")]
 use std::path::Path;
+#[cfg(feature = "plot")]
 use std::sync::Once;
 
 /// How a series is drawn.
@@ -98,6 +107,7 @@ pub enum ImageFormat {
     Png,
 }
 
+#[cfg(feature = "plot")]
 /// Okabe–Ito colours (distinguishable with the common colour-vision
 /// deficiencies), then black.
 const COLOURS: [RGBColor; 7] = [
@@ -110,8 +120,10 @@ const COLOURS: [RGBColor; 7] = [
     RGBColor(0, 0, 0),
 ];
 
+#[cfg(feature = "plot")]
 const FONT: &str = "sans-serif";
 
+#[cfg(feature = "plot")]
 fn register_fonts() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
@@ -124,10 +136,12 @@ fn register_fonts() {
     });
 }
 
+#[cfg(feature = "plot")]
 fn draw_error(e: impl std::fmt::Display) -> AmdmError {
     AmdmError::invalid("--output", format!("cannot draw the figure: {e}"))
 }
 
+#[cfg(feature = "plot")]
 fn data_range(panel: &Panel) -> ((f64, f64), (f64, f64)) {
     let pts = panel
         .series
@@ -166,6 +180,7 @@ fn data_range(panel: &Panel) -> ((f64, f64), (f64, f64)) {
 
 /// A short tick label: integers without a decimal point, others with at
 /// most four significant decimals.
+#[cfg(feature = "plot")]
 fn tick(v: f64) -> String {
     if (v - v.round()).abs() < 1e-9 * v.abs().max(1.0) {
         format!("{}", v.round() as i64)
@@ -176,6 +191,7 @@ fn tick(v: f64) -> String {
 }
 
 /// A tick label on a log axis: 1e-5 rather than 9.999999e-6.
+#[cfg(feature = "plot")]
 fn log_tick(v: f64) -> String {
     if v <= 0.0 {
         return String::new();
@@ -197,6 +213,7 @@ fn log_tick(v: f64) -> String {
     }
 }
 
+#[cfg(feature = "plot")]
 fn legend_position(l: Legend) -> SeriesLabelPosition {
     match l {
         Legend::UpperRight => SeriesLabelPosition::UpperRight,
@@ -206,6 +223,7 @@ fn legend_position(l: Legend) -> SeriesLabelPosition {
     }
 }
 
+#[cfg(feature = "plot")]
 /// Draw one panel; the body is the same for linear and log y axes, only the
 /// coordinate type differs, hence a macro rather than a generic function.
 macro_rules! draw_panel {
@@ -288,6 +306,7 @@ macro_rules! draw_panel {
     }};
 }
 
+#[cfg(feature = "plot")]
 fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, fig: &Figure) -> Result<()>
 where
     DB::ErrorType: 'static,
@@ -311,6 +330,7 @@ where
     Ok(())
 }
 
+#[cfg(feature = "plot")]
 impl Figure {
     fn pixels(&self) -> (u32, u32) {
         if self.size.0 == 0 {

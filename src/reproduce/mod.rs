@@ -28,12 +28,16 @@ use crate::error::{AmdmError, Result};
 use crate::exact::parse_rational;
 use crate::model::{Beam, Taper, ThrustModel};
 use crate::modes::{SolvedMode, certified_modes, solved_modes};
+#[cfg(feature = "plot")]
 use crate::report::files::write_atomic;
-use crate::report::plot::{Figure, ImageFormat};
+#[cfg(feature = "plot")]
+use crate::report::plot::ImageFormat;
+use crate::report::plot::Figure;
 use crate::report::{decimal, midpoint};
 use rug::float::Round;
 use rug::{Float, Rational};
 use std::collections::HashMap;
+#[cfg(feature = "plot")]
 use std::path::Path;
 
 /// Digits amdm computes every table entry to (the paper prints 6 significant
@@ -226,6 +230,8 @@ impl Reproduction {
     /// Write every file into the existing directory `dir`, each through a
     /// temporary file and a rename. To replace a whole earlier set at once,
     /// write into a staging directory ([`crate::report::files::replace_directory`]).
+    /// Needs the `plot` feature (on by default) for the figures.
+    #[cfg(feature = "plot")]
     pub fn write_into(&self, dir: &Path) -> Result<()> {
         for t in &self.tables {
             write_atomic(&dir.join(format!("{}.md", t.file)), t.markdown().as_bytes())?;

@@ -13,6 +13,7 @@ use super::complex_roots::{Complex, all_roots};
 use crate::boundary::Problem;
 use crate::certify::{self, Certificate, CertifyOptions, RootBounds, precision_for};
 use crate::error::{AmdmError, Result};
+#[cfg(feature = "parallel")]
 use rayon::prelude::*;
 use rug::{Float, Integer, Rational};
 
@@ -280,8 +281,9 @@ pub fn point(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<
     })
 }
 
-/// The sweep over the whole grid, in parallel (rayon); `progress` is called
-/// once per finished point (for a progress bar).
+/// The sweep over the whole grid, in parallel (rayon) with the `parallel`
+/// feature, else point after point; `progress` is called once per finished
+/// point (for a progress bar).
 ///
 /// ```no_run
 /// use amdm::boundary::{EndCondition, Problem};
@@ -299,7 +301,11 @@ pub fn point(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<
 pub fn sweep(problem: &Problem, o: &SweepOptions, progress: &(dyn Fn() + Sync)) -> Result<Vec<SweepPoint>> {
     check_options(o)?;
     let g = grid(&o.from, &o.to, o.steps);
-    g.par_iter()
+    #[cfg(feature = "parallel")]
+    let points = g.par_iter();
+    #[cfg(not(feature = "parallel"))]
+    let points = g.iter();
+    points
         .map(|x| {
             let r = point(problem, x, o);
             progress();
