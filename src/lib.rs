@@ -1,12 +1,72 @@
 //! amdm: exact Adomian modified decomposition for nonuniform beams under thrust.
 //!
-//! The pipeline, one module a step: [`model`] (taper, thrust, ODE
-//! coefficients) → [`series`] (the C_m recurrence over exact polynomials) →
-//! [`boundary`] (end conditions, the frequency determinant) → [`roots`]
-//! (square-free part, Sturm isolation, MPFR refinement) → [`certify`]
-//! (convergence in the truncation order n) → [`report`] (tables, JSON, plots).
-//! [`modes`] gives the mode shapes of Eq. (38)–(40) and [`units`] the
-//! dimensional frequencies ω (rad/s) and f (Hz).
+//! amdm computes *certified* natural frequencies and mode shapes of nonuniform
+//! slender beams, above all the free-flying rocket under thrust of Adair,
+//! Nagimova & Jaeger (2020), from their Eq. (17),
+//! (p φ″)″ + λ2 (N φ′)′ − λ1 q φ = 0, in exact arithmetic.
+//!
+//! # The pipeline, one module a step
+//!
+//! - [`poly`]: exact polynomials over Q and Z (one integer vector, one
+//!   denominator); uses nothing else;
+//! - [`exact`]: exact parsing of user numbers (`1/4`, `0.25`, `25e-2`);
+//! - [`error`]: the library's error type;
+//! - [`model`]: taper, thrust model and the ODE coefficients of Eq. (17);
+//! - [`series`]: the C_m recurrence over exact polynomials and Taylor models
+//!   in λ1 (a polynomial plus a proved remainder bound), the sharp-tip series;
+//! - [`boundary`]: end conditions (Eq. 21–23) and the frequency determinant
+//!   (Eq. 34–36);
+//! - [`roots`]: square-free part, Sturm isolation and MPFR refinement of real
+//!   roots;
+//! - [`certify`]: the proof path (re-expansion along the beam, tail bounds,
+//!   the determinant's Taylor model, root proofs by Sturm sequences of P ∓ E)
+//!   and the plain series' convergence in the truncation order n (Eq. 37);
+//! - [`modes`]: mode shapes (Eq. 38–40), residuals, orthogonality;
+//! - [`units`]: dimensional frequencies ω (rad/s) and f (Hz) (Eq. 16);
+//! - [`stability`]: thrust: resultants, the discriminant in λ2, the critical
+//!   thrust (flutter or divergence), sweeps and complex pairs;
+//! - [`report`]: tables, JSON, plots and output files;
+//! - [`reproduce`]: every table and figure of the paper regenerated beside
+//!   amdm's values.
+//!
+//! Each module uses only those above it in this list (the crate's `cli`
+//! binary uses them all), with one exception left: the stability map's rows
+//! format their numbers with `report::decimal`. Where the paper is wrong, and how we checked, is in
+//! `docs/paper-errata.md`; the method, with equation references, in
+//! `docs/method.md`.
+//!
+//! # Example
+//!
+//! The uniform free–free beam, whose Ω1 is x², x the first positive root of
+//! cos x cosh x = 1 (x² = 22.373285448061323923…, computed independently):
+//!
+//! ```
+//! use amdm::boundary::{EndCondition, Problem};
+//! use amdm::certify::{CertifyOptions, certify};
+//! use amdm::model::{Beam, Taper, ThrustModel};
+//! use amdm::rug::{Float, Rational};
+//!
+//! let beam = Beam::preset(Taper::Uniform, Rational::new())?;
+//! let problem = Problem {
+//!     ode: beam.ode(ThrustModel::Eq17),
+//!     beam,
+//!     left: EndCondition::Free,
+//!     right: EndCondition::Free,
+//! };
+//! let options = CertifyOptions { modes: 1, digits: 18, ..CertifyOptions::default() };
+//! let cert = certify(&problem, &Rational::new(), &options)?;
+//! let mode = &cert.modes[0];
+//! let closed_form = Float::with_val(128, Float::parse("22.373285448061323922957425918")?);
+//! assert!(mode.certified);
+//! assert!(mode.bounds.omega_lo <= closed_form && closed_form <= mode.bounds.omega_hi);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! # Features
+//!
+//! `cli` (the `amdm` binary), `plot` (drawing SVG and PNG) and `parallel`
+//! (the sweep on all cores) are on by default; with `default-features = false`
+//! the engine depends on rug, serde and num only.
 
 pub mod boundary;
 pub mod certify;
@@ -21,3 +81,13 @@ pub mod roots;
 pub mod series;
 pub mod stability;
 pub mod units;
+
+/// The GMP/MPFR bindings the engine computes with (exact [`rug::Rational`],
+/// directed-rounding [`rug::Float`]), re-exported so that a user needs no
+/// separate, version-matched dependency.
+pub use rug;
+
+/// The README's code blocks, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -33,12 +33,32 @@ const U_END: (u32, u32) = (7, 8);
 /// What to certify.
 #[derive(Clone, Debug)]
 pub struct CertifyOptions {
+    /// Number of flexible modes, from the lowest.
     pub modes: usize,
+    /// Significant digits of each Ω enclosure.
     pub digits: u32,
     /// Cap on the order n of one re-expansion step.
     pub max_terms: usize,
     /// A fixed λ1-degree c of the Taylor models (`None`: chosen).
     pub lambda1_degree: Option<usize>,
+}
+
+impl Default for CertifyOptions {
+    /// What `amdm solve` certifies by default: 3 modes, 20 digits, steps of
+    /// at most [`DEFAULT_MAX_STEP_TERMS`] terms, c chosen.
+    ///
+    /// ```
+    /// let o = amdm::certify::CertifyOptions::default();
+    /// assert_eq!((o.modes, o.digits, o.max_terms), (3, 20, 1000));
+    /// ```
+    fn default() -> Self {
+        CertifyOptions {
+            modes: 3,
+            digits: 20,
+            max_terms: DEFAULT_MAX_STEP_TERMS,
+            lambda1_degree: None,
+        }
+    }
 }
 
 /// One eigenvalue with its certificate status.

@@ -214,7 +214,9 @@ pub struct Mode {
 /// How to choose the truncation order.
 #[derive(Clone, Debug)]
 pub struct SolveOptions {
+    /// Number of flexible modes, from the lowest.
     pub modes: usize,
+    /// Significant digits of each Ω.
     pub digits: u32,
     /// A fixed order n (`None`: automatic).
     pub terms: Option<usize>,
@@ -222,6 +224,25 @@ pub struct SolveOptions {
     pub lambda1_degree: Option<usize>,
     /// Ceiling of the automatic search.
     pub max_terms: usize,
+}
+
+impl Default for SolveOptions {
+    /// What `amdm solve --uncertified` uses by default: 3 modes, 20 digits,
+    /// n and c chosen, the search in n capped at [`DEFAULT_MAX_TERMS`].
+    ///
+    /// ```
+    /// let o = amdm::certify::SolveOptions::default();
+    /// assert_eq!((o.modes, o.digits, o.terms, o.max_terms), (3, 20, None, 600));
+    /// ```
+    fn default() -> Self {
+        SolveOptions {
+            modes: 3,
+            digits: 20,
+            terms: None,
+            lambda1_degree: None,
+            max_terms: DEFAULT_MAX_TERMS,
+        }
+    }
 }
 
 /// Result of [`solve`].

@@ -30,9 +30,9 @@ use crate::model::{Beam, Taper, ThrustModel};
 use crate::modes::{SolvedMode, certified_modes, solved_modes};
 #[cfg(feature = "plot")]
 use crate::report::files::write_atomic;
+use crate::report::plot::Figure;
 #[cfg(feature = "plot")]
 use crate::report::plot::ImageFormat;
-use crate::report::plot::Figure;
 use crate::report::{decimal, midpoint};
 use rug::float::Round;
 use rug::{Float, Rational};

@@ -51,6 +51,25 @@ pub struct CriticalOptions {
     pub max_terms: usize,
 }
 
+impl Default for CriticalOptions {
+    /// What `amdm critical` searches by default: 20 digits, 0 < λ2 ≤ 100,
+    /// coalescences among the first 3 modes, n ≤ [`crate::certify::DEFAULT_MAX_TERMS`].
+    ///
+    /// ```
+    /// let o = amdm::stability::critical::CriticalOptions::default();
+    /// assert_eq!((o.digits, o.modes, o.max_terms), (20, 3, 600));
+    /// assert_eq!(o.max_thrust, 100);
+    /// ```
+    fn default() -> Self {
+        CriticalOptions {
+            digits: 20,
+            max_thrust: Rational::from(100),
+            modes: 3,
+            max_terms: crate::certify::DEFAULT_MAX_TERMS,
+        }
+    }
+}
+
 /// Flutter (a real pair becomes complex) or divergence (a branch reaches λ1 = 0).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]

@@ -25,12 +25,39 @@ pub const MAX_SWEEP_THRUST: u32 = 10_000;
 /// The grid and what to compute at each point.
 #[derive(Clone, Debug)]
 pub struct SweepOptions {
+    /// First thrust A (λ2).
     pub from: Rational,
+    /// Last thrust B (λ2), B > A.
     pub to: Rational,
+    /// Number of steps K: the grid A + k(B − A)/K, k = 0..=K.
     pub steps: usize,
+    /// Number of modes at each thrust.
     pub modes: usize,
+    /// Significant digits.
     pub digits: u32,
+    /// Cap on the order of one re-expansion step.
     pub max_terms: usize,
+}
+
+impl Default for SweepOptions {
+    /// The defaults of `amdm sweep`: 4 modes, 10 digits, steps of at most
+    /// [`crate::certify::DEFAULT_MAX_STEP_TERMS`] terms. The command has no
+    /// default grid; this one is 0 ≤ λ2 ≤ 10 in 10 steps.
+    ///
+    /// ```
+    /// let o = amdm::stability::sweep::SweepOptions::default();
+    /// assert_eq!((o.modes, o.digits, o.steps, o.max_terms), (4, 10, 10, 1000));
+    /// ```
+    fn default() -> Self {
+        SweepOptions {
+            from: Rational::new(),
+            to: Rational::from(10),
+            steps: 10,
+            modes: 4,
+            digits: 10,
+            max_terms: crate::certify::DEFAULT_MAX_STEP_TERMS,
+        }
+    }
 }
 
 /// What a mode is at one thrust.
