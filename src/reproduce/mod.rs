@@ -26,7 +26,7 @@ use crate::boundary::{EndCondition, Problem};
 use crate::certify::{self, CertifyOptions, SolveOptions};
 use crate::error::{AmdmError, Result};
 use crate::exact::parse_rational;
-use crate::model::{Beam, Taper, ThrustModel};
+use crate::model::{Beam, LoadLaw, Taper, ThrustModel};
 use crate::modes::{SolvedMode, certified_modes, solved_modes};
 #[cfg(feature = "plot")]
 use crate::report::files::write_atomic;
@@ -80,13 +80,10 @@ impl Case {
     }
 
     fn problem(&self, model: ThrustModel) -> Problem {
-        let beam = Beam::preset(self.taper, self.beta.clone()).expect("the paper's cases are valid");
-        Problem {
-            ode: beam.ode(model),
-            beam,
-            left: self.left.clone(),
-            right: self.right.clone(),
-        }
+        let beam = Beam::preset(self.taper, self.beta.clone())
+            .and_then(|b| b.with_load(LoadLaw::paper()))
+            .expect("the paper's cases are valid");
+        Problem::new(beam, model, self.left.clone(), self.right.clone())
     }
 
     fn key(&self, lambda2: &Rational, model: ThrustModel, modes: usize, digits: u32) -> String {
