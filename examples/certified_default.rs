@@ -23,12 +23,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     // β = 1 − α is the taper parameter of the paper's Eq. (17)
     let beam = Beam::preset(Taper::Cone, Rational::from((3, 4)))?;
-    let problem = Problem {
-        ode: beam.ode(ThrustModel::Eq17),
-        beam,
-        left: EndCondition::Free,
-        right: EndCondition::Free,
-    };
+    let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
     let options = CertifyOptions {
         digits,
         ..CertifyOptions::default()

@@ -47,12 +47,7 @@
 //! use amdm::rug::{Float, Rational};
 //!
 //! let beam = Beam::preset(Taper::Uniform, Rational::new())?;
-//! let problem = Problem {
-//!     ode: beam.ode(ThrustModel::Eq17),
-//!     beam,
-//!     left: EndCondition::Free,
-//!     right: EndCondition::Free,
-//! };
+//! let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
 //! let options = CertifyOptions { modes: 1, digits: 18, ..CertifyOptions::default() };
 //! let cert = certify(&problem, &Rational::new(), &options)?;
 //! let mode = &cert.modes[0];

@@ -1,4 +1,5 @@
-//! Command-line front end (thin: parse, call the library, print).
+//! Command-line front end (thin: parse, call the library, print); uses only
+//! the library's public items.
 
 mod critical;
 mod dimensional;

@@ -1,4 +1,5 @@
-//! Output: readable tables and one JSON object per run.
+//! Output: readable tables, one JSON object per run, plots and files, for the
+//! results of any engine module (which it may all use; they do not use it).
 //!
 //! Submodules: [`files`] (writing through a temporary file), [`plot`] (SVG and
 //! PNG figures), [`mode`] (mode-shape exports) and [`dimensional`] (ω and f

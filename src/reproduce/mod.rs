@@ -1,9 +1,6 @@
 //! The paper reproduced: every table and figure of Adair, Nagimova & Jaeger
-//! (2020) regenerated beside amdm's values (`amdm reproduce`).
-//!
-//! Uses the whole engine ([`crate::certify`], [`crate::modes`],
-//! [`crate::units`]) and [`crate::report`] for numbers, plots and files;
-//! nothing below it uses this module.
+//! (2020) regenerated beside amdm's values (`amdm reproduce`); uses the whole
+//! engine and [`crate::report`], and no other module uses it.
 //!
 //! Tables 1–4 come from [`paper`] (`data/paper_tables.csv`, embedded at build
 //! time) with the paper's value, the published reference value where there is

@@ -1,5 +1,6 @@
 //! Real roots of the exact frequency determinant: square-free part, Sturm
-//! isolation (exact), and refinement in MPFR with controlled rounding.
+//! isolation (exact), and refinement in MPFR with controlled rounding; builds
+//! on `poly` only.
 //!
 //! Every sign used here is proved: either an outward-rounded MPFR enclosure
 //! excludes zero, or the sign is computed exactly over Q.  Points are dyadic

@@ -1,4 +1,5 @@
-//! The C_m recurrence (AMDM series φ = Σ C_m η^m) over exact polynomials.
+//! The C_m recurrence (AMDM series φ = Σ C_m η^m) over exact polynomials and
+//! Taylor models in λ1; builds on `poly` and `model` only.
 //!
 //! Substituting the series into `(p φ'')'' + λ2 (a2 φ'' + a1 φ') − λ1 q φ = 0`
 //! and collecting η^j gives, for every j ≥ 0 (docs/method.md, Eq. M3),

@@ -1,4 +1,5 @@
-//! Thrust, flutter and divergence: the stability map of the beam under thrust.
+//! Thrust, flutter and divergence: the stability map of the beam under thrust;
+//! builds on `poly`, `series`, `roots`, `boundary` and `certify`.
 //!
 //! One job per file:
 //! - [`resultant`]: exact resultants and discriminants over Z;
