@@ -13,6 +13,7 @@ use super::complex_roots::{Complex, all_roots};
 use crate::boundary::Problem;
 use crate::certify::{self, Certificate, CertifyOptions, RootBounds, precision_for};
 use crate::error::{AmdmError, Result};
+#[cfg(feature = "parallel")]
 use rayon::prelude::*;
 use rug::{Float, Integer, Rational};
 
@@ -24,12 +25,39 @@ pub const MAX_SWEEP_THRUST: u32 = crate::limits::MAX_THRUST;
 /// The grid and what to compute at each point.
 #[derive(Clone, Debug)]
 pub struct SweepOptions {
+    /// First thrust A (λ2).
     pub from: Rational,
+    /// Last thrust B (λ2), B > A.
     pub to: Rational,
+    /// Number of steps K: the grid A + k(B − A)/K, k = 0..=K.
     pub steps: usize,
+    /// Number of modes at each thrust.
     pub modes: usize,
+    /// Significant digits.
     pub digits: u32,
+    /// Cap on the order of one re-expansion step.
     pub max_terms: usize,
+}
+
+impl Default for SweepOptions {
+    /// The defaults of `amdm sweep`: 4 modes, 10 digits, steps of at most
+    /// [`crate::certify::DEFAULT_MAX_STEP_TERMS`] terms. The command has no
+    /// default grid; this one is 0 ≤ λ2 ≤ 10 in 10 steps.
+    ///
+    /// ```
+    /// let o = amdm::stability::sweep::SweepOptions::default();
+    /// assert_eq!((o.modes, o.digits, o.steps, o.max_terms), (4, 10, 10, 1000));
+    /// ```
+    fn default() -> Self {
+        SweepOptions {
+            from: Rational::new(),
+            to: Rational::from(10),
+            steps: 10,
+            modes: 4,
+            digits: 10,
+            max_terms: crate::certify::DEFAULT_MAX_STEP_TERMS,
+        }
+    }
 }
 
 /// What a mode is at one thrust.
@@ -280,8 +308,9 @@ pub fn point(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<
     })
 }
 
-/// The sweep over the whole grid, in parallel (rayon); `progress` is called
-/// once per finished point (for a progress bar).
+/// The sweep over the whole grid, in parallel (rayon) with the `parallel`
+/// feature, else point after point; `progress` is called once per finished
+/// point (for a progress bar).
 ///
 /// ```no_run
 /// use amdm::boundary::{EndCondition, Problem};
@@ -298,7 +327,11 @@ pub fn point(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<
 pub fn sweep(problem: &Problem, o: &SweepOptions, progress: &(dyn Fn() + Sync)) -> Result<Vec<SweepPoint>> {
     check_options(o)?;
     let g = grid(&o.from, &o.to, o.steps);
-    g.par_iter()
+    #[cfg(feature = "parallel")]
+    let points = g.par_iter();
+    #[cfg(not(feature = "parallel"))]
+    let points = g.iter();
+    points
         .map(|x| {
             let r = point(problem, x, o);
             progress();
@@ -309,8 +342,8 @@ pub fn sweep(problem: &Problem, o: &SweepOptions, progress: &(dyn Fn() + Sync)) 
 
 /// The data a stability-map plot needs, one row per (grid point, mode): λ2
 /// (exact and decimal), the mode index, its kind, Re Ω (solid line) and the
-/// growth rate (dashed line).  The plot itself is left to the plotting module
-/// (issue 4): `stability_map_rows` is what it should draw, with the critical
+/// growth rate (dashed line).  The plot (`report::stability_map`) draws these
+/// rows, with the critical
 /// thrust of [`super::critical::first_critical`] marked.
 pub fn stability_map_rows(points: &[SweepPoint], digits: u32) -> Vec<[String; 8]> {
     use crate::report::decimal;
