@@ -16,17 +16,17 @@ pub(super) struct ReproduceArgs {
 }
 
 pub(super) fn run(a: &ReproduceArgs) -> Result<()> {
-    let staging = replace_directory(&a.output, &is_output_name)?;
+    let staging = replace_directory(&a.output, &is_output_name).map_err(|e| e.for_argument("--output"))?;
     let set = reproduce()?;
     set.write_into(staging.path())?;
     staging.commit()?;
-    println!(
+    outln!(
         "amdm reproduce: wrote the paper's tables, figures and index.md to {}",
         a.output.display()
     );
     for t in &set.tables {
-        println!("  {}.md, {}.csv: {}", t.file, t.file, t.title);
+        outln!("  {}.md, {}.csv: {}", t.file, t.file, t.title);
     }
-    println!("  figure3, figure4, figure5, figure6, table4_curves: .svg and .png");
+    outln!("  figure3, figure4, figure5, figure6, table4_curves: .svg and .png");
     Ok(())
 }
