@@ -59,7 +59,7 @@ fn rational_bits(r: &Rational) -> u32 {
 /// Determinant of a square matrix by Gaussian elimination with partial
 /// pivoting, carried out at the precision of the entries.
 #[allow(clippy::needless_range_loop)]
-fn det(mut m: Vec<Vec<Float>>) -> Float {
+pub fn det(mut m: Vec<Vec<Float>>) -> Float {
     let n = m.len();
     let prec = m[0][0].prec();
     let mut d = Float::with_val(prec, 1);
@@ -98,7 +98,7 @@ fn det(mut m: Vec<Vec<Float>>) -> Float {
 /// Illinois-modified regula falsi (superlinear) safeguarded by bisection,
 /// always keeping a sign-change bracket.  Works at the precision of `a`/`b`;
 /// stops once (b − a) < 2^-(bits) · |mid| and returns the midpoint.
-fn bisect<F: Fn(&Float) -> Float>(f: F, a: &Float, b: &Float, bits: u32) -> Float {
+pub fn bisect<F: Fn(&Float) -> Float>(f: F, a: &Float, b: &Float, bits: u32) -> Float {
     let prec = a.prec().max(b.prec());
     let mut a = Float::with_val(prec, a);
     let mut b = Float::with_val(prec, b);

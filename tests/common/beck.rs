@@ -1,0 +1,120 @@
+//! Beck's column in closed form (MPFR, independent of the engine): the
+//! uniform column clamped at η = 0 with a constant follower force at the free
+//! end η = 1,
+//!
+//! ```text
+//! φ'''' + λ2 φ'' − λ1 φ = 0,   φ(0) = φ′(0) = 0,   φ″(1) = φ‴(1) = 0
+//! ```
+//!
+//! (at the loaded end the follower's sideways part λ2 φ′ cancels the λ2 φ′ of
+//! the shear, so the shear condition is plainly φ‴ = 0).  With
+//! r⁴ + λ2 r² − λ1 = 0, r = ±s1, ±i s2,
+//! s1² = (−λ2 + R)/2, s2² = (λ2 + R)/2, R = √(λ2² + 4λ1), the solution is
+//! A cosh s1η + B sinh s1η + C cos s2η + D sin s2η; the clamped end gives
+//! C = −A, s2 D = −s1 B, and the free end's 2×2 determinant, divided by s1,
+//! is (with s1² s2² = λ1, s2² − s1² = λ2)
+//!
+//! ```text
+//! f(λ1, λ2) = s1⁴ + s2⁴ + 2 s1² s2² cosh s1 cos s2 + s1 s2 (s2² − s1²) sinh s1 sin s2
+//!           = λ2² + 2λ1 + 2λ1 cosh s1 cos s2 + √λ1 λ2 sinh s1 sin s2.
+//! ```
+//!
+//! Flutter is where the two lowest roots λ1 of f meet: f = ∂f/∂λ1 = 0.
+
+use super::closed_form::bisect;
+use rug::Float;
+
+struct Waves {
+    s1: Float,
+    s2: Float,
+    r: Float,
+}
+
+fn waves(lambda1: &Float, lambda2: &Float) -> Waves {
+    let p = lambda1.prec();
+    let r = Float::with_val(
+        p,
+        Float::with_val(p, lambda2.square_ref()) + Float::with_val(p, lambda1 * 4u32),
+    )
+    .sqrt();
+    let s1 = Float::with_val(p, Float::with_val(p, &r - lambda2) / 2u32).sqrt();
+    let s2 = Float::with_val(p, Float::with_val(p, &r + lambda2) / 2u32).sqrt();
+    Waves { s1, s2, r }
+}
+
+/// f(λ1, λ2) of the module notes, at the precision of λ1.
+pub fn beck_characteristic(lambda1: &Float, lambda2: &Float) -> Float {
+    let p = lambda1.prec();
+    let Waves { s1, s2, .. } = waves(lambda1, lambda2);
+    let (sh, ch) = s1.sinh_cosh(Float::new(p));
+    let (s, c) = s2.sin_cos(Float::new(p));
+    let root = Float::with_val(p, lambda1.sqrt_ref());
+    Float::with_val(p, lambda2.square_ref())
+        + Float::with_val(p, lambda1 * 2u32)
+        + Float::with_val(p, lambda1 * 2u32) * Float::with_val(p, &ch * &c)
+        + Float::with_val(p, &root * lambda2) * Float::with_val(p, &sh * &s)
+}
+
+/// ∂f/∂λ1, with ds1/dλ1 = 1/(2 s1 R) and ds2/dλ1 = 1/(2 s2 R):
+/// 2 + 2 ch c + 2λ1 (sh c s1′ − ch s s2′) + λ2 sh s/(2√λ1) + √λ1 λ2 (ch s s1′ + sh c s2′).
+pub fn beck_characteristic_slope(lambda1: &Float, lambda2: &Float) -> Float {
+    let p = lambda1.prec();
+    let Waves { s1, s2, r } = waves(lambda1, lambda2);
+    let d1 = Float::with_val(p, Float::with_val(p, &s1 * &r) * 2u32).recip();
+    let d2 = Float::with_val(p, Float::with_val(p, &s2 * &r) * 2u32).recip();
+    let (sh, ch) = s1.sinh_cosh(Float::new(p));
+    let (s, c) = s2.sin_cos(Float::new(p));
+    let root = Float::with_val(p, lambda1.sqrt_ref());
+    let mul = |a: &Float, b: &Float| Float::with_val(p, a * b);
+    let t1 = Float::with_val(p, mul(&ch, &c) * 2u32) + 2u32;
+    let t2 = mul(
+        &Float::with_val(p, lambda1 * 2u32),
+        &(mul(&mul(&sh, &c), &d1) - mul(&mul(&ch, &s), &d2)),
+    );
+    let t3 = Float::with_val(p, mul(lambda2, &mul(&sh, &s)) / Float::with_val(p, &root * 2u32));
+    let t4 = mul(
+        &mul(&root, lambda2),
+        &(mul(&mul(&ch, &s), &d1) + mul(&mul(&sh, &c), &d2)),
+    );
+    t1 + t2 + t3 + t4
+}
+
+/// The first `count` roots Ω = √λ1 > 1/2 of f(·, λ2), at `prec` bits.
+pub fn beck_omegas(lambda2: &Float, count: usize, prec: u32) -> Vec<Float> {
+    let wp = prec + 64;
+    let l2 = Float::with_val(wp, lambda2);
+    let g = |w: &Float| beck_characteristic(&Float::with_val(wp, w.square_ref()), &l2);
+    let h = Float::with_val(wp, 0.125);
+    let mut a = Float::with_val(wp, 0.5);
+    let mut ga = g(&a);
+    let mut out = Vec::new();
+    while out.len() < count {
+        let b = Float::with_val(wp, &a + &h);
+        let gb = g(&b);
+        if ga.cmp0() != gb.cmp0() {
+            out.push(Float::with_val(prec, bisect(g, &a, &b, prec + 4)));
+        }
+        assert!(a < 500.0, "Beck: no root below Ω = 500");
+        a = b;
+        ga = gb;
+    }
+    out
+}
+
+/// The flutter load λ2* and λ1* where the two lowest roots meet, for λ2* in
+/// [lo, hi]: for each λ2 the extremum λ1e of f between the two roots at
+/// λ2 = lo (∂f/∂λ1 = 0 by bisection) is found, and h(λ2) = f(λ1e, λ2) changes
+/// sign at the coalescence (the pair is real on one side, complex on the other).
+pub fn beck_flutter(lo: f64, hi: f64, prec: u32) -> (Float, Float) {
+    let wp = prec + 64;
+    let window = beck_omegas(&Float::with_val(wp, lo), 2, wp);
+    let (a, b) = (
+        Float::with_val(wp, window[0].square_ref()),
+        Float::with_val(wp, window[1].square_ref()),
+    );
+    let extremum = |l2: &Float| bisect(|l1| beck_characteristic_slope(l1, l2), &a, &b, prec + 8);
+    let h = |l2: &Float| beck_characteristic(&extremum(l2), l2);
+    let l2 = bisect(h, &Float::with_val(wp, lo), &Float::with_val(wp, hi), prec + 4);
+    let l1 = extremum(&l2);
+    (Float::with_val(prec, l2), Float::with_val(prec, l1))
+}
