@@ -12,7 +12,7 @@ mod common;
 use amdm::boundary::{EndCondition, Problem};
 use amdm::certify::{Certificate, CertifyOptions, certify};
 use amdm::model::{Attachment, Beam, LoadLaw, Segment, Taper, ThrustAt, ThrustModel};
-use common::beck::{beck_flutter, beck_omegas};
+use common::beck::{beck_flutter, beck_omegas, column_omegas};
 use common::closed_form::{
     UniformEnds, cone_clamped_free_omegas, cone_free_free_omegas, uniform_omegas, wedge_clamped_free_omegas,
     wedge_free_free_omegas,
@@ -341,15 +341,19 @@ fn thrust_with_masses_mirror_identity_and_rigid_order() {
 // (d) Beck's column
 // ---------------------------------------------------------------------------
 
-fn beck() -> Problem {
+fn column(follower: bool) -> Problem {
     let beam = Beam::preset(Taper::Uniform, Rational::new())
         .unwrap()
         .with_load(LoadLaw::EndForce {
             at: ThrustAt::Nose,
-            follower: true,
+            follower,
         })
         .unwrap();
     Problem::new(beam, ThrustModel::Eq17, EndCondition::Clamped, EndCondition::Free)
+}
+
+fn beck() -> Problem {
+    column(true)
 }
 
 #[test]
@@ -364,7 +368,34 @@ fn beck_column_spectrum_25_digits() {
         let exact = beck_omegas(&Float::with_val(PREC, &q(lambda2)), 3, PREC);
         let c = run(&p, &q(lambda2), 3, 25);
         assert_encloses(&c, &exact, 25, &format!("Beck, λ2 = {lambda2}"));
+        // the 4×4 determinant of the same column agrees with f(λ1, λ2)
+        let generic = column_omegas(&Float::with_val(PREC, &q(lambda2)), false, 3, PREC);
+        for (a, b) in generic.iter().zip(&exact) {
+            assert!(Float::with_val(PREC, a - b).abs() < 1e-50, "Beck: {a} vs {b}");
+        }
     }
+}
+
+#[test]
+fn dead_end_load_column_25_digits() {
+    // the same column under a dead load (fixed direction): the free end's
+    // shear keeps λ2 φ′, φ‴(1) + λ2 φ′(1) = 0.  Below Euler's load π²/4 the
+    // spectrum is the closed form's; above it the lowest branch has gone
+    // through λ1 = 0 (divergence) and the first certified mode is the second
+    let p = column(false);
+    for lambda2 in ["1", "2", "5/2"] {
+        let exact = column_omegas(&Float::with_val(PREC, &q(lambda2)), true, 3, PREC);
+        let c = run(&p, &q(lambda2), 3, 25);
+        assert_encloses(&c, &exact, 25, &format!("dead-loaded column, λ2 = {lambda2}"));
+    }
+    let below = column_omegas(&Float::with_val(PREC, &q("2")), true, 2, PREC);
+    let above = column_omegas(&Float::with_val(PREC, &q("5/2")), true, 1, PREC);
+    assert!(
+        below[0] < 2.0 && above[0] > 10.0,
+        "divergence between: {} / {}",
+        below[0],
+        above[0]
+    );
 }
 
 #[test]
@@ -392,6 +423,19 @@ fn beck_column_flutter_load() {
         above.modes[0].bounds.lambda1_lo > below.modes[2].bounds.lambda1_lo.clone() * 0.9f64,
         "above the flutter load the first real mode is the third: {}",
         above.modes[0].bounds.lambda1_lo
+    );
+    // the stability scan (docs/method.md §6.4–6.5) finds the same coalescence
+    // and proves a bracket of it, which must hold the closed form
+    let found = amdm::stability::scan::first_critical(&p, 2, &Rational::from(25), 12)
+        .unwrap()
+        .expect("a flutter load below λ2 = 25");
+    assert_eq!(found.event.modes, (1, 2));
+    let bracket = found.bracket.expect("a proved bracket");
+    assert!(
+        bracket.lo <= star && star <= bracket.hi,
+        "closed form {l2} outside the proved bracket [{}, {}]",
+        Float::with_val(80, &bracket.lo),
+        Float::with_val(80, &bracket.hi)
     );
 }
 

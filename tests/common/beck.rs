@@ -23,6 +23,7 @@
 
 use super::closed_form::bisect;
 use rug::Float;
+use rug::ops::Pow;
 
 struct Waves {
     s1: Float,
@@ -117,4 +118,66 @@ pub fn beck_flutter(lo: f64, hi: f64, prec: u32) -> (Float, Float) {
     let l2 = bisect(h, &Float::with_val(wp, lo), &Float::with_val(wp, hi), prec + 4);
     let l1 = extremum(&l2);
     (Float::with_val(prec, l2), Float::with_val(prec, l1))
+}
+
+/// The clamped–free column under a constant end force as a 4×4 determinant
+/// (columns cosh s1η, sinh s1η, cos s2η, sin s2η; rows φ(0), φ′(0), φ″(1) and
+/// the shear at η = 1): a follower force leaves φ‴(1) = 0 (Beck), a dead
+/// force of fixed direction keeps its transverse part, φ‴(1) + λ2 φ′(1) = 0
+/// (Euler's column, divergence at λ2 = π²/4).
+pub fn column_determinant(lambda1: &Float, lambda2: &Float, dead: bool) -> Float {
+    let p = lambda1.prec();
+    let Waves { s1, s2, .. } = waves(lambda1, lambda2);
+    let (sh, ch) = s1.clone().sinh_cosh(Float::new(p));
+    let (s, c) = s2.clone().sin_cos(Float::new(p));
+    let mul = |a: &Float, b: &Float| Float::with_val(p, a * b);
+    let pw = |a: &Float, k: u32| Float::with_val(p, a).pow(k);
+    let z = || Float::new(p);
+    let one = || Float::with_val(p, 1);
+    let mut shear = vec![
+        mul(&pw(&s1, 3), &sh),
+        mul(&pw(&s1, 3), &ch),
+        mul(&pw(&s2, 3), &s),
+        -mul(&pw(&s2, 3), &c),
+    ];
+    if dead {
+        let slope = [mul(&s1, &sh), mul(&s1, &ch), -mul(&s2, &s), mul(&s2, &c)];
+        for (e, d) in shear.iter_mut().zip(slope) {
+            *e += mul(lambda2, &d);
+        }
+    }
+    let rows = vec![
+        vec![one(), z(), one(), z()],
+        vec![z(), s1.clone(), z(), s2.clone()],
+        vec![
+            mul(&pw(&s1, 2), &ch),
+            mul(&pw(&s1, 2), &sh),
+            -mul(&pw(&s2, 2), &c),
+            -mul(&pw(&s2, 2), &s),
+        ],
+        shear,
+    ];
+    super::closed_form::det(rows)
+}
+
+/// The first `count` roots Ω = √λ1 > 1/2 of [`column_determinant`].
+pub fn column_omegas(lambda2: &Float, dead: bool, count: usize, prec: u32) -> Vec<Float> {
+    let wp = prec + 64;
+    let l2 = Float::with_val(wp, lambda2);
+    let g = |w: &Float| column_determinant(&Float::with_val(wp, w.square_ref()), &l2, dead);
+    let h = Float::with_val(wp, 0.125);
+    let mut a = Float::with_val(wp, 0.5);
+    let mut ga = g(&a);
+    let mut out = Vec::new();
+    while out.len() < count {
+        let b = Float::with_val(wp, &a + &h);
+        let gb = g(&b);
+        if ga.cmp0() != gb.cmp0() {
+            out.push(Float::with_val(prec, bisect(g, &a, &b, prec + 4)));
+        }
+        assert!(a < 500.0, "column: no root below Ω = 500");
+        a = b;
+        ga = gb;
+    }
+    out
 }
