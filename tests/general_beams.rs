@@ -575,3 +575,45 @@ fn presets_at_zero_thrust_unchanged_under_either_load() {
         .collect();
     assert_encloses(&c, &exact, 20, "flaring cone β = −3");
 }
+
+// ---------------------------------------------------------------------------
+// polynomial segments across a junction, and an interior thrust station
+// ---------------------------------------------------------------------------
+
+#[test]
+fn cone_split_at_a_junction_and_interior_thrust() {
+    // the cone α = 1/4 given as two segments [0, 2/5], [2/5, 1] with the same
+    // polynomials (global η) and a massless station at η = 2/5: the closed
+    // form (Bessel) at λ2 = 0, and the preset's spectrum under base thrust
+    let beta = q("3/4");
+    let preset = Beam::preset(Taper::Cone, beta.clone()).unwrap();
+    let (p, m) = (preset.stiffness().to_vec(), preset.mass().to_vec());
+    let segment = |a: &str, b: &str| Segment {
+        start: q(a),
+        end: q(b),
+        stiffness: p.clone(),
+        mass: m.clone(),
+        added_mass: vec![],
+    };
+    let split = |load: LoadLaw| {
+        let beam = Beam::from_segments(vec![segment("0", "2/5"), segment("2/5", "1")], vec![], load).unwrap();
+        Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free)
+    };
+    let exact = cone_free_free_omegas(&beta, 3, PREC);
+    let c = run(&split(LoadLaw::default()), &Rational::new(), 3, 25);
+    assert_encloses(&c, &exact, 25, "cone split at η = 2/5");
+    let whole = Problem::new(preset, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
+    let a = run(&split(LoadLaw::default()), &q("2"), 3, 25);
+    let b = run(&whole, &q("2"), 3, 25);
+    assert_same_spectrum(&a, &b, &Rational::from(1), 25, "split cone, base thrust λ2 = 2");
+    // thrust at the junction η = 2/5: the part behind it in tension; the
+    // follower jump of N there is what the Jordan chain of the translation
+    // needs (docs/method.md §7.4), so λ1 = 0 is double and the modes certify
+    let inside = run(&split(LoadLaw::InertiaRelief(ThrustAt::Station(q("2/5")))), &q("2"), 3, 25);
+    assert_eq!(inside.truncation.rigid_modes, 2);
+    assert!(
+        inside.modes.len() == 3 && inside.modes.iter().all(|m| m.certified),
+        "interior thrust: {:?}",
+        inside.stopped
+    );
+}
