@@ -13,8 +13,8 @@ use common::closed_form::{
     UniformEnds, cone_clamped_free_omegas, cone_free_free_omegas, uniform_omegas, wedge_clamped_free_omegas,
     wedge_free_free_omegas,
 };
-use common::engine::{omega, problem, q, solve_auto};
-use rug::{Float, Integer, Rational};
+use common::engine::{assert_encloses, omega, problem, q, solve_auto};
+use rug::{Float, Rational};
 
 fn certified(taper: Taper, beta: &str, left: &str, right: &str, modes: usize, digits: u32) -> Certificate {
     let p = problem(taper, beta, left, right, ThrustModel::Eq17);
@@ -25,25 +25,6 @@ fn certified(taper: Taper, beta: &str, left: &str, right: &str, modes: usize, di
         lambda1_degree: None,
     };
     certify(&p, &Rational::new(), &o).unwrap()
-}
-
-/// Each mode certified, its enclosure holds the closed-form Ω and is no wider
-/// than 10^-digits relative.
-fn assert_encloses(c: &Certificate, exact: &[Float], digits: u32, what: &str) {
-    assert_eq!(c.modes.len(), exact.len(), "{what}: modes found");
-    let tol = Rational::from((1, Integer::from(Integer::u_pow_u(10, digits))));
-    for (m, e) in c.modes.iter().zip(exact) {
-        assert!(m.certified, "{what} mode {}: not certified: {:?}", m.index, m.reason);
-        let (lo, hi) = (&m.bounds.omega_lo, &m.bounds.omega_hi);
-        assert!(
-            lo <= e && e <= hi,
-            "{what} mode {}: closed form {e} outside [{lo}, {hi}]",
-            m.index
-        );
-        let width = Float::with_val(hi.prec(), hi - lo).to_rational().unwrap();
-        let rel = width / e.to_rational().unwrap();
-        assert!(rel <= tol, "{what} mode {}: enclosure too wide", m.index);
-    }
 }
 
 #[test]

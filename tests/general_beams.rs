@@ -17,9 +17,9 @@ use common::closed_form::{
     UniformEnds, cone_clamped_free_omegas, cone_free_free_omegas, uniform_omegas, wedge_clamped_free_omegas,
     wedge_free_free_omegas,
 };
-use common::engine::q;
+use common::engine::{assert_encloses, q, tolerance};
 use common::segments::{Chain, Lumped, Support, UniformSegment};
-use rug::{Float, Integer, Rational};
+use rug::{Float, Rational};
 
 const PREC: u32 = 200;
 
@@ -98,36 +98,6 @@ fn lump(mass: &str, rotary_inertia: &str, kt: &str, kr: &str) -> Lumped {
         rotary_inertia: q(rotary_inertia),
         kt: q(kt),
         kr: q(kr),
-    }
-}
-
-fn tolerance(digits: u32) -> Rational {
-    Rational::from((1, Integer::from(Integer::u_pow_u(10, digits))))
-}
-
-/// Every mode certified, its Ω enclosure holding the closed-form value and no
-/// wider than 10^-digits relative; a failure prints the certificate's reason.
-fn assert_encloses(c: &Certificate, exact: &[Float], digits: u32, what: &str) {
-    assert_eq!(
-        c.modes.len(),
-        exact.len(),
-        "{what}: modes found; stopped: {:?}",
-        c.stopped
-    );
-    for (m, e) in c.modes.iter().zip(exact) {
-        assert!(m.certified, "{what} mode {}: not certified: {:?}", m.index, m.reason);
-        let (lo, hi) = (&m.bounds.omega_lo, &m.bounds.omega_hi);
-        assert!(
-            lo <= e && e <= hi,
-            "{what} mode {}: closed form {e} outside [{lo}, {hi}]",
-            m.index
-        );
-        let width = Float::with_val(hi.prec(), hi - lo).to_rational().unwrap();
-        assert!(
-            width / e.to_rational().unwrap() <= tolerance(digits),
-            "{what} mode {}: enclosure too wide",
-            m.index
-        );
     }
 }
 
@@ -609,7 +579,12 @@ fn cone_split_at_a_junction_and_interior_thrust() {
     // thrust at the junction η = 2/5: the part behind it in tension; the
     // follower jump of N there is what the Jordan chain of the translation
     // needs (docs/method.md §7.4), so λ1 = 0 is double and the modes certify
-    let inside = run(&split(LoadLaw::InertiaRelief(ThrustAt::Station(q("2/5")))), &q("2"), 3, 25);
+    let inside = run(
+        &split(LoadLaw::InertiaRelief(ThrustAt::Station(q("2/5")))),
+        &q("2"),
+        3,
+        25,
+    );
     assert_eq!(inside.truncation.rigid_modes, 2);
     assert!(
         inside.modes.len() == 3 && inside.modes.iter().all(|m| m.certified),

@@ -21,7 +21,7 @@
 //!
 //! Flutter is where the two lowest roots λ1 of f meet: f = ∂f/∂λ1 = 0.
 
-use super::closed_form::bisect;
+use super::closed_form::{bisect, scan_roots};
 use rug::Float;
 use rug::ops::Pow;
 
@@ -85,21 +85,7 @@ pub fn beck_omegas(lambda2: &Float, count: usize, prec: u32) -> Vec<Float> {
     let wp = prec + 64;
     let l2 = Float::with_val(wp, lambda2);
     let g = |w: &Float| beck_characteristic(&Float::with_val(wp, w.square_ref()), &l2);
-    let h = Float::with_val(wp, 0.125);
-    let mut a = Float::with_val(wp, 0.5);
-    let mut ga = g(&a);
-    let mut out = Vec::new();
-    while out.len() < count {
-        let b = Float::with_val(wp, &a + &h);
-        let gb = g(&b);
-        if ga.cmp0() != gb.cmp0() {
-            out.push(Float::with_val(prec, bisect(g, &a, &b, prec + 4)));
-        }
-        assert!(a < 500.0, "Beck: no root below Ω = 500");
-        a = b;
-        ga = gb;
-    }
-    out
+    scan_roots(g, 0.5, 0.125, 500.0, count, prec)
 }
 
 /// The flutter load λ2* and λ1* where the two lowest roots meet, for λ2* in
@@ -165,19 +151,5 @@ pub fn column_omegas(lambda2: &Float, dead: bool, count: usize, prec: u32) -> Ve
     let wp = prec + 64;
     let l2 = Float::with_val(wp, lambda2);
     let g = |w: &Float| column_determinant(&Float::with_val(wp, w.square_ref()), &l2, dead);
-    let h = Float::with_val(wp, 0.125);
-    let mut a = Float::with_val(wp, 0.5);
-    let mut ga = g(&a);
-    let mut out = Vec::new();
-    while out.len() < count {
-        let b = Float::with_val(wp, &a + &h);
-        let gb = g(&b);
-        if ga.cmp0() != gb.cmp0() {
-            out.push(Float::with_val(prec, bisect(g, &a, &b, prec + 4)));
-        }
-        assert!(a < 500.0, "column: no root below Ω = 500");
-        a = b;
-        ga = gb;
-    }
-    out
+    scan_roots(g, 0.5, 0.125, 500.0, count, prec)
 }

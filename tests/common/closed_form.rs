@@ -167,6 +167,36 @@ pub fn bisect<F: Fn(&Float) -> Float>(f: F, a: &Float, b: &Float, bits: u32) -> 
     }
 }
 
+/// The first `count` sign changes of g on the grid start, start + step, …
+/// (below `limit`), each refined by [`bisect`] to 2^-(prec+4) relative, at
+/// `prec` bits.  Two roots within one step cancel and are missed, so a caller
+/// picks the step well below the roots' spacing.
+pub fn scan_roots<F: Fn(&Float) -> Float>(
+    g: F,
+    start: f64,
+    step: f64,
+    limit: f64,
+    count: usize,
+    prec: u32,
+) -> Vec<Float> {
+    let wp = prec + 32;
+    let h = Float::with_val(wp, step);
+    let mut a = Float::with_val(wp, start);
+    let mut ga = g(&a);
+    let mut out = Vec::new();
+    while out.len() < count {
+        assert!(a < limit, "only {} roots below {limit}", out.len());
+        let b = Float::with_val(wp, &a + &h);
+        let gb = g(&b);
+        if ga.cmp0() != gb.cmp0() {
+            out.push(Float::with_val(prec, bisect(&g, &a, &b, prec + 4)));
+        }
+        a = b;
+        ga = gb;
+    }
+    out
+}
+
 // ---------------------------------------------------------------------------
 // Uniform beam, classical ends
 // ---------------------------------------------------------------------------

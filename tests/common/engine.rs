@@ -5,7 +5,7 @@ use amdm::certify::{Solution, SolveOptions, solve};
 use amdm::model::{Beam, LoadLaw, Taper, ThrustModel};
 use amdm::report::{decimal, midpoint};
 use rug::float::Round;
-use rug::{Float, Rational};
+use rug::{Float, Integer, Rational};
 
 pub fn q(s: &str) -> Rational {
     amdm::exact::parse_rational(s, "test").unwrap()
@@ -60,5 +60,36 @@ pub fn assert_modes_match(s: &Solution, exact: &[Float], rel: &str, what: &str) 
     for (i, e) in exact.iter().enumerate() {
         let w = omega(s, i);
         assert!(close(&w, e, rel), "{what} mode {}: amdm {w} vs closed form {e}", i + 1);
+    }
+}
+
+/// 10^-digits.
+pub fn tolerance(digits: u32) -> Rational {
+    Rational::from((1, Integer::from(Integer::u_pow_u(10, digits))))
+}
+
+/// Every mode certified, its Ω enclosure holding the closed-form value and no
+/// wider than 10^-digits relative; a failure prints the certificate's reason.
+pub fn assert_encloses(c: &amdm::certify::Certificate, exact: &[Float], digits: u32, what: &str) {
+    assert_eq!(
+        c.modes.len(),
+        exact.len(),
+        "{what}: modes found; stopped: {:?}",
+        c.stopped
+    );
+    for (m, e) in c.modes.iter().zip(exact) {
+        assert!(m.certified, "{what} mode {}: not certified: {:?}", m.index, m.reason);
+        let (lo, hi) = (&m.bounds.omega_lo, &m.bounds.omega_hi);
+        assert!(
+            lo <= e && e <= hi,
+            "{what} mode {}: closed form {e} outside [{lo}, {hi}]",
+            m.index
+        );
+        let width = Float::with_val(hi.prec(), hi - lo).to_rational().unwrap();
+        assert!(
+            width / e.to_rational().unwrap() <= tolerance(digits),
+            "{what} mode {}: enclosure too wide",
+            m.index
+        );
     }
 }

@@ -27,7 +27,7 @@
 //! determinant; its roots in x are bracketed on a fine scan and refined by
 //! bisection.
 
-use super::closed_form::{bisect, det};
+use super::closed_form::{det, scan_roots};
 use rug::float::Constant;
 use rug::ops::Pow;
 use rug::{Float, Rational};
@@ -204,23 +204,10 @@ impl Chain {
     /// The first `count` roots Ω = x² with x > `x_start`, at `prec` bits: a
     /// scan of step `step` in x, each sign change refined by bisection.
     pub fn omegas(&self, count: usize, prec: u32, x_start: f64, step: f64) -> Vec<Float> {
-        let wp = prec + 32;
-        let h = Float::with_val(wp, step);
-        let mut a = Float::with_val(wp, x_start);
-        let mut fa = self.determinant(&a);
-        let mut out = Vec::new();
-        while out.len() < count {
-            let b = Float::with_val(wp, &a + &h);
-            let fb = self.determinant(&b);
-            if fa.cmp0() != fb.cmp0() {
-                let r = bisect(|t| self.determinant(t), &a, &b, prec + 4);
-                out.push(Float::with_val(prec, r.square_ref()));
-            }
-            assert!(a < 200.0, "no root found below x = 200");
-            a = b;
-            fa = fb;
-        }
-        out
+        scan_roots(|x| self.determinant(x), x_start, step, 200.0, count, prec + 8)
+            .into_iter()
+            .map(|x| Float::with_val(prec, x.square_ref()))
+            .collect()
     }
 }
 
