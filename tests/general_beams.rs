@@ -592,3 +592,152 @@ fn cone_split_at_a_junction_and_interior_thrust() {
         inside.stopped
     );
 }
+
+// ---------------------------------------------------------------------------
+// mirror identities of general beams and of the end-force laws
+// ---------------------------------------------------------------------------
+
+/// The beam reversed end for end, η → 1 − η: segments [1 − b, 1 − a] with
+/// p(1 − η), q(1 − η), attachments at 1 − η_s.
+fn mirrored_segments(segments: &[Segment], attachments: &[Attachment]) -> (Vec<Segment>, Vec<Attachment>) {
+    let one = Rational::from(1);
+    let flip = |poly: &[Rational]| amdm::model::compose_affine(poly, &one, &Rational::from(-1));
+    let segs = segments
+        .iter()
+        .rev()
+        .map(|s| Segment {
+            start: Rational::from(&one - &s.end),
+            end: Rational::from(&one - &s.start),
+            stiffness: flip(&s.stiffness),
+            mass: flip(&s.mass),
+            added_mass: flip(&s.added_mass),
+        })
+        .collect();
+    let atts = attachments
+        .iter()
+        .map(|a| Attachment {
+            at: Rational::from(&one - &a.at),
+            ..a.clone()
+        })
+        .collect();
+    (segs, atts)
+}
+
+#[test]
+fn tapered_segments_with_masses_mirror_identity() {
+    // tapered pieces with jumps of p, p′ and q at the junctions (the p′ terms
+    // of the jump map), propellant as added mass, an engine with rotary
+    // inertia at the base and a payload inside: base thrust on the beam is the
+    // paper's load on its mirror image, at λ2 = 0 and under thrust
+    let segments = vec![
+        Segment {
+            start: q("0"),
+            end: q("2/5"),
+            stiffness: vec![q("1"), q("-1/2")],
+            mass: vec![q("1"), q("-1/4")],
+            added_mass: vec![],
+        },
+        Segment {
+            start: q("2/5"),
+            end: q("4/5"),
+            stiffness: vec![q("1/2"), q("1/4"), q("-1/2")],
+            mass: vec![q("3/4")],
+            added_mass: vec![q("1/2"), q("-1/2")],
+        },
+        Segment {
+            start: q("4/5"),
+            end: q("1"),
+            stiffness: vec![q("3/4"), q("-1/2")],
+            mass: vec![q("1"), q("-2/3")],
+            added_mass: vec![],
+        },
+    ];
+    let attachments = vec![
+        Attachment {
+            at: q("0"),
+            mass: q("1/5"),
+            rotary_inertia: q("1/200"),
+            ..Attachment::default()
+        },
+        Attachment {
+            at: q("3/5"),
+            mass: q("1/10"),
+            rotary_inertia: q("1/100"),
+            ..Attachment::default()
+        },
+    ];
+    let (msegs, matts) = mirrored_segments(&segments, &attachments);
+    let problem = |s: Vec<Segment>, a: Vec<Attachment>, load: LoadLaw| {
+        let beam = Beam::from_segments(s, a, load).unwrap();
+        Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free)
+    };
+    let base = problem(segments, attachments, LoadLaw::InertiaRelief(ThrustAt::Base));
+    let nose = problem(msegs, matts, LoadLaw::paper());
+    assert_eq!(base.beam.total_mass(), nose.beam.total_mass());
+    for lambda2 in ["0", "1"] {
+        let a = run(&base, &q(lambda2), 4, 25);
+        let b = run(&nose, &q(lambda2), 4, 25);
+        assert_eq!((a.truncation.rigid_modes, b.truncation.rigid_modes), (2, 2));
+        assert_same_spectrum(
+            &a,
+            &b,
+            &Rational::from(1),
+            25,
+            &format!("tapered mirror, λ2 = {lambda2}"),
+        );
+    }
+}
+
+#[test]
+fn end_force_at_either_end_and_given_constant_force() {
+    // Beck's column clamped at the nose with the follower force at the free
+    // base is Beck's column read from the other end; the dead-loaded column
+    // likewise; and a given constant N = 1 is the dead end load (the free end
+    // of a given N keeps N φ′ in its shear)
+    let column_at = |at: ThrustAt, follower: bool, left: EndCondition, right: EndCondition| {
+        let beam = Beam::preset(Taper::Uniform, Rational::new())
+            .unwrap()
+            .with_load(LoadLaw::EndForce { at, follower })
+            .unwrap();
+        Problem::new(beam, ThrustModel::Eq17, left, right)
+    };
+    let lambda2 = q("10");
+    for follower in [true, false] {
+        let exact = column_omegas(&Float::with_val(PREC, &lambda2), !follower, 3, PREC);
+        let p = column_at(ThrustAt::Base, follower, EndCondition::Free, EndCondition::Clamped);
+        let c = run(&p, &lambda2, 3, 25);
+        assert_encloses(
+            &c,
+            &exact,
+            25,
+            &format!("column loaded at the base, follower = {follower}"),
+        );
+    }
+    let given = Beam::preset(Taper::Uniform, Rational::new())
+        .unwrap()
+        .with_load(LoadLaw::Given(vec![q("1")]))
+        .unwrap();
+    let p = Problem::new(given, ThrustModel::Eq17, EndCondition::Clamped, EndCondition::Free);
+    let exact = column_omegas(&Float::with_val(PREC, &q("2")), true, 3, PREC);
+    assert_encloses(&run(&p, &q("2"), 3, 25), &exact, 25, "given N = 1");
+}
+
+#[test]
+fn what_cannot_be_certified_says_why() {
+    // a general segment whose EI vanishes at the tip is refused (only the
+    // presets' sharp tip has the Frobenius treatment) ...
+    let sharp = Segment {
+        start: q("0"),
+        end: q("1"),
+        stiffness: vec![q("1"), q("-2"), q("1")],
+        mass: vec![q("1"), q("-1")],
+        added_mass: vec![],
+    };
+    let err = Beam::from_segments(vec![sharp], vec![], LoadLaw::default()).unwrap_err();
+    assert!(err.to_string().contains("not positive"), "{err}");
+    // ... and the preset's sharp tip is certified without thrust only
+    let cone = Beam::preset(Taper::Cone, q("1")).unwrap();
+    let p = Problem::new(cone, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
+    let err = certify(&p, &q("1"), &options(2, 10)).unwrap_err();
+    assert!(err.to_string().contains("sharp tip"), "{err}");
+}
