@@ -31,7 +31,7 @@ pub fn solve_auto(p: &Problem, lambda2: &str, modes: usize, digits: u32) -> Solu
         digits,
         terms: None,
         lambda1_degree: None,
-        max_terms: 1200,
+        max_terms: amdm::certify::MAX_TERMS,
     };
     solve(p, &q(lambda2), &o).unwrap()
 }
