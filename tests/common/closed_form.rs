@@ -59,7 +59,7 @@ fn rational_bits(r: &Rational) -> u32 {
 /// Determinant of a square matrix by Gaussian elimination with partial
 /// pivoting, carried out at the precision of the entries.
 #[allow(clippy::needless_range_loop)]
-fn det(mut m: Vec<Vec<Float>>) -> Float {
+pub fn det(mut m: Vec<Vec<Float>>) -> Float {
     let n = m.len();
     let prec = m[0][0].prec();
     let mut d = Float::with_val(prec, 1);
@@ -98,7 +98,7 @@ fn det(mut m: Vec<Vec<Float>>) -> Float {
 /// Illinois-modified regula falsi (superlinear) safeguarded by bisection,
 /// always keeping a sign-change bracket.  Works at the precision of `a`/`b`;
 /// stops once (b − a) < 2^-(bits) · |mid| and returns the midpoint.
-fn bisect<F: Fn(&Float) -> Float>(f: F, a: &Float, b: &Float, bits: u32) -> Float {
+pub fn bisect<F: Fn(&Float) -> Float>(f: F, a: &Float, b: &Float, bits: u32) -> Float {
     let prec = a.prec().max(b.prec());
     let mut a = Float::with_val(prec, a);
     let mut b = Float::with_val(prec, b);
@@ -165,6 +165,36 @@ fn bisect<F: Fn(&Float) -> Float>(f: F, a: &Float, b: &Float, bits: u32) -> Floa
             iter_since_halving += 1;
         }
     }
+}
+
+/// The first `count` sign changes of g on the grid start, start + step, …
+/// (below `limit`), each refined by [`bisect`] to 2^-(prec+4) relative, at
+/// `prec` bits.  Two roots within one step cancel and are missed, so a caller
+/// picks the step well below the roots' spacing.
+pub fn scan_roots<F: Fn(&Float) -> Float>(
+    g: F,
+    start: f64,
+    step: f64,
+    limit: f64,
+    count: usize,
+    prec: u32,
+) -> Vec<Float> {
+    let wp = prec + 32;
+    let h = Float::with_val(wp, step);
+    let mut a = Float::with_val(wp, start);
+    let mut ga = g(&a);
+    let mut out = Vec::new();
+    while out.len() < count {
+        assert!(a < limit, "only {} roots below {limit}", out.len());
+        let b = Float::with_val(wp, &a + &h);
+        let gb = g(&b);
+        if ga.cmp0() != gb.cmp0() {
+            out.push(Float::with_val(prec, bisect(&g, &a, &b, prec + 4)));
+        }
+        a = b;
+        ga = gb;
+    }
+    out
 }
 
 // ---------------------------------------------------------------------------
