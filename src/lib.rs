@@ -20,3 +20,4 @@ pub mod roots;
 pub mod series;
 pub mod stability;
 pub mod units;
+pub mod vehicle;

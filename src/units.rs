@@ -195,24 +195,7 @@ impl PhysicalBeam {
     /// bits: every lower bound rounded down and every upper bound up, so the
     /// result encloses the image of the Ω enclosure.
     pub fn frequencies(&self, omega_lo: &Float, omega_hi: &Float, prec: u32) -> Frequency {
-        let k = self.frequency_scale();
-        let (sk_lo, _) = Float::with_val_round(prec, &k, Round::Down);
-        let (sk_lo, _) = Float::with_val_round(prec, sk_lo.sqrt_ref(), Round::Down);
-        let (sk_hi, _) = Float::with_val_round(prec, &k, Round::Up);
-        let (sk_hi, _) = Float::with_val_round(prec, sk_hi.sqrt_ref(), Round::Up);
-        let (w_lo, _) = Float::with_val_round(prec, omega_lo * &sk_lo, Round::Down);
-        let (w_hi, _) = Float::with_val_round(prec, omega_hi * &sk_hi, Round::Up);
-        // 2π: π rounded each way, doubling is exact.
-        let (pi_lo, _) = Float::with_val_round(prec, Constant::Pi, Round::Down);
-        let (pi_hi, _) = Float::with_val_round(prec, Constant::Pi, Round::Up);
-        let (f_lo, _) = Float::with_val_round(prec, &w_lo / Float::with_val(prec, &pi_hi * 2u32), Round::Down);
-        let (f_hi, _) = Float::with_val_round(prec, &w_hi / Float::with_val(prec, &pi_lo * 2u32), Round::Up);
-        Frequency {
-            omega_lo: w_lo,
-            omega_hi: w_hi,
-            hertz_lo: f_lo,
-            hertz_hi: f_hi,
-        }
+        frequencies_for_scale(&self.frequency_scale(), omega_lo, omega_hi, prec)
     }
 
     /// The inputs, exactly, with units: the `dimensional.beam` object of the JSON.
@@ -226,6 +209,37 @@ impl PhysicalBeam {
             "frequency_scale_per_s2": self.frequency_scale().to_string(),
             "relation": "omega = Omega * sqrt(E I0 / (rho A0 l^4)) (Eq. 16), f = omega / (2 pi)",
         })
+    }
+}
+
+/// ω and f enclosures from an enclosure [Ω_lo, Ω_hi] (both ≥ 0) and the exact
+/// scale k = ω²/λ1 in s⁻², at `prec` bits: every lower bound rounded down and
+/// every upper bound up.
+///
+/// ```
+/// use amdm::units::frequencies_for_scale;
+/// use rug::{Float, Rational};
+/// let one = Float::with_val(64, 1);
+/// let f = frequencies_for_scale(&Rational::from(4), &one, &one, 64);
+/// assert!(f.omega_lo <= 2 && f.omega_hi >= 2);
+/// ```
+pub fn frequencies_for_scale(k: &Rational, omega_lo: &Float, omega_hi: &Float, prec: u32) -> Frequency {
+    let (sk_lo, _) = Float::with_val_round(prec, k, Round::Down);
+    let (sk_lo, _) = Float::with_val_round(prec, sk_lo.sqrt_ref(), Round::Down);
+    let (sk_hi, _) = Float::with_val_round(prec, k, Round::Up);
+    let (sk_hi, _) = Float::with_val_round(prec, sk_hi.sqrt_ref(), Round::Up);
+    let (w_lo, _) = Float::with_val_round(prec, omega_lo * &sk_lo, Round::Down);
+    let (w_hi, _) = Float::with_val_round(prec, omega_hi * &sk_hi, Round::Up);
+    // 2π: π rounded each way, doubling is exact.
+    let (pi_lo, _) = Float::with_val_round(prec, Constant::Pi, Round::Down);
+    let (pi_hi, _) = Float::with_val_round(prec, Constant::Pi, Round::Up);
+    let (f_lo, _) = Float::with_val_round(prec, &w_lo / Float::with_val(prec, &pi_hi * 2u32), Round::Down);
+    let (f_hi, _) = Float::with_val_round(prec, &w_hi / Float::with_val(prec, &pi_lo * 2u32), Round::Up);
+    Frequency {
+        omega_lo: w_lo,
+        omega_hi: w_hi,
+        hertz_lo: f_lo,
+        hertz_hi: f_hi,
     }
 }
 

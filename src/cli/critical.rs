@@ -34,7 +34,7 @@ pub(crate) struct CriticalArgs {
     route: String,
     /// A map instead of one value: the first critical thrust for each α in
     /// this comma-separated list (same taper and ends; scan route).
-    #[arg(long, conflicts_with_all = ["alpha", "beta"])]
+    #[arg(long, conflicts_with_all = ["alpha", "beta", "beam"])]
     alphas: Option<String>,
     /// With --alphas: draw the map to PATH (.svg or .png).
     #[arg(long, requires = "alphas")]
@@ -291,7 +291,10 @@ fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<(
     if let Some((path, format)) = plot {
         let title = format!(
             "First critical thrust, {} taper, ends {}–{}, model {}",
-            a.model.taper, a.model.left, a.model.right, a.model.model
+            a.model.taper,
+            a.model.left.as_deref().unwrap_or("free"),
+            a.model.right.as_deref().unwrap_or("free"),
+            a.model.model
         );
         amdm::report::stability_map::critical_map(&rows, &title).write(path, format)?;
     }
@@ -330,12 +333,19 @@ fn print_common(
     d: u32,
 ) {
     println!(
-        "amdm critical: {} taper, α = {}, β = {} (given: {}), ends {}–{}, model {}",
-        input.taper, input.alpha, input.beta, input.given, input.left, input.right, input.model
+        "amdm critical: {}, ends {}–{}, model {}",
+        input.beam_words(),
+        input.left,
+        input.right,
+        input.model
     );
     if let Some(note) = &input.model_note {
         println!("note: {note}");
     }
+    if let Some(b) = &input.beam_text {
+        println!("beam: {b}");
+    }
+    println!("load: {}", input.load);
     match kind {
         amdm::stability::critical::CriticalKind::Flutter => println!(
             "first critical thrust: flutter — modes {} and {} meet and become a complex pair",
@@ -347,7 +357,7 @@ fn print_common(
     }
     println!("λ2          = {}", decimal(mid, d, Round::Nearest));
     println!(
-        "P l²/(E I0) = 3 λ2 ∫q = {}   (3∫₀¹q = {load_factor})",
+        "P l²/(E I_ref) = F λ2 = {}   (F = {load_factor})",
         decimal(load, d, Round::Nearest)
     );
     println!(

@@ -1,5 +1,6 @@
 //! Command-line front end (thin: parse, call the library, print).
 
+mod beam;
 mod critical;
 mod dimensional;
 mod mode;
@@ -59,12 +60,13 @@ struct ModelArgs {
     /// Nondimensional thrust λ2 (Eq. 16), any rational; negative allowed.
     #[arg(long, default_value = "0", allow_hyphen_values = true)]
     thrust: String,
-    /// End condition at η = 0: free, clamped, pinned, sliding, spring:kt=A,kr=B.
-    #[arg(long, default_value = "free")]
-    left: String,
-    /// End condition at η = 1 (same forms as --left).
-    #[arg(long, default_value = "free")]
-    right: String,
+    /// End condition at η = 0: free (default), clamped, pinned, sliding,
+    /// spring:kt=A,kr=B.
+    #[arg(long)]
+    left: Option<String>,
+    /// End condition at η = 1 (same forms as --left; default free).
+    #[arg(long)]
+    right: Option<String>,
     /// Thrust model: eq17 (default) or paper-eq18 (drops N'φ', for comparison).
     #[arg(long, default_value = "eq17")]
     model: String,
@@ -77,8 +79,21 @@ struct ModelArgs {
     /// default), follower (a constant tangential end force, Beck's column) or
     /// dead (a constant end force of fixed direction); the end forces act at
     /// --thrust-at (base or nose) and λ2 = P l²/(E I0).
-    #[arg(long, default_value = "inertia-relief")]
-    load: String,
+    #[arg(long)]
+    load: Option<String>,
+    /// A general beam from a vehicle file (TOML or JSON, docs/vehicle-file.md)
+    /// instead of a preset; the file's ends and load, where it sets them,
+    /// may not also be given here.
+    #[arg(long, conflicts_with_all = ["taper", "alpha", "beta"])]
+    beam: Option<std::path::PathBuf>,
+    /// Thrust as P l²/(E I_ref) (E I0 for the presets), beside --thrust's λ2:
+    /// λ2 = this / the load factor (3 M̄ under inertia relief, 1 for an end force).
+    #[arg(long, conflicts_with_all = ["thrust", "thrust_newtons"], allow_hyphen_values = true)]
+    thrust_pl2: Option<String>,
+    /// Thrust P in newtons: with an SI vehicle file, or (solve) with the
+    /// dimensional flags and a section of rational I0 (--area/--second-moment or --side).
+    #[arg(long, conflicts_with = "thrust", allow_hyphen_values = true)]
+    thrust_newtons: Option<String>,
 }
 
 #[derive(Args)]
@@ -164,9 +179,19 @@ struct Built {
     lambda2: Rational,
     given: Option<TaperInput>,
     model: ThrustModel,
+    /// The vehicle file of `--beam`.
+    vehicle: Option<beam::Loaded>,
 }
 
 fn build(m: &ModelArgs) -> Result<Built> {
+    build_with(m, None)
+}
+
+/// [`build`] with the dimensional flags of `solve` (for `--thrust-newtons` on a preset).
+fn build_with(m: &ModelArgs, dims: Option<&amdm::units::PhysicalBeam>) -> Result<Built> {
+    if let Some(path) = &m.beam {
+        return beam::build(m, path, dims);
+    }
     let taper = Taper::parse(&m.taper)?;
     let (beta, given) = match (&m.alpha, &m.beta) {
         (Some(a), _) => {
@@ -190,20 +215,24 @@ fn build(m: &ModelArgs) -> Result<Built> {
     };
     let model = ThrustModel::parse(&m.model)?;
     let beam = Beam::preset(taper, beta)?.with_load(load_law(m, model)?)?;
-    let lambda2 = parse_rational(&m.thrust, "--thrust")?;
+    let lambda2 = match beam::thrust_flags(m, &beam, dims)? {
+        Some(l) => l,
+        None => parse_rational(&m.thrust, "--thrust")?,
+    };
     if lambda2.numer().significant_bits() > 4096 || lambda2.denom().significant_bits() > 4096 {
         return Err(AmdmError::too_large(
             "--thrust",
             "numerator and denominator are limited to 4096 bits",
         ));
     }
-    let left = EndCondition::parse(&m.left, "--left")?;
-    let right = EndCondition::parse(&m.right, "--right")?;
+    let left = EndCondition::parse(m.left.as_deref().unwrap_or("free"), "--left")?;
+    let right = EndCondition::parse(m.right.as_deref().unwrap_or("free"), "--right")?;
     Ok(Built {
         problem: Problem::new(beam, model, left, right),
         lambda2,
         given,
         model,
+        vehicle: None,
     })
 }
 
@@ -214,7 +243,7 @@ fn load_law(m: &ModelArgs, model: ThrustModel) -> Result<LoadLaw> {
         None if model == ThrustModel::PaperEq18 => ThrustAt::Nose,
         None => ThrustAt::Base,
     };
-    match m.load.as_str() {
+    match m.load.as_deref().unwrap_or("inertia-relief") {
         "inertia-relief" => Ok(LoadLaw::InertiaRelief(at)),
         "follower" | "dead" => {
             if matches!(at, ThrustAt::Station(_)) {
@@ -225,7 +254,7 @@ fn load_law(m: &ModelArgs, model: ThrustModel) -> Result<LoadLaw> {
             }
             Ok(LoadLaw::EndForce {
                 at,
-                follower: m.load == "follower",
+                follower: m.load.as_deref() == Some("follower"),
             })
         }
         other => Err(AmdmError::invalid(
@@ -236,15 +265,19 @@ fn load_law(m: &ModelArgs, model: ThrustModel) -> Result<LoadLaw> {
 }
 
 fn echo(b: &Built) -> InputEcho {
-    InputEcho::new(&b.problem, b.given, &b.lambda2, b.model)
+    let mut input = InputEcho::new(&b.problem, b.given, &b.lambda2, b.model);
+    if let Some(v) = &b.vehicle {
+        v.annotate(&mut input, &b.problem.beam);
+    }
+    input
 }
 
 /// Exit code of `solve --require-certified` when a mode is not certified.
 const EXIT_NOT_CERTIFIED: i32 = 3;
 
 fn solve(a: &SolveArgs) -> Result<i32> {
-    let b = build(&a.model)?;
     let dims = a.dimensional.parse()?;
+    let b = build_with(&a.model, dims.as_ref())?;
     let input = echo(&b);
     if a.terms.is_some() || a.uncertified {
         certify::check_series_reaches_end(&b.problem)?;
@@ -262,12 +295,14 @@ fn solve(a: &SolveArgs) -> Result<i32> {
             if let Some(d) = &dims {
                 v["dimensional"] = report::dimensional::dimensional_json(d, &solved, a.digits);
             }
+            beam::dimensional_json(&b, &solved, a.digits, &mut v);
             println!("{v}");
         } else {
             print!("{}", report::solve_table(&input, &sol, a.digits));
             if let Some(d) = &dims {
                 print!("{}", report::dimensional::dimensional_table(d, &solved, a.digits));
             }
+            print!("{}", beam::dimensional_table(&b, &solved, a.digits));
         }
         return Ok(if a.require_certified { EXIT_NOT_CERTIFIED } else { 0 });
     }
@@ -287,12 +322,14 @@ fn solve(a: &SolveArgs) -> Result<i32> {
         if let Some(d) = &dims {
             v["dimensional"] = report::dimensional::dimensional_json(d, &solved, a.digits);
         }
+        beam::dimensional_json(&b, &solved, a.digits, &mut v);
         println!("{v}");
     } else {
         print!("{}", report::certificate_table(&input, &cert, a.digits));
         if let Some(d) = &dims {
             print!("{}", report::dimensional::dimensional_table(d, &solved, a.digits));
         }
+        print!("{}", beam::dimensional_table(&b, &solved, a.digits));
     }
     let all = cert.modes.len() == a.modes && cert.modes.iter().all(|m| m.certified);
     Ok(if a.require_certified && !all {
@@ -361,6 +398,7 @@ fn convergence(a: &ConvergenceArgs) -> Result<()> {
     if a.json {
         println!("{}", report::convergence_json(&echo(&b), &rows, &met, &eps, a.digits));
     } else {
+        print!("{}", echo(&b).context_lines());
         print!("{}", report::convergence_table(&rows, &met, &eps, a.digits));
     }
     Ok(())

@@ -213,6 +213,9 @@ pub(super) fn run(a: &ModeArgs) -> Result<()> {
     let text = match export {
         Export::Summary => {
             let mut s = mode_summary(&input, solved, &shape, &residuals, &grid, a.digits);
+            if let Some(i) = s.find('\n') {
+                s.insert_str(i + 1, &input.context_lines());
+            }
             if let Some(d) = &dims {
                 s.push_str(&amdm::report::dimensional::dimensional_table(
                     d,

@@ -132,6 +132,7 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
         }
     } else {
         let w = a.digits as usize + 3;
+        print!("{}", echo(&b).context_lines());
         println!(
             "{:>w$}  {:>4}  {:<12}  {:<w$}  {:<w$}",
             "λ2", "mode", "kind", "Re Ω", "growth"

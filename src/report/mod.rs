@@ -66,6 +66,15 @@ pub struct InputEcho {
     pub load: String,
     /// F with P l²/(E I0) = F λ2 (3 M̄ under inertia relief).
     pub load_factor: String,
+    /// P l²/(E I_ref) = F λ2 at this thrust, exactly.
+    pub p_l2_over_ei_ref: String,
+    /// The vehicle file the beam came from (units, references, segments,
+    /// attachments), when it came from one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub beam_file: Option<Value>,
+    /// The same in one line, for the text outputs.
+    #[serde(skip)]
+    pub beam_text: Option<String>,
 }
 
 impl InputEcho {
@@ -89,9 +98,51 @@ impl InputEcho {
             model: model.name().to_string(),
             load: problem.beam.load().describe(),
             load_factor: problem.beam.load_factor().to_string(),
+            p_l2_over_ei_ref: (problem.beam.load_factor() * lambda2).to_string(),
+            beam_file: None,
+            beam_text: None,
             model_note: (model == ThrustModel::PaperEq18).then(|| {
                 "paper-eq18: the paper's printed Eq. (18), which drops the N'φ' term of Eq. (17) (ERRATA 1); for comparison only".to_string()
             }),
+        }
+    }
+}
+
+impl InputEcho {
+    /// The lines every text output prints under its title: the beam file (if
+    /// any) and where the thrust acts, by which load law, with P l²/(E I_ref).
+    ///
+    /// ```
+    /// use amdm::boundary::{EndCondition, Problem};
+    /// use amdm::model::{Beam, Taper, ThrustModel};
+    /// use amdm::report::InputEcho;
+    /// use rug::Rational;
+    /// let p = Problem::new(Beam::preset(Taper::Uniform, Rational::new()).unwrap(), ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
+    /// let e = InputEcho::new(&p, None, &Rational::from(2), ThrustModel::Eq17);
+    /// assert_eq!(e.context_lines(), "load: thrust at the base (η = 0), inertia relief; P l²/(E I_ref) = 3 λ2 = 6\n");
+    /// ```
+    pub fn context_lines(&self) -> String {
+        let mut out = String::new();
+        if let Some(b) = &self.beam_text {
+            out.push_str(&format!("beam: {b}\n"));
+        }
+        out.push_str(&format!(
+            "load: {}; P l²/(E I_ref) = {} λ2 = {}\n",
+            self.load, self.load_factor, self.p_l2_over_ei_ref
+        ));
+        out
+    }
+
+    /// The problem in a few words: the taper and α, β for a preset, or
+    /// "general beam".
+    pub fn beam_words(&self) -> String {
+        if self.taper == "general" {
+            "general beam".to_string()
+        } else {
+            format!(
+                "{} taper, α = {}, β = {} (given: {})",
+                self.taper, self.alpha, self.beta, self.given
+            )
         }
     }
 }
@@ -160,18 +211,17 @@ pub fn solve_json(input: &InputEcho, sol: &Solution, digits: u32) -> Value {
 /// The first lines of `solve`'s table: the problem, and the model's note.
 fn solve_header(input: &InputEcho) -> String {
     let mut out = format!(
-        "amdm solve: {} taper, α = {}, β = {} (given: {}), λ2 = {}, ends {}–{}, model {}\n",
-        input.taper, input.alpha, input.beta, input.given, input.thrust_lambda2, input.left, input.right, input.model
+        "amdm solve: {}, λ2 = {}, ends {}–{}, model {}\n",
+        input.beam_words(),
+        input.thrust_lambda2,
+        input.left,
+        input.right,
+        input.model
     );
     if let Some(note) = &input.model_note {
         out.push_str(&format!("note: {note}\n"));
     }
-    if input.thrust_lambda2 != "0" {
-        out.push_str(&format!(
-            "load: {}; P l²/(E I0) = {} λ2\n",
-            input.load, input.load_factor
-        ));
-    }
+    out.push_str(&input.context_lines());
     out
 }
 

@@ -1,0 +1,220 @@
+//! `--beam FILE` (a general beam from a vehicle file) and the thrust given as
+//! P l²/(E I_ref) or in newtons.
+
+use super::{Built, ModelArgs, load_law};
+use amdm::boundary::{EndCondition, Problem};
+use amdm::certify::precision_for;
+use amdm::error::{AmdmError, Result};
+use amdm::exact::parse_rational;
+use amdm::model::{Beam, ThrustModel};
+use amdm::modes::SolvedMode;
+use amdm::report::{InputEcho, decimal, midpoint};
+use amdm::units::{PhysicalBeam, Section, frequencies_for_scale};
+use amdm::vehicle::{Thrust, Units, VehicleFile};
+use rug::Rational;
+use rug::float::Round;
+use serde_json::{Value, json};
+use std::path::Path;
+
+/// A vehicle file as read for one run.
+pub(super) struct Loaded {
+    path: String,
+    file: VehicleFile,
+}
+
+impl Loaded {
+    /// Put the file's description into the echo of the input.
+    pub(super) fn annotate(&self, input: &mut InputEcho, beam: &Beam) {
+        let mut v = self.file.describe_json(beam);
+        v["path"] = json!(self.path);
+        input.beam_file = Some(v);
+        input.beam_text = Some(format!("{} ({})", self.path, self.file.describe_text()));
+    }
+}
+
+/// The error of a file, prefixed by its path.
+fn in_file(path: &str, e: AmdmError) -> AmdmError {
+    match e {
+        AmdmError::Invalid { argument, message } => AmdmError::invalid(&format!("{path}: {argument}"), message),
+        AmdmError::TooLarge { argument, message } => AmdmError::too_large(&format!("{path}: {argument}"), message),
+    }
+}
+
+/// The problem of `--beam FILE`.  The file's ends, load law and thrust win
+/// where it sets them, and the command line may then not set them too; where
+/// the file is silent the flags apply (defaults: free ends, thrust at the
+/// base with inertia relief, no thrust).
+pub(super) fn build(m: &ModelArgs, path: &Path, dims: Option<&PhysicalBeam>) -> Result<Built> {
+    let shown = path.display().to_string();
+    let file = VehicleFile::read(path).map_err(|e| in_file(&shown, e))?;
+    let model = ThrustModel::parse(&m.model)?;
+    let clash = |flag: &str, field: &str| {
+        AmdmError::invalid(
+            flag,
+            format!("{shown} sets {field}; give it in one place only (edit the file or drop the flag)"),
+        )
+    };
+    if file.left.is_some() && m.left.is_some() {
+        return Err(clash("--left", "ends.left"));
+    }
+    if file.right.is_some() && m.right.is_some() {
+        return Err(clash("--right", "ends.right"));
+    }
+    if file.load.is_some() {
+        if m.load.is_some() {
+            return Err(clash("--load", "load.law/load.at"));
+        }
+        if m.thrust_at.is_some() {
+            return Err(clash("--thrust-at", "load.law/load.at"));
+        }
+    }
+    let cli_thrust = m.thrust != "0" || m.thrust_pl2.is_some() || m.thrust_newtons.is_some();
+    if file.thrust.is_some() && cli_thrust {
+        let flag = if m.thrust_pl2.is_some() {
+            "--thrust-pl2"
+        } else if m.thrust_newtons.is_some() {
+            "--thrust-newtons"
+        } else {
+            "--thrust"
+        };
+        return Err(clash(flag, "the thrust (load.lambda2, load.p_l2_over_ei or load.newtons)"));
+    }
+    if dims.is_some() && file.units == Units::Si {
+        return Err(AmdmError::invalid(
+            "--length",
+            format!("{shown} is in SI units and gives the scales itself; drop the dimensional flags"),
+        ));
+    }
+    let beam = match &file.load {
+        Some(_) => file.beam().clone(),
+        None => file.beam_with(load_law(m, model)?).map_err(|e| in_file(&shown, e))?,
+    };
+    let thrust = match (&file.thrust, &m.thrust_pl2, &m.thrust_newtons) {
+        (Some(t), _, _) => Some(t.clone()),
+        (None, Some(x), _) => Some(Thrust::LoadOverStiffness(parse_rational(x, "--thrust-pl2")?)),
+        (None, None, Some(p)) => {
+            if file.units != Units::Si {
+                return Err(AmdmError::invalid(
+                    "--thrust-newtons",
+                    format!("{shown} is nondimensional; give --thrust-pl2 (P l²/(E I_ref)) or --thrust (λ2)"),
+                ));
+            }
+            Some(Thrust::Newtons(parse_rational(p, "--thrust-newtons")?))
+        }
+        (None, None, None) => None,
+    };
+    let lambda2 = match &thrust {
+        Some(t) => file.lambda2_of(t, &beam).map_err(|e| in_file(&shown, e))?,
+        None => parse_rational(&m.thrust, "--thrust")?,
+    };
+    let end = |from_file: &Option<EndCondition>, flag: &Option<String>, name: &str| -> Result<EndCondition> {
+        match from_file {
+            Some(e) => Ok(e.clone()),
+            None => EndCondition::parse(flag.as_deref().unwrap_or("free"), name),
+        }
+    };
+    let left = end(&file.left, &m.left, "--left")?;
+    let right = end(&file.right, &m.right, "--right")?;
+    Ok(Built {
+        problem: Problem::new(beam, model, left, right),
+        lambda2,
+        given: None,
+        model,
+        vehicle: Some(Loaded { path: shown, file }),
+    })
+}
+
+/// λ2 from `--thrust-pl2` or `--thrust-newtons` on a preset (None when
+/// neither is given).  Newtons need the dimensional flags and a rational E I0
+/// (the circle's I0 = π d⁴/64 is not).
+pub(super) fn thrust_flags(m: &ModelArgs, beam: &Beam, dims: Option<&PhysicalBeam>) -> Result<Option<Rational>> {
+    if let Some(x) = &m.thrust_pl2 {
+        return Ok(Some(parse_rational(x, "--thrust-pl2")? / beam.load_factor()));
+    }
+    let Some(p) = &m.thrust_newtons else { return Ok(None) };
+    let p = parse_rational(p, "--thrust-newtons")?;
+    let Some(d) = dims else {
+        return Err(AmdmError::invalid(
+            "--thrust-newtons",
+            "needs an SI vehicle file (--beam) or, with solve, --length, --youngs-modulus, --density and a section",
+        ));
+    };
+    let i0 = match &d.section {
+        Section::AreaAndSecondMoment { second_moment, .. } => second_moment.clone(),
+        Section::Square { side } => Rational::from(side.square_ref()).square() / 12u32,
+        Section::SolidCircle { .. } => {
+            return Err(AmdmError::invalid(
+                "--thrust-newtons",
+                "E I0 of a solid circle carries π and is not exact; give --area and --second-moment, or --thrust-pl2",
+            ));
+        }
+    };
+    let ei0 = Rational::from(&d.youngs_modulus * &i0);
+    let l2 = Rational::from(d.length.square_ref());
+    Ok(Some(p * l2 / ei0 / beam.load_factor()))
+}
+
+fn si_file(b: &Built) -> Option<&VehicleFile> {
+    b.vehicle.as_ref().map(|v| &v.file).filter(|f| f.units == Units::Si)
+}
+
+/// The frequencies in rad/s and Hz of an SI vehicle file, for the text output.
+pub(super) fn dimensional_table(b: &Built, modes: &[SolvedMode], digits: u32) -> String {
+    let Some(f) = si_file(b) else { return String::new() };
+    let r = &f.reference;
+    let mut out = format!(
+        "dimensional: l = {} m, EI_ref = {} N·m², ρA_ref = {} kg/m; ω = Ω·√(EI_ref/(ρA_ref l⁴)), f = ω/2π\n",
+        r.length, r.ei, r.rho_a
+    );
+    if b.lambda2 != 0 {
+        let p = Rational::from(&b.lambda2 * &b.problem.beam.load_factor()) * r.force_scale();
+        out.push_str(&format!(
+            "thrust: P = {} N\n",
+            decimal(&rug::Float::with_val(precision_for(digits), &p), digits, Round::Nearest)
+        ));
+    }
+    let w = digits as usize + 2;
+    out.push_str(&format!("{:>4}  {:<w$}  {:<w$}\n", "mode", "ω [rad/s]", "f [Hz]"));
+    for m in modes {
+        let fr = frequencies_for_scale(
+            &r.frequency_scale(),
+            &m.bounds.omega_lo,
+            &m.bounds.omega_hi,
+            precision_for(digits),
+        );
+        out.push_str(&format!(
+            "{:>4}  {:<w$}  {:<w$}\n",
+            m.index,
+            decimal(&midpoint(&fr.omega_lo, &fr.omega_hi), digits, Round::Nearest),
+            decimal(&midpoint(&fr.hertz_lo, &fr.hertz_hi), digits, Round::Nearest),
+        ));
+    }
+    out
+}
+
+/// The `dimensional` object of the JSON for an SI vehicle file.
+pub(super) fn dimensional_json(b: &Built, modes: &[SolvedMode], digits: u32, v: &mut Value) {
+    let Some(f) = si_file(b) else { return };
+    let r = &f.reference;
+    let prec = precision_for(digits);
+    let p = Rational::from(&b.lambda2 * &b.problem.beam.load_factor()) * r.force_scale();
+    v["dimensional"] = json!({
+        "units": {"length": "m", "ei": "N m^2", "rho_a": "kg/m", "thrust": "N", "omega": "rad/s", "frequency": "Hz"},
+        "reference": {"length_m": r.length.to_string(), "ei_n_m2": r.ei.to_string(), "rho_a_kg_per_m": r.rho_a.to_string(),
+                      "frequency_scale_per_s2": r.frequency_scale().to_string()},
+        "relation": "omega = Omega * sqrt(EI_ref / (rhoA_ref l^4)), f = omega / (2 pi)",
+        "thrust_n": p.to_string(),
+        "modes": modes.iter().map(|m| {
+            let fr = frequencies_for_scale(&r.frequency_scale(), &m.bounds.omega_lo, &m.bounds.omega_hi, prec);
+            json!({
+                "index": m.index,
+                "omega_rad_per_s": decimal(&midpoint(&fr.omega_lo, &fr.omega_hi), digits, Round::Nearest),
+                "omega_rad_per_s_lower": decimal(&fr.omega_lo, digits + 5, Round::Down),
+                "omega_rad_per_s_upper": decimal(&fr.omega_hi, digits + 5, Round::Up),
+                "frequency_hz": decimal(&midpoint(&fr.hertz_lo, &fr.hertz_hi), digits, Round::Nearest),
+                "frequency_hz_lower": decimal(&fr.hertz_lo, digits + 5, Round::Down),
+                "frequency_hz_upper": decimal(&fr.hertz_hi, digits + 5, Round::Up),
+            })
+        }).collect::<Vec<_>>(),
+    });
+}
