@@ -167,6 +167,8 @@ pub struct VehicleFile {
     /// The thrust magnitude, if the file sets one.
     pub thrust: Option<Thrust>,
     segments: Vec<Segment>,
+    /// The non-structural part of each segment's q (η, ρA_ref), for reports.
+    added: Vec<RationalPoly>,
     attachments: Vec<Attachment>,
     /// Some when the whole file is one preset cone, wedge or uniform beam in
     /// the reference units: it is then built by [`Beam::preset`], so that its
@@ -284,11 +286,11 @@ impl VehicleFile {
             "load": beam.load().describe(),
             "load_factor": beam.load_factor().to_string(),
             "total_mass": beam.total_mass().to_string(),
-            "segments": self.segments.iter().map(|s| json!({
+            "segments": self.segments.iter().zip(&self.added).map(|(s, a)| json!({
                 "eta": [s.start.to_string(), s.end.to_string()],
                 "p": poly(&s.stiffness),
                 "q": poly(&s.mass),
-                "added_q": poly(&s.added_mass),
+                "added_q": poly(a),
             })).collect::<Vec<_>>(),
             "attachments": self.attachments.iter().map(|a| json!({
                 "eta": a.at.to_string(),
@@ -803,10 +805,23 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
     }
     // the physical values must be positive where they are defined
     for s in &raw {
-        for (what, p, strict) in [("ei", &s.ei, true), ("rho_a", &s.rho_a, true), ("added_mass", &s.added, false)] {
-            if !strict && p.iter().all(|c| c.is_zero()) {
-                continue;
-            }
+        // added mass ≥ 0: zero, proved positive, or linear with ends ≥ 0 (a
+        // propellant column may run out at one end of a table interval)
+        let a = &s.added;
+        let ends_nonnegative = || {
+            crate::model::poly_eval(a, &s.from) >= 0 && crate::model::poly_eval(a, &s.to) >= 0
+        };
+        if !(a.is_empty() || (a.len() <= 2 && ends_nonnegative()) || positive_on(a, &s.from, &s.to) == Some(true)) {
+            return Err(fail(
+                s.line,
+                &format!("{}.added_mass", s.field),
+                format!(
+                    "must be ≥ 0 on [{}, {}] (proved: zero, linear with ends ≥ 0, or positive)",
+                    s.from, s.to
+                ),
+            ));
+        }
+        for (what, p) in [("ei", &s.ei), ("rho_a", &s.rho_a)] {
             match positive_on(p, &s.from, &s.to) {
                 Some(true) => {}
                 Some(false) => {
@@ -877,10 +892,12 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
             start: Rational::from(&s.from / l),
             end: Rational::from(&s.to / l),
             stiffness: to_eta(&s.ei, &reference.ei),
-            mass: to_eta(&s.rho_a, &reference.rho_a),
-            added_mass: to_eta(&s.added, &reference.rho_a),
+            // the model's added mass must be > 0; carried in q, where it acts
+            mass: to_eta(&add(&s.rho_a, &s.added), &reference.rho_a),
+            added_mass: Vec::new(),
         })
         .collect();
+    let added: Vec<RationalPoly> = raw.iter().map(|s| to_eta(&s.added, &reference.rho_a)).collect();
     // attachments
     if doc.attachment.len() > MAX_ATTACHMENTS {
         return Err(AmdmError::too_large(
@@ -1061,6 +1078,7 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
         load: load.clone(),
         thrust,
         segments,
+        added,
         attachments,
         preset,
         beam: Beam::preset(Taper::Uniform, Rational::new())?,
@@ -1348,6 +1366,22 @@ fn multiply(a: &[Rational], b: &[Rational]) -> RationalPoly {
 
 fn power(a: &[Rational], k: u32) -> RationalPoly {
     (0..k).fold(vec![Rational::from(1)], |acc, _| multiply(&acc, a))
+}
+
+fn add(a: &[Rational], b: &[Rational]) -> RationalPoly {
+    let mut out: RationalPoly = (0..a.len().max(b.len()))
+        .map(|i| {
+            let mut c = a.get(i).cloned().unwrap_or_default();
+            if let Some(x) = b.get(i) {
+                c += x;
+            }
+            c
+        })
+        .collect();
+    while out.last().is_some_and(|c| c.is_zero()) {
+        out.pop();
+    }
+    out
 }
 
 fn scale(a: &[Rational], s: &Rational) -> RationalPoly {

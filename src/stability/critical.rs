@@ -93,7 +93,7 @@ pub struct CriticalThrust {
     pub last: CriticalAtOrder,
     pub previous: Option<CriticalAtOrder>,
     pub converged: bool,
-    /// 3 ∫₀¹ q: the factor with P l²/(E I0) = λ2 · 3∫q (docs/method.md §1).
+    /// F with P l²/(E I_ref) = F λ2 (3 ∫₀¹ q for a preset under inertia relief).
     pub load_factor: Rational,
     /// What the coarse discriminant stage used: (n1, W, deg Δ, candidates).
     pub coarse: CoarseInfo,
@@ -109,13 +109,10 @@ pub struct CoarseInfo {
     pub candidates: Vec<String>,
 }
 
-/// The factor 3∫₀¹ q with P l²/(E I0) = 3 λ2 ∫₀¹ q.
+/// The factor F with P l²/(E I_ref) = F λ2: 3 M̄ (3∫₀¹ q for a preset) under
+/// inertia relief, 1 for an end force ([`crate::model::Beam::load_factor`]).
 pub fn load_factor(problem: &Problem) -> Rational {
-    let mut s = Rational::new();
-    for (i, c) in problem.beam.mass().iter().enumerate() {
-        s += Rational::from(c / (i as u32 + 1));
-    }
-    s * 3u32
+    problem.beam.load_factor()
 }
 
 /// D_{n,c}(λ1) at an exact λ2 with λ1^k removed, unnormalised: the same

@@ -461,7 +461,7 @@ pub struct ScannedCritical {
     pub check: Refined,
     /// The two refinements agree to the digits asked.
     pub converged: bool,
-    /// 3 ∫₀¹ q: P l²/(E I0) = λ2 · 3∫q.
+    /// F with P l²/(E I_ref) = F λ2 (`critical::load_factor`).
     pub load_factor: Rational,
     /// The proved bracket of this coalescence, or why there is none.
     pub bracket: std::result::Result<CertifiedBracket, String>,
