@@ -200,7 +200,10 @@ impl VehicleFile {
             .read_to_end(&mut bytes)
             .map_err(io)?;
         if bytes.len() as u64 > MAX_FILE_BYTES {
-            return Err(AmdmError::too_large("file", format!("the limit is {MAX_FILE_BYTES} bytes")));
+            return Err(AmdmError::too_large(
+                "file",
+                format!("the limit is {MAX_FILE_BYTES} bytes"),
+            ));
         }
         let text = String::from_utf8(bytes).map_err(|_| AmdmError::invalid("file", "not UTF-8 text"))?;
         VehicleFile::parse(&text, Format::detect(path, &text))
@@ -209,11 +212,15 @@ impl VehicleFile {
     /// Parse the text of a vehicle file.
     pub fn parse(text: &str, format: Format) -> Result<VehicleFile> {
         if text.len() as u64 > MAX_FILE_BYTES {
-            return Err(AmdmError::too_large("file", format!("the limit is {MAX_FILE_BYTES} bytes")));
+            return Err(AmdmError::too_large(
+                "file",
+                format!("the limit is {MAX_FILE_BYTES} bytes"),
+            ));
         }
         match format {
             Format::Toml => {
-                let version: VersionDoc<Spanned<TomlScalar>> = toml::from_str(text).map_err(|e| toml_error(text, &e))?;
+                let version: VersionDoc<Spanned<TomlScalar>> =
+                    toml::from_str(text).map_err(|e| toml_error(text, &e))?;
                 check_version(version.version.as_ref(), text)?;
                 let doc: Doc<Spanned<TomlScalar>, Spanned<TomlPoly>> =
                     toml::from_str(text).map_err(|e| toml_error(text, &e))?;
@@ -430,7 +437,11 @@ trait PolyNode {
 }
 
 fn line_of(src: &str, offset: usize) -> usize {
-    src.as_bytes()[..offset.min(src.len())].iter().filter(|&&b| b == b'\n').count() + 1
+    src.as_bytes()[..offset.min(src.len())]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        + 1
 }
 
 // TOML ----------------------------------------------------------------------
@@ -540,7 +551,10 @@ impl PolyNode for Spanned<TomlPoly> {
         let line = line_of(src, self.span().start);
         match self.get_ref() {
             TomlPoly::One(s) => Ok((line, vec![toml_lit(src, self.span(), s)])),
-            TomlPoly::Many(v) => Ok((line, v.iter().map(|x| toml_lit(src, x.span(), &x.get_ref().0)).collect())),
+            TomlPoly::Many(v) => Ok((
+                line,
+                v.iter().map(|x| toml_lit(src, x.span(), &x.get_ref().0)).collect(),
+            )),
         }
     }
 }
@@ -647,9 +661,7 @@ fn fail(lit_line: usize, field: &str, message: impl Into<String>) -> AmdmError {
 
 fn number(l: &Lit, field: &str) -> Result<Rational> {
     let r = parse_rational(&l.text, field).map_err(|e| match e {
-        AmdmError::TooLarge { message, .. } => {
-            AmdmError::too_large(&format!("line {}, {field}", l.line), message)
-        }
+        AmdmError::TooLarge { message, .. } => AmdmError::too_large(&format!("line {}, {field}", l.line), message),
         AmdmError::Invalid { .. } => fail(
             l.line,
             field,
@@ -760,10 +772,7 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
         None => None,
     };
     if doc.segment.is_empty() {
-        return Err(AmdmError::invalid(
-            "segment",
-            "a beam needs at least one [[segment]]",
-        ));
+        return Err(AmdmError::invalid("segment", "a beam needs at least one [[segment]]"));
     }
     // segments in file units
     let mut raw: Vec<RawSegment> = Vec::new();
@@ -780,7 +789,10 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
         return Err(fail(
             raw[0].line,
             &format!("{}.from", raw[0].field),
-            format!("the first segment starts at x = {}, not 0 (x = 0 is the base)", raw[0].from),
+            format!(
+                "the first segment starts at x = {}, not 0 (x = 0 is the base)",
+                raw[0].from
+            ),
         ));
     }
     for w in raw.windows(2) {
@@ -808,9 +820,7 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
         // added mass ≥ 0: zero, proved positive, or linear with ends ≥ 0 (a
         // propellant column may run out at one end of a table interval)
         let a = &s.added;
-        let ends_nonnegative = || {
-            crate::model::poly_eval(a, &s.from) >= 0 && crate::model::poly_eval(a, &s.to) >= 0
-        };
+        let ends_nonnegative = || crate::model::poly_eval(a, &s.from) >= 0 && crate::model::poly_eval(a, &s.to) >= 0;
         if !(a.is_empty() || (a.len() <= 2 && ends_nonnegative()) || positive_on(a, &s.from, &s.to) == Some(true)) {
             return Err(fail(
                 s.line,
@@ -835,7 +845,10 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
                     return Err(fail(
                         s.line,
                         &format!("{}.{what}", s.field),
-                        format!("could not prove it positive on [{}, {}] (a root very close to the segment)", s.from, s.to),
+                        format!(
+                            "could not prove it positive on [{}, {}] (a root very close to the segment)",
+                            s.from, s.to
+                        ),
                     ));
                 }
             }
@@ -844,11 +857,10 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
     // references
     let (ei_ref, rho_a_ref) = match (&doc.reference, units) {
         (Some(r), Units::Nondimensional) => {
-            let line = r
-                .ei
-                .as_ref()
-                .or(r.rho_a.as_ref())
-                .map_or(Ok(1), |n| rd.lit(n).map(|l| l.line))?;
+            let line =
+                r.ei.as_ref()
+                    .or(r.rho_a.as_ref())
+                    .map_or(Ok(1), |n| rd.lit(n).map(|l| l.line))?;
             return Err(fail(
                 line,
                 "reference",
@@ -872,7 +884,11 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
         (None, Units::Nondimensional) => (Rational::from(1), Rational::from(1)),
     };
     let reference = Reference {
-        length: if units == Units::Si { length.clone() } else { Rational::from(1) },
+        length: if units == Units::Si {
+            length.clone()
+        } else {
+            Rational::from(1)
+        },
         ei: ei_ref,
         rho_a: rho_a_ref,
     };
@@ -938,7 +954,12 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
             kt: value(&a.kt, "kt", &kt_scale)?,
             kr: value(&a.kr, "kr", &kr_scale)?,
         };
-        if att == (Attachment { at: att.at.clone(), ..Attachment::default() }) {
+        if att
+            == (Attachment {
+                at: att.at.clone(),
+                ..Attachment::default()
+            })
+        {
             return Err(fail(
                 at_lit.line,
                 &f("at"),
@@ -979,7 +1000,11 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
                     (true, "nose") => ThrustAt::Nose,
                     _ => {
                         let x = number(&lt, "load.at").map_err(|_| {
-                            fail(lt.line, "load.at", format!("'{}' is not base, nose or a position x", lt.text))
+                            fail(
+                                lt.line,
+                                "load.at",
+                                format!("'{}' is not base, nose or a position x", lt.text),
+                            )
                         })?;
                         if x < 0 || x > length {
                             return Err(fail(
@@ -988,7 +1013,8 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
                                 format!("x = {x} lies outside the beam [0, {length}]"),
                             ));
                         }
-                        ThrustAt::station(Rational::from(&x / l)).map_err(|e| fail(lt.line, "load.at", e.to_string()))?
+                        ThrustAt::station(Rational::from(&x / l))
+                            .map_err(|e| fail(lt.line, "load.at", e.to_string()))?
                     }
                 };
                 Some((at, lt.line))
@@ -1045,7 +1071,10 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
             return Err(fail(
                 given[1].1,
                 given[1].2,
-                format!("give one of load.lambda2, load.p_l2_over_ei, load.newtons (also {})", given[0].2),
+                format!(
+                    "give one of load.lambda2, load.p_l2_over_ei, load.newtons (also {})",
+                    given[0].2
+                ),
             ));
         }
         if let Some((t, line, f)) = given.into_iter().next() {
@@ -1161,7 +1190,11 @@ fn read_segment<N: Scalar, P: PolyNode>(rd: &Reader, s: &SegmentDoc<N, P>, index
             ));
         }
         if !there && required.contains(&key) {
-            return Err(fail(anchor(rd), &f(key), format!("missing: a '{shape}' segment needs {}", required.join(", "))));
+            return Err(fail(
+                anchor(rd),
+                &f(key),
+                format!("missing: a '{shape}' segment needs {}", required.join(", ")),
+            ));
         }
     }
     if shape == "table" {
@@ -1293,7 +1326,10 @@ fn read_table<N: Scalar>(rd: &Reader, rows: &[Vec<N>], field: &str) -> Result<Ve
             return Err(fail(
                 line,
                 &f,
-                format!("a row is [x, ei, rho_a] or [x, ei, rho_a, added_mass], not {} values", row.len()),
+                format!(
+                    "a row is [x, ei, rho_a] or [x, ei, rho_a, added_mass], not {} values",
+                    row.len()
+                ),
             ));
         }
         let lits: Vec<Lit> = row.iter().map(|n| rd.lit(n)).collect::<Result<_>>()?;

@@ -131,7 +131,10 @@ kt = 2
     let p1 = &a.beam().pieces()[1];
     assert_eq!(p1.stiffness, vec![r(17, 7), r(-10, 7)]);
     let st = &a.beam().stations()[1];
-    assert_eq!((st.at.clone(), st.mass.clone(), st.kt.clone()), (r(3, 10), r(1, 10), r(2, 1)));
+    assert_eq!(
+        (st.at.clone(), st.mass.clone(), st.kt.clone()),
+        (r(3, 10), r(1, 10), r(2, 1))
+    );
     assert_eq!(st.rotary_inertia, r(1, 100));
     // M̄ = ∫₀^0.3 (7/4) + ∫_0.3^1 (q + added) + 1/10
     let table_mass = r(7, 10) * (r(1, 1) + r(1, 2)) / 2u32 + r(7, 10) * r(1, 4) / 2u32;
@@ -205,7 +208,11 @@ fn refused(text: &str, ext: &str, needles: &[&str]) {
     let out = amdm(&["solve", "--beam", f.arg()]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(out.stdout.is_empty(), "something was computed: {}", String::from_utf8_lossy(&out.stdout));
+    assert!(
+        out.stdout.is_empty(),
+        "something was computed: {}",
+        String::from_utf8_lossy(&out.stdout)
+    );
     assert_eq!(err.trim_end().lines().count(), 1, "not one line: {err}");
     for n in needles {
         assert!(err.contains(n), "'{n}' missing from: {err}");
@@ -214,19 +221,59 @@ fn refused(text: &str, ext: &str, needles: &[&str]) {
 
 #[test]
 fn structural_errors_name_line_and_field() {
-    refused(&UNIFORM.replace("rho_a = 1", "rho_a = 1\ncolour = 3"), "toml", &["line 9", "colour"]);
-    refused(&UNIFORM.replace("version = 1", "version = 2"), "toml", &["line 1", "version", "unsupported"]);
+    refused(
+        &UNIFORM.replace("rho_a = 1", "rho_a = 1\ncolour = 3"),
+        "toml",
+        &["line 9", "colour"],
+    );
+    refused(
+        &UNIFORM.replace("version = 1", "version = 2"),
+        "toml",
+        &["line 1", "version", "unsupported"],
+    );
     refused(&UNIFORM.replace("version = 1\n", ""), "toml", &["version", "missing"]);
-    refused(&UNIFORM.replace("units = \"nondimensional\"", "units = \"imperial\""), "toml", &["line 2", "units"]);
-    refused(&UNIFORM.replace("ei = 1", "ei = \"one\""), "toml", &["line 7", "segment[1].ei[0]", "exact number"]);
+    refused(
+        &UNIFORM.replace("units = \"nondimensional\"", "units = \"imperial\""),
+        "toml",
+        &["line 2", "units"],
+    );
+    refused(
+        &UNIFORM.replace("ei = 1", "ei = \"one\""),
+        "toml",
+        &["line 7", "segment[1].ei[0]", "exact number"],
+    );
     refused(&UNIFORM.replace("ei = 1", "ei = true"), "toml", &["line 7", "ei"]);
     refused(&UNIFORM.replace("ei = 1", "ei = 1e99999"), "toml", &["line 7", "ei"]);
-    refused(&UNIFORM.replace("ei = 1", "ei = \"1e99999\""), "toml", &["line 7", "segment[1].ei[0]", "exponent"]);
-    refused(&UNIFORM.replace("ei = 1", "ei = \"1e9999\""), "toml", &["line 7", "segment[1].ei[0]", "4096 bits"]);
-    refused(&UNIFORM.replace("rho_a = 1", "rho_a = 1\nadded_mass = [1, -2]"), "toml", &["line 5", "segment[1].added_mass", "≥ 0"]);
-    refused(&UNIFORM.replace("to = 1", "to = 1\nratio = 2"), "toml", &["segment[1].ratio", "not a field"]);
-    refused(&UNIFORM.replace("from = 0", "shape = \"blob\"\nfrom = 0"), "toml", &["line 5", "shape", "blob"]);
-    refused("version = 1\nunits = \"nondimensional\"\n[[segment]\n", "toml", &["line 3"]);
+    refused(
+        &UNIFORM.replace("ei = 1", "ei = \"1e99999\""),
+        "toml",
+        &["line 7", "segment[1].ei[0]", "exponent"],
+    );
+    refused(
+        &UNIFORM.replace("ei = 1", "ei = \"1e9999\""),
+        "toml",
+        &["line 7", "segment[1].ei[0]", "4096 bits"],
+    );
+    refused(
+        &UNIFORM.replace("rho_a = 1", "rho_a = 1\nadded_mass = [1, -2]"),
+        "toml",
+        &["line 5", "segment[1].added_mass", "≥ 0"],
+    );
+    refused(
+        &UNIFORM.replace("to = 1", "to = 1\nratio = 2"),
+        "toml",
+        &["segment[1].ratio", "not a field"],
+    );
+    refused(
+        &UNIFORM.replace("from = 0", "shape = \"blob\"\nfrom = 0"),
+        "toml",
+        &["line 5", "shape", "blob"],
+    );
+    refused(
+        "version = 1\nunits = \"nondimensional\"\n[[segment]\n",
+        "toml",
+        &["line 3"],
+    );
     refused("{\"version\": 1,\n \"units\": \"si\",,}", "json", &["line 2"]);
     refused(
         "{\"version\": 1, \"units\": \"nondimensional\",\n\"segment\": [{\"from\": 0, \"to\": 1, \"ei\": 1, \"rho_a\": 1, \"x\": 1}]}",
@@ -237,23 +284,64 @@ fn structural_errors_name_line_and_field() {
 
 #[test]
 fn semantic_errors_name_line_and_field() {
-    refused(&UNIFORM.replace("ei = 1", "ei = [1, -2]"), "toml", &["line 5", "segment[1].ei", "not positive"]);
-    refused(&UNIFORM.replace("to = 1", "to = 0.9"), "toml", &["segment[1].to", "η = 1"]);
-    let two = format!("{UNIFORM}[[segment]]\nfrom = 0.9\nto = 2\nei = 1\nrho_a = 1\n").replace("to = 1\n", "to = 0.8\n");
+    refused(
+        &UNIFORM.replace("ei = 1", "ei = [1, -2]"),
+        "toml",
+        &["line 5", "segment[1].ei", "not positive"],
+    );
+    refused(
+        &UNIFORM.replace("to = 1", "to = 0.9"),
+        "toml",
+        &["segment[1].to", "η = 1"],
+    );
+    let two =
+        format!("{UNIFORM}[[segment]]\nfrom = 0.9\nto = 2\nei = 1\nrho_a = 1\n").replace("to = 1\n", "to = 0.8\n");
     refused(&two, "toml", &["line 10", "segment[2].from", "4/5"]);
-    refused(&format!("{UNIFORM}[[attachment]]\nat = 1.5\nmass = 1\n"), "toml", &["line 10", "attachment[1].at", "outside"]);
-    refused(&format!("{UNIFORM}[[attachment]]\nat = 1\nmass = -1\n"), "toml", &["line 11", "attachment[1].mass", "≥ 0"]);
-    refused(&format!("{UNIFORM}[[attachment]]\nat = 1\n"), "toml", &["attachment[1].at", "needs a mass"]);
-    refused(&format!("{UNIFORM}[load]\nnewtons = 10\n"), "toml", &["line 10", "load.newtons", "si"]);
+    refused(
+        &format!("{UNIFORM}[[attachment]]\nat = 1.5\nmass = 1\n"),
+        "toml",
+        &["line 10", "attachment[1].at", "outside"],
+    );
+    refused(
+        &format!("{UNIFORM}[[attachment]]\nat = 1\nmass = -1\n"),
+        "toml",
+        &["line 11", "attachment[1].mass", "≥ 0"],
+    );
+    refused(
+        &format!("{UNIFORM}[[attachment]]\nat = 1\n"),
+        "toml",
+        &["attachment[1].at", "needs a mass"],
+    );
+    refused(
+        &format!("{UNIFORM}[load]\nnewtons = 10\n"),
+        "toml",
+        &["line 10", "load.newtons", "si"],
+    );
     refused(
         &format!("{UNIFORM}[load]\nlambda2 = 1\np_l2_over_ei = 3\n"),
         "toml",
         &["line 11", "load.p_l2_over_ei", "one of"],
     );
-    refused(&format!("{UNIFORM}[load]\nlaw = \"follower\"\nat = 0.5\n"), "toml", &["line 11", "load.at", "base or the nose"]);
-    refused(&format!("{UNIFORM}[load]\nlaw = \"push\"\n"), "toml", &["line 10", "load.law", "push"]);
-    refused(&format!("{UNIFORM}[ends]\nleft = \"glued\"\n"), "toml", &["line 10", "ends.left", "glued"]);
-    refused(&format!("{UNIFORM}[reference]\nei = 2\n"), "toml", &["line 10", "reference"]);
+    refused(
+        &format!("{UNIFORM}[load]\nlaw = \"follower\"\nat = 0.5\n"),
+        "toml",
+        &["line 11", "load.at", "base or the nose"],
+    );
+    refused(
+        &format!("{UNIFORM}[load]\nlaw = \"push\"\n"),
+        "toml",
+        &["line 10", "load.law", "push"],
+    );
+    refused(
+        &format!("{UNIFORM}[ends]\nleft = \"glued\"\n"),
+        "toml",
+        &["line 10", "ends.left", "glued"],
+    );
+    refused(
+        &format!("{UNIFORM}[reference]\nei = 2\n"),
+        "toml",
+        &["line 10", "reference"],
+    );
     refused(
         "version = 1\nunits = \"nondimensional\"\n[[segment]]\ntable = [[0, 1, 1], [0.5, 1, 1], [0.5, 1, 1], [1, 1, 1]]\n",
         "toml",
@@ -265,15 +353,23 @@ fn semantic_errors_name_line_and_field() {
         &["segment[1].table[1].ei", "positive"],
     );
     let seventeen = vec!["1"; 17].join(", ");
-    refused(&UNIFORM.replace("ei = 1", &format!("ei = [{seventeen}]")), "toml", &["line 7", "16 coefficients"]);
-    let many: String = (0..70).map(|k| format!("[\"{}\", 1, 1], ", Rational::from((k, 69)))).collect();
+    refused(
+        &UNIFORM.replace("ei = 1", &format!("ei = [{seventeen}]")),
+        "toml",
+        &["line 7", "16 coefficients"],
+    );
+    let many: String = (0..70)
+        .map(|k| format!("[\"{}\", 1, 1], ", Rational::from((k, 69))))
+        .collect();
     refused(
         &format!("version = 1\nunits = \"nondimensional\"\n[[segment]]\ntable = [{many}]\n"),
         "toml",
         &["segment[1].table", "65 rows"],
     );
     refused(
-        &(UNIFORM.replace("units = \"nondimensional\"", "units = \"si\"").replace("to = 1", "to = 10")
+        &(UNIFORM
+            .replace("units = \"nondimensional\"", "units = \"si\"")
+            .replace("to = 1", "to = 10")
             + "[ends]\nright = \"spring:kt=1\"\n"),
         "toml",
         &["line 10", "ends.right", "attachment"],
@@ -381,10 +477,11 @@ fn solve4(mut a: [[f64; 4]; 4], mut b: [f64; 4]) -> [f64; 4] {
         let piv = (c..4).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs())).unwrap();
         a.swap(c, piv);
         b.swap(c, piv);
+        let pivot_row = a[c];
         for i in c + 1..4 {
-            let f = a[i][c] / a[c][c];
-            for j in c..4 {
-                a[i][j] -= f * a[c][j];
+            let f = a[i][c] / pivot_row[c];
+            for (x, p) in a[i].iter_mut().zip(pivot_row).skip(c) {
+                *x -= f * p;
             }
             b[i] -= f * b[c];
         }
@@ -413,7 +510,14 @@ fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
 
 #[test]
 fn stepped_matches_its_transcendental_determinant() {
-    let v = json(&["solve", "--json", "--beam", "data/vehicles/stepped.toml", "--modes", "3"]);
+    let v = json(&[
+        "solve",
+        "--json",
+        "--beam",
+        "data/vehicles/stepped.toml",
+        "--modes",
+        "3",
+    ]);
     all_certified(&v, 3);
     let segs = [(0.5, 1.0, 1.0), (0.5, 1.0 / 16.0, 0.25)];
     for i in 0..3 {
@@ -438,7 +542,14 @@ fn stepped_matches_its_transcendental_determinant() {
 
 #[test]
 fn tip_mass_matches_its_closed_form() {
-    let v = json(&["solve", "--json", "--beam", "data/vehicles/tip-mass.toml", "--modes", "3"]);
+    let v = json(&[
+        "solve",
+        "--json",
+        "--beam",
+        "data/vehicles/tip-mass.toml",
+        "--modes",
+        "3",
+    ]);
     all_certified(&v, 3);
     // φ = a(ch + cos) + b(sh + sin) satisfies φ″ = φ‴ = 0 at η = 0; at η = 1
     // φ″ = 0 and φ‴ + λ1 m φ = 0, m = 1/2 (in units of k³)
@@ -469,8 +580,7 @@ fn beck_determinant(p: f64, lambda1: f64) -> f64 {
     let a2 = (s - p) / 2.0;
     let b2 = (s + p) / 2.0;
     let (a, b) = (a2.sqrt(), b2.sqrt());
-    (a2 * a2 + b2 * b2 + 2.0 * a2 * b2 * a.cosh() * b.cos() + a * b * (b2 - a2) * a.sinh() * b.sin())
-        / a.cosh()
+    (a2 * a2 + b2 * b2 + 2.0 * a2 * b2 * a.cosh() * b.cos() + a * b * (b2 - a2) * a.sinh() * b.sin()) / a.cosh()
 }
 
 /// Real roots λ1 ∈ (0, 400) of Beck's equation at load P.
@@ -509,7 +619,14 @@ fn beck_flutters_at_its_closed_form_load() {
 
 #[test]
 fn two_stage_solves_certified_in_hertz() {
-    let v = json(&["solve", "--json", "--beam", "data/vehicles/two-stage.toml", "--modes", "3"]);
+    let v = json(&[
+        "solve",
+        "--json",
+        "--beam",
+        "data/vehicles/two-stage.toml",
+        "--modes",
+        "3",
+    ]);
     all_certified(&v, 3);
     let d = &v["dimensional"];
     assert_eq!(d["units"]["frequency"], "Hz");
@@ -554,10 +671,26 @@ fn two_stage_solves_certified_in_hertz() {
 #[test]
 fn every_text_output_says_where_the_thrust_acts() {
     for (args, file) in [
-        (vec!["solve", "--modes", "1", "--thrust", "1"], "data/vehicles/tip-mass.toml"),
-        (vec!["convergence", "--from", "20", "--to", "21", "--modes", "1"], "data/vehicles/paper-rocket.toml"),
         (
-            vec!["sweep", "--thrust-from", "0", "--thrust-to", "1", "--steps", "1", "--modes", "1"],
+            vec!["solve", "--modes", "1", "--thrust", "1"],
+            "data/vehicles/tip-mass.toml",
+        ),
+        (
+            vec!["convergence", "--from", "20", "--to", "21", "--modes", "1"],
+            "data/vehicles/paper-rocket.toml",
+        ),
+        (
+            vec![
+                "sweep",
+                "--thrust-from",
+                "0",
+                "--thrust-to",
+                "1",
+                "--steps",
+                "1",
+                "--modes",
+                "1",
+            ],
             "data/vehicles/tip-mass.toml",
         ),
         (vec!["critical", "--max-thrust", "30"], "data/vehicles/beck.toml"),
@@ -573,7 +706,34 @@ fn every_text_output_says_where_the_thrust_acts() {
     // the presets too, at λ2 = 0 and for an end force
     let out = amdm(&["solve", "--modes", "1"]);
     assert!(String::from_utf8_lossy(&out.stdout).contains("load: thrust at the base (η = 0), inertia relief"));
-    let out = amdm(&["solve", "--modes", "1", "--taper", "uniform", "--load", "dead", "--thrust-at", "nose", "--thrust-pl2", "2"]);
+    let out = amdm(&[
+        "solve",
+        "--modes",
+        "1",
+        "--taper",
+        "uniform",
+        "--load",
+        "dead",
+        "--thrust-at",
+        "nose",
+        "--thrust-pl2",
+        "2",
+    ]);
     let text = String::from_utf8_lossy(&out.stdout);
-    assert!(text.contains("load: constant dead force at the nose (η = 1); P l²/(E I_ref) = 1 λ2 = 2"), "{text}");
+    assert!(
+        text.contains("load: constant dead force at the nose (η = 1); P l²/(E I_ref) = 1 λ2 = 2"),
+        "{text}"
+    );
+}
+
+#[test]
+fn the_documented_example_parses() {
+    let doc = std::fs::read_to_string("docs/vehicle-file.md").unwrap();
+    let start = doc.find("```toml\n").unwrap() + 8;
+    let end = start + doc[start..].find("```").unwrap();
+    let v = VehicleFile::parse(&doc[start..end], Format::Toml).unwrap();
+    assert_eq!(v.units, Units::Si);
+    assert_eq!(v.reference.length, r(30, 1));
+    assert_eq!(v.beam().segments().len(), 4); // two segments and a table of two intervals
+    assert_eq!(v.thrust, Some(Thrust::Newtons(r(900_000, 1))));
 }

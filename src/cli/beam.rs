@@ -77,7 +77,10 @@ pub(super) fn build(m: &ModelArgs, path: &Path, dims: Option<&PhysicalBeam>) -> 
         } else {
             "--thrust"
         };
-        return Err(clash(flag, "the thrust (load.lambda2, load.p_l2_over_ei or load.newtons)"));
+        return Err(clash(
+            flag,
+            "the thrust (load.lambda2, load.p_l2_over_ei or load.newtons)",
+        ));
     }
     if dims.is_some() && file.units == Units::Si {
         return Err(AmdmError::invalid(
@@ -168,10 +171,7 @@ pub(super) fn dimensional_table(b: &Built, modes: &[SolvedMode], digits: u32) ->
     );
     if b.lambda2 != 0 {
         let p = Rational::from(&b.lambda2 * &b.problem.beam.load_factor()) * r.force_scale();
-        out.push_str(&format!(
-            "thrust: P = {} N\n",
-            decimal(&rug::Float::with_val(precision_for(digits), &p), digits, Round::Nearest)
-        ));
+        out.push_str(&format!("thrust: P = {p} N\n"));
     }
     let w = digits as usize + 2;
     out.push_str(&format!("{:>4}  {:<w$}  {:<w$}\n", "mode", "ω [rad/s]", "f [Hz]"));
