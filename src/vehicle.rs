@@ -59,8 +59,6 @@ pub const MAX_SEGMENTS: usize = 64;
 pub const MAX_ATTACHMENTS: usize = 64;
 /// Most coefficients of one polynomial as given (degree ≤ 15).
 pub const MAX_COEFFICIENTS: usize = 16;
-/// Most bits of the numerator and of the denominator of one number.
-pub const MAX_NUMBER_BITS: u32 = 4096;
 
 /// The syntax of a vehicle file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -660,21 +658,18 @@ fn fail(lit_line: usize, field: &str, message: impl Into<String>) -> AmdmError {
 }
 
 fn number(l: &Lit, field: &str) -> Result<Rational> {
-    let r = parse_rational(&l.text, field).map_err(|e| match e {
-        AmdmError::TooLarge { message, .. } => AmdmError::too_large(&format!("line {}, {field}", l.line), message),
+    // the limits of every numeric input (crate::limits) hold here too
+    parse_rational(&l.text, &format!("line {}, {field}", l.line)).map_err(|e| match e {
         AmdmError::Invalid { .. } => fail(
             l.line,
             field,
-            format!("'{}' is not an exact number (forms like 1/4, 0.25, 25e-2)", l.text),
+            format!(
+                "{} is not an exact number (forms like 1/4, 0.25, 25e-2)",
+                abbreviate(&l.text)
+            ),
         ),
-    })?;
-    if r.numer().significant_bits() > MAX_NUMBER_BITS || r.denom().significant_bits() > MAX_NUMBER_BITS {
-        return Err(AmdmError::too_large(
-            &format!("line {}, {field}", l.line),
-            format!("numerator and denominator are limited to {MAX_NUMBER_BITS} bits"),
-        ));
-    }
-    Ok(r)
+        other => other,
+    })
 }
 
 fn word(l: &Lit, field: &str) -> Result<String> {
@@ -1122,6 +1117,7 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
 fn strip_argument(e: &AmdmError, _: &str) -> String {
     match e {
         AmdmError::Invalid { message, .. } | AmdmError::TooLarge { message, .. } => message.clone(),
+        other => other.to_string(),
     }
 }
 

@@ -252,7 +252,7 @@ fn structural_errors_name_line_and_field() {
     refused(
         &UNIFORM.replace("ei = 1", "ei = \"1e9999\""),
         "toml",
-        &["line 7", "segment[1].ei[0]", "4096 bits"],
+        &["line 7", "segment[1].ei[0]", "128 bits"],
     );
     refused(
         &UNIFORM.replace("rho_a = 1", "rho_a = 1\nadded_mass = [1, -2]"),

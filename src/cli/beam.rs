@@ -37,6 +37,7 @@ fn in_file(path: &str, e: AmdmError) -> AmdmError {
     match e {
         AmdmError::Invalid { argument, message } => AmdmError::invalid(&format!("{path}: {argument}"), message),
         AmdmError::TooLarge { argument, message } => AmdmError::too_large(&format!("{path}: {argument}"), message),
+        other => other,
     }
 }
 
@@ -110,6 +111,12 @@ pub(super) fn build(m: &ModelArgs, path: &Path, dims: Option<&PhysicalBeam>) -> 
         Some(t) => file.lambda2_of(t, &beam).map_err(|e| in_file(&shown, e))?,
         None => parse_rational(&m.thrust, "--thrust")?,
     };
+    let source = if file.thrust.is_some() {
+        "load (the file's thrust)"
+    } else {
+        "--thrust"
+    };
+    super::check_thrust(&lambda2, source)?;
     let end = |from_file: &Option<EndCondition>, flag: &Option<String>, name: &str| -> Result<EndCondition> {
         match from_file {
             Some(e) => Ok(e.clone()),

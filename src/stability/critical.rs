@@ -93,7 +93,7 @@ pub struct CriticalThrust {
     pub last: CriticalAtOrder,
     pub previous: Option<CriticalAtOrder>,
     pub converged: bool,
-    /// F with P l²/(E I_ref) = F λ2 (3 ∫₀¹ q for a preset under inertia relief).
+    /// 3 ∫₀¹ q: the factor with P l²/(E I0) = λ2 · 3∫q (docs/method.md §1).
     pub load_factor: Rational,
     /// What the coarse discriminant stage used: (n1, W, deg Δ, candidates).
     pub coarse: CoarseInfo,
@@ -109,8 +109,8 @@ pub struct CoarseInfo {
     pub candidates: Vec<String>,
 }
 
-/// The factor F with P l²/(E I_ref) = F λ2: 3 M̄ (3∫₀¹ q for a preset) under
-/// inertia relief, 1 for an end force ([`crate::model::Beam::load_factor`]).
+/// The factor F with P l²/(E I0) = F λ2: 3∫₀¹ q (point masses included)
+/// under inertia relief, 1 for an end force ([`crate::model::Beam::load_factor`]).
 pub fn load_factor(problem: &Problem) -> Rational {
     problem.beam.load_factor()
 }
