@@ -280,6 +280,9 @@ fn run_general(
     let text = match export {
         Export::Summary => {
             let mut s = piecewise_summary(&input, &solved, &shape, &residuals, &grid, a.digits);
+            if let Some(i) = s.find('\n') {
+                s.insert_str(i + 1, &input.context_lines());
+            }
             if let Some(d) = dims {
                 s.push_str(&amdm::report::dimensional::dimensional_table(
                     d,
