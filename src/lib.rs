@@ -78,6 +78,7 @@ pub mod roots;
 pub mod series;
 pub mod stability;
 pub mod units;
+pub mod vehicle;
 
 /// The GMP/MPFR bindings the engine computes with (exact [`rug::Rational`],
 /// directed-rounding [`rug::Float`]), re-exported so that a user needs no
