@@ -10,8 +10,8 @@
 use super::tail::{geometric_ratio, tail_bounds};
 use crate::model::OdeCoefficients;
 use crate::series::{
-    CoefficientRing, TaylorModel, TaylorModelRing, Term, extend_taylor_coefficients, majorant_ratios, tip_coefficients,
-    tip_majorant_ratios,
+    CoefficientRing, PreparedWeight, TaylorModel, TaylorModelRing, extend_taylor_models, majorant_ratios,
+    tip_coefficients, tip_majorant_ratios,
 };
 use rug::float::Round;
 use rug::{Float, Rational};
@@ -80,34 +80,30 @@ pub fn choose_step(ode: &OdeCoefficients, center: &Rational, remaining: &Rationa
     Some(at(lo))
 }
 
-fn term<'a>(weight: Rational, poly: &'a TaylorModel) -> Term<'a, TaylorModel> {
-    Term {
-        weight,
-        lambda1: false,
-        lambda2: false,
-        poly,
-    }
-}
-
-/// (Σ_m m^(d) C_m / h^d)_{d=0..3}: the η-derivatives at the end of a step of
-/// signed length h, from the local coefficients (tails not included).
-fn end_values(ring: &TaylorModelRing, coeffs: &[TaylorModel], h: &Rational) -> State {
+/// The weights of (Σ_m m^(d) C_m / h^d)_{d=0..3} for m < n: the η-derivatives
+/// at the end of a step of signed length h, formed once and shared by every
+/// solution continued over the step.
+fn end_weights(ring: &TaylorModelRing, h: &Rational, n: usize) -> [Vec<PreparedWeight>; 4] {
     let inv = Rational::from(h.recip_ref());
     std::array::from_fn(|d| {
         let mut scale = Rational::from(1);
         for _ in 0..d {
             scale *= &inv;
         }
-        let terms: Vec<Term<'_, TaylorModel>> = coeffs
-            .iter()
-            .enumerate()
-            .skip(d)
-            .map(|(m, c)| {
+        (d..n)
+            .map(|m| {
                 let falling: u64 = (0..d as u64).map(|i| m as u64 - i).product();
-                term(Rational::from(&scale * falling), c)
+                ring.prepare(&Rational::from(&scale * falling), false, false)
             })
-            .collect();
-        ring.combine(&terms)
+            .collect()
+    })
+}
+
+/// The end values of a step from the local coefficients (tails not included).
+fn end_values(ring: &TaylorModelRing, weights: &[Vec<PreparedWeight>; 4], coeffs: &[TaylorModel]) -> State {
+    std::array::from_fn(|d| {
+        let polys: Vec<&TaylorModel> = coeffs.iter().skip(d).collect();
+        ring.combine_prepared(&weights[d][..polys.len()], &polys)
     })
 }
 
@@ -162,49 +158,62 @@ pub fn continue_states(
         let h = choose_step(ode, &center, &remaining)
             .ok_or_else(|| format!("no admissible step at η = {center}: the section vanishes nearby"))?;
         let local = ode.recentred(&center, &h);
-        let mut next_states = Vec::with_capacity(states.len());
-        let mut step_order = order;
-        for state in &states {
-            // C_0..C_3 = φ, hφ', h²φ''/2, h³φ'''/6 (Eq. 32 in the local variable)
-            let h2 = Rational::from(&h * &h);
-            let h3 = Rational::from(&h2 * &h);
-            let init: State = [
-                state[0].clone(),
-                ring.combine(&[term(h.clone(), &state[1])]),
-                ring.combine(&[term(h2 / 2u32, &state[2])]),
-                ring.combine(&[term(h3 / 6u32, &state[3])]),
-            ];
-            let tol = tolerance(ring, &init);
-            let mut coeffs: Vec<TaylorModel> = init.into_iter().collect();
-            let mut n = step_order.max(16);
-            let tails = loop {
-                if n > max_terms {
-                    return Err(format!(
-                        "the series tail at η = {center} did not fall below 2^-{} within {max_terms} terms per step",
-                        ring.prec
-                    ));
+        // C_0..C_3 = φ, hφ', h²φ''/2, h³φ'''/6 (Eq. 32 in the local variable)
+        let h2 = Rational::from(&h * &h);
+        let h3 = Rational::from(&h2 * &h);
+        let scales = [
+            ring.prepare(&h, false, false),
+            ring.prepare(&Rational::from(&h2 / 2u32), false, false),
+            ring.prepare(&Rational::from(&h3 / 6u32), false, false),
+        ];
+        let mut coeffs: Vec<Vec<TaylorModel>> = states
+            .iter()
+            .map(|state| {
+                let mut c = Vec::with_capacity(order + order / 2);
+                c.push(state[0].clone());
+                for (w, v) in scales.iter().zip(&state[1..]) {
+                    c.push(ring.combine_prepared(std::slice::from_ref(w), &[v]));
                 }
-                extend_taylor_coefficients(&local, ring, &mut coeffs, n);
-                let rho = majorant_ratios(&local, &ring.lambda1_scale, &lambda2_abs, n - 4);
-                if let Some(r) = geometric_ratio(&rho, n) {
-                    let tails = tail_bounds(&sup_window(&coeffs, rho.len() - 1), &r, n);
-                    if tails.iter().all(|t| *t <= tol) {
-                        break tails;
-                    }
+                c
+            })
+            .collect();
+        let tols: Vec<Float> = coeffs.iter().map(|c| tolerance(ring, c)).collect();
+        let mut n = order.max(16);
+        let tails = loop {
+            if n > max_terms {
+                return Err(format!(
+                    "the series tail at η = {center} did not fall below 2^-{} within {max_terms} terms per step",
+                    ring.prec
+                ));
+            }
+            extend_taylor_models(&local, ring, &mut coeffs, n);
+            let rho = majorant_ratios(&local, &ring.lambda1_scale, &lambda2_abs, n - 4);
+            if let Some(r) = geometric_ratio(&rho, n) {
+                let tails: Vec<[Float; 4]> = coeffs
+                    .iter()
+                    .map(|c| tail_bounds(&sup_window(c, rho.len() - 1), &r, n))
+                    .collect();
+                if tails.iter().zip(&tols).all(|(t, tol)| t.iter().all(|x| x <= tol)) {
+                    break tails;
                 }
-                n += (n / 4).max(8);
-            };
-            step_order = step_order.max(n);
-            let mut next = end_values(ring, &coeffs, &h);
-            widen_by_tails(&mut next, &tails, &h);
-            next_states.push(next);
-        }
+            }
+            n += (n / 4).max(8);
+        };
+        let weights = end_weights(ring, &h, n);
+        states = coeffs
+            .iter()
+            .zip(&tails)
+            .map(|(c, t)| {
+                let mut next = end_values(ring, &weights, c);
+                widen_by_tails(&mut next, t, &h);
+                next
+            })
+            .collect();
         stats.steps += 1;
-        stats.max_terms = stats.max_terms.max(step_order);
-        stats.total_terms += step_order;
+        stats.max_terms = stats.max_terms.max(n);
+        stats.total_terms += n;
         // the next step is similar: start a little below this order
-        order = step_order.saturating_sub(8);
-        states = next_states;
+        order = n.saturating_sub(8);
         center += h;
     }
     Ok(states)
@@ -246,7 +255,7 @@ pub fn tip_states(
         };
         stats.max_terms = stats.max_terms.max(n);
         stats.total_terms += n;
-        let mut state = end_values(ring, &coeffs, &h);
+        let mut state = end_values(ring, &end_weights(ring, &h, n), &coeffs);
         widen_by_tails(&mut state, &tails, &h);
         out.push(state);
     }

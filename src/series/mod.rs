@@ -16,7 +16,7 @@
 
 mod taylor_model;
 
-pub use taylor_model::{TaylorModel, TaylorModelRing, bound_abs, bound_of};
+pub use taylor_model::{PreparedWeight, TaylorModel, TaylorModelRing, bound_abs, bound_of};
 
 use crate::model::OdeCoefficients;
 use crate::poly::{QPoly, QTerm};
@@ -40,6 +40,11 @@ pub trait CoefficientRing {
     fn combine(&self, terms: &[Term<'_, Self::Poly>]) -> Self::Poly;
     /// Exact product.
     fn mul(&self, a: &Self::Poly, b: &Self::Poly) -> Self::Poly;
+    /// True when every λ2 term is exactly zero (λ2 fixed to 0), so the
+    /// recurrence may leave those terms out.
+    fn lambda2_vanishes(&self) -> bool {
+        false
+    }
 }
 
 /// Polynomials in λ1 with λ2 fixed to an exact rational.
@@ -96,6 +101,10 @@ impl CoefficientRing for Univariate {
             Some(c) => p.truncate(c),
             None => p,
         }
+    }
+
+    fn lambda2_vanishes(&self) -> bool {
+        self.lambda2 == 0
     }
 
     fn mul(&self, a: &QPoly, b: &QPoly) -> QPoly {
@@ -257,15 +266,67 @@ pub fn taylor_coefficients_from<R: CoefficientRing>(
 /// to C_0..C_{n−1}: the recurrence is resumable, so an order found too small
 /// costs only the new terms.
 pub fn extend_taylor_coefficients<R: CoefficientRing>(ode: &OdeCoefficients, ring: &R, c: &mut Vec<R::Poly>, n: usize) {
-    let p0 = &ode.p[0];
+    let mut plan = Vec::with_capacity(16);
     for m in c.len().max(4)..n {
-        let j = m - 4;
-        // Divide the whole equation by the C_{j+4} factor p0 (j+4)(j+3)(j+2)(j+1).
-        let lead = Rational::from(p0 * ((j as u64 + 4) * (j as u64 + 3) * (j as u64 + 2) * (j as u64 + 1)));
-        let mut terms: Vec<Term<'_, R::Poly>> = Vec::with_capacity(16);
-        let jj = j as i64;
-        // −(j+2)(j+1) Σ_{k≥1} p_k (j+4−k)(j+3−k) C_{j+4−k}
-        stiffness_terms(&ode.p, 1, jj, &lead, c, &mut terms);
+        recurrence_plan(ode, m, !ring.lambda2_vanishes(), &mut plan);
+        let next = ring.combine(&plan_terms(&plan, c));
+        c.push(next);
+    }
+}
+
+/// [`extend_taylor_coefficients`] for several solutions of one ODE at once in
+/// the Taylor-model ring: each weight of Eq. M3 is formed and rounded once per
+/// order m and shared by all solutions (the results are those of
+/// [`extend_taylor_coefficients`] applied to each).
+pub fn extend_taylor_models(ode: &OdeCoefficients, ring: &TaylorModelRing, solutions: &mut [Vec<TaylorModel>], n: usize) {
+    let Some(first) = solutions.first() else { return };
+    let from = first.len().max(4);
+    debug_assert!(solutions.iter().all(|c| c.len() == first.len()));
+    let mut plan = Vec::with_capacity(16);
+    for m in from..n {
+        recurrence_plan(ode, m, !ring.lambda2_vanishes(), &mut plan);
+        let weights: Vec<PreparedWeight> = plan
+            .iter()
+            .map(|t| ring.prepare(&t.weight, t.lambda1, t.lambda2))
+            .collect();
+        for c in solutions.iter_mut() {
+            let polys: Vec<&TaylorModel> = plan.iter().map(|t| &c[t.index]).collect();
+            let next = ring.combine_prepared(&weights, &polys);
+            c.push(next);
+        }
+    }
+}
+
+/// One term of Eq. M3 solved for C_m: `weight · λ1^a · λ2^b · C_index`.
+struct PlanTerm {
+    weight: Rational,
+    lambda1: bool,
+    lambda2: bool,
+    index: usize,
+}
+
+fn plan_terms<'a, P>(plan: &[PlanTerm], c: &'a [P]) -> Vec<Term<'a, P>> {
+    plan.iter()
+        .map(|t| Term {
+            weight: t.weight.clone(),
+            lambda1: t.lambda1,
+            lambda2: t.lambda2,
+            poly: &c[t.index],
+        })
+        .collect()
+}
+
+/// The terms of Eq. M3 at j = m − 4 that give C_m (`plan` is cleared first);
+/// the λ2 terms only `with_lambda2`.
+fn recurrence_plan(ode: &OdeCoefficients, m: usize, with_lambda2: bool, plan: &mut Vec<PlanTerm>) {
+    plan.clear();
+    let j = m - 4;
+    // Divide the whole equation by the C_{j+4} factor p0 (j+4)(j+3)(j+2)(j+1).
+    let lead = Rational::from(&ode.p[0] * ((j as u64 + 4) * (j as u64 + 3) * (j as u64 + 2) * (j as u64 + 1)));
+    let jj = j as i64;
+    // −(j+2)(j+1) Σ_{k≥1} p_k (j+4−k)(j+3−k) C_{j+4−k}
+    stiffness_terms(&ode.p, 1, jj, &lead, plan);
+    if with_lambda2 {
         // −λ2 Σ_k a2_k (j+2−k)(j+1−k) C_{j+2−k}
         for (k, ak) in ode.a2.iter().enumerate() {
             let idx = jj + 2 - k as i64;
@@ -276,11 +337,11 @@ pub fn extend_taylor_coefficients<R: CoefficientRing>(ode: &OdeCoefficients, rin
             if f == 0 {
                 continue;
             }
-            terms.push(Term {
+            plan.push(PlanTerm {
                 weight: -Rational::from(ak * f) / &lead,
                 lambda1: false,
                 lambda2: true,
-                poly: &c[idx as usize],
+                index: idx as usize,
             });
         }
         // −λ2 Σ_k a1_k (j+1−k) C_{j+1−k}
@@ -289,18 +350,16 @@ pub fn extend_taylor_coefficients<R: CoefficientRing>(ode: &OdeCoefficients, rin
             if ak.is_zero() || idx <= 0 {
                 continue;
             }
-            terms.push(Term {
+            plan.push(PlanTerm {
                 weight: -Rational::from(ak * idx) / &lead,
                 lambda1: false,
                 lambda2: true,
-                poly: &c[idx as usize],
+                index: idx as usize,
             });
         }
-        // +λ1 Σ_k q_k C_{j−k}
-        mass_terms(&ode.q, jj, &lead, c, &mut terms);
-        let next = ring.combine(&terms);
-        c.push(next);
     }
+    // +λ1 Σ_k q_k C_{j−k}
+    mass_terms(&ode.q, jj, &lead, plan);
 }
 
 /// Bounds ρ_s ≥ 0 on the recurrence of [`taylor_coefficients`] seen as a
@@ -404,10 +463,10 @@ pub fn tip_coefficients<R: CoefficientRing>(
         let j = (i + i0 - 4) as i64;
         let ii = i as i64;
         let lead = Rational::from(&ode.p[i0] * ((j + 2) * (j + 1) * ii * (ii - 1)));
-        let mut terms: Vec<Term<'_, R::Poly>> = Vec::with_capacity(8);
-        stiffness_terms(&ode.p, i0 + 1, j, &lead, &c, &mut terms);
-        mass_terms(&ode.q, j, &lead, &c, &mut terms);
-        let next = ring.combine(&terms);
+        let mut plan = Vec::with_capacity(8);
+        stiffness_terms(&ode.p, i0 + 1, j, &lead, &mut plan);
+        mass_terms(&ode.q, j, &lead, &mut plan);
+        let next = ring.combine(&plan_terms(&plan, &c));
         c.push(next);
     }
     Some(c)
@@ -439,14 +498,7 @@ pub fn tip_majorant_ratios(ode: &OdeCoefficients, lambda1_bound: &Rational, i_st
 
 /// The stiffness terms of M3 at index j, divided by `lead`:
 /// −(j+2)(j+1) p_k (j+4−k)(j+3−k) C_{j+4−k} for k ≥ `from`.
-fn stiffness_terms<'a, P>(
-    p: &[Rational],
-    from: usize,
-    j: i64,
-    lead: &Rational,
-    c: &'a [P],
-    terms: &mut Vec<Term<'a, P>>,
-) {
+fn stiffness_terms(p: &[Rational], from: usize, j: i64, lead: &Rational, terms: &mut Vec<PlanTerm>) {
     for (k, pk) in p.iter().enumerate().skip(from) {
         let idx = j + 4 - k as i64;
         if pk.is_zero() || idx < 0 {
@@ -454,28 +506,28 @@ fn stiffness_terms<'a, P>(
         }
         let f = (j + 2) * (j + 1) * idx * (idx - 1);
         if f != 0 {
-            terms.push(Term {
+            terms.push(PlanTerm {
                 weight: -Rational::from(pk * f) / lead,
                 lambda1: false,
                 lambda2: false,
-                poly: &c[idx as usize],
+                index: idx as usize,
             });
         }
     }
 }
 
 /// The mass terms of M3 at index j, divided by `lead`: +λ1 q_k C_{j−k}.
-fn mass_terms<'a, P>(q: &[Rational], j: i64, lead: &Rational, c: &'a [P], terms: &mut Vec<Term<'a, P>>) {
+fn mass_terms(q: &[Rational], j: i64, lead: &Rational, terms: &mut Vec<PlanTerm>) {
     for (k, qk) in q.iter().enumerate() {
         let idx = j - k as i64;
         if qk.is_zero() || idx < 0 {
             continue;
         }
-        terms.push(Term {
+        terms.push(PlanTerm {
             weight: Rational::from(qk / lead),
             lambda1: true,
             lambda2: false,
-            poly: &c[idx as usize],
+            index: idx as usize,
         });
     }
 }

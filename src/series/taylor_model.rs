@@ -16,6 +16,7 @@
 
 use super::{CoefficientRing, Term};
 use rug::float::Round;
+use rug::ops::{AddAssignRound, AssignRound};
 use rug::{Assign, Float, Rational};
 
 /// Precision of the bounds (they only need to be upper bounds).
@@ -69,7 +70,7 @@ fn up_mul(a: &Float, b: &Float) -> Float {
 fn abs_sum_up(v: &[Float]) -> Float {
     let mut s = Float::new(BOUND_PREC);
     for x in v {
-        s = up_add(&s, &up_abs(x));
+        s.add_assign_round(&*x.as_abs(), Round::Up);
     }
     s
 }
@@ -132,6 +133,102 @@ impl TaylorModelRing {
         let norm = abs_sum_up(&coeffs);
         TaylorModel { coeffs, rem, norm }
     }
+
+    /// The weight of one term of [`CoefficientRing::combine`] (`weight · λ2^b ·
+    /// Λ^a`, formed exactly, then rounded once to the working precision) with
+    /// the upper bounds the remainder needs, so that a recurrence applied to
+    /// several solutions computes it once.
+    ///
+    /// ```
+    /// use amdm::series::{CoefficientRing, TaylorModelRing};
+    /// use rug::Rational;
+    /// let ring = TaylorModelRing::new(64, 4, Rational::from(8), Rational::new());
+    /// let one = ring.constant(&Rational::from(1));
+    /// let w = ring.prepare(&Rational::from((1, 2)), true, false); // λ1/2 = 4u
+    /// let t = ring.combine_prepared(&[w], &[&one]);
+    /// assert_eq!(t.coeffs[1], 4);
+    /// ```
+    pub fn prepare(&self, weight: &Rational, lambda1: bool, lambda2: bool) -> PreparedWeight {
+        let mut plain = weight.clone();
+        if lambda1 {
+            plain *= &self.lambda1_scale;
+        }
+        let radius_part = (lambda2 && self.lambda2_radius != 0).then(|| {
+            // (λ2 − centre)·weight·f, bounded by radius·|weight|·sup|f|
+            let pw = Float::with_val_round(BOUND_PREC, &*plain.as_abs(), Round::Up).0;
+            let r = Float::with_val_round(BOUND_PREC, &self.lambda2_radius, Round::Up).0;
+            up_mul(&pw, &r)
+        });
+        if lambda2 {
+            plain *= &self.lambda2;
+        }
+        let value = Float::with_val(self.prec, &plain);
+        let abs_up = up_abs(&value);
+        PreparedWeight {
+            value,
+            abs_up,
+            radius_part,
+            shift: usize::from(lambda1),
+        }
+    }
+
+    /// `Σ w_i · f_i` for weights from [`Self::prepare`], with the remainder of
+    /// [`CoefficientRing::combine`]: Σ|W_i|·rem_i, the λ2-radius terms, the
+    /// rounding of weights, products and sums, and the terms shifted past u^c.
+    pub fn combine_prepared(&self, weights: &[PreparedWeight], polys: &[&TaylorModel]) -> TaylorModel {
+        debug_assert_eq!(weights.len(), polys.len());
+        let prec = self.prec;
+        let len = weights
+            .iter()
+            .zip(polys)
+            .map(|(w, f)| f.coeffs.len() + w.shift)
+            .max()
+            .unwrap_or(0);
+        let mut out: Vec<Float> = (0..len).map(|_| Float::new(prec)).collect();
+        let mut tmp = Float::new(prec);
+        for (w, f) in weights.iter().zip(polys) {
+            for (o, x) in out[w.shift..].iter_mut().zip(&f.coeffs) {
+                // a product and a sum, each rounded once (covered by the factor below);
+                // MPFR's fused multiply-add forms the exact product first and is slower
+                tmp.assign(&w.value * x);
+                *o += &tmp;
+            }
+        }
+        // rem = Σ|W_i|·rem_i + rounding of the coefficients and of the weights
+        let mut rem = Float::new(BOUND_PREC);
+        let mut mass = Float::new(BOUND_PREC);
+        let mut scratch = Float::new(BOUND_PREC);
+        for (w, f) in weights.iter().zip(polys) {
+            scratch.assign_round(&w.abs_up * &f.rem, Round::Up);
+            rem.add_assign_round(&scratch, Round::Up);
+            let sup = f.sup_bound();
+            scratch.assign_round(&w.abs_up * &sup, Round::Up);
+            mass.add_assign_round(&scratch, Round::Up);
+            if let Some(r) = &w.radius_part {
+                scratch.assign_round(r * &sup, Round::Up);
+                rem.add_assign_round(&scratch, Round::Up);
+            }
+        }
+        let factor = rounding_factor(prec, 2 * weights.len() + 2);
+        scratch.assign_round(&mass * &factor, Round::Up);
+        rem.add_assign_round(&scratch, Round::Up);
+        // the term of degree c+1 (from a shift by λ1) leaves the model
+        if out.len() > self.degree + 1 {
+            let dropped = abs_sum_up(&out[self.degree + 1..]);
+            rem.add_assign_round(&dropped, Round::Up);
+            out.truncate(self.degree + 1);
+        }
+        self.model(out, rem)
+    }
+}
+
+/// A weight prepared by [`TaylorModelRing::prepare`].
+#[derive(Clone, Debug)]
+pub struct PreparedWeight {
+    value: Float,
+    abs_up: Float,
+    radius_part: Option<Float>,
+    shift: usize,
 }
 
 impl CoefficientRing for TaylorModelRing {
@@ -146,64 +243,17 @@ impl CoefficientRing for TaylorModelRing {
         self.model(vec![v], rem)
     }
 
+    fn lambda2_vanishes(&self) -> bool {
+        self.lambda2 == 0 && self.lambda2_radius == 0
+    }
+
     fn combine(&self, terms: &[Term<'_, TaylorModel>]) -> TaylorModel {
-        let prec = self.prec;
-        // exact weights W_i = weight · λ2^b · Λ^a, then rounded to prec bits
-        let weights: Vec<Float> = terms
+        let weights: Vec<PreparedWeight> = terms
             .iter()
-            .map(|t| {
-                let mut w = t.weight.clone();
-                if t.lambda2 {
-                    w *= &self.lambda2;
-                }
-                if t.lambda1 {
-                    w *= &self.lambda1_scale;
-                }
-                Float::with_val(prec, &w)
-            })
+            .map(|t| self.prepare(&t.weight, t.lambda1, t.lambda2))
             .collect();
-        let len = terms
-            .iter()
-            .map(|t| t.poly.coeffs.len() + usize::from(t.lambda1))
-            .max()
-            .unwrap_or(0);
-        let mut out: Vec<Float> = (0..len).map(|_| Float::new(prec)).collect();
-        let mut tmp = Float::new(prec);
-        for (t, w) in terms.iter().zip(&weights) {
-            let shift = usize::from(t.lambda1);
-            for (k, x) in t.poly.coeffs.iter().enumerate() {
-                tmp.assign(w * x);
-                out[k + shift] += &tmp;
-            }
-        }
-        // rem = Σ|W_i|·rem_i + rounding of the coefficients and of the weights
-        let mut rem = Float::new(BOUND_PREC);
-        let mut mass = Float::new(BOUND_PREC);
-        let radius =
-            (self.lambda2_radius != 0).then(|| Float::with_val_round(BOUND_PREC, &self.lambda2_radius, Round::Up).0);
-        for (t, w) in terms.iter().zip(&weights) {
-            let aw = up_abs(w);
-            rem = up_add(&rem, &up_mul(&aw, &t.poly.rem));
-            mass = up_add(&mass, &up_mul(&aw, &t.poly.sup_bound()));
-            if let (true, Some(r)) = (t.lambda2, &radius) {
-                // (λ2 − centre)·weight·f, bounded by radius·|weight|·sup|f|
-                let mut plain = t.weight.clone();
-                if t.lambda1 {
-                    plain *= &self.lambda1_scale;
-                }
-                let pw = Float::with_val_round(BOUND_PREC, &plain.abs(), Round::Up).0;
-                rem = up_add(&rem, &up_mul(&up_mul(&pw, r), &t.poly.sup_bound()));
-            }
-        }
-        let factor = rounding_factor(prec, 2 * terms.len() + 2);
-        rem = up_add(&rem, &up_mul(&mass, &factor));
-        // the term of degree c+1 (from a shift by λ1) leaves the model
-        if out.len() > self.degree + 1 {
-            let dropped = abs_sum_up(&out[self.degree + 1..]);
-            rem = up_add(&rem, &dropped);
-            out.truncate(self.degree + 1);
-        }
-        self.model(out, rem)
+        let polys: Vec<&TaylorModel> = terms.iter().map(|t| t.poly).collect();
+        self.combine_prepared(&weights, &polys)
     }
 
     fn mul(&self, a: &TaylorModel, b: &TaylorModel) -> TaylorModel {
