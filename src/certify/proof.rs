@@ -19,7 +19,7 @@
 //! D/u^k − P_{≥k}/u^k is analytic on the disc, and by the maximum principle it is
 //! bounded by E + Σ_{i<k}|p_i| there.
 
-use crate::roots::{Dyadic, IntervalPoly, IsolatingInterval, SturmSequence, isolate_roots_in, refine_root, sign_at};
+use crate::roots::{AdaptiveSign, Dyadic, IsolatingInterval, SturmSequence, isolate_roots_in, refine_root};
 use crate::series::TaylorModel;
 use rug::{Integer, Rational};
 
@@ -165,17 +165,17 @@ struct Event {
 
 struct Band {
     poly: Vec<Integer>,
-    enclosure: IntervalPoly,
+    signs: AdaptiveSign,
 }
 
 impl Band {
     fn new(poly: Vec<Integer>) -> Band {
-        let enclosure = IntervalPoly::new(&poly, 256);
-        Band { poly, enclosure }
+        let signs = AdaptiveSign::new(poly.clone());
+        Band { poly, signs }
     }
 
     fn sign(&self, x: &Dyadic) -> i32 {
-        sign_at(&self.poly, &self.enclosure, x)
+        self.signs.sign_at(x)
     }
 
     /// Halve the bracket, keeping the root.

@@ -96,6 +96,77 @@ pub fn sign_at(p: &[Integer], enclosure: &IntervalPoly, x: &Dyadic) -> i32 {
     crate::poly::zpoly_sign_at(p, &x.to_rational())
 }
 
+/// An integer polynomial whose sign at dyadic points is proved at the least
+/// precision that decides it: outward-rounded Horner ([`IntervalPoly`]) at
+/// 128, 256, 512, … bits, and exact integer evaluation only when even the
+/// precision at which Horner would be exact leaves the enclosure straddling
+/// zero (that is, only at a root itself).
+///
+/// ```
+/// use amdm::roots::{AdaptiveSign, Dyadic};
+/// use rug::Integer;
+/// // x² − 2 at 1.5 (positive) and at 1 (negative)
+/// let p = AdaptiveSign::new(vec![Integer::from(-2), Integer::new(), Integer::from(1)]);
+/// let d = |m: i32, e: i32| Dyadic { mantissa: Integer::from(m), exponent: e };
+/// assert_eq!(p.sign_at(&d(3, -1)), 1);
+/// assert_eq!(p.sign_at(&d(1, 0)), -1);
+/// ```
+#[derive(Debug)]
+pub struct AdaptiveSign {
+    poly: Vec<Integer>,
+    /// Bits of the largest coefficient.
+    coeff_bits: u32,
+    /// Enclosures at rising precision, built on first use.
+    ladder: std::cell::RefCell<Vec<IntervalPoly>>,
+}
+
+/// The first precision of the ladder of [`AdaptiveSign`].
+const LADDER_START: u32 = 128;
+
+impl AdaptiveSign {
+    /// The evaluator of `poly` (coefficients of x^0, x^1, …).
+    pub fn new(poly: Vec<Integer>) -> Self {
+        let coeff_bits = poly.iter().map(Integer::significant_bits).max().unwrap_or(0);
+        AdaptiveSign {
+            poly,
+            coeff_bits,
+            ladder: std::cell::RefCell::new(Vec::new()),
+        }
+    }
+
+    /// The polynomial.
+    pub fn polynomial(&self) -> &[Integer] {
+        &self.poly
+    }
+
+    /// The proved sign at `x ≥ 0`.
+    pub fn sign_at(&self, x: &Dyadic) -> i32 {
+        let xbits = x.mantissa.significant_bits().max(1);
+        let degree = self.poly.len().saturating_sub(1) as u64;
+        // Horner at this precision is exact, so a wider one cannot decide more
+        let exact_bits = u64::from(self.coeff_bits) + degree * u64::from(xbits + 1) + 64;
+        let mut level = 0;
+        loop {
+            let prec = LADDER_START << level;
+            if u64::from(prec) > exact_bits.max(u64::from(LADDER_START)) {
+                break;
+            }
+            if prec >= xbits + 32 {
+                let mut ladder = self.ladder.borrow_mut();
+                while ladder.len() <= level {
+                    let p = LADDER_START << ladder.len();
+                    ladder.push(IntervalPoly::new(&self.poly, p));
+                }
+                if let Some(s) = ladder[level].sign_at(&x.to_float(prec)) {
+                    return s;
+                }
+            }
+            level += 1;
+        }
+        crate::poly::zpoly_sign_at(&self.poly, &x.to_rational())
+    }
+}
+
 /// An isolating interval `(lo, hi)` holding exactly one root of the square-free
 /// determinant, with `lo`, `hi` not roots.
 #[derive(Clone, Debug)]
@@ -177,35 +248,87 @@ pub struct RootEnclosure {
     pub hi: Float,
 }
 
-/// Bisect an isolating interval of the square-free `p` until its width is at
-/// most `2^-rel_bits` times its lower end (or `2^-rel_bits` absolutely when the
-/// root is near 0), deciding each sign by an MPFR enclosure whose precision
-/// grows as needed (exact arithmetic as the last resort).
+/// Narrow an isolating interval of the square-free `p` until its width is at
+/// most `2^-(rel_bits + 32)` times its lower end (absolutely when the root is
+/// near 0): the 32 bits beyond those asked cost one Newton round.  Every sign is proved ([`AdaptiveSign`]); the points tried
+/// come from Newton's method in MPFR, which needs no proof of its own: a
+/// candidate pair l < r inside the bracket replaces it only when the proved
+/// signs at l and r differ, and bisection takes over whenever a candidate does
+/// not shrink the bracket.  Once Newton converges each round doubles the bits.
+///
+/// ```
+/// use amdm::roots::{Dyadic, IsolatingInterval, refine_root};
+/// use rug::{Float, Integer};
+/// // x² − 2 on (1, 2]: √2 to 200 bits
+/// let p = [Integer::from(-2), Integer::new(), Integer::from(1)];
+/// let iso = IsolatingInterval { lo: Dyadic::power_of_two(0), hi: Dyadic::power_of_two(1) };
+/// let e = refine_root(&p, &iso, 200);
+/// let sqrt2 = Float::with_val(300, 2).sqrt();
+/// assert!(e.lo <= sqrt2 && sqrt2 <= e.hi);
+/// assert!(Float::with_val(300, &e.hi - &e.lo) < Float::with_val(300, 1) >> 200);
+/// ```
 pub fn refine_root(p: &[Integer], iso: &IsolatingInterval, rel_bits: u32) -> RootEnclosure {
-    let mut prec = 64.max(rel_bits + 32);
-    let mut enclosure = IntervalPoly::new(p, prec);
+    let signs = AdaptiveSign::new(p.to_vec());
+    let deriv: Vec<Integer> = p
+        .iter()
+        .enumerate()
+        .skip(1)
+        .map(|(k, c)| Integer::from(c * k as u32))
+        .collect();
     let mut a = iso.lo.clone();
     let mut b = iso.hi.clone();
-    let sa = sign_at(p, &enclosure, &a);
+    let sa = signs.sign_at(&a);
     debug_assert!(sa != 0);
+    let point = |d: &Dyadic| RootEnclosure {
+        lo: d.to_float(64),
+        hi: d.to_float(64),
+    };
+    let goal = rel_bits + 32;
     loop {
-        let af = a.to_float(prec);
-        let bf = b.to_float(prec);
-        let width = Float::with_val(prec, &bf - &af);
-        let scale = if af > 0 { af.clone() } else { Float::with_val(prec, 1) };
-        let tol = Float::with_val(prec, &scale >> rel_bits);
-        if width <= tol {
+        let (ar, br) = (a.to_rational(), b.to_rational());
+        let width = Rational::from(&br - &ar);
+        let scale = if ar > 0 { ar.clone() } else { Rational::from(1) };
+        // bits of the bracket relative to its scale
+        let known = relative_bits(&width, &scale);
+        if known >= i64::from(goal) {
             break;
         }
-        let m = a.midpoint(&b);
-        if m.mantissa.significant_bits() + 8 > prec {
-            prec *= 2;
-            enclosure = IntervalPoly::new(p, prec);
+        if known >= 4 {
+            let work = ((2 * known + 64) as u32).min(goal + 64);
+            let mid = a.midpoint(&b).to_float(work);
+            if let Some(x) = newton_step(p, &deriv, &mid, work) {
+                let half_bits = (2 * known - 8).clamp(known + 1, i64::from(goal)) as i32;
+                let delta = Float::with_val(work, rational_to_float(&scale, work) >> (half_bits + 1));
+                let l = dyadic_of_float(&Float::with_val_round(work, &x - &delta, Round::Down).0);
+                let r = dyadic_of_float(&Float::with_val_round(work, &x + &delta, Round::Up).0);
+                let (lr, rr) = (l.to_rational(), r.to_rational());
+                if ar < lr && lr < rr && rr < br {
+                    let sl = signs.sign_at(&l);
+                    if sl == 0 {
+                        return point(&l);
+                    }
+                    if sl != sa {
+                        b = l;
+                    } else {
+                        let sr = signs.sign_at(&r);
+                        if sr == 0 {
+                            return point(&r);
+                        }
+                        a = l;
+                        if sr != sa {
+                            b = r;
+                            continue;
+                        }
+                        a = r;
+                    }
+                }
+            }
         }
-        let sm = sign_at(p, &enclosure, &m);
+        // bisection
+        let m = a.midpoint(&b);
+        let sm = signs.sign_at(&m);
         if sm == 0 {
-            let f = m.to_float(prec);
-            return RootEnclosure { lo: f.clone(), hi: f };
+            return point(&m);
         }
         if sm == sa {
             a = m;
@@ -213,7 +336,56 @@ pub fn refine_root(p: &[Integer], iso: &IsolatingInterval, rel_bits: u32) -> Roo
             b = m;
         }
     }
-    let lo = Float::with_val_round(prec, &a.to_rational(), Round::Down).0;
-    let hi = Float::with_val_round(prec, &b.to_rational(), Round::Up).0;
-    RootEnclosure { lo, hi }
+    // exact endpoints: the precision holds both mantissas
+    let prec = 64.max(a.mantissa.significant_bits() + 2).max(b.mantissa.significant_bits() + 2);
+    RootEnclosure {
+        lo: a.to_float(prec),
+        hi: b.to_float(prec),
+    }
+}
+
+/// ⌊log2(scale/width)⌋ (large when the width is 0).
+fn relative_bits(width: &Rational, scale: &Rational) -> i64 {
+    if *width <= 0 {
+        return i64::MAX / 4;
+    }
+    let w = Float::with_val(64, width);
+    let s = Float::with_val(64, scale);
+    let ratio = Float::with_val(64, &s / &w);
+    ratio.log2().floor().to_f64() as i64
+}
+
+fn rational_to_float(r: &Rational, prec: u32) -> Float {
+    Float::with_val(prec, r)
+}
+
+/// The exact dyadic value of a finite MPFR number.
+fn dyadic_of_float(x: &Float) -> Dyadic {
+    match x.to_integer_exp() {
+        Some((mantissa, exponent)) => {
+            let mut d = Dyadic { mantissa, exponent };
+            d.reduce();
+            d
+        }
+        None => Dyadic::zero(),
+    }
+}
+
+/// One Newton step x − p(x)/p'(x) in MPFR at `prec` bits (an estimate: the
+/// caller proves what it uses by signs); `None` if p' vanishes there.
+fn newton_step(p: &[Integer], deriv: &[Integer], x: &Float, prec: u32) -> Option<Float> {
+    let horner = |c: &[Integer]| {
+        let mut acc = Float::new(prec);
+        for k in c.iter().rev() {
+            acc *= x;
+            acc += k;
+        }
+        acc
+    };
+    let v = horner(p);
+    let d = horner(deriv);
+    if d.is_zero() || !d.is_finite() || !v.is_finite() {
+        return None;
+    }
+    Some(Float::with_val(prec, x - Float::with_val(prec, &v / &d)))
 }
