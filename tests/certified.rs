@@ -51,7 +51,7 @@ fn truncated_cones_free_free_30_digits() {
     // α = 0.05, 0.25, 0.5 (β = 1 − α): the paper's Table 3 range, α = 0.05 included
     for beta in ["19/20", "3/4", "1/2"] {
         let c = certified(Taper::Cone, beta, "free", "free", 4, 30);
-        let exact = cone_free_free_omegas(&q(beta), 4, 160);
+        let exact = cone_free_free_omegas(&q(beta), 4, 256);
         assert_encloses(&c, &exact, 30, &format!("cone β = {beta}"));
         assert_eq!(c.truncation.rigid_modes, 2);
     }
@@ -61,7 +61,7 @@ fn truncated_cones_free_free_30_digits() {
 fn complete_cone_free_free_30_digits() {
     let c = certified(Taper::Cone, "1", "free", "free", 4, 30);
     assert!(c.truncation.sharp_tip);
-    let exact = cone_free_free_omegas(&q("1"), 4, 160);
+    let exact = cone_free_free_omegas(&q("1"), 4, 256);
     assert_encloses(&c, &exact, 30, "complete cone");
     // Naguleswaran's values as the paper prints them (Table 2 reference column,
     // data/paper_tables.csv): within one unit of the last place.  Mode 1,
@@ -82,7 +82,7 @@ fn omega_of(m: &amdm::certify::CertifiedMode) -> Float {
 fn clamped_free_cones_30_digits() {
     for beta in ["3/4", "1"] {
         let c = certified(Taper::Cone, beta, "clamped", "free", 4, 30);
-        let exact = cone_clamped_free_omegas(&q(beta), 4, 160);
+        let exact = cone_clamped_free_omegas(&q(beta), 4, 256);
         assert_encloses(&c, &exact, 30, &format!("clamped-free cone β = {beta}"));
         assert_eq!(c.truncation.rigid_modes, 0);
     }
@@ -93,12 +93,12 @@ fn wedges_30_digits() {
     let c = certified(Taper::Wedge, "1/2", "clamped", "free", 3, 30);
     assert_encloses(
         &c,
-        &wedge_clamped_free_omegas(&q("1/2"), 3, 160),
+        &wedge_clamped_free_omegas(&q("1/2"), 3, 256),
         30,
         "clamped-free wedge",
     );
     let c = certified(Taper::Wedge, "1", "free", "free", 3, 30);
-    assert_encloses(&c, &wedge_free_free_omegas(&q("1"), 3, 160), 30, "sharp wedge");
+    assert_encloses(&c, &wedge_free_free_omegas(&q("1"), 3, 256), 30, "sharp wedge");
 }
 
 #[test]

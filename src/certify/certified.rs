@@ -10,11 +10,13 @@
 
 use super::continuation::ContinuationStats;
 use super::enclosure::{determinant_model, has_sharp_tip};
-use super::proof::{RootProof, prove_roots};
+use super::proof::{ProvedRoot, RootProof, prove_roots};
 use super::{MAX_DIGITS, MAX_TERMS, RootBounds};
 use crate::boundary::{EndCondition, Problem, zero_root_order};
 use crate::error::{AmdmError, Result};
-use crate::series::{TaylorModel, TaylorModelRing};
+use crate::roots::IntervalPoly;
+use crate::series::{TaylorModel, TaylorModelRing, bound_abs};
+use rug::ops::AddAssignRound;
 use rug::float::Round;
 use rug::ops::Pow;
 use rug::{Float, Rational};
@@ -155,6 +157,7 @@ fn run_pass(
     lambda2: &Rational,
     o: &CertifyOptions,
     set: PassSettings<'_>,
+    brackets: Option<&[(Rational, Rational)]>,
 ) -> std::result::Result<Pass, String> {
     let PassSettings {
         lambda,
@@ -166,13 +169,164 @@ fn run_pass(
     let ring = TaylorModelRing::new(prec, degree, lambda.clone(), lambda2.clone());
     let mut stats = ContinuationStats::default();
     let det = determinant_model(problem, &ring, o.max_terms, &mut stats)?;
-    let proof = prove_roots(&det, rigid, o.modes, &Rational::from(U_END), rel_bits);
+    let proof = match brackets {
+        Some(b) => refine_locally(&det, rigid, b),
+        None => prove_roots(&det, rigid, o.modes, &Rational::from(U_END), rel_bits),
+    };
     Ok(Pass {
         proof,
         degree,
         stats,
         determinant: det,
     })
+}
+
+/// The reduced model of a pass for local refinement: P = Σ_{i≥k} a_i u^{i−k}
+/// and E ≥ |D/u^k − P| on the unit disc (remainder plus Σ_{i<k}|a_i|, by the
+/// maximum principle as in [`prove_roots`]), P enclosed at `work` bits.
+struct LocalModel {
+    coeffs: Vec<Float>,
+    deriv: Vec<Float>,
+    enclosure: IntervalPoly,
+    bound: Float,
+    work: u32,
+}
+
+impl LocalModel {
+    fn new(det: &TaylorModel, rigid: usize) -> Option<LocalModel> {
+        if det.coeffs.len() <= rigid || !det.rem.is_finite() {
+            return None;
+        }
+        let mut bound = bound_abs(&det.rem);
+        for c in det.coeffs.iter().take(rigid) {
+            bound.add_assign_round(&*c.as_abs(), Round::Up);
+        }
+        let coeffs: Vec<Float> = det.coeffs[rigid..].to_vec();
+        let prec = coeffs.iter().map(Float::prec).max().unwrap_or(64);
+        let work = prec + 64;
+        let deriv = coeffs
+            .iter()
+            .enumerate()
+            .skip(1)
+            .map(|(i, c)| Float::with_val(work, c * i as u32))
+            .collect();
+        let enclosure = IntervalPoly::from_floats(&coeffs, work);
+        Some(LocalModel {
+            coeffs,
+            deriv,
+            enclosure,
+            bound,
+            work,
+        })
+    }
+
+    /// The sign of D at u > 0 (exact dyadic), when the enclosure of P keeps
+    /// out of [−E, E].
+    fn sign_of_d(&self, u: &Float) -> Option<i32> {
+        let (lo, hi) = self.enclosure.enclose_at(u);
+        if lo > self.bound {
+            Some(1)
+        } else if -hi > self.bound {
+            Some(-1)
+        } else {
+            None
+        }
+    }
+
+    /// A root of P − target near `start` by Newton's method (an estimate).
+    fn newton(&self, target: &Float, start: &Float) -> Float {
+        let w = self.work;
+        let horner = |c: &[Float], x: &Float| {
+            let mut acc = Float::new(w);
+            for k in c.iter().rev() {
+                acc *= x;
+                acc += k;
+            }
+            acc
+        };
+        let mut x = Float::with_val(w, start);
+        for _ in 0..64 {
+            let v = Float::with_val(w, horner(&self.coeffs, &x) - target);
+            let d = horner(&self.deriv, &x);
+            if d.is_zero() || !v.is_finite() {
+                break;
+            }
+            let dx = Float::with_val(w, &v / &d);
+            x -= &dx;
+            if dx.is_zero() || dx.get_exp().unwrap_or(0) < x.get_exp().unwrap_or(0) - w as i32 + 8 {
+                break;
+            }
+        }
+        x
+    }
+}
+
+/// Narrow the eigenvalue known to be the only one in [lo, hi] (u of this
+/// model, proved by an earlier pass) with a finer model: Newton finds where P
+/// meets ±E, and two points just outside, inside [lo, hi], where D has proved
+/// opposite signs enclose the eigenvalue (docs/method.md §5.4).
+fn refine_in_bracket(m: &LocalModel, lo: &Rational, hi: &Rational) -> Option<ProvedRoot> {
+    let w = m.work;
+    let (lo_f, hi_f) = (Float::with_val(w, lo), Float::with_val(w, hi));
+    let mid = Float::with_val(w, &lo_f + &hi_f) / 2u32;
+    let e = Float::with_val(w, &m.bound);
+    let plus = m.newton(&e, &mid);
+    let minus = m.newton(&Float::with_val(w, -&e), &mid);
+    let (mut l0, mut r0) = if plus < minus { (plus, minus) } else { (minus, plus) };
+    if !(l0.is_finite() && r0.is_finite()) || l0 < lo_f || r0 > hi_f {
+        (l0, r0) = (lo_f.clone(), hi_f.clone());
+    }
+    // step outward by a little more than the error of the Newton estimates
+    let band = Float::with_val(w, &r0 - &l0);
+    let mut step = Float::with_val(w, &band >> 24u32) + Float::with_val(w, &mid >> (w - 16));
+    for _ in 0..6 {
+        let l = Float::with_val_round(w, &l0 - &step, Round::Down).0.max(&lo_f);
+        let r = Float::with_val_round(w, &r0 + &step, Round::Up).0.min(&hi_f);
+        if let (Some(sl), Some(sr)) = (m.sign_of_d(&l), m.sign_of_d(&r))
+            && sl != sr
+        {
+            return Some(ProvedRoot {
+                lo: l.to_rational()?,
+                hi: r.to_rational()?,
+            });
+        }
+        step <<= 8u32;
+    }
+    None
+}
+
+/// The pass's proof by local refinement: the i-th eigenvalue is the only one in
+/// `brackets[i]` (u of this pass), each narrowed by [`refine_in_bracket`].
+fn refine_locally(det: &TaylorModel, rigid: usize, brackets: &[(Rational, Rational)]) -> RootProof {
+    let fail = |why: &str| RootProof {
+        roots: Vec::new(),
+        stopped: Some(why.to_string()),
+        range_exhausted: false,
+        bound: Rational::new(),
+        scale: Rational::new(),
+    };
+    let Some(m) = LocalModel::new(det, rigid) else {
+        return fail("the determinant model is degenerate");
+    };
+    let mut scale = Rational::new();
+    for c in &m.coeffs {
+        scale += c.to_rational().unwrap_or_default().abs();
+    }
+    let mut roots = Vec::with_capacity(brackets.len());
+    for (lo, hi) in brackets {
+        match refine_in_bracket(&m, lo, hi) {
+            Some(r) => roots.push(r),
+            None => break,
+        }
+    }
+    let stopped = (roots.len() < brackets.len()).then(|| "the finer model did not separate D from 0 at the bracket edges".to_string());
+    RootProof {
+        roots,
+        stopped,
+        range_exhausted: false,
+        bound: m.bound.to_rational().unwrap_or_default(),
+        scale,
+    }
 }
 
 /// Bits of the working precision that the cancellation in D cost in a pass:
@@ -301,7 +455,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
             rigid,
             rel_bits: coarse_prec,
         };
-        let pass = match run_pass(problem, lambda2, o, set) {
+        let pass = match run_pass(problem, lambda2, o, set, None) {
             Ok(p) => p,
             Err(why) => {
                 why_not = why;
@@ -339,7 +493,15 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
         .unwrap_or(0)
         .max(0) as u32;
     let top = Float::with_val(64, &Rational::from(&lambda * &coarse.proof.roots[o.modes - 1].hi));
+    let coarse_lambda = lambda.clone();
     lambda = power_of_two_at_least(&Float::with_val(64, &top * 2u32));
+    // the coarse pass proved the count and a bracket of each eigenvalue; the
+    // fine passes only narrow them (in u of the fine Λ)
+    let rescale = Rational::from(&coarse_lambda / &lambda);
+    let mut brackets: Vec<(Rational, Rational)> = coarse_roots
+        .iter()
+        .map(|r| (Rational::from(&r.lo * &rescale), Rational::from(&r.hi * &rescale)))
+        .collect();
     // fine passes
     let mut prec = coarse_prec + target_bits.saturating_sub(achieved) + 24;
     let mut passes = 1;
@@ -356,7 +518,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
             rigid,
             rel_bits: target_bits + 1,
         };
-        let pass = run_pass(problem, lambda2, o, set);
+        let pass = run_pass(problem, lambda2, o, set, Some(&brackets));
         let pass = match pass {
             Ok(p) => p,
             Err(why) => {
@@ -379,7 +541,12 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
         // raise the precision by the deficit (at least by half)
         let deficit = (widest + target_bits as i64 + 16).max(0) as u32;
         prec += deficit.max(prec / 2);
-        last = Some(pass);
+        for (b, r) in brackets.iter_mut().zip(&pass.proof.roots) {
+            *b = (r.lo.clone(), r.hi.clone());
+        }
+        if complete || last.is_none() {
+            last = Some(pass);
+        }
     }
     Ok(finish(last, &lambda, prec, rigid, sharp, passes, o, None))
 }

@@ -24,6 +24,13 @@ impl IntervalPoly {
         IntervalPoly { prec, lo, hi }
     }
 
+    /// Enclose MPFR coefficients (exact dyadics of any precision) at `prec` bits.
+    pub fn from_floats(v: &[Float], prec: u32) -> Self {
+        let lo = v.iter().map(|c| Float::with_val_round(prec, c, Round::Down).0).collect();
+        let hi = v.iter().map(|c| Float::with_val_round(prec, c, Round::Up).0).collect();
+        IntervalPoly { prec, lo, hi }
+    }
+
     /// The working precision in bits.
     pub fn prec(&self) -> u32 {
         self.prec
