@@ -89,23 +89,26 @@ fn enclosures_lie_inside_the_recorded_ones() {
         old.insert((f[0].to_string(), f[1].parse::<usize>().unwrap()), (lo, hi));
     }
     let mut checked = 0;
+    let mut outside = Vec::new();
     for case in CASES {
         for (i, (lo, hi)) in enclosures(case).iter().enumerate() {
             let (olo, ohi) = old
                 .get(&(case.0.to_string(), i + 1))
                 .unwrap_or_else(|| panic!("{} mode {} not recorded", case.0, i + 1));
-            assert!(
-                olo <= lo && hi <= ohi,
-                "{} mode {}: new [{}, {}] not inside recorded [{}, {}]",
-                case.0,
-                i + 1,
-                lo.to_f64(),
-                hi.to_f64(),
-                olo.to_f64(),
-                ohi.to_f64()
-            );
+            if !(olo <= lo && hi <= ohi) {
+                outside.push(format!(
+                    "{} mode {}: new [{}, {}] not inside recorded [{}, {}]",
+                    case.0,
+                    i + 1,
+                    rug::Float::with_val(200, lo),
+                    rug::Float::with_val(200, hi),
+                    rug::Float::with_val(200, olo),
+                    rug::Float::with_val(200, ohi)
+                ));
+            }
             checked += 1;
         }
     }
+    assert!(outside.is_empty(), "{}", outside.join("\n"));
     assert_eq!(checked, old.len(), "every recorded enclosure compared");
 }

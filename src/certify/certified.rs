@@ -16,8 +16,8 @@ use crate::boundary::{EndCondition, Problem, zero_root_order};
 use crate::error::{AmdmError, Result};
 use crate::roots::IntervalPoly;
 use crate::series::{TaylorModel, TaylorModelRing, bound_abs};
-use rug::ops::AddAssignRound;
 use rug::float::Round;
+use rug::ops::AddAssignRound;
 use rug::ops::Pow;
 use rug::{Float, Rational};
 
@@ -319,7 +319,8 @@ fn refine_locally(det: &TaylorModel, rigid: usize, brackets: &[(Rational, Ration
             None => break,
         }
     }
-    let stopped = (roots.len() < brackets.len()).then(|| "the finer model did not separate D from 0 at the bracket edges".to_string());
+    let stopped = (roots.len() < brackets.len())
+        .then(|| "the finer model did not separate D from 0 at the bracket edges".to_string());
     RootProof {
         roots,
         stopped,
@@ -338,6 +339,21 @@ fn lost_bits(proof: &RootProof, prec: u32) -> u32 {
     let ratio = Float::with_val(64, &proof.scale) / Float::with_val(64, &proof.bound);
     let accuracy = ratio.log2().to_f64().floor().max(0.0) as u32;
     prec.saturating_sub(accuracy)
+}
+
+/// The precision a pass that did not separate the eigenvalues lacked,
+/// predicted: log2(E/|p_k|) (the bound against the value of D/λ1^k at 0,
+/// below which |D| stays between eigenvalues) plus 48 + 8K bits for the
+/// smaller maxima of |D| between the first K eigenvalues (measured on the
+/// presets; a shortfall costs one more pass, never a wrong result).
+fn bits_short(pass: &Pass, rigid: usize, modes: usize) -> Option<u32> {
+    let p0 = pass.determinant.coeffs.get(rigid)?;
+    if p0.is_zero() || pass.proof.bound <= 0 {
+        return None;
+    }
+    let ratio = Float::with_val(64, &pass.proof.bound) / Float::with_val(64, &*p0.as_abs());
+    let short = ratio.log2().to_f64().ceil() + 48.0 + 8.0 * modes as f64;
+    (short.is_finite() && short > 0.0).then_some(short as u32)
 }
 
 /// Relative width (r − l)/l of a proved root, as a power-of-two exponent.
@@ -442,6 +458,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
     // coarse passes: find Λ with λ_K ≤ Λ/2 and the bits the cancellation costs
     let mut lambda = first_range(o.modes);
     let mut coarse_prec = 96u32;
+    let mut coarse_passes = 1;
     let mut coarse = None;
     let mut why_not = String::new();
     for _ in 0..10 {
@@ -467,20 +484,41 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
             break;
         }
         why_not = pass.proof.stopped.clone().unwrap_or_default();
+        coarse_passes += 1;
         if pass.proof.range_exhausted {
             lambda *= 4u32;
         } else {
-            coarse_prec += lost_bits(&pass.proof, coarse_prec).max(64);
+            coarse_prec += bits_short(&pass, rigid, o.modes)
+                .unwrap_or_else(|| lost_bits(&pass.proof, coarse_prec))
+                .max(64);
         }
     }
     let Some(coarse) = coarse else {
         let why = format!("the eigenvalues could not be separated in the first pass: {why_not}");
-        return Ok(finish(None, &lambda, coarse_prec, rigid, sharp, 1, o, Some(why)));
+        return Ok(finish(
+            None,
+            &lambda,
+            coarse_prec,
+            rigid,
+            sharp,
+            coarse_passes,
+            o,
+            Some(why),
+        ));
     };
     // a coarse pass that already reached the digits asked is the answer
     let coarse_roots = &coarse.proof.roots[..o.modes];
     if coarse_roots.iter().all(|r| narrow_enough(&r.lo, &r.hi, o.digits)) {
-        return Ok(finish(Some(coarse), &lambda, coarse_prec, rigid, sharp, 1, o, None));
+        return Ok(finish(
+            Some(coarse),
+            &lambda,
+            coarse_prec,
+            rigid,
+            sharp,
+            coarse_passes,
+            o,
+            None,
+        ));
     }
     // the widths the coarse pass reached tell the bits the fine pass needs
     let achieved = coarse
@@ -504,7 +542,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
         .collect();
     // fine passes
     let mut prec = coarse_prec + target_bits.saturating_sub(achieved) + 24;
-    let mut passes = 1;
+    let mut passes = coarse_passes;
     let mut last: Option<Pass> = None;
     for _ in 0..MAX_PASSES {
         passes += 1;

@@ -26,7 +26,10 @@ impl IntervalPoly {
 
     /// Enclose MPFR coefficients (exact dyadics of any precision) at `prec` bits.
     pub fn from_floats(v: &[Float], prec: u32) -> Self {
-        let lo = v.iter().map(|c| Float::with_val_round(prec, c, Round::Down).0).collect();
+        let lo = v
+            .iter()
+            .map(|c| Float::with_val_round(prec, c, Round::Down).0)
+            .collect();
         let hi = v.iter().map(|c| Float::with_val_round(prec, c, Round::Up).0).collect();
         IntervalPoly { prec, lo, hi }
     }

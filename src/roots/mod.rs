@@ -337,7 +337,9 @@ pub fn refine_root(p: &[Integer], iso: &IsolatingInterval, rel_bits: u32) -> Roo
         }
     }
     // exact endpoints: the precision holds both mantissas
-    let prec = 64.max(a.mantissa.significant_bits() + 2).max(b.mantissa.significant_bits() + 2);
+    let prec = 64
+        .max(a.mantissa.significant_bits() + 2)
+        .max(b.mantissa.significant_bits() + 2);
     RootEnclosure {
         lo: a.to_float(prec),
         hi: b.to_float(prec),

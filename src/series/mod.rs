@@ -278,7 +278,12 @@ pub fn extend_taylor_coefficients<R: CoefficientRing>(ode: &OdeCoefficients, rin
 /// the Taylor-model ring: each weight of Eq. M3 is formed and rounded once per
 /// order m and shared by all solutions (the results are those of
 /// [`extend_taylor_coefficients`] applied to each).
-pub fn extend_taylor_models(ode: &OdeCoefficients, ring: &TaylorModelRing, solutions: &mut [Vec<TaylorModel>], n: usize) {
+pub fn extend_taylor_models(
+    ode: &OdeCoefficients,
+    ring: &TaylorModelRing,
+    solutions: &mut [Vec<TaylorModel>],
+    n: usize,
+) {
     let Some(first) = solutions.first() else { return };
     let from = first.len().max(4);
     debug_assert!(solutions.iter().all(|c| c.len() == first.len()));
