@@ -10,7 +10,7 @@
 
 use super::continuation::ContinuationStats;
 use super::enclosure::{determinant_model, has_sharp_tip};
-use super::proof::{RootProof, prove_roots};
+use super::proof::{RootProof, Spectrum, number_spectrum, prove_roots, prove_spectrum, spectrum_of};
 use super::{MAX_DIGITS, MAX_TERMS, RootBounds};
 use crate::boundary::{EndCondition, Problem, zero_root_order};
 use crate::error::{AmdmError, Result};
@@ -83,6 +83,9 @@ pub struct Certificate {
     /// The Taylor model of D(Λu) the proof ran on (λ1^k not divided out),
     /// for callers that need more than the real roots (complex pairs).
     pub determinant: Option<TaylorModel>,
+    /// The negative eigenvalues and the complex pairs of the same proof, and
+    /// the count that numbers them with `modes` (docs/method.md §5.7).
+    pub spectrum: Option<Spectrum>,
 }
 
 /// The least power of two (as an exact rational, ≥ 1) at or above `x`.
@@ -398,7 +401,19 @@ fn finish(
     let target_bits = (f64::from(o.digits) * std::f64::consts::LOG2_10).ceil() as i64 + 1;
     let out_prec = target_bits as u32 + 64;
     let determinant = pass.as_ref().map(|p| p.determinant.clone());
-    let (modes, stopped, truncation) = match pass {
+    // the rest of the spectrum from the same model, and the one numbering
+    let mut spectrum = pass.as_ref().map(|p| {
+        let sp = prove_spectrum(&p.determinant, rigid, &p.proof, &Rational::from(U_END), target_bits as u32 + 1);
+        spectrum_of(
+            &sp,
+            &p.determinant,
+            rigid,
+            lambda,
+            &|lo, hi| narrow_enough(lo, hi, o.digits),
+            out_prec,
+        )
+    });
+    let (mut modes, stopped, truncation) = match pass {
         Some(p) => {
             let modes: Vec<CertifiedMode> = p
                 .proof
@@ -457,6 +472,15 @@ fn finish(
             },
         ),
     };
+    if let Some(sp) = spectrum.as_mut() {
+        let centres: Vec<Float> = modes
+            .iter()
+            .map(|m| Float::with_val(out_prec, &m.bounds.lambda1_lo + &m.bounds.lambda1_hi) / 2u32)
+            .collect();
+        for (m, i) in modes.iter_mut().zip(number_spectrum(sp, &centres)) {
+            m.index = i;
+        }
+    }
     Certificate {
         requested: o.modes,
         modes,
@@ -464,5 +488,6 @@ fn finish(
         truncation,
         passes,
         determinant,
+        spectrum,
     }
 }

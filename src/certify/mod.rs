@@ -19,7 +19,10 @@ pub use certified::{
 };
 pub use continuation::{ContinuationStats, State, choose_step, continue_states, tip_states};
 pub use enclosure::{determinant_model, has_sharp_tip};
-pub use proof::{ProvedRoot, RootProof, prove_roots};
+pub use proof::{
+    ComplexPair, NegativeEigenvalue, ProvedRoot, RootProof, Spectrum, SpectrumProof, number_spectrum, prove_roots,
+    prove_spectrum, spectrum_of,
+};
 pub use tail::{geometric_ratio, tail_bounds};
 
 use crate::boundary::{Problem, RemovedFactors, frequency_determinant};

@@ -21,7 +21,7 @@
 
 use crate::roots::{Dyadic, IntervalPoly, IsolatingInterval, SturmSequence, isolate_roots_in, refine_root, sign_at};
 use crate::series::TaylorModel;
-use rug::{Integer, Rational};
+use rug::{Float, Integer, Rational};
 
 /// One certified root: u = λ1/Λ ∈ [lo, hi], exactly one zero of D there.
 #[derive(Clone, Debug)]
@@ -44,6 +44,9 @@ pub struct RootProof {
     pub bound: Rational,
     /// The sup-norm scale Σ|p_k| of the reduced P, to set E in proportion.
     pub scale: Rational,
+    /// Where the band |P| ≤ E next begins above the last proved root
+    /// (`None`: nowhere below u_end); |D| > 0 on the gap in between.
+    pub next_event: Option<Rational>,
 }
 
 /// A short decimal for messages (6 significant digits).
@@ -198,55 +201,52 @@ fn lt(a: &Dyadic, b: &Dyadic) -> bool {
     a.to_rational() < b.to_rational()
 }
 
-/// Prove the first `wanted` real roots of D in (0, u_end] from the model
-/// `det` of D(Λu), with `rigid` rigid-body roots at 0, each root enclosed to
-/// a relative width 2^-rel_bits.
-pub fn prove_roots(det: &TaylorModel, rigid: usize, wanted: usize, u_end: &Rational, rel_bits: u32) -> RootProof {
-    let fail = |bound: Rational, scale: Rational, why: String| RootProof {
-        roots: Vec::new(),
-        stopped: Some(why),
-        range_exhausted: false,
-        bound,
-        scale,
+/// What one walk along (0, end] of the band |P| ≤ E established.
+struct Walk {
+    roots: Vec<ProvedRoot>,
+    stopped: Option<String>,
+    range_exhausted: bool,
+    /// The left end of the first band event not consumed by a proved root
+    /// (`None`: no further event up to `end`): |P| > E on [last root, this).
+    next_event: Option<Rational>,
+}
+
+/// Walk the components of |P| ≤ E on (0, end] from u = 0 (|P(0)| > E
+/// checked by the caller) and prove the first `wanted` roots (module notes).
+fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
+    let done = |roots: Vec<ProvedRoot>, why: Option<String>, exhausted: bool, next: Option<Rational>| Walk {
+        roots,
+        stopped: why,
+        range_exhausted: exhausted,
+        next_event: next,
     };
-    let s = match scaled_polynomial(det, rigid) {
-        Ok(s) => s,
-        Err(why) => return fail(Rational::new(), Rational::new(), why),
-    };
-    let (bound, scale) = (s.bound.clone(), s.scale.clone());
     let zero = Rational::new();
     let p0 = eval(&s.n, &zero);
-    if Rational::from(p0.abs_ref()) <= s.ebar {
-        return fail(
-            bound,
-            scale,
-            format!(
-                "|D| is not separated from 0 at λ1 = 0 (the bound is too large, or λ1 = 0 has order above {rigid})"
-            ),
-        );
-    }
     let mut upper = s.n.clone();
     upper[0] -= &s.ebar;
     let mut lower = s.n.clone();
     lower[0] += &s.ebar;
     let bands = [Band::new(upper), Band::new(lower)];
-    let Some(end) = dyadic_of(u_end) else {
-        return fail(bound, scale, "u_end must be dyadic".into());
-    };
     let mut events: Vec<Event> = Vec::new();
     for (b, kind) in bands.iter().zip([1, -1]) {
         let sturm = SturmSequence::new(&b.poly);
         if sturm.polynomial().len() != b.poly.len() {
-            return fail(
-                bound,
-                scale,
-                "P ∓ E has a multiple root (P touches the band edge)".into(),
+            return done(
+                Vec::new(),
+                Some("P ∓ E has a multiple root (P touches the band edge)".into()),
+                false,
+                Some(zero),
             );
         }
-        if b.sign(&end) == 0 {
-            return fail(bound, scale, "the band edge meets the end of the range".into());
+        if b.sign(end) == 0 {
+            return done(
+                Vec::new(),
+                Some("the band edge meets the end of the range".into()),
+                false,
+                Some(zero),
+            );
         }
-        for iso in isolate_roots_in(&sturm, &Dyadic::zero(), &end) {
+        for iso in isolate_roots_in(&sturm, &Dyadic::zero(), end) {
             events.push(Event {
                 kind,
                 lo: iso.lo,
@@ -277,43 +277,31 @@ pub fn prove_roots(det: &TaylorModel, rigid: usize, wanted: usize, u_end: &Ratio
             .sum();
     while roots.len() < wanted {
         let Some(enter) = events.get(k) else {
-            return RootProof {
+            return done(
                 roots,
-                stopped: Some(format!("no further eigenvalue below λ1 = {} Λ", u_end)),
-                range_exhausted: true,
-                bound,
-                scale,
-            };
+                Some(format!("no further eigenvalue below λ1 = {} Λ", end.to_rational())),
+                true,
+                None,
+            );
         };
+        let next = Some(enter.lo.to_rational());
         if enter.kind != sign {
-            return RootProof {
-                roots,
-                stopped: Some("internal: band edges out of order".into()),
-                range_exhausted: false,
-                bound,
-                scale,
-            };
+            return done(roots, Some("internal: band edges out of order".into()), false, next);
         }
         let Some(exit) = events.get(k + 1) else {
-            return RootProof {
+            return done(
                 roots,
-                stopped: Some("|D| ≤ E up to the end of the range: the bound is too large".into()),
-                range_exhausted: false,
-                bound,
-                scale,
-            };
+                Some("|D| ≤ E up to the end of the range: the bound is too large".into()),
+                false,
+                next,
+            );
         };
         if exit.kind == enter.kind {
-            return RootProof {
-                roots,
-                stopped: Some(format!(
-                    "near λ1 ≈ {} Λ, |P| dips below the bound without crossing: two close eigenvalues or none, so the mode index above is not proved",
-                    approx(&enter.lo.to_rational())
-                )),
-                range_exhausted: false,
-                bound,
-                scale,
-            };
+            let why = format!(
+                "near λ1 ≈ {} Λ, |P| dips below the bound without crossing: two close eigenvalues or none, so the mode index above is not proved",
+                approx(&enter.lo.to_rational())
+            );
+            return done(roots, Some(why), false, next);
         }
         // refine both edges, then check the component's theorems exactly
         let refine = |e: &Event| {
@@ -331,38 +319,509 @@ pub fn prove_roots(det: &TaylorModel, rigid: usize, wanted: usize, u_end: &Ratio
         let at_l = eval(&s.n, &l) * sign;
         let at_r = eval(&s.n, &r) * -sign;
         if at_l <= ebar || at_r <= ebar {
-            return RootProof {
-                roots,
-                stopped: Some("an edge check failed after refinement".into()),
-                range_exhausted: false,
-                bound,
-                scale,
-            };
+            return done(roots, Some("an edge check failed after refinement".into()), false, next);
         }
         let slope = eval(&deriv, &l).abs();
         let drift = &m2 * Rational::from(&r - &l);
         let cauchy = &ebar / (1 - Rational::from(&r));
         if slope - drift <= cauchy {
-            return RootProof {
-                roots,
-                stopped: Some(format!(
-                    "near λ1 ≈ {} Λ the slope of P does not dominate the bound: uniqueness not proved",
-                    approx(&l)
-                )),
-                range_exhausted: false,
-                bound,
-                scale,
-            };
+            let why = format!(
+                "near λ1 ≈ {} Λ the slope of P does not dominate the bound: uniqueness not proved",
+                approx(&l)
+            );
+            return done(roots, Some(why), false, next);
         }
         roots.push(ProvedRoot { lo: l, hi: r });
         sign = -sign;
         k += 2;
     }
-    RootProof {
-        roots,
-        stopped: None,
+    let next = events.get(k).map(|e| e.lo.to_rational());
+    done(roots, None, false, next)
+}
+
+/// Prove the first `wanted` real roots of D in (0, u_end] from the model
+/// `det` of D(Λu), with `rigid` rigid-body roots at 0, each root enclosed to
+/// a relative width 2^-rel_bits.
+pub fn prove_roots(det: &TaylorModel, rigid: usize, wanted: usize, u_end: &Rational, rel_bits: u32) -> RootProof {
+    let fail = |bound: Rational, scale: Rational, why: String| RootProof {
+        roots: Vec::new(),
+        stopped: Some(why),
         range_exhausted: false,
         bound,
         scale,
+        next_event: Some(Rational::new()),
+    };
+    let s = match scaled_polynomial(det, rigid) {
+        Ok(s) => s,
+        Err(why) => return fail(Rational::new(), Rational::new(), why),
+    };
+    let (bound, scale) = (s.bound.clone(), s.scale.clone());
+    let p0 = eval(&s.n, &Rational::new());
+    if Rational::from(p0.abs_ref()) <= s.ebar {
+        return fail(
+            bound,
+            scale,
+            format!(
+                "|D| is not separated from 0 at λ1 = 0 (the bound is too large, or λ1 = 0 has order above {rigid})"
+            ),
+        );
     }
+    let Some(end) = dyadic_of(u_end) else {
+        return fail(bound, scale, "u_end must be dyadic".into());
+    };
+    let w = walk(&s, wanted, &end, rel_bits);
+    RootProof {
+        roots: w.roots,
+        stopped: w.stopped,
+        range_exhausted: w.range_exhausted,
+        bound,
+        scale,
+        next_event: w.next_event,
+    }
+}
+
+/// The rest of the spectrum in the disc, proved from the same model as
+/// [`prove_roots`]: every negative real eigenvalue, and the number of non-real
+/// ones (docs/method.md §5.7).
+#[derive(Clone, Debug)]
+pub struct SpectrumProof {
+    /// Every real root of D in [−neg_end, 0), in increasing order (most
+    /// negative first), each proved as in [`prove_roots`]; `u = λ1/Λ`.
+    pub negative: Vec<ProvedRoot>,
+    /// The negative range covered: no other real root in [−neg_end, 0).
+    /// Less than the range asked when the walk stopped (`negative_stopped`).
+    pub neg_end: Rational,
+    /// Why the negative walk did not reach the end of the range.
+    pub negative_stopped: Option<String>,
+    /// The radius ρ (in u) of the circle of the count, and the number of
+    /// zeros of D/λ1^k inside |u| < ρ (Rouché and the argument principle on
+    /// the exact P); `Err` says why no count was proved.
+    pub disc: std::result::Result<(Rational, usize), String>,
+    /// Non-real zeros of D in |u| < ρ (total minus the proved real ones).
+    pub complex_count: Option<usize>,
+}
+
+/// Prove the negative real roots of D in [−u_end, 0) (the walk of
+/// [`prove_roots`] on P(−u): Cauchy's estimate is symmetric in u) and count
+/// all zeros of D/λ1^k in a disc |u| < ρ that holds the proved positive roots
+/// `positive` (ρ in the gap above the last one, where |P| > E).
+pub fn prove_spectrum(
+    det: &TaylorModel,
+    rigid: usize,
+    positive: &RootProof,
+    u_end: &Rational,
+    rel_bits: u32,
+) -> SpectrumProof {
+    let fail = |why: String| SpectrumProof {
+        negative: Vec::new(),
+        neg_end: Rational::new(),
+        negative_stopped: Some(why.clone()),
+        disc: Err(why),
+        complex_count: None,
+    };
+    let s = match scaled_polynomial(det, rigid) {
+        Ok(s) => s,
+        Err(why) => return fail(why),
+    };
+    if Rational::from(eval(&s.n, &Rational::new()).abs_ref()) <= s.ebar {
+        return fail("|D| is not separated from 0 at λ1 = 0".into());
+    }
+    let Some(end) = dyadic_of(u_end) else {
+        return fail("u_end must be dyadic".into());
+    };
+    // P(−u): the negative half-line walked as the positive one
+    let reflected = Scaled {
+        n: s
+            .n
+            .iter()
+            .enumerate()
+            .map(|(k, c)| if k % 2 == 1 { Integer::from(-c) } else { c.clone() })
+            .collect(),
+        ebar: s.ebar.clone(),
+        bound: s.bound.clone(),
+        scale: s.scale.clone(),
+    };
+    let w = walk(&reflected, usize::MAX, &end, rel_bits);
+    // the walk proves all roots up to `end` when it ends exhausted; otherwise
+    // up to the first event it could not resolve
+    let neg_end = if w.range_exhausted {
+        u_end.clone()
+    } else {
+        w.next_event.clone().unwrap_or_default()
+    };
+    let mut negative: Vec<ProvedRoot> = w
+        .roots
+        .iter()
+        .map(|r| ProvedRoot {
+            lo: Rational::from(-&r.hi),
+            hi: Rational::from(-&r.lo),
+        })
+        .collect();
+    negative.reverse();
+    let negative_stopped = (!w.range_exhausted).then(|| w.stopped.clone().unwrap_or_default());
+    // the circle: in the gap above the last proved positive root, inside the
+    // negative range proved, and below the end of the range
+    let gap_top = positive.next_event.clone().unwrap_or_else(|| u_end.clone());
+    let gap_bottom = positive.roots.last().map(|r| r.hi.clone()).unwrap_or_default();
+    let rho = dyadic_between(&gap_bottom, &Rational::from(&gap_top).min(neg_end.clone()));
+    let disc = match rho {
+        None => Err(
+            "no circle separates the proved modes from the rest (the negative range proved is shorter than the positive one)"
+                .to_string(),
+        ),
+        Some(rho) => winding_count(&s, &rho).map(|z| (rho, z)),
+    };
+    let complex_count = match &disc {
+        Ok((rho, z)) => {
+            let real = negative.iter().filter(|r| Rational::from(-&r.lo) < *rho).count()
+                + positive.roots.iter().filter(|r| r.hi < *rho).count();
+            z.checked_sub(real)
+        }
+        Err(_) => None,
+    };
+    SpectrumProof {
+        negative,
+        neg_end,
+        negative_stopped,
+        disc,
+        complex_count,
+    }
+}
+
+/// A short dyadic strictly between a and b (a < b), nearer the middle.
+fn dyadic_between(a: &Rational, b: &Rational) -> Option<Rational> {
+    if a >= b {
+        return None;
+    }
+    let width = Rational::from(b - a);
+    let mut step = Rational::from(1);
+    while step > Rational::from(&width / 4u32) {
+        step /= 2u32;
+    }
+    let mid = Rational::from(a + b) / 2u32;
+    let r = Rational::from(&mid / &step).floor() * &step;
+    (r > *a && r < *b).then_some(r)
+}
+
+/// Gaussian integer numerators over one common positive integer denominator.
+struct GaussianPoint {
+    re: Integer,
+    im: Integer,
+}
+
+/// The number of zeros of D/λ1^k inside |u| < ρ: the winding number of the
+/// exact P around 0 on the circle, where |P| > E is proved everywhere, so D
+/// has as many zeros inside as P (Rouché).  The circle is covered by the
+/// rational points ρ((1 − t²) + 2ti)/(1 + t²) of each quadrant (t dyadic);
+/// on the arc from t_a to t_b, |P(z) − P(z_a)| ≤ L·2ρ(t_b − t_a) with
+/// L = Σ k|p_k|ρ^{k−1} ≥ sup|P'|, and the arc is accepted when that is below
+/// |P(z_a)| − E.  Then P stays in a disc about P(z_a) that excludes 0, so the
+/// polygon of the P(z_a) has P's winding number, counted exactly.
+fn winding_count(s: &Scaled, rho: &Rational) -> std::result::Result<usize, String> {
+    let d = s.n.len();
+    let mut lip = Rational::new();
+    let mut pw = Rational::from(1);
+    for (k, c) in s.n.iter().enumerate().skip(1) {
+        lip += Rational::from(c.abs_ref()) * k as u32 * &pw;
+        pw *= rho;
+    }
+    let ebar = Rational::from(&s.ebar);
+    // P at ρ i^q ((1 − t²) + 2t i)/(1 + t²), t = a/2^j, as a Gaussian rational
+    let eval_at = |q: u32, a: &Integer, j: u32| -> (GaussianPoint, Integer) {
+        let two_j = Integer::from(1) << j;
+        let t2 = Integer::from(a * a);
+        let s2 = Integer::from(&two_j * &two_j);
+        let (mut x, mut y) = (Integer::from(&s2 - &t2), Integer::from(a * &two_j) * 2u32);
+        for _ in 0..q {
+            // multiply by i
+            let nx = Integer::from(-&y);
+            y = x;
+            x = nx;
+        }
+        let qden = Integer::from(&s2 + &t2) * rho.denom();
+        let (x, y) = (x * rho.numer(), y * rho.numer());
+        // Horner on numerators: acc = acc·(x + iy) + n_k qden^{d−1−k}
+        let mut re = Integer::from(&s.n[d - 1]);
+        let mut im = Integer::new();
+        let mut qpow = Integer::from(1);
+        for c in s.n[..d - 1].iter().rev() {
+            qpow *= &qden;
+            let nre = Integer::from(&re * &x) - Integer::from(&im * &y) + Integer::from(c * &qpow);
+            let nim = Integer::from(&re * &y) + Integer::from(&im * &x);
+            re = nre;
+            im = nim;
+        }
+        // value = (re + i im) / qden^{d−1}
+        (GaussianPoint { re, im }, qpow)
+    };
+    let mut polygon: Vec<(Rational, Rational)> = Vec::new();
+    const MAX_DEPTH: u32 = 40;
+    const MAX_POINTS: usize = 200_000;
+    for q in 0..4u32 {
+        // dyadic t = a/2^j from 0 to 1 in adaptive steps 2^-k (k ≥ 2); t
+        // is a multiple of the step, so the walk lands on t = 1 exactly
+        let (mut a, mut j) = (Integer::new(), 0u32);
+        while Integer::from(&a >> j) < 1u32 {
+            let (g, den) = eval_at(q, &a, j);
+            let (re, im) = (Rational::from((g.re, den.clone())), Rational::from((g.im, den)));
+            let norm2 = Rational::from(&re * &re) + Rational::from(&im * &im);
+            polygon.push((re, im));
+            if polygon.len() > MAX_POINTS {
+                return Err("the circle needs too many points (a zero of P lies near it)".into());
+            }
+            let mut k = j.max(2);
+            loop {
+                let dt = Rational::from((Integer::from(1), Integer::from(1) << k));
+                let margin = Rational::from(&ebar + Rational::from(&lip * 2u32) * rho * &dt);
+                if norm2 > Rational::from(&margin * &margin) {
+                    break;
+                }
+                k += 1;
+                if k > MAX_DEPTH {
+                    return Err(format!(
+                        "|P| is not proved above the bound on the circle |λ1| = {} Λ",
+                        approx(rho)
+                    ));
+                }
+            }
+            a = (a << (k - j)) + 1u32;
+            j = k;
+            // lowest terms, so the next step may be longer
+            while j > 0 && a.is_even() {
+                a >>= 1;
+                j -= 1;
+            }
+        }
+    }
+    // winding number of the closed polygon about 0 (exact crossing count)
+    let mut wn: i64 = 0;
+    for i in 0..polygon.len() {
+        let (ar, ai) = &polygon[i];
+        let (br, bi) = &polygon[(i + 1) % polygon.len()];
+        let cross = Rational::from(ar * bi) - Rational::from(ai * br);
+        if *ai <= 0 && *bi > 0 && cross > 0 {
+            wn += 1;
+        } else if *bi <= 0 && *ai > 0 && cross < 0 {
+            wn -= 1;
+        }
+    }
+    usize::try_from(wn).map_err(|_| "internal: negative winding number".to_string())
+}
+
+/// A negative real eigenvalue λ1 < 0: a statically unstable (divergent)
+/// mode, φ growing like e^{√(−λ1) t} in nondimensional time.
+#[derive(Clone, Debug)]
+pub struct NegativeEigenvalue {
+    /// Its number in the spectrum (docs/method.md §5.7).
+    pub index: usize,
+    /// Proved bounds: exactly one eigenvalue in [lambda1_lo, lambda1_hi].
+    pub lambda1_lo: Float,
+    pub lambda1_hi: Float,
+    /// √(−λ1), rounded outward: the growth rate.
+    pub growth_lo: Float,
+    pub growth_hi: Float,
+    /// The enclosure is as narrow as the digits asked.
+    pub certified: bool,
+}
+
+/// A complex-conjugate pair λ1 = x ± iy (flutter): located by estimate,
+/// counted by proof.
+#[derive(Clone, Debug)]
+pub struct ComplexPair {
+    /// The first of its two numbers (the pair is `index`–`index + 1`).
+    pub index: usize,
+    /// Estimates of x = Re λ1 and y = |Im λ1| (roots of P, MPFR, round to
+    /// nearest; P is within E of D on the disc).
+    pub lambda1_re: Float,
+    pub lambda1_im: Float,
+    /// Ω = √λ1 = a ± ib (principal root): a and b ≥ 0, the growth rate.
+    pub omega_re: Float,
+    pub omega_im: Float,
+}
+
+/// Everything the certificate says about the spectrum besides the positive
+/// real modes, in λ1 units (docs/method.md §5.7).
+#[derive(Clone, Debug)]
+pub struct Spectrum {
+    /// Every negative real eigenvalue in [−negative_range, 0), most negative
+    /// first, each proved.
+    pub negative: Vec<NegativeEigenvalue>,
+    /// No other real eigenvalue lies in [−negative_range, 0) (proved).
+    pub negative_range: Rational,
+    /// Why the negative range is shorter than the disc of the proof.
+    pub negative_stopped: Option<String>,
+    /// The complex pairs inside |λ1| < disc_radius, by Re λ1.
+    pub pairs: Vec<ComplexPair>,
+    /// The radius of the disc of the count (λ1 units), when proved.
+    pub disc_radius: Option<Rational>,
+    /// Non-real eigenvalues in |λ1| < disc_radius (proved, both members of
+    /// each pair counted).
+    pub complex_count: Option<usize>,
+    /// Why the count (or the placement of the pairs) is not proved.
+    pub count_failure: Option<String>,
+}
+
+impl Spectrum {
+    /// True when a negative real eigenvalue is proved: the beam is statically
+    /// unstable (divergence) at this thrust.
+    pub fn statically_unstable(&self) -> bool {
+        !self.negative.is_empty()
+    }
+
+    /// True when the numbering of every listed eigenvalue is proved: the
+    /// negative range and the count both cover the disc, and the estimates
+    /// found as many pairs as the count.
+    pub fn numbering_proved(&self) -> bool {
+        self.count_failure.is_none() && self.negative_stopped.is_none()
+    }
+}
+
+/// Outward-rounded √ of a non-negative enclosure.
+fn sqrt_bounds(lo: &Float, hi: &Float) -> (Float, Float) {
+    let mut a = lo.clone();
+    if a < 0 {
+        a = Float::with_val(a.prec(), 0);
+    }
+    a.sqrt_round(rug::float::Round::Down);
+    let mut b = hi.clone();
+    b.sqrt_round(rug::float::Round::Up);
+    (a, b)
+}
+
+/// Non-real roots u of P with |u| < ρ and Im u > 0, estimated (Aberth–Ehrlich
+/// on P rounded to `prec` bits below its largest term on the disc).
+fn pair_estimates(det: &TaylorModel, rigid: usize, rho: &Rational, prec: u32) -> Vec<(Float, Float)> {
+    use crate::stability::complex_roots::all_roots;
+    let coeffs = &det.coeffs[rigid.min(det.coeffs.len())..];
+    let big = coeffs
+        .iter()
+        .filter(|c| !c.is_zero())
+        .map(|c| c.get_exp().unwrap_or(i32::MIN))
+        .max()
+        .unwrap_or(0);
+    let floor = big - prec as i32;
+    let mut ints: Vec<Integer> = coeffs
+        .iter()
+        .map(|c| {
+            let mut x = Float::with_val(c.prec(), c);
+            x >>= floor;
+            x.to_integer().unwrap_or_default()
+        })
+        .collect();
+    while ints.len() > 2 && ints.last().is_some_and(|c| c.is_zero()) {
+        ints.pop();
+    }
+    let rho_f = Float::with_val(prec, rho);
+    let mut out = Vec::new();
+    for z in all_roots(&ints, prec) {
+        if z.abs() >= rho_f {
+            continue;
+        }
+        let tiny = Float::with_val(prec, z.abs() >> (prec as i32 / 3));
+        if z.im > tiny {
+            out.push((z.re, z.im));
+        }
+    }
+    out
+}
+
+/// The spectrum in λ1 units: the negative eigenvalues and the complex pairs of
+/// `sp`, numbered together with the positive real roots `positive` of the
+/// same proof (each list's members get their index from
+/// [`number_spectrum`]).
+pub fn spectrum_of(
+    sp: &SpectrumProof,
+    det: &TaylorModel,
+    rigid: usize,
+    lambda: &Rational,
+    digits_ok: &dyn Fn(&Rational, &Rational) -> bool,
+    out_prec: u32,
+) -> Spectrum {
+    use rug::float::Round;
+    let negative: Vec<NegativeEigenvalue> = sp
+        .negative
+        .iter()
+        .map(|r| {
+            let lo = Rational::from(lambda * &r.lo);
+            let hi = Rational::from(lambda * &r.hi);
+            let l = Float::with_val_round(out_prec, &lo, Round::Down).0;
+            let h = Float::with_val_round(out_prec, &hi, Round::Up).0;
+            let (g_lo, g_hi) = sqrt_bounds(&Float::with_val(out_prec, -&h), &Float::with_val(out_prec, -&l));
+            NegativeEigenvalue {
+                index: 0,
+                lambda1_lo: l,
+                lambda1_hi: h,
+                growth_lo: g_lo,
+                growth_hi: g_hi,
+                certified: digits_ok(&Rational::from(-&hi), &Rational::from(-&lo)),
+            }
+        })
+        .collect();
+    let mut count_failure = sp.disc.as_ref().err().cloned();
+    let mut pairs = Vec::new();
+    if let (Ok((rho, _)), Some(count)) = (&sp.disc, sp.complex_count) {
+        if count % 2 == 1 {
+            count_failure = Some("internal: an odd number of non-real eigenvalues".into());
+        } else if count > 0 {
+            let prec = 192;
+            let lam = Float::with_val(prec, lambda);
+            let est = pair_estimates(det, rigid, rho, prec);
+            if est.len() != count / 2 {
+                count_failure = Some(format!(
+                    "{} complex pair(s) proved in the disc, but {} located: their places among the real modes are not known",
+                    count / 2,
+                    est.len()
+                ));
+            }
+            for (re, im) in est {
+                let x = Float::with_val(prec, &re * &lam);
+                let y = Float::with_val(prec, &im * &lam);
+                let w = crate::stability::complex_roots::Complex { re: x.clone(), im: y.clone() }.sqrt();
+                pairs.push(ComplexPair {
+                    index: 0,
+                    lambda1_re: x,
+                    lambda1_im: y,
+                    omega_re: w.re,
+                    omega_im: Float::with_val(prec, w.im.abs_ref()),
+                });
+            }
+            pairs.sort_by(|a, b| a.lambda1_re.partial_cmp(&b.lambda1_re).unwrap_or(std::cmp::Ordering::Equal));
+        }
+    }
+    Spectrum {
+        negative,
+        negative_range: Rational::from(lambda * &sp.neg_end),
+        negative_stopped: sp.negative_stopped.clone(),
+        pairs,
+        disc_radius: sp.disc.as_ref().ok().map(|(rho, _)| Rational::from(lambda * rho)),
+        complex_count: sp.complex_count,
+        count_failure,
+    }
+}
+
+/// The one numbering (docs/method.md §5.7): every eigenvalue other than the
+/// rigid-body roots at λ1 = 0, by increasing Re λ1, a complex pair taking two
+/// consecutive numbers.  `positive` are the midpoints of the positive real
+/// roots, in order; returns their numbers, and sets those of `spectrum`.
+pub fn number_spectrum(spectrum: &mut Spectrum, positive: &[Float]) -> Vec<usize> {
+    let mut next = 1;
+    for n in &mut spectrum.negative {
+        n.index = next;
+        next += 1;
+    }
+    let mut out = Vec::with_capacity(positive.len());
+    let mut pairs = spectrum.pairs.iter_mut().peekable();
+    for x in positive {
+        while let Some(p) = pairs.next_if(|p| p.lambda1_re < *x) {
+            p.index = next;
+            next += 2;
+        }
+        out.push(next);
+        next += 1;
+    }
+    for p in pairs {
+        p.index = next;
+        next += 2;
+    }
+    out
 }

@@ -171,6 +171,11 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
         return Ok(());
     };
     let d = a.digits;
+    let input = echo(b);
+    if c.event.from_zero_thrust {
+        print_unstable_from_zero(a, &input, &c, max_thrust);
+        return Ok(());
+    }
     let prec = certify::precision_for(d) + 16;
     let centre = |lo: &rug::Rational, hi: &rug::Rational| Float::with_val(prec, &rug::Rational::from(lo + hi)) / 2u32;
     let mid = centre(&c.refined.lambda2_lo, &c.refined.lambda2_hi);
@@ -178,7 +183,22 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
     let load = Float::with_val(prec, &mid * &c.load_factor);
     let l1 = Float::with_val(prec, &c.refined.lambda1);
     let omega = Float::with_val(prec, l1.sqrt_ref());
-    let input = echo(b);
+    // one statement of what is proved, for the text and the JSON alike
+    let (certified, bracket, statement) = match &c.bracket {
+        Ok(br) => {
+            let lo = decimal(&Float::with_val(prec, &br.lo), d + 2, Round::Down);
+            let hi = decimal(&Float::with_val(prec, &br.hi), d + 2, Round::Up);
+            let text = format!(
+                "certified: modes {} and {} meet at some λ2 in [{lo}, {hi}] (spectra proved at both ends; no eigenvalue crosses λ1 = {} or {} in between); that it is the first is the scan's finding, not proved",
+                c.event.modes.0,
+                c.event.modes.1,
+                decimal(&Float::with_val(64, &br.window.0), 6, Round::Down),
+                decimal(&Float::with_val(64, &br.window.1), 6, Round::Up),
+            );
+            (true, Some([lo, hi]), text)
+        }
+        Err(why) => (false, None, format!("not certified: {why}")),
+    };
     if a.json {
         let v = json!({
             "input": input,
@@ -193,9 +213,11 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
             "precision_bits": c.refined.precision,
             "compared_with": {"precision_bits": c.check.precision, "lambda2": decimal(&other, d, Round::Nearest)},
             "converged": c.converged,
-            "certified": false,
+            "certified": certified,
+            "certified_bracket": bracket,
+            "certificate": statement,
             "scan": {"cell": [c.event.lo.to_string(), c.event.hi.to_string()], "evaluations": c.event.evaluations},
-            "enclosure_of": "the spectrum is certified at every scan point; the crossing point is the root of h(λ2) = P(u_e)/P''(u_e) on the Taylor model of the true determinant (all tails bounded), refined by the secant method: an estimate, checked at two precisions",
+            "enclosure_of": "the spectrum is certified at every scan point; the value is the root of h(λ2) = P(u_e)/P''(u_e) on the Taylor model of the true determinant (all tails bounded), refined by the secant method and checked at two precisions; certified_bracket, when present, is proved to hold the coalescence",
         });
         println!("{v}");
         return Ok(());
@@ -227,19 +249,74 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
             )
         }
     );
-    match &c.bracket {
-        Ok(br) => println!(
-            "certified: modes {} and {} meet at some λ2 in [{}, {}] (spectra proved at both ends; no eigenvalue crosses λ1 = {} or {} in between); that it is the first is the scan's finding, not proved",
-            c.event.modes.0,
-            c.event.modes.1,
-            decimal(&Float::with_val(prec, &br.lo), d + 2, Round::Down),
-            decimal(&Float::with_val(prec, &br.hi), d + 2, Round::Up),
-            decimal(&Float::with_val(64, &br.window.0), 6, Round::Down),
-            decimal(&Float::with_val(64, &br.window.1), 6, Round::Up),
-        ),
-        Err(why) => println!("not certified: {why}"),
-    }
+    println!("{statement}");
     Ok(())
+}
+
+/// A beam with a negative eigenvalue from λ2 = 0⁺ on: no critical thrust
+/// above zero, the proof over the range, and the eigenvalue at the first point.
+fn print_unstable_from_zero(
+    a: &CriticalArgs,
+    input: &amdm::report::InputEcho,
+    c: &amdm::stability::scan::ScannedCritical,
+    max_thrust: &rug::Rational,
+) {
+    let l1 = &c.refined.lambda1;
+    let growth = Float::with_val(l1.prec(), -l1).sqrt();
+    let first = Float::with_val(64, &c.event.hi);
+    let (certified, range, statement) = match c.static_instability.as_ref() {
+        Some(Ok(p)) => {
+            let from = decimal(&Float::with_val(64, &p.from), 6, Round::Down);
+            (
+                true,
+                Some([p.from.to_string(), p.to.to_string()]),
+                format!(
+                    "certified: a negative eigenvalue λ1 < 0 exists for every λ2 in [{from}, {}] ({} cells, each with one Taylor model over its λ2 interval: D keeps opposite signs at two negative λ1){}; below {from} the rigid-body root of λ2 = 0 leaves λ1 = 0 downward (the scan's finding, not proved)",
+                    decimal(&Float::with_val(64, &p.to), 6, Round::Down),
+                    p.cells,
+                    p.stopped
+                        .as_ref()
+                        .map(|w| format!("; not proved above {}: {w}", decimal(&Float::with_val(64, &p.to), 6, Round::Down)))
+                        .unwrap_or_default()
+                ),
+            )
+        }
+        Some(Err(why)) => (false, None, format!("not certified over the range: {why}")),
+        None => (false, None, "not certified over the range".to_string()),
+    };
+    if a.json {
+        let v = json!({
+            "input": input,
+            "route": "scan",
+            "kind": "divergence",
+            "unstable_for_every_thrust": true,
+            "modes": [1, 1],
+            "lambda2": "0",
+            "max_thrust": max_thrust.to_string(),
+            "first_thrust": c.event.hi.to_string(),
+            "lambda1_at_first_thrust": decimal(l1, a.digits.min(15), Round::Nearest),
+            "growth_rate_at_first_thrust": decimal(&growth, a.digits.min(15), Round::Nearest),
+            "certified": certified,
+            "certified_range": range,
+            "certificate": statement,
+        });
+        println!("{v}");
+        return;
+    }
+    println!(
+        "amdm critical: {} taper, α = {}, β = {} (given: {}), ends {}–{}, model {}",
+        input.taper, input.alpha, input.beta, input.given, input.left, input.right, input.model
+    );
+    println!(
+        "first critical thrust: none above zero — unstable for every thrust > 0 (divergence: a negative eigenvalue λ1 < 0 from λ2 = 0⁺ on)"
+    );
+    println!(
+        "at λ2 = {}: λ1 = {} (certified), growth rate √(−λ1) = {}",
+        decimal(&first, 6, Round::Nearest),
+        decimal(l1, a.digits.min(15), Round::Nearest),
+        decimal(&growth, a.digits.min(15), Round::Nearest)
+    );
+    println!("{statement}");
 }
 
 /// `--alphas`: the first critical thrust against α, as a table (and a plot).

@@ -90,9 +90,20 @@ impl InputEcho {
     }
 }
 
-/// Ω as printed: the enclosure's midpoint to `digits` significant digits.
+/// Ω as printed: the enclosure's midpoint to `digits` significant digits,
+/// but never rounded inside its integer part (Ω ∈ [15.1, 15.2] at one digit
+/// prints 15, not 20).
 fn omega_text(b: &RootBounds, digits: u32) -> String {
-    decimal(&midpoint(&b.omega_lo, &b.omega_hi), digits, Round::Nearest)
+    let m = midpoint(&b.omega_lo, &b.omega_hi);
+    decimal(&m, digits.max(integer_digits(&m)), Round::Nearest)
+}
+
+/// The number of decimal digits of the integer part of |x| (0 below 1).
+fn integer_digits(x: &Float) -> u32 {
+    let (_, _, exp) = x.to_sign_string_exp(10, Some(1));
+    // x = 0.d·10^exp; rounding to one digit can carry into a new digit, which
+    // only makes the count one too large (harmless)
+    exp.map_or(0, |e| e.max(0) as u32)
 }
 
 fn bounds_json(b: &RootBounds, digits: u32) -> Value {
@@ -283,35 +294,157 @@ pub fn determinant_json(input: &InputEcho, det: &FrequencyDeterminant) -> Value 
     })
 }
 
+/// Whether every listed eigenvalue of `cert` is certified and numbered by
+/// proof: the positive and negative real ones enclosed to the digits asked,
+/// the count of the complex pairs in the disc proved, and every requested
+/// positive mode reached.
+pub fn certificate_complete(cert: &Certificate) -> bool {
+    let real = cert.modes.len() >= cert.requested && cert.modes.iter().all(|m| m.certified);
+    let rest = cert
+        .spectrum
+        .as_ref()
+        .is_some_and(|sp| sp.numbering_proved() && sp.negative.iter().all(|n| n.certified));
+    real && rest
+}
+
+/// Why [`certificate_complete`] is false (`None` when it is true).
+pub fn certificate_reason(cert: &Certificate) -> Option<String> {
+    if let Some(why) = &cert.stopped {
+        return Some(why.clone());
+    }
+    if let Some(m) = cert.modes.iter().find(|m| !m.certified) {
+        return m.reason.clone();
+    }
+    match &cert.spectrum {
+        None => Some("no pass completed".into()),
+        Some(sp) => sp
+            .negative_stopped
+            .as_ref()
+            .map(|w| format!("negative eigenvalues are excluded only on [−{}, 0): {w}", short(&sp.negative_range)))
+            .or_else(|| sp.count_failure.as_ref().map(|w| format!("the complex pairs are not counted: {w}")))
+            .or_else(|| {
+                sp.negative
+                    .iter()
+                    .any(|n| !n.certified)
+                    .then(|| "a negative eigenvalue's enclosure is wider than the digits asked".to_string())
+            }),
+    }
+}
+
+fn short(x: &Rational) -> String {
+    decimal(&Float::with_val(64, x), 6, Round::Up)
+}
+
+/// One numbered entry of a certificate's spectrum, in the one numbering
+/// (docs/method.md §5.7).
+enum Entry<'a> {
+    Positive(&'a crate::certify::CertifiedMode),
+    Negative(&'a crate::certify::NegativeEigenvalue),
+    Pair(&'a crate::certify::ComplexPair),
+}
+
+impl Entry<'_> {
+    fn index(&self) -> usize {
+        match self {
+            Entry::Positive(m) => m.index,
+            Entry::Negative(n) => n.index,
+            Entry::Pair(p) => p.index,
+        }
+    }
+}
+
+fn entries(cert: &Certificate) -> Vec<Entry<'_>> {
+    let mut out: Vec<Entry<'_>> = cert.modes.iter().map(Entry::Positive).collect();
+    if let Some(sp) = &cert.spectrum {
+        out.extend(sp.negative.iter().map(Entry::Negative));
+        out.extend(sp.pairs.iter().map(Entry::Pair));
+    }
+    // the first `requested` numbers are listed (a pair starting there whole)
+    out.retain(|e| e.index() <= cert.requested);
+    out.sort_by_key(Entry::index);
+    out
+}
+
+/// What the certified path's enclosures are of, for the model solved.
+fn enclosure_statement(model: &str) -> String {
+    let eq = if model == ThrustModel::PaperEq18.name() {
+        "the paper's printed Eq. (18) (not Eq. (17))"
+    } else {
+        "Eq. (17)"
+    };
+    format!(
+        "eigenvalues of {eq} itself: each real [lower, upper] is proved to hold exactly one eigenvalue; eigenvalues are numbered by increasing Re λ1 (negative real ones first, a complex pair taking two numbers), the rigid-body roots at λ1 = 0 not numbered; the count of complex pairs in the disc is proved, their values are estimates"
+    )
+}
+
 /// The JSON object printed by `solve --json` on the certified path.
 pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> Value {
     let t = &cert.truncation;
-    let modes: Vec<Value> = cert
-        .modes
+    let d5 = digits + 5;
+    let modes: Vec<Value> = entries(cert)
         .iter()
-        .map(|m| {
-            let mut v = bounds_json(&m.bounds, digits);
-            let obj = v.as_object_mut().expect("object");
-            obj.insert("index".into(), json!(m.index));
-            obj.insert("certified".into(), json!(m.certified));
-            if let Some(r) = &m.reason {
-                obj.insert("reason".into(), json!(r));
+        .map(|e| match e {
+            Entry::Positive(m) => {
+                let mut v = bounds_json(&m.bounds, digits);
+                let obj = v.as_object_mut().expect("object");
+                obj.insert("index".into(), json!(m.index));
+                obj.insert("kind".into(), json!("real"));
+                obj.insert("certified".into(), json!(m.certified));
+                if let Some(r) = &m.reason {
+                    obj.insert("reason".into(), json!(r));
+                }
+                v
             }
-            v
+            Entry::Negative(n) => json!({
+                "index": n.index,
+                "kind": "negative",
+                "statically_unstable": true,
+                "lambda1": decimal(&midpoint(&n.lambda1_lo, &n.lambda1_hi), digits, Round::Nearest),
+                "lambda1_lower": decimal(&n.lambda1_lo, d5, Round::Down),
+                "lambda1_upper": decimal(&n.lambda1_hi, d5, Round::Up),
+                "growth_rate": decimal(&midpoint(&n.growth_lo, &n.growth_hi), digits, Round::Nearest),
+                "growth_rate_lower": decimal(&n.growth_lo, d5, Round::Down),
+                "growth_rate_upper": decimal(&n.growth_hi, d5, Round::Up),
+                "certified": n.certified,
+            }),
+            Entry::Pair(p) => json!({
+                "index": p.index,
+                "indices": [p.index, p.index + 1],
+                "kind": "complex-pair",
+                "lambda1_re": decimal(&p.lambda1_re, digits.min(15), Round::Nearest),
+                "lambda1_im": decimal(&p.lambda1_im, digits.min(15), Round::Nearest),
+                "omega_re": decimal(&p.omega_re, digits.min(15), Round::Nearest),
+                "growth_rate": decimal(&p.omega_im, digits.min(15), Round::Nearest),
+                "certified": false,
+                "reason": "estimated: the pair is counted by proof (argument principle), its value is a root of P",
+            }),
         })
         .collect();
-    let all = cert.modes.len() >= cert.requested && cert.modes.iter().all(|m| m.certified);
+    let spectrum = cert.spectrum.as_ref().map(|sp| {
+        json!({
+            "statically_unstable": sp.statically_unstable(),
+            "negative_eigenvalues": sp.negative.len(),
+            "no_other_negative_eigenvalue_above": format!("-{}", short(&sp.negative_range)),
+            "complex_eigenvalues_in_disc": sp.complex_count,
+            "complex_pairs_in_disc": sp.complex_count.map(|c| c / 2),
+            "disc_radius": sp.disc_radius.as_ref().map(short),
+            "numbering_proved": sp.numbering_proved(),
+            "reason": sp.count_failure.clone().or(sp.negative_stopped.clone()),
+        })
+    });
+    let all = certificate_complete(cert);
+    let no_proof = t.steps == 0 && !t.sharp_tip;
     json!({
         "input": input,
         "digits": digits,
         "method": "certified",
-        "enclosure_of": "eigenvalues of Eq. (17) itself: each [lower, upper] is proved to hold exactly one eigenvalue, and the i-th is the i-th real eigenvalue above the rigid-body modes (under thrust complex pairs are not counted)",
+        "enclosure_of": enclosure_statement(&input.model),
         "certified": all,
-        "reason": cert.stopped,
+        "reason": if all { None } else { certificate_reason(cert) },
         "truncation_bound": {
             "statement": "|D(λ1)/λ1^k − P(λ1)| ≤ bound for every complex λ1 with |λ1| ≤ lambda1_range, P the exact polynomial whose band |P| ≤ bound is isolated by Sturm sequences; all series tails, λ1-truncations and roundings included",
-            "bound": format!("{:.6e}", Float::with_val(64, &t.bound)),
-            "relative_to_sup_of_p": format!("{:.6e}", Float::with_val(64, &t.bound) / Float::with_val(64, &t.scale)),
+            "bound": (!no_proof).then(|| format!("{:.6e}", Float::with_val(64, &t.bound))),
+            "relative_to_sup_of_p": (!no_proof && t.scale > 0).then(|| format!("{:.6e}", Float::with_val(64, &t.bound) / Float::with_val(64, &t.scale))),
             "lambda1_range": t.lambda1_range.to_string(),
             "rigid_modes_removed": t.rigid_modes,
             "lambda1_degree": t.lambda1_degree,
@@ -322,6 +455,7 @@ pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> V
             "sharp_tip": t.sharp_tip,
             "passes": cert.passes,
         },
+        "spectrum": spectrum,
         "modes": modes,
     })
 }
@@ -350,41 +484,94 @@ pub fn certificate_table(input: &InputEcho, cert: &Certificate, digits: u32) -> 
             }
         ));
     }
-    out.push_str(&format!(
-        "{:>4}  {:<w$}  status\n",
-        "mode",
-        "Ω = √λ1",
-        w = digits as usize + 2
-    ));
-    for m in &cert.modes {
-        let omega = omega_text(&m.bounds, digits);
-        let status = if m.certified {
-            format!(
-                "certified: Ω ∈ [{}, {}]",
-                decimal(&m.bounds.omega_lo, digits + 2, Round::Down),
-                decimal(&m.bounds.omega_hi, digits + 2, Round::Up)
-            )
-        } else {
-            format!("NOT CERTIFIED: {}", m.reason.clone().unwrap_or_default())
+    let w = digits as usize + 2;
+    out.push_str(&format!("{:>5}  {:<w$}  status\n", "mode", "Ω = √λ1"));
+    for e in entries(cert) {
+        let row = match e {
+            Entry::Positive(m) => {
+                let status = if m.certified {
+                    format!(
+                        "certified: Ω ∈ [{}, {}]",
+                        decimal(&m.bounds.omega_lo, digits + 2, Round::Down),
+                        decimal(&m.bounds.omega_hi, digits + 2, Round::Up)
+                    )
+                } else {
+                    format!("NOT CERTIFIED: {}", m.reason.clone().unwrap_or_default())
+                };
+                format!("{:>5}  {:<w$}  {}", m.index, omega_text(&m.bounds, digits), status)
+            }
+            Entry::Negative(n) => {
+                let g = midpoint(&n.growth_lo, &n.growth_hi);
+                let omega = format!("i·{}", decimal(&g, digits.max(integer_digits(&g)), Round::Nearest));
+                let status = format!(
+                    "{}: λ1 ∈ [{}, {}] < 0, statically unstable (divergence), growth rate √(−λ1) ∈ [{}, {}]",
+                    if n.certified { "certified" } else { "proved, NOT CERTIFIED to the digits asked" },
+                    decimal(&n.lambda1_lo, digits + 2, Round::Down),
+                    decimal(&n.lambda1_hi, digits + 2, Round::Up),
+                    decimal(&n.growth_lo, digits + 2, Round::Down),
+                    decimal(&n.growth_hi, digits + 2, Round::Up),
+                );
+                format!("{:>5}  {:<w$}  {}", n.index, omega, status)
+            }
+            Entry::Pair(p) => {
+                let d = digits.min(12);
+                let omega = format!(
+                    "{} ± {}i",
+                    decimal(&p.omega_re, d, Round::Nearest),
+                    decimal(&p.omega_im, d.min(6), Round::Nearest)
+                );
+                format!(
+                    "{:>5}  {:<w$}  complex pair (flutter): counted by proof, value estimated (λ1 ≈ {} ± {}i), growth rate {}",
+                    format!("{}–{}", p.index, p.index + 1),
+                    omega,
+                    decimal(&p.lambda1_re, d, Round::Nearest),
+                    decimal(&p.lambda1_im, d.min(6), Round::Nearest),
+                    decimal(&p.omega_im, d.min(6), Round::Nearest),
+                )
+            }
         };
-        out.push_str(&format!(
-            "{:>4}  {:<w$}  {}\n",
-            m.index,
-            omega,
-            status,
-            w = digits as usize + 2
-        ));
+        out.push_str(&row);
+        out.push('\n');
     }
-    if input.thrust_lambda2 != "0" {
-        out.push_str(
-            "under thrust the problem is not self-adjoint: modes are numbered among the real eigenvalues; complex pairs (past a coalescence) are not listed here (see `amdm sweep` and `amdm critical`)\n",
-        );
+    if let Some(sp) = &cert.spectrum {
+        if let Some(n) = sp.negative.first() {
+            out.push_str(&format!(
+                "statically unstable: {} negative eigenvalue(s) λ1 < 0 (mode {}{}): the beam diverges at this thrust\n",
+                sp.negative.len(),
+                n.index,
+                if sp.negative.len() > 1 { " and up" } else { "" }
+            ));
+        }
+        let neg = match &sp.negative_stopped {
+            None => format!("no other real eigenvalue in [−{}, 0)", short(&sp.negative_range)),
+            Some(why) => format!(
+                "negative eigenvalues excluded only on [−{}, 0) ({why})",
+                short(&sp.negative_range)
+            ),
+        };
+        let pairs = match (&sp.count_failure, sp.complex_count, &sp.disc_radius) {
+            (None, Some(c), Some(r)) => format!(
+                "{} complex pair(s) in |λ1| < {} (argument principle on P, proved)",
+                c / 2,
+                short(r)
+            ),
+            (Some(why), _, _) => format!("complex pairs not counted: {why}"),
+            _ => "complex pairs not counted".to_string(),
+        };
+        out.push_str(&format!("spectrum: {neg}; {pairs}\n"));
     }
-    let proved = cert.modes.iter().filter(|m| m.certified).count();
     if let Some(why) = &cert.stopped
-        && proved < cert.requested
+        && cert.modes.iter().filter(|m| m.certified).count() < cert.requested
     {
-        out.push_str(&format!("not certified beyond mode {proved}: {why}\n"));
+        let proved = cert.modes.iter().filter(|m| m.certified).count();
+        if proved == 0 {
+            out.push_str(&format!("no mode certified: {why}\n"));
+        } else {
+            out.push_str(&format!(
+                "only the first {proved} positive mode(s) certified (of {} asked): {why}\n",
+                cert.requested
+            ));
+        }
     }
     out
 }

@@ -45,8 +45,16 @@ const CELL_BITS: u32 = 12;
 #[derive(Clone, Debug)]
 pub struct Event {
     pub kind: CriticalKind,
-    /// The modes that meet (1-based, below the event); (i, i) for divergence.
+    /// The modes that meet, in the one numbering of the spectrum (negative
+    /// eigenvalues first, docs/method.md §5.7), below the event; (i, i) for
+    /// divergence.
     pub modes: (usize, usize),
+    /// The place of the first of them among the positive real eigenvalues
+    /// (1-based; what the certificate's `modes` list holds).
+    pub positive_position: usize,
+    /// Divergence from λ2 = 0⁺: a rigid-body root of λ2 = 0 leaves λ1 = 0
+    /// for λ1 < 0 as soon as there is thrust.
+    pub from_zero_thrust: bool,
     /// The cell [lo, hi] of λ2 that holds it.
     pub lo: Rational,
     pub hi: Rational,
@@ -59,9 +67,27 @@ pub struct Event {
 }
 
 /// The certified real eigenvalues λ1 (midpoints of proved enclosures) of the
-/// first `count` modes at `lambda2`; fewer if the proof stopped (as it does
-/// when two eigenvalues are closer than its resolution).
+/// first `count` positive modes at `lambda2`; fewer if the proof stopped (as it
+/// does when two eigenvalues are closer than its resolution).
 pub fn certified_spectrum(problem: &Problem, lambda2: &Rational, count: usize) -> Result<Vec<Float>> {
+    Ok(spectrum_at(problem, lambda2, count)?.positive)
+}
+
+/// What the scan sees of the spectrum at one thrust: the certified positive
+/// eigenvalues, the negative ones (proved), and the proved number of complex
+/// pairs in the disc of the proof.
+#[derive(Clone, Debug)]
+pub struct ScanSpectrum {
+    /// Midpoints of the first positive real eigenvalues, in order.
+    pub positive: Vec<Float>,
+    /// Midpoints of the negative real eigenvalues, most negative first.
+    pub negative: Vec<Float>,
+    /// Complex pairs inside the disc of the count (`None`: not proved).
+    pub pairs: Option<usize>,
+}
+
+/// The certified spectrum at `lambda2` (`count` positive modes, 8 digits).
+pub fn spectrum_at(problem: &Problem, lambda2: &Rational, count: usize) -> Result<ScanSpectrum> {
     let o = CertifyOptions {
         modes: count,
         digits: SCAN_DIGITS,
@@ -69,11 +95,24 @@ pub fn certified_spectrum(problem: &Problem, lambda2: &Rational, count: usize) -
         lambda1_degree: None,
     };
     let c = crate::certify::certify(problem, lambda2, &o)?;
-    Ok(c.modes
-        .iter()
-        .take_while(|m| m.certified)
-        .map(|m| Float::with_val(128, &m.bounds.lambda1_lo + &m.bounds.lambda1_hi) / 2u32)
-        .collect())
+    let mid = |lo: &Float, hi: &Float| Float::with_val(128, lo + hi) / 2u32;
+    let (negative, pairs) = match &c.spectrum {
+        Some(sp) => (
+            sp.negative.iter().map(|n| mid(&n.lambda1_lo, &n.lambda1_hi)).collect(),
+            sp.complex_count.filter(|_| sp.count_failure.is_none()).map(|k| k / 2),
+        ),
+        None => (Vec::new(), None),
+    };
+    Ok(ScanSpectrum {
+        positive: c
+            .modes
+            .iter()
+            .take_while(|m| m.certified)
+            .map(|m| mid(&m.bounds.lambda1_lo, &m.bounds.lambda1_hi))
+            .collect(),
+        negative,
+        pairs,
+    })
 }
 
 /// Distance from a[j] to its nearest neighbour (0 counts below a[0]).
@@ -103,10 +142,19 @@ fn continues(a: &[Float], b: &[Float], track: usize) -> bool {
     })
 }
 
+/// The first thrust of the scan: small enough that a rigid-body root of
+/// λ2 = 0 that thrust moves off λ1 = 0 is still the lowest (B / 2^16).
+fn first_thrust(max_thrust: &Rational) -> Rational {
+    Rational::from(max_thrust >> 16u32)
+}
+
 /// Follow the certified spectrum from λ2 = 0 to `max_thrust` and return the
 /// first cell where two of the first `modes` eigenvalues vanish together
-/// (flutter) or the lowest vanishes at λ1 = 0 (divergence); `None` if the
-/// spectrum continues to the end.
+/// (flutter), the lowest vanishes at λ1 = 0 (divergence), or a negative
+/// eigenvalue exists from λ2 = 0⁺ on; `None` if the spectrum continues to the
+/// end.  The kind of a change is read from the proved counts of negative
+/// eigenvalues and complex pairs, so a branch that moves fast without meeting
+/// another does not count.
 pub fn first_event(problem: &Problem, modes: usize, max_thrust: &Rational) -> Result<Option<Event>> {
     if has_sharp_tip(problem) {
         return Err(AmdmError::invalid(
@@ -118,20 +166,44 @@ pub fn first_event(problem: &Problem, modes: usize, max_thrust: &Rational) -> Re
     let count = modes + 1;
     let mut evaluations = 1;
     let mut a = Rational::new();
-    let mut spec_a = certified_spectrum(problem, &a, count)?;
-    if spec_a.len() < track {
+    let mut spec_a = spectrum_at(problem, &a, count)?;
+    if spec_a.positive.len() < track {
         return Err(AmdmError::too_large(
             "--modes",
-            format!("only {} eigenvalues were certified at λ2 = 0", spec_a.len()),
+            format!("only {} eigenvalues were certified at λ2 = 0", spec_a.positive.len()),
         ));
+    }
+    // a rigid-body root of λ2 = 0 that thrust moves off λ1 = 0: the scan
+    // starts just above 0, where it is the lowest eigenvalue
+    let sharp = has_sharp_tip(problem);
+    let start = first_thrust(max_thrust);
+    if zero_root_order(problem, &start, sharp) < zero_root_order(problem, &a, sharp) {
+        let spec = spectrum_at(problem, &start, count)?;
+        evaluations += 1;
+        if !spec.negative.is_empty() {
+            return Ok(Some(Event {
+                kind: CriticalKind::Divergence,
+                modes: (1, 1),
+                positive_position: 0,
+                from_zero_thrust: true,
+                lo: a,
+                hi: start,
+                lambda1: spec.negative[0].clone(),
+                lambda1_above: spec.positive.first().cloned().unwrap_or_else(|| Float::with_val(128, 1)),
+                evaluations,
+            }));
+        }
+        a = start;
+        spec_a = spec;
     }
     let h_max = Rational::from(max_thrust / STEPS_PER_RANGE);
     let mut h = h_max.clone();
     while a < *max_thrust {
         let b = Rational::from(&a + &h).min(max_thrust.clone());
-        let spec_b = certified_spectrum(problem, &b, count)?;
+        let spec_b = spectrum_at(problem, &b, count)?;
         evaluations += 1;
-        if continues(&spec_a, &spec_b, track) {
+        let same_counts = spec_b.negative.len() == spec_a.negative.len() && spec_b.pairs == spec_a.pairs;
+        if same_counts && continues(&spec_a.positive, &spec_b.positive, track) {
             a = b;
             spec_a = spec_b;
             h = Rational::from(&h * 2u32).min(h_max.clone());
@@ -143,43 +215,55 @@ pub fn first_event(problem: &Problem, modes: usize, max_thrust: &Rational) -> Re
             continue;
         }
         // a cell too narrow to split further: classify what changed
-        let j = (0..track)
-            .find(|&j| {
-                spec_b
-                    .get(j)
-                    .is_none_or(|x| Float::with_val(128, x - &spec_a[j]).abs() * 3u32 >= spacing(&spec_a, j))
-            })
-            .unwrap_or(0);
-        let near = |x: &Float, y: &Float| Float::with_val(128, x - y).abs() * 3u32 < spacing(&spec_a, j + 2);
-        let lost_pair = spec_a.len() > j + 2 && spec_b.get(j).is_none_or(|x| near(x, &spec_a[j + 2]));
-        if j == 0 && spec_b.first().is_none_or(|x| x > &spec_a[0]) && !lost_pair {
+        let (pa, pb) = (&spec_a.positive, &spec_b.positive);
+        let negatives = spec_a.negative.len();
+        if spec_b.negative.len() > negatives {
             return Ok(Some(Event {
                 kind: CriticalKind::Divergence,
-                modes: (1, 1),
+                modes: (negatives + 1, negatives + 1),
+                positive_position: 1,
+                from_zero_thrust: false,
                 lo: a,
                 hi: b,
                 lambda1: Float::with_val(128, 0),
-                lambda1_above: spec_a[1].clone(),
+                lambda1_above: pa.get(1).cloned().unwrap_or_else(|| pa[0].clone() * 2u32),
                 evaluations,
             }));
         }
-        if lost_pair && j + 1 < modes {
-            let pair = Float::with_val(128, &spec_a[j] + &spec_a[j + 1]) / 2u32;
-            return Ok(Some(Event {
-                kind: CriticalKind::Flutter,
-                modes: (j + 1, j + 2),
-                lo: a,
-                hi: b,
-                lambda1: pair,
-                lambda1_above: spec_a[j + 2].clone(),
-                evaluations,
-            }));
+        let more_pairs = match (spec_a.pairs, spec_b.pairs) {
+            (Some(x), Some(y)) => y > x,
+            _ => pb.len() + 2 <= pa.len(),
+        };
+        if more_pairs {
+            // the first tracked branch that moved too far is the lower of the pair
+            let j = (0..track)
+                .find(|&j| {
+                    pb.get(j)
+                        .is_none_or(|x| Float::with_val(128, x - &pa[j]).abs() * 3u32 >= spacing(pa, j))
+                })
+                .unwrap_or(0);
+            if j + 1 < modes && pa.len() > j + 1 {
+                let pair = Float::with_val(128, &pa[j] + &pa[j + 1]) / 2u32;
+                let above = pa.get(j + 2).cloned().unwrap_or_else(|| Float::with_val(128, &pa[j + 1] * 2u32));
+                return Ok(Some(Event {
+                    kind: CriticalKind::Flutter,
+                    modes: (negatives + j + 1, negatives + j + 2),
+                    positive_position: j + 1,
+                    from_zero_thrust: false,
+                    lo: a,
+                    hi: b,
+                    lambda1: pair,
+                    lambda1_above: above,
+                    evaluations,
+                }));
+            }
         }
-        // a pair appearing, or a change above the tracked modes: go on
+        // a pair appearing (complex → real), a change above the tracked
+        // modes, or a fast but unbroken branch: go on
         a = b;
         spec_a = spec_b;
         h = h_max.clone();
-        if spec_a.len() < track {
+        if spec_a.positive.len() < track {
             return Err(AmdmError::too_large(
                 "--max-thrust",
                 format!("at λ2 = {a} fewer than {track} real eigenvalues could be followed"),
@@ -214,7 +298,7 @@ impl Model<'_> {
         let ring = TaylorModelRing::new(self.prec, self.degree, self.lambda.clone(), lambda2.clone());
         let mut stats = ContinuationStats::default();
         determinant_model(self.problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats)
-            .map_err(|why| AmdmError::too_large("--digits", format!("the determinant model failed: {why}")))
+            .map_err(|why| AmdmError::too_large("critical thrust", format!("the determinant model failed: {why}")))
     }
 
     /// h(λ2) and the critical point u_e (see the module notes).
@@ -300,8 +384,12 @@ fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32) -> Result<Refin
     }
     if sa == 0 || sa == sb {
         return Err(AmdmError::too_large(
-            "--digits",
-            "the refinement lost the sign change of h in the scan's cell",
+            "critical thrust",
+            format!(
+                "the refinement found no sign change of h in the scan's cell [{}, {}]",
+                Float::with_val(64, &e.lo),
+                Float::with_val(64, &e.hi)
+            ),
         ));
     }
     let (a, b) = refine_bracket(&h, e.lo.clone(), e.hi.clone(), bits, prec);
@@ -393,7 +481,7 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> std::re
     let half = Rational::from(c.abs_ref()) / ten / 2u32;
     let w = half.max(Rational::from(&r.lambda2_hi - &r.lambda2_lo));
     let (lo, hi) = (Rational::from(&c - &w), Rational::from(&c + &w));
-    let p = e.modes.0;
+    let p = e.positive_position;
     let run = |l2: &Rational, modes: usize, digits: u32| {
         let o = CertifyOptions {
             modes,
@@ -465,6 +553,169 @@ pub struct ScannedCritical {
     pub load_factor: Rational,
     /// The proved bracket of this coalescence, or why there is none.
     pub bracket: std::result::Result<CertifiedBracket, String>,
+    /// For a divergence from λ2 = 0⁺ (`event.from_zero_thrust`): the proof
+    /// that a negative eigenvalue exists at every thrust of a range, or why
+    /// there is none.
+    pub static_instability: Option<std::result::Result<StaticInstability, String>>,
+}
+
+/// A proof that the beam is statically unstable on a whole thrust range: for
+/// every λ2 in [from, to] some eigenvalue λ1 < 0 exists.
+#[derive(Clone, Debug)]
+pub struct StaticInstability {
+    pub from: Rational,
+    /// The proof covers [from, to]; `to` is below the thrust asked when the
+    /// cover stopped (`stopped` says why).
+    pub to: Rational,
+    /// λ2 cells of the cover, each with its own window (a, b), b ≤ 0.
+    pub cells: usize,
+    pub stopped: Option<String>,
+}
+
+/// Cells of the static-instability cover: geometric from `to`·2^-16 up.
+const INSTABILITY_OCTAVES: u32 = 16;
+/// Largest bisection depth of one octave.
+const INSTABILITY_DEPTH: u32 = 12;
+/// Most cells of one cover (each costs a certified spectrum and a model).
+const INSTABILITY_CELLS: usize = 600;
+
+/// Prove that D(·, λ2) has a zero λ1 < 0 for every λ2 in [to·2^-16, to]: the
+/// range is covered by cells [l, h]; in each, the negative eigenvalues
+/// certified at l and h give a window a < (both) < b < 0, and one Taylor model
+/// valid for every λ2 in the cell (`TaylorModelRing::with_lambda2_radius`,
+/// as in §6.5) shows that D(a, λ2) and D(b, λ2) keep opposite signs, so a
+/// zero lies in (a, b) for each λ2 (intermediate values).  A cell that fails
+/// is halved.
+pub fn prove_static_instability(problem: &Problem, to: &Rational) -> std::result::Result<StaticInstability, String> {
+    let from = Rational::from(to >> INSTABILITY_OCTAVES);
+    let mut cells = 0;
+    // popped lowest first, so what is proved is one interval [from, ·]
+    let mut stack: Vec<(Rational, Rational, u32)> = (0..INSTABILITY_OCTAVES)
+        .map(|k| (Rational::from(to >> (k + 1)), Rational::from(to >> k), 0))
+        .collect();
+    let memo: RefCell<std::collections::HashMap<String, Vec<Float>>> = RefCell::new(Default::default());
+    // the negative eigenvalues at λ2, most negative first (that one is the
+    // branch followed from λ2 = 0⁺)
+    let negative_at = |l2: &Rational| -> std::result::Result<Vec<Float>, String> {
+        if let Some(x) = memo.borrow().get(&l2.to_string()) {
+            return Ok(x.clone());
+        }
+        let sp = spectrum_at(problem, l2, 1).map_err(|e| e.to_string())?;
+        if sp.negative.is_empty() {
+            return Err(format!(
+                "no negative eigenvalue is proved at λ2 = {:.6e}",
+                Float::with_val(64, l2)
+            ));
+        }
+        memo.borrow_mut().insert(l2.to_string(), sp.negative.clone());
+        Ok(sp.negative)
+    };
+    let mut reached = from.clone();
+    let partial = |reached: &Rational, cells: usize, why: String| {
+        if *reached == from {
+            Err(why)
+        } else {
+            Ok(StaticInstability {
+                from: from.clone(),
+                to: reached.clone(),
+                cells,
+                stopped: Some(why),
+            })
+        }
+    };
+    while let Some((l, h, depth)) = stack.pop() {
+        if cells >= INSTABILITY_CELLS {
+            return partial(&reached, cells, format!("more than {INSTABILITY_CELLS} cells needed"));
+        }
+        let (rl, rh) = match (negative_at(&l), negative_at(&h)) {
+            (Ok(x), Ok(y)) => (x, y),
+            (Err(why), _) | (_, Err(why)) => return partial(&reached, cells, why),
+        };
+        // the window: a little below the branch at both ends, and above it
+        // halfway to the next negative eigenvalue (or to 0)
+        let lowest = if rl[0] < rh[0] { &rl[0] } else { &rh[0] };
+        let highest = if rl[0] < rh[0] { &rh[0] } else { &rl[0] };
+        let mut top = Float::with_val(128, highest / 2u32);
+        for r in [&rl, &rh] {
+            if let Some(next) = r.get(1) {
+                let m = Float::with_val(128, &r[0] + next) / 2u32;
+                if m < top {
+                    top = m;
+                }
+            }
+        }
+        let separated = top > *highest;
+        // a little below both (a small disc keeps the model's widening small);
+        // the disc's edge −Λ is tried as the lower edge too
+        let a = Float::with_val(128, lowest * 1.25f64).to_rational().ok_or("not finite")?;
+        let b = top.to_rational().ok_or("not finite")?;
+        let c = Rational::from(&l + &h) / 2u32;
+        let w = Rational::from(&h - &l) / 2u32;
+        let lambda = power_of_two_at_least(&Float::with_val(64, &Rational::from(-&a)));
+        let prec = 160;
+        let ring = TaylorModelRing::new(prec, choose_degree(problem, &lambda, prec), lambda.clone(), c)
+            .with_lambda2_radius(w);
+        let mut stats = ContinuationStats::default();
+        let det = match determinant_model(problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats) {
+            Ok(d) => d,
+            Err(why) => return partial(&reached, cells, why),
+        };
+        let rem = det.rem.to_rational().ok_or("the model's bound is not finite")?;
+        let value = |x: &Rational| -> std::result::Result<Rational, String> {
+            let u = Rational::from(x / &lambda);
+            let mut v = Rational::new();
+            for coeff in det.coeffs.iter().rev() {
+                v *= &u;
+                v += coeff.to_rational().ok_or("a coefficient is not finite")?;
+            }
+            Ok(v)
+        };
+        // the window edges: |D| is larger away from the root, so try the
+        // disc's edge below and λ1 = 0 above (when it is no root) first
+        let zero_ok = zero_root_order(problem, &l, false) == 0 && zero_root_order(problem, &h, false) == 0;
+        let lows = [Rational::from(-&lambda), a.clone()];
+        let single = rl.len() == 1 && rh.len() == 1;
+        let mut highs = vec![b.clone()];
+        if zero_ok && single {
+            highs.insert(0, Rational::new());
+        }
+        let mut proved = false;
+        'edges: for x in lows.iter().filter(|_| separated) {
+            let vx = value(x)?;
+            if Rational::from(vx.abs_ref()) <= rem {
+                continue;
+            }
+            for y in &highs {
+                let vy = value(y)?;
+                if Rational::from(vy.abs_ref()) > rem && vx.cmp0() != vy.cmp0() {
+                    proved = true;
+                    break 'edges;
+                }
+            }
+        }
+        if proved {
+            cells += 1;
+            reached = h;
+            continue;
+        }
+        if depth >= INSTABILITY_DEPTH {
+            let why = format!(
+                "the signs of D at the window edges are not proved over λ2 in [{:.6e}, {:.6e}] (is another eigenvalue close to the branch?)",
+                Float::with_val(64, &l),
+                Float::with_val(64, &h)
+            );
+            return partial(&reached, cells, why);
+        }
+        let m = Rational::from(&l + &h) / 2u32;
+        stack.push((m.clone(), h, depth + 1));
+        stack.push((l, m, depth + 1));
+    }
+    Ok(StaticInstability {
+        from,
+        to: to.clone(),
+        cells,
+        stopped: None,
+    })
 }
 
 /// The first critical thrust below `max_thrust` among the first `modes`
@@ -492,6 +743,25 @@ pub fn first_critical(
     let Some(event) = first_event(problem, modes, max_thrust)? else {
         return Ok(None);
     };
+    if event.from_zero_thrust {
+        // unstable from λ2 = 0⁺: nothing to refine; prove it on the range
+        let at_start = Refined {
+            lambda2_lo: Rational::new(),
+            lambda2_hi: Rational::new(),
+            lambda1: event.lambda1.clone(),
+            precision: 0,
+        };
+        let proof = prove_static_instability(problem, max_thrust);
+        return Ok(Some(ScannedCritical {
+            refined: at_start.clone(),
+            check: at_start,
+            converged: true,
+            load_factor: super::critical::load_factor(problem),
+            bracket: Err("a divergence from λ2 = 0⁺ has no bracket".into()),
+            static_instability: Some(proof),
+            event,
+        }));
+    }
     let (check, refined, converged) = refine(problem, &event, digits)?;
     let bracket = certify_bracket(problem, &event, &refined, digits);
     Ok(Some(ScannedCritical {
@@ -501,5 +771,6 @@ pub fn first_critical(
         converged,
         load_factor: super::critical::load_factor(problem),
         bracket,
+        static_instability: None,
     }))
 }
