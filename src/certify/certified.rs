@@ -10,7 +10,7 @@
 
 use super::continuation::ContinuationStats;
 use super::enclosure::{determinant_model, has_sharp_tip};
-use super::proof::{ProvedRoot, RootProof, prove_roots};
+use super::proof::{ProvedRoot, RootProof, Spectrum, number_spectrum, prove_roots, prove_spectrum, spectrum_of};
 use super::{MAX_DIGITS, MAX_TERMS, RootBounds};
 use crate::boundary::{EndCondition, Problem, zero_root_order};
 use crate::error::{AmdmError, Result};
@@ -105,6 +105,9 @@ pub struct Certificate {
     /// The Taylor model of D(Λu) the proof ran on (λ1^k not divided out),
     /// for callers that need more than the real roots (complex pairs).
     pub determinant: Option<TaylorModel>,
+    /// The negative eigenvalues and the complex pairs of the same proof, and
+    /// the count that numbers them with `modes` (docs/method.md §5.7).
+    pub spectrum: Option<Spectrum>,
 }
 
 /// The least power of two (as an exact rational, ≥ 1) at or above `x`.
@@ -350,6 +353,7 @@ fn refine_locally(det: &TaylorModel, rigid: usize, brackets: &[(Rational, Ration
         range_exhausted: false,
         bound: Rational::new(),
         scale: Rational::new(),
+        next_event: None,
     };
     let Some(m) = LocalModel::new(det, rigid) else {
         return fail("the determinant model is degenerate");
@@ -373,6 +377,7 @@ fn refine_locally(det: &TaylorModel, rigid: usize, brackets: &[(Rational, Ration
         range_exhausted: false,
         bound: m.bound.to_rational().unwrap_or_default(),
         scale,
+        next_event: None,
     }
 }
 
@@ -649,7 +654,25 @@ fn finish(
     let target_bits = (f64::from(o.digits) * std::f64::consts::LOG2_10).ceil() as i64 + 1;
     let out_prec = target_bits as u32 + 64;
     let determinant = pass.as_ref().map(|p| p.determinant.clone());
-    let (modes, stopped, truncation) = match pass {
+    // the rest of the spectrum from the same model, and the one numbering
+    let mut spectrum = pass.as_ref().map(|p| {
+        let sp = prove_spectrum(
+            &p.determinant,
+            rigid,
+            &p.proof,
+            &Rational::from(U_END),
+            target_bits as u32 + 1,
+        );
+        spectrum_of(
+            &sp,
+            &p.determinant,
+            rigid,
+            lambda,
+            &|lo, hi| narrow_enough(lo, hi, o.digits),
+            out_prec,
+        )
+    });
+    let (mut modes, stopped, truncation) = match pass {
         Some(p) => {
             let modes: Vec<CertifiedMode> = p
                 .proof
@@ -708,6 +731,15 @@ fn finish(
             },
         ),
     };
+    if let Some(sp) = spectrum.as_mut() {
+        let centres: Vec<Float> = modes
+            .iter()
+            .map(|m| Float::with_val(out_prec, &m.bounds.lambda1_lo + &m.bounds.lambda1_hi) / 2u32)
+            .collect();
+        for (m, i) in modes.iter_mut().zip(number_spectrum(sp, &centres)) {
+            m.index = i;
+        }
+    }
     Certificate {
         requested: o.modes,
         modes,
@@ -715,5 +747,6 @@ fn finish(
         truncation,
         passes,
         determinant,
+        spectrum,
     }
 }
