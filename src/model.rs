@@ -13,6 +13,8 @@
 //! for every taper (docs/method.md).
 
 use crate::error::{AmdmError, Result};
+use crate::poly::{antiderivative, poly_axpby};
+pub use crate::poly::{compose_affine, poly_derivative, poly_eval};
 use rug::Rational;
 use serde::Serialize;
 
@@ -405,25 +407,6 @@ impl OdeCoefficients {
     }
 }
 
-/// The coefficients of `poly(a + b·t)` in t, exactly (Horner on polynomials).
-pub fn compose_affine(poly: &[Rational], a: &Rational, b: &Rational) -> RationalPoly {
-    let mut out: RationalPoly = Vec::new();
-    for c in poly.iter().rev() {
-        // out ← out·(a + b t) + c
-        let mut next = vec![Rational::new(); out.len() + 1];
-        for (i, o) in out.iter().enumerate() {
-            next[i] += Rational::from(o * a);
-            next[i + 1] += Rational::from(o * b);
-        }
-        next[0] += c;
-        out = next;
-    }
-    while out.last().is_some_and(|c| c.is_zero()) {
-        out.pop();
-    }
-    out
-}
-
 /// `(1 − βη)^k` expanded exactly.
 fn one_minus_beta_eta_pow(beta: &Rational, k: u32) -> RationalPoly {
     let mut poly = vec![Rational::from(1)];
@@ -436,55 +419,6 @@ fn one_minus_beta_eta_pow(beta: &Rational, k: u32) -> RationalPoly {
         poly = next;
     }
     poly
-}
-
-/// The antiderivative ∫₀^η poly, exactly.
-fn antiderivative(poly: &[Rational]) -> RationalPoly {
-    let mut out = vec![Rational::new()];
-    for (i, c) in poly.iter().enumerate() {
-        out.push(Rational::from(c / (i as u32 + 1)));
-    }
-    out
-}
-
-/// `a·x + b·y` of two polynomials.
-fn poly_axpby(a: &Rational, x: &[Rational], b: &Rational, y: &[Rational]) -> RationalPoly {
-    let n = x.len().max(y.len());
-    let mut out: RationalPoly = (0..n)
-        .map(|i| {
-            let mut c = Rational::new();
-            if let Some(v) = x.get(i) {
-                c += Rational::from(a * v);
-            }
-            if let Some(v) = y.get(i) {
-                c += Rational::from(b * v);
-            }
-            c
-        })
-        .collect();
-    while out.last().is_some_and(|c| c.is_zero()) {
-        out.pop();
-    }
-    out
-}
-
-/// Value of a rational polynomial at `x`.
-pub fn poly_eval(poly: &[Rational], x: &Rational) -> Rational {
-    let mut acc = Rational::new();
-    for c in poly.iter().rev() {
-        acc *= x;
-        acc += c;
-    }
-    acc
-}
-
-/// Derivative of a rational polynomial.
-pub fn poly_derivative(poly: &[Rational]) -> RationalPoly {
-    poly.iter()
-        .enumerate()
-        .skip(1)
-        .map(|(i, c)| Rational::from(c * i as u32))
-        .collect()
 }
 
 /// Most subdivisions [`positive_on`] tries before giving up.

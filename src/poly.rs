@@ -136,6 +136,77 @@ pub fn zpoly_sign_at(v: &[Integer], x: &Rational) -> i32 {
     }
 }
 
+// Kernels on rational coefficient slices (constant term first): the
+// polynomials of the model (stiffness, mass, axial force) live in this form.
+
+/// The coefficients of `poly(a + b·t)` in t, exactly (Horner on polynomials).
+pub fn compose_affine(poly: &[Rational], a: &Rational, b: &Rational) -> Vec<Rational> {
+    let mut out: Vec<Rational> = Vec::new();
+    for c in poly.iter().rev() {
+        // out ← out·(a + b t) + c
+        let mut next = vec![Rational::new(); out.len() + 1];
+        for (i, o) in out.iter().enumerate() {
+            next[i] += Rational::from(o * a);
+            next[i + 1] += Rational::from(o * b);
+        }
+        next[0] += c;
+        out = next;
+    }
+    while out.last().is_some_and(|c| c.is_zero()) {
+        out.pop();
+    }
+    out
+}
+
+/// The antiderivative ∫₀^η poly, exactly.
+pub fn antiderivative(poly: &[Rational]) -> Vec<Rational> {
+    let mut out = vec![Rational::new()];
+    for (i, c) in poly.iter().enumerate() {
+        out.push(Rational::from(c / (i as u32 + 1)));
+    }
+    out
+}
+
+/// `a·x + b·y` of two polynomials.
+pub fn poly_axpby(a: &Rational, x: &[Rational], b: &Rational, y: &[Rational]) -> Vec<Rational> {
+    let n = x.len().max(y.len());
+    let mut out: Vec<Rational> = (0..n)
+        .map(|i| {
+            let mut c = Rational::new();
+            if let Some(v) = x.get(i) {
+                c += Rational::from(a * v);
+            }
+            if let Some(v) = y.get(i) {
+                c += Rational::from(b * v);
+            }
+            c
+        })
+        .collect();
+    while out.last().is_some_and(|c| c.is_zero()) {
+        out.pop();
+    }
+    out
+}
+
+/// Value of a rational polynomial at `x`.
+pub fn poly_eval(poly: &[Rational], x: &Rational) -> Rational {
+    let mut acc = Rational::new();
+    for c in poly.iter().rev() {
+        acc *= x;
+        acc += c;
+    }
+    acc
+}
+
+/// Derivative of a rational polynomial.
+pub fn poly_derivative(poly: &[Rational]) -> Vec<Rational> {
+    poly.iter()
+        .enumerate()
+        .skip(1)
+        .map(|(i, c)| Rational::from(c * i as u32))
+        .collect()
+}
+
 /// A polynomial over Q: `num[i] / den` is the coefficient of `x^i`.
 ///
 /// ```
