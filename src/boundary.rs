@@ -600,22 +600,42 @@ pub fn determinant_in<R: CoefficientRing>(problem: &Problem, ring: &R, n: usize)
             values_at_one(ring, &c, n)
         })
         .collect();
-    // f[r][b] = row r applied to basis solution b.
+    end_determinant(ring, &rows, &vals)
+}
+
+/// det [row_r · state_b] (r, b = 0, 1): the 2×2 frequency determinant of the
+/// two conditions at η = 1 applied to the two basis solutions (Eq. 34–36),
+/// over any coefficient ring.
+///
+/// ```
+/// use amdm::boundary::end_determinant;
+/// use amdm::modes::AtLambda;
+/// use rug::Rational;
+/// let r = |x: i32| Rational::from(x);
+/// let ring = AtLambda { lambda1: r(0), lambda2: r(0) };
+/// let rows = [[r(1), r(0), r(0), r(0)], [r(0), r(1), r(0), r(0)]];
+/// let states = [[r(2), r(3), r(0), r(0)], [r(5), r(7), r(0), r(0)]];
+/// assert_eq!(end_determinant(&ring, &rows, &states), r(2 * 7 - 5 * 3));
+/// ```
+pub fn end_determinant<R: CoefficientRing>(ring: &R, rows: &[[Rational; 4]; 2], states: &[[R::Poly; 4]]) -> R::Poly {
+    let term = |weight: Rational, poly| Term {
+        weight,
+        lambda1: false,
+        lambda2: false,
+        poly,
+    };
+    // f[r][b] = row r applied to basis solution b
     let f: Vec<Vec<R::Poly>> = rows
         .iter()
         .map(|row| {
-            vals.iter()
+            states
+                .iter()
                 .map(|v| {
                     let terms: Vec<Term<'_, R::Poly>> = row
                         .iter()
                         .zip(v.iter())
                         .filter(|(w, _)| !w.is_zero())
-                        .map(|(w, p)| Term {
-                            weight: w.clone(),
-                            lambda1: false,
-                            lambda2: false,
-                            poly: p,
-                        })
+                        .map(|(w, p)| term(w.clone(), p))
                         .collect();
                     ring.combine(&terms)
                 })
@@ -624,20 +644,7 @@ pub fn determinant_in<R: CoefficientRing>(problem: &Problem, ring: &R, n: usize)
         .collect();
     let ad = ring.mul(&f[0][0], &f[1][1]);
     let bc = ring.mul(&f[0][1], &f[1][0]);
-    ring.combine(&[
-        Term {
-            weight: Rational::from(1),
-            lambda1: false,
-            lambda2: false,
-            poly: &ad,
-        },
-        Term {
-            weight: Rational::from(-1),
-            lambda1: false,
-            lambda2: false,
-            poly: &bc,
-        },
-    ])
+    ring.combine(&[term(Rational::from(1), &ad), term(Rational::from(-1), &bc)])
 }
 
 /// The frequency determinant at a fixed rational λ2, with the factors that are

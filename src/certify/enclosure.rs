@@ -11,7 +11,9 @@
 //!   matched with the two solutions bounded at the tip, D = det[Y1 Y2 Z1 Z2].
 
 use super::continuation::{ContinuationStats, State, continue_states, tip_states};
-use crate::boundary::{End, EndCondition, Jump, Problem, apply_jump, beam_jumps, initial_basis, stiffness_slope};
+use crate::boundary::{
+    End, EndCondition, Jump, Problem, apply_jump, beam_jumps, end_determinant, initial_basis, stiffness_slope,
+};
 use crate::model::Taper;
 use crate::series::{CoefficientRing, TaylorModel, TaylorModelRing, Term};
 use rug::Rational;
@@ -112,24 +114,5 @@ pub fn determinant_model(
     let y = states;
     let one = Rational::from(1);
     let rows = problem.right.rows(End::Right, &stiffness_slope(&problem.beam, &one));
-    // f[r][b] = condition r applied to solution b
-    let f: Vec<Vec<TaylorModel>> = rows
-        .iter()
-        .map(|row| {
-            y.iter()
-                .map(|state| {
-                    let terms: Vec<Term<'_, TaylorModel>> = row
-                        .iter()
-                        .zip(state.iter())
-                        .filter(|(w, _)| !w.is_zero())
-                        .map(|(w, v)| weighted(w, v))
-                        .collect();
-                    ring.combine(&terms)
-                })
-                .collect()
-        })
-        .collect();
-    let ad = ring.mul(&f[0][0], &f[1][1]);
-    let bc = ring.mul(&f[0][1], &f[1][0]);
-    Ok(ring.combine(&[weighted(&one, &ad), weighted(&Rational::from(-1), &bc)]))
+    Ok(end_determinant(ring, &rows, &y))
 }
