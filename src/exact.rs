@@ -63,14 +63,21 @@ fn parse_rational_unbounded(text: &str, argument: &str) -> Result<Rational> {
     if text.len() > crate::limits::MAX_INPUT_CHARS {
         return Err(AmdmError::too_large(
             argument,
-            format!("the value is {} characters long; the limit is {}", text.len(), crate::limits::MAX_INPUT_CHARS),
+            format!(
+                "the value is {} characters long; the limit is {}",
+                text.len(),
+                crate::limits::MAX_INPUT_CHARS
+            ),
         ));
     }
     let s = text.trim();
     let bad = || {
         AmdmError::invalid(
             argument,
-            format!("'{}' is not an exact number (use forms like 1/4, 0.25 or 25e-2)", shorten(text)),
+            format!(
+                "'{}' is not an exact number (use forms like 1/4, 0.25 or 25e-2)",
+                shorten(text)
+            ),
         )
     };
     if s.is_empty() {
@@ -80,7 +87,10 @@ fn parse_rational_unbounded(text: &str, argument: &str) -> Result<Rational> {
         let n = parse_integer(n).ok_or_else(bad)?;
         let d = parse_integer(d).ok_or_else(bad)?;
         if d.is_zero() {
-            return Err(AmdmError::invalid(argument, format!("'{}' has a zero denominator", shorten(text))));
+            return Err(AmdmError::invalid(
+                argument,
+                format!("'{}' has a zero denominator", shorten(text)),
+            ));
         }
         return Ok(Rational::from((n, d)));
     }
@@ -172,7 +182,10 @@ mod tests {
         assert!(matches!(p("1e100000"), Err(AmdmError::TooLarge { .. })));
         // 2^128 fits no longer: the input-size limit
         assert!(p("340282366920938463463374607431768211455").is_ok());
-        assert!(matches!(p("340282366920938463463374607431768211456"), Err(AmdmError::TooLarge { .. })));
+        assert!(matches!(
+            p("340282366920938463463374607431768211456"),
+            Err(AmdmError::TooLarge { .. })
+        ));
         assert!(matches!(p(&"1".repeat(20_000)), Err(AmdmError::TooLarge { .. })));
     }
 }

@@ -95,8 +95,14 @@ pub fn summary() -> String {
             "every number".into(),
             format!("numerator, denominator ≤ {MAX_INPUT_BITS} bits; ≤ {MAX_INPUT_CHARS} characters"),
         ),
-        ("convergence".into(), format!("--to − --from + 1 ≤ {MAX_CONVERGENCE_ROWS} rows")),
-        ("determinant --bivariate".into(), format!("--terms ≤ {MAX_BIVARIATE_TERMS}")),
+        (
+            "convergence".into(),
+            format!("--to − --from + 1 ≤ {MAX_CONVERGENCE_ROWS} rows"),
+        ),
+        (
+            "determinant --bivariate".into(),
+            format!("--terms ≤ {MAX_BIVARIATE_TERMS}"),
+        ),
         ("sweep --steps".into(), format!("≤ {MAX_SWEEP_STEPS}")),
         ("critical --alphas".into(), format!("≤ {MAX_ALPHAS} values")),
         ("mode --samples".into(), format!("≤ {MAX_SAMPLES}")),

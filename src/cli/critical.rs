@@ -97,7 +97,10 @@ pub(crate) fn run(a: &CriticalArgs, thrust_given: bool) -> Result<()> {
         return run_map(a, list, &max_thrust);
     }
     if a.plot.is_some() {
-        return Err(AmdmError::invalid("--plot", "a plot is drawn only for a map (--alphas)"));
+        return Err(AmdmError::invalid(
+            "--plot",
+            "a plot is drawn only for a map (--alphas)",
+        ));
     }
     let b = build(&a.model)?;
     if !discriminant {
@@ -153,15 +156,18 @@ pub(crate) fn run(a: &CriticalArgs, thrust_given: bool) -> Result<()> {
     match (&prev, c.converged) {
         (Some((n, _)), true) => outln!(
             "n = {}, c = {}: converged (n = {n} agrees; an estimate, not a certificate)",
-            c.last.terms, c.last.lambda1_degree
+            c.last.terms,
+            c.last.lambda1_degree
         ),
         (Some((n, v)), false) => outln!(
             "n = {}, c = {}: NOT CONVERGED (n = {n} gives {v})",
-            c.last.terms, c.last.lambda1_degree
+            c.last.terms,
+            c.last.lambda1_degree
         ),
         (None, _) => outln!(
             "n = {}, c = {}: NOT CONVERGED (no second order)",
-            c.last.terms, c.last.lambda1_degree
+            c.last.terms,
+            c.last.lambda1_degree
         ),
     }
     outln!(
@@ -364,7 +370,13 @@ fn print_common(
 ) {
     outln!(
         "amdm critical: {} taper, α = {}, β = {} (given: {}), ends {}–{}, model {}",
-        input.taper, input.alpha, input.beta, input.given, input.left, input.right, input.model
+        input.taper,
+        input.alpha,
+        input.beta,
+        input.given,
+        input.left,
+        input.right,
+        input.model
     );
     if let Some(note) = &input.model_note {
         outln!("note: {note}");
@@ -372,7 +384,8 @@ fn print_common(
     match kind {
         amdm::stability::critical::CriticalKind::Flutter => outln!(
             "first critical thrust: flutter — modes {} and {} meet and become a complex pair",
-            modes.0, modes.1
+            modes.0,
+            modes.1
         ),
         amdm::stability::critical::CriticalKind::Divergence => {
             outln!("first critical thrust: divergence — mode {} reaches λ1 = 0", modes.0)

@@ -220,7 +220,11 @@ fn check_thrust(lambda2: &Rational, argument: &str) -> Result<()> {
             argument,
             format!(
                 "|λ2| = {} is above the limit of {} (the series about η = 0 needs ever more terms as |λ2| grows)",
-                report::decimal(&rug::Float::with_val(64, &Rational::from(lambda2.abs_ref())), 6, rug::float::Round::Nearest),
+                report::decimal(
+                    &rug::Float::with_val(64, &Rational::from(lambda2.abs_ref())),
+                    6,
+                    rug::float::Round::Nearest
+                ),
                 amdm::limits::MAX_THRUST,
             ),
         ));
@@ -485,8 +489,23 @@ fn stdout_failed(e: &std::io::Error) -> ! {
 /// Descriptors 0–2 that are closed at start are opened on /dev/null, so that
 /// no output file is ever opened as descriptor 1 and receives what is meant
 /// for standard output; a closed standard output is remembered and reported
-/// at the first write.
+/// at the first write. The Rust runtime already does the opening, read-write
+/// (a shell's `>/dev/null` opens write-only), which is how a standard output
+/// closed at start is recognised.
 fn guard_standard_descriptors() {
+    // SAFETY: fstat and fcntl only query descriptor 1 and the path's inode.
+    unsafe {
+        let mut out: libc::stat = std::mem::zeroed();
+        let mut null: libc::stat = std::mem::zeroed();
+        if libc::fstat(1, &mut out) == 0
+            && libc::stat(c"/dev/null".as_ptr(), &mut null) == 0
+            && out.st_mode & libc::S_IFMT == libc::S_IFCHR
+            && out.st_rdev == null.st_rdev
+            && libc::fcntl(1, libc::F_GETFL) & libc::O_ACCMODE == libc::O_RDWR
+        {
+            STDOUT_CLOSED.store(true, std::sync::atomic::Ordering::Relaxed);
+        }
+    }
     for fd in 0..3 {
         // SAFETY: fcntl(F_GETFD) only queries the descriptor.
         if unsafe { libc::fcntl(fd, libc::F_GETFD) } == -1 {
@@ -512,7 +531,9 @@ fn start_spinner(name: &str) {
         return;
     }
     let bar = indicatif::ProgressBar::new_spinner();
-    if let Ok(style) = indicatif::ProgressStyle::with_template("{spinner} amdm {msg}: working ({elapsed}; Ctrl-C stops cleanly)") {
+    if let Ok(style) =
+        indicatif::ProgressStyle::with_template("{spinner} amdm {msg}: working ({elapsed}; Ctrl-C stops cleanly)")
+    {
         bar.set_style(style);
     }
     bar.set_message(name.to_string());
@@ -674,7 +695,11 @@ fn clap_exit(e: &clap::Error) -> i32 {
             if let Err(w) = std::io::stdout().flush() {
                 stdout_failed(&w);
             }
-            if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand { 2 } else { 0 }
+            if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+                2
+            } else {
+                0
+            }
         }
         _ => {
             let _ = writeln!(std::io::stderr(), "amdm: error: {}", one_line(e));

@@ -106,7 +106,12 @@ fn export_of(a: &ModeArgs) -> Result<Export> {
 /// The image format of a figure path (.svg or .png) and the checked output,
 /// before any work is done; errors name `argument`.
 pub(super) fn image_target(path: &Path, argument: &str) -> Result<(OutputFile, ImageFormat)> {
-    let format = match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+    let format = match path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .as_deref()
+    {
         Some("svg") => ImageFormat::Svg,
         Some("png") => ImageFormat::Png,
         _ => {
@@ -161,7 +166,11 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
         // the order the digits need grows as the taper nears the sharp tip;
         // name --digits only when the user gave it
         AmdmError::TooLarge { argument, message } if argument == "--digits" && message.contains("terms") => {
-            let named = if digits_given { "--digits" } else { super::taper_argument(&a.model) };
+            let named = if digits_given {
+                "--digits"
+            } else {
+                super::taper_argument(&a.model)
+            };
             AmdmError::too_large(
                 named,
                 format!("the mode shape uses the plain AMDM series about η = 0: {message}"),

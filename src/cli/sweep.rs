@@ -134,7 +134,11 @@ pub(crate) fn run(a: &SweepArgs, thrust_given: bool) -> Result<()> {
         let w = a.digits as usize + 3;
         outln!(
             "{:>w$}  {:>4}  {:<12}  {:<w$}  {:<w$}",
-            "λ2", "mode", "kind", "Re Ω", "growth"
+            "λ2",
+            "mode",
+            "kind",
+            "Re Ω",
+            "growth"
         );
         for r in &rows {
             outln!("{:>w$}  {:>4}  {:<12}  {:<w$}  {:<w$}", r[1], r[2], r[3], r[4], r[5]);

@@ -188,10 +188,7 @@ impl OutputFile {
             Target::Absent | Target::Regular(_) => {
                 let dir = parent_of(path);
                 if !dir.is_dir() {
-                    return Err(refused(
-                        path,
-                        format!("directory '{}' does not exist", dir.display()),
-                    ));
+                    return Err(refused(path, format!("directory '{}' does not exist", dir.display())));
                 }
                 temporary_in(&dir, OsStr::new("")).map_err(|e| refused(path, describe(&e)))?;
             }
@@ -210,7 +207,10 @@ impl OutputFile {
         let path = &self.path;
         match &self.target {
             Target::Special => {
-                let mut f = OpenOptions::new().write(true).open(path).map_err(|e| failed(path, &e))?;
+                let mut f = OpenOptions::new()
+                    .write(true)
+                    .open(path)
+                    .map_err(|e| failed(path, &e))?;
                 // the path was a device or FIFO when checked; if it has been
                 // replaced by a regular file since, do not overwrite that
                 let meta = f.metadata().map_err(|e| failed(path, &e))?;
@@ -220,7 +220,9 @@ impl OutputFile {
                         "it was replaced by a regular file while amdm ran",
                     ));
                 }
-                f.write_all(bytes).and_then(|()| f.flush()).map_err(|e| failed(path, &e))
+                f.write_all(bytes)
+                    .and_then(|()| f.flush())
+                    .map_err(|e| failed(path, &e))
             }
             Target::Absent | Target::Regular(_) => {
                 let dir = parent_of(path);
@@ -229,8 +231,8 @@ impl OutputFile {
                     s.push(e);
                     s
                 });
-                let mut tmp = temporary_in(&dir, suffix.as_deref().unwrap_or(OsStr::new("")))
-                    .map_err(|e| failed(path, &e))?;
+                let mut tmp =
+                    temporary_in(&dir, suffix.as_deref().unwrap_or(OsStr::new(""))).map_err(|e| failed(path, &e))?;
                 let tmp_path = tmp.path().to_path_buf();
                 register(&tmp_path);
                 let result = Self::fill(tmp.as_file_mut(), &self.target, bytes)
@@ -360,7 +362,9 @@ impl DirectoryOutput {
         let fail = |e: &std::io::Error| failed(dir, e);
         for entry in std::fs::read_dir(&staging).map_err(|e| fail(&e))? {
             let entry = entry.map_err(|e| fail(&e))?;
-            File::open(entry.path()).and_then(|f| f.sync_all()).map_err(|e| fail(&e))?;
+            File::open(entry.path())
+                .and_then(|f| f.sync_all())
+                .map_err(|e| fail(&e))?;
         }
         sync_directory(&staging);
         let result = if std::fs::symlink_metadata(dir).is_ok() {
@@ -408,7 +412,10 @@ fn exchange(a: &Path, b: &Path) -> std::io::Result<()> {
             return Err(e);
         }
     }
-    let aside = tempfile::Builder::new().prefix(".amdm-old-").tempdir_in(parent_of(b))?.keep();
+    let aside = tempfile::Builder::new()
+        .prefix(".amdm-old-")
+        .tempdir_in(parent_of(b))?
+        .keep();
     std::fs::remove_dir(&aside)?;
     std::fs::rename(b, &aside)?;
     std::fs::rename(a, b)?;

@@ -1,0 +1,582 @@
+//! The binary as a hostile user meets it: output paths that are devices,
+//! FIFOs, planted links or impossible names; pipes closed early; requests far
+//! beyond the limits; options that do not apply; and a property test over the
+//! command-line grammar that allows no exit code but 0, 2 and 3.
+
+use proptest::prelude::*;
+use std::io::Read;
+use std::os::unix::fs::{FileTypeExt, PermissionsExt};
+use std::path::Path;
+use std::process::{Command, Stdio};
+
+fn amdm_in(dir: &Path, args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_amdm"))
+        .args(args)
+        .current_dir(dir)
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn amdm(args: &[&str]) -> (i32, String, String) {
+    amdm_in(&std::env::temp_dir(), args)
+}
+
+/// Exit 2 with one line on stderr that names `argument`.
+fn refused(args: &[&str], argument: &str) -> String {
+    let (code, out, err) = amdm(args);
+    assert_eq!(code, 2, "{args:?}: exit {code}, stdout {out}, stderr {err}");
+    assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+    assert!(err.starts_with("amdm: error: "), "{args:?}: {err}");
+    assert!(err.contains(argument), "{args:?} should name {argument}: {err}");
+    assert!(!err.contains("panicked"), "{args:?}: {err}");
+    err
+}
+
+/// A mode shape export: the uniform free–free beam's first mode is quick.
+const MODE_CSV: [&str; 6] = ["mode", "--taper", "uniform", "--mode", "1", "--output"];
+
+fn mode_csv_to(path: &Path) -> (i32, String, String) {
+    let mut args: Vec<&str> = MODE_CSV.to_vec();
+    args.push(path.to_str().unwrap());
+    args.extend(["--export", "csv"]);
+    amdm(&args)
+}
+
+// ---------------------------------------------------------------- files
+
+#[test]
+fn a_fifo_at_the_output_is_written_not_replaced() {
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("shape.csv");
+    let c = std::ffi::CString::new(fifo.to_str().unwrap()).unwrap();
+    // SAFETY: a NUL-terminated path.
+    assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0);
+    let reader_path = fifo.clone();
+    let reader = std::thread::spawn(move || {
+        let mut s = String::new();
+        std::fs::File::open(&reader_path)
+            .unwrap()
+            .read_to_string(&mut s)
+            .unwrap();
+        s
+    });
+    let (code, _, err) = mode_csv_to(&fifo);
+    let still_fifo = std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo();
+    assert!(still_fifo, "the FIFO was replaced (exit {code}, {err})");
+    assert_eq!(code, 0, "{err}");
+    // a reader blocked in open() is released by any writer; the content is in
+    let _unblock = std::fs::OpenOptions::new().read(true).write(true).open(&fifo).unwrap();
+    drop(_unblock);
+    let text = reader.join().unwrap();
+    assert!(text.starts_with("eta,phi,dphi_deta,d2phi_deta2\n"), "{text}");
+    assert_eq!(text.lines().count(), 102);
+}
+
+#[test]
+fn a_planted_symlink_at_the_output_is_refused_and_its_target_untouched() {
+    let dir = tempfile::tempdir().unwrap();
+    let victim = dir.path().join("victim.txt");
+    std::fs::write(&victim, "keep me").unwrap();
+    let link = dir.path().join("shape.csv");
+    std::os::unix::fs::symlink(&victim, &link).unwrap();
+    let (code, _, err) = mode_csv_to(&link);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--output") && err.contains("symbolic link"), "{err}");
+    assert_eq!(std::fs::read_to_string(&victim).unwrap(), "keep me");
+    assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
+}
+
+#[test]
+fn a_replaced_file_keeps_its_permissions_and_nothing_is_left_beside_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("shape.csv");
+    std::fs::write(&out, "old").unwrap();
+    std::fs::set_permissions(&out, std::fs::Permissions::from_mode(0o640)).unwrap();
+    let (code, _, err) = mode_csv_to(&out);
+    assert_eq!(code, 0, "{err}");
+    let meta = std::fs::metadata(&out).unwrap();
+    assert_eq!(meta.permissions().mode() & 0o7777, 0o640);
+    assert!(std::fs::read_to_string(&out).unwrap().starts_with("eta,"));
+    let names: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names, vec![std::ffi::OsString::from("shape.csv")]);
+}
+
+#[test]
+fn a_new_file_gets_the_usual_mode() {
+    // SAFETY: umask only swaps the process mask; it is put back at once.
+    let mask = unsafe { libc::umask(0o022) };
+    unsafe { libc::umask(mask) };
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("shape.csv");
+    let (code, _, err) = mode_csv_to(&out);
+    assert_eq!(code, 0, "{err}");
+    let mode = std::fs::metadata(&out).unwrap().permissions().mode() & 0o777;
+    assert_eq!(mode, 0o666 & !(mask as u32));
+}
+
+#[test]
+fn names_that_are_long_or_not_utf8_are_written() {
+    use std::os::unix::ffi::OsStrExt;
+    let dir = tempfile::tempdir().unwrap();
+    // 255 bytes is the longest name; a temporary name built from it would
+    // not fit
+    let long = dir.path().join(format!("{}.csv", "a".repeat(251)));
+    let (code, _, err) = mode_csv_to(&long);
+    assert_eq!(code, 0, "{err}");
+    assert!(long.is_file());
+    let raw = dir.path().join(std::ffi::OsStr::from_bytes(b"shape-\xff.csv"));
+    let out = Command::new(env!("CARGO_BIN_EXE_amdm"))
+        .args(MODE_CSV)
+        .arg(&raw)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(std::fs::read(&raw).unwrap().starts_with(b"eta,"));
+    // one byte too long is refused up front
+    let too_long = dir.path().join(format!("{}.csv", "a".repeat(252)));
+    let (code, _, err) = mode_csv_to(&too_long);
+    assert_eq!(code, 2);
+    assert!(err.contains("256 bytes"), "{err}");
+}
+
+#[test]
+fn an_export_that_contradicts_the_extension_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    for (export, name) in [("png", "x.csv"), ("svg", "x.png"), ("json", "x.svg")] {
+        let p = dir.path().join(name);
+        let mut args: Vec<&str> = MODE_CSV.to_vec();
+        args.push(p.to_str().unwrap());
+        args.extend(["--export", export]);
+        let err = refused(&args, "--output");
+        assert!(err.contains("another format"), "{err}");
+        assert!(!p.exists());
+    }
+}
+
+#[test]
+fn a_png_written_to_a_path_without_extension_is_a_png() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("figure");
+    let mut args: Vec<&str> = MODE_CSV.to_vec();
+    args.push(p.to_str().unwrap());
+    args.extend(["--export", "png"]);
+    let (code, _, err) = amdm(&args);
+    assert_eq!(code, 0, "{err}");
+    assert!(std::fs::read(&p).unwrap().starts_with(b"\x89PNG\r\n\x1a\n"));
+}
+
+#[test]
+fn reproduce_refuses_a_directory_holding_other_files() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("notes.txt"), "mine").unwrap();
+    let err = refused(&["reproduce", "--output", dir.path().to_str().unwrap()], "--output");
+    assert!(err.contains("notes.txt"), "{err}");
+    assert_eq!(std::fs::read_to_string(dir.path().join("notes.txt")).unwrap(), "mine");
+}
+
+#[test]
+fn an_interrupted_reproduce_leaves_the_old_set_and_no_temporaries() {
+    let root = tempfile::tempdir().unwrap();
+    let out = root.path().join("reproduce");
+    std::fs::create_dir(&out).unwrap();
+    std::fs::write(out.join("index.md"), "the old set").unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_amdm"))
+        .args(["reproduce", "--output", out.to_str().unwrap()])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    // SAFETY: a signal to the child this test started.
+    unsafe { libc::kill(child.id() as i32, libc::SIGINT) };
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(130), "{status:?}");
+    let names: Vec<_> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names, vec![std::ffi::OsString::from("index.md")]);
+    assert_eq!(std::fs::read_to_string(out.join("index.md")).unwrap(), "the old set");
+    let left: Vec<_> = std::fs::read_dir(root.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(
+        left,
+        vec![std::ffi::OsString::from("reproduce")],
+        "temporaries left beside"
+    );
+}
+
+#[test]
+fn a_reader_that_closes_the_pipe_ends_amdm_quietly() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_amdm"))
+        .args(["determinant", "--taper", "uniform", "--terms", "60"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(matches!(out.status.code(), Some(0 | 141)), "{:?} {err}", out.status);
+    assert!(err.is_empty(), "{err}");
+}
+
+#[test]
+fn a_closed_stdout_is_an_error_not_a_lost_result() {
+    let out = Command::new("sh")
+        .args(["-c", "exec \"$0\" determinant --taper uniform --terms 24 >&-"])
+        .arg(env!("CARGO_BIN_EXE_amdm"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("standard output"), "{err}");
+}
+
+#[test]
+fn output_problems_are_found_before_the_work() {
+    // a request that would take minutes is refused at once for its path
+    let err = refused(
+        &[
+            "mode",
+            "--mode",
+            "20",
+            "--export",
+            "csv",
+            "--output",
+            "/nonexistent-dir/x.csv",
+        ],
+        "--output",
+    );
+    assert!(err.contains("does not exist"), "{err}");
+    let err = refused(
+        &[
+            "sweep",
+            "--thrust-from",
+            "0",
+            "--thrust-to",
+            "1",
+            "--steps",
+            "2",
+            "--plot",
+            "/nonexistent-dir/x.svg",
+        ],
+        "--plot",
+    );
+    // one prefix, the argument's own
+    assert!(
+        err.contains("--plot: cannot write") && !err.contains("--output"),
+        "{err}"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    refused(
+        &[
+            "mode",
+            "--mode",
+            "1",
+            "--output",
+            dir.path().to_str().unwrap(),
+            "--export",
+            "csv",
+        ],
+        "directory",
+    );
+}
+
+// ---------------------------------------------------------------- panics
+
+#[test]
+fn sharp_tips_on_the_plain_series_are_refused_not_panics() {
+    refused(&["mode", "--beta", "1", "--mode", "1"], "--beta");
+    refused(
+        &["mode", "--alpha", "0", "--mode", "1", "--right", "clamped"],
+        "--alpha",
+    );
+    refused(&["critical", "--alpha", "0", "--route", "discriminant"], "--alpha");
+    refused(
+        &["critical", "--taper", "wedge", "--beta", "1", "--route", "discriminant"],
+        "--beta",
+    );
+}
+
+// ---------------------------------------------------------------- requests that ran for minutes
+
+#[test]
+fn requests_beyond_the_limits_are_refused_up_front_with_the_limit() {
+    let stiff = format!("spring:kt={},kr=1", "7".repeat(1000));
+    let fifty: Vec<String> = (1..=50).map(|k| format!("{k}/100")).collect();
+    let fifty = fifty.join(",");
+    let cases: Vec<(Vec<&str>, &str, &str)> = vec![
+        (vec!["solve", "--alpha", "1e-10000"], "--alpha", "128 bits"),
+        (vec!["solve", "--beta", "1e-10000"], "--beta", "128 bits"),
+        (vec!["solve", "--thrust", "1e1200"], "--thrust", "128 bits"),
+        (vec!["solve", "--thrust", "-10000"], "--thrust", "1000"),
+        (vec!["solve", "--modes", "50"], "--modes", "20"),
+        (vec!["solve", "--terms", "2000"], "--terms", "1000"),
+        (
+            vec!["solve", "--uncertified", "--digits", "1000", "--max-terms", "2000"],
+            "--max-terms",
+            "1000",
+        ),
+        (vec!["convergence", "--from", "1600", "--to", "2000"], "--to", "1000"),
+        (vec!["mode", "--mode", "50", "--samples", "100000"], "--mode", "20"),
+        (
+            vec!["sweep", "--thrust-from", "0", "--thrust-to", "10", "--steps", "10000"],
+            "--steps",
+            "400",
+        ),
+        (vec!["critical", "--alphas", &fifty], "--alphas", "12"),
+        (vec!["critical", "--digits", "1000"], "--digits", "300"),
+        (vec!["critical", "--max-thrust", "1e-10000"], "--max-thrust", "128 bits"),
+        (vec!["critical", "--max-thrust", "1/1000"], "--max-thrust", "1/100"),
+        (vec!["solve", "--left", &stiff], "--left", "128 bits"),
+    ];
+    for (args, argument, limit) in cases {
+        let err = refused(&args, argument);
+        assert!(err.contains(limit), "{args:?} should state the limit {limit}: {err}");
+    }
+}
+
+#[test]
+fn the_time_limit_stops_a_long_request_with_one_line() {
+    let err = refused(
+        &["--time-limit", "1", "solve", "--modes", "20", "--digits", "300"],
+        "--time-limit",
+    );
+    assert!(err.contains("1 s"), "{err}");
+}
+
+#[test]
+fn help_lists_the_limits() {
+    let (code, out, _) = amdm(&["--help"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("Limits"), "{out}");
+    for needle in ["--modes, --mode", "≤ 20", "|λ2| ≤ 1000", "128 bits", "--time-limit"] {
+        assert!(out.contains(needle), "{needle} missing from --help");
+    }
+    let (_, out, _) = amdm(&["sweep", "--help"]);
+    assert!(out.contains("sweep --steps"));
+}
+
+// ---------------------------------------------------------------- options that were ignored
+
+#[test]
+fn options_that_do_not_apply_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let plot = dir.path().join("x.svg");
+    refused(
+        &["critical", "--beta", "0.5", "--plot", plot.to_str().unwrap()],
+        "--plot",
+    );
+    assert!(!plot.exists());
+    refused(&["critical", "--alphas", "0.5", "--route", "bogus"], "--route");
+    refused(&["critical", "--alphas", "0.5", "--route", "discriminant"], "--route");
+    for zero in ["0", "0.0", "0/7"] {
+        refused(
+            &[
+                "sweep",
+                "--thrust",
+                zero,
+                "--thrust-from",
+                "0",
+                "--thrust-to",
+                "1",
+                "--steps",
+                "1",
+            ],
+            "--thrust",
+        );
+        refused(&["critical", "--thrust", zero], "--thrust");
+    }
+    refused(&["determinant", "--terms", "4"], "--terms");
+    // 8..=408 is 401 rows
+    refused(&["convergence", "--from", "8", "--to", "408"], "400 rows");
+}
+
+#[test]
+fn mode_json_lists_the_samples_asked_for() {
+    let (code, out, err) = amdm(&[
+        "mode",
+        "--taper",
+        "uniform",
+        "--mode",
+        "1",
+        "--export",
+        "json",
+        "--samples",
+        "5",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let rows = v["samples"]["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 5);
+    assert_eq!(rows[2][0], "0.5");
+    // the uniform free–free first mode is symmetric about η = 1/2: φ̄(0) = φ̄(1)
+    assert_eq!(rows[0][1], rows[4][1]);
+}
+
+#[test]
+fn usage_errors_are_one_line_naming_the_argument() {
+    refused(&["solve", "--modes", "x"], "--modes");
+    refused(&["mode"], "--mode");
+    refused(&["solve", "--bogus"], "--bogus");
+    refused(&["sweep", "--thrust-from", "0"], "--thrust-to");
+    refused(&["solve", "--alpha", "0.5", "--beta", "0.5"], "--beta");
+}
+
+#[test]
+fn no_proof_means_no_truncation_bound() {
+    let (code, out, _) = amdm(&["solve", "--max-terms", "16", "--json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(v["truncation_bound"].is_null(), "{}", v["truncation_bound"]);
+    assert!(v["truncation_bound_reason"].as_str().unwrap().contains("16 terms"));
+}
+
+#[test]
+fn a_spring_with_both_stiffnesses_zero_is_the_free_end() {
+    let run = |left: &str| {
+        let (code, out, err) = amdm(&[
+            "solve", "--taper", "uniform", "--thrust", "1", "--modes", "2", "--digits", "12", "--json", "--left", left,
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        (
+            v["certified"].clone(),
+            v["modes"][0]["omega"].clone(),
+            v["modes"][1]["omega"].clone(),
+        )
+    };
+    let free = run("free");
+    assert_eq!(free.0, true);
+    assert_eq!(run("spring:kt=0,kr=0"), free);
+}
+
+// ---------------------------------------------------------------- the grammar, fuzzed
+
+/// Values that a hostile user types: out of range, malformed, huge, tiny.
+const VALUES: &[&str] = &[
+    "0",
+    "1",
+    "2",
+    "3",
+    "-1",
+    "1/0",
+    "0.5",
+    "1/4",
+    "abc",
+    "",
+    "1e-10000",
+    "1e400",
+    "-0",
+    "nan",
+    "99999999999999999999",
+    "1e-3",
+    "+7",
+    "1/3",
+    "5",
+    "spring:kt=0,kr=0",
+    "spring:kt=1",
+    "clamped",
+    "pinned",
+    "sliding",
+    "wedge",
+    "uniform",
+    "cone",
+    "csv",
+    "json",
+    "svg",
+    "png",
+    "scan",
+    "discriminant",
+    "paper-eq18",
+];
+
+const OPTIONS: &[&str] = &[
+    "--taper",
+    "--alpha",
+    "--beta",
+    "--thrust",
+    "--left",
+    "--right",
+    "--model",
+    "--modes",
+    "--digits",
+    "--terms",
+    "--max-terms",
+    "--lambda1-degree",
+    "--from",
+    "--to",
+    "--epsilon",
+    "--thrust-from",
+    "--thrust-to",
+    "--steps",
+    "--max-thrust",
+    "--route",
+    "--alphas",
+    "--mode",
+    "--samples",
+    "--export",
+    "--length",
+    "--density",
+];
+
+const FLAGS: &[&str] = &["--json", "--csv", "--uncertified", "--bivariate", "--require-certified"];
+
+const COMMANDS: &[&str] = &[
+    "solve",
+    "convergence",
+    "determinant",
+    "sweep",
+    "critical",
+    "mode",
+    "reproduce",
+    "bogus",
+];
+
+fn argument_vector() -> impl Strategy<Value = Vec<String>> {
+    let option = (prop::sample::select(OPTIONS), prop::sample::select(VALUES))
+        .prop_map(|(o, v)| vec![o.to_string(), v.to_string()]);
+    let flag = prop::sample::select(FLAGS).prop_map(|f| vec![f.to_string()]);
+    let output = prop::sample::select(&["--output", "--plot"][..]).prop_flat_map(|o| {
+        prop::sample::select(&["out.csv", "out.svg", "out.png", "out.json", "sub/none.svg", "."][..])
+            .prop_map(move |p| vec![o.to_string(), p.to_string()])
+    });
+    let part = prop_oneof![4 => option, 1 => flag, 1 => output];
+    (prop::sample::select(COMMANDS), prop::collection::vec(part, 0..5)).prop_map(|(c, parts)| {
+        let mut v = vec![c.to_string()];
+        v.extend(parts.into_iter().flatten());
+        v
+    })
+}
+
+proptest! {
+    // Each case runs the binary with a one-second time limit, so the whole
+    // property takes well under a minute even when every case computes.
+    #![proptest_config(ProptestConfig { cases: 24, failure_persistence: None, max_shrink_iters: 32, ..ProptestConfig::default() })]
+    #[test]
+    fn no_argument_vector_panics_or_exits_otherwise_than_0_2_3(args in argument_vector()) {
+        let dir = tempfile::tempdir().unwrap();
+        let mut all = vec!["--time-limit".to_string(), "1".to_string()];
+        all.extend(args.iter().cloned());
+        let refs: Vec<&str> = all.iter().map(String::as_str).collect();
+        let (code, _, err) = amdm_in(dir.path(), &refs);
+        prop_assert!(matches!(code, 0 | 2 | 3), "{args:?}: exit {code}: {err}");
+        prop_assert!(!err.contains("panicked"), "{args:?}: {err}");
+        if code == 2 {
+            prop_assert_eq!(err.lines().count(), 1, "{:?}: {}", args, err);
+        }
+    }
+}
