@@ -148,6 +148,9 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
             format!("at most mode {}", certify::MAX_MODES),
         ));
     }
+    if !amdm::boundary::plain_series_applies(&b.problem) {
+        return run_general(a, &b, export, samples, dims.as_ref(), output.as_ref());
+    }
     let opts = SolveOptions {
         modes: a.mode,
         digits: a.digits,
@@ -246,14 +249,7 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
         Export::Csv => mode_csv(&grid, a.digits).into_bytes(),
         Export::Image(format) => mode_figure(&input, solved, &shape, &grid).to_bytes(format)?,
     };
-    match &output {
-        Some(out) => out.write(&text),
-        None => {
-            // a PNG without --output is refused above: the bytes are text
-            out!("{}", String::from_utf8_lossy(&text));
-            Ok(())
-        }
-    }
+    emit(output.as_ref(), &text)
 }
 
 /// The sampled shape in JSON: the CSV's columns and rows (the same rounding).
@@ -262,4 +258,57 @@ fn samples_json(csv: &str) -> serde_json::Value {
     let columns: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     serde_json::json!({"columns": columns, "rows": rows})
+}
+
+/// `amdm mode` for a beam with several pieces, point masses, springs or a dead
+/// end load: the piecewise shape of [`amdm::modes::PiecewiseShape`].
+fn run_general(
+    a: &ModeArgs,
+    b: &super::Built,
+    export: Export,
+    samples: usize,
+    dims: Option<&amdm::units::PhysicalBeam>,
+    output: Option<&OutputFile>,
+) -> Result<()> {
+    use amdm::report::mode_pieces::{piecewise_figure, piecewise_json, piecewise_summary};
+    let (solved, shape) = amdm::modes::certified_piecewise_shape(&b.problem, &b.lambda2, a.mode, a.digits)?;
+    let residuals = shape.residuals(&b.problem);
+    let grid = shape.sample(samples)?;
+    let input = echo(b);
+    let text = match export {
+        Export::Summary => {
+            let mut s = piecewise_summary(&input, &solved, &shape, &residuals, &grid, a.digits);
+            if let Some(d) = dims {
+                s.push_str(&amdm::report::dimensional::dimensional_table(
+                    d,
+                    std::slice::from_ref(&solved),
+                    a.digits,
+                ));
+            }
+            s.into_bytes()
+        }
+        Export::Json => {
+            let d = dims.map(|d| dimensional_json(d, std::slice::from_ref(&solved), a.digits));
+            let mut v = piecewise_json(&input, &solved, &shape, &residuals, a.digits, d);
+            if a.samples.is_some() {
+                v["samples"] = samples_json(&mode_csv(&grid, a.digits));
+            }
+            format!("{v}\n").into_bytes()
+        }
+        Export::Csv => mode_csv(&grid, a.digits).into_bytes(),
+        Export::Image(format) => piecewise_figure(&input, &solved, &shape, &grid).to_bytes(format)?,
+    };
+    emit(output, &text)
+}
+
+/// Write the export to its file, or print it (a PNG without --output is
+/// refused before the work, so printed bytes are text).
+fn emit(output: Option<&OutputFile>, bytes: &[u8]) -> Result<()> {
+    match output {
+        Some(out) => out.write(bytes),
+        None => {
+            out!("{}", String::from_utf8_lossy(bytes));
+            Ok(())
+        }
+    }
 }
