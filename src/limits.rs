@@ -57,14 +57,32 @@ pub const MAX_BIVARIATE_TERMS: usize = 120;
 pub const MAX_SAMPLES: usize = 100_000;
 
 /// Largest number of steps of a sweep.
-pub const MAX_SWEEP_STEPS: usize = 400;
+pub const MAX_SWEEP_STEPS: usize = 200;
 
 /// Largest number of α values of `critical --alphas`.
-pub const MAX_ALPHAS: usize = 12;
+pub const MAX_ALPHAS: usize = 10;
 
 /// Wall time after which a request is stopped unless `--time-limit` says
 /// otherwise (seconds).
-pub const DEFAULT_TIME_LIMIT_SECONDS: u64 = 600;
+pub const DEFAULT_TIME_LIMIT_SECONDS: u64 = 300;
+
+/// Measured cost of the plain AMDM series at order n, 3 modes, in seconds
+/// per n² (`solve --terms 500` took 5.4 s on the reference machine, 2 cores
+/// shared): what [`plain_series_seconds`] estimates a study from.
+pub const PLAIN_SERIES_SECONDS_PER_ORDER_SQUARED: f64 = 2.2e-5;
+
+/// Estimated wall time in seconds of solving the plain series at each order
+/// in `orders` (a convergence study), for refusing before the work a study
+/// that cannot finish within the time limit. A timing estimate only: it
+/// never enters a computed value.
+///
+/// ```
+/// let t = amdm::limits::plain_series_seconds(600..=999);
+/// assert!(t > 1000.0);
+/// ```
+pub fn plain_series_seconds(orders: std::ops::RangeInclusive<usize>) -> f64 {
+    orders.map(|n| (n * n) as f64).sum::<f64>() * PLAIN_SERIES_SECONDS_PER_ORDER_SQUARED
+}
 
 /// Largest `--time-limit` (seconds; one day).
 pub const MAX_TIME_LIMIT_SECONDS: u64 = 86_400;

@@ -261,20 +261,10 @@ fn output_problems_are_found_before_the_work() {
         "--output",
     );
     assert!(err.contains("does not exist"), "{err}");
-    let err = refused(
-        &[
-            "sweep",
-            "--thrust-from",
-            "0",
-            "--thrust-to",
-            "1",
-            "--steps",
-            "2",
-            "--plot",
-            "/nonexistent-dir/x.svg",
-        ],
-        "--plot",
-    );
+    let sweep: Vec<&str> = "sweep --thrust-from 0 --thrust-to 1 --steps 2 --plot /nonexistent-dir/x.svg"
+        .split(' ')
+        .collect();
+    let err = refused(&sweep, "--plot");
     // one prefix, the argument's own
     assert!(
         err.contains("--plot: cannot write") && !err.contains("--output"),
@@ -331,13 +321,18 @@ fn requests_beyond_the_limits_are_refused_up_front_with_the_limit() {
             "1000",
         ),
         (vec!["convergence", "--from", "1600", "--to", "2000"], "--to", "1000"),
+        (
+            vec!["convergence", "--from", "600", "--to", "999"],
+            "--to",
+            "--time-limit",
+        ),
         (vec!["mode", "--mode", "50", "--samples", "100000"], "--mode", "20"),
         (
             vec!["sweep", "--thrust-from", "0", "--thrust-to", "10", "--steps", "10000"],
             "--steps",
-            "400",
+            "200",
         ),
-        (vec!["critical", "--alphas", &fifty], "--alphas", "12"),
+        (vec!["critical", "--alphas", &fifty], "--alphas", "10"),
         (vec!["critical", "--digits", "1000"], "--digits", "300"),
         (vec!["critical", "--max-thrust", "1e-10000"], "--max-thrust", "128 bits"),
         (vec!["critical", "--max-thrust", "1/1000"], "--max-thrust", "1/100"),
@@ -363,7 +358,14 @@ fn help_lists_the_limits() {
     let (code, out, _) = amdm(&["--help"]);
     assert_eq!(code, 0);
     assert!(out.contains("Limits"), "{out}");
-    for needle in ["--modes, --mode", "≤ 20", "|λ2| ≤ 1000", "128 bits", "--time-limit"] {
+    for needle in [
+        "--modes, --mode",
+        "≤ 20",
+        "|λ2| ≤ 1000",
+        "128 bits",
+        "--time-limit",
+        "default 300 s",
+    ] {
         assert!(out.contains(needle), "{needle} missing from --help");
     }
     let (_, out, _) = amdm(&["sweep", "--help"]);

@@ -417,6 +417,19 @@ fn convergence(a: &ConvergenceArgs) -> Result<()> {
         lambda1_degree: None,
         max_terms: a.to,
     })?;
+    let estimate = amdm::limits::plain_series_seconds(a.from..=a.to);
+    let limit = TIME_LIMIT.load(std::sync::atomic::Ordering::Relaxed);
+    if estimate > limit as f64 {
+        return Err(AmdmError::too_large(
+            "--to",
+            format!(
+                "orders {}..={} would take about {estimate:.0} s (Σ n² at {:e} s each), above --time-limit {limit} s",
+                a.from,
+                a.to,
+                amdm::limits::PLAIN_SERIES_SECONDS_PER_ORDER_SQUARED
+            ),
+        ));
+    }
     // ε is only compared with relative changes, never enters the series
     let eps = amdm::exact::parse_rational_within(&a.epsilon, "--epsilon", amdm::limits::MAX_TOLERANCE_BITS)?;
     if eps <= 0 {
@@ -495,6 +508,10 @@ const EXIT_OUTPUT_FAILED: i32 = 1;
 /// Exit code when the reader of standard output went away (128 + SIGPIPE,
 /// what a shell reports for a process ended by the signal).
 const EXIT_BROKEN_PIPE: i32 = 141;
+
+/// The `--time-limit` of this run, in seconds.
+static TIME_LIMIT: std::sync::atomic::AtomicU64 =
+    std::sync::atomic::AtomicU64::new(amdm::limits::DEFAULT_TIME_LIMIT_SECONDS);
 
 /// Set when the process started with descriptor 1 closed (see [`run`]).
 static STDOUT_CLOSED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
@@ -686,6 +703,7 @@ pub fn run() -> i32 {
     };
     let thrust_given = given(&matches, "thrust");
     handle_interrupts();
+    TIME_LIMIT.store(cli.time_limit, std::sync::atomic::Ordering::Relaxed);
     start_watchdog(cli.time_limit);
     match matches.subcommand_name() {
         Some("sweep") => {}
