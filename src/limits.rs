@@ -66,10 +66,11 @@ pub const MAX_ALPHAS: usize = 10;
 /// otherwise (seconds).
 pub const DEFAULT_TIME_LIMIT_SECONDS: u64 = 300;
 
-/// Measured cost of the plain AMDM series at order n, 3 modes, in seconds
-/// per n² (`solve --terms 500` took 5.4 s on the reference machine, 2 cores
-/// shared): what [`plain_series_seconds`] estimates a study from.
-pub const PLAIN_SERIES_SECONDS_PER_ORDER_SQUARED: f64 = 2.2e-5;
+/// Measured cost of one order n of a convergence study, in seconds per n²
+/// (`convergence --from 100 --to 200` took 75 s on the reference machine, 2
+/// cores shared with other builds; Σ n² = 2.35·10⁶): what
+/// [`plain_series_seconds`] estimates a study from.
+pub const PLAIN_SERIES_SECONDS_PER_ORDER_SQUARED: f64 = 3.2e-5;
 
 /// Estimated wall time in seconds of solving the plain series at each order
 /// in `orders` (a convergence study), for refusing before the work a study
