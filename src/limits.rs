@@ -8,7 +8,7 @@
 
 /// Largest truncation order n of the plain AMDM series (`--terms`,
 /// `--max-terms` with `--uncertified`, `convergence --to`, `mode --max-terms`).
-pub const MAX_TERMS: usize = 1000;
+pub const MAX_TERMS: usize = 1200;
 
 /// Largest order of one re-expansion step on the certified path.
 pub const MAX_STEP_TERMS: usize = 1000;

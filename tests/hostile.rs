@@ -314,13 +314,13 @@ fn requests_beyond_the_limits_are_refused_up_front_with_the_limit() {
         (vec!["solve", "--thrust", "1e1200"], "--thrust", "128 bits"),
         (vec!["solve", "--thrust", "-10000"], "--thrust", "1000"),
         (vec!["solve", "--modes", "50"], "--modes", "20"),
-        (vec!["solve", "--terms", "2000"], "--terms", "1000"),
+        (vec!["solve", "--terms", "2000"], "--terms", "1200"),
         (
             vec!["solve", "--uncertified", "--digits", "1000", "--max-terms", "2000"],
             "--max-terms",
-            "1000",
+            "1200",
         ),
-        (vec!["convergence", "--from", "1600", "--to", "2000"], "--to", "1000"),
+        (vec!["convergence", "--from", "1600", "--to", "2000"], "--to", "1200"),
         (
             vec!["convergence", "--from", "600", "--to", "999"],
             "--to",
