@@ -8,7 +8,7 @@
 
 /// Largest truncation order n of the plain AMDM series (`--terms`,
 /// `--max-terms` with `--uncertified`, `convergence --to`, `mode --max-terms`).
-pub const MAX_TERMS: usize = 1200;
+pub const MAX_TERMS: usize = 1000;
 
 /// Largest order of one re-expansion step on the certified path.
 pub const MAX_STEP_TERMS: usize = 1000;
@@ -25,7 +25,8 @@ pub const MAX_CERTIFIED_DIGITS: u32 = 300;
 pub const MAX_MODES: usize = 20;
 
 /// Largest |λ2| of any thrust (`--thrust`, the sweep's ends, `critical
-/// --max-thrust`): beyond it the series needs orders past [`MAX_TERMS`].
+/// --max-thrust`): the order the series needs grows with |λ2| (`solve
+/// --thrust 1000` takes 20 s, `--thrust -10000` took 141 s).
 pub const MAX_THRUST: u32 = 1000;
 
 /// Smallest positive end of the critical-thrust search window.

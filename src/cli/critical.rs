@@ -34,7 +34,7 @@ pub(crate) struct CriticalArgs {
     route: String,
     /// A map instead of one value: the first critical thrust for each α in
     /// this comma-separated list (same taper and ends; scan route).
-    #[arg(long, conflicts_with_all = ["alpha", "beta"])]
+    #[arg(long, conflicts_with_all = ["alpha", "beta", "beam"])]
     alphas: Option<String>,
     /// With --alphas: draw the map to PATH (.svg or .png).
     #[arg(long, requires = "alphas")]
@@ -137,7 +137,7 @@ pub(crate) fn run(a: &CriticalArgs, thrust_given: bool) -> Result<()> {
             "lambda2": decimal(&mid, d, Round::Nearest),
             "lambda2_lower": decimal(&lo, d + 5, Round::Down),
             "lambda2_upper": decimal(&hi, d + 5, Round::Up),
-            "load_factor_3_int_q": c.load_factor.to_string(),
+            "load_factor": c.load_factor.to_string(),
             "p_l2_over_ei0": decimal(&load, d, Round::Nearest),
             "lambda1": decimal(&l1, d.min(15), Round::Nearest),
             "omega": decimal(&omega, d.min(15), Round::Nearest),
@@ -222,7 +222,7 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
             "kind": c.event.kind,
             "modes": [c.event.modes.0, c.event.modes.1],
             "lambda2": decimal(&mid, d, Round::Nearest),
-            "load_factor_3_int_q": c.load_factor.to_string(),
+            "load_factor": c.load_factor.to_string(),
             "p_l2_over_ei0": decimal(&load, d, Round::Nearest),
             "lambda1": decimal(&l1, d.min(15), Round::Nearest),
             "omega": decimal(&omega, d.min(15), Round::Nearest),
@@ -330,7 +330,10 @@ fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<(
     if let Some((out, format)) = plot {
         let title = format!(
             "First critical thrust, {} taper, ends {}–{}, model {}",
-            a.model.taper, a.model.left, a.model.right, a.model.model
+            a.model.taper,
+            a.model.left.as_deref().unwrap_or("free"),
+            a.model.right.as_deref().unwrap_or("free"),
+            a.model.model
         );
         out.write(&amdm::report::stability_map::critical_map(&rows, &title).to_bytes(format)?)?;
     }
@@ -369,11 +372,8 @@ fn print_common(
     d: u32,
 ) {
     outln!(
-        "amdm critical: {} taper, α = {}, β = {} (given: {}), ends {}–{}, model {}",
-        input.taper,
-        input.alpha,
-        input.beta,
-        input.given,
+        "amdm critical: {}, ends {}–{}, model {}",
+        input.beam_words(),
         input.left,
         input.right,
         input.model
@@ -381,6 +381,10 @@ fn print_common(
     if let Some(note) = &input.model_note {
         outln!("note: {note}");
     }
+    if let Some(b) = &input.beam_text {
+        outln!("beam: {b}");
+    }
+    outln!("load: {}", input.load);
     match kind {
         amdm::stability::critical::CriticalKind::Flutter => outln!(
             "first critical thrust: flutter — modes {} and {} meet and become a complex pair",
@@ -393,7 +397,7 @@ fn print_common(
     }
     outln!("λ2          = {}", decimal(mid, d, Round::Nearest));
     outln!(
-        "P l²/(E I0) = 3 λ2 ∫q = {}   (3∫₀¹q = {load_factor})",
+        "P l²/(E I_ref) = F λ2 = {}   (F = {load_factor})",
         decimal(load, d, Round::Nearest)
     );
     outln!(

@@ -1,4 +1,5 @@
-//! Command-line front end (thin: parse, call the library, print).
+//! Command-line front end (thin: parse, call the library, print); uses only
+//! the library's public items.
 //!
 //! Standard output is written through [`write_stdout`]: a reader that closes
 //! the pipe early ends amdm quietly with exit code 141 (as if by SIGPIPE),
@@ -16,6 +17,7 @@ macro_rules! outln {
     ($($t:tt)*) => { $crate::cli::write_stdout(format_args!("{}\n", format_args!($($t)*))) };
 }
 
+mod beam;
 mod critical;
 mod dimensional;
 mod mode;
@@ -60,7 +62,7 @@ enum Command {
     Determinant(DeterminantArgs),
     /// Frequency–thrust curves Ω_i(λ2) on an exact grid; complex pairs past a coalescence.
     Sweep(sweep::SweepArgs),
-    /// The first critical thrust (flutter or divergence), from the exact discriminant.
+    /// The first critical thrust (flutter or divergence), found along the certified spectrum.
     Critical(critical::CriticalArgs),
     /// The normalised shape of one mode (Eq. 38–40): summary, JSON, CSV, SVG or PNG.
     Mode(mode::ModeArgs),
@@ -82,12 +84,13 @@ struct ModelArgs {
     /// Nondimensional thrust λ2 (Eq. 16), any rational; negative allowed.
     #[arg(long, default_value = "0", allow_hyphen_values = true)]
     thrust: String,
-    /// End condition at η = 0: free, clamped, pinned, sliding, spring:kt=A,kr=B.
-    #[arg(long, default_value = "free")]
-    left: String,
-    /// End condition at η = 1 (same forms as --left).
-    #[arg(long, default_value = "free")]
-    right: String,
+    /// End condition at η = 0: free (default), clamped, pinned, sliding,
+    /// spring:kt=A,kr=B.
+    #[arg(long)]
+    left: Option<String>,
+    /// End condition at η = 1 (same forms as --left; default free).
+    #[arg(long)]
+    right: Option<String>,
     /// Thrust model: eq17 (default) or paper-eq18 (drops N'φ', for comparison).
     #[arg(long, default_value = "eq17")]
     model: String,
@@ -100,8 +103,21 @@ struct ModelArgs {
     /// default), follower (a constant tangential end force, Beck's column) or
     /// dead (a constant end force of fixed direction); the end forces act at
     /// --thrust-at (base or nose) and λ2 = P l²/(E I0).
-    #[arg(long, default_value = "inertia-relief")]
-    load: String,
+    #[arg(long)]
+    load: Option<String>,
+    /// A general beam from a vehicle file (TOML or JSON, docs/vehicle-file.md)
+    /// instead of a preset; the file's ends and load, where it sets them,
+    /// may not also be given here.
+    #[arg(long, conflicts_with_all = ["taper", "alpha", "beta"])]
+    beam: Option<std::path::PathBuf>,
+    /// Thrust as P l²/(E I_ref) (E I0 for the presets), beside --thrust's λ2:
+    /// λ2 = this / the load factor (3 M̄ under inertia relief, 1 for an end force).
+    #[arg(long, conflicts_with_all = ["thrust", "thrust_newtons"], allow_hyphen_values = true)]
+    thrust_pl2: Option<String>,
+    /// Thrust P in newtons: with an SI vehicle file, or (solve) with the
+    /// dimensional flags and a section of rational I0 (--area/--second-moment or --side).
+    #[arg(long, conflicts_with = "thrust", allow_hyphen_values = true)]
+    thrust_newtons: Option<String>,
 }
 
 #[derive(Args)]
@@ -117,16 +133,18 @@ struct SolveArgs {
     /// Fixed truncation order n of the plain AMDM series (not certified: Eq. 37 only).
     #[arg(long)]
     terms: Option<usize>,
-    /// The plain AMDM series about η = 0 with n chosen by convergence (issue 2's
-    /// estimate), instead of the certified path.
+    /// The plain AMDM series about η = 0 with n chosen by convergence (not
+    /// certified), instead of the certified path.
     #[arg(long, conflicts_with = "terms")]
     uncertified: bool,
     /// Fixed λ1-degree c (default: chosen automatically).
     #[arg(long)]
     lambda1_degree: Option<usize>,
-    /// Cap on the series order: per re-expansion step when certifying (default
-    /// 400), or the ceiling of the search in n with --uncertified (default 600).
-    #[arg(long)]
+    #[arg(long, help = format!(
+        "Cap on the series order: per re-expansion step when certifying (default {}), or the ceiling of the search in n with --uncertified (default {})",
+        certify::DEFAULT_MAX_STEP_TERMS,
+        certify::DEFAULT_MAX_TERMS
+    ))]
     max_terms: Option<usize>,
     /// Exit with code 3 unless every requested mode is certified.
     #[arg(long)]
@@ -184,9 +202,19 @@ pub(super) struct Built {
     lambda2: Rational,
     given: Option<TaperInput>,
     model: ThrustModel,
+    /// The vehicle file of `--beam`.
+    vehicle: Option<beam::Loaded>,
 }
 
 fn build(m: &ModelArgs) -> Result<Built> {
+    build_with(m, None)
+}
+
+/// [`build`] with the dimensional flags of `solve` (for `--thrust-newtons` on a preset).
+fn build_with(m: &ModelArgs, dims: Option<&amdm::units::PhysicalBeam>) -> Result<Built> {
+    if let Some(path) = &m.beam {
+        return beam::build(m, path, dims);
+    }
     let taper = Taper::parse(&m.taper)?;
     let (beta, given) = match (&m.alpha, &m.beta) {
         (Some(a), _) => {
@@ -210,16 +238,48 @@ fn build(m: &ModelArgs) -> Result<Built> {
     };
     let model = ThrustModel::parse(&m.model)?;
     let beam = Beam::preset(taper, beta)?.with_load(load_law(m, model)?)?;
-    let lambda2 = parse_rational(&m.thrust, "--thrust")?;
+    let lambda2 = match beam::thrust_flags(m, &beam, dims)? {
+        Some(l) => l,
+        None => parse_rational(&m.thrust, "--thrust")?,
+    };
     check_thrust(&lambda2, "--thrust")?;
-    let left = EndCondition::parse(&m.left, "--left")?;
-    let right = EndCondition::parse(&m.right, "--right")?;
+    let left = EndCondition::parse(m.left.as_deref().unwrap_or("free"), "--left")?;
+    let right = EndCondition::parse(m.right.as_deref().unwrap_or("free"), "--right")?;
     Ok(Built {
         problem: Problem::new(beam, model, left, right),
         lambda2,
         given,
         model,
+        vehicle: None,
     })
+}
+
+/// The load law of `--load` and `--thrust-at`.
+fn load_law(m: &ModelArgs, model: ThrustModel) -> Result<LoadLaw> {
+    let at = match &m.thrust_at {
+        Some(s) => ThrustAt::parse(s)?,
+        None if model == ThrustModel::PaperEq18 => ThrustAt::Nose,
+        None => ThrustAt::Base,
+    };
+    match m.load.as_deref().unwrap_or("inertia-relief") {
+        "inertia-relief" => Ok(LoadLaw::InertiaRelief(at)),
+        "follower" | "dead" => {
+            if matches!(at, ThrustAt::Station(_)) {
+                return Err(AmdmError::invalid(
+                    "--thrust-at",
+                    "an end force acts at the base or the nose",
+                ));
+            }
+            Ok(LoadLaw::EndForce {
+                at,
+                follower: m.load.as_deref() == Some("follower"),
+            })
+        }
+        other => Err(AmdmError::invalid(
+            "--load",
+            format!("unknown load '{other}' (inertia-relief, follower, dead)"),
+        )),
+    }
 }
 
 /// |λ2| ≤ [`amdm::limits::MAX_THRUST`] for any thrust the user gives.
@@ -257,7 +317,7 @@ fn taper_argument(m: &ModelArgs) -> &'static str {
 /// which request needed it, and the error names the taper argument the user
 /// gave.
 fn check_not_sharp(m: &ModelArgs, b: &Built, what: &str) -> Result<()> {
-    if certify::check_series_reaches_end(&b.problem).is_err() {
+    if certify::has_sharp_tip(&b.problem) {
         return Err(AmdmError::invalid(
             taper_argument(m),
             format!(
@@ -265,47 +325,24 @@ fn check_not_sharp(m: &ModelArgs, b: &Built, what: &str) -> Result<()> {
             ),
         ));
     }
-    Ok(())
-}
-
-/// The load law of `--load` and `--thrust-at`.
-fn load_law(m: &ModelArgs, model: ThrustModel) -> Result<LoadLaw> {
-    let at = match &m.thrust_at {
-        Some(s) => ThrustAt::parse(s)?,
-        None if model == ThrustModel::PaperEq18 => ThrustAt::Nose,
-        None => ThrustAt::Base,
-    };
-    match m.load.as_str() {
-        "inertia-relief" => Ok(LoadLaw::InertiaRelief(at)),
-        "follower" | "dead" => {
-            if matches!(at, ThrustAt::Station(_)) {
-                return Err(AmdmError::invalid(
-                    "--thrust-at",
-                    "an end force acts at the base or the nose",
-                ));
-            }
-            Ok(LoadLaw::EndForce {
-                at,
-                follower: m.load == "follower",
-            })
-        }
-        other => Err(AmdmError::invalid(
-            "--load",
-            format!("unknown load '{other}' (inertia-relief, follower, dead)"),
-        )),
-    }
+    // a general beam: the plain series does not cross stations
+    certify::check_series_reaches_end(&b.problem)
 }
 
 fn echo(b: &Built) -> InputEcho {
-    InputEcho::new(&b.problem, b.given, &b.lambda2, b.model)
+    let mut input = InputEcho::new(&b.problem, b.given, &b.lambda2, b.model);
+    if let Some(v) = &b.vehicle {
+        v.annotate(&mut input, &b.problem.beam);
+    }
+    input
 }
 
 /// Exit code of `solve --require-certified` when a mode is not certified.
 const EXIT_NOT_CERTIFIED: i32 = 3;
 
 fn solve(a: &SolveArgs) -> Result<i32> {
-    let b = build(&a.model)?;
     let dims = a.dimensional.parse()?;
+    let b = build_with(&a.model, dims.as_ref())?;
     let input = echo(&b);
     if a.terms.is_some() || a.uncertified {
         check_not_sharp(&a.model, &b, "--terms or --uncertified")?;
@@ -323,12 +360,14 @@ fn solve(a: &SolveArgs) -> Result<i32> {
             if let Some(d) = &dims {
                 v["dimensional"] = report::dimensional::dimensional_json(d, &solved, a.digits);
             }
+            beam::dimensional_json(&b, &solved, a.digits, &mut v);
             outln!("{v}");
         } else {
             out!("{}", report::solve_table(&input, &sol, a.digits));
             if let Some(d) = &dims {
                 out!("{}", report::dimensional::dimensional_table(d, &solved, a.digits));
             }
+            out!("{}", beam::dimensional_table(&b, &solved, a.digits));
         }
         return Ok(if a.require_certified { EXIT_NOT_CERTIFIED } else { 0 });
     }
@@ -348,12 +387,14 @@ fn solve(a: &SolveArgs) -> Result<i32> {
         if let Some(d) = &dims {
             v["dimensional"] = report::dimensional::dimensional_json(d, &solved, a.digits);
         }
+        beam::dimensional_json(&b, &solved, a.digits, &mut v);
         outln!("{v}");
     } else {
         out!("{}", report::certificate_table(&input, &cert, a.digits));
         if let Some(d) = &dims {
             out!("{}", report::dimensional::dimensional_table(d, &solved, a.digits));
         }
+        out!("{}", beam::dimensional_table(&b, &solved, a.digits));
     }
     let all = cert.modes.len() == a.modes && cert.modes.iter().all(|m| m.certified);
     Ok(if a.require_certified && !all {
@@ -364,7 +405,7 @@ fn solve(a: &SolveArgs) -> Result<i32> {
 }
 
 /// Modes the certified path could not reach are estimated by the plain AMDM
-/// series (issue 2's convergence check) and labelled as such, so the user gets
+/// series (its convergence check in n) and labelled as such, so the user gets
 /// a value and the reason it is not certified.
 fn estimate_missing(b: &Built, a: &SolveArgs, cert: &mut certify::Certificate) {
     let why = cert.stopped.clone().unwrap_or_default();
@@ -439,6 +480,7 @@ fn convergence(a: &ConvergenceArgs) -> Result<()> {
     if a.json {
         outln!("{}", report::convergence_json(&echo(&b), &rows, &met, &eps, a.digits));
     } else {
+        out!("{}", echo(&b).context_lines());
         out!("{}", report::convergence_table(&rows, &met, &eps, a.digits));
     }
     Ok(())
@@ -490,9 +532,11 @@ fn determinant(a: &DeterminantArgs) -> Result<()> {
         outln!("{}", report::determinant_json(&input, &det));
     } else {
         outln!(
-            "D_n(λ1) for n = {}: degree {:?} after removing λ1^{} and the constant {}",
+            "D_n(λ1) for n = {}: degree {} after removing λ1^{} and the constant {}",
             a.terms,
-            det.reduced.degree(),
+            det.reduced
+                .degree()
+                .map_or("−∞ (D_n is 0)".to_string(), |d| d.to_string()),
             det.removed.lambda1_power,
             det.removed.content
         );

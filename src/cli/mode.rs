@@ -138,7 +138,6 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
         None => None,
     };
     let dims = a.dimensional.parse()?;
-    super::check_not_sharp(&a.model, &b, "the mode shape")?;
     if a.mode == 0 {
         return Err(AmdmError::invalid("--mode", "modes are numbered from 1"));
     }
@@ -148,9 +147,10 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
             format!("at most mode {}", certify::MAX_MODES),
         ));
     }
-    if !amdm::boundary::plain_series_applies(&b.problem) {
+    if !amdm::certify::has_sharp_tip(&b.problem) && !amdm::boundary::plain_series_applies(&b.problem) {
         return run_general(a, &b, export, samples, dims.as_ref(), output.as_ref());
     }
+    super::check_not_sharp(&a.model, &b, "the mode shape")?;
     let opts = SolveOptions {
         modes: a.mode,
         digits: a.digits,
@@ -188,7 +188,7 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
             format!("mode {} was not solved: only {} mode(s) found", a.mode, modes.len()),
         ));
     };
-    // The eigenvalue the shape is evaluated at is the certified one (issue 3);
+    // The eigenvalue the shape is evaluated at is the certified one (docs/method.md §5);
     // a mode the proof does not reach is refused rather than shaped.
     let cert = certify::certify(
         &b.problem,
@@ -227,6 +227,9 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
     let text = match export {
         Export::Summary => {
             let mut s = mode_summary(&input, solved, &shape, &residuals, &grid, a.digits);
+            if let Some(i) = s.find('\n') {
+                s.insert_str(i + 1, &input.context_lines());
+            }
             if let Some(d) = &dims {
                 s.push_str(&amdm::report::dimensional::dimensional_table(
                     d,
@@ -252,14 +255,6 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
     emit(output.as_ref(), &text)
 }
 
-/// The sampled shape in JSON: the CSV's columns and rows (the same rounding).
-fn samples_json(csv: &str) -> serde_json::Value {
-    let mut lines = csv.lines();
-    let columns: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
-    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
-    serde_json::json!({"columns": columns, "rows": rows})
-}
-
 /// `amdm mode` for a beam with several pieces, point masses, springs or a dead
 /// end load: the piecewise shape of [`amdm::modes::PiecewiseShape`].
 fn run_general(
@@ -278,6 +273,9 @@ fn run_general(
     let text = match export {
         Export::Summary => {
             let mut s = piecewise_summary(&input, &solved, &shape, &residuals, &grid, a.digits);
+            if let Some(i) = s.find('\n') {
+                s.insert_str(i + 1, &input.context_lines());
+            }
             if let Some(d) = dims {
                 s.push_str(&amdm::report::dimensional::dimensional_table(
                     d,
@@ -311,4 +309,12 @@ fn emit(output: Option<&OutputFile>, bytes: &[u8]) -> Result<()> {
             Ok(())
         }
     }
+}
+
+/// The sampled shape in JSON: the CSV's columns and rows (the same rounding).
+fn samples_json(csv: &str) -> serde_json::Value {
+    let mut lines = csv.lines();
+    let columns: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    serde_json::json!({"columns": columns, "rows": rows})
 }
