@@ -89,6 +89,19 @@ pub fn plain_series_seconds(orders: std::ops::RangeInclusive<usize>) -> f64 {
 /// Largest `--time-limit` (seconds; one day).
 pub const MAX_TIME_LIMIT_SECONDS: u64 = 86_400;
 
+/// Largest vehicle file (`--beam`), in bytes.
+pub const MAX_VEHICLE_FILE_BYTES: u64 = 1 << 20;
+
+/// Most segments of a vehicle file, counting each interval of a station
+/// table as one.
+pub const MAX_VEHICLE_SEGMENTS: usize = 64;
+
+/// Most attachments (point masses and springs) of a vehicle file.
+pub const MAX_VEHICLE_ATTACHMENTS: usize = 64;
+
+/// Most coefficients of one polynomial in a vehicle file (degree ≤ 15).
+pub const MAX_VEHICLE_COEFFICIENTS: usize = 16;
+
 /// Longest file name of an output (bytes; the usual `NAME_MAX`).
 pub const MAX_FILE_NAME_BYTES: usize = 255;
 
@@ -126,6 +139,14 @@ pub fn summary() -> String {
         ("sweep --steps".into(), format!("≤ {MAX_SWEEP_STEPS}")),
         ("critical --alphas".into(), format!("≤ {MAX_ALPHAS} values")),
         ("mode --samples".into(), format!("≤ {MAX_SAMPLES}")),
+        (
+            "--beam FILE".into(),
+            format!(
+                "≤ {} KiB, ≤ {MAX_VEHICLE_SEGMENTS} segments, ≤ {MAX_VEHICLE_ATTACHMENTS} attachments, degree ≤ {}",
+                MAX_VEHICLE_FILE_BYTES / 1024,
+                MAX_VEHICLE_COEFFICIENTS - 1
+            ),
+        ),
         (
             "--time-limit".into(),
             format!("default {DEFAULT_TIME_LIMIT_SECONDS} s, at most {MAX_TIME_LIMIT_SECONDS} s of wall time"),

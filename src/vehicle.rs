@@ -52,13 +52,13 @@ use std::path::Path;
 /// The one version of the format this build reads.
 pub const FORMAT_VERSION: u32 = 1;
 /// Largest file accepted, in bytes.
-pub const MAX_FILE_BYTES: u64 = 1 << 20;
+pub const MAX_FILE_BYTES: u64 = crate::limits::MAX_VEHICLE_FILE_BYTES;
 /// Most segments, counting each interval of a station table as one.
-pub const MAX_SEGMENTS: usize = 64;
+pub const MAX_SEGMENTS: usize = crate::limits::MAX_VEHICLE_SEGMENTS;
 /// Most attachments (point masses and springs).
-pub const MAX_ATTACHMENTS: usize = 64;
+pub const MAX_ATTACHMENTS: usize = crate::limits::MAX_VEHICLE_ATTACHMENTS;
 /// Most coefficients of one polynomial as given (degree ≤ 15).
-pub const MAX_COEFFICIENTS: usize = 16;
+pub const MAX_COEFFICIENTS: usize = crate::limits::MAX_VEHICLE_COEFFICIENTS;
 
 /// The syntax of a vehicle file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -242,7 +242,14 @@ fn build_with(m: &ModelArgs, dims: Option<&amdm::units::PhysicalBeam>) -> Result
         Some(l) => l,
         None => parse_rational(&m.thrust, "--thrust")?,
     };
-    check_thrust(&lambda2, "--thrust")?;
+    let thrust_argument = if m.thrust_pl2.is_some() {
+        "--thrust-pl2"
+    } else if m.thrust_newtons.is_some() {
+        "--thrust-newtons"
+    } else {
+        "--thrust"
+    };
+    check_thrust(&lambda2, thrust_argument)?;
     let left = EndCondition::parse(m.left.as_deref().unwrap_or("free"), "--left")?;
     let right = EndCondition::parse(m.right.as_deref().unwrap_or("free"), "--right")?;
     Ok(Built {
