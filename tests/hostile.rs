@@ -386,20 +386,8 @@ fn options_that_do_not_apply_are_refused() {
     refused(&["critical", "--alphas", "0.5", "--route", "bogus"], "--route");
     refused(&["critical", "--alphas", "0.5", "--route", "discriminant"], "--route");
     for zero in ["0", "0.0", "0/7"] {
-        refused(
-            &[
-                "sweep",
-                "--thrust",
-                zero,
-                "--thrust-from",
-                "0",
-                "--thrust-to",
-                "1",
-                "--steps",
-                "1",
-            ],
-            "--thrust",
-        );
+        let sweep = format!("sweep --thrust {zero} --thrust-from 0 --thrust-to 1 --steps 1");
+        refused(&sweep.split(' ').collect::<Vec<_>>(), "--thrust");
         refused(&["critical", "--thrust", zero], "--thrust");
     }
     refused(&["determinant", "--terms", "4"], "--terms");
@@ -468,72 +456,15 @@ fn a_spring_with_both_stiffnesses_zero_is_the_free_end() {
 
 // ---------------------------------------------------------------- the grammar, fuzzed
 
-/// Values that a hostile user types: out of range, malformed, huge, tiny.
-const VALUES: &[&str] = &[
-    "0",
-    "1",
-    "2",
-    "3",
-    "-1",
-    "1/0",
-    "0.5",
-    "1/4",
-    "abc",
-    "",
-    "1e-10000",
-    "1e400",
-    "-0",
-    "nan",
-    "99999999999999999999",
-    "1e-3",
-    "+7",
-    "1/3",
-    "5",
-    "spring:kt=0,kr=0",
-    "spring:kt=1",
-    "clamped",
-    "pinned",
-    "sliding",
-    "wedge",
-    "uniform",
-    "cone",
-    "csv",
-    "json",
-    "svg",
-    "png",
-    "scan",
-    "discriminant",
-    "paper-eq18",
-];
+/// Values that a hostile user types (`|`-separated; one is empty): out of
+/// range, malformed, huge, tiny, or meant for another option.
+const VALUES: &str = "0|1|2|3|-1|1/0|0.5|1/4|abc||1e-10000|1e400|-0|nan|99999999999999999999|1e-3|+7|1/3|5|\
+spring:kt=0,kr=0|spring:kt=1|clamped|pinned|sliding|wedge|uniform|cone|csv|json|svg|png|scan|discriminant|\
+paper-eq18|follower|dead|nose|base|missing.toml|/dev/zero";
 
-const OPTIONS: &[&str] = &[
-    "--taper",
-    "--alpha",
-    "--beta",
-    "--thrust",
-    "--left",
-    "--right",
-    "--model",
-    "--modes",
-    "--digits",
-    "--terms",
-    "--max-terms",
-    "--lambda1-degree",
-    "--from",
-    "--to",
-    "--epsilon",
-    "--thrust-from",
-    "--thrust-to",
-    "--steps",
-    "--max-thrust",
-    "--route",
-    "--alphas",
-    "--mode",
-    "--samples",
-    "--export",
-    "--length",
-    "--density",
-];
+const OPTIONS: &str = "--taper --alpha --beta --thrust --left --right --model --modes --digits --terms --max-terms \
+--lambda1-degree --from --to --epsilon --thrust-from --thrust-to --steps --max-thrust --route --alphas --mode \
+--samples --export --length --density --load --thrust-at --thrust-pl2 --thrust-newtons --beam";
 
 const FLAGS: &[&str] = &["--json", "--csv", "--uncertified", "--bivariate", "--require-certified"];
 
@@ -549,7 +480,9 @@ const COMMANDS: &[&str] = &[
 ];
 
 fn argument_vector() -> impl Strategy<Value = Vec<String>> {
-    let option = (prop::sample::select(OPTIONS), prop::sample::select(VALUES))
+    let options: Vec<&str> = OPTIONS.split_whitespace().collect();
+    let values: Vec<&str> = VALUES.split('|').collect();
+    let option = (prop::sample::select(options), prop::sample::select(values))
         .prop_map(|(o, v)| vec![o.to_string(), v.to_string()]);
     let flag = prop::sample::select(FLAGS).prop_map(|f| vec![f.to_string()]);
     let output = prop::sample::select(&["--output", "--plot"][..]).prop_flat_map(|o| {

@@ -71,13 +71,7 @@ pub(super) fn build(m: &ModelArgs, path: &Path, dims: Option<&PhysicalBeam>) -> 
     }
     let cli_thrust = m.thrust != "0" || m.thrust_pl2.is_some() || m.thrust_newtons.is_some();
     if file.thrust.is_some() && cli_thrust {
-        let flag = if m.thrust_pl2.is_some() {
-            "--thrust-pl2"
-        } else if m.thrust_newtons.is_some() {
-            "--thrust-newtons"
-        } else {
-            "--thrust"
-        };
+        let flag = super::thrust_flag(m);
         return Err(clash(
             flag,
             "the thrust (load.lambda2, load.p_l2_over_ei or load.newtons)",

@@ -242,14 +242,7 @@ fn build_with(m: &ModelArgs, dims: Option<&amdm::units::PhysicalBeam>) -> Result
         Some(l) => l,
         None => parse_rational(&m.thrust, "--thrust")?,
     };
-    let thrust_argument = if m.thrust_pl2.is_some() {
-        "--thrust-pl2"
-    } else if m.thrust_newtons.is_some() {
-        "--thrust-newtons"
-    } else {
-        "--thrust"
-    };
-    check_thrust(&lambda2, thrust_argument)?;
+    check_thrust(&lambda2, thrust_flag(m))?;
     let left = EndCondition::parse(m.left.as_deref().unwrap_or("free"), "--left")?;
     let right = EndCondition::parse(m.right.as_deref().unwrap_or("free"), "--right")?;
     Ok(Built {
@@ -289,6 +282,22 @@ fn load_law(m: &ModelArgs, model: ThrustModel) -> Result<LoadLaw> {
     }
 }
 
+/// The name of the first flag given among `flags`, or `default`.
+fn first_given(flags: &[(bool, &'static str)], default: &'static str) -> &'static str {
+    flags.iter().find(|(given, _)| *given).map_or(default, |(_, name)| name)
+}
+
+/// The flag a thrust was given by (`--thrust` also when none was).
+fn thrust_flag(m: &ModelArgs) -> &'static str {
+    first_given(
+        &[
+            (m.thrust_pl2.is_some(), "--thrust-pl2"),
+            (m.thrust_newtons.is_some(), "--thrust-newtons"),
+        ],
+        "--thrust",
+    )
+}
+
 /// |λ2| ≤ [`amdm::limits::MAX_THRUST`] for any thrust the user gives.
 fn check_thrust(lambda2: &Rational, argument: &str) -> Result<()> {
     if Rational::from(lambda2.abs_ref()) > amdm::limits::MAX_THRUST {
@@ -311,13 +320,10 @@ fn check_thrust(lambda2: &Rational, argument: &str) -> Result<()> {
 /// The taper argument the user gave (what to name when the taper makes a
 /// request impossible or too large).
 fn taper_argument(m: &ModelArgs) -> &'static str {
-    if m.alpha.is_some() {
-        "--alpha"
-    } else if m.beta.is_some() {
-        "--beta"
-    } else {
-        "--taper"
-    }
+    first_given(
+        &[(m.alpha.is_some(), "--alpha"), (m.beta.is_some(), "--beta")],
+        "--taper",
+    )
 }
 
 /// The plain AMDM series about η = 0 cannot reach a sharp tip; `what` says
