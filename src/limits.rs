@@ -25,7 +25,8 @@ pub const MAX_CERTIFIED_DIGITS: u32 = 300;
 pub const MAX_MODES: usize = 20;
 
 /// Largest |λ2| of any thrust (`--thrust`, the sweep's ends, `critical
-/// --max-thrust`): beyond it the series needs orders past [`MAX_TERMS`].
+/// --max-thrust`): the order the series needs grows with |λ2| (`solve
+/// --thrust 1000` takes 20 s, `--thrust -10000` took 141 s).
 pub const MAX_THRUST: u32 = 1000;
 
 /// Smallest positive end of the critical-thrust search window.
@@ -57,17 +58,49 @@ pub const MAX_BIVARIATE_TERMS: usize = 120;
 pub const MAX_SAMPLES: usize = 100_000;
 
 /// Largest number of steps of a sweep.
-pub const MAX_SWEEP_STEPS: usize = 400;
+pub const MAX_SWEEP_STEPS: usize = 200;
 
 /// Largest number of α values of `critical --alphas`.
-pub const MAX_ALPHAS: usize = 12;
+pub const MAX_ALPHAS: usize = 10;
 
 /// Wall time after which a request is stopped unless `--time-limit` says
 /// otherwise (seconds).
-pub const DEFAULT_TIME_LIMIT_SECONDS: u64 = 600;
+pub const DEFAULT_TIME_LIMIT_SECONDS: u64 = 300;
+
+/// Measured cost of one order n of a convergence study, in seconds per n²
+/// (`convergence --from 100 --to 200` took 75 s on the reference machine, 2
+/// cores shared with other builds; Σ n² = 2.35·10⁶): what
+/// [`plain_series_seconds`] estimates a study from.
+pub const PLAIN_SERIES_SECONDS_PER_ORDER_SQUARED: f64 = 3.2e-5;
+
+/// Estimated wall time in seconds of solving the plain series at each order
+/// in `orders` (a convergence study), for refusing before the work a study
+/// that cannot finish within the time limit. A timing estimate only: it
+/// never enters a computed value.
+///
+/// ```
+/// let t = amdm::limits::plain_series_seconds(600..=999);
+/// assert!(t > 1000.0);
+/// ```
+pub fn plain_series_seconds(orders: std::ops::RangeInclusive<usize>) -> f64 {
+    orders.map(|n| (n * n) as f64).sum::<f64>() * PLAIN_SERIES_SECONDS_PER_ORDER_SQUARED
+}
 
 /// Largest `--time-limit` (seconds; one day).
 pub const MAX_TIME_LIMIT_SECONDS: u64 = 86_400;
+
+/// Largest vehicle file (`--beam`), in bytes.
+pub const MAX_VEHICLE_FILE_BYTES: u64 = 1 << 20;
+
+/// Most segments of a vehicle file, counting each interval of a station
+/// table as one.
+pub const MAX_VEHICLE_SEGMENTS: usize = 64;
+
+/// Most attachments (point masses and springs) of a vehicle file.
+pub const MAX_VEHICLE_ATTACHMENTS: usize = 64;
+
+/// Most coefficients of one polynomial in a vehicle file (degree ≤ 15).
+pub const MAX_VEHICLE_COEFFICIENTS: usize = 16;
 
 /// Longest file name of an output (bytes; the usual `NAME_MAX`).
 pub const MAX_FILE_NAME_BYTES: usize = 255;
@@ -106,6 +139,14 @@ pub fn summary() -> String {
         ("sweep --steps".into(), format!("≤ {MAX_SWEEP_STEPS}")),
         ("critical --alphas".into(), format!("≤ {MAX_ALPHAS} values")),
         ("mode --samples".into(), format!("≤ {MAX_SAMPLES}")),
+        (
+            "--beam FILE".into(),
+            format!(
+                "≤ {} KiB, ≤ {MAX_VEHICLE_SEGMENTS} segments, ≤ {MAX_VEHICLE_ATTACHMENTS} attachments, degree ≤ {}",
+                MAX_VEHICLE_FILE_BYTES / 1024,
+                MAX_VEHICLE_COEFFICIENTS - 1
+            ),
+        ),
         (
             "--time-limit".into(),
             format!("default {DEFAULT_TIME_LIMIT_SECONDS} s, at most {MAX_TIME_LIMIT_SECONDS} s of wall time"),

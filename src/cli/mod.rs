@@ -242,7 +242,7 @@ fn build_with(m: &ModelArgs, dims: Option<&amdm::units::PhysicalBeam>) -> Result
         Some(l) => l,
         None => parse_rational(&m.thrust, "--thrust")?,
     };
-    check_thrust(&lambda2, "--thrust")?;
+    check_thrust(&lambda2, thrust_flag(m))?;
     let left = EndCondition::parse(m.left.as_deref().unwrap_or("free"), "--left")?;
     let right = EndCondition::parse(m.right.as_deref().unwrap_or("free"), "--right")?;
     Ok(Built {
@@ -282,6 +282,22 @@ fn load_law(m: &ModelArgs, model: ThrustModel) -> Result<LoadLaw> {
     }
 }
 
+/// The name of the first flag given among `flags`, or `default`.
+fn first_given(flags: &[(bool, &'static str)], default: &'static str) -> &'static str {
+    flags.iter().find(|(given, _)| *given).map_or(default, |(_, name)| name)
+}
+
+/// The flag a thrust was given by (`--thrust` also when none was).
+fn thrust_flag(m: &ModelArgs) -> &'static str {
+    first_given(
+        &[
+            (m.thrust_pl2.is_some(), "--thrust-pl2"),
+            (m.thrust_newtons.is_some(), "--thrust-newtons"),
+        ],
+        "--thrust",
+    )
+}
+
 /// |λ2| ≤ [`amdm::limits::MAX_THRUST`] for any thrust the user gives.
 fn check_thrust(lambda2: &Rational, argument: &str) -> Result<()> {
     if Rational::from(lambda2.abs_ref()) > amdm::limits::MAX_THRUST {
@@ -304,13 +320,10 @@ fn check_thrust(lambda2: &Rational, argument: &str) -> Result<()> {
 /// The taper argument the user gave (what to name when the taper makes a
 /// request impossible or too large).
 fn taper_argument(m: &ModelArgs) -> &'static str {
-    if m.alpha.is_some() {
-        "--alpha"
-    } else if m.beta.is_some() {
-        "--beta"
-    } else {
-        "--taper"
-    }
+    first_given(
+        &[(m.alpha.is_some(), "--alpha"), (m.beta.is_some(), "--beta")],
+        "--taper",
+    )
 }
 
 /// The plain AMDM series about η = 0 cannot reach a sharp tip; `what` says
@@ -458,6 +471,19 @@ fn convergence(a: &ConvergenceArgs) -> Result<()> {
         lambda1_degree: None,
         max_terms: a.to,
     })?;
+    let estimate = amdm::limits::plain_series_seconds(a.from..=a.to);
+    let limit = TIME_LIMIT.load(std::sync::atomic::Ordering::Relaxed);
+    if estimate > limit as f64 {
+        return Err(AmdmError::too_large(
+            "--to",
+            format!(
+                "orders {}..={} would take about {estimate:.0} s (Σ n² at {:e} s each), above --time-limit {limit} s",
+                a.from,
+                a.to,
+                amdm::limits::PLAIN_SERIES_SECONDS_PER_ORDER_SQUARED
+            ),
+        ));
+    }
     // ε is only compared with relative changes, never enters the series
     let eps = amdm::exact::parse_rational_within(&a.epsilon, "--epsilon", amdm::limits::MAX_TOLERANCE_BITS)?;
     if eps <= 0 {
@@ -540,6 +566,10 @@ const EXIT_OUTPUT_FAILED: i32 = 1;
 /// what a shell reports for a process ended by the signal).
 const EXIT_BROKEN_PIPE: i32 = 141;
 
+/// The `--time-limit` of this run, in seconds.
+static TIME_LIMIT: std::sync::atomic::AtomicU64 =
+    std::sync::atomic::AtomicU64::new(amdm::limits::DEFAULT_TIME_LIMIT_SECONDS);
+
 /// Set when the process started with descriptor 1 closed (see [`run`]).
 static STDOUT_CLOSED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
@@ -570,8 +600,23 @@ fn stdout_failed(e: &std::io::Error) -> ! {
 /// Descriptors 0–2 that are closed at start are opened on /dev/null, so that
 /// no output file is ever opened as descriptor 1 and receives what is meant
 /// for standard output; a closed standard output is remembered and reported
-/// at the first write.
+/// at the first write. The Rust runtime already does the opening, read-write
+/// (a shell's `>/dev/null` opens write-only), which is how a standard output
+/// closed at start is recognised.
 fn guard_standard_descriptors() {
+    // SAFETY: fstat and fcntl only query descriptor 1 and the path's inode.
+    unsafe {
+        let mut out: libc::stat = std::mem::zeroed();
+        let mut null: libc::stat = std::mem::zeroed();
+        if libc::fstat(1, &mut out) == 0
+            && libc::stat(c"/dev/null".as_ptr(), &mut null) == 0
+            && out.st_mode & libc::S_IFMT == libc::S_IFCHR
+            && out.st_rdev == null.st_rdev
+            && libc::fcntl(1, libc::F_GETFL) & libc::O_ACCMODE == libc::O_RDWR
+        {
+            STDOUT_CLOSED.store(true, std::sync::atomic::Ordering::Relaxed);
+        }
+    }
     for fd in 0..3 {
         // SAFETY: fcntl(F_GETFD) only queries the descriptor.
         if unsafe { libc::fcntl(fd, libc::F_GETFD) } == -1 {
@@ -715,6 +760,7 @@ pub fn run() -> i32 {
     };
     let thrust_given = given(&matches, "thrust");
     handle_interrupts();
+    TIME_LIMIT.store(cli.time_limit, std::sync::atomic::Ordering::Relaxed);
     start_watchdog(cli.time_limit);
     match matches.subcommand_name() {
         Some("sweep") => {}

@@ -252,14 +252,7 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
         Export::Csv => mode_csv(&grid, a.digits).into_bytes(),
         Export::Image(format) => mode_figure(&input, solved, &shape, &grid).to_bytes(format)?,
     };
-    match &output {
-        Some(out) => out.write(&text),
-        None => {
-            // a PNG without --output is refused above: the bytes are text
-            out!("{}", String::from_utf8_lossy(&text));
-            Ok(())
-        }
-    }
+    emit(output.as_ref(), &text)
 }
 
 /// `amdm mode` for a beam with several pieces, point masses, springs or a dead
@@ -303,10 +296,16 @@ fn run_general(
         Export::Csv => mode_csv(&grid, a.digits).into_bytes(),
         Export::Image(format) => piecewise_figure(&input, &solved, &shape, &grid).to_bytes(format)?,
     };
+    emit(output, &text)
+}
+
+/// Write the export to its file, or print it (a PNG without --output is
+/// refused before the work, so printed bytes are text).
+fn emit(output: Option<&OutputFile>, bytes: &[u8]) -> Result<()> {
     match output {
-        Some(out) => out.write(&text),
+        Some(out) => out.write(bytes),
         None => {
-            out!("{}", String::from_utf8_lossy(&text));
+            out!("{}", String::from_utf8_lossy(bytes));
             Ok(())
         }
     }
