@@ -615,10 +615,7 @@ impl PolyNode for &RawValue {
     fn lits(&self, src: &str) -> Result<(usize, Vec<Lit>)> {
         let t = self.get().trim_start();
         if t.starts_with('[') {
-            let line = json_lit(src, self).err().map_or(1, |_| {
-                let offset = (self.get().as_ptr() as usize).wrapping_sub(src.as_ptr() as usize);
-                line_of(src, offset)
-            });
+            let line = line_of(src, (self.get().as_ptr() as usize).wrapping_sub(src.as_ptr() as usize));
             let items: Vec<&RawValue> = serde_json::from_str(self.get())
                 .map_err(|e| AmdmError::invalid(&format!("line {line}"), e.to_string()))?;
             if items.len() > MAX_COEFFICIENTS {
