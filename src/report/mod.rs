@@ -1,4 +1,5 @@
-//! Output: readable tables and one JSON object per run.
+//! Output: readable tables, one JSON object per run, plots and files, for the
+//! results of any engine module (which it may all use; they do not use it).
 //!
 //! Submodules: [`files`] (writing through a temporary file), [`plot`] (SVG and
 //! PNG figures), [`mode`] (mode-shape exports) and [`dimensional`] (ω and f
@@ -103,7 +104,7 @@ impl InputEcho {
             beam_file: None,
             beam_text: None,
             model_note: (model == ThrustModel::PaperEq18).then(|| {
-                "paper-eq18: the paper's printed Eq. (18), which drops the N'φ' term of Eq. (17) (ERRATA 1); for comparison only".to_string()
+                "paper-eq18: the paper's printed Eq. (18), which drops the N'φ' term of Eq. (17) (docs/paper-errata.md §1); for comparison only".to_string()
             }),
         }
     }
