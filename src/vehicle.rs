@@ -217,10 +217,9 @@ impl VehicleFile {
         }
         match format {
             Format::Toml => {
-                let version: VersionDoc<Spanned<TomlScalar>> =
-                    toml::from_str(text).map_err(|e| toml_error(text, &e))?;
+                let version: VersionDoc<Spanned<TomlValue>> = toml::from_str(text).map_err(|e| toml_error(text, &e))?;
                 check_version(version.version.as_ref(), text)?;
-                let doc: Doc<Spanned<TomlScalar>, Spanned<TomlPoly>> =
+                let doc: Doc<Spanned<TomlValue>, Spanned<TomlValue>> =
                     toml::from_str(text).map_err(|e| toml_error(text, &e))?;
                 lower(&doc, text)
             }
@@ -446,62 +445,33 @@ fn line_of(src: &str, offset: usize) -> usize {
 
 use toml::Spanned;
 
-/// A TOML string or number; numbers are re-read from the source span.
-struct TomlScalar(Option<String>);
-
-struct TomlScalarVisitor;
-
-impl<'de> Visitor<'de> for TomlScalarVisitor {
-    type Value = TomlScalar;
-    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        f.write_str("a number or a string")
-    }
-    fn visit_str<E: de::Error>(self, v: &str) -> std::result::Result<TomlScalar, E> {
-        Ok(TomlScalar(Some(v.to_string())))
-    }
-    fn visit_i64<E: de::Error>(self, _: i64) -> std::result::Result<TomlScalar, E> {
-        Ok(TomlScalar(None))
-    }
-    fn visit_u64<E: de::Error>(self, _: u64) -> std::result::Result<TomlScalar, E> {
-        Ok(TomlScalar(None))
-    }
-    fn visit_f64<E: de::Error>(self, _: f64) -> std::result::Result<TomlScalar, E> {
-        Ok(TomlScalar(None))
-    }
-}
-
-impl<'de> Deserialize<'de> for TomlScalar {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
-        d.deserialize_any(TomlScalarVisitor)
-    }
-}
-
-/// A TOML polynomial: one number, or an array of numbers.
-enum TomlPoly {
+/// A TOML string, number, or array of them; numbers are re-read from their
+/// source span.  Scalar fields take `One`, polynomial fields either.
+enum TomlValue {
     One(Option<String>),
-    Many(Vec<Spanned<TomlScalar>>),
+    Many(Vec<Spanned<TomlValue>>),
 }
 
-struct TomlPolyVisitor;
+struct TomlVisitor;
 
-impl<'de> Visitor<'de> for TomlPolyVisitor {
-    type Value = TomlPoly;
+impl<'de> Visitor<'de> for TomlVisitor {
+    type Value = TomlValue;
     fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        f.write_str("a number or an array of numbers (constant term first)")
+        f.write_str("a number, a string, or an array of numbers")
     }
-    fn visit_str<E: de::Error>(self, v: &str) -> std::result::Result<TomlPoly, E> {
-        Ok(TomlPoly::One(Some(v.to_string())))
+    fn visit_str<E: de::Error>(self, v: &str) -> std::result::Result<TomlValue, E> {
+        Ok(TomlValue::One(Some(v.to_string())))
     }
-    fn visit_i64<E: de::Error>(self, _: i64) -> std::result::Result<TomlPoly, E> {
-        Ok(TomlPoly::One(None))
+    fn visit_i64<E: de::Error>(self, _: i64) -> std::result::Result<TomlValue, E> {
+        Ok(TomlValue::One(None))
     }
-    fn visit_u64<E: de::Error>(self, _: u64) -> std::result::Result<TomlPoly, E> {
-        Ok(TomlPoly::One(None))
+    fn visit_u64<E: de::Error>(self, _: u64) -> std::result::Result<TomlValue, E> {
+        Ok(TomlValue::One(None))
     }
-    fn visit_f64<E: de::Error>(self, _: f64) -> std::result::Result<TomlPoly, E> {
-        Ok(TomlPoly::One(None))
+    fn visit_f64<E: de::Error>(self, _: f64) -> std::result::Result<TomlValue, E> {
+        Ok(TomlValue::One(None))
     }
-    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> std::result::Result<TomlPoly, A::Error> {
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> std::result::Result<TomlValue, A::Error> {
         let mut out = Vec::new();
         while let Some(x) = seq.next_element()? {
             if out.len() == MAX_COEFFICIENTS {
@@ -512,47 +482,44 @@ impl<'de> Visitor<'de> for TomlPolyVisitor {
             }
             out.push(x);
         }
-        Ok(TomlPoly::Many(out))
+        Ok(TomlValue::Many(out))
     }
 }
 
-impl<'de> Deserialize<'de> for TomlPoly {
+impl<'de> Deserialize<'de> for TomlValue {
     fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
-        d.deserialize_any(TomlPolyVisitor)
+        d.deserialize_any(TomlVisitor)
     }
 }
 
-fn toml_lit(src: &str, span: std::ops::Range<usize>, string: &Option<String>) -> Lit {
-    let line = line_of(src, span.start);
-    match string {
-        Some(s) => Lit {
-            line,
-            text: s.clone(),
-            quoted: true,
-        },
-        None => Lit {
-            line,
-            text: src.get(span).unwrap_or("").replace('_', ""),
-            quoted: false,
-        },
-    }
-}
-
-impl Scalar for Spanned<TomlScalar> {
+impl Scalar for Spanned<TomlValue> {
     fn lit(&self, src: &str) -> Result<Lit> {
-        Ok(toml_lit(src, self.span(), &self.get_ref().0))
+        let line = line_of(src, self.span().start);
+        match self.get_ref() {
+            TomlValue::One(Some(s)) => Ok(Lit {
+                line,
+                text: s.clone(),
+                quoted: true,
+            }),
+            TomlValue::One(None) => Ok(Lit {
+                line,
+                text: src.get(self.span()).unwrap_or("").replace('_', ""),
+                quoted: false,
+            }),
+            TomlValue::Many(_) => Err(AmdmError::invalid(
+                &format!("line {line}"),
+                "expected a number or a string, found an array",
+            )),
+        }
     }
 }
 
-impl PolyNode for Spanned<TomlPoly> {
+impl PolyNode for Spanned<TomlValue> {
     fn lits(&self, src: &str) -> Result<(usize, Vec<Lit>)> {
         let line = line_of(src, self.span().start);
         match self.get_ref() {
-            TomlPoly::One(s) => Ok((line, vec![toml_lit(src, self.span(), s)])),
-            TomlPoly::Many(v) => Ok((
-                line,
-                v.iter().map(|x| toml_lit(src, x.span(), &x.get_ref().0)).collect(),
-            )),
+            TomlValue::One(_) => Ok((line, vec![self.lit(src)?])),
+            TomlValue::Many(v) => Ok((line, v.iter().map(|x| x.lit(src)).collect::<Result<_>>()?)),
         }
     }
 }
