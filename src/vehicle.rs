@@ -507,7 +507,7 @@ impl Scalar for Spanned<TomlValue> {
                 quoted: false,
             }),
             TomlValue::Many(_) => Err(AmdmError::invalid(
-                &format!("line {line}"),
+                &line_and_key(src, line),
                 "expected a number or a string, found an array",
             )),
         }
@@ -524,21 +524,20 @@ impl PolyNode for Spanned<TomlValue> {
     }
 }
 
+/// `line L, key`: the key written on TOML line L (when there is one).
+fn line_and_key(src: &str, line: usize) -> String {
+    let text = src.lines().nth(line.saturating_sub(1)).unwrap_or("").trim();
+    match text.split_once('=') {
+        Some((key, _)) if !key.trim().is_empty() && key.len() <= 60 => format!("line {line}, {}", key.trim()),
+        _ => format!("line {line}"),
+    }
+}
+
 /// One line: the line, the key written there, and toml's message.
 fn toml_error(src: &str, e: &toml::de::Error) -> AmdmError {
     let message = e.message().trim().replace('\n', " ");
     match e.span() {
-        Some(span) => {
-            let line = line_of(src, span.start);
-            let text = src.lines().nth(line - 1).unwrap_or("").trim();
-            let key = text.split('=').next().unwrap_or("").trim();
-            let field = if key.is_empty() || key.len() > 60 {
-                String::new()
-            } else {
-                format!(", {key}")
-            };
-            AmdmError::invalid(&format!("line {line}{field}"), message)
-        }
+        Some(span) => AmdmError::invalid(&line_and_key(src, line_of(src, span.start)), message),
         None => AmdmError::invalid("file", message),
     }
 }
@@ -791,26 +790,16 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
             ));
         }
         for (what, p) in [("ei", &s.ei), ("rho_a", &s.rho_a)] {
-            match positive_on(p, &s.from, &s.to) {
-                Some(true) => {}
-                Some(false) => {
-                    return Err(fail(
-                        s.line,
-                        &format!("{}.{what}", s.field),
-                        format!("not positive on [{}, {}]", s.from, s.to),
-                    ));
-                }
-                None => {
-                    return Err(fail(
-                        s.line,
-                        &format!("{}.{what}", s.field),
-                        format!(
-                            "could not prove it positive on [{}, {}] (a root very close to the segment)",
-                            s.from, s.to
-                        ),
-                    ));
-                }
-            }
+            let why = match positive_on(p, &s.from, &s.to) {
+                Some(true) => continue,
+                Some(false) => "not positive",
+                None => "could not prove it positive (a root very close to the segment)",
+            };
+            return Err(fail(
+                s.line,
+                &format!("{}.{what}", s.field),
+                format!("{why} on [{}, {}]", s.from, s.to),
+            ));
         }
     }
     // references
