@@ -10,12 +10,14 @@
 
 use super::continuation::ContinuationStats;
 use super::enclosure::{determinant_model, has_sharp_tip};
-use super::proof::{RootProof, prove_roots};
+use super::proof::{ProvedRoot, RootProof, Spectrum, number_spectrum, prove_roots, prove_spectrum, spectrum_of};
 use super::{MAX_DIGITS, MAX_TERMS, RootBounds};
 use crate::boundary::{EndCondition, Problem, zero_root_order};
 use crate::error::{AmdmError, Result};
-use crate::series::{TaylorModel, TaylorModelRing};
+use crate::roots::IntervalPoly;
+use crate::series::{TaylorModel, TaylorModelRing, bound_abs};
 use rug::float::Round;
+use rug::ops::AddAssignRound;
 use rug::ops::Pow;
 use rug::{Float, Rational};
 
@@ -103,6 +105,9 @@ pub struct Certificate {
     /// The Taylor model of D(Λu) the proof ran on (λ1^k not divided out),
     /// for callers that need more than the real roots (complex pairs).
     pub determinant: Option<TaylorModel>,
+    /// The negative eigenvalues and the complex pairs of the same proof, and
+    /// the count that numbers them with `modes` (docs/method.md §5.7).
+    pub spectrum: Option<Spectrum>,
 }
 
 /// The least power of two (as an exact rational, ≥ 1) at or above `x`.
@@ -201,6 +206,7 @@ fn run_pass(
     lambda2: &Rational,
     o: &CertifyOptions,
     set: PassSettings<'_>,
+    brackets: Option<&[(Rational, Rational)]>,
 ) -> std::result::Result<Pass, String> {
     let PassSettings {
         lambda,
@@ -212,13 +218,167 @@ fn run_pass(
     let ring = TaylorModelRing::new(prec, degree, lambda.clone(), lambda2.clone());
     let mut stats = ContinuationStats::default();
     let det = determinant_model(problem, &ring, o.max_terms, &mut stats)?;
-    let proof = prove_roots(&det, rigid, o.modes, &Rational::from(U_END), rel_bits);
+    let proof = match brackets {
+        Some(b) => refine_locally(&det, rigid, b),
+        None => prove_roots(&det, rigid, o.modes, &Rational::from(U_END), rel_bits),
+    };
     Ok(Pass {
         proof,
         degree,
         stats,
         determinant: det,
     })
+}
+
+/// The reduced model of a pass for local refinement: P = Σ_{i≥k} a_i u^{i−k}
+/// and E ≥ |D/u^k − P| on the unit disc (remainder plus Σ_{i<k}|a_i|, by the
+/// maximum principle as in [`prove_roots`]), P enclosed at `work` bits.
+struct LocalModel {
+    coeffs: Vec<Float>,
+    deriv: Vec<Float>,
+    enclosure: IntervalPoly,
+    bound: Float,
+    work: u32,
+}
+
+impl LocalModel {
+    fn new(det: &TaylorModel, rigid: usize) -> Option<LocalModel> {
+        if det.coeffs.len() <= rigid || !det.rem.is_finite() {
+            return None;
+        }
+        let mut bound = bound_abs(&det.rem);
+        for c in det.coeffs.iter().take(rigid) {
+            bound.add_assign_round(&*c.as_abs(), Round::Up);
+        }
+        let coeffs: Vec<Float> = det.coeffs[rigid..].to_vec();
+        let prec = coeffs.iter().map(Float::prec).max().unwrap_or(64);
+        let work = prec + 64;
+        let deriv = coeffs
+            .iter()
+            .enumerate()
+            .skip(1)
+            .map(|(i, c)| Float::with_val(work, c * i as u32))
+            .collect();
+        let enclosure = IntervalPoly::from_floats(&coeffs, work);
+        Some(LocalModel {
+            coeffs,
+            deriv,
+            enclosure,
+            bound,
+            work,
+        })
+    }
+
+    /// The sign of D at u > 0 (exact dyadic), when the enclosure of P keeps
+    /// out of [−E, E].
+    fn sign_of_d(&self, u: &Float) -> Option<i32> {
+        let (lo, hi) = self.enclosure.enclose_at(u);
+        if lo > self.bound {
+            Some(1)
+        } else if -hi > self.bound {
+            Some(-1)
+        } else {
+            None
+        }
+    }
+
+    /// A root of P − target near `start` by Newton's method (an estimate).
+    fn newton(&self, target: &Float, start: &Float) -> Float {
+        let w = self.work;
+        let horner = |c: &[Float], x: &Float| {
+            let mut acc = Float::new(w);
+            for k in c.iter().rev() {
+                acc *= x;
+                acc += k;
+            }
+            acc
+        };
+        let mut x = Float::with_val(w, start);
+        for _ in 0..64 {
+            let v = Float::with_val(w, horner(&self.coeffs, &x) - target);
+            let d = horner(&self.deriv, &x);
+            if d.is_zero() || !v.is_finite() {
+                break;
+            }
+            let dx = Float::with_val(w, &v / &d);
+            x -= &dx;
+            if dx.is_zero() || dx.get_exp().unwrap_or(0) < x.get_exp().unwrap_or(0) - w as i32 + 8 {
+                break;
+            }
+        }
+        x
+    }
+}
+
+/// Narrow the eigenvalue known to be the only one in [lo, hi] (u of this
+/// model, proved by an earlier pass) with a finer model: Newton finds where P
+/// meets ±E, and two points just outside, inside [lo, hi], where D has proved
+/// opposite signs enclose the eigenvalue (docs/method.md §5.4).
+fn refine_in_bracket(m: &LocalModel, lo: &Rational, hi: &Rational) -> Option<ProvedRoot> {
+    let w = m.work;
+    let (lo_f, hi_f) = (Float::with_val(w, lo), Float::with_val(w, hi));
+    let mid = Float::with_val(w, &lo_f + &hi_f) / 2u32;
+    let e = Float::with_val(w, &m.bound);
+    let plus = m.newton(&e, &mid);
+    let minus = m.newton(&Float::with_val(w, -&e), &mid);
+    let (mut l0, mut r0) = if plus < minus { (plus, minus) } else { (minus, plus) };
+    if !(l0.is_finite() && r0.is_finite()) || l0 < lo_f || r0 > hi_f {
+        (l0, r0) = (lo_f.clone(), hi_f.clone());
+    }
+    // step outward by a little more than the error of the Newton estimates
+    let band = Float::with_val(w, &r0 - &l0);
+    let mut step = Float::with_val(w, &band >> 24u32) + Float::with_val(w, &mid >> (w - 16));
+    for _ in 0..6 {
+        let l = Float::with_val_round(w, &l0 - &step, Round::Down).0.max(&lo_f);
+        let r = Float::with_val_round(w, &r0 + &step, Round::Up).0.min(&hi_f);
+        if let (Some(sl), Some(sr)) = (m.sign_of_d(&l), m.sign_of_d(&r))
+            && sl != sr
+        {
+            return Some(ProvedRoot {
+                lo: l.to_rational()?,
+                hi: r.to_rational()?,
+            });
+        }
+        step <<= 8u32;
+    }
+    None
+}
+
+/// The pass's proof by local refinement: the i-th eigenvalue is the only one in
+/// `brackets[i]` (u of this pass), each narrowed by [`refine_in_bracket`].
+fn refine_locally(det: &TaylorModel, rigid: usize, brackets: &[(Rational, Rational)]) -> RootProof {
+    let fail = |why: &str| RootProof {
+        roots: Vec::new(),
+        stopped: Some(why.to_string()),
+        range_exhausted: false,
+        bound: Rational::new(),
+        scale: Rational::new(),
+        next_event: None,
+    };
+    let Some(m) = LocalModel::new(det, rigid) else {
+        return fail("the determinant model is degenerate");
+    };
+    let mut scale = Rational::new();
+    for c in &m.coeffs {
+        scale += c.to_rational().unwrap_or_default().abs();
+    }
+    let mut roots = Vec::with_capacity(brackets.len());
+    for (lo, hi) in brackets {
+        match refine_in_bracket(&m, lo, hi) {
+            Some(r) => roots.push(r),
+            None => break,
+        }
+    }
+    let stopped = (roots.len() < brackets.len())
+        .then(|| "the finer model did not separate D from 0 at the bracket edges".to_string());
+    RootProof {
+        roots,
+        stopped,
+        range_exhausted: false,
+        bound: m.bound.to_rational().unwrap_or_default(),
+        scale,
+        next_event: None,
+    }
 }
 
 /// Bits of the working precision that the cancellation in D cost in a pass:
@@ -230,6 +390,21 @@ fn lost_bits(proof: &RootProof, prec: u32) -> u32 {
     let ratio = Float::with_val(64, &proof.scale) / Float::with_val(64, &proof.bound);
     let accuracy = ratio.log2().to_f64().floor().max(0.0) as u32;
     prec.saturating_sub(accuracy)
+}
+
+/// The precision a pass that did not separate the eigenvalues lacked,
+/// predicted: log2(E/|p_k|) (the bound against the value of D/λ1^k at 0,
+/// below which |D| stays between eigenvalues) plus 48 + 8K bits for the
+/// smaller maxima of |D| between the first K eigenvalues (measured on the
+/// presets; a shortfall costs one more pass, never a wrong result).
+fn bits_short(pass: &Pass, rigid: usize, modes: usize) -> Option<u32> {
+    let p0 = pass.determinant.coeffs.get(rigid)?;
+    if p0.is_zero() || pass.proof.bound <= 0 {
+        return None;
+    }
+    let ratio = Float::with_val(64, &pass.proof.bound) / Float::with_val(64, &*p0.as_abs());
+    let short = ratio.log2().to_f64().ceil() + 48.0 + 8.0 * modes as f64;
+    (short.is_finite() && short > 0.0).then_some(short as u32)
 }
 
 /// Relative width (r − l)/l of a proved root, as a power-of-two exponent.
@@ -334,6 +509,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
     // coarse passes: find Λ with λ_K ≤ Λ/2 and the bits the cancellation costs
     let mut lambda = first_range(o.modes);
     let mut coarse_prec = 96u32;
+    let mut coarse_passes = 1;
     let mut coarse = None;
     let mut why_not = String::new();
     for _ in 0..10 {
@@ -347,7 +523,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
             rigid,
             rel_bits: coarse_prec,
         };
-        let pass = match run_pass(problem, lambda2, o, set) {
+        let pass = match run_pass(problem, lambda2, o, set, None) {
             Ok(p) => p,
             Err(why) => {
                 why_not = why;
@@ -359,20 +535,41 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
             break;
         }
         why_not = pass.proof.stopped.clone().unwrap_or_default();
+        coarse_passes += 1;
         if pass.proof.range_exhausted {
             lambda *= 4u32;
         } else {
-            coarse_prec += lost_bits(&pass.proof, coarse_prec).max(64);
+            coarse_prec += bits_short(&pass, rigid, o.modes)
+                .unwrap_or_else(|| lost_bits(&pass.proof, coarse_prec))
+                .max(64);
         }
     }
     let Some(coarse) = coarse else {
         let why = format!("the eigenvalues could not be separated in the first pass: {why_not}");
-        return Ok(finish(None, &lambda, coarse_prec, rigid, sharp, 1, o, Some(why)));
+        return Ok(finish(
+            None,
+            &lambda,
+            coarse_prec,
+            rigid,
+            sharp,
+            coarse_passes,
+            o,
+            Some(why),
+        ));
     };
     // a coarse pass that already reached the digits asked is the answer
     let coarse_roots = &coarse.proof.roots[..o.modes];
     if coarse_roots.iter().all(|r| narrow_enough(&r.lo, &r.hi, o.digits)) {
-        return Ok(finish(Some(coarse), &lambda, coarse_prec, rigid, sharp, 1, o, None));
+        return Ok(finish(
+            Some(coarse),
+            &lambda,
+            coarse_prec,
+            rigid,
+            sharp,
+            coarse_passes,
+            o,
+            None,
+        ));
     }
     // the widths the coarse pass reached tell the bits the fine pass needs
     let achieved = coarse
@@ -385,10 +582,18 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
         .unwrap_or(0)
         .max(0) as u32;
     let top = Float::with_val(64, &Rational::from(&lambda * &coarse.proof.roots[o.modes - 1].hi));
+    let coarse_lambda = lambda.clone();
     lambda = power_of_two_at_least(&Float::with_val(64, &top * 2u32));
+    // the coarse pass proved the count and a bracket of each eigenvalue; the
+    // fine passes only narrow them (in u of the fine Λ)
+    let rescale = Rational::from(&coarse_lambda / &lambda);
+    let mut brackets: Vec<(Rational, Rational)> = coarse_roots
+        .iter()
+        .map(|r| (Rational::from(&r.lo * &rescale), Rational::from(&r.hi * &rescale)))
+        .collect();
     // fine passes
     let mut prec = coarse_prec + target_bits.saturating_sub(achieved) + 24;
-    let mut passes = 1;
+    let mut passes = coarse_passes;
     let mut last: Option<Pass> = None;
     for _ in 0..MAX_PASSES {
         passes += 1;
@@ -402,7 +607,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
             rigid,
             rel_bits: target_bits + 1,
         };
-        let pass = run_pass(problem, lambda2, o, set);
+        let pass = run_pass(problem, lambda2, o, set, Some(&brackets));
         let pass = match pass {
             Ok(p) => p,
             Err(why) => {
@@ -425,7 +630,12 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
         // raise the precision by the deficit (at least by half)
         let deficit = (widest + target_bits as i64 + 16).max(0) as u32;
         prec += deficit.max(prec / 2);
-        last = Some(pass);
+        for (b, r) in brackets.iter_mut().zip(&pass.proof.roots) {
+            *b = (r.lo.clone(), r.hi.clone());
+        }
+        if complete || last.is_none() {
+            last = Some(pass);
+        }
     }
     Ok(finish(last, &lambda, prec, rigid, sharp, passes, o, None))
 }
@@ -444,7 +654,25 @@ fn finish(
     let target_bits = (f64::from(o.digits) * std::f64::consts::LOG2_10).ceil() as i64 + 1;
     let out_prec = target_bits as u32 + 64;
     let determinant = pass.as_ref().map(|p| p.determinant.clone());
-    let (modes, stopped, truncation) = match pass {
+    // the rest of the spectrum from the same model, and the one numbering
+    let mut spectrum = pass.as_ref().map(|p| {
+        let sp = prove_spectrum(
+            &p.determinant,
+            rigid,
+            &p.proof,
+            &Rational::from(U_END),
+            target_bits as u32 + 1,
+        );
+        spectrum_of(
+            &sp,
+            &p.determinant,
+            rigid,
+            lambda,
+            &|lo, hi| narrow_enough(lo, hi, o.digits),
+            out_prec,
+        )
+    });
+    let (mut modes, stopped, truncation) = match pass {
         Some(p) => {
             let modes: Vec<CertifiedMode> = p
                 .proof
@@ -503,6 +731,15 @@ fn finish(
             },
         ),
     };
+    if let Some(sp) = spectrum.as_mut() {
+        let centres: Vec<Float> = modes
+            .iter()
+            .map(|m| Float::with_val(out_prec, &m.bounds.lambda1_lo + &m.bounds.lambda1_hi) / 2u32)
+            .collect();
+        for (m, i) in modes.iter_mut().zip(number_spectrum(sp, &centres)) {
+            m.index = i;
+        }
+    }
     Certificate {
         requested: o.modes,
         modes,
@@ -510,5 +747,6 @@ fn finish(
         truncation,
         passes,
         determinant,
+        spectrum,
     }
 }
