@@ -498,7 +498,7 @@ impl Beam {
                 "the uniform taper has β = 0 (α = 1); give a cone or wedge for a tapered beam",
             ));
         }
-        if beta > 1 || beta < MIN_PRESET_BETA {
+        if !(MIN_PRESET_BETA..=1).contains(&beta) {
             return Err(AmdmError::invalid(
                 "--beta",
                 format!(
@@ -664,7 +664,7 @@ impl Beam {
                         Rational::from(&poly_eval(&big_q, &piece.end) - &poly_eval(&big_q, &piece.start));
                     piece.axial = if toward_nose && piece.start >= eta_t {
                         // ahead of a forward thrust: the mass ahead, M − B(η)
-                        poly_axpby(&Rational::from(-3), &behind, &three, &[total.clone()])
+                        poly_axpby(&Rational::from(-3), &behind, &three, std::slice::from_ref(&total))
                     } else if toward_nose {
                         // behind a forward thrust: in tension, −3 B(η)
                         poly_axpby(&Rational::from(-3), &behind, &Rational::new(), &[])

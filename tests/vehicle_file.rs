@@ -243,7 +243,11 @@ fn structural_errors_name_line_and_field() {
         &["line 7", "segment[1].ei[0]", "exact number"],
     );
     refused(&UNIFORM.replace("ei = 1", "ei = true"), "toml", &["line 7", "ei"]);
-    refused(&UNIFORM.replace("from = 0", "from = [0, 1]"), "toml", &["line 5, from", "array"]);
+    refused(
+        &UNIFORM.replace("from = 0", "from = [0, 1]"),
+        "toml",
+        &["line 5, from", "array"],
+    );
     refused(&UNIFORM.replace("ei = 1", "ei = 1e99999"), "toml", &["line 7", "ei"]);
     refused(
         &UNIFORM.replace("ei = 1", "ei = \"1e99999\""),

@@ -99,7 +99,7 @@ pub struct PiecewiseShape {
 /// Round `x` to a multiple of 2^-bits.
 fn round_dyadic(x: &Rational, bits: u32) -> Rational {
     let scaled = Rational::from(x << bits).round();
-    Rational::from(scaled) >> bits
+    scaled >> bits
 }
 
 /// A state at a boundary, in η-derivatives, rounded relative to its size.
