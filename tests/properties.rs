@@ -209,7 +209,7 @@ proptest! {
         // λ2 anywhere in [λ2 − radius, λ2 + radius] (radius/16), the model must cover it
         let radius = Rational::from((radius, 16));
         let ring = ring.with_lambda2_radius(radius.clone());
-        let lambda2 = Rational::from(&ring.lambda2 + Rational::from(&radius * Rational::from((t, 8))));
+        let lambda2: Rational = &ring.lambda2 + &radius * Rational::from((t, 8));
         let models: Vec<TaylorModel> = ops.iter().map(|(o, ..)| o.model(&ring)).collect();
         let terms: Vec<Term<'_, TaylorModel>> = ops
             .iter()
