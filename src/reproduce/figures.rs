@@ -143,6 +143,23 @@ fn curves_csv(curves: &[(String, Vec<Sample>)]) -> String {
     s
 }
 
+/// One panel of mode shapes over 0 ≤ η ≤ 1 (Figures 4 and 5).
+fn shape_figure(title: &str, panel: &str, x_label: &str, y_label: &str, series: Vec<Series>) -> Figure {
+    Figure {
+        title: title.into(),
+        panels: vec![Panel {
+            title: panel.into(),
+            x_label: x_label.into(),
+            y_label: y_label.into(),
+            series,
+            x_range: Some((0.0, 1.0)),
+            legend: Legend::LowerLeft,
+            ..Default::default()
+        }],
+        size: (900, 620),
+    }
+}
+
 /// Figure 4: the first four mode shapes, α = 0.5 (the paper's "β = 0.5" is
 /// the same cone either way), λ2 = 0, free–free.
 pub(super) fn figure4(solver: &mut Solver) -> (Figure, String) {
@@ -168,19 +185,13 @@ pub(super) fn figure4(solver: &mut Solver) -> (Figure, String) {
             colour: k,
         })
         .collect();
-    let fig = Figure {
-        title: "Figure 4: the first four mode shapes, α = β = 0.5, λ2 = 0, free–free".into(),
-        panels: vec![Panel {
-            title: "normalised so that ∫₀¹ φi² dη = 1 (Eq. 40), φi(0) > 0".into(),
-            x_label: "η = x/l".into(),
-            y_label: "mode shape φi(η)".into(),
-            series,
-            x_range: Some((0.0, 1.0)),
-            legend: Legend::LowerLeft,
-            ..Default::default()
-        }],
-        size: (900, 620),
-    };
+    let fig = shape_figure(
+        "Figure 4: the first four mode shapes, α = β = 0.5, λ2 = 0, free–free",
+        "normalised so that ∫₀¹ φi² dη = 1 (Eq. 40), φi(0) > 0",
+        "η = x/l",
+        "mode shape φi(η)",
+        series,
+    );
     (fig, curves_csv(&curves))
 }
 
@@ -207,19 +218,13 @@ pub(super) fn figure5(solver: &mut Solver) -> (Figure, String) {
         });
         curves.push((format!("lambda2 = {l2}"), samples));
     }
-    let fig = Figure {
-        title: "Figure 5: first mode shape under thrust, α = β = 0.5, free–free, Eq. (17)".into(),
-        panels: vec![Panel {
-            title: "normalised so that ∫₀¹ φ1² dη = 1 (Eq. 40), φ1(0) > 0".into(),
-            x_label: "η = x/l (base at η = 0, nose end at η = 1)".into(),
-            y_label: "first mode shape φ1(η)".into(),
-            series,
-            x_range: Some((0.0, 1.0)),
-            legend: Legend::LowerLeft,
-            ..Default::default()
-        }],
-        size: (900, 620),
-    };
+    let fig = shape_figure(
+        "Figure 5: first mode shape under thrust, α = β = 0.5, free–free, Eq. (17)",
+        "normalised so that ∫₀¹ φ1² dη = 1 (Eq. 40), φ1(0) > 0",
+        "η = x/l (base at η = 0, nose end at η = 1)",
+        "first mode shape φ1(η)",
+        series,
+    );
     (fig, curves_csv(&curves))
 }
 

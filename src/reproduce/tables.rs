@@ -67,6 +67,21 @@ impl Table {
 
 const DIGITS_NOTE: &str = "\"Digits\" counts the significant digits in which a printed value agrees with amdm's: ⌊−log10(|printed − amdm| / amdm)⌋, or all printed digits when the printed value is amdm's value correctly rounded. amdm's values are certified eigenvalues of Eq. (17) at 8 significant digits (the midpoint of a proved enclosure no wider than 10⁻⁸ relative, docs/method.md §5); a `*` would mark a value whose proof did not finish.";
 
+/// The columns of a table with a reference column: `first`, then the
+/// paper's value, the reference's, amdm's, the agreeing digits and a note.
+fn reference_columns(first: &[&'static str], reference: &'static str) -> Vec<&'static str> {
+    let mut c = first.to_vec();
+    c.extend([
+        "paper",
+        reference,
+        "amdm",
+        "digits (paper)",
+        "digits (reference)",
+        "note",
+    ]);
+    c
+}
+
 pub(super) fn table1(rows: &[PaperRow], solver: &mut Solver) -> Table {
     let m = solver.certified(&Case::free_free("1"), &Rational::new(), ThrustModel::Eq17, 3);
     let mut out = Vec::new();
@@ -79,15 +94,7 @@ pub(super) fn table1(rows: &[PaperRow], solver: &mut Solver) -> Table {
     Table {
         file: "table1",
         title: "Table 1: uniform free–free beam (α = 1), λ2 = 0".into(),
-        columns: vec![
-            "mode",
-            "paper",
-            "reference [26]",
-            "amdm",
-            "digits (paper)",
-            "digits (reference)",
-            "note",
-        ],
+        columns: reference_columns(&["mode"], "reference [26]"),
         rows: out,
         notes: vec![DIGITS_NOTE.into()],
     }
@@ -137,7 +144,7 @@ pub(super) fn table2(rows: &[PaperRow], solver: &mut Solver) -> Table {
     Table {
         file: "table2",
         title: "Table 2: complete cone (β = 1, sharp tip at η = 1), free–free, λ2 = 0".into(),
-        columns: vec!["mode", "paper", "reference [27]", "amdm", "digits (paper)", "digits (reference)", "note"],
+        columns: reference_columns(&["mode"], "reference [27]"),
         rows: out,
         notes: vec![
             "At β = 1 the section vanishes at η = 1, a regular singular point of Eq. (17). A series about η = 0 converges there too slowly to give trustworthy digits (the paper's own values differ from Naguleswaran's in the 4th digit, docs/paper-errata.md §5). amdm expands the two solutions bounded at the tip by Frobenius and matches them at η = 1/2 with the base solutions continued from η = 0 (docs/method.md §5.5); the values are certified. Naguleswaran's mode 1, 17.4164, is the certified 17.41645767… truncated rather than rounded.".into(),
@@ -166,16 +173,7 @@ pub(super) fn table3(rows: &[PaperRow], solver: &mut Solver) -> Table {
     Table {
         file: "table3",
         title: "Table 3: truncated cones, free–free, λ2 = 0 (the paper's column \"β\" is α = 1 − β, docs/paper-errata.md §4)".into(),
-        columns: vec![
-            "α",
-            "mode",
-            "paper",
-            "reference [27]",
-            "amdm",
-            "digits (paper)",
-            "digits (reference)",
-            "note",
-        ],
+        columns: reference_columns(&["α", "mode"], "reference [27]"),
         rows: out,
         notes: vec![DIGITS_NOTE.into()],
     }
