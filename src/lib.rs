@@ -25,6 +25,7 @@
 //! - [`units`]: dimensional frequencies ω (rad/s) and f (Hz) (Eq. 16);
 //! - [`stability`]: thrust: resultants, the discriminant in λ2, the critical
 //!   thrust (flutter or divergence), sweeps and complex pairs;
+//! - [`limits`]: every limit on a request, in one place;
 //! - [`report`]: tables, JSON, plots and output files;
 //! - [`reproduce`]: every table and figure of the paper regenerated beside
 //!   amdm's values.
@@ -61,12 +62,13 @@
 //!
 //! `cli` (the `amdm` binary), `plot` (drawing SVG and PNG) and `parallel`
 //! (the sweep on all cores) are on by default; with `default-features = false`
-//! the engine depends on rug, serde and num only.
+//! the engine depends on rug, serde, num, tempfile and libc only.
 
 pub mod boundary;
 pub mod certify;
 pub mod error;
 pub mod exact;
+pub mod limits;
 pub mod model;
 pub mod modes;
 pub mod poly;
