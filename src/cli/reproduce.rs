@@ -16,17 +16,18 @@ pub(super) struct ReproduceArgs {
 }
 
 pub(super) fn run(a: &ReproduceArgs) -> Result<()> {
-    let staging = replace_directory(&a.output, &is_output_name)?;
+    let output = |e: amdm::error::AmdmError| e.for_argument("--output");
+    let staging = replace_directory(&a.output, &is_output_name).map_err(output)?;
     let set = reproduce()?;
-    set.write_into(staging.path())?;
-    staging.commit()?;
-    println!(
+    set.write_into(staging.path()).map_err(output)?;
+    staging.commit().map_err(output)?;
+    outln!(
         "amdm reproduce: wrote the paper's tables, figures and index.md to {}",
         a.output.display()
     );
     for t in &set.tables {
-        println!("  {}.md, {}.csv: {}", t.file, t.file, t.title);
+        outln!("  {}.md, {}.csv: {}", t.file, t.file, t.title);
     }
-    println!("  figure3, figure4, figure5, figure6, table4_curves: .svg and .png");
+    outln!("  figure3, figure4, figure5, figure6, table4_curves: .svg and .png");
     Ok(())
 }
