@@ -132,6 +132,7 @@ pub(crate) fn run(a: &SweepArgs, thrust_given: bool) -> Result<()> {
         }
     } else {
         let w = a.digits as usize + 3;
+        out!("{}", echo(&b).context_lines());
         outln!(
             "{:>w$}  {:>4}  {:<12}  {:<w$}  {:<w$}",
             "λ2",
