@@ -16,10 +16,11 @@ pub(super) struct ReproduceArgs {
 }
 
 pub(super) fn run(a: &ReproduceArgs) -> Result<()> {
-    let staging = replace_directory(&a.output, &is_output_name).map_err(|e| e.for_argument("--output"))?;
+    let output = |e: amdm::error::AmdmError| e.for_argument("--output");
+    let staging = replace_directory(&a.output, &is_output_name).map_err(output)?;
     let set = reproduce()?;
-    set.write_into(staging.path())?;
-    staging.commit()?;
+    set.write_into(staging.path()).map_err(output)?;
+    staging.commit().map_err(output)?;
     outln!(
         "amdm reproduce: wrote the paper's tables, figures and index.md to {}",
         a.output.display()
