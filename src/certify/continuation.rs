@@ -14,13 +14,15 @@ use crate::series::{
     tip_coefficients, tip_majorant_ratios,
 };
 use rug::float::Round;
-use rug::{Float, Rational};
+use rug::{Float, Integer, Rational};
 
 /// (φ, φ', φ'', φ''') at one point, as Taylor models in λ1.
 pub type State = [TaylorModel; 4];
 
-/// Resolution of the step lengths: h = k / 2^STEP_BITS.
+/// Resolution of the step lengths: h = k / 2^STEP_BITS (finer grids, up to
+/// 2^-MAX_STEP_BITS, only where no step of the coarse grid fits).
 const STEP_BITS: u32 = 20;
+const MAX_STEP_BITS: u32 = 244;
 
 /// Limits and statistics of a continuation.
 #[derive(Clone, Debug, Default)]
@@ -46,8 +48,10 @@ fn stiffness_load(taylor_at_c: &[Rational], h: &Rational) -> Rational {
     sum / Rational::from(taylor_at_c[0].abs_ref())
 }
 
-/// The longest step h = k/2^20 ≤ `remaining` from `center` whose stiffness
-/// load is at most 1/2; `None` if even 2^-20 is too long (a zero of p nearby).
+/// The longest step h = k/2^b ≤ `remaining` from `center` whose stiffness
+/// load is at most 1/2, on the grid b = 20 or, when even 2^-20 is too long
+/// (a section that nearly vanishes ahead, as at a near-sharp tip), on finer
+/// grids b = 36, 52, … 244; `None` if none fits (a zero of p nearby).
 pub fn choose_step(ode: &OdeCoefficients, center: &Rational, remaining: &Rational) -> Option<Rational> {
     let taylor = ode.recentred(center, &Rational::from(1)).p;
     if taylor.first().is_none_or(|c| c.is_zero()) {
@@ -58,26 +62,27 @@ pub fn choose_step(ode: &OdeCoefficients, center: &Rational, remaining: &Rationa
     if fits(remaining) {
         return Some(remaining.clone());
     }
-    let scale = Rational::from(1u64 << STEP_BITS);
-    let top = Rational::from(remaining * &scale)
-        .floor()
-        .numer()
-        .to_u64()
-        .unwrap_or(u64::MAX);
-    let at = |k: u64| Rational::from((k, 1u64 << STEP_BITS));
-    if top == 0 || !fits(&at(1)) {
-        return None;
-    }
-    let (mut lo, mut hi) = (1u64, top);
-    while hi - lo > 1 {
-        let mid = lo + (hi - lo) / 2;
-        if fits(&at(mid)) {
-            lo = mid;
-        } else {
-            hi = mid;
+    let mut bits = STEP_BITS;
+    while bits <= MAX_STEP_BITS {
+        let scale = Rational::from(Integer::from(1) << bits);
+        let top = Rational::from(remaining * &scale).floor().numer().clone();
+        let at = |k: &Integer| Rational::from((k.clone(), Integer::from(1) << bits));
+        let one = Integer::from(1);
+        if top >= 1 && fits(&at(&one)) {
+            let (mut lo, mut hi) = (one, top);
+            while Integer::from(&hi - &lo) > 1 {
+                let mid = Integer::from(&lo + &hi) >> 1u32;
+                if fits(&at(&mid)) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            return Some(at(&lo));
         }
+        bits += 16;
     }
-    Some(at(lo))
+    None
 }
 
 /// The weights of (Σ_m m^(d) C_m / h^d)_{d=0..3} for m < n: the η-derivatives
