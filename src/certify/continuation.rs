@@ -85,6 +85,25 @@ pub fn choose_step(ode: &OdeCoefficients, center: &Rational, remaining: &Rationa
     None
 }
 
+/// A cap on the step from the λ1 terms: the local series needs about
+/// e·h·(Λ q/p)^{1/4} terms before it converges (the coefficients of
+/// cosh-like solutions peak there), so steps keep h (Λ|q0/p0|)^{1/4} ≤ 32 and
+/// large Λ (many modes) costs more steps instead of orders beyond the cap.
+/// `None` when the cap does not bind anywhere near (q0 = 0).
+fn eigenvalue_step_cap(ode: &OdeCoefficients, center: &Rational, lambda: &Rational) -> Option<Rational> {
+    let local = ode.recentred(center, &Rational::from(1));
+    let (p0, q0) = (local.p.first()?, local.q.first()?);
+    if p0.is_zero() || q0.is_zero() {
+        return None;
+    }
+    let x4 = Rational::from(lambda * q0) / p0;
+    let x = Float::with_val(64, &x4.abs()).sqrt().sqrt();
+    let cap = Float::with_val(64, 32u32) / x;
+    let k = Float::with_val(64, &cap * f64::from(1u32 << STEP_BITS)).floor();
+    let k = k.to_integer()?.max(Integer::from(1));
+    Some(Rational::from((k, Integer::from(1) << STEP_BITS)))
+}
+
 /// The weights of (Σ_m m^(d) C_m / h^d)_{d=0..3} for m < n: the η-derivatives
 /// at the end of a step of signed length h, formed once and shared by every
 /// solution continued over the step.
@@ -162,6 +181,10 @@ pub fn continue_states(
         let remaining = Rational::from(to - &center);
         let h = choose_step(ode, &center, &remaining)
             .ok_or_else(|| format!("no admissible step at η = {center}: the section vanishes nearby"))?;
+        let h = match eigenvalue_step_cap(ode, &center, &ring.lambda1_scale) {
+            Some(cap) if cap < h => cap,
+            _ => h,
+        };
         let local = ode.recentred(&center, &h);
         // C_0..C_3 = φ, hφ', h²φ''/2, h³φ'''/6 (Eq. 32 in the local variable)
         let h2 = Rational::from(&h * &h);
