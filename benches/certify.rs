@@ -1,6 +1,7 @@
-//! Criterion benchmarks of the certified path (issue 3's speed targets):
+//! Criterion benchmarks of the certified path:
 //! 30 certified digits for the first 3 modes at α = 0.05, the complete cone,
-//! and how the default rocket's cost grows with the digits asked (10, 30, 100).
+//! and how the default rocket's cost grows with the digits asked (10, 20, 30, 100;
+//! benches/scaling.sh measures the whole process up to 300 digits and 24 modes).
 //!
 //! Run with `cargo bench --bench certify`; the figures quoted in the README
 //! came from here.
@@ -51,7 +52,7 @@ fn benches(c: &mut Criterion) {
         b.iter(|| run(&cantilever, &options(4, 30)))
     });
     let rocket = cone(Rational::from((3, 4)), EndCondition::Free);
-    for digits in [10, 30, 100] {
+    for digits in [10, 20, 30, 100] {
         g.bench_function(format!("alpha 1/4, 3 modes, {digits} digits"), |b| {
             b.iter(|| run(&rocket, &options(3, digits)))
         });

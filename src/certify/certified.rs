@@ -264,7 +264,7 @@ impl LocalModel {
 /// Narrow the eigenvalue known to be the only one in [lo, hi] (u of this
 /// model, proved by an earlier pass) with a finer model: Newton finds where P
 /// meets ±E, and two points just outside, inside [lo, hi], where D has proved
-/// opposite signs enclose the eigenvalue (docs/method.md §5.4).
+/// opposite signs enclose the eigenvalue (docs/method.md §5.8).
 fn refine_in_bracket(m: &LocalModel, lo: &Rational, hi: &Rational) -> Option<ProvedRoot> {
     let w = m.work;
     let (lo_f, hi_f) = (Float::with_val(w, lo), Float::with_val(w, hi));

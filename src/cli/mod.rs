@@ -244,6 +244,14 @@ fn solve(a: &SolveArgs) -> Result<i32> {
     if cert.modes.len() < a.modes {
         estimate_missing(&b, a, &mut cert);
     }
+    if cert.modes.is_empty() {
+        // never an empty table with exit 0
+        let why = cert.stopped.clone().unwrap_or_default();
+        return Err(AmdmError::too_large(
+            "--modes",
+            format!("no eigenvalue could be certified or estimated: {why}"),
+        ));
+    }
     let solved = amdm::modes::certified_modes(&cert);
     if a.json {
         let mut v = report::certificate_json(&input, &cert, a.digits);
