@@ -1,4 +1,4 @@
-//! Criterion benchmarks of the certified path:
+//! Criterion benchmarks of the certified path (the speeds quoted in the README):
 //! 30 certified digits for the first 3 modes at α = 0.05, the complete cone,
 //! and how the default rocket's cost grows with the digits asked (10, 20, 30, 100;
 //! benches/scaling.sh measures the whole process up to 300 digits and 24 modes).
@@ -14,12 +14,7 @@ use rug::Rational;
 
 fn cone(beta: Rational, left: EndCondition) -> Problem {
     let beam = Beam::preset(Taper::Cone, beta).unwrap();
-    Problem {
-        ode: beam.ode(ThrustModel::Eq17),
-        beam,
-        left,
-        right: EndCondition::Free,
-    }
+    Problem::new(beam, ThrustModel::Eq17, left, EndCondition::Free)
 }
 
 fn options(modes: usize, digits: u32) -> CertifyOptions {

@@ -1,6 +1,6 @@
 //! Mode shapes: the eigenfunction polynomial of Eq. (39) at a computed
 //! eigenvalue, with the coefficient pair of Eq. (38) and the normalisation of
-//! Eq. (40).
+//! Eq. (40); builds on `poly`, `series`, `boundary` and `certify`.
 //!
 //! For mode i, λ1 is fixed to an exact rational inside the mode's enclosure
 //! (the midpoint of the λ1 enclosure, which is a dyadic rational). With λ1 and
@@ -33,16 +33,19 @@
 //! rule (see [`ModeShape::sample`]).
 
 use crate::boundary::{End, Problem, initial_basis};
+
+mod piecewise;
 use crate::certify::{Certificate, RootBounds, Solution};
 use crate::error::{AmdmError, Result};
 use crate::model::{poly_derivative, poly_eval};
 use crate::poly::{QPoly, QTerm};
 use crate::series::{CoefficientRing, Term, taylor_coefficients, values_at_one};
+pub use piecewise::{PiecewiseResiduals, PiecewiseShape, ShapePiece, certified_piecewise_shape};
 use rug::float::Round;
 use rug::{Float, Integer, Rational};
 
 /// Largest grid accepted by [`ModeShape::sample`] (and `--samples`).
-pub const MAX_SAMPLES: usize = 100_000;
+pub const MAX_SAMPLES: usize = crate::limits::MAX_SAMPLES;
 
 /// A solved mode as this module needs it.
 ///
@@ -329,8 +332,7 @@ pub struct Residuals {
 /// use amdm::modes::ModeShape;
 /// use rug::Rational;
 /// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
-/// let problem = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
-///     left: EndCondition::Clamped, right: EndCondition::Free };
+/// let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Clamped, EndCondition::Free);
 /// // λ1 near (1.8751040687)^4 = 12.3623630…, clamped–free mode 1
 /// let lambda1 = Rational::from((123623630, 10000000));
 /// let s = ModeShape::at(&problem, &Rational::new(), &lambda1, 1, 60, 64).unwrap();
@@ -376,6 +378,12 @@ impl ModeShape {
     ) -> Result<ModeShape> {
         if terms < 8 {
             return Err(AmdmError::invalid("--terms", "at least 8 terms are needed"));
+        }
+        if !crate::boundary::plain_series_applies(problem) {
+            return Err(AmdmError::invalid(
+                "--beam",
+                "the shape polynomial of Eq. (39) is one series about η = 0: beams with several pieces, point masses, springs or a dead end load have no shape export (their frequencies are certified by `amdm solve`)",
+            ));
         }
         let ring = AtLambda {
             lambda1: lambda1.clone(),
@@ -655,8 +663,7 @@ impl Horner {
 /// use amdm::modes::{ModeShape, weighted_inner_product};
 /// use rug::Rational;
 /// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
-/// let problem = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
-///     left: EndCondition::Pinned, right: EndCondition::Pinned };
+/// let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Pinned, EndCondition::Pinned);
 /// // pinned–pinned: λ1 = (kπ)^4, k = 1, 2 (rational approximations)
 /// let l1 = Rational::from((974090910, 10000000));
 /// let l2 = Rational::from((1558545457, 1000000));

@@ -10,7 +10,7 @@
 
 use super::continuation::ContinuationStats;
 use super::enclosure::{determinant_model, has_sharp_tip};
-use super::proof::{ProvedRoot, RootProof, prove_roots};
+use super::proof::{ProvedRoot, RootProof, Spectrum, number_spectrum, prove_roots, prove_spectrum, spectrum_of};
 use super::{MAX_DIGITS, MAX_TERMS, RootBounds};
 use crate::boundary::{EndCondition, Problem, zero_root_order};
 use crate::error::{AmdmError, Result};
@@ -26,7 +26,7 @@ pub const DEFAULT_MAX_STEP_TERMS: usize = 1000;
 /// Most digits the certified path accepts: 300 digits take about 27 s on
 /// the reference machine (Sturm chains of degree ≈ 115 with 1000-bit
 /// coefficients dominate), and the cost grows like digits³.
-pub const MAX_CERTIFIED_DIGITS: u32 = 300;
+pub const MAX_CERTIFIED_DIGITS: u32 = crate::limits::MAX_CERTIFIED_DIGITS;
 /// Passes at rising precision before giving up.
 const MAX_PASSES: usize = 4;
 /// The proofs cover u = λ1/Λ ∈ [0, 7/8] (Cauchy's estimate degrades near 1).
@@ -35,12 +35,32 @@ const U_END: (u32, u32) = (7, 8);
 /// What to certify.
 #[derive(Clone, Debug)]
 pub struct CertifyOptions {
+    /// Number of flexible modes, from the lowest.
     pub modes: usize,
+    /// Significant digits of each Ω enclosure.
     pub digits: u32,
     /// Cap on the order n of one re-expansion step.
     pub max_terms: usize,
     /// A fixed λ1-degree c of the Taylor models (`None`: chosen).
     pub lambda1_degree: Option<usize>,
+}
+
+impl Default for CertifyOptions {
+    /// What `amdm solve` certifies by default: 3 modes, 20 digits, steps of
+    /// at most [`DEFAULT_MAX_STEP_TERMS`] terms, c chosen.
+    ///
+    /// ```
+    /// let o = amdm::certify::CertifyOptions::default();
+    /// assert_eq!((o.modes, o.digits, o.max_terms), (3, 20, 1000));
+    /// ```
+    fn default() -> Self {
+        CertifyOptions {
+            modes: 3,
+            digits: 20,
+            max_terms: DEFAULT_MAX_STEP_TERMS,
+            lambda1_degree: None,
+        }
+    }
 }
 
 /// One eigenvalue with its certificate status.
@@ -85,6 +105,9 @@ pub struct Certificate {
     /// The Taylor model of D(Λu) the proof ran on (λ1^k not divided out),
     /// for callers that need more than the real roots (complex pairs).
     pub determinant: Option<TaylorModel>,
+    /// The negative eigenvalues and the complex pairs of the same proof, and
+    /// the count that numbers them with `modes` (docs/method.md §5.7).
+    pub spectrum: Option<Spectrum>,
 }
 
 /// The least power of two (as an exact rational, ≥ 1) at or above `x`.
@@ -115,7 +138,9 @@ fn first_range(modes: usize) -> Rational {
 pub fn choose_degree(problem: &Problem, lambda: &Rational, bits: u32) -> usize {
     let prec = 64;
     let beta = Float::with_val(prec, problem.beam.beta());
-    let length = if beta == 0 {
+    let length = if problem.beam.taper().is_none() {
+        wave_length(&problem.beam, prec)
+    } else if beta == 0 {
         Float::with_val(prec, 1)
     } else {
         let one_minus = Float::with_val(prec, 1 - &beta).sqrt();
@@ -134,6 +159,30 @@ pub fn choose_degree(problem: &Problem, lambda: &Rational, bits: u32) -> usize {
         }
     }
     MAX_TERMS
+}
+
+/// L = ∫₀¹ (q/p)^{1/4} dη of a general beam by the midpoint rule on each piece,
+/// plus (Σ m + Σ J)^{1/4} for the point masses: an estimate for
+/// [`choose_degree`], not a bound.
+fn wave_length(beam: &crate::model::Beam, prec: u32) -> Float {
+    const POINTS: u32 = 32;
+    let mut total = Float::with_val(prec, 0);
+    for piece in beam.pieces() {
+        let h = Rational::from(&piece.end - &piece.start) / POINTS;
+        for k in 0..POINTS {
+            let at = Rational::from(&piece.start + &Rational::from(&h * k)) + Rational::from(&h / 2u32);
+            let q = Float::with_val(prec, &crate::model::poly_eval(&piece.mass, &at));
+            let p = Float::with_val(prec, &crate::model::poly_eval(&piece.stiffness, &at));
+            let ratio = Float::with_val(prec, &q / &p).sqrt().sqrt();
+            total += ratio * Float::with_val(prec, &h);
+        }
+    }
+    let lumped: Rational = beam
+        .stations()
+        .iter()
+        .map(|s| Rational::from(&s.mass + &s.rotary_inertia))
+        .sum();
+    total + Float::with_val(prec, &lumped).sqrt().sqrt()
 }
 
 struct Pass {
@@ -304,6 +353,7 @@ fn refine_locally(det: &TaylorModel, rigid: usize, brackets: &[(Rational, Ration
         range_exhausted: false,
         bound: Rational::new(),
         scale: Rational::new(),
+        next_event: None,
     };
     let Some(m) = LocalModel::new(det, rigid) else {
         return fail("the determinant model is degenerate");
@@ -327,6 +377,7 @@ fn refine_locally(det: &TaylorModel, rigid: usize, brackets: &[(Rational, Ration
         range_exhausted: false,
         bound: m.bound.to_rational().unwrap_or_default(),
         scale,
+        next_event: None,
     }
 }
 
@@ -402,10 +453,10 @@ pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
             ),
         ));
     }
-    if o.max_terms < 16 || o.max_terms > MAX_TERMS {
+    if o.max_terms < 16 || o.max_terms > crate::limits::MAX_STEP_TERMS {
         return Err(AmdmError::invalid(
             "--max-terms",
-            format!("must lie in 16..={MAX_TERMS}"),
+            format!("must lie in 16..={}", crate::limits::MAX_STEP_TERMS),
         ));
     }
     if let Some(c) = o.lambda1_degree
@@ -431,7 +482,7 @@ pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
 /// use amdm::model::{Beam, Taper, ThrustModel};
 /// use rug::Rational;
 /// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
-/// let problem = Problem { ode: beam.ode(ThrustModel::Eq17), beam, left: EndCondition::Clamped, right: EndCondition::Free };
+/// let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Clamped, EndCondition::Free);
 /// let o = CertifyOptions { modes: 1, digits: 10, max_terms: 400, lambda1_degree: None };
 /// let c = certify(&problem, &Rational::new(), &o).unwrap();
 /// // the cantilever: Ω_1 = 1.8751040687…² = 3.51601526850…
@@ -603,7 +654,25 @@ fn finish(
     let target_bits = (f64::from(o.digits) * std::f64::consts::LOG2_10).ceil() as i64 + 1;
     let out_prec = target_bits as u32 + 64;
     let determinant = pass.as_ref().map(|p| p.determinant.clone());
-    let (modes, stopped, truncation) = match pass {
+    // the rest of the spectrum from the same model, and the one numbering
+    let mut spectrum = pass.as_ref().map(|p| {
+        let sp = prove_spectrum(
+            &p.determinant,
+            rigid,
+            &p.proof,
+            &Rational::from(U_END),
+            target_bits as u32 + 1,
+        );
+        spectrum_of(
+            &sp,
+            &p.determinant,
+            rigid,
+            lambda,
+            &|lo, hi| narrow_enough(lo, hi, o.digits),
+            out_prec,
+        )
+    });
+    let (mut modes, stopped, truncation) = match pass {
         Some(p) => {
             let modes: Vec<CertifiedMode> = p
                 .proof
@@ -662,6 +731,15 @@ fn finish(
             },
         ),
     };
+    if let Some(sp) = spectrum.as_mut() {
+        let centres: Vec<Float> = modes
+            .iter()
+            .map(|m| Float::with_val(out_prec, &m.bounds.lambda1_lo + &m.bounds.lambda1_hi) / 2u32)
+            .collect();
+        for (m, i) in modes.iter_mut().zip(number_spectrum(sp, &centres)) {
+            m.index = i;
+        }
+    }
     Certificate {
         requested: o.modes,
         modes,
@@ -669,5 +747,6 @@ fn finish(
         truncation,
         passes,
         determinant,
+        spectrum,
     }
 }

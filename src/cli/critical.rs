@@ -34,7 +34,7 @@ pub(crate) struct CriticalArgs {
     route: String,
     /// A map instead of one value: the first critical thrust for each α in
     /// this comma-separated list (same taper and ends; scan route).
-    #[arg(long, conflicts_with_all = ["alpha", "beta"])]
+    #[arg(long, conflicts_with_all = ["alpha", "beta", "beam"])]
     alphas: Option<String>,
     /// With --alphas: draw the map to PATH (.svg or .png).
     #[arg(long, requires = "alphas")]
@@ -52,28 +52,61 @@ fn value(c: &CriticalThrust, digits: u32) -> (Float, Float, Float) {
     (lo, hi, mid)
 }
 
-pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
-    if a.model.thrust != "0" {
+pub(crate) fn run(a: &CriticalArgs, thrust_given: bool) -> Result<()> {
+    if thrust_given {
         return Err(AmdmError::invalid(
             "--thrust",
             "critical searches λ2 itself; give --max-thrust instead",
         ));
     }
     let max_thrust = parse_rational(&a.max_thrust, "--max-thrust")?;
-    if let Some(list) = &a.alphas {
-        return run_map(a, list, &max_thrust);
+    super::check_thrust(&max_thrust, "--max-thrust")?;
+    let (min_n, min_d) = amdm::limits::MIN_CRITICAL_WINDOW;
+    if max_thrust > 0 && max_thrust < rug::Rational::from((min_n, min_d)) {
+        return Err(AmdmError::invalid(
+            "--max-thrust",
+            format!("the search window 0 < λ2 ≤ {max_thrust} is below the smallest allowed, {min_n}/{min_d}"),
+        ));
     }
-    let b = build(&a.model)?;
-    match a.route.as_str() {
-        "scan" => return run_scan(a, &b, &max_thrust),
-        "discriminant" => {}
+    let discriminant = match a.route.as_str() {
+        "scan" => false,
+        "discriminant" => true,
         other => {
             return Err(AmdmError::invalid(
                 "--route",
                 format!("unknown route '{other}' (scan, discriminant)"),
             ));
         }
+    };
+    if a.digits > certify::MAX_CERTIFIED_DIGITS {
+        return Err(AmdmError::too_large(
+            "--digits",
+            format!(
+                "at most {} digits (the critical thrust is found on the certified spectrum)",
+                certify::MAX_CERTIFIED_DIGITS
+            ),
+        ));
     }
+    if let Some(list) = &a.alphas {
+        if discriminant {
+            return Err(AmdmError::invalid(
+                "--route",
+                "--alphas maps the critical thrust by the scan route only",
+            ));
+        }
+        return run_map(a, list, &max_thrust);
+    }
+    if a.plot.is_some() {
+        return Err(AmdmError::invalid(
+            "--plot",
+            "a plot is drawn only for a map (--alphas)",
+        ));
+    }
+    let b = build(&a.model)?;
+    if !discriminant {
+        return run_scan(a, &b, &max_thrust);
+    }
+    super::check_not_sharp(&a.model, &b, "--route discriminant")?;
     let o = CriticalOptions {
         digits: a.digits,
         max_thrust: max_thrust.clone(),
@@ -104,7 +137,7 @@ pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
             "lambda2": decimal(&mid, d, Round::Nearest),
             "lambda2_lower": decimal(&lo, d + 5, Round::Down),
             "lambda2_upper": decimal(&hi, d + 5, Round::Up),
-            "load_factor_3_int_q": c.load_factor.to_string(),
+            "load_factor": c.load_factor.to_string(),
             "p_l2_over_ei0": decimal(&load, d, Round::Nearest),
             "lambda1": decimal(&l1, d.min(15), Round::Nearest),
             "omega": decimal(&omega, d.min(15), Round::Nearest),
@@ -116,25 +149,28 @@ pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
             "enclosure_of": "a sign change of the discriminant (flutter) or of the λ1⁰ coefficient (divergence) of the truncated D_{n,c}, proved exactly; agreement of successive n is evidence, not proof",
             "coarse_discriminant": c.coarse,
         });
-        println!("{v}");
+        outln!("{v}");
         return Ok(());
     }
     print_common(&input, c.kind, c.modes, &mid, &load, &c.load_factor, &omega, &l1, d);
     match (&prev, c.converged) {
-        (Some((n, _)), true) => println!(
+        (Some((n, _)), true) => outln!(
             "n = {}, c = {}: converged (n = {n} agrees; an estimate, not a certificate)",
-            c.last.terms, c.last.lambda1_degree
+            c.last.terms,
+            c.last.lambda1_degree
         ),
-        (Some((n, v)), false) => println!(
+        (Some((n, v)), false) => outln!(
             "n = {}, c = {}: NOT CONVERGED (n = {n} gives {v})",
-            c.last.terms, c.last.lambda1_degree
+            c.last.terms,
+            c.last.lambda1_degree
         ),
-        (None, _) => println!(
+        (None, _) => outln!(
             "n = {}, c = {}: NOT CONVERGED (no second order)",
-            c.last.terms, c.last.lambda1_degree
+            c.last.terms,
+            c.last.lambda1_degree
         ),
     }
-    println!(
+    outln!(
         "candidates from the exact discriminant of D_{{{},W={}}} (degree {} in λ2): {}",
         c.coarse.terms,
         c.coarse.weight,
@@ -146,13 +182,13 @@ pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
 
 fn no_critical(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) {
     if a.json {
-        println!(
+        outln!(
             "{}",
             json!({"input": echo(b), "max_thrust": max_thrust.to_string(), "critical": null,
             "message": format!("no critical thrust below {max_thrust}")})
         );
     } else {
-        println!("no critical thrust below {max_thrust}");
+        outln!("no critical thrust below {max_thrust}");
     }
 }
 
@@ -171,6 +207,11 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
         return Ok(());
     };
     let d = a.digits;
+    let input = echo(b);
+    if c.event.from_zero_thrust {
+        print_unstable_from_zero(a, &input, &c, max_thrust);
+        return Ok(());
+    }
     let prec = certify::precision_for(d) + 16;
     let centre = |lo: &rug::Rational, hi: &rug::Rational| Float::with_val(prec, &rug::Rational::from(lo + hi)) / 2u32;
     let mid = centre(&c.refined.lambda2_lo, &c.refined.lambda2_hi);
@@ -178,7 +219,22 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
     let load = Float::with_val(prec, &mid * &c.load_factor);
     let l1 = Float::with_val(prec, &c.refined.lambda1);
     let omega = Float::with_val(prec, l1.sqrt_ref());
-    let input = echo(b);
+    // one statement of what is proved, for the text and the JSON alike
+    let (certified, bracket, statement) = match &c.bracket {
+        Ok(br) => {
+            let lo = decimal(&Float::with_val(prec, &br.lo), d + 2, Round::Down);
+            let hi = decimal(&Float::with_val(prec, &br.hi), d + 2, Round::Up);
+            let text = format!(
+                "certified: modes {} and {} meet at some λ2 in [{lo}, {hi}] (spectra proved at both ends; no eigenvalue crosses λ1 = {} or {} in between); that it is the first is the scan's finding, not proved",
+                c.event.modes.0,
+                c.event.modes.1,
+                decimal(&Float::with_val(64, &br.window.0), 6, Round::Down),
+                decimal(&Float::with_val(64, &br.window.1), 6, Round::Up),
+            );
+            (true, Some([lo, hi]), text)
+        }
+        Err(why) => (false, None, format!("not certified: {why}")),
+    };
     if a.json {
         let v = json!({
             "input": input,
@@ -186,18 +242,20 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
             "kind": c.event.kind,
             "modes": [c.event.modes.0, c.event.modes.1],
             "lambda2": decimal(&mid, d, Round::Nearest),
-            "load_factor_3_int_q": c.load_factor.to_string(),
+            "load_factor": c.load_factor.to_string(),
             "p_l2_over_ei0": decimal(&load, d, Round::Nearest),
             "lambda1": decimal(&l1, d.min(15), Round::Nearest),
             "omega": decimal(&omega, d.min(15), Round::Nearest),
             "precision_bits": c.refined.precision,
             "compared_with": {"precision_bits": c.check.precision, "lambda2": decimal(&other, d, Round::Nearest)},
             "converged": c.converged,
-            "certified": false,
+            "certified": certified,
+            "certified_bracket": bracket,
+            "certificate": statement,
             "scan": {"cell": [c.event.lo.to_string(), c.event.hi.to_string()], "evaluations": c.event.evaluations},
-            "enclosure_of": "the spectrum is certified at every scan point; the crossing point is the root of h(λ2) = P(u_e)/P''(u_e) on the Taylor model of the true determinant (all tails bounded), refined by the secant method: an estimate, checked at two precisions",
+            "enclosure_of": "the spectrum is certified at every scan point; the value is the root of h(λ2) = P(u_e)/P''(u_e) on the Taylor model of the true determinant (all tails bounded), refined by the secant method and checked at two precisions; certified_bracket, when present, is proved to hold the coalescence",
         });
-        println!("{v}");
+        outln!("{v}");
         return Ok(());
     }
     print_common(
@@ -211,7 +269,7 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
         &l1,
         d,
     );
-    println!(
+    outln!(
         "found between λ2 = {} and {} by following the certified spectrum ({} points); refined on the true determinant at {} and {} bits: {}",
         decimal(&Float::with_val(64, &c.event.lo), 8, Round::Down),
         decimal(&Float::with_val(64, &c.event.hi), 8, Round::Up),
@@ -227,19 +285,77 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
             )
         }
     );
-    match &c.bracket {
-        Ok(br) => println!(
-            "certified: modes {} and {} meet at some λ2 in [{}, {}] (spectra proved at both ends; no eigenvalue crosses λ1 = {} or {} in between); that it is the first is the scan's finding, not proved",
-            c.event.modes.0,
-            c.event.modes.1,
-            decimal(&Float::with_val(prec, &br.lo), d + 2, Round::Down),
-            decimal(&Float::with_val(prec, &br.hi), d + 2, Round::Up),
-            decimal(&Float::with_val(64, &br.window.0), 6, Round::Down),
-            decimal(&Float::with_val(64, &br.window.1), 6, Round::Up),
-        ),
-        Err(why) => println!("not certified: {why}"),
-    }
+    outln!("{statement}");
     Ok(())
+}
+
+/// A beam with a negative eigenvalue from λ2 = 0⁺ on: no critical thrust
+/// above zero, the proof over the range, and the eigenvalue at the first point.
+fn print_unstable_from_zero(
+    a: &CriticalArgs,
+    input: &amdm::report::InputEcho,
+    c: &amdm::stability::scan::ScannedCritical,
+    max_thrust: &rug::Rational,
+) {
+    let l1 = &c.refined.lambda1;
+    let growth = Float::with_val(l1.prec(), -l1).sqrt();
+    let first = Float::with_val(64, &c.event.hi);
+    let (certified, range, statement) = match c.static_instability.as_ref() {
+        Some(Ok(p)) => {
+            let from = decimal(&Float::with_val(64, &p.from), 6, Round::Down);
+            (
+                true,
+                Some([p.from.to_string(), p.to.to_string()]),
+                format!(
+                    "certified: a negative eigenvalue λ1 < 0 exists for every λ2 in [{from}, {}] ({} cells, each with one Taylor model over its λ2 interval: D keeps opposite signs at two negative λ1){}; below {from} the rigid-body root of λ2 = 0 leaves λ1 = 0 downward (the scan's finding, not proved)",
+                    decimal(&Float::with_val(64, &p.to), 6, Round::Down),
+                    p.cells,
+                    p.stopped
+                        .as_ref()
+                        .map(|w| format!(
+                            "; not proved above {}: {w}",
+                            decimal(&Float::with_val(64, &p.to), 6, Round::Down)
+                        ))
+                        .unwrap_or_default()
+                ),
+            )
+        }
+        Some(Err(why)) => (false, None, format!("not certified over the range: {why}")),
+        None => (false, None, "not certified over the range".to_string()),
+    };
+    if a.json {
+        let v = json!({
+            "input": input,
+            "route": "scan",
+            "kind": "divergence",
+            "unstable_for_every_thrust": true,
+            "modes": [1, 1],
+            "lambda2": "0",
+            "max_thrust": max_thrust.to_string(),
+            "first_thrust": c.event.hi.to_string(),
+            "lambda1_at_first_thrust": decimal(l1, a.digits.min(15), Round::Nearest),
+            "growth_rate_at_first_thrust": decimal(&growth, a.digits.min(15), Round::Nearest),
+            "certified": certified,
+            "certified_range": range,
+            "certificate": statement,
+        });
+        println!("{v}");
+        return;
+    }
+    println!(
+        "amdm critical: {} taper, α = {}, β = {} (given: {}), ends {}–{}, model {}",
+        input.taper, input.alpha, input.beta, input.given, input.left, input.right, input.model
+    );
+    println!(
+        "first critical thrust: none above zero — unstable for every thrust > 0 (divergence: a negative eigenvalue λ1 < 0 from λ2 = 0⁺ on)"
+    );
+    println!(
+        "at λ2 = {}: λ1 = {} (certified), growth rate √(−λ1) = {}",
+        decimal(&first, 6, Round::Nearest),
+        decimal(l1, a.digits.min(15), Round::Nearest),
+        decimal(&growth, a.digits.min(15), Round::Nearest)
+    );
+    println!("{statement}");
 }
 
 /// `--alphas`: the first critical thrust against α, as a table (and a plot).
@@ -251,11 +367,14 @@ fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<(
         max_terms: a.max_terms,
     })?;
     let alphas: Vec<String> = list.split(',').map(|t| t.trim().to_string()).collect();
-    if alphas.is_empty() || alphas.len() > 50 {
-        return Err(AmdmError::invalid("--alphas", "give 1 to 50 comma-separated values"));
+    if alphas.is_empty() || alphas.len() > amdm::limits::MAX_ALPHAS {
+        return Err(AmdmError::too_large(
+            "--alphas",
+            format!("give 1 to {} comma-separated values", amdm::limits::MAX_ALPHAS),
+        ));
     }
     let plot = match &a.plot {
-        Some(p) => Some((p, super::mode::image_target(p, "--plot")?)),
+        Some(p) => Some(super::mode::image_target(p, "--plot")?),
         None => None,
     };
     // validate every α before any work
@@ -288,19 +407,22 @@ fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<(
             ),
         }
     }
-    if let Some((path, format)) = plot {
+    if let Some((out, format)) = plot {
         let title = format!(
             "First critical thrust, {} taper, ends {}–{}, model {}",
-            a.model.taper, a.model.left, a.model.right, a.model.model
+            a.model.taper,
+            a.model.left.as_deref().unwrap_or("free"),
+            a.model.right.as_deref().unwrap_or("free"),
+            a.model.model
         );
-        amdm::report::stability_map::critical_map(&rows, &title).write(path, format)?;
+        out.write(&amdm::report::stability_map::critical_map(&rows, &title).to_bytes(format)?)?;
     }
     if a.json {
-        println!("{}", json!({"max_thrust": max_thrust.to_string(), "map": out}));
+        outln!("{}", json!({"max_thrust": max_thrust.to_string(), "map": out}));
     } else {
-        println!("{:>8}  {:<11}  {:<7}  λ2", "α", "kind", "modes");
+        outln!("{:>8}  {:<11}  {:<7}  λ2", "α", "kind", "modes");
         for v in &out {
-            println!(
+            outln!(
                 "{:>8}  {:<11}  {:<7}  {}",
                 v["alpha"].as_str().unwrap_or(""),
                 v["kind"].as_str().unwrap_or("none"),
@@ -329,28 +451,36 @@ fn print_common(
     l1: &Float,
     d: u32,
 ) {
-    println!(
-        "amdm critical: {} taper, α = {}, β = {} (given: {}), ends {}–{}, model {}",
-        input.taper, input.alpha, input.beta, input.given, input.left, input.right, input.model
+    outln!(
+        "amdm critical: {}, ends {}–{}, model {}",
+        input.beam_words(),
+        input.left,
+        input.right,
+        input.model
     );
     if let Some(note) = &input.model_note {
-        println!("note: {note}");
+        outln!("note: {note}");
     }
+    if let Some(b) = &input.beam_text {
+        outln!("beam: {b}");
+    }
+    outln!("load: {}", input.load);
     match kind {
-        amdm::stability::critical::CriticalKind::Flutter => println!(
+        amdm::stability::critical::CriticalKind::Flutter => outln!(
             "first critical thrust: flutter — modes {} and {} meet and become a complex pair",
-            modes.0, modes.1
+            modes.0,
+            modes.1
         ),
         amdm::stability::critical::CriticalKind::Divergence => {
-            println!("first critical thrust: divergence — mode {} reaches λ1 = 0", modes.0)
+            outln!("first critical thrust: divergence — mode {} reaches λ1 = 0", modes.0)
         }
     }
-    println!("λ2          = {}", decimal(mid, d, Round::Nearest));
-    println!(
-        "P l²/(E I0) = 3 λ2 ∫q = {}   (3∫₀¹q = {load_factor})",
+    outln!("λ2          = {}", decimal(mid, d, Round::Nearest));
+    outln!(
+        "P l²/(E I_ref) = F λ2 = {}   (F = {load_factor})",
         decimal(load, d, Round::Nearest)
     );
-    println!(
+    outln!(
         "Ω = √λ1     = {} at the meeting point (λ1 = {})",
         decimal(omega, d.min(15), Round::Nearest),
         decimal(l1, d.min(15), Round::Nearest)

@@ -51,6 +51,25 @@ pub struct CriticalOptions {
     pub max_terms: usize,
 }
 
+impl Default for CriticalOptions {
+    /// What `amdm critical` searches by default: 20 digits, 0 < λ2 ≤ 100,
+    /// coalescences among the first 3 modes, n ≤ [`crate::certify::DEFAULT_MAX_TERMS`].
+    ///
+    /// ```
+    /// let o = amdm::stability::critical::CriticalOptions::default();
+    /// assert_eq!((o.digits, o.modes, o.max_terms), (20, 3, 600));
+    /// assert_eq!(o.max_thrust, 100);
+    /// ```
+    fn default() -> Self {
+        CriticalOptions {
+            digits: 20,
+            max_thrust: Rational::from(100),
+            modes: 3,
+            max_terms: crate::certify::DEFAULT_MAX_TERMS,
+        }
+    }
+}
+
 /// Flutter (a real pair becomes complex) or divergence (a branch reaches λ1 = 0).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -109,13 +128,10 @@ pub struct CoarseInfo {
     pub candidates: Vec<String>,
 }
 
-/// The factor 3∫₀¹ q with P l²/(E I0) = 3 λ2 ∫₀¹ q.
+/// The factor F with P l²/(E I0) = F λ2: 3∫₀¹ q (point masses included)
+/// under inertia relief, 1 for an end force ([`crate::model::Beam::load_factor`]).
 pub fn load_factor(problem: &Problem) -> Rational {
-    let mut s = Rational::new();
-    for (i, c) in problem.beam.mass().iter().enumerate() {
-        s += Rational::from(c / (i as u32 + 1));
-    }
-    s * 3u32
+    problem.beam.load_factor()
 }
 
 /// D_{n,c}(λ1) at an exact λ2 with λ1^k removed, unnormalised: the same
@@ -559,8 +575,7 @@ fn agree(a: &CriticalAtOrder, b: &CriticalAtOrder, digits: u32) -> bool {
 /// use amdm::stability::critical::{first_critical, CriticalOptions};
 /// use rug::Rational;
 /// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
-/// let p = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
-///     left: EndCondition::Free, right: EndCondition::Free };
+/// let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
 /// let o = CriticalOptions { digits: 12, max_thrust: Rational::from(100), modes: 3, max_terms: 600 };
 /// let c = first_critical(&p, &o).unwrap().unwrap();
 /// // Beal (1965): P l²/(EI) ≈ 109.9 = 3 λ2 for the uniform beam
@@ -640,8 +655,7 @@ pub fn first_critical(problem: &Problem, o: &CriticalOptions) -> Result<Option<C
 /// use amdm::stability::critical::critical_by_root_count;
 /// use rug::{Float, Rational};
 /// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
-/// let p = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
-///     left: EndCondition::Free, right: EndCondition::Free };
+/// let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
 /// // modes 1 and 2 (λ1 ≈ 500 and 3800 at λ2 = 0) lie below λ1 = 5000
 /// let (lo, hi) = critical_by_root_count(&p, 64, 16, 2, &Rational::from(36), &Rational::from(37),
 ///     &Float::with_val(64, 5000), 20);
