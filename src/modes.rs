@@ -532,53 +532,14 @@ impl ModeShape {
             .collect())
     }
 
-    /// Residuals of the ODE and the end conditions of the exported polynomial.
+    /// Residuals of the ODE and the end conditions of φ̄ = φ/√N with φ the
+    /// exact polynomial (before any rounding of its coefficients).
     pub fn residuals(&self, problem: &Problem) -> Residuals {
-        let p = &self.polynomial;
-        let d1 = p.derivative();
-        let d2 = d1.derivative();
-        let qp = |v: &[Rational]| QPoly::from_rationals(v);
-        let bending = qp(&problem.ode.p).mul(&d2).derivative().derivative();
-        let axial2 = qp(&problem.ode.a2).mul(&d2);
-        let axial1 = qp(&problem.ode.a1).mul(&d1);
-        let inertia = qp(&problem.ode.q).mul(p);
-        let one = Rational::from(1);
-        let minus_l1 = -self.lambda1.clone();
-        let r = QPoly::linear_combination(&[
-            QTerm {
-                weight: &one,
-                shift: 0,
-                poly: &bending,
-            },
-            QTerm {
-                weight: &self.lambda2,
-                shift: 0,
-                poly: &axial2,
-            },
-            QTerm {
-                weight: &self.lambda2,
-                shift: 0,
-                poly: &axial1,
-            },
-            QTerm {
-                weight: &minus_l1,
-                shift: 0,
-                poly: &inertia,
-            },
-        ]);
-        let ode = self.bound_over_norm(&abs_coefficient_sum(&r));
-        let ends = |end: End, at: Rational, cond: &crate::boundary::EndCondition| -> [Float; 2] {
-            let rows = cond.rows(end, &stiffness_slope(problem, &at));
-            let v = end_values(p, end);
-            rows.map(|row| {
-                let x: Rational = row.iter().zip(&v).map(|(a, b)| Rational::from(a * b)).sum();
-                self.bound_over_norm(&Rational::from(x.abs_ref()))
-            })
-        };
+        let (ode, left, right) = exact_residuals(problem, &self.lambda1, &self.lambda2, &self.polynomial);
         Residuals {
-            ode,
-            left: ends(End::Left, Rational::new(), &problem.left),
-            right: ends(End::Right, Rational::from(1), &problem.right),
+            ode: self.bound_over_norm(&ode),
+            left: left.map(|x| self.bound_over_norm(&x)),
+            right: right.map(|x| self.bound_over_norm(&x)),
         }
     }
 
@@ -590,6 +551,89 @@ impl ModeShape {
         let (x, _) = Float::with_val_round(p, x, Round::Up);
         let (q, _) = Float::with_val_round(p, &x / &n, Round::Up);
         q
+    }
+}
+
+/// The exact residual sizes of a polynomial shape φ at (λ1, λ2): the sum of
+/// the absolute values of the coefficients of (pφ″)″ + λ2(a2φ″ + a1φ′) −
+/// λ1 qφ (a bound of its sup on [0, 1]), and |row · (φ, φ′, φ″, φ‴)| of the
+/// two conditions at each end.
+fn exact_residuals(
+    problem: &Problem,
+    lambda1: &Rational,
+    lambda2: &Rational,
+    p: &QPoly,
+) -> (Rational, [Rational; 2], [Rational; 2]) {
+    let d1 = p.derivative();
+    let d2 = d1.derivative();
+    let qp = |v: &[Rational]| QPoly::from_rationals(v);
+    let bending = qp(&problem.ode.p).mul(&d2).derivative().derivative();
+    let axial2 = qp(&problem.ode.a2).mul(&d2);
+    let axial1 = qp(&problem.ode.a1).mul(&d1);
+    let inertia = qp(&problem.ode.q).mul(p);
+    let one = Rational::from(1);
+    let minus_l1 = -lambda1.clone();
+    let r = QPoly::linear_combination(&[
+        QTerm {
+            weight: &one,
+            shift: 0,
+            poly: &bending,
+        },
+        QTerm {
+            weight: lambda2,
+            shift: 0,
+            poly: &axial2,
+        },
+        QTerm {
+            weight: lambda2,
+            shift: 0,
+            poly: &axial1,
+        },
+        QTerm {
+            weight: &minus_l1,
+            shift: 0,
+            poly: &inertia,
+        },
+    ]);
+    let ends = |end: End, at: Rational, cond: &crate::boundary::EndCondition| -> [Rational; 2] {
+        let rows = cond.rows(end, &stiffness_slope(problem, &at));
+        let v = end_values(p, end);
+        rows.map(|row| {
+            let x: Rational = row.iter().zip(&v).map(|(a, b)| Rational::from(a * b)).sum();
+            x.abs()
+        })
+    };
+    (
+        abs_coefficient_sum(&r),
+        ends(End::Left, Rational::new(), &problem.left),
+        ends(End::Right, Rational::from(1), &problem.right),
+    )
+}
+
+/// What the exported (rounded) coefficients satisfy: the residuals of the
+/// polynomial with exactly those coefficients, and |∫₀¹ φ̄² dη − 1|.
+#[derive(Clone, Debug)]
+pub struct ExportedBounds {
+    pub residuals: Residuals,
+    /// |∫₀¹ φ̄² dη − 1| for the exported φ̄, rounded up.
+    pub normalisation_error: Float,
+}
+
+/// Bounds of the polynomial whose coefficients are exactly `coeffs` (the
+/// decimals as exported), evaluated exactly at the shape's λ1 and λ2 and
+/// rounded up to `prec` bits.
+pub fn exported_bounds(problem: &Problem, shape: &ModeShape, coeffs: &[Rational], prec: u32) -> ExportedBounds {
+    let p = QPoly::from_rationals(coeffs);
+    let (ode, left, right) = exact_residuals(problem, &shape.lambda1, &shape.lambda2, &p);
+    let up = |x: &Rational| Float::with_val_round(prec, x, Round::Up).0;
+    let norm = integral_01(&product(&p, &p)) - Rational::from(1);
+    ExportedBounds {
+        residuals: Residuals {
+            ode: up(&ode),
+            left: left.map(|x| up(&x)),
+            right: right.map(|x| up(&x)),
+        },
+        normalisation_error: up(&norm.abs()),
     }
 }
 

@@ -45,7 +45,8 @@ fn sweep_csv_and_json() {
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["points"].as_array().unwrap().len(), 3);
     assert_eq!(v["points"][2]["modes"][0]["kind"], "complex-pair");
-    assert_eq!(v["points"][2]["modes"][0]["status"], "estimated");
+    assert_eq!(v["points"][2]["modes"][0]["status"], "counted by proof, value estimated");
+    assert_eq!(v["points"][2]["modes"][0]["pair"], serde_json::json!([1, 2]));
 }
 
 #[test]
@@ -162,7 +163,7 @@ fn sweep_draws_the_stability_map() {
     ]);
     assert_eq!(code, 0, "{err}");
     let text = std::fs::read_to_string(&svg).unwrap();
-    assert!(text.contains("<svg") && text.contains("growth rate") && text.contains("first coalescence"));
+    assert!(text.contains("<svg") && text.contains("growth rate") && text.contains("critical thrust λ2 = 36.563064"));
     // only the figure is left in the directory (written through a temporary file)
     let names: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()

@@ -185,6 +185,14 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
     let omega = Float::with_val(prec, l1.sqrt_ref());
     // one statement of what is proved, for the text and the JSON alike
     let (certified, bracket, statement) = match &c.bracket {
+        Ok(br) if c.event.kind == amdm::stability::critical::CriticalKind::Divergence => {
+            let lo = decimal(&Float::with_val(prec, &br.lo), d + 2, Round::Down);
+            let hi = decimal(&Float::with_val(prec, &br.hi), d + 2, Round::Up);
+            let text = format!(
+                "certified: λ1 = 0 is an eigenvalue at some λ2 in [{lo}, {hi}] (D/λ1^k at λ1 = 0 proved of opposite signs at both ends); that it is the first is the scan's finding, not proved"
+            );
+            (true, Some([lo, hi]), text)
+        }
         Ok(br) => {
             let lo = decimal(&Float::with_val(prec, &br.lo), d + 2, Round::Down);
             let hi = decimal(&Float::with_val(prec, &br.hi), d + 2, Round::Up);

@@ -228,7 +228,7 @@ pub(super) fn run(a: &ModeArgs) -> Result<()> {
                 .map(|d| dimensional_json(d, std::slice::from_ref(solved), a.digits));
             Some(format!(
                 "{}\n",
-                mode_json(&input, solved, &shape, &residuals, a.digits, d)
+                mode_json(&b.problem, &input, solved, &shape, &residuals, a.digits, d)
             ))
         }
         Export::Csv => Some(mode_csv(&grid, a.digits)),

@@ -8,6 +8,7 @@ use amdm::report::stability_map::stability_map;
 use amdm::stability::sweep::{SweepOptions, stability_map_rows, sweep};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
+use rug::Rational;
 use serde_json::json;
 use std::io::IsTerminal;
 
@@ -56,6 +57,39 @@ const HEADER: [&str; 8] = [
     "omega_upper",
 ];
 
+/// The marker of the stability map: the critical thrust in the first grid
+/// cell where the kinds change, refined and (for flutter) bracketed by proof;
+/// the cell itself when that fails.
+fn critical_marker(
+    problem: &amdm::boundary::Problem,
+    points: &[amdm::stability::sweep::SweepPoint],
+    modes: usize,
+) -> Option<(f64, String)> {
+    let (p, q) = amdm::report::stability_map::first_change(points)?;
+    let found = amdm::stability::scan::critical_in_cell(problem, modes, &p.lambda2, &q.lambda2, 10);
+    let cell = format!(
+        "first change between grid points λ2 = {:.4} and {:.4}",
+        p.lambda2.to_f64(),
+        q.lambda2.to_f64()
+    );
+    match found {
+        Ok(Some(c)) => {
+            let x = Rational::from(&c.refined.lambda2_lo + &c.refined.lambda2_hi) / 2u32;
+            let label = match &c.bracket {
+                Ok(br) => format!(
+                    "critical thrust λ2 = {:.6} (certified bracket [{:.8}, {:.8}])",
+                    x.to_f64(),
+                    br.lo.to_f64(),
+                    br.hi.to_f64()
+                ),
+                Err(_) => format!("critical thrust λ2 ≈ {:.6} (estimated)", x.to_f64()),
+            };
+            Some((x.to_f64(), label))
+        }
+        _ => Some(((p.lambda2.to_f64() + q.lambda2.to_f64()) / 2.0, cell)),
+    }
+}
+
 pub(crate) fn run(a: &SweepArgs) -> Result<()> {
     if a.model.thrust != "0" {
         return Err(AmdmError::invalid(
@@ -96,7 +130,7 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
             "Stability map: {} taper, α = {}, ends {}–{}, model {}",
             input.taper, input.alpha, input.left, input.right, input.model
         );
-        stability_map(&points, &title).write(path, format)?;
+        stability_map(&points, &title, critical_marker(&b.problem, &points, a.modes)).write(path, format)?;
     }
     if a.json {
         let v = json!({
@@ -104,7 +138,7 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
             "grid": {"from": o.from.to_string(), "to": o.to.to_string(), "steps": o.steps},
             "digits": a.digits,
             "columns": HEADER,
-            "note": "real modes: certified Ω enclosures of the eigenvalues of Eq. (17) (mode index proved); complex-pair and negative modes: estimated from the roots of the same Taylor model (MPFR Aberth–Ehrlich, round to nearest)",
+            "note": "modes are numbered as in solve (by Re λ1, negative real eigenvalues first, a complex pair taking two numbers); real and negative modes: certified enclosures from the proof of each point; complex pairs: counted by proof (argument principle), located by estimate (roots of the same Taylor model, MPFR Aberth–Ehrlich)",
             "points": points.iter().map(|p| json!({
                 "lambda2": p.lambda2.to_string(),
                 "terms": p.terms,
@@ -114,12 +148,18 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
                     json!({
                         "index": m.index,
                         "kind": m.kind,
+                        "pair": m.pair.map(|(i, j)| [i, j]),
                         "omega_re": r.map(|r| r[4].clone()),
                         "growth_rate": r.map(|r| r[5].clone()),
                         "omega_lower": m.bounds.as_ref().map(|_| r.map(|r| r[6].clone())),
                         "omega_upper": m.bounds.as_ref().map(|_| r.map(|r| r[7].clone())),
                         "converged": m.converged,
-                        "status": if m.bounds.is_some() { if m.converged { "certified" } else { "not certified" } } else { "estimated" },
+                        "status": match (m.pair.is_some(), m.converged) {
+                            (false, true) => "certified",
+                            (false, false) => "not certified",
+                            (true, true) => "counted by proof, value estimated",
+                            (true, false) => "estimated",
+                        },
                     })
                 }).collect::<Vec<_>>(),
             })).collect::<Vec<_>>(),
@@ -136,10 +176,18 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
             "{:>w$}  {:>4}  {:<12}  {:<w$}  {:<w$}",
             "λ2", "mode", "kind", "Re Ω", "growth"
         );
-        for r in &rows {
-            println!("{:>w$}  {:>4}  {:<12}  {:<w$}  {:<w$}", r[1], r[2], r[3], r[4], r[5]);
+        for p in &points {
+            for (m, r) in p.modes.iter().zip(rows.iter().filter(|r| r[0] == p.lambda2.to_string())) {
+                let mode = match m.pair {
+                    Some((i, j)) => format!("{i}–{j}"),
+                    None => r[2].clone(),
+                };
+                println!("{:>w$}  {:>4}  {:<12}  {:<w$}  {:<w$}", r[1], mode, r[3], r[4], r[5]);
+            }
         }
-        println!("real modes: certified enclosures; complex pairs and negative λ1: estimated");
+        println!(
+            "real and negative modes: certified enclosures; complex pairs: counted by proof, values estimated; numbered as in solve (by Re λ1)"
+        );
     }
     Ok(())
 }

@@ -41,13 +41,13 @@ pub fn number(x: &rug::Float, digits: u32, round: Round) -> String {
     format!("{}{mantissa}e{exp}", if negative { "-" } else { "" })
 }
 
-fn residuals_json(r: &Residuals) -> Value {
+fn residuals_json(r: &Residuals, of: &str) -> Value {
     let up = |x: &rug::Float| number(x, 3, Round::Up);
     json!({
         "ode_sup_bound": up(&r.ode),
         "left": r.left.iter().map(up).collect::<Vec<_>>(),
         "right": r.right.iter().map(up).collect::<Vec<_>>(),
-        "meaning": "upper bounds: sup over [0,1] of |(pφ̄'')'' + λ2(a2φ̄'' + a1φ̄') − λ1 qφ̄| (sum of |exact residual coefficients|), and |condition| at each end for the normalised polynomial",
+        "meaning": format!("upper bounds: sup over [0,1] of |(pφ̄″)″ + λ2(a2φ̄″ + a1φ̄′) − λ1 qφ̄| (sum of |exact residual coefficients|), and |condition| at each end, for {of}"),
     })
 }
 
@@ -55,6 +55,7 @@ fn residuals_json(r: &Residuals) -> Value {
 /// were evaluated at, the normalisation constant √N, the coefficients of φ̄ as
 /// decimal strings with `digits` significant digits, and the residuals.
 pub fn mode_json(
+    problem: &crate::boundary::Problem,
     input: &InputEcho,
     solved: &SolvedMode,
     shape: &ModeShape,
@@ -63,6 +64,17 @@ pub fn mode_json(
     dimensional: Option<Value>,
 ) -> Value {
     let b = &solved.bounds;
+    let exported: Vec<String> = shape
+        .coefficients()
+        .iter()
+        .map(|c| number(c, digits, Round::Nearest))
+        .collect();
+    // the bounds of what is exported: the decimals read back exactly
+    let exact: Vec<rug::Rational> = exported
+        .iter()
+        .map(|t| crate::exact::parse_rational(t, "coefficient").unwrap_or_default())
+        .collect();
+    let bounds = crate::modes::exported_bounds(problem, shape, &exact, 64);
     let mut v = json!({
         "input": input,
         "mode": {
@@ -83,8 +95,11 @@ pub fn mode_json(
         "normalisation": NORMALISATION,
         "sign_convention": SIGN_CONVENTION,
         "variable": "eta",
-        "coefficients": shape.coefficients().iter().map(|c| number(c, digits, Round::Nearest)).collect::<Vec<_>>(),
-        "residuals": residuals_json(residuals),
+        "coefficients": exported,
+        "residuals": residuals_json(&bounds.residuals, "the polynomial with exactly the exported decimal coefficients (evaluated exactly at lambda1_exact)"),
+        "normalisation_error": number(&bounds.normalisation_error, 3, Round::Up),
+        "normalisation_error_is": "|∫₀¹ φ̄² dη − 1| for the exported coefficients, exactly, rounded up",
+        "residuals_before_rounding": residuals_json(residuals, "φ/√N with φ the exact polynomial, before its coefficients were rounded to the digits asked"),
     });
     if let Some(d) = dimensional {
         v.as_object_mut().expect("object").insert("dimensional".into(), d);

@@ -6,17 +6,25 @@
 use super::plot::{Figure, Legend, Panel, Series, Style};
 use crate::stability::sweep::{ModeKind, SweepMode, SweepPoint};
 
+/// The first grid cell [λ2_k, λ2_{k+1}] where the spectrum's kinds change: a
+/// complex pair or a negative λ1 more than at the point before.
+pub fn first_change(points: &[SweepPoint]) -> Option<(&SweepPoint, &SweepPoint)> {
+    let unstable = |p: &SweepPoint| p.modes.iter().filter(|m| m.kind != ModeKind::Real).count();
+    points.windows(2).find(|w| unstable(&w[1]) > unstable(&w[0])).map(|w| (&w[0], &w[1]))
+}
+
 /// The stability map of a sweep: for each mode index, Re Ω against λ2 (solid)
 /// and, where the mode is one of a complex pair or a negative λ1, its growth
-/// rate (dashed); a vertical marker at the first grid cell where a complex
-/// pair or a negative λ1 appears.
+/// rate (dashed); a vertical marker at `critical` (λ2 and its legend label:
+/// the critical thrust computed for the grid cell where a complex pair or a
+/// negative λ1 first appears, not the cell's midpoint).
 ///
 /// ```
 /// use amdm::report::stability_map::stability_map;
-/// let fig = stability_map(&[], "empty");
+/// let fig = stability_map(&[], "empty", Some((3.7054, "critical thrust".into())));
 /// assert_eq!(fig.panels.len(), 1);
 /// ```
-pub fn stability_map(points: &[SweepPoint], title: &str) -> Figure {
+pub fn stability_map(points: &[SweepPoint], title: &str, critical: Option<(f64, String)>) -> Figure {
     let modes = points.iter().map(|p| p.modes.len()).max().unwrap_or(0);
     let mut series = Vec::new();
     for i in 0..modes {
@@ -49,16 +57,13 @@ pub fn stability_map(points: &[SweepPoint], title: &str) -> Figure {
             });
         }
     }
-    if let Some(w) = points.windows(2).find(|w| {
-        w[0].modes.iter().all(|m| m.kind == ModeKind::Real) && w[1].modes.iter().any(|m| m.kind != ModeKind::Real)
-    }) {
-        let x = (w[0].lambda2.to_f64() + w[1].lambda2.to_f64()) / 2.0;
+    if let Some((x, label)) = critical {
         let top = points
             .iter()
             .flat_map(|p| p.modes.iter().map(|m| m.omega_re.to_f64()))
             .fold(0.0, f64::max);
         series.push(Series {
-            label: format!("first coalescence on the grid, λ2 ≈ {x:.4}"),
+            label,
             points: vec![(x, 0.0), (x, top)],
             style: Style::Dashed,
             colour: modes,

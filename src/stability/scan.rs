@@ -156,6 +156,18 @@ fn first_thrust(max_thrust: &Rational) -> Rational {
 /// eigenvalues and complex pairs, so a branch that moves fast without meeting
 /// another does not count.
 pub fn first_event(problem: &Problem, modes: usize, max_thrust: &Rational) -> Result<Option<Event>> {
+    first_event_in(problem, modes, &Rational::new(), max_thrust, STEPS_PER_RANGE)
+}
+
+/// [`first_event`] on [from, to] with steps up to (to − from)/steps; the
+/// rigid-body start of λ2 = 0⁺ is looked at only when `from` is 0.
+fn first_event_in(
+    problem: &Problem,
+    modes: usize,
+    from: &Rational,
+    max_thrust: &Rational,
+    steps: u32,
+) -> Result<Option<Event>> {
     if has_sharp_tip(problem) {
         return Err(AmdmError::invalid(
             "--beta",
@@ -165,19 +177,19 @@ pub fn first_event(problem: &Problem, modes: usize, max_thrust: &Rational) -> Re
     let track = modes;
     let count = modes + 1;
     let mut evaluations = 1;
-    let mut a = Rational::new();
+    let mut a = from.clone();
     let mut spec_a = spectrum_at(problem, &a, count)?;
     if spec_a.positive.len() < track {
         return Err(AmdmError::too_large(
             "--modes",
-            format!("only {} eigenvalues were certified at λ2 = 0", spec_a.positive.len()),
+            format!("only {} eigenvalues were certified at λ2 = {a}", spec_a.positive.len()),
         ));
     }
     // a rigid-body root of λ2 = 0 that thrust moves off λ1 = 0: the scan
     // starts just above 0, where it is the lowest eigenvalue
     let sharp = has_sharp_tip(problem);
     let start = first_thrust(max_thrust);
-    if zero_root_order(problem, &start, sharp) < zero_root_order(problem, &a, sharp) {
+    if a == 0 && zero_root_order(problem, &start, sharp) < zero_root_order(problem, &a, sharp) {
         let spec = spectrum_at(problem, &start, count)?;
         evaluations += 1;
         if !spec.negative.is_empty() {
@@ -196,7 +208,7 @@ pub fn first_event(problem: &Problem, modes: usize, max_thrust: &Rational) -> Re
         a = start;
         spec_a = spec;
     }
-    let h_max = Rational::from(max_thrust / STEPS_PER_RANGE);
+    let h_max = Rational::from(Rational::from(max_thrust - &a) / steps);
     let mut h = h_max.clone();
     while a < *max_thrust {
         let b = Rational::from(&a + &h).min(max_thrust.clone());
@@ -418,7 +430,7 @@ pub fn refine(problem: &Problem, e: &Event, digits: u32) -> Result<(Refined, Ref
     Ok((first, second, agree))
 }
 
-/// A proved enclosure of one coalescence (docs/method.md §6.5): for every λ2
+/// A proved enclosure of one coalescence (docs/method.md §6.6): for every λ2
 /// in [lo, hi] D(a, λ2) ≠ 0 and D(b, λ2) ≠ 0; at `lo` exactly two real
 /// eigenvalues lie in (a, b) and at `hi` none.  A real analytic family loses
 /// real zeros only by a collision, so two eigenvalues meet in (a, b) at some
@@ -454,8 +466,8 @@ pub fn certify_bracket(
     r: &Refined,
     digits: u32,
 ) -> std::result::Result<CertifiedBracket, String> {
-    if e.kind != CriticalKind::Flutter {
-        return Err("only flutter brackets are certified (a divergence meets the rigid-body root at λ1 = 0)".into());
+    if e.kind == CriticalKind::Divergence {
+        return divergence_bracket(problem, r, digits);
     }
     let mut last = String::new();
     for extra in [0u32, 6, 12] {
@@ -473,6 +485,52 @@ pub fn certify_bracket(
         }
     }
     Err(last)
+}
+
+/// The sign of D/λ1^k at λ1 = 0 at `lambda2`, proved: the certificate's
+/// model has |p_k| > E there (checked), so D/λ1^k has the sign of p_k.
+fn sign_at_zero(problem: &Problem, lambda2: &Rational) -> std::result::Result<i32, String> {
+    let o = CertifyOptions {
+        modes: 1,
+        digits: SCAN_DIGITS,
+        max_terms: DEFAULT_MAX_STEP_TERMS,
+        lambda1_degree: None,
+    };
+    let cert = crate::certify::certify(problem, lambda2, &o).map_err(|e| e.to_string())?;
+    let det = cert.determinant.as_ref().ok_or("no determinant model")?;
+    let k = cert.truncation.rigid_modes;
+    let p0 = det.coeffs.get(k).and_then(|c| c.to_rational()).ok_or("no constant term")?;
+    if Rational::from(p0.abs_ref()) <= cert.truncation.bound {
+        return Err(format!(
+            "D/λ1^{k} is not proved away from 0 at λ1 = 0, λ2 = {:.10}",
+            Float::with_val(64, lambda2)
+        ));
+    }
+    Ok(p0.cmp0() as i32)
+}
+
+/// A proved bracket of a divergence: D/λ1^k at λ1 = 0 (k the rigid-body
+/// order, the same for every λ2 ≠ 0) has opposite proved signs at the two
+/// ends, so by continuity in λ2 it vanishes in between: λ1 = 0 is an
+/// eigenvalue at some λ2 ∈ (lo, hi).
+fn divergence_bracket(problem: &Problem, r: &Refined, digits: u32) -> std::result::Result<CertifiedBracket, String> {
+    let c = centre_of(r);
+    let ten = Rational::from(rug::Integer::from(rug::Integer::u_pow_u(10, digits)));
+    let half = Rational::from(c.abs_ref()) / ten / 2u32;
+    let w = half.max(Rational::from(&r.lambda2_hi - &r.lambda2_lo));
+    let (lo, hi) = (Rational::from(&c - &w), Rational::from(&c + &w));
+    if lo <= 0 {
+        return Err("the bracket reaches λ2 = 0, where the rigid-body order changes".into());
+    }
+    let (sl, sh) = (sign_at_zero(problem, &lo)?, sign_at_zero(problem, &hi)?);
+    if sl == sh {
+        return Err("D/λ1^k at λ1 = 0 has the same sign at both ends of the bracket".into());
+    }
+    Ok(CertifiedBracket {
+        lo,
+        hi,
+        window: (Rational::new(), Rational::new()),
+    })
 }
 
 fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> std::result::Result<CertifiedBracket, String> {
@@ -583,7 +641,7 @@ const INSTABILITY_CELLS: usize = 600;
 /// range is covered by cells [l, h]; in each, the negative eigenvalues
 /// certified at l and h give a window a < (both) < b < 0, and one Taylor model
 /// valid for every λ2 in the cell (`TaylorModelRing::with_lambda2_radius`,
-/// as in §6.5) shows that D(a, λ2) and D(b, λ2) keep opposite signs, so a
+/// as in §6.6) shows that D(a, λ2) and D(b, λ2) keep opposite signs, so a
 /// zero lies in (a, b) for each λ2 (intermediate values).  A cell that fails
 /// is halved.
 pub fn prove_static_instability(problem: &Problem, to: &Rational) -> std::result::Result<StaticInstability, String> {
@@ -743,6 +801,31 @@ pub fn first_critical(
     let Some(event) = first_event(problem, modes, max_thrust)? else {
         return Ok(None);
     };
+    finish_critical(problem, event, max_thrust, digits)
+}
+
+/// The first critical thrust in the cell [lo, hi] of a grid (a sweep's cell
+/// where the kinds change), found, refined and bracketed as by
+/// [`first_critical`].
+pub fn critical_in_cell(
+    problem: &Problem,
+    modes: usize,
+    lo: &Rational,
+    hi: &Rational,
+    digits: u32,
+) -> Result<Option<ScannedCritical>> {
+    let Some(event) = first_event_in(problem, modes, lo, hi, 8)? else {
+        return Ok(None);
+    };
+    finish_critical(problem, event, hi, digits)
+}
+
+fn finish_critical(
+    problem: &Problem,
+    event: Event,
+    max_thrust: &Rational,
+    digits: u32,
+) -> Result<Option<ScannedCritical>> {
     if event.from_zero_thrust {
         // unstable from λ2 = 0⁺: nothing to refine; prove it on the range
         let at_start = Refined {

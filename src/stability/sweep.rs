@@ -2,19 +2,16 @@
 //!
 //! At each grid point λ2_k = A + k(B − A)/K (exact rationals) the real modes
 //! are certified ([`frequencies_at`]: each enclosure and the mode index
-//! proved, docs/method.md §5).  Past a coalescence two real branches are
-//! missing; the complex pair that replaced them is taken from all roots of the
-//! Taylor model of the true determinant on the same λ1 disc
-//! ([`super::complex_roots`], MPFR, estimated: the model is within E of D
-//! there, so its roots inside the disc approximate D's).  A branch through
-//! λ1 = 0 (divergence) appears as a negative λ1: Ω = i√|λ1|.
+//! proved, docs/method.md §5).  The numbering is the one of `solve` (§5.7):
+//! by Re λ1, negative real eigenvalues (divergence, Ω = i√|λ1|, proved)
+//! first, a complex pair (flutter, counted by proof, located by estimate)
+//! taking two numbers.
 
-use super::complex_roots::{Complex, all_roots};
 use crate::boundary::Problem;
 use crate::certify::{self, Certificate, CertifyOptions, RootBounds, precision_for};
 use crate::error::{AmdmError, Result};
 use rayon::prelude::*;
-use rug::{Float, Integer, Rational};
+use rug::{Float, Rational};
 
 /// Largest number of grid steps K.
 pub const MAX_STEPS: usize = 10_000;
@@ -56,9 +53,12 @@ pub struct SweepMode {
     pub growth_rate: Float,
     /// Rigorous Ω enclosure (real modes only).
     pub bounds: Option<RootBounds>,
-    /// Successive orders agree (real: to the digits; complex: Newton from
-    /// order n to order n′ moves the root by less than a unit in the digits).
+    /// Real and negative modes: the enclosure is certified to the digits
+    /// asked; a complex pair: its count in the disc is proved (its value is
+    /// an estimate either way).
     pub converged: bool,
+    /// The two numbers of the complex pair this mode belongs to.
+    pub pair: Option<(usize, usize)>,
 }
 
 /// All modes at one grid point.
@@ -137,141 +137,61 @@ fn certify_options(o: &SweepOptions) -> CertifyOptions {
     }
 }
 
-/// The determinant's Taylor model on the certificate's λ1 range, with the
-/// rigid-body order divided out, as an integer polynomial in v = 4λ1/(3Λ).
-fn model_polynomial(lambda2: &Rational, cert: &Certificate) -> Result<Vec<Integer>> {
-    let t = &cert.truncation;
-    let det = cert
-        .determinant
-        .as_ref()
-        .ok_or_else(|| AmdmError::too_large("--thrust-to", format!("at λ2 = {lambda2}: no determinant model")))?;
-    let coeffs = &det.coeffs[t.rigid_modes.min(det.coeffs.len())..];
-    // Only roots with |u| ≤ 3/4 are used: scale u = 3v/4, drop the tail that
-    // is negligible on |v| ≤ 1, and round to `prec` bits below the largest
-    // term (an estimate only; the real roots come certified).
-    let prec = coeffs.first().map_or(64, |c| c.prec());
-    let mut scaled: Vec<Float> = Vec::with_capacity(coeffs.len());
-    let mut w = Float::with_val(prec, 1);
-    for c in coeffs {
-        scaled.push(Float::with_val(prec, c * &w));
-        w *= 0.75f64;
-    }
-    let big = scaled
-        .iter()
-        .map(|c| c.get_exp().unwrap_or(i32::MIN))
-        .max()
-        .unwrap_or(0);
-    let floor = big - prec as i32;
-    while scaled.len() > 2 && scaled.last().is_some_and(|c| c.get_exp().unwrap_or(i32::MIN) < floor) {
-        scaled.pop();
-    }
-    let ints: Vec<Integer> = scaled
-        .iter()
-        .map(|c| {
-            let mut x = c.clone();
-            x >>= floor;
-            x.to_integer().unwrap_or_default()
-        })
-        .collect();
-    Ok(ints)
-}
-
 fn mid(lo: &Float, hi: &Float) -> Float {
     Float::with_val(lo.prec().max(hi.prec()), lo + hi) / 2u32
 }
 
-/// The modes at one thrust: the real ones certified (`certify::certify`), the
-/// complex pairs and negative λ1 estimated from all roots of the same Taylor
-/// model of the true determinant (MPFR, [`super::complex_roots`]) that lie
-/// well inside its disc |λ1| ≤ Λ, where the model is within E of D.
+/// The modes at one thrust in the one numbering of `solve` (docs/method.md
+/// §5.7): the positive and negative real eigenvalues certified, the complex
+/// pairs counted by proof and located by estimate, all from the same
+/// certificate; the first `o.modes` numbers are kept (a pair starting there
+/// whole).
 pub fn point(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<SweepPoint> {
     let cert = frequencies_at(problem, lambda2, o)
         .map_err(|e| AmdmError::too_large("--thrust-to", format!("at λ2 = {lambda2}: {e}")))?;
     let prec = precision_for(o.digits) + 32;
-    let lambda = Float::with_val(prec, &cert.truncation.lambda1_range);
-    let prim = model_polynomial(lambda2, &cert)?;
-    // Re Ω of the highest certified mode: complex ones above it are not
-    // among the first `modes`
-    let top = cert
-        .modes
-        .last()
-        .map(|m| mid(&m.bounds.omega_lo, &m.bounds.omega_hi))
-        .unwrap_or_else(|| Float::with_val(prec, 0));
-    let mut extra: Vec<(Float, Float, ModeKind, bool)> = Vec::new();
-    for v in all_roots(&prim, prec) {
-        if v.abs() > 1 {
-            continue; // |u| > 3/4: near the edge of the disc the model says little
-        }
-        let u = Complex {
-            re: Float::with_val(prec, &v.re * 0.75f64),
-            im: Float::with_val(prec, &v.im * 0.75f64),
-        };
-        let tiny = Float::with_val(prec, u.abs() >> (prec as i32 / 2));
-        let is_real = Float::with_val(prec, u.im.abs_ref()) <= tiny;
-        if is_real && u.re > 0 {
-            continue; // the real positive roots come certified
-        }
-        if !is_real && u.im < 0 {
-            continue; // one member of each conjugate pair
-        }
-        let z = Complex {
-            re: Float::with_val(prec, &u.re * &lambda),
-            im: Float::with_val(prec, &u.im * &lambda),
-        };
-        let w = z.sqrt();
-        if w.re > top && !(is_real && z.re < 0) {
-            continue;
-        }
-        if is_real {
-            // λ1 < 0: Ω = i√|λ1|, a divergent (exponentially growing) mode
-            let g = Float::with_val(prec, z.re.abs_ref()).sqrt();
-            extra.push((Float::with_val(prec, 0), g, ModeKind::Negative, false));
-        } else {
-            let g = Float::with_val(prec, w.im.abs_ref());
-            extra.push((w.re.clone(), g, ModeKind::ComplexPair, false));
-        }
-    }
-    // merge by Re Ω
+    let zero = || Float::with_val(prec, 0);
     let mut all: Vec<SweepMode> = cert
         .modes
         .iter()
         .map(|m| SweepMode {
-            index: 0,
+            index: m.index,
             kind: ModeKind::Real,
             omega_re: mid(&m.bounds.omega_lo, &m.bounds.omega_hi),
-            growth_rate: Float::with_val(prec, 0),
+            growth_rate: zero(),
             bounds: Some(m.bounds.clone()),
             converged: m.certified,
+            pair: None,
         })
         .collect();
-    for (re, g, kind, converged) in extra {
-        let mk = |growth: Float| SweepMode {
-            index: 0,
-            kind,
-            omega_re: re.clone(),
-            growth_rate: growth,
-            bounds: None,
-            converged,
-        };
-        all.push(mk(g.clone()));
-        if kind == ModeKind::ComplexPair {
-            all.push(mk(-g));
+    if let Some(sp) = &cert.spectrum {
+        for n in &sp.negative {
+            all.push(SweepMode {
+                index: n.index,
+                kind: ModeKind::Negative,
+                omega_re: zero(),
+                growth_rate: mid(&n.growth_lo, &n.growth_hi),
+                bounds: None,
+                converged: n.certified,
+                pair: None,
+            });
+        }
+        for p in &sp.pairs {
+            for (k, sign) in [(0, 1i32), (1, -1)] {
+                all.push(SweepMode {
+                    index: p.index + k,
+                    kind: ModeKind::ComplexPair,
+                    omega_re: p.omega_re.clone(),
+                    growth_rate: Float::with_val(prec, &p.omega_im * sign),
+                    bounds: None,
+                    converged: sp.count_failure.is_none(),
+                    pair: Some((p.index, p.index + 1)),
+                });
+            }
         }
     }
-    all.sort_by(|a, b| {
-        a.omega_re
-            .partial_cmp(&b.omega_re)
-            .unwrap_or(std::cmp::Ordering::Equal)
-            .then(
-                b.growth_rate
-                    .partial_cmp(&a.growth_rate)
-                    .unwrap_or(std::cmp::Ordering::Equal),
-            )
-    });
-    all.truncate(o.modes);
-    for (i, m) in all.iter_mut().enumerate() {
-        m.index = i + 1;
-    }
+    all.retain(|m| m.index <= o.modes || m.pair.is_some_and(|(i, _)| i <= o.modes));
+    all.sort_by_key(|m| m.index);
     Ok(SweepPoint {
         lambda2: lambda2.clone(),
         terms: cert.truncation.max_terms,

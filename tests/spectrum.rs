@@ -1,0 +1,410 @@
+//! The whole spectrum: negative eigenvalues (static instability), complex
+//! pairs counted in the disc, and one numbering across `solve`, `sweep` and
+//! `critical`.
+//!
+//! The references are computed here, independently of the engine: for the
+//! uniform beam the equation (3ηφ')'-form of Eq. (17), φ'''' + λ2 (3η φ')' −
+//! λ1 φ = 0 (N = 3η is not constant, so there is no closed form), is solved by
+//! its own power series about η = 0 in MPFR at 256 bits, summed to η = 1 (the
+//! solutions are entire; 500 terms leave a tail far below 2^-256 for the
+//! |λ1| ≤ 1000 used), and the frequency determinant's root is bisected.
+
+mod common;
+
+use amdm::boundary::{EndCondition, Problem};
+use amdm::certify::{CertifyOptions, certify};
+use amdm::model::{Beam, Taper, ThrustModel};
+use amdm::stability::sweep::{ModeKind, SweepOptions, point};
+use common::engine::q;
+use rug::{Float, Rational};
+use std::process::Command;
+
+const PREC: u32 = 256;
+const TERMS: usize = 500;
+
+fn amdm(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_amdm")).args(args).output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn uniform(left: &str, right: &str, model: ThrustModel) -> Problem {
+    let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+    Problem {
+        ode: beam.ode(model),
+        beam,
+        left: EndCondition::parse(left, "--left").unwrap(),
+        right: EndCondition::parse(right, "--right").unwrap(),
+    }
+}
+
+/// (φ, φ', φ'', φ''') at η = 1 of the series solution with the given
+/// (c0, c1) and c2 = c3 = 0 (a free end at η = 0, p = 1): the coefficient of
+/// η^j gives (j+4)(j+3)(j+2)(j+1) c_{j+4} = λ1 c_j − λ2 w_j c_{j+1} with
+/// w_j = 3(j+1)² for Eq. (17) ((3ηφ')' = 3φ' + 3ηφ'') and 3j(j+1) for
+/// Eq. (18) (3ηφ'').
+fn state_at_one(c0: u32, c1: u32, l1: &Float, l2: &Float, eq18: bool) -> [Float; 4] {
+    let mut c: Vec<Float> = vec![
+        Float::with_val(PREC, c0),
+        Float::with_val(PREC, c1),
+        Float::new(PREC),
+        Float::new(PREC),
+    ];
+    for j in 0..TERMS - 4 {
+        let w = if eq18 { 3 * j * (j + 1) } else { 3 * (j + 1) * (j + 1) } as u32;
+        let num = Float::with_val(PREC, l1 * &c[j]) - Float::with_val(PREC, l2 * &c[j + 1]) * w;
+        let den = ((j + 4) * (j + 3) * (j + 2) * (j + 1)) as u32;
+        c.push(num / den);
+    }
+    let mut s = [Float::new(PREC), Float::new(PREC), Float::new(PREC), Float::new(PREC)];
+    for (m, cm) in c.iter().enumerate() {
+        let mut f = cm.clone();
+        for (d, sd) in s.iter_mut().enumerate() {
+            if m >= d {
+                *sd += &f;
+                f *= (m - d) as u32;
+            }
+        }
+    }
+    s
+}
+
+/// The frequency determinant of the uniform beam with a free end at η = 0 and
+/// `right` = "pinned" (φ = φ'' = 0) or "free" (φ'' = φ''' = 0) at η = 1.
+fn determinant(l1: &Float, l2: &Float, right: &str, eq18: bool) -> Float {
+    let a = state_at_one(1, 0, l1, l2, eq18);
+    let b = state_at_one(0, 1, l1, l2, eq18);
+    let (i, j) = match right {
+        "pinned" => (0, 2),
+        _ => (2, 3),
+    };
+    Float::with_val(PREC, &a[i] * &b[j]) - Float::with_val(PREC, &b[i] * &a[j])
+}
+
+/// Bisection of a sign change of `f` in [lo, hi] to 2^-200 relative.
+fn bisect(f: &dyn Fn(&Float) -> Float, lo: f64, hi: f64) -> Float {
+    let mut a = Float::with_val(PREC, lo);
+    let mut b = Float::with_val(PREC, hi);
+    let sa = f(&a).cmp0();
+    assert_ne!(sa, f(&b).cmp0(), "no sign change in [{lo}, {hi}]");
+    for _ in 0..220 {
+        let m = Float::with_val(PREC, &a + &b) / 2u32;
+        if f(&m).cmp0() == sa {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    a
+}
+
+fn opts(modes: usize, digits: u32) -> CertifyOptions {
+    CertifyOptions {
+        modes,
+        digits,
+        max_terms: 1000,
+        lambda1_degree: None,
+    }
+}
+
+/// `solve --taper uniform --left free --right pinned --thrust 1`: the real
+/// eigenvalue λ1 ≈ −4.5179 below the first vibration is found, proved, and
+/// numbered 1; the vibrations follow as 2, 3, 4.
+#[test]
+fn free_pinned_under_thrust_has_a_proved_negative_eigenvalue() {
+    let p = uniform("free", "pinned", ThrustModel::Eq17);
+    let l2 = Float::with_val(PREC, 1);
+    let f = |x: &Float| determinant(x, &l2, "pinned", false);
+    let reference = bisect(&f, -5.0, -4.0);
+    // the independent determinant has exactly one sign change on [−1000, 0)
+    let changes = (0..1000)
+        .filter(|&k| {
+            let x = Float::with_val(PREC, -1000 + k);
+            let y = Float::with_val(PREC, -999 + k);
+            f(&x).cmp0() != f(&y).cmp0()
+        })
+        .count();
+    assert_eq!(changes, 1);
+    let cert = certify(&p, &Rational::from(1), &opts(3, 20)).unwrap();
+    let sp = cert.spectrum.as_ref().unwrap();
+    assert!(sp.statically_unstable() && sp.numbering_proved());
+    assert_eq!(sp.negative.len(), 1);
+    let n = &sp.negative[0];
+    assert!(n.certified);
+    assert_eq!(n.index, 1);
+    assert!(n.lambda1_lo <= reference && reference <= n.lambda1_hi, "{reference} not in the enclosure");
+    assert!(Float::with_val(PREC, &n.lambda1_hi - &n.lambda1_lo) < 1e-18);
+    // growth rate √(−λ1)
+    let g = Float::with_val(PREC, -&reference).sqrt();
+    assert!(n.growth_lo <= g && g <= n.growth_hi);
+    assert!(sp.negative_range >= 1000);
+    assert_eq!(sp.complex_count, Some(0));
+    // the first vibration, Ω ≈ 14.4906, is now mode 2
+    let omega1 = Float::with_val(PREC, bisect(&f, 200.0, 220.0).sqrt_ref());
+    let m = &cert.modes[0];
+    assert_eq!(m.index, 2);
+    assert!(m.bounds.omega_lo <= omega1 && omega1 <= m.bounds.omega_hi);
+    assert_eq!(cert.modes.iter().map(|m| m.index).collect::<Vec<_>>(), [2, 3, 4]);
+}
+
+/// Without thrust the problem is self-adjoint: no negative eigenvalue, the
+/// rigid rotation about the pin divided out.
+#[test]
+fn free_pinned_without_thrust_has_no_negative_eigenvalue() {
+    let p = uniform("free", "pinned", ThrustModel::Eq17);
+    let cert = certify(&p, &Rational::new(), &opts(2, 12)).unwrap();
+    let sp = cert.spectrum.as_ref().unwrap();
+    assert!(sp.negative.is_empty() && sp.negative_stopped.is_none());
+    assert_eq!(cert.truncation.rigid_modes, 1);
+    assert_eq!(cert.modes[0].index, 1);
+}
+
+/// `paper-eq18` at λ2 = 27 (past its divergence at λ2 ≈ 26.75): one negative
+/// eigenvalue, checked against the independent series of Eq. (18).
+#[test]
+fn paper_eq18_past_divergence_reports_the_negative_eigenvalue() {
+    let p = uniform("free", "free", ThrustModel::PaperEq18);
+    let l2 = Float::with_val(PREC, 27);
+    let reference = bisect(&|x: &Float| determinant(x, &l2, "free", true), -6.0, -3.0);
+    let cert = certify(&p, &Rational::from(27), &opts(3, 15)).unwrap();
+    let sp = cert.spectrum.as_ref().unwrap();
+    assert_eq!(sp.negative.len(), 1);
+    let n = &sp.negative[0];
+    assert!(n.lambda1_lo <= reference && reference <= n.lambda1_hi);
+    assert_eq!(n.index, 1);
+}
+
+/// The numbering of the paper's rocket past its first flutter (α = 1/4,
+/// λ2 = 5): mode 1 real, modes 2–3 a complex pair (counted by proof), and the
+/// real Ω = 83.8026 mode 4 in `solve` and in `sweep` alike.
+#[test]
+fn one_numbering_in_solve_and_sweep_for_the_rocket_at_lambda2_5() {
+    let beam = Beam::preset(Taper::Cone, q("3/4")).unwrap();
+    let p = Problem {
+        ode: beam.ode(ThrustModel::Eq17),
+        beam,
+        left: EndCondition::Free,
+        right: EndCondition::Free,
+    };
+    let cert = certify(&p, &Rational::from(5), &opts(4, 10)).unwrap();
+    let sp = cert.spectrum.as_ref().unwrap();
+    assert_eq!(sp.complex_count, Some(2));
+    assert!(sp.numbering_proved());
+    assert_eq!(sp.pairs.len(), 1);
+    assert_eq!(sp.pairs[0].index, 2);
+    let m = cert.modes.iter().find(|m| m.bounds.omega_lo > 83.80 && m.bounds.omega_hi < 83.81).unwrap();
+    assert_eq!(m.index, 4);
+    let o = SweepOptions {
+        from: Rational::from(5),
+        to: Rational::from(6),
+        steps: 1,
+        modes: 4,
+        digits: 10,
+        max_terms: 1000,
+    };
+    let s = point(&p, &Rational::from(5), &o).unwrap();
+    let kinds: Vec<(usize, ModeKind)> = s.modes.iter().map(|m| (m.index, m.kind)).collect();
+    assert_eq!(
+        kinds,
+        [
+            (1, ModeKind::Real),
+            (2, ModeKind::ComplexPair),
+            (3, ModeKind::ComplexPair),
+            (4, ModeKind::Real)
+        ]
+    );
+    assert!(s.modes[3].omega_re > 83.80 && s.modes[3].omega_re < 83.81);
+    assert_eq!(s.modes[1].pair, Some((2, 3)));
+}
+
+/// Beal's beam: no complex pair just below the flutter at λ2 = 36.5631, one
+/// (modes 1–2) just above it.
+#[test]
+fn complex_pairs_are_counted_across_beals_flutter() {
+    let p = uniform("free", "free", ThrustModel::Eq17);
+    let below = certify(&p, &q("36.5"), &opts(3, 8)).unwrap();
+    let above = certify(&p, &q("36.7"), &opts(3, 8)).unwrap();
+    assert_eq!(below.spectrum.as_ref().unwrap().complex_count, Some(0));
+    let sp = above.spectrum.as_ref().unwrap();
+    assert_eq!(sp.complex_count, Some(2));
+    assert_eq!(sp.pairs[0].index, 1);
+    assert_eq!(above.modes[0].index, 3);
+}
+
+fn lambda2_of(out: &str) -> String {
+    out.lines()
+        .find_map(|l| l.strip_prefix("λ2          = "))
+        .unwrap_or_else(|| panic!("no λ2 line in {out}"))
+        .to_string()
+}
+
+/// `critical --taper uniform --max-thrust 40` (also 60, 80) failed while 37,
+/// 50 and 100 worked: the window's end must not matter.
+#[test]
+fn critical_does_not_depend_on_where_the_search_window_ends() {
+    for b in ["37", "40", "60", "80"] {
+        let (code, out, err) = amdm(&["critical", "--taper", "uniform", "--max-thrust", b, "--digits", "8"]);
+        assert_eq!(code, 0, "--max-thrust {b}: {err}");
+        assert_eq!(lambda2_of(&out), "36.563064", "--max-thrust {b}");
+        assert!(out.contains("certified: modes 1 and 2 meet"), "{out}");
+    }
+}
+
+/// `critical --json` and the text state the same certified bracket.
+#[test]
+fn critical_json_carries_the_certified_bracket_of_the_text() {
+    let args = ["critical", "--taper", "uniform", "--digits", "10"];
+    let (code, text, _) = amdm(&args);
+    assert_eq!(code, 0);
+    let (code, json, _) = amdm(&[&args[..], &["--json"]].concat());
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(v["certified"], true);
+    let br = v["certified_bracket"].as_array().unwrap();
+    let (lo, hi) = (br[0].as_str().unwrap(), br[1].as_str().unwrap());
+    assert!(lo.starts_with("36.5630639") && hi.starts_with("36.5630639"), "{lo} {hi}");
+    assert!(text.contains(&format!("[{lo}, {hi}]")), "{text}");
+    assert!(text.lines().any(|l| l == v["certificate"].as_str().unwrap()));
+}
+
+/// `critical --left free --right pinned`: a negative eigenvalue for every
+/// λ2 > 0, not "divergence at 8.546" (where the next eigenvalue reaches 0).
+#[test]
+fn free_pinned_is_unstable_for_every_thrust() {
+    let args = ["critical", "--taper", "uniform", "--left", "free", "--right", "pinned", "--digits", "8"];
+    let (code, out, err) = amdm(&args);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("unstable for every thrust > 0"), "{out}");
+    assert!(out.contains("certified: a negative eigenvalue λ1 < 0 exists for every λ2 in [0.00152587"), "{out}");
+    let (_, json, _) = amdm(&[&args[..], &["--json"]].concat());
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(v["unstable_for_every_thrust"], true);
+    assert_eq!(v["certified"], true);
+    assert_eq!(v["certified_range"][0], "25/16384");
+    let l1: f64 = v["lambda1_at_first_thrust"].as_str().unwrap().parse().unwrap();
+    assert!(l1 < 0.0);
+}
+
+/// Pinned–free: the rigid rotation of λ2 = 0 becomes the first vibration
+/// under thrust, and it flutters with mode 2 near λ2 ≈ 9.176.
+#[test]
+fn pinned_free_flutters_near_9_18() {
+    let (code, out, err) = amdm(&[
+        "critical", "--taper", "uniform", "--left", "pinned", "--right", "free", "--digits", "6",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("flutter — modes 1 and 2"), "{out}");
+    assert!(lambda2_of(&out).starts_with("9.1762"), "{out}");
+}
+
+/// A translational spring at η = 0 and a free end: flutter of modes 1–2 near
+/// λ2 ≈ 1.93; the same spring at η = 1 leaves a negative eigenvalue from
+/// λ2 = 0⁺ on.
+#[test]
+fn spring_ends_flutter_or_diverge_as_the_spectrum_says() {
+    let (code, out, err) = amdm(&[
+        "critical",
+        "--taper",
+        "uniform",
+        "--left",
+        "spring:kt=10",
+        "--right",
+        "free",
+        "--digits",
+        "6",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("flutter — modes 1 and 2"), "{out}");
+    assert!(lambda2_of(&out).starts_with("1.93"), "{out}");
+    let (code, out, _) = amdm(&[
+        "solve",
+        "--taper",
+        "uniform",
+        "--left",
+        "free",
+        "--right",
+        "spring:kt=10",
+        "--thrust",
+        "1",
+        "--digits",
+        "8",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.contains("statically unstable"), "{out}");
+}
+
+/// The solve table and JSON say "statically unstable" and give the growth
+/// rate; JSON `certified` covers the numbering.
+#[test]
+fn solve_reports_the_static_instability() {
+    let args = [
+        "solve", "--taper", "uniform", "--left", "free", "--right", "pinned", "--thrust", "1", "--modes", "3",
+        "--digits", "12",
+    ];
+    let (code, out, _) = amdm(&args);
+    assert_eq!(code, 0);
+    assert!(out.contains("    1  i·2.12553370276"), "{out}");
+    assert!(out.contains("statically unstable"), "{out}");
+    assert!(out.contains("    2  14.4905705728"), "{out}");
+    assert!(!out.contains("    4  "), "three numbers asked, three listed: {out}");
+    let (_, json, _) = amdm(&[&args[..], &["--json"]].concat());
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(v["spectrum"]["statically_unstable"], true);
+    assert_eq!(v["modes"][0]["kind"], "negative");
+    assert!(v["modes"][0]["growth_rate"].as_str().unwrap().starts_with("2.1255337"));
+    assert_eq!(v["modes"][1]["index"], 2);
+    assert_eq!(v["certified"], true);
+}
+
+/// paper-eq18's JSON names the equation it solved.
+#[test]
+fn paper_eq18_json_names_eq18() {
+    let (_, json, _) = amdm(&[
+        "solve", "--model", "paper-eq18", "--taper", "uniform", "--thrust", "2", "--digits", "8", "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let s = v["enclosure_of"].as_str().unwrap();
+    assert!(s.contains("Eq. (18)") && !s.contains("of Eq. (17) itself"), "{s}");
+}
+
+/// `--digits 1`: Ω ∈ [15.1, 15.2] prints as 15, not 20.
+#[test]
+fn one_digit_is_not_rounded_inside_the_integer_part() {
+    let (code, out, _) = amdm(&["solve", "--digits", "1", "--modes", "1"]);
+    assert_eq!(code, 0);
+    let row = out.lines().find(|l| l.trim_start().starts_with("1  ")).unwrap();
+    assert!(row.contains(" 15 ") && !row.contains(" 20 "), "{row}");
+}
+
+/// The stability map marks the critical thrust computed in the grid cell, not
+/// the cell's midpoint (36.5 for this grid).
+#[test]
+fn sweep_marks_the_certified_critical_thrust() {
+    let dir = std::env::temp_dir().join(format!("amdm-spectrum-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("map.svg");
+    let (code, _, err) = amdm(&[
+        "sweep",
+        "--taper",
+        "uniform",
+        "--thrust-from",
+        "36",
+        "--thrust-to",
+        "37",
+        "--steps",
+        "1",
+        "--modes",
+        "3",
+        "--digits",
+        "8",
+        "--plot",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let svg = std::fs::read_to_string(&path).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(svg.contains("critical thrust λ2 = 36.563064 (certified bracket"), "no certified marker");
+}
