@@ -45,7 +45,10 @@ fn sweep_csv_and_json() {
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["points"].as_array().unwrap().len(), 3);
     assert_eq!(v["points"][2]["modes"][0]["kind"], "complex-pair");
-    assert_eq!(v["points"][2]["modes"][0]["status"], "counted by proof, value estimated");
+    assert_eq!(
+        v["points"][2]["modes"][0]["status"],
+        "counted by proof, value estimated"
+    );
     assert_eq!(v["points"][2]["modes"][0]["pair"], serde_json::json!([1, 2]));
 }
 

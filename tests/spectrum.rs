@@ -135,7 +135,10 @@ fn free_pinned_under_thrust_has_a_proved_negative_eigenvalue() {
     let n = &sp.negative[0];
     assert!(n.certified);
     assert_eq!(n.index, 1);
-    assert!(n.lambda1_lo <= reference && reference <= n.lambda1_hi, "{reference} not in the enclosure");
+    assert!(
+        n.lambda1_lo <= reference && reference <= n.lambda1_hi,
+        "{reference} not in the enclosure"
+    );
     assert!(Float::with_val(PREC, &n.lambda1_hi - &n.lambda1_lo) < 1e-18);
     // growth rate √(−λ1)
     let g = Float::with_val(PREC, -&reference).sqrt();
@@ -195,7 +198,11 @@ fn one_numbering_in_solve_and_sweep_for_the_rocket_at_lambda2_5() {
     assert!(sp.numbering_proved());
     assert_eq!(sp.pairs.len(), 1);
     assert_eq!(sp.pairs[0].index, 2);
-    let m = cert.modes.iter().find(|m| m.bounds.omega_lo > 83.80 && m.bounds.omega_hi < 83.81).unwrap();
+    let m = cert
+        .modes
+        .iter()
+        .find(|m| m.bounds.omega_lo > 83.80 && m.bounds.omega_hi < 83.81)
+        .unwrap();
     assert_eq!(m.index, 4);
     let o = SweepOptions {
         from: Rational::from(5),
@@ -265,7 +272,10 @@ fn critical_json_carries_the_certified_bracket_of_the_text() {
     assert_eq!(v["certified"], true);
     let br = v["certified_bracket"].as_array().unwrap();
     let (lo, hi) = (br[0].as_str().unwrap(), br[1].as_str().unwrap());
-    assert!(lo.starts_with("36.5630639") && hi.starts_with("36.5630639"), "{lo} {hi}");
+    assert!(
+        lo.starts_with("36.5630639") && hi.starts_with("36.5630639"),
+        "{lo} {hi}"
+    );
     assert!(text.contains(&format!("[{lo}, {hi}]")), "{text}");
     assert!(text.lines().any(|l| l == v["certificate"].as_str().unwrap()));
 }
@@ -274,11 +284,16 @@ fn critical_json_carries_the_certified_bracket_of_the_text() {
 /// λ2 > 0, not "divergence at 8.546" (where the next eigenvalue reaches 0).
 #[test]
 fn free_pinned_is_unstable_for_every_thrust() {
-    let args = ["critical", "--taper", "uniform", "--left", "free", "--right", "pinned", "--digits", "8"];
+    let args = [
+        "critical", "--taper", "uniform", "--left", "free", "--right", "pinned", "--digits", "8",
+    ];
     let (code, out, err) = amdm(&args);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("unstable for every thrust > 0"), "{out}");
-    assert!(out.contains("certified: a negative eigenvalue λ1 < 0 exists for every λ2 in [0.00152587"), "{out}");
+    assert!(
+        out.contains("certified: a negative eigenvalue λ1 < 0 exists for every λ2 in [0.00152587"),
+        "{out}"
+    );
     let (_, json, _) = amdm(&[&args[..], &["--json"]].concat());
     let v: serde_json::Value = serde_json::from_str(&json).unwrap();
     assert_eq!(v["unstable_for_every_thrust"], true);
@@ -318,7 +333,7 @@ fn spring_ends_flutter_or_diverge_as_the_spectrum_says() {
     ]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("flutter — modes 1 and 2"), "{out}");
-    assert!(lambda2_of(&out).starts_with("1.93"), "{out}");
+    assert!(lambda2_of(&out).starts_with("1.9266"), "{out}");
     let (code, out, _) = amdm(&[
         "solve",
         "--taper",
@@ -363,7 +378,16 @@ fn solve_reports_the_static_instability() {
 #[test]
 fn paper_eq18_json_names_eq18() {
     let (_, json, _) = amdm(&[
-        "solve", "--model", "paper-eq18", "--taper", "uniform", "--thrust", "2", "--digits", "8", "--json",
+        "solve",
+        "--model",
+        "paper-eq18",
+        "--taper",
+        "uniform",
+        "--thrust",
+        "2",
+        "--digits",
+        "8",
+        "--json",
     ]);
     let v: serde_json::Value = serde_json::from_str(&json).unwrap();
     let s = v["enclosure_of"].as_str().unwrap();
@@ -406,5 +430,48 @@ fn sweep_marks_the_certified_critical_thrust() {
     assert_eq!(code, 0, "{err}");
     let svg = std::fs::read_to_string(&path).unwrap();
     std::fs::remove_dir_all(&dir).unwrap();
-    assert!(svg.contains("critical thrust λ2 = 36.563064 (certified bracket"), "no certified marker");
+    assert!(
+        svg.contains("critical thrust λ2 = 36.563064 (certified bracket"),
+        "no certified marker"
+    );
+}
+
+/// Eq. (18)'s divergence at λ2 = 26.7519206854577… is bracketed by proof: the
+/// sign of D/λ1^k at λ1 = 0 differs at the two ends.
+#[test]
+fn a_divergence_is_bracketed_by_proof() {
+    let (code, out, err) = amdm(&[
+        "critical",
+        "--model",
+        "paper-eq18",
+        "--taper",
+        "uniform",
+        "--digits",
+        "10",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["kind"], "divergence");
+    assert_eq!(v["certified"], true);
+    let lo: f64 = v["certified_bracket"][0].as_str().unwrap().parse().unwrap();
+    let hi: f64 = v["certified_bracket"][1].as_str().unwrap().parse().unwrap();
+    assert!(lo <= 26.7519206854577 && 26.7519206854577 <= hi, "[{lo}, {hi}]");
+    assert!(!v["certificate"].as_str().unwrap().contains("rigid-body"));
+}
+
+/// A fixed `--lambda1-degree` too small for the range is named as the reason.
+#[test]
+fn a_too_small_lambda1_degree_is_named() {
+    let (code, out, _) = amdm(&["solve", "--lambda1-degree", "6", "--digits", "10"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("--lambda1-degree 6 is below the"), "{out}");
+}
+
+/// Nothing certified is said so, not "beyond mode 0".
+#[test]
+fn no_mode_certified_is_worded_plainly() {
+    let (_, out, _) = amdm(&["solve", "--lambda1-degree", "6", "--digits", "10"]);
+    assert!(!out.contains("beyond mode 0"), "{out}");
+    assert!(out.contains("no mode certified"), "{out}");
 }

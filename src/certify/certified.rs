@@ -403,7 +403,13 @@ fn finish(
     let determinant = pass.as_ref().map(|p| p.determinant.clone());
     // the rest of the spectrum from the same model, and the one numbering
     let mut spectrum = pass.as_ref().map(|p| {
-        let sp = prove_spectrum(&p.determinant, rigid, &p.proof, &Rational::from(U_END), target_bits as u32 + 1);
+        let sp = prove_spectrum(
+            &p.determinant,
+            rigid,
+            &p.proof,
+            &Rational::from(U_END),
+            target_bits as u32 + 1,
+        );
         spectrum_of(
             &sp,
             &p.determinant,

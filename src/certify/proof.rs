@@ -431,8 +431,7 @@ pub fn prove_spectrum(
     };
     // P(−u): the negative half-line walked as the positive one
     let reflected = Scaled {
-        n: s
-            .n
+        n: s.n
             .iter()
             .enumerate()
             .map(|(k, c)| if k % 2 == 1 { Integer::from(-c) } else { c.clone() })
@@ -776,7 +775,11 @@ pub fn spectrum_of(
             for (re, im) in est {
                 let x = Float::with_val(prec, &re * &lam);
                 let y = Float::with_val(prec, &im * &lam);
-                let w = crate::stability::complex_roots::Complex { re: x.clone(), im: y.clone() }.sqrt();
+                let w = crate::stability::complex_roots::Complex {
+                    re: x.clone(),
+                    im: y.clone(),
+                }
+                .sqrt();
                 pairs.push(ComplexPair {
                     index: 0,
                     lambda1_re: x,
@@ -785,7 +788,11 @@ pub fn spectrum_of(
                     omega_im: Float::with_val(prec, w.im.abs_ref()),
                 });
             }
-            pairs.sort_by(|a, b| a.lambda1_re.partial_cmp(&b.lambda1_re).unwrap_or(std::cmp::Ordering::Equal));
+            pairs.sort_by(|a, b| {
+                a.lambda1_re
+                    .partial_cmp(&b.lambda1_re)
+                    .unwrap_or(std::cmp::Ordering::Equal)
+            });
         }
     }
     Spectrum {

@@ -284,7 +284,10 @@ fn print_unstable_from_zero(
                     p.cells,
                     p.stopped
                         .as_ref()
-                        .map(|w| format!("; not proved above {}: {w}", decimal(&Float::with_val(64, &p.to), 6, Round::Down)))
+                        .map(|w| format!(
+                            "; not proved above {}: {w}",
+                            decimal(&Float::with_val(64, &p.to), 6, Round::Down)
+                        ))
                         .unwrap_or_default()
                 ),
             )

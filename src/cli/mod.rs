@@ -241,6 +241,19 @@ fn solve(a: &SolveArgs) -> Result<i32> {
         lambda1_degree: a.lambda1_degree,
     };
     let mut cert = certify::certify(&b.problem, &b.lambda2, &opts)?;
+    if let Some(c) = a.lambda1_degree
+        && !report::certificate_complete(&cert)
+    {
+        // a fixed c below the one the range needs shows only as a large E
+        let needed = certify::choose_degree(&b.problem, &cert.truncation.lambda1_range, cert.truncation.precision);
+        if c < needed {
+            let why = cert.stopped.take().unwrap_or_default();
+            cert.stopped = Some(format!(
+                "--lambda1-degree {c} is below the {needed} that |λ1| ≤ {} needs at {} bits, so the bound E is too large ({why})",
+                cert.truncation.lambda1_range, cert.truncation.precision
+            ));
+        }
+    }
     if cert.modes.len() < a.modes {
         estimate_missing(&b, a, &mut cert);
     }

@@ -186,6 +186,23 @@ pub(super) fn run(a: &ModeArgs) -> Result<()> {
             lambda1_degree: None,
         },
     )?;
+    if let Some(sp) = &cert.spectrum {
+        let pair = sp.pairs.iter().find(|p| p.index == a.mode || p.index + 1 == a.mode);
+        if sp.negative.iter().any(|n| n.index == a.mode) || pair.is_some() {
+            let what = if pair.is_some() {
+                "one of a complex pair (flutter)"
+            } else {
+                "a negative real eigenvalue (divergence)"
+            };
+            return Err(AmdmError::invalid(
+                "--mode",
+                format!(
+                    "mode {} is {what}: shapes are exported for vibration modes (λ1 > 0) only",
+                    a.mode
+                ),
+            ));
+        }
+    }
     let certified = certified_modes(&cert);
     let Some(solved) = certified.iter().find(|m| m.index == a.mode && m.converged) else {
         return Err(AmdmError::too_large(

@@ -177,7 +177,11 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
             "λ2", "mode", "kind", "Re Ω", "growth"
         );
         for p in &points {
-            for (m, r) in p.modes.iter().zip(rows.iter().filter(|r| r[0] == p.lambda2.to_string())) {
+            for (m, r) in p
+                .modes
+                .iter()
+                .zip(rows.iter().filter(|r| r[0] == p.lambda2.to_string()))
+            {
                 let mode = match m.pair {
                     Some((i, j)) => format!("{i}–{j}"),
                     None => r[2].clone(),

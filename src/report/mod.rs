@@ -320,8 +320,17 @@ pub fn certificate_reason(cert: &Certificate) -> Option<String> {
         Some(sp) => sp
             .negative_stopped
             .as_ref()
-            .map(|w| format!("negative eigenvalues are excluded only on [−{}, 0): {w}", short(&sp.negative_range)))
-            .or_else(|| sp.count_failure.as_ref().map(|w| format!("the complex pairs are not counted: {w}")))
+            .map(|w| {
+                format!(
+                    "negative eigenvalues are excluded only on [−{}, 0): {w}",
+                    short(&sp.negative_range)
+                )
+            })
+            .or_else(|| {
+                sp.count_failure
+                    .as_ref()
+                    .map(|w| format!("the complex pairs are not counted: {w}"))
+            })
             .or_else(|| {
                 sp.negative
                     .iter()
@@ -505,7 +514,11 @@ pub fn certificate_table(input: &InputEcho, cert: &Certificate, digits: u32) -> 
                 let omega = format!("i·{}", decimal(&g, digits.max(integer_digits(&g)), Round::Nearest));
                 let status = format!(
                     "{}: λ1 ∈ [{}, {}] < 0, statically unstable (divergence), growth rate √(−λ1) ∈ [{}, {}]",
-                    if n.certified { "certified" } else { "proved, NOT CERTIFIED to the digits asked" },
+                    if n.certified {
+                        "certified"
+                    } else {
+                        "proved, NOT CERTIFIED to the digits asked"
+                    },
                     decimal(&n.lambda1_lo, digits + 2, Round::Down),
                     decimal(&n.lambda1_hi, digits + 2, Round::Up),
                     decimal(&n.growth_lo, digits + 2, Round::Down),

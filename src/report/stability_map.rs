@@ -10,7 +10,10 @@ use crate::stability::sweep::{ModeKind, SweepMode, SweepPoint};
 /// complex pair or a negative λ1 more than at the point before.
 pub fn first_change(points: &[SweepPoint]) -> Option<(&SweepPoint, &SweepPoint)> {
     let unstable = |p: &SweepPoint| p.modes.iter().filter(|m| m.kind != ModeKind::Real).count();
-    points.windows(2).find(|w| unstable(&w[1]) > unstable(&w[0])).map(|w| (&w[0], &w[1]))
+    points
+        .windows(2)
+        .find(|w| unstable(&w[1]) > unstable(&w[0]))
+        .map(|w| (&w[0], &w[1]))
 }
 
 /// The stability map of a sweep: for each mode index, Re Ω against λ2 (solid)

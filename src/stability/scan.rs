@@ -201,7 +201,11 @@ fn first_event_in(
                 lo: a,
                 hi: start,
                 lambda1: spec.negative[0].clone(),
-                lambda1_above: spec.positive.first().cloned().unwrap_or_else(|| Float::with_val(128, 1)),
+                lambda1_above: spec
+                    .positive
+                    .first()
+                    .cloned()
+                    .unwrap_or_else(|| Float::with_val(128, 1)),
                 evaluations,
             }));
         }
@@ -256,7 +260,10 @@ fn first_event_in(
                 .unwrap_or(0);
             if j + 1 < modes && pa.len() > j + 1 {
                 let pair = Float::with_val(128, &pa[j] + &pa[j + 1]) / 2u32;
-                let above = pa.get(j + 2).cloned().unwrap_or_else(|| Float::with_val(128, &pa[j + 1] * 2u32));
+                let above = pa
+                    .get(j + 2)
+                    .cloned()
+                    .unwrap_or_else(|| Float::with_val(128, &pa[j + 1] * 2u32));
                 return Ok(Some(Event {
                     kind: CriticalKind::Flutter,
                     modes: (negatives + j + 1, negatives + j + 2),
@@ -499,7 +506,11 @@ fn sign_at_zero(problem: &Problem, lambda2: &Rational) -> std::result::Result<i3
     let cert = crate::certify::certify(problem, lambda2, &o).map_err(|e| e.to_string())?;
     let det = cert.determinant.as_ref().ok_or("no determinant model")?;
     let k = cert.truncation.rigid_modes;
-    let p0 = det.coeffs.get(k).and_then(|c| c.to_rational()).ok_or("no constant term")?;
+    let p0 = det
+        .coeffs
+        .get(k)
+        .and_then(|c| c.to_rational())
+        .ok_or("no constant term")?;
     if Rational::from(p0.abs_ref()) <= cert.truncation.bound {
         return Err(format!(
             "D/λ1^{k} is not proved away from 0 at λ1 = 0, λ2 = {:.10}",
@@ -705,14 +716,16 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational) -> std::result
         let separated = top > *highest;
         // a little below both (a small disc keeps the model's widening small);
         // the disc's edge −Λ is tried as the lower edge too
-        let a = Float::with_val(128, lowest * 1.25f64).to_rational().ok_or("not finite")?;
+        let a = Float::with_val(128, lowest * 1.25f64)
+            .to_rational()
+            .ok_or("not finite")?;
         let b = top.to_rational().ok_or("not finite")?;
         let c = Rational::from(&l + &h) / 2u32;
         let w = Rational::from(&h - &l) / 2u32;
         let lambda = power_of_two_at_least(&Float::with_val(64, &Rational::from(-&a)));
         let prec = 160;
-        let ring = TaylorModelRing::new(prec, choose_degree(problem, &lambda, prec), lambda.clone(), c)
-            .with_lambda2_radius(w);
+        let ring =
+            TaylorModelRing::new(prec, choose_degree(problem, &lambda, prec), lambda.clone(), c).with_lambda2_radius(w);
         let mut stats = ContinuationStats::default();
         let det = match determinant_model(problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats) {
             Ok(d) => d,
