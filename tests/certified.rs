@@ -13,8 +13,8 @@ use common::closed_form::{
     UniformEnds, cone_clamped_free_omegas, cone_free_free_omegas, uniform_omegas, wedge_clamped_free_omegas,
     wedge_free_free_omegas,
 };
-use common::engine::{omega, problem, q, solve_auto};
-use rug::{Float, Integer, Rational};
+use common::engine::{assert_encloses, omega, problem, q, solve_auto};
+use rug::{Float, Rational};
 
 fn certified(taper: Taper, beta: &str, left: &str, right: &str, modes: usize, digits: u32) -> Certificate {
     let p = problem(taper, beta, left, right, ThrustModel::Eq17);
@@ -27,31 +27,12 @@ fn certified(taper: Taper, beta: &str, left: &str, right: &str, modes: usize, di
     certify(&p, &Rational::new(), &o).unwrap()
 }
 
-/// Each mode certified, its enclosure holds the closed-form Ω and is no wider
-/// than 10^-digits relative.
-fn assert_encloses(c: &Certificate, exact: &[Float], digits: u32, what: &str) {
-    assert_eq!(c.modes.len(), exact.len(), "{what}: modes found");
-    let tol = Rational::from((1, Integer::from(Integer::u_pow_u(10, digits))));
-    for (m, e) in c.modes.iter().zip(exact) {
-        assert!(m.certified, "{what} mode {}: not certified: {:?}", m.index, m.reason);
-        let (lo, hi) = (&m.bounds.omega_lo, &m.bounds.omega_hi);
-        assert!(
-            lo <= e && e <= hi,
-            "{what} mode {}: closed form {e} outside [{lo}, {hi}]",
-            m.index
-        );
-        let width = Float::with_val(hi.prec(), hi - lo).to_rational().unwrap();
-        let rel = width / e.to_rational().unwrap();
-        assert!(rel <= tol, "{what} mode {}: enclosure too wide", m.index);
-    }
-}
-
 #[test]
 fn truncated_cones_free_free_30_digits() {
     // α = 0.05, 0.25, 0.5 (β = 1 − α): the paper's Table 3 range, α = 0.05 included
     for beta in ["19/20", "3/4", "1/2"] {
         let c = certified(Taper::Cone, beta, "free", "free", 4, 30);
-        let exact = cone_free_free_omegas(&q(beta), 4, 160);
+        let exact = cone_free_free_omegas(&q(beta), 4, 256);
         assert_encloses(&c, &exact, 30, &format!("cone β = {beta}"));
         assert_eq!(c.truncation.rigid_modes, 2);
     }
@@ -61,7 +42,7 @@ fn truncated_cones_free_free_30_digits() {
 fn complete_cone_free_free_30_digits() {
     let c = certified(Taper::Cone, "1", "free", "free", 4, 30);
     assert!(c.truncation.sharp_tip);
-    let exact = cone_free_free_omegas(&q("1"), 4, 160);
+    let exact = cone_free_free_omegas(&q("1"), 4, 256);
     assert_encloses(&c, &exact, 30, "complete cone");
     // Naguleswaran's values as the paper prints them (Table 2 reference column,
     // data/paper_tables.csv): within one unit of the last place.  Mode 1,
@@ -82,7 +63,7 @@ fn omega_of(m: &amdm::certify::CertifiedMode) -> Float {
 fn clamped_free_cones_30_digits() {
     for beta in ["3/4", "1"] {
         let c = certified(Taper::Cone, beta, "clamped", "free", 4, 30);
-        let exact = cone_clamped_free_omegas(&q(beta), 4, 160);
+        let exact = cone_clamped_free_omegas(&q(beta), 4, 256);
         assert_encloses(&c, &exact, 30, &format!("clamped-free cone β = {beta}"));
         assert_eq!(c.truncation.rigid_modes, 0);
     }
@@ -93,12 +74,12 @@ fn wedges_30_digits() {
     let c = certified(Taper::Wedge, "1/2", "clamped", "free", 3, 30);
     assert_encloses(
         &c,
-        &wedge_clamped_free_omegas(&q("1/2"), 3, 160),
+        &wedge_clamped_free_omegas(&q("1/2"), 3, 256),
         30,
         "clamped-free wedge",
     );
     let c = certified(Taper::Wedge, "1", "free", "free", 3, 30);
-    assert_encloses(&c, &wedge_free_free_omegas(&q("1"), 3, 160), 30, "sharp wedge");
+    assert_encloses(&c, &wedge_free_free_omegas(&q("1"), 3, 256), 30, "sharp wedge");
 }
 
 #[test]

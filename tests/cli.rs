@@ -142,7 +142,7 @@ fn convergence_reports_eq37() {
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["rows"].as_array().unwrap().len(), 5);
-    // ERRATA item 8: at n = 42 Ω1 is still ≈ 15.18, not the paper's 15.1278
+    // docs/paper-errata.md §8: at n = 42 Ω1 is still ≈ 15.18, not the paper's 15.1278
     let w: f64 = v["rows"][2]["omegas"][0].as_str().unwrap().parse().unwrap();
     assert!((w - 15.18).abs() < 0.03, "{w}");
 }
@@ -169,7 +169,8 @@ fn bad_input_gives_one_line_and_exit_code_2() {
         (&["determinant", "--beta", "1", "--terms", "40"], "--beta"),
         (&["solve", "--digits", "301"], "--digits"),
         (&["solve", "--max-terms", "3"], "--max-terms"),
-        (&["solve", "--beta", "-1/2"], "--beta"),
+        (&["solve", "--beta", "-16"], "--beta"),
+        (&["solve", "--alpha", "17"], "--alpha"),
         (&["solve", "--alpha", "-0.01"], "--alpha"),
         (&["solve", "--alpha", "-3"], "--alpha"),
         (&["solve", "--left", "spring:kt=-1"], "--left"),

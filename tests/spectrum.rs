@@ -13,7 +13,7 @@ mod common;
 
 use amdm::boundary::{EndCondition, Problem};
 use amdm::certify::{CertifyOptions, certify};
-use amdm::model::{Beam, Taper, ThrustModel};
+use amdm::model::{Beam, LoadLaw, Taper, ThrustModel};
 use amdm::stability::sweep::{ModeKind, SweepOptions, point};
 use common::engine::q;
 use rug::{Float, Rational};
@@ -22,8 +22,14 @@ use std::process::Command;
 const PREC: u32 = 256;
 const TERMS: usize = 500;
 
+/// The binary under the paper's load (thrust at the nose), which the
+/// reproducers were found with.
 fn amdm(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_amdm")).args(args).output().unwrap();
+    let mut all: Vec<&str> = args.to_vec();
+    if matches!(args[0], "critical" | "sweep") || args.contains(&"--thrust") {
+        all.extend(["--thrust-at", "nose"]);
+    }
+    let out = Command::new(env!("CARGO_BIN_EXE_amdm")).args(&all).output().unwrap();
     (
         out.status.code().unwrap_or(-1),
         String::from_utf8_lossy(&out.stdout).into_owned(),
@@ -31,14 +37,18 @@ fn amdm(args: &[&str]) -> (i32, String, String) {
     )
 }
 
+/// The uniform beam under the paper's load (thrust at the nose: N = 3η).
 fn uniform(left: &str, right: &str, model: ThrustModel) -> Problem {
-    let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
-    Problem {
-        ode: beam.ode(model),
+    let beam = Beam::preset(Taper::Uniform, Rational::new())
+        .unwrap()
+        .with_load(LoadLaw::paper())
+        .unwrap();
+    Problem::new(
         beam,
-        left: EndCondition::parse(left, "--left").unwrap(),
-        right: EndCondition::parse(right, "--right").unwrap(),
-    }
+        model,
+        EndCondition::parse(left, "--left").unwrap(),
+        EndCondition::parse(right, "--right").unwrap(),
+    )
 }
 
 /// (φ, φ', φ'', φ''') at η = 1 of the series solution with the given
@@ -185,13 +195,11 @@ fn paper_eq18_past_divergence_reports_the_negative_eigenvalue() {
 /// real Ω = 83.8026 mode 4 in `solve` and in `sweep` alike.
 #[test]
 fn one_numbering_in_solve_and_sweep_for_the_rocket_at_lambda2_5() {
-    let beam = Beam::preset(Taper::Cone, q("3/4")).unwrap();
-    let p = Problem {
-        ode: beam.ode(ThrustModel::Eq17),
-        beam,
-        left: EndCondition::Free,
-        right: EndCondition::Free,
-    };
+    let beam = Beam::preset(Taper::Cone, q("3/4"))
+        .unwrap()
+        .with_load(LoadLaw::paper())
+        .unwrap();
+    let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
     let cert = certify(&p, &Rational::from(5), &opts(4, 10)).unwrap();
     let sp = cert.spectrum.as_ref().unwrap();
     assert_eq!(sp.complex_count, Some(2));

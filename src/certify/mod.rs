@@ -34,11 +34,11 @@ use rug::{Float, Rational};
 
 /// Largest truncation order accepted (a documented limit: the determinant at
 /// n = 2000 takes minutes).
-pub const MAX_TERMS: usize = 2000;
+pub const MAX_TERMS: usize = crate::limits::MAX_TERMS;
 /// Largest number of significant digits accepted.
-pub const MAX_DIGITS: u32 = 1000;
+pub const MAX_DIGITS: u32 = crate::limits::MAX_DIGITS;
 /// Largest number of modes accepted.
-pub const MAX_MODES: usize = 50;
+pub const MAX_MODES: usize = crate::limits::MAX_MODES;
 /// Default ceiling of the automatic search in n.
 pub const DEFAULT_MAX_TERMS: usize = 600;
 
@@ -106,6 +106,12 @@ pub fn check_series_reaches_end(problem: &Problem) -> Result<()> {
         return Err(AmdmError::invalid(
             "--beta",
             "the plain AMDM series about η = 0 cannot be evaluated at a sharp tip (β = 1, section zero at η = 1); use `amdm solve` without --terms/--uncertified (certified, Frobenius expansion at the tip)",
+        ));
+    }
+    if !crate::boundary::plain_series_applies(problem) {
+        return Err(AmdmError::invalid(
+            "--beam",
+            "the plain AMDM series about η = 0 covers one piece with plain ends; this beam has several pieces, point masses, springs or a dead end load: use the certified path (omit --terms/--uncertified)",
         ));
     }
     Ok(())
@@ -217,7 +223,9 @@ pub struct Mode {
 /// How to choose the truncation order.
 #[derive(Clone, Debug)]
 pub struct SolveOptions {
+    /// Number of flexible modes, from the lowest.
     pub modes: usize,
+    /// Significant digits of each Ω.
     pub digits: u32,
     /// A fixed order n (`None`: automatic).
     pub terms: Option<usize>,
@@ -225,6 +233,25 @@ pub struct SolveOptions {
     pub lambda1_degree: Option<usize>,
     /// Ceiling of the automatic search.
     pub max_terms: usize,
+}
+
+impl Default for SolveOptions {
+    /// What `amdm solve --uncertified` uses by default: 3 modes, 20 digits,
+    /// n and c chosen, the search in n capped at [`DEFAULT_MAX_TERMS`].
+    ///
+    /// ```
+    /// let o = amdm::certify::SolveOptions::default();
+    /// assert_eq!((o.modes, o.digits, o.terms, o.max_terms), (3, 20, None, 600));
+    /// ```
+    fn default() -> Self {
+        SolveOptions {
+            modes: 3,
+            digits: 20,
+            terms: None,
+            lambda1_degree: None,
+            max_terms: DEFAULT_MAX_TERMS,
+        }
+    }
 }
 
 /// Result of [`solve`].

@@ -90,8 +90,8 @@ fn critical_marker(
     }
 }
 
-pub(crate) fn run(a: &SweepArgs) -> Result<()> {
-    if a.model.thrust != "0" {
+pub(crate) fn run(a: &SweepArgs, thrust_given: bool) -> Result<()> {
+    if thrust_given {
         return Err(AmdmError::invalid(
             "--thrust",
             "sweep takes --thrust-from and --thrust-to instead",
@@ -108,7 +108,7 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
     };
     amdm::stability::sweep::check_options(&o)?;
     let plot = match &a.plot {
-        Some(p) => Some((p, super::mode::image_target(p, "--plot")?)),
+        Some(p) => Some(super::mode::image_target(p, "--plot")?),
         None => None,
     };
     // a bar only on a terminal: piped or redirected stderr stays clean
@@ -124,13 +124,13 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
     let points = sweep(&b.problem, &o, &|| bar.inc(1))?;
     bar.finish_and_clear();
     let rows = stability_map_rows(&points, a.digits);
-    if let Some((path, format)) = plot {
+    if let Some((out, format)) = plot {
         let input = echo(&b);
         let title = format!(
             "Stability map: {} taper, α = {}, ends {}–{}, model {}",
             input.taper, input.alpha, input.left, input.right, input.model
         );
-        stability_map(&points, &title, critical_marker(&b.problem, &points, a.modes)).write(path, format)?;
+        out.write(&stability_map(&points, &title, critical_marker(&b.problem, &points, a.modes)).to_bytes(format)?)?;
     }
     if a.json {
         let v = json!({
@@ -164,17 +164,22 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
                 }).collect::<Vec<_>>(),
             })).collect::<Vec<_>>(),
         });
-        println!("{v}");
+        outln!("{v}");
     } else if a.csv {
-        println!("{}", HEADER.join(","));
+        outln!("{}", HEADER.join(","));
         for r in &rows {
-            println!("{}", r.join(","));
+            outln!("{}", r.join(","));
         }
     } else {
         let w = a.digits as usize + 3;
-        println!(
+        out!("{}", echo(&b).context_lines());
+        outln!(
             "{:>w$}  {:>4}  {:<12}  {:<w$}  {:<w$}",
-            "λ2", "mode", "kind", "Re Ω", "growth"
+            "λ2",
+            "mode",
+            "kind",
+            "Re Ω",
+            "growth"
         );
         for p in &points {
             for (m, r) in p
@@ -186,10 +191,10 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
                     Some((i, j)) => format!("{i}–{j}"),
                     None => r[2].clone(),
                 };
-                println!("{:>w$}  {:>4}  {:<12}  {:<w$}  {:<w$}", r[1], mode, r[3], r[4], r[5]);
+                outln!("{:>w$}  {:>4}  {:<12}  {:<w$}  {:<w$}", r[1], mode, r[3], r[4], r[5]);
             }
         }
-        println!(
+        outln!(
             "real and negative modes: certified enclosures; complex pairs: counted by proof, values estimated; numbered as in solve (by Re λ1)"
         );
     }

@@ -1,4 +1,5 @@
-//! Output: readable tables and one JSON object per run.
+//! Output: readable tables, one JSON object per run, plots and files, for the
+//! results of any engine module (which it may all use; they do not use it).
 //!
 //! Submodules: [`files`] (writing through a temporary file), [`plot`] (SVG and
 //! PNG figures), [`mode`] (mode-shape exports) and [`dimensional`] (ω and f
@@ -7,6 +8,7 @@
 pub mod dimensional;
 pub mod files;
 pub mod mode;
+pub mod mode_pieces;
 pub mod plot;
 pub mod stability_map;
 
@@ -62,6 +64,19 @@ pub struct InputEcho {
     pub right: String,
     pub model: String,
     pub model_note: Option<String>,
+    /// Where the thrust acts and how the axial force is carried.
+    pub load: String,
+    /// F with P l²/(E I0) = F λ2 (3 M̄ under inertia relief).
+    pub load_factor: String,
+    /// P l²/(E I_ref) = F λ2 at this thrust, exactly.
+    pub p_l2_over_ei_ref: String,
+    /// The vehicle file the beam came from (units, references, segments,
+    /// attachments), when it came from one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub beam_file: Option<Value>,
+    /// The same in one line, for the text outputs.
+    #[serde(skip)]
+    pub beam_text: Option<String>,
 }
 
 impl InputEcho {
@@ -83,9 +98,53 @@ impl InputEcho {
             left: problem.left.to_string(),
             right: problem.right.to_string(),
             model: model.name().to_string(),
+            load: problem.beam.load().describe(),
+            load_factor: problem.beam.load_factor().to_string(),
+            p_l2_over_ei_ref: (problem.beam.load_factor() * lambda2).to_string(),
+            beam_file: None,
+            beam_text: None,
             model_note: (model == ThrustModel::PaperEq18).then(|| {
-                "paper-eq18: the paper's printed Eq. (18), which drops the N'φ' term of Eq. (17) (ERRATA 1); for comparison only".to_string()
+                "paper-eq18: the paper's printed Eq. (18), which drops the N'φ' term of Eq. (17) (docs/paper-errata.md §1); for comparison only".to_string()
             }),
+        }
+    }
+}
+
+impl InputEcho {
+    /// The lines every text output prints under its title: the beam file (if
+    /// any) and where the thrust acts, by which load law, with P l²/(E I_ref).
+    ///
+    /// ```
+    /// use amdm::boundary::{EndCondition, Problem};
+    /// use amdm::model::{Beam, Taper, ThrustModel};
+    /// use amdm::report::InputEcho;
+    /// use rug::Rational;
+    /// let p = Problem::new(Beam::preset(Taper::Uniform, Rational::new()).unwrap(), ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
+    /// let e = InputEcho::new(&p, None, &Rational::from(2), ThrustModel::Eq17);
+    /// assert_eq!(e.context_lines(), "load: thrust at the base (η = 0), inertia relief; P l²/(E I_ref) = 3 λ2 = 6\n");
+    /// ```
+    pub fn context_lines(&self) -> String {
+        let mut out = String::new();
+        if let Some(b) = &self.beam_text {
+            out.push_str(&format!("beam: {b}\n"));
+        }
+        out.push_str(&format!(
+            "load: {}; P l²/(E I_ref) = {} λ2 = {}\n",
+            self.load, self.load_factor, self.p_l2_over_ei_ref
+        ));
+        out
+    }
+
+    /// The problem in a few words: the taper and α, β for a preset, or
+    /// "general beam".
+    pub fn beam_words(&self) -> String {
+        if self.taper == "general" {
+            "general beam".to_string()
+        } else {
+            format!(
+                "{} taper, α = {}, β = {} (given: {})",
+                self.taper, self.alpha, self.beta, self.given
+            )
         }
     }
 }
@@ -165,12 +224,17 @@ pub fn solve_json(input: &InputEcho, sol: &Solution, digits: u32) -> Value {
 /// The first lines of `solve`'s table: the problem, and the model's note.
 fn solve_header(input: &InputEcho) -> String {
     let mut out = format!(
-        "amdm solve: {} taper, α = {}, β = {} (given: {}), λ2 = {}, ends {}–{}, model {}\n",
-        input.taper, input.alpha, input.beta, input.given, input.thrust_lambda2, input.left, input.right, input.model
+        "amdm solve: {}, λ2 = {}, ends {}–{}, model {}\n",
+        input.beam_words(),
+        input.thrust_lambda2,
+        input.left,
+        input.right,
+        input.model
     );
     if let Some(note) = &input.model_note {
         out.push_str(&format!("note: {note}\n"));
     }
+    out.push_str(&input.context_lines());
     out
 }
 
@@ -450,7 +514,7 @@ pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> V
         "enclosure_of": enclosure_statement(&input.model),
         "certified": all,
         "reason": if all { None } else { certificate_reason(cert) },
-        "truncation_bound": {
+        "truncation_bound": if t.steps == 0 && !t.sharp_tip { Value::Null } else { json!({
             "statement": "|D(λ1)/λ1^k − P(λ1)| ≤ bound for every complex λ1 with |λ1| ≤ lambda1_range, P the exact polynomial whose band |P| ≤ bound is isolated by Sturm sequences; all series tails, λ1-truncations and roundings included",
             "bound": (!no_proof).then(|| format!("{:.6e}", Float::with_val(64, &t.bound))),
             "relative_to_sup_of_p": (!no_proof && t.scale > 0).then(|| format!("{:.6e}", Float::with_val(64, &t.bound) / Float::with_val(64, &t.scale))),
@@ -463,6 +527,11 @@ pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> V
             "total_terms": t.total_terms,
             "sharp_tip": t.sharp_tip,
             "passes": cert.passes,
+        })},
+        "truncation_bound_reason": if t.steps == 0 && !t.sharp_tip {
+            json!(format!("no pass of the proof completed: {}", cert.stopped.as_deref().unwrap_or("it was not run")))
+        } else {
+            Value::Null
         },
         "spectrum": spectrum,
         "modes": modes,

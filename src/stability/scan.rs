@@ -618,7 +618,7 @@ pub struct ScannedCritical {
     pub check: Refined,
     /// The two refinements agree to the digits asked.
     pub converged: bool,
-    /// 3 ∫₀¹ q: P l²/(E I0) = λ2 · 3∫q.
+    /// F with P l²/(E I_ref) = F λ2 (`critical::load_factor`).
     pub load_factor: Rational,
     /// The proved bracket of this coalescence, or why there is none.
     pub bracket: std::result::Result<CertifiedBracket, String>,
@@ -799,8 +799,7 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational) -> std::result
 /// use amdm::stability::scan::first_critical;
 /// use rug::Rational;
 /// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
-/// let p = Problem { ode: beam.ode(ThrustModel::Eq17), beam,
-///     left: EndCondition::Free, right: EndCondition::Free };
+/// let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
 /// let c = first_critical(&p, 3, &Rational::from(100), 10).unwrap().unwrap();
 /// // Beal (1965): P l²/(EI) ≈ 109.9 = 3 λ2 for the uniform beam
 /// assert!(c.refined.lambda2_lo > 36.56 && c.refined.lambda2_hi < 36.57);
