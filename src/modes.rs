@@ -572,37 +572,7 @@ fn exact_residuals(
     lambda2: &Rational,
     p: &QPoly,
 ) -> (Rational, [Rational; 2], [Rational; 2]) {
-    let d1 = p.derivative();
-    let d2 = d1.derivative();
-    let qp = |v: &[Rational]| QPoly::from_rationals(v);
-    let bending = qp(&problem.ode.p).mul(&d2).derivative().derivative();
-    let axial2 = qp(&problem.ode.a2).mul(&d2);
-    let axial1 = qp(&problem.ode.a1).mul(&d1);
-    let inertia = qp(&problem.ode.q).mul(p);
-    let one = Rational::from(1);
-    let minus_l1 = -lambda1.clone();
-    let r = QPoly::linear_combination(&[
-        QTerm {
-            weight: &one,
-            shift: 0,
-            poly: &bending,
-        },
-        QTerm {
-            weight: lambda2,
-            shift: 0,
-            poly: &axial2,
-        },
-        QTerm {
-            weight: lambda2,
-            shift: 0,
-            poly: &axial1,
-        },
-        QTerm {
-            weight: &minus_l1,
-            shift: 0,
-            poly: &inertia,
-        },
-    ]);
+    let r = piecewise::local_residual(&problem.ode, lambda1, lambda2, p);
     let ends = |end: End, at: Rational, cond: &crate::boundary::EndCondition| -> [Rational; 2] {
         let rows = cond.rows(end, &stiffness_slope(problem, &at));
         let v = end_values(p, end);

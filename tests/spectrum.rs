@@ -39,16 +39,7 @@ fn amdm(args: &[&str]) -> (i32, String, String) {
 
 /// The uniform beam under the paper's load (thrust at the nose: N = 3η).
 fn uniform(left: &str, right: &str, model: ThrustModel) -> Problem {
-    let beam = Beam::preset(Taper::Uniform, Rational::new())
-        .unwrap()
-        .with_load(LoadLaw::paper())
-        .unwrap();
-    Problem::new(
-        beam,
-        model,
-        EndCondition::parse(left, "--left").unwrap(),
-        EndCondition::parse(right, "--right").unwrap(),
-    )
+    common::engine::problem(Taper::Uniform, "0", left, right, model)
 }
 
 /// (φ, φ', φ'', φ''') at η = 1 of the series solution with the given

@@ -421,7 +421,7 @@ impl PiecewiseShape {
 }
 
 /// (p φ'')'' + λ2 (a2 φ'' + a1 φ') − λ1 q φ for the local coefficients, exactly.
-fn local_residual(ode: &OdeCoefficients, lambda1: &Rational, lambda2: &Rational, phi: &QPoly) -> QPoly {
+pub(super) fn local_residual(ode: &OdeCoefficients, lambda1: &Rational, lambda2: &Rational, phi: &QPoly) -> QPoly {
     let poly = |c: &[Rational]| QPoly::from_rationals(c);
     let d1 = phi.derivative();
     let d2 = d1.derivative();
