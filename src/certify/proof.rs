@@ -571,7 +571,7 @@ fn winding_count(s: &Scaled, rho: &Rational) -> std::result::Result<usize, Strin
             let mut k = j.max(2);
             loop {
                 let dt = Rational::from((Integer::from(1), Integer::from(1) << k));
-                let margin = Rational::from(&ebar + Rational::from(&lip * 2u32) * rho * &dt);
+                let margin = &ebar + Rational::from(&lip * 2u32) * rho * &dt;
                 if norm2 > Rational::from(&margin * &margin) {
                     break;
                 }

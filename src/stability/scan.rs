@@ -212,7 +212,7 @@ fn first_event_in(
         a = start;
         spec_a = spec;
     }
-    let h_max = Rational::from(Rational::from(max_thrust - &a) / steps);
+    let h_max = Rational::from(max_thrust - &a) / steps;
     let mut h = h_max.clone();
     while a < *max_thrust {
         let b = Rational::from(&a + &h).min(max_thrust.clone());
