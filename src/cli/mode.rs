@@ -200,6 +200,23 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
             lambda1_degree: None,
         },
     )?;
+    if let Some(sp) = &cert.spectrum {
+        let pair = sp.pairs.iter().find(|p| p.index == a.mode || p.index + 1 == a.mode);
+        if sp.negative.iter().any(|n| n.index == a.mode) || pair.is_some() {
+            let what = if pair.is_some() {
+                "one of a complex pair (flutter)"
+            } else {
+                "a negative real eigenvalue (divergence)"
+            };
+            return Err(AmdmError::invalid(
+                "--mode",
+                format!(
+                    "mode {} is {what}: shapes are exported for vibration modes (λ1 > 0) only",
+                    a.mode
+                ),
+            ));
+        }
+    }
     let certified = certified_modes(&cert);
     let Some(solved) = certified.iter().find(|m| m.index == a.mode && m.converged) else {
         return Err(AmdmError::too_large(
@@ -243,7 +260,7 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
             let d = dims
                 .as_ref()
                 .map(|d| dimensional_json(d, std::slice::from_ref(solved), a.digits));
-            let mut v = mode_json(&input, solved, &shape, &residuals, a.digits, d);
+            let mut v = mode_json(&b.problem, &input, solved, &shape, &residuals, a.digits, d);
             if a.samples.is_some() {
                 v["samples"] = samples_json(&mode_csv(&grid, a.digits));
             }
