@@ -365,6 +365,28 @@ pub struct ModeShape {
     pub prec: u32,
 }
 
+/// Eq. (38): the weights (w0, w1) = (F_r1, −F_r0) that make condition r at
+/// η = 1 vanish on w0·Y1 + w1·Y2, F_rb = row r applied to the state of basis
+/// solution b there; r is the row with the larger entries, returned with them.
+pub(crate) fn null_combination(rows: &[[Rational; 4]; 2], states: &[[Rational; 4]]) -> Result<(usize, [Rational; 2])> {
+    let dot = |row: &[Rational; 4], v: &[Rational; 4]| -> Rational {
+        row.iter().zip(v).map(|(a, b)| Rational::from(a * b)).sum()
+    };
+    let f: Vec<[Rational; 2]> = rows.iter().map(|r| [dot(r, &states[0]), dot(r, &states[1])]).collect();
+    let size = |r: &[Rational; 2]| -> Rational {
+        let (a, b) = (Rational::from(r[0].abs_ref()), Rational::from(r[1].abs_ref()));
+        if a > b { a } else { b }
+    };
+    let row = usize::from(size(&f[1]) > size(&f[0]));
+    if size(&f[row]).is_zero() {
+        return Err(AmdmError::invalid(
+            "--mode",
+            "both end conditions at η = 1 vanish for both basis solutions (a double eigenvalue); the shape is not unique",
+        ));
+    }
+    Ok((row, [f[row][1].clone(), -f[row][0].clone()]))
+}
+
 impl ModeShape {
     /// The shape of mode `index` at an exact `lambda1`, truncation order
     /// `terms`, output precision `prec` bits.
@@ -398,26 +420,9 @@ impl ModeShape {
             .right
             .rows(End::Right, &stiffness_slope(problem, &Rational::from(1)));
         let vals: Vec<[Rational; 4]> = series.iter().map(|c| values_at_one(&ring, c, terms)).collect();
-        let dot = |row: &[Rational; 4], v: &[Rational; 4]| -> Rational {
-            row.iter().zip(v).map(|(a, b)| Rational::from(a * b)).sum()
-        };
-        // F[r][b]: condition r at η = 1 applied to basis solution b (Eq. 34–35).
-        let f: Vec<[Rational; 2]> = rows.iter().map(|r| [dot(r, &vals[0]), dot(r, &vals[1])]).collect();
-        let size = |r: &[Rational; 2]| -> Rational {
-            let (a, b) = (Rational::from(r[0].abs_ref()), Rational::from(r[1].abs_ref()));
-            if a > b { a } else { b }
-        };
-        let row = usize::from(size(&f[1]) > size(&f[0]));
-        if size(&f[row]).is_zero() {
-            return Err(AmdmError::invalid(
-                "--mode",
-                "both end conditions at η = 1 vanish for both basis solutions (a double eigenvalue); the shape is not unique",
-            ));
-        }
-        // Eq. (38): (w0, w1) = (F_r1, −F_r0) makes row r vanish.
+        let (row, [w0, w1]) = null_combination(&rows, &vals)?;
         // The combination runs over one common denominator (QPoly), not
         // coefficient by coefficient.
-        let (w0, w1) = (f[row][1].clone(), -f[row][0].clone());
         let (b0, b1) = (QPoly::from_rationals(&series[0]), QPoly::from_rationals(&series[1]));
         let combined = QPoly::linear_combination(&[
             QTerm {

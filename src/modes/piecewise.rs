@@ -253,19 +253,7 @@ impl PiecewiseShape {
         // Eq. (38): the null vector of the condition at η = 1 that is larger
         let one = Rational::from(1);
         let rows = problem.right.rows(End::Right, &stiffness_slope(beam, &one));
-        let f: Vec<[Rational; 2]> = rows.iter().map(|r| [dot(r, &states[0]), dot(r, &states[1])]).collect();
-        let size = |r: &[Rational; 2]| -> Rational {
-            let (a, b) = (Rational::from(r[0].abs_ref()), Rational::from(r[1].abs_ref()));
-            if a > b { a } else { b }
-        };
-        let row = usize::from(size(&f[1]) > size(&f[0]));
-        if size(&f[row]).is_zero() {
-            return Err(AmdmError::invalid(
-                "--mode",
-                "both end conditions at η = 1 vanish for both basis solutions (a double eigenvalue); the shape is not unique",
-            ));
-        }
-        let mut w = [f[row][1].clone(), -f[row][0].clone()];
+        let (row, mut w) = super::null_combination(&rows, &states)?;
         // sign and scale: the first non-zero of φ(0), φ'(0), φ''(0), φ'''(0) is 1
         let inside0 = combine2(
             &w,

@@ -225,6 +225,22 @@ pub fn curve(samples: &[Sample], which: usize) -> Vec<(f64, f64)> {
 /// the size of φ̄) on the same axes. Drawn labels avoid the combining macron
 /// of φ̄, which the embedded font renderer does not compose.
 pub fn mode_figure(input: &InputEcho, solved: &SolvedMode, shape: &ModeShape, samples: &[Sample]) -> Figure {
+    let title = format!(
+        "Mode {} of the {} beam, α = {}, λ2 = {}, {}–{}",
+        shape.index, input.taper, input.alpha, input.thrust_lambda2, input.left, input.right
+    );
+    shape_figure(
+        title,
+        &format!("n = {} terms", shape.terms),
+        solved,
+        shape.index,
+        samples,
+    )
+}
+
+/// φ̄ and φ̄''/Ω of mode `index` on one set of axes, under `title`; `detail`
+/// (the truncation order or the sub-pieces) goes into the panel's title.
+pub fn shape_figure(title: String, detail: &str, solved: &SolvedMode, index: usize, samples: &[Sample]) -> Figure {
     let b = &solved.bounds;
     let omega = decimal(&midpoint(&b.omega_lo, &b.omega_hi), 8, Round::Nearest);
     let omega_f = midpoint(&b.omega_lo, &b.omega_hi);
@@ -238,26 +254,20 @@ pub fn mode_figure(input: &InputEcho, solved: &SolvedMode, shape: &ModeShape, sa
         })
         .collect();
     Figure {
-        title: format!(
-            "Mode {} of the {} beam, α = {}, λ2 = {}, {}–{}",
-            shape.index, input.taper, input.alpha, input.thrust_lambda2, input.left, input.right
-        ),
+        title,
         panels: vec![Panel {
-            title: format!(
-                "Ω{} = {omega}, n = {} terms, normalised ∫₀¹ φ² dη = 1",
-                shape.index, shape.terms
-            ),
+            title: format!("Ω{index} = {omega}, {detail}, normalised ∫₀¹ φ² dη = 1"),
             x_label: "η = x/l".into(),
             y_label: "normalised deflection".into(),
             series: vec![
                 Series {
-                    label: format!("φ{}(η)", shape.index),
+                    label: format!("φ{index}(η)"),
                     points: curve(samples, 0),
                     style: Style::Line,
                     colour: 0,
                 },
                 Series {
-                    label: format!("curvature φ{}''(η) / Ω{}", shape.index, shape.index),
+                    label: format!("curvature φ{index}''(η) / Ω{index}"),
                     points: curvature,
                     style: Style::Dashed,
                     colour: 1,

@@ -1,8 +1,8 @@
 //! The summary, JSON and figure of a general beam's mode shape
 //! ([`crate::modes::PiecewiseShape`]); the CSV is [`super::mode::mode_csv`].
 
-use super::mode::{SIGN_CONVENTION, curve, number};
-use super::plot::{Figure, Panel, Series, Style};
+use super::mode::{SIGN_CONVENTION, number, shape_figure};
+use super::plot::Figure;
 use super::{InputEcho, decimal, midpoint};
 use crate::modes::{PiecewiseResiduals, PiecewiseShape, Sample, SolvedMode};
 use rug::Float;
@@ -119,42 +119,15 @@ pub fn piecewise_summary(
 
 /// φ̄ and φ̄''/Ω of a general beam's mode on one set of axes.
 pub fn piecewise_figure(input: &InputEcho, solved: &SolvedMode, shape: &PiecewiseShape, samples: &[Sample]) -> Figure {
-    let b = &solved.bounds;
-    let omega_f = midpoint(&b.omega_lo, &b.omega_hi);
-    let omega = decimal(&omega_f, 8, Round::Nearest);
-    let curvature: Vec<(f64, f64)> = samples
-        .iter()
-        .map(|s| (s.eta.to_f64(), Float::with_val(64, &s.values[2] / &omega_f).to_f64()))
-        .collect();
-    Figure {
-        title: format!(
-            "Mode {} of the {} beam, λ2 = {}, {}–{}",
-            shape.index, input.taper, input.thrust_lambda2, input.left, input.right
-        ),
-        panels: vec![Panel {
-            title: format!(
-                "Ω{} = {omega}, {} sub-pieces, normalised ∫₀¹ φ² dη = 1",
-                shape.index,
-                shape.pieces.len()
-            ),
-            x_label: "η = x/l".into(),
-            y_label: "normalised deflection".into(),
-            series: vec![
-                Series {
-                    label: format!("φ{}(η)", shape.index),
-                    points: curve(samples, 0),
-                    style: Style::Line,
-                    colour: 0,
-                },
-                Series {
-                    label: format!("curvature φ{}''(η) / Ω{}", shape.index, shape.index),
-                    points: curvature,
-                    style: Style::Dashed,
-                    colour: 1,
-                },
-            ],
-            ..Default::default()
-        }],
-        size: (900, 620),
-    }
+    let title = format!(
+        "Mode {} of the {} beam, λ2 = {}, {}–{}",
+        shape.index, input.taper, input.thrust_lambda2, input.left, input.right
+    );
+    shape_figure(
+        title,
+        &format!("{} sub-pieces", shape.pieces.len()),
+        solved,
+        shape.index,
+        samples,
+    )
 }
