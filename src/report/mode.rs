@@ -51,6 +51,23 @@ fn residuals_json(r: &Residuals, of: &str) -> Value {
     })
 }
 
+/// The `mode` object of a shape's JSON: index, Ω with its outward-rounded
+/// bounds, the status, and the determinant's order where there is one.
+pub fn mode_object(solved: &SolvedMode, index: usize, digits: u32, determinant_terms: Option<usize>) -> Value {
+    let b = &solved.bounds;
+    let mut v = json!({
+        "index": index,
+        "omega": decimal(&midpoint(&b.omega_lo, &b.omega_hi), digits, Round::Nearest),
+        "omega_lower": decimal(&b.omega_lo, digits + 5, Round::Down),
+        "omega_upper": decimal(&b.omega_hi, digits + 5, Round::Up),
+        "status": solved.status,
+    });
+    if let Some(n) = determinant_terms {
+        v["determinant_terms"] = json!(n);
+    }
+    v
+}
+
 /// The `mode --export json` object: the mode, the exact λ1 the coefficients
 /// were evaluated at, the normalisation constant √N, the coefficients of φ̄ as
 /// decimal strings with `digits` significant digits, and the residuals.
@@ -63,7 +80,6 @@ pub fn mode_json(
     digits: u32,
     dimensional: Option<Value>,
 ) -> Value {
-    let b = &solved.bounds;
     let exported: Vec<String> = shape
         .coefficients()
         .iter()
@@ -77,14 +93,7 @@ pub fn mode_json(
     let bounds = crate::modes::exported_bounds(problem, shape, &exact, 64);
     let mut v = json!({
         "input": input,
-        "mode": {
-            "index": shape.index,
-            "omega": decimal(&midpoint(&b.omega_lo, &b.omega_hi), digits, Round::Nearest),
-            "omega_lower": decimal(&b.omega_lo, digits + 5, Round::Down),
-            "omega_upper": decimal(&b.omega_hi, digits + 5, Round::Up),
-            "determinant_terms": solved.terms,
-            "status": solved.status,
-        },
+        "mode": mode_object(solved, shape.index, digits, Some(solved.terms)),
         "lambda1_exact": shape.lambda1.to_string(),
         "lambda1": decimal(&rug::Float::with_val(shape.prec, &shape.lambda1), digits, Round::Nearest),
         "lambda1_is": "the midpoint of the mode's λ1 enclosure, an exact (dyadic) rational",

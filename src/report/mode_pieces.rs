@@ -1,7 +1,7 @@
 //! The summary, JSON and figure of a general beam's mode shape
 //! ([`crate::modes::PiecewiseShape`]); the CSV is [`super::mode::mode_csv`].
 
-use super::mode::{SIGN_CONVENTION, number, shape_figure};
+use super::mode::{SIGN_CONVENTION, mode_object, number, shape_figure};
 use super::plot::Figure;
 use super::{InputEcho, decimal, midpoint};
 use crate::modes::{PiecewiseResiduals, PiecewiseShape, Sample, SolvedMode};
@@ -32,7 +32,6 @@ pub fn piecewise_json(
     digits: u32,
     dimensional: Option<Value>,
 ) -> Value {
-    let b = &solved.bounds;
     let pieces: Vec<Value> = shape
         .pieces
         .iter()
@@ -51,13 +50,7 @@ pub fn piecewise_json(
         .collect();
     let mut v = json!({
         "input": input,
-        "mode": {
-            "index": shape.index,
-            "omega": decimal(&midpoint(&b.omega_lo, &b.omega_hi), digits, Round::Nearest),
-            "omega_lower": decimal(&b.omega_lo, digits + 5, Round::Down),
-            "omega_upper": decimal(&b.omega_hi, digits + 5, Round::Up),
-            "status": solved.status,
-        },
+        "mode": mode_object(solved, shape.index, digits, None),
         "lambda1_exact": shape.lambda1.to_string(),
         "lambda1": decimal(&Float::with_val(shape.prec, &shape.lambda1), digits, Round::Nearest),
         "lambda1_is": "the midpoint of the mode's certified λ1 enclosure, an exact (dyadic) rational",
