@@ -7,9 +7,10 @@
 //! from here.
 
 use amdm::boundary::{EndCondition, Problem};
-use amdm::certify::{DEFAULT_MAX_TERMS, SolveOptions, precision_for, solve};
 use amdm::model::{Beam, Taper, ThrustModel};
 use amdm::modes::ModeShape;
+use amdm::roots::precision_for;
+use amdm::truncated::{DEFAULT_MAX_TERMS, SolveOptions, solve};
 use criterion::{Criterion, criterion_group, criterion_main};
 use rug::Rational;
 

@@ -4,8 +4,8 @@
 //! Run with `cargo bench`; the figures quoted in the README came from here.
 
 use amdm::boundary::{EndCondition, Problem, frequency_determinant};
-use amdm::certify::{DEFAULT_MAX_TERMS, SolveOptions, solve};
 use amdm::model::{Beam, Taper, ThrustModel};
+use amdm::truncated::{DEFAULT_MAX_TERMS, SolveOptions, solve};
 use criterion::{Criterion, criterion_group, criterion_main};
 use rug::Rational;
 

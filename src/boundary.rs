@@ -346,6 +346,14 @@ pub fn beam_jumps(beam: &Beam) -> Vec<Option<Jump>> {
         .collect()
 }
 
+/// Whether the beam ends in a sharp tip at η = 1 (cone or wedge with β = 1).
+pub fn has_sharp_tip(problem: &Problem) -> bool {
+    matches!(
+        problem.beam.taper(),
+        Some(crate::model::Taper::Cone | crate::model::Taper::Wedge)
+    ) && *problem.beam.beta() == 1
+}
+
 /// Whether the plain series about η = 0 solves `problem`: one piece, and the
 /// jumps at both ends are the identity (the end rows of Eq. 21–23 then apply
 /// to the series itself).

@@ -18,9 +18,12 @@
 //!   (Eq. 34–36);
 //! - [`roots`]: square-free part, Sturm isolation and MPFR refinement of real
 //!   roots;
+//! - [`truncated`]: the plain truncated series, its roots at successive
+//!   orders n and the paper's convergence criterion (Eq. 37): converged, never
+//!   called certified;
 //! - [`certify`]: the proof path (re-expansion along the beam, tail bounds,
-//!   the determinant's Taylor model, root proofs by Sturm sequences of P ∓ E)
-//!   and the plain series' convergence in the truncation order n (Eq. 37);
+//!   the determinant's Taylor model, root proofs by Sturm sequences of P ∓ E,
+//!   the whole spectrum in a disc);
 //! - [`modes`]: mode shapes (Eq. 38–40), residuals, orthogonality;
 //! - [`units`]: dimensional frequencies ω (rad/s) and f (Hz) (Eq. 16);
 //! - [`stability`]: thrust: resultants, the discriminant in λ2, the critical
@@ -77,6 +80,7 @@ pub mod reproduce;
 pub mod roots;
 pub mod series;
 pub mod stability;
+pub mod truncated;
 pub mod units;
 pub mod vehicle;
 

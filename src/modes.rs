@@ -35,11 +35,13 @@
 use crate::boundary::{End, Problem, initial_basis};
 
 mod piecewise;
-use crate::certify::{Certificate, RootBounds, Solution};
+use crate::certify::Certificate;
 use crate::error::{AmdmError, Result};
 use crate::model::{poly_derivative, poly_eval};
 use crate::poly::{QPoly, QTerm};
+use crate::roots::RootBounds;
 use crate::series::{CoefficientRing, Term, taylor_coefficients, values_at_one};
+use crate::truncated::Solution;
 pub use piecewise::{PiecewiseResiduals, PiecewiseShape, ShapePiece, certified_piecewise_shape};
 use rug::float::Round;
 use rug::{Float, Integer, Rational};
@@ -49,7 +51,7 @@ pub const MAX_SAMPLES: usize = crate::limits::MAX_SAMPLES;
 
 /// A solved mode as this module needs it.
 ///
-/// [`solved_modes`] is the only place that reads [`crate::certify::Solution`],
+/// [`solved_modes`] is the only place that reads [`crate::truncated::Solution`],
 /// so a change in what the solver returns (for example a `certified` flag)
 /// is absorbed there.
 #[derive(Clone, Debug)]
@@ -107,7 +109,7 @@ pub fn certified_modes(cert: &Certificate) -> Vec<SolvedMode> {
 /// The midpoint of the λ1 enclosure as an exact rational.
 ///
 /// ```
-/// use amdm::certify::RootBounds;
+/// use amdm::roots::RootBounds;
 /// use amdm::modes::lambda1_midpoint;
 /// use rug::{Float, Rational};
 /// let f = |x: f64| Float::with_val(53, x);

@@ -5,9 +5,9 @@
 //! finding in tests/common/closed_form.rs.
 
 mod common;
-use amdm::certify::precision_for;
 use amdm::model::{Taper, ThrustModel};
 use amdm::modes::solved_modes;
+use amdm::roots::precision_for;
 use amdm::units::{PhysicalBeam, Section};
 use common::closed_form::{UniformEnds, uniform_roots};
 use common::engine::*;

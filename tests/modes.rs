@@ -4,9 +4,10 @@
 
 mod common;
 use amdm::boundary::Problem;
-use amdm::certify::{Solution, precision_for};
 use amdm::model::{Taper, ThrustModel};
 use amdm::modes::{ModeShape, lambda1_midpoint, solved_modes, sup_difference, weighted_inner_product};
+use amdm::roots::precision_for;
+use amdm::truncated::Solution;
 use common::closed_form::{UniformEnds, uniform_roots};
 use common::engine::*;
 use rug::{Float, Rational};

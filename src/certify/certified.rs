@@ -9,12 +9,14 @@
 //! asked.  What is printed as certified is what the last pass proved.
 
 use super::continuation::ContinuationStats;
-use super::enclosure::{determinant_model, has_sharp_tip};
+use super::enclosure::determinant_model;
 use super::proof::{ProvedRoot, RootProof, Spectrum, number_spectrum, prove_roots, prove_spectrum, spectrum_of};
-use super::{MAX_DIGITS, MAX_TERMS, RootBounds};
+use crate::boundary::has_sharp_tip;
 use crate::boundary::{EndCondition, Problem, zero_root_order};
 use crate::error::{AmdmError, Result};
+use crate::limits::{MAX_DIGITS, MAX_TERMS, check_modes_and_digits};
 use crate::roots::IntervalPoly;
+use crate::roots::RootBounds;
 use crate::series::{TaylorModel, TaylorModelRing, bound_abs};
 use rug::float::Round;
 use rug::ops::AddAssignRound;
@@ -430,21 +432,12 @@ fn narrow_enough(lo: &Rational, hi: &Rational, digits: u32) -> bool {
 fn bounds_of(lambda: &Rational, lo: &Rational, hi: &Rational, prec: u32) -> RootBounds {
     let l = Float::with_val_round(prec, &Rational::from(lambda * lo), Round::Down).0;
     let h = Float::with_val_round(prec, &Rational::from(lambda * hi), Round::Up).0;
-    let mut ol = l.clone();
-    ol.sqrt_round(Round::Down);
-    let mut oh = h.clone();
-    oh.sqrt_round(Round::Up);
-    RootBounds {
-        lambda1_lo: l,
-        lambda1_hi: h,
-        omega_lo: ol,
-        omega_hi: oh,
-    }
+    RootBounds::from_lambda1(l, h)
 }
 
 /// Check the options of [`certify`].
 pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
-    super::check_modes_and_digits(o.modes, o.digits)?;
+    check_modes_and_digits(o.modes, o.digits)?;
     if o.digits > MAX_CERTIFIED_DIGITS {
         return Err(AmdmError::too_large(
             "--digits",
@@ -505,7 +498,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
         ));
     }
     let rigid = zero_root_order(problem, lambda2, sharp);
-    let target_bits = (f64::from(o.digits) * std::f64::consts::LOG2_10).ceil() as u32 + 1;
+    let target_bits = crate::roots::bits_for_digits(o.digits) + 1;
     // coarse passes: find Λ with λ_K ≤ Λ/2 and the bits the cancellation costs
     let mut lambda = first_range(o.modes);
     let mut coarse_prec = 96u32;
@@ -651,7 +644,7 @@ fn finish(
     o: &CertifyOptions,
     failure: Option<String>,
 ) -> Certificate {
-    let target_bits = (f64::from(o.digits) * std::f64::consts::LOG2_10).ceil() as i64 + 1;
+    let target_bits = i64::from(crate::roots::bits_for_digits(o.digits)) + 1;
     let out_prec = target_bits as u32 + 64;
     let determinant = pass.as_ref().map(|p| p.determinant.clone());
     // the rest of the spectrum from the same model, and the one numbering

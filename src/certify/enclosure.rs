@@ -12,16 +12,11 @@
 
 use super::continuation::{ContinuationStats, State, continue_states, tip_states};
 use crate::boundary::{
-    End, EndCondition, Jump, Problem, apply_jump, beam_jumps, end_determinant, initial_basis, stiffness_slope,
+    End, EndCondition, Jump, Problem, apply_jump, beam_jumps, end_determinant, has_sharp_tip, initial_basis,
+    stiffness_slope,
 };
-use crate::model::Taper;
 use crate::series::{CoefficientRing, TaylorModel, TaylorModelRing, Term};
 use rug::Rational;
-
-/// Whether the beam ends in a sharp tip at η = 1 (cone or wedge with β = 1).
-pub fn has_sharp_tip(problem: &Problem) -> bool {
-    matches!(problem.beam.taper(), Some(Taper::Cone | Taper::Wedge)) && *problem.beam.beta() == 1
-}
 
 fn weighted<'a>(weight: &Rational, poly: &'a TaylorModel) -> Term<'a, TaylorModel> {
     Term {

@@ -675,18 +675,6 @@ impl Spectrum {
     }
 }
 
-/// Outward-rounded √ of a non-negative enclosure.
-fn sqrt_bounds(lo: &Float, hi: &Float) -> (Float, Float) {
-    let mut a = lo.clone();
-    if a < 0 {
-        a = Float::with_val(a.prec(), 0);
-    }
-    a.sqrt_round(rug::float::Round::Down);
-    let mut b = hi.clone();
-    b.sqrt_round(rug::float::Round::Up);
-    (a, b)
-}
-
 /// Non-real roots u of P with |u| < ρ and Im u > 0, estimated (Aberth–Ehrlich
 /// on P rounded to `prec` bits below its largest term on the disc).
 fn pair_estimates(det: &TaylorModel, rigid: usize, rho: &Rational, prec: u32) -> Vec<(Float, Float)> {
@@ -745,7 +733,8 @@ pub fn spectrum_of(
             let hi = Rational::from(lambda * &r.hi);
             let l = Float::with_val_round(out_prec, &lo, Round::Down).0;
             let h = Float::with_val_round(out_prec, &hi, Round::Up).0;
-            let (g_lo, g_hi) = sqrt_bounds(&Float::with_val(out_prec, -&h), &Float::with_val(out_prec, -&l));
+            let (g_lo, g_hi) =
+                crate::roots::sqrt_enclosure(&Float::with_val(out_prec, -&h), &Float::with_val(out_prec, -&l));
             NegativeEigenvalue {
                 index: 0,
                 lambda1_lo: l,

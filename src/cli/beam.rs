@@ -3,12 +3,12 @@
 
 use super::{Built, ModelArgs, load_law};
 use amdm::boundary::{EndCondition, Problem};
-use amdm::certify::precision_for;
 use amdm::error::{AmdmError, Result};
 use amdm::exact::parse_rational;
 use amdm::model::{Beam, ThrustModel};
 use amdm::modes::SolvedMode;
 use amdm::report::{InputEcho, decimal, midpoint};
+use amdm::roots::precision_for;
 use amdm::units::{PhysicalBeam, Section, frequencies_for_scale};
 use amdm::vehicle::{Thrust, Units, VehicleFile};
 use rug::Rational;

@@ -25,7 +25,7 @@ pub(crate) struct CriticalArgs {
     #[arg(long, default_value_t = 3)]
     modes: usize,
     /// Ceiling of the truncation order n (discriminant route).
-    #[arg(long, default_value_t = certify::DEFAULT_MAX_TERMS)]
+    #[arg(long, default_value_t = amdm::truncated::DEFAULT_MAX_TERMS)]
     max_terms: usize,
     /// scan (default: follow the certified spectrum, refine on the true
     /// determinant) or discriminant (the exact discriminant of the truncated
@@ -45,7 +45,7 @@ pub(crate) struct CriticalArgs {
 }
 
 fn value(c: &CriticalThrust, digits: u32) -> (Float, Float, Float) {
-    let prec = certify::precision_for(digits) + 16;
+    let prec = amdm::roots::precision_for(digits) + 16;
     let lo = Float::with_val(prec, &c.last.lambda2_lo);
     let hi = Float::with_val(prec, &c.last.lambda2_hi);
     let mid = Float::with_val(prec, &lo + &hi) / 2u32;
@@ -212,7 +212,7 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
         print_unstable_from_zero(a, &input, &c, max_thrust);
         return Ok(());
     }
-    let prec = certify::precision_for(d) + 16;
+    let prec = amdm::roots::precision_for(d) + 16;
     let centre = |lo: &rug::Rational, hi: &rug::Rational| Float::with_val(prec, &rug::Rational::from(lo + hi)) / 2u32;
     let mid = centre(&c.refined.lambda2_lo, &c.refined.lambda2_hi);
     let other = centre(&c.check.lambda2_lo, &c.check.lambda2_hi);
@@ -399,7 +399,7 @@ fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<(
         let alpha_f = Float::with_val(64, &parse_rational(alpha, "--alphas")?);
         match found {
             Some(c) => {
-                let prec = certify::precision_for(a.digits) + 16;
+                let prec = amdm::roots::precision_for(a.digits) + 16;
                 let mid = Float::with_val(
                     prec,
                     &rug::Rational::from(&c.refined.lambda2_lo + &c.refined.lambda2_hi),

@@ -25,12 +25,13 @@ mod reproduce;
 mod sweep;
 
 use amdm::boundary::{EndCondition, Problem, determinant_in, frequency_determinant};
-use amdm::certify::{self, CertifyOptions, SolveOptions};
+use amdm::certify::{self, CertifyOptions};
 use amdm::error::{AmdmError, Result};
 use amdm::exact::parse_rational;
 use amdm::model::{Beam, LoadLaw, MIN_PRESET_BETA, Taper, TaperInput, ThrustAt, ThrustModel};
 use amdm::report::{self, InputEcho};
 use amdm::series::Bivariate;
+use amdm::truncated::{self, SolveOptions};
 use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand};
 use rug::Rational;
 use std::io::Write;
@@ -143,7 +144,7 @@ struct SolveArgs {
     #[arg(long, help = format!(
         "Cap on the series order: per re-expansion step when certifying (default {}), or the ceiling of the search in n with --uncertified (default {})",
         certify::DEFAULT_MAX_STEP_TERMS,
-        certify::DEFAULT_MAX_TERMS
+        truncated::DEFAULT_MAX_TERMS
     ))]
     max_terms: Option<usize>,
     /// Exit with code 3 unless every requested mode is certified.
@@ -330,7 +331,7 @@ fn taper_argument(m: &ModelArgs) -> &'static str {
 /// which request needed it, and the error names the taper argument the user
 /// gave.
 fn check_not_sharp(m: &ModelArgs, b: &Built, what: &str) -> Result<()> {
-    if certify::has_sharp_tip(&b.problem) {
+    if amdm::boundary::has_sharp_tip(&b.problem) {
         return Err(AmdmError::invalid(
             taper_argument(m),
             format!(
@@ -339,7 +340,7 @@ fn check_not_sharp(m: &ModelArgs, b: &Built, what: &str) -> Result<()> {
         ));
     }
     // a general beam: the plain series does not cross stations
-    certify::check_series_reaches_end(&b.problem)
+    truncated::check_series_reaches_end(&b.problem)
 }
 
 fn echo(b: &Built) -> InputEcho {
@@ -364,9 +365,9 @@ fn solve(a: &SolveArgs) -> Result<i32> {
             digits: a.digits,
             terms: a.terms,
             lambda1_degree: a.lambda1_degree,
-            max_terms: a.max_terms.unwrap_or(certify::DEFAULT_MAX_TERMS),
+            max_terms: a.max_terms.unwrap_or(truncated::DEFAULT_MAX_TERMS),
         };
-        let sol = certify::solve(&b.problem, &b.lambda2, &opts)?;
+        let sol = truncated::solve(&b.problem, &b.lambda2, &opts)?;
         let solved = amdm::modes::solved_modes(&sol);
         if a.json {
             let mut v = report::solve_json(&input, &sol, a.digits);
@@ -443,7 +444,7 @@ fn solve(a: &SolveArgs) -> Result<i32> {
 /// a value and the reason it is not certified.
 fn estimate_missing(b: &Built, a: &SolveArgs, cert: &mut certify::Certificate) {
     let why = cert.stopped.clone().unwrap_or_default();
-    if certify::check_series_reaches_end(&b.problem).is_err() {
+    if truncated::check_series_reaches_end(&b.problem).is_err() {
         return;
     }
     let opts = SolveOptions {
@@ -451,9 +452,9 @@ fn estimate_missing(b: &Built, a: &SolveArgs, cert: &mut certify::Certificate) {
         digits: a.digits,
         terms: None,
         lambda1_degree: None,
-        max_terms: certify::DEFAULT_MAX_TERMS,
+        max_terms: truncated::DEFAULT_MAX_TERMS,
     };
-    let Ok(sol) = certify::solve(&b.problem, &b.lambda2, &opts) else {
+    let Ok(sol) = truncated::solve(&b.problem, &b.lambda2, &opts) else {
         return;
     };
     for m in sol.modes.into_iter().skip(cert.modes.len()) {
@@ -476,16 +477,16 @@ fn convergence(a: &ConvergenceArgs) -> Result<()> {
     if a.from < 8 || a.from > a.to {
         return Err(AmdmError::invalid("--from", "need 8 ≤ --from ≤ --to"));
     }
-    if a.to > certify::MAX_TERMS || a.to - a.from + 1 > MAX_CONVERGENCE_ROWS {
+    if a.to > amdm::limits::MAX_TERMS || a.to - a.from + 1 > MAX_CONVERGENCE_ROWS {
         return Err(AmdmError::too_large(
             "--to",
             format!(
                 "at most {} terms and {MAX_CONVERGENCE_ROWS} rows (--to − --from + 1)",
-                certify::MAX_TERMS
+                amdm::limits::MAX_TERMS
             ),
         ));
     }
-    certify::check_options(&SolveOptions {
+    truncated::check_options(&SolveOptions {
         modes: a.modes,
         digits: a.digits,
         terms: None,
@@ -510,7 +511,7 @@ fn convergence(a: &ConvergenceArgs) -> Result<()> {
     if eps <= 0 {
         return Err(AmdmError::invalid("--epsilon", "must be positive"));
     }
-    let (rows, met) = certify::convergence_study(&b.problem, &b.lambda2, a.from, a.to, a.modes, a.digits, &eps);
+    let (rows, met) = truncated::convergence_study(&b.problem, &b.lambda2, a.from, a.to, a.modes, a.digits, &eps);
     if a.json {
         outln!("{}", report::convergence_json(&echo(&b), &rows, &met, &eps, a.digits));
     } else {
@@ -523,10 +524,10 @@ fn convergence(a: &ConvergenceArgs) -> Result<()> {
 fn determinant(a: &DeterminantArgs) -> Result<()> {
     let b = build(&a.model)?;
     check_not_sharp(&a.model, &b, "determinant")?;
-    if a.terms < 4 || a.terms > certify::MAX_TERMS {
+    if a.terms < 4 || a.terms > amdm::limits::MAX_TERMS {
         return Err(AmdmError::invalid(
             "--terms",
-            format!("must lie in 4..={}", certify::MAX_TERMS),
+            format!("must lie in 4..={}", amdm::limits::MAX_TERMS),
         ));
     }
     let input = echo(&b);

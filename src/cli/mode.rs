@@ -3,13 +3,15 @@
 
 use super::dimensional::DimensionalArgs;
 use super::{ModelArgs, build, echo};
-use amdm::certify::{self, SolveOptions, precision_for};
+use amdm::certify;
 use amdm::error::{AmdmError, Result};
 use amdm::modes::{ModeShape, certified_modes, check_samples, solved_modes};
 use amdm::report::dimensional::dimensional_json;
 use amdm::report::files::OutputFile;
 use amdm::report::mode::{mode_csv, mode_figure, mode_json, mode_summary};
 use amdm::report::plot::ImageFormat;
+use amdm::roots::precision_for;
+use amdm::truncated::{self, SolveOptions};
 use clap::Args;
 use std::path::{Path, PathBuf};
 
@@ -27,7 +29,7 @@ pub(super) struct ModeArgs {
     #[arg(long, default_value_t = 16)]
     digits: u32,
     /// Ceiling of the automatic search in n.
-    #[arg(long, default_value_t = certify::DEFAULT_MAX_TERMS)]
+    #[arg(long, default_value_t = truncated::DEFAULT_MAX_TERMS)]
     max_terms: usize,
     /// Export format: json, csv, svg or png (default: a readable summary;
     /// with --output, the file's extension).
@@ -141,13 +143,13 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
     if a.mode == 0 {
         return Err(AmdmError::invalid("--mode", "modes are numbered from 1"));
     }
-    if a.mode > certify::MAX_MODES {
+    if a.mode > amdm::limits::MAX_MODES {
         return Err(AmdmError::too_large(
             "--mode",
-            format!("at most mode {}", certify::MAX_MODES),
+            format!("at most mode {}", amdm::limits::MAX_MODES),
         ));
     }
-    if !amdm::certify::has_sharp_tip(&b.problem) && !amdm::boundary::plain_series_applies(&b.problem) {
+    if !amdm::boundary::has_sharp_tip(&b.problem) && !amdm::boundary::plain_series_applies(&b.problem) {
         return run_general(a, &b, export, samples, dims.as_ref(), output.as_ref());
     }
     super::check_not_sharp(&a.model, &b, "the mode shape")?;
@@ -158,7 +160,7 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
         lambda1_degree: None,
         max_terms: a.max_terms,
     };
-    let sol = certify::solve(&b.problem, &b.lambda2, &opts).map_err(|e| match e {
+    let sol = truncated::solve(&b.problem, &b.lambda2, &opts).map_err(|e| match e {
         // The solver names --modes (or --terms, when a fixed order has too
         // few roots); here the request was for mode --mode.
         AmdmError::TooLarge { argument, message } | AmdmError::Invalid { argument, message }

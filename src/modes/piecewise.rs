@@ -188,7 +188,7 @@ impl PiecewiseShape {
         index: usize,
         prec: u32,
     ) -> Result<PiecewiseShape> {
-        if crate::certify::has_sharp_tip(problem) {
+        if crate::boundary::has_sharp_tip(problem) {
             return Err(AmdmError::invalid(
                 "--beta",
                 "the sharp tip (β = 1) has no exported shape: the series about the tip is not carried to a shape",
@@ -475,7 +475,7 @@ pub fn certified_piecewise_shape(
         ));
     };
     let lambda1 = super::lambda1_midpoint(&solved.bounds);
-    let shape = PiecewiseShape::at(problem, lambda2, &lambda1, index, crate::certify::precision_for(digits))?;
+    let shape = PiecewiseShape::at(problem, lambda2, &lambda1, index, crate::roots::precision_for(digits))?;
     Ok((solved, shape))
 }
 

@@ -1,9 +1,9 @@
 //! ω (rad/s) and f (Hz) beside Ω, for `solve` and `mode` with the dimensional
 //! flags (the conversion itself is [`crate::units`]).
 
-use crate::certify::precision_for;
 use crate::modes::SolvedMode;
 use crate::report::decimal;
+use crate::roots::precision_for;
 use crate::units::{Frequency, PhysicalBeam};
 use rug::float::Round;
 use serde_json::{Value, json};

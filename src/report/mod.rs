@@ -13,8 +13,10 @@ pub mod plot;
 pub mod stability_map;
 
 use crate::boundary::{FrequencyDeterminant, Problem};
-use crate::certify::{Certificate, ConvergenceRow, Mode, RootBounds, Solution};
+use crate::certify::Certificate;
 use crate::model::{TaperInput, ThrustModel};
+use crate::roots::RootBounds;
+use crate::truncated::{ConvergenceRow, Mode, Solution};
 use rug::float::Round;
 use rug::{Float, Rational};
 use serde::Serialize;

@@ -3,12 +3,13 @@
 use super::paper::{PaperRow, find};
 use super::tables::{TABLE4_ALPHAS, TABLE4_THRUSTS};
 use super::{Case, DIGITS, SHAPE_SAMPLES, Solver, omega, q};
-use crate::certify::{convergence_study, precision_for};
 use crate::model::ThrustModel;
 use crate::modes::{ModeShape, Sample, SolvedMode};
 use crate::report::mode::curve;
 use crate::report::plot::{Figure, Legend, Panel, Series, Style};
 use crate::report::{decimal, midpoint};
+use crate::roots::precision_for;
+use crate::truncated::convergence_study;
 use rug::float::Round;
 use rug::{Float, Rational};
 

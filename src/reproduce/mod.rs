@@ -20,7 +20,7 @@ mod tables;
 pub use tables::Table;
 
 use crate::boundary::{EndCondition, Problem};
-use crate::certify::{self, CertifyOptions, SolveOptions};
+use crate::certify::{self, CertifyOptions};
 use crate::error::{AmdmError, Result};
 use crate::exact::parse_rational;
 use crate::model::{Beam, LoadLaw, Taper, ThrustModel};
@@ -31,6 +31,7 @@ use crate::report::plot::Figure;
 #[cfg(feature = "plot")]
 use crate::report::plot::ImageFormat;
 use crate::report::{decimal, midpoint};
+use crate::truncated::{self, SolveOptions};
 use rug::float::Round;
 use rug::{Float, Rational};
 use std::collections::HashMap;
@@ -118,9 +119,9 @@ impl Solver {
                 digits: DIGITS,
                 terms: None,
                 lambda1_degree: None,
-                max_terms: certify::DEFAULT_MAX_TERMS,
+                max_terms: truncated::DEFAULT_MAX_TERMS,
             };
-            certify::solve(&case.problem(model), lambda2, &o)
+            truncated::solve(&case.problem(model), lambda2, &o)
                 .ok()
                 .map(|s| solved_modes(&s))
         };

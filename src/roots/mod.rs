@@ -15,6 +15,73 @@ pub use sturm::{SturmSequence, square_free_part};
 use rug::float::Round;
 use rug::{Float, Integer, Rational};
 
+/// Enclosures of one root: λ1 ∈ [lo, hi], Ω = √λ1 ∈ [√lo, √hi] (rounded outward).
+#[derive(Clone, Debug)]
+pub struct RootBounds {
+    /// Lower end of the λ1 enclosure.
+    pub lambda1_lo: Float,
+    /// Upper end of the λ1 enclosure.
+    pub lambda1_hi: Float,
+    /// Lower end of the Ω = √λ1 enclosure.
+    pub omega_lo: Float,
+    /// Upper end of the Ω = √λ1 enclosure.
+    pub omega_hi: Float,
+}
+
+impl RootBounds {
+    /// The enclosure of Ω = √λ1 from λ1 ∈ [lo, hi], rounded outward.
+    ///
+    /// ```
+    /// use amdm::roots::RootBounds;
+    /// use amdm::rug::Float;
+    /// let b = RootBounds::from_lambda1(Float::with_val(64, 4), Float::with_val(64, 9));
+    /// assert_eq!((b.omega_lo.to_f64(), b.omega_hi.to_f64()), (2.0, 3.0));
+    /// ```
+    pub fn from_lambda1(lambda1_lo: Float, lambda1_hi: Float) -> Self {
+        let (omega_lo, omega_hi) = sqrt_enclosure(&lambda1_lo, &lambda1_hi);
+        RootBounds {
+            lambda1_lo,
+            lambda1_hi,
+            omega_lo,
+            omega_hi,
+        }
+    }
+}
+
+/// Outward-rounded √ of an enclosure [lo, hi] with hi ≥ 0 (a negative lo is
+/// read as 0).
+pub fn sqrt_enclosure(lo: &Float, hi: &Float) -> (Float, Float) {
+    let mut a = lo.clone();
+    if a < 0 {
+        a = Float::with_val(a.prec(), 0);
+    }
+    a.sqrt_round(Round::Down);
+    let mut b = hi.clone();
+    b.sqrt_round(Round::Up);
+    (a, b)
+}
+
+/// Bits that carry `digits` significant decimal digits: ⌈digits · log2 10⌉.
+///
+/// ```
+/// assert_eq!(amdm::roots::bits_for_digits(20), 67);
+/// ```
+pub fn bits_for_digits(digits: u32) -> u32 {
+    // A choice of working precision, not a bound: every result is an
+    // outward-rounded enclosure whatever the precision.
+    (f64::from(digits) * std::f64::consts::LOG2_10).ceil() as u32
+}
+
+/// Working precision (bits) for `digits` significant decimal digits, with 32
+/// guard bits.
+///
+/// ```
+/// assert_eq!(amdm::roots::precision_for(20), 99);
+/// ```
+pub fn precision_for(digits: u32) -> u32 {
+    bits_for_digits(digits) + 32
+}
+
 /// A dyadic point `mantissa · 2^exponent`, exact in both Q and MPFR.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Dyadic {

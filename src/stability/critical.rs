@@ -27,10 +27,11 @@
 use super::discriminant::ThrustDeterminant;
 use super::resultant::discriminant;
 use crate::boundary::{Problem, frequency_determinant};
-use crate::certify::{self, SolveOptions, precision_for};
 use crate::error::{AmdmError, Result};
 use crate::poly::{QPoly, zpoly_derivative};
+use crate::roots::precision_for;
 use crate::roots::{Dyadic, SturmSequence, isolate_positive_roots, refine_root};
+use crate::truncated::{self, SolveOptions};
 use rug::ops::Pow;
 use rug::{Float, Integer, Rational};
 
@@ -53,7 +54,7 @@ pub struct CriticalOptions {
 
 impl Default for CriticalOptions {
     /// What `amdm critical` searches by default: 20 digits, 0 < λ2 ≤ 100,
-    /// coalescences among the first 3 modes, n ≤ [`crate::certify::DEFAULT_MAX_TERMS`].
+    /// coalescences among the first 3 modes, n ≤ [`crate::truncated::DEFAULT_MAX_TERMS`].
     ///
     /// ```
     /// let o = amdm::stability::critical::CriticalOptions::default();
@@ -65,7 +66,7 @@ impl Default for CriticalOptions {
             digits: 20,
             max_thrust: Rational::from(100),
             modes: 3,
-            max_terms: crate::certify::DEFAULT_MAX_TERMS,
+            max_terms: crate::truncated::DEFAULT_MAX_TERMS,
         }
     }
 }
@@ -515,7 +516,7 @@ pub fn check_options(o: &CriticalOptions) -> Result<()> {
     if o.max_thrust > 100_000 {
         return Err(AmdmError::too_large("--max-thrust", "at most 100000"));
     }
-    certify::check_options(&SolveOptions {
+    truncated::check_options(&SolveOptions {
         modes: o.modes,
         digits: o.digits,
         terms: None,
@@ -544,14 +545,14 @@ fn solve_orders(
         lambda1_degree: None,
         max_terms: o.max_terms,
     };
-    let sol = certify::solve(problem, x, &so)?;
+    let sol = truncated::solve(problem, x, &so)?;
     let k = sol.removed.lambda1_power;
     let tried = &sol.orders_tried;
     let tail = &tried[tried.len().saturating_sub(2)..];
     Ok(tail
         .iter()
         .map(|&n| {
-            let r = certify::roots_at_order(problem, x, n, None, modes, o.digits);
+            let r = truncated::roots_at_order(problem, x, n, None, modes, o.digits);
             (n, r.lambda1_degree, k)
         })
         .collect())
@@ -614,7 +615,7 @@ pub fn first_critical(problem: &Problem, o: &CriticalOptions) -> Result<Option<C
                         break;
                     }
                     let mid = Rational::from(&last.lambda2_lo + &last.lambda2_hi) / 2u32;
-                    let r = certify::roots_at_order(problem, &mid, n, None, o.modes + 1, o.digits);
+                    let r = truncated::roots_at_order(problem, &mid, n, None, o.modes + 1, o.digits);
                     (n, r.lambda1_degree.max(last.lambda1_degree))
                 }
             };

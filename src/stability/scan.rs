@@ -24,10 +24,9 @@
 //! (cones); it is an estimate (the secant's last bracket is not a proof).
 
 use super::critical::{CriticalKind, refine_bracket};
-use crate::boundary::{Problem, zero_root_order};
+use crate::boundary::{Problem, has_sharp_tip, zero_root_order};
 use crate::certify::{
-    CertifyOptions, ContinuationStats, DEFAULT_MAX_STEP_TERMS, choose_degree, determinant_model, has_sharp_tip,
-    power_of_two_at_least,
+    CertifyOptions, ContinuationStats, DEFAULT_MAX_STEP_TERMS, choose_degree, determinant_model, power_of_two_at_least,
 };
 use crate::error::{AmdmError, Result};
 use crate::series::{TaylorModel, TaylorModelRing};
@@ -427,7 +426,7 @@ fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32) -> Result<Refin
 /// Refine `e` to `digits` significant digits, twice (at precision p and 1.5 p);
 /// returns both and whether they agree.
 pub fn refine(problem: &Problem, e: &Event, digits: u32) -> Result<(Refined, Refined, bool)> {
-    let bits = (f64::from(digits) * std::f64::consts::LOG2_10).ceil() as u32 + 4;
+    let bits = crate::roots::bits_for_digits(digits) + 4;
     let prec = bits + 80;
     let first = refine_at(problem, e, bits, prec)?;
     let second = refine_at(problem, e, bits, prec + prec / 2)?;
@@ -454,7 +453,7 @@ fn centre_of(r: &Refined) -> Rational {
     Rational::from(&r.lambda2_lo + &r.lambda2_hi) / 2u32
 }
 
-fn mid_rational(b: &crate::certify::RootBounds) -> (Rational, Rational) {
+fn mid_rational(b: &crate::roots::RootBounds) -> (Rational, Rational) {
     (
         b.lambda1_lo.to_rational().unwrap_or_default(),
         b.lambda1_hi.to_rational().unwrap_or_default(),
@@ -482,7 +481,7 @@ pub fn certify_bracket(
         let r = if extra == 0 {
             r
         } else {
-            let bits = (f64::from(digits + extra) * std::f64::consts::LOG2_10).ceil() as u32 + 4;
+            let bits = crate::roots::bits_for_digits(digits + extra) + 4;
             refined = refine_at(problem, e, bits, bits + 80).map_err(|e| e.to_string())?;
             &refined
         };

@@ -8,8 +8,9 @@
 //! taking two numbers.
 
 use crate::boundary::Problem;
-use crate::certify::{self, Certificate, CertifyOptions, RootBounds, precision_for};
+use crate::certify::{self, Certificate, CertifyOptions};
 use crate::error::{AmdmError, Result};
+use crate::roots::{RootBounds, precision_for};
 #[cfg(feature = "parallel")]
 use rayon::prelude::*;
 use rug::{Float, Rational};

@@ -1,9 +1,9 @@
 //! Shared helpers for the integration tests: build a problem, solve it.
 
 use amdm::boundary::{EndCondition, Problem};
-use amdm::certify::{Solution, SolveOptions, solve};
 use amdm::model::{Beam, LoadLaw, Taper, ThrustModel};
 use amdm::report::{decimal, midpoint};
+use amdm::truncated::{Solution, SolveOptions, solve};
 use rug::float::Round;
 use rug::{Float, Integer, Rational};
 
