@@ -31,6 +31,11 @@ pub const DEFAULT_MAX_STEP_TERMS: usize = 1000;
 pub const MAX_CERTIFIED_DIGITS: u32 = crate::limits::MAX_CERTIFIED_DIGITS;
 /// Passes at rising precision before giving up.
 const MAX_PASSES: usize = 4;
+/// Bits a fine pass carries beyond the deficit the pass before measured: the
+/// rounding of the long re-expansion steps (docs/method.md §5.2) and of the
+/// determinant eats a few, and the enclosures must come out narrower than the
+/// digits asked, not just as narrow.
+const FINE_MARGIN_BITS: u32 = 28;
 /// The proofs cover u = λ1/Λ ∈ [0, 7/8] (Cauchy's estimate degrades near 1).
 const U_END: (u32, u32) = (7, 8);
 
@@ -585,7 +590,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
         .map(|r| (Rational::from(&r.lo * &rescale), Rational::from(&r.hi * &rescale)))
         .collect();
     // fine passes
-    let mut prec = coarse_prec + target_bits.saturating_sub(achieved) + 24;
+    let mut prec = coarse_prec + target_bits.saturating_sub(achieved) + FINE_MARGIN_BITS;
     let mut passes = coarse_passes;
     let mut last: Option<Pass> = None;
     for _ in 0..MAX_PASSES {
@@ -621,7 +626,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
             return Ok(finish(Some(pass), &lambda, prec, rigid, sharp, passes, o, None));
         }
         // raise the precision by the deficit (at least by half)
-        let deficit = (widest + target_bits as i64 + 16).max(0) as u32;
+        let deficit = (widest + target_bits as i64 + i64::from(FINE_MARGIN_BITS) - 8).max(0) as u32;
         prec += deficit.max(prec / 2);
         for (b, r) in brackets.iter_mut().zip(&pass.proof.roots) {
             *b = (r.lo.clone(), r.hi.clone());

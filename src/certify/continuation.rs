@@ -34,31 +34,44 @@ pub struct ContinuationStats {
     pub total_terms: usize,
 }
 
-/// The stiffness part of the majorant at R = 1/3: Σ_{k≥1} |p̃_k/p̃_0| 3^k with
-/// p̃(t) = p(c + h t).  Steps keep it ≤ 1/2, leaving the other half of
+/// The stiffness part of the majorant at R = 1/base: Σ_{k≥1} |p̃_k/p̃_0| base^k
+/// with p̃(t) = p(c + h t).  Steps keep it ≤ 1/2, leaving the other half of
 /// Σ ρ_s R^-s ≤ 1 to the λ terms, which decay like n^-2…n^-4.
-fn stiffness_load(taylor_at_c: &[Rational], h: &Rational) -> Rational {
-    let three_h = Rational::from(h * 3u32);
+fn stiffness_load(taylor_at_c: &[Rational], h: &Rational, base: &Rational) -> Rational {
+    let scaled_h = Rational::from(h * base);
     let mut pow = Rational::from(1);
     let mut sum = Rational::new();
     for t in taylor_at_c.iter().skip(1) {
-        pow *= &three_h;
+        pow *= &scaled_h;
         sum += Rational::from(t.abs_ref()) * &pow;
     }
     sum / Rational::from(taylor_at_c[0].abs_ref())
 }
 
+/// The base of the certified path's step rule: the stiffness load is taken at
+/// R = 8/9.  The tail bound of a step is a posteriori (K R^n with K from the
+/// last computed coefficients, docs/method.md §5.2), so the order a step needs
+/// follows the true decay of its coefficients and R only has to exist below 1;
+/// R = 8/9 lets the steps grow to h ≈ 0.11 (1/β − c) on the cone, where
+/// R = 1/3 held them at 0.036 (1/β − c).
+const CERTIFIED_STEP_BASE: (u32, u32) = (9, 8);
+
 /// The longest step h = k/2^b ≤ `remaining` from `center` whose stiffness
-/// load is at most 1/2, on the grid b = 20 or, when even 2^-20 is too long
-/// (a section that nearly vanishes ahead, as at a near-sharp tip), on finer
-/// grids b = 36, 52, … 244; `None` if none fits (a zero of p nearby).
+/// load at R = 1/3 is at most 1/2, on the grid b = 20 or, when even 2^-20 is
+/// too long (a section that nearly vanishes ahead, as at a near-sharp tip), on
+/// finer grids b = 36, 52, … 244; `None` if none fits (a zero of p nearby).
 pub fn choose_step(ode: &OdeCoefficients, center: &Rational, remaining: &Rational) -> Option<Rational> {
+    longest_step(ode, center, remaining, &Rational::from(3))
+}
+
+/// [`choose_step`] with the stiffness load taken at R = 1/`base`.
+fn longest_step(ode: &OdeCoefficients, center: &Rational, remaining: &Rational, base: &Rational) -> Option<Rational> {
     let taylor = ode.recentred(center, &Rational::from(1)).p;
     if taylor.first().is_none_or(|c| c.is_zero()) {
         return None;
     }
     let half = Rational::from((1, 2));
-    let fits = |h: &Rational| stiffness_load(&taylor, h) <= half;
+    let fits = |h: &Rational| stiffness_load(&taylor, h, base) <= half;
     if fits(remaining) {
         return Some(remaining.clone());
     }
@@ -163,6 +176,35 @@ fn tolerance(ring: &TaylorModelRing, data: &[TaylorModel]) -> Float {
     size >> ring.prec as i32
 }
 
+/// An estimate (nothing rests on it) of the terms a step still needs: the
+/// largest excess log2(T_d/tol) of the tails over the decay in bits per term of
+/// the last computed coefficients' bounds, plus two.  `None` when the
+/// coefficients do not visibly decay.
+fn predicted_extra_terms(coeffs: &[Vec<TaylorModel>], tails: &[[Float; 4]], tols: &[Float]) -> Option<usize> {
+    const SPAN: usize = 8;
+    let mut need = 0f64;
+    for ((c, t), tol) in coeffs.iter().zip(tails).zip(tols) {
+        if c.len() <= SPAN {
+            return None;
+        }
+        let newest = c[c.len() - 1].sup_bound().max(&c[c.len() - 2].sup_bound()).clone();
+        let older = c[c.len() - 1 - SPAN]
+            .sup_bound()
+            .max(&c[c.len() - 2 - SPAN].sup_bound())
+            .clone();
+        let decay = Float::with_val(64, &older / &newest).log2().to_f64() / (SPAN as f64);
+        let excess = t
+            .iter()
+            .map(|x| Float::with_val(64, x / tol).log2().to_f64())
+            .fold(0f64, f64::max);
+        if !(decay.is_finite() && decay > 0.1 && excess.is_finite()) {
+            return None;
+        }
+        need = need.max(excess / decay);
+    }
+    Some(need.ceil() as usize + 2)
+}
+
 /// Carry `states` (at η = `from`) to η = `to` > `from` by re-expansion.
 /// `lambda2_abs` is |λ2|; `max_terms` caps the order of one step.
 pub fn continue_states(
@@ -179,7 +221,8 @@ pub fn continue_states(
     let mut order = 24usize;
     while center < *to {
         let remaining = Rational::from(to - &center);
-        let h = choose_step(ode, &center, &remaining)
+        let base = Rational::from(CERTIFIED_STEP_BASE);
+        let h = longest_step(ode, &center, &remaining, &base)
             .ok_or_else(|| format!("no admissible step at η = {center}: the section vanishes nearby"))?;
         let h = match eigenvalue_step_cap(ode, &center, &ring.lambda1_scale) {
             Some(cap) if cap < h => cap,
@@ -216,6 +259,7 @@ pub fn continue_states(
             }
             extend_taylor_models(&local, ring, &mut coeffs, n);
             let rho = majorant_ratios(&local, &ring.lambda1_scale, &lambda2_abs, n - 4);
+            let mut more = (n / 4).max(8);
             if let Some(r) = geometric_ratio(&rho, n) {
                 let tails: Vec<[Float; 4]> = coeffs
                     .iter()
@@ -224,8 +268,11 @@ pub fn continue_states(
                 if tails.iter().zip(&tols).all(|(t, tol)| t.iter().all(|x| x <= tol)) {
                     break tails;
                 }
+                if let Some(k) = predicted_extra_terms(&coeffs, &tails, &tols) {
+                    more = k.clamp(4, more);
+                }
             }
-            n += (n / 4).max(8);
+            n += more;
         };
         let weights = end_weights(ring, &h, n);
         states = coeffs
