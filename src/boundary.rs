@@ -36,7 +36,12 @@ pub enum EndCondition {
     /// φ' = 0, shear (pφ'')' = 0.
     Sliding,
     /// Translational spring K_T and rotational spring K_R (Eq. 21–23), both ≥ 0.
-    Spring { kt: Rational, kr: Rational },
+    Spring {
+        /// K_T, the translational stiffness.
+        kt: Rational,
+        /// K_R, the rotational stiffness.
+        kr: Rational,
+    },
 }
 
 /// Which end of the beam.
@@ -269,7 +274,7 @@ impl SideValues {
 /// The map ψ⁺ = J ψ⁻ of (φ, φ′, φ″, φ‴) across a station, from the jump
 /// conditions of [`crate::model::Station`]: with M = pφ″ and
 /// S = pφ‴ + p′φ″ + λ2 N φ′ on each side,
-/// [M] = (k_r − λ1 J) φ′ and [S] = (λ1 m − k_t) φ + λ2 F φ′.  At the ends the
+/// \[M\] = (k_r − λ1 J) φ′ and \[S\] = (λ1 m − k_t) φ + λ2 F φ′.  At the ends the
 /// outer side has N = 0 and the end conditions of Eq. 21–23 apply to it.
 /// `None` from [`station_jump`] means J = I.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -483,8 +488,8 @@ pub fn rigid_mode_count(problem: &Problem, lambda2: &Rational, sharp_tip: bool) 
 /// mode, but λ1 = 0 is still a double root (a Jordan chain): with
 /// N′ = ∓3q (distributionally, point masses included), the λ1-derivative of the
 /// translation solution is Z = (±η − W)/(3λ2), W the λ1 = 0 solution with
-/// W'(0) = 1; Z meets every jump condition (the follower part of [N] is what
-/// [S] asks of ±η/(3λ2), a point mass's [S] = m is its dead jump of N), and
+/// W'(0) = 1; Z meets every jump condition (the follower part of \[N\] is what
+/// \[S\] asks of ±η/(3λ2), a point mass's \[S\] = m is its dead jump of N), and
 /// the conditions at the far end applied to Z are those of W, so the order-λ1
 /// term of the determinant cancels (docs/method.md §5.4).
 ///

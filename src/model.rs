@@ -201,7 +201,12 @@ pub enum LoadLaw {
     /// tangential force (Beck's column: clamped at the base, follower force at
     /// the free nose); `false` a dead load of fixed direction, for which the
     /// shear at the loaded end includes N φ′.
-    EndForce { at: ThrustAt, follower: bool },
+    EndForce {
+        /// The end the force acts at.
+        at: ThrustAt,
+        /// Tangential (follower) rather than of fixed direction (dead).
+        follower: bool,
+    },
     /// A given shape N(η) (compression positive, exact polynomial), a dead
     /// load: λ2 N(η) is C(η) l²/(E I_ref).
     Given(RationalPoly),
@@ -270,7 +275,7 @@ pub struct Piece {
 /// [φ] = [φ′] = 0,   [M] = (k_r − λ1 J) φ′,   [S] = (λ1 m − k_t) φ + λ2 F φ′,
 /// ```
 ///
-/// F the follower part of [N] (a dead jump, e.g. the inertia of a point mass
+/// F the follower part of \[N\] (a dead jump, e.g. the inertia of a point mass
 /// under inertia relief, sits inside S and needs no term).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Station {

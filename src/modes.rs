@@ -314,7 +314,7 @@ pub struct Sample {
 /// Residuals of the exported (normalised, truncated) polynomial.
 #[derive(Clone, Debug)]
 pub struct Residuals {
-    /// An upper bound of sup_{[0,1]} |(p φ̄'')'' + λ2 (a2 φ̄'' + a1 φ̄') − λ1 q φ̄|:
+    /// An upper bound of sup_{\[0,1\]} |(p φ̄'')'' + λ2 (a2 φ̄'' + a1 φ̄') − λ1 q φ̄|:
     /// the sum of the absolute values of the residual's exact coefficients,
     /// rounded up.
     pub ode: Float,
@@ -356,7 +356,7 @@ pub struct ModeShape {
     /// Which condition at η = 1 (0 or 1, the order of
     /// [`crate::boundary::EndCondition::rows`]) gave the null vector of Eq. (38).
     pub row: usize,
-    /// φ_i[n] of Eq. (39), exact, scaled so that its first non-zero initial
+    /// φ_i\[n\] of Eq. (39), exact, scaled so that its first non-zero initial
     /// value is 1.
     pub polynomial: QPoly,
     /// N = ∫₀¹ φ_i² dη, exact.
@@ -599,6 +599,7 @@ fn exact_residuals(
 /// polynomial with exactly those coefficients, and |∫₀¹ φ̄² dη − 1|.
 #[derive(Clone, Debug)]
 pub struct ExportedBounds {
+    /// Residual bounds of the polynomial with exactly the exported coefficients.
     pub residuals: Residuals,
     /// |∫₀¹ φ̄² dη − 1| for the exported φ̄, rounded up.
     pub normalisation_error: Float,

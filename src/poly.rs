@@ -225,8 +225,11 @@ pub struct QPoly {
 
 /// One term `weight * x^shift * poly` of a [`QPoly::linear_combination`].
 pub struct QTerm<'a> {
+    /// The rational factor.
     pub weight: &'a Rational,
+    /// The power of x the polynomial is multiplied by.
     pub shift: usize,
+    /// The polynomial.
     pub poly: &'a QPoly,
 }
 

@@ -21,10 +21,15 @@ pub const DEFAULT_MAX_TERMS: usize = 600;
 /// The first roots of D_{n,c} at one order.
 #[derive(Clone, Debug)]
 pub struct OrderRoots {
+    /// Truncation order n.
     pub terms: usize,
+    /// λ1-degree c kept.
     pub lambda1_degree: usize,
+    /// Length of the Sturm sequence.
     pub sturm_length: usize,
+    /// Factors of λ1 divided out of D_{n,c} (rigid-body roots).
     pub removed: RemovedFactors,
+    /// Enclosures of the roots of D_{n,c}, from the lowest.
     pub roots: Vec<RootBounds>,
 }
 
@@ -54,7 +59,7 @@ fn choose_lambda1_degree(full: &crate::poly::QPoly, lambda: &Float, digits: u32,
 }
 
 /// The plain series about η = 0 reaches η = 1 only when the section does not
-/// vanish there: a sharp tip (β = 1) is singular and needs [`certify`].
+/// vanish there: a sharp tip (β = 1) is singular and needs [`crate::certify`].
 pub fn check_series_reaches_end(problem: &Problem) -> Result<()> {
     if has_sharp_tip(problem) {
         return Err(AmdmError::invalid(
@@ -73,7 +78,7 @@ pub fn check_series_reaches_end(problem: &Problem) -> Result<()> {
 
 /// Enclose the first `modes` positive roots of the truncated determinant at
 /// order `n` to `digits` significant digits.  `lambda1_degree` fixes c; `None`
-/// chooses it (see [`choose_lambda1_degree`]).
+/// chooses it (the smallest c whose dropped terms fall below 10^-(digits+8) of the largest at Λ ≈ 4 λ_K).
 pub fn roots_at_order(
     problem: &Problem,
     lambda2: &Rational,
@@ -158,13 +163,19 @@ fn digit_unit(x: &Float, digits: u32, prec: u32) -> Float {
 /// One computed mode.
 #[derive(Clone, Debug)]
 pub struct Mode {
+    /// Its number, from 1.
     pub index: usize,
+    /// Enclosures of λ1 and Ω (roots of the truncated determinant).
     pub bounds: RootBounds,
+    /// Truncation order n.
     pub terms: usize,
+    /// λ1-degree c.
     pub lambda1_degree: usize,
     /// Enclosure at the previous order of the comparison, if any.
     pub previous: Option<(usize, RootBounds)>,
+    /// Whether two successive orders agree to the digits asked (Eq. 37); evidence, not proof.
     pub converged: bool,
+    /// Why it did not converge (`None` when it did).
     pub reason: Option<String>,
 }
 
@@ -205,8 +216,11 @@ impl Default for SolveOptions {
 /// Result of [`solve`].
 #[derive(Clone, Debug)]
 pub struct Solution {
+    /// The modes, from the lowest.
     pub modes: Vec<Mode>,
+    /// Factors of λ1 divided out (rigid-body roots).
     pub removed: RemovedFactors,
+    /// Length of the Sturm sequence.
     pub sturm_length: usize,
     /// The orders tried by the automatic search, in order.
     pub orders_tried: Vec<usize>,
@@ -366,15 +380,17 @@ fn assemble(cur: OrderRoots, prev: Option<OrderRoots>, o: &SolveOptions, tried: 
     }
 }
 
-/// One row of the `convergence` table: Ω_i[n] for the first modes.
+/// One row of the `convergence` table: Ω_i\[n\] for the first modes.
 #[derive(Clone, Debug)]
 pub struct ConvergenceRow {
+    /// Truncation order n.
     pub terms: usize,
+    /// Enclosures of the first Ω at that order.
     pub omegas: Vec<RootBounds>,
 }
 
-/// Ω_i[n] for n in `from..=to` (data of Fig. 3) and, for each mode, the first n
-/// at which Eq. (37) |Ω[n] − Ω[n−1]| ≤ ε holds (midpoints compared).
+/// Ω_i\[n\] for n in `from..=to` (data of Fig. 3) and, for each mode, the first n
+/// at which Eq. (37) |Ω\[n\] − Ω\[n−1\]| ≤ ε holds (midpoints compared).
 pub fn convergence_study(
     problem: &Problem,
     lambda2: &Rational,

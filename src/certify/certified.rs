@@ -68,9 +68,13 @@ impl Default for CertifyOptions {
 /// One eigenvalue with its certificate status.
 #[derive(Clone, Debug)]
 pub struct CertifiedMode {
+    /// Its number in the spectrum (docs/method.md §5.7).
     pub index: usize,
+    /// Enclosures of λ1 and Ω.
     pub bounds: RootBounds,
+    /// Whether the enclosure is proved to the digits asked (a certificate).
     pub certified: bool,
+    /// Why it is not certified (`None` when it is).
     pub reason: Option<String>,
 }
 
@@ -84,13 +88,19 @@ pub struct TruncationBound {
     pub scale: Rational,
     /// Λ.
     pub lambda1_range: Rational,
+    /// c: the λ1-degree of the polynomial part P.
     pub lambda1_degree: usize,
+    /// Working precision of the pass, bits.
     pub precision: u32,
+    /// Re-expansion steps along the beam.
     pub steps: usize,
+    /// Largest series order n used in one step.
     pub max_terms: usize,
+    /// Series terms summed over all steps.
     pub total_terms: usize,
     /// Order k of the rigid-body root λ1 = 0 divided out (proved exactly).
     pub rigid_modes: usize,
+    /// Whether the beam ends in a sharp tip (Frobenius expansion at η = 1).
     pub sharp_tip: bool,
 }
 
@@ -99,10 +109,13 @@ pub struct TruncationBound {
 pub struct Certificate {
     /// The number of modes asked for.
     pub requested: usize,
+    /// The modes, from the lowest, certified or labelled with the reason.
     pub modes: Vec<CertifiedMode>,
     /// Why modes beyond the certified ones are missing (`None`: all certified).
     pub stopped: Option<String>,
+    /// The truncation bound of the pass that proved them.
     pub truncation: TruncationBound,
+    /// Passes made (coarse and fine).
     pub passes: usize,
     /// The Taylor model of D(Λu) the proof ran on (λ1^k not divided out),
     /// for callers that need more than the real roots (complex pairs).

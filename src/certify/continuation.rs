@@ -27,6 +27,7 @@ const MAX_STEP_BITS: u32 = 244;
 /// Limits and statistics of a continuation.
 #[derive(Clone, Debug, Default)]
 pub struct ContinuationStats {
+    /// Re-expansion steps taken.
     pub steps: usize,
     /// Largest order n used in one step.
     pub max_terms: usize,

@@ -26,7 +26,9 @@ use rug::{Float, Integer, Rational};
 /// One certified root: u = λ1/Λ ∈ [lo, hi], exactly one zero of D there.
 #[derive(Clone, Debug)]
 pub struct ProvedRoot {
+    /// Lower end of the u-interval.
     pub lo: Rational,
+    /// Upper end of the u-interval.
     pub hi: Rational,
 }
 
@@ -615,9 +617,11 @@ pub struct NegativeEigenvalue {
     pub index: usize,
     /// Proved bounds: exactly one eigenvalue in [lambda1_lo, lambda1_hi].
     pub lambda1_lo: Float,
+    /// Upper end of the λ1 enclosure.
     pub lambda1_hi: Float,
     /// √(−λ1), rounded outward: the growth rate.
     pub growth_lo: Float,
+    /// Upper end of the growth-rate enclosure.
     pub growth_hi: Float,
     /// The enclosure is as narrow as the digits asked.
     pub certified: bool,
@@ -632,9 +636,11 @@ pub struct ComplexPair {
     /// Estimates of x = Re λ1 and y = |Im λ1| (roots of P, MPFR, round to
     /// nearest; P is within E of D on the disc).
     pub lambda1_re: Float,
+    /// Estimate of y = |Im λ1|.
     pub lambda1_im: Float,
     /// Ω = √λ1 = a ± ib (principal root): a and b ≥ 0, the growth rate.
     pub omega_re: Float,
+    /// Estimate of b = |Im Ω|, the growth rate.
     pub omega_im: Float,
 }
 

@@ -56,15 +56,23 @@ pub fn midpoint(lo: &Float, hi: &Float) -> Float {
 /// What the user asked for, exactly.
 #[derive(Clone, Debug, Serialize)]
 pub struct InputEcho {
+    /// Taper name (`uniform`, `cone`, `wedge`, or the beam file's).
     pub taper: String,
     /// Which taper parameter was given: `alpha`, `beta`, or `default`.
     pub given: String,
+    /// α, exactly as a decimal or fraction.
     pub alpha: String,
+    /// β, exactly.
     pub beta: String,
+    /// λ2, the nondimensional thrust of Eq. (17).
     pub thrust_lambda2: String,
+    /// End condition at η = 0.
     pub left: String,
+    /// End condition at η = 1.
     pub right: String,
+    /// Thrust model (`eq17` or `paper-eq18`).
     pub model: String,
+    /// What the model's equation is, when it is not Eq. (17).
     pub model_note: Option<String>,
     /// Where the thrust acts and how the axial force is carried.
     pub load: String,

@@ -85,7 +85,9 @@ pub fn precision_for(digits: u32) -> u32 {
 /// A dyadic point `mantissa · 2^exponent`, exact in both Q and MPFR.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Dyadic {
+    /// The integer m of m · 2^e.
     pub mantissa: Integer,
+    /// The exponent e of m · 2^e.
     pub exponent: i32,
 }
 
@@ -239,7 +241,9 @@ impl AdaptiveSign {
 /// determinant, with `lo`, `hi` not roots.
 #[derive(Clone, Debug)]
 pub struct IsolatingInterval {
+    /// Lower end (not a root).
     pub lo: Dyadic,
+    /// Upper end (not a root).
     pub hi: Dyadic,
 }
 
@@ -312,7 +316,9 @@ pub fn isolate_roots_in(sturm: &SturmSequence, lo: &Dyadic, hi: &Dyadic) -> Vec<
 /// An outward-rounded enclosure `[lo, hi]` of one real root.
 #[derive(Clone, Debug)]
 pub struct RootEnclosure {
+    /// Lower end, rounded down.
     pub lo: Float,
+    /// Upper end, rounded up.
     pub hi: Float,
 }
 

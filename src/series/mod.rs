@@ -25,9 +25,13 @@ use rug::Rational;
 
 /// One term of a linear combination: `weight · λ1^[lambda1] · λ2^[lambda2] · poly`.
 pub struct Term<'a, P> {
+    /// The rational factor.
     pub weight: Rational,
+    /// Whether the term is multiplied by λ1.
     pub lambda1: bool,
+    /// Whether the term is multiplied by λ2.
     pub lambda2: bool,
+    /// The element of the ring.
     pub poly: &'a P,
 }
 
@@ -64,6 +68,7 @@ pub trait CoefficientRing {
 /// ```
 #[derive(Clone, Debug)]
 pub struct Univariate {
+    /// The fixed value of λ2.
     pub lambda2: Rational,
     /// Keep only the powers λ1^0 … λ1^c (arithmetic modulo λ1^(c+1)); `None`
     /// keeps every power.
@@ -126,6 +131,7 @@ pub struct Bivariate;
 /// polynomial in λ1.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct BiPoly {
+    /// `by_lambda2[b]`: the coefficient of λ2^b, a polynomial in λ1.
     pub by_lambda2: Vec<QPoly>,
 }
 

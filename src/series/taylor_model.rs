@@ -89,7 +89,9 @@ fn rounding_factor(prec: u32, count: usize) -> Float {
 /// u^`degree`, working precision `prec` bits.
 #[derive(Clone, Debug)]
 pub struct TaylorModelRing {
+    /// Working precision of the remainder bounds, bits.
     pub prec: u32,
+    /// Models are truncated at u^degree.
     pub degree: usize,
     /// Λ: the models are valid for |λ1| ≤ Λ.
     pub lambda1_scale: Rational,
@@ -292,7 +294,7 @@ impl CoefficientRing for TaylorModelRing {
     }
 }
 
-/// An upper bound of a rational at [`BOUND_PREC`] bits.
+/// An upper bound of a rational at `BOUND_PREC` bits.
 pub fn bound_of(r: &Rational) -> Float {
     Float::with_val_round(BOUND_PREC, r, Round::Up).0
 }

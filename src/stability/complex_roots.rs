@@ -14,7 +14,9 @@ use rug::{Float, Integer};
 /// A complex number as two MPFR floats (round to nearest).
 #[derive(Clone, Debug)]
 pub struct Complex {
+    /// Real part.
     pub re: Float,
+    /// Imaginary part.
     pub im: Float,
 }
 

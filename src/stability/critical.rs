@@ -75,7 +75,9 @@ impl Default for CriticalOptions {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum CriticalKind {
+    /// A pair of real eigenvalues meets and becomes complex.
     Flutter,
+    /// An eigenvalue reaches λ1 = 0.
     Divergence,
 }
 
@@ -93,25 +95,34 @@ impl CriticalKind {
 /// proved sign change of Δ (or of the λ1⁰ coefficient) of D_{n,c}.
 #[derive(Clone, Debug)]
 pub struct CriticalAtOrder {
+    /// Truncation order n.
     pub terms: usize,
+    /// λ1-degree c.
     pub lambda1_degree: usize,
+    /// Lower end of the λ2 bracket.
     pub lambda2_lo: Rational,
+    /// Upper end of the λ2 bracket.
     pub lambda2_hi: Rational,
     /// λ1 where the branches meet: the root of ∂D/∂λ1 between the merging
     /// pair at `lambda2_lo` (0 for divergence), enclosed.
     pub lambda1_lo: Float,
+    /// Upper end of the λ1 enclosure.
     pub lambda1_hi: Float,
 }
 
 /// The first critical thrust, converged in n.
 #[derive(Clone, Debug)]
 pub struct CriticalThrust {
+    /// Flutter or divergence.
     pub kind: CriticalKind,
     /// The modes that meet (1-based, counted below the critical thrust); for
     /// divergence both are the mode that reaches λ1 = 0.
     pub modes: (usize, usize),
+    /// The result at the highest order tried.
     pub last: CriticalAtOrder,
+    /// The result at the order before, for the convergence check.
     pub previous: Option<CriticalAtOrder>,
+    /// Whether the two orders agree to the digits asked.
     pub converged: bool,
     /// 3 ∫₀¹ q: the factor with P l²/(E I0) = λ2 · 3∫q (docs/method.md §1).
     pub load_factor: Rational,
@@ -122,8 +133,11 @@ pub struct CriticalThrust {
 /// The candidate stage, for the report.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct CoarseInfo {
+    /// Truncation order n1 of the candidate stage.
     pub terms: usize,
+    /// Total degree W kept in (λ1, λ2).
     pub weight: usize,
+    /// Degree of the discriminant Δ(λ2).
     pub discriminant_degree: usize,
     /// Candidate λ2 values (flutter and divergence) in (0, B], ≈ 10 digits.
     pub candidates: Vec<String>,

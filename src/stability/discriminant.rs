@@ -14,7 +14,7 @@
 //! (2c − 1)·d − deg a_c, so that many + 1 values at points where a_c does not
 //! vanish (so the λ1-degree does not drop and specialisation commutes with the
 //! Sylvester determinant) fix it exactly, by Newton's divided differences over Q.
-//! This avoids a subresultant chain over Q[λ2], whose intermediate coefficients
+//! This avoids a subresultant chain over Q\[λ2\], whose intermediate coefficients
 //! are rational functions of much higher degree (docs/method.md §6).
 
 use super::resultant::discriminant;

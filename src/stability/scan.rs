@@ -43,6 +43,7 @@ const CELL_BITS: u32 = 12;
 /// The first change of the real spectrum found by the scan.
 #[derive(Clone, Debug)]
 pub struct Event {
+    /// Flutter or divergence.
     pub kind: CriticalKind,
     /// The modes that meet, in the one numbering of the spectrum (negative
     /// eigenvalues first, docs/method.md §5.7), below the event; (i, i) for
@@ -56,6 +57,7 @@ pub struct Event {
     pub from_zero_thrust: bool,
     /// The cell [lo, hi] of λ2 that holds it.
     pub lo: Rational,
+    /// Upper end of the cell.
     pub hi: Rational,
     /// λ1 of the merging pair at `lo` (its midpoint; 0 for divergence).
     pub lambda1: Float,
@@ -352,10 +354,13 @@ impl Model<'_> {
 /// A refined critical thrust.
 #[derive(Clone, Debug)]
 pub struct Refined {
+    /// Lower end of the λ2 bracket.
     pub lambda2_lo: Rational,
+    /// Upper end of the λ2 bracket.
     pub lambda2_hi: Rational,
     /// λ1 where the branches meet (0 for divergence).
     pub lambda1: Float,
+    /// Working precision, bits.
     pub precision: u32,
 }
 
@@ -443,7 +448,9 @@ pub fn refine(problem: &Problem, e: &Event, digits: u32) -> Result<(Refined, Ref
 /// λ2 ∈ (lo, hi).
 #[derive(Clone, Debug)]
 pub struct CertifiedBracket {
+    /// Lower end of the proved λ2 bracket.
     pub lo: Rational,
+    /// Upper end of the proved λ2 bracket.
     pub hi: Rational,
     /// The λ1 window (a, b).
     pub window: (Rational, Rational),
@@ -610,6 +617,7 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> std::re
 /// The first critical thrust by the scan route.
 #[derive(Clone, Debug)]
 pub struct ScannedCritical {
+    /// The event the scan found.
     pub event: Event,
     /// The refinement at the higher precision (the printed value).
     pub refined: Refined,
@@ -631,12 +639,14 @@ pub struct ScannedCritical {
 /// every λ2 in [from, to] some eigenvalue λ1 < 0 exists.
 #[derive(Clone, Debug)]
 pub struct StaticInstability {
+    /// The proof covers λ2 from here.
     pub from: Rational,
     /// The proof covers [from, to]; `to` is below the thrust asked when the
     /// cover stopped (`stopped` says why).
     pub to: Rational,
     /// λ2 cells of the cover, each with its own window (a, b), b ≤ 0.
     pub cells: usize,
+    /// Why the cover stopped short of the thrust asked (`None`: it did not).
     pub stopped: Option<String>,
 }
 

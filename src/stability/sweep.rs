@@ -73,7 +73,9 @@ pub enum ModeKind {
 /// One mode at one grid point.
 #[derive(Clone, Debug)]
 pub struct SweepMode {
+    /// Its number in the spectrum (docs/method.md §5.7).
     pub index: usize,
+    /// Real, negative or one of a complex pair.
     pub kind: ModeKind,
     /// Re Ω.
     pub omega_re: Float,
@@ -93,9 +95,13 @@ pub struct SweepMode {
 /// All modes at one grid point.
 #[derive(Clone, Debug)]
 pub struct SweepPoint {
+    /// The thrust λ2 of the point.
     pub lambda2: Rational,
+    /// Largest series order used.
     pub terms: usize,
+    /// λ1-degree of the determinant's model.
     pub lambda1_degree: usize,
+    /// The modes, in the one numbering.
     pub modes: Vec<SweepMode>,
 }
 
