@@ -1,4 +1,5 @@
-//! End conditions (Eq. 21–23) and the frequency determinant (Eq. 34–36).
+//! End conditions (Eq. 21–23) and the frequency determinant (Eq. 34–36);
+//! builds on `poly`, `model` and `series`.
 //!
 //! Each end condition is two linear functionals on (φ, φ', φ'', φ''') at the
 //! end.  With the moment `p φ''` and the shear `(p φ'')' = p φ''' + p' φ''`

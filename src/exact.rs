@@ -1,5 +1,6 @@
 //! Exact rational input: `1/4`, `0.25`, `25e-2` and `-3` all parse to exact
-//! rationals; no binary floating point is ever involved.
+//! rationals; no binary floating point is ever involved.  Uses nothing but
+//! `error` and `limits`.
 
 use crate::error::{AmdmError, Result};
 use rug::{Integer, Rational};

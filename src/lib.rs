@@ -17,7 +17,7 @@
 //! - [`boundary`]: end conditions (Eq. 21–23) and the frequency determinant
 //!   (Eq. 34–36);
 //! - [`roots`]: square-free part, Sturm isolation and MPFR refinement of real
-//!   roots;
+//!   roots, and estimates of complex roots (Aberth–Ehrlich);
 //! - [`truncated`]: the plain truncated series, its roots at successive
 //!   orders n and the paper's convergence criterion (Eq. 37): converged, never
 //!   called certified;

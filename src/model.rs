@@ -1,4 +1,5 @@
-//! The beam: taper, thrust and the coefficients of the governing ODE.
+//! The beam: taper, thrust and the coefficients of the governing ODE; builds
+//! on `poly` and `exact`.
 //!
 //! The paper's Eq. (17), in its own divergence form,
 //!

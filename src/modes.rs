@@ -1,6 +1,7 @@
 //! Mode shapes: the eigenfunction polynomial of Eq. (39) at a computed
 //! eigenvalue, with the coefficient pair of Eq. (38) and the normalisation of
-//! Eq. (40); builds on `poly`, `series`, `boundary` and `certify`.
+//! Eq. (40); builds on `poly`, `series`, `boundary`, `roots`, `truncated` and
+//! `certify`.
 //!
 //! For mode i, λ1 is fixed to an exact rational inside the mode's enclosure
 //! (the midpoint of the λ1 enclosure, which is a dyadic rational). With λ1 and

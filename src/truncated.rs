@@ -1,5 +1,6 @@
 //! The plain truncated series: the roots of D_{n,c} at successive orders n,
-//! the paper's convergence criterion Eq. (37), and the automatic choice of n.
+//! the paper's convergence criterion Eq. (37), and the automatic choice of n;
+//! builds on `boundary` and `roots`.
 //!
 //! What is proved here is the enclosure of each root of the *truncated*
 //! determinant D_{n,c} (Sturm isolation + outward-rounded bisection).  That two

@@ -1,5 +1,6 @@
 //! Dimensional frequencies: the nondimensional Ω = √λ1 turned into ω (rad/s)
-//! and f (Hz) for a beam of given length, material and base section.
+//! and f (Hz) for a beam of given length, material and base section; builds
+//! on `model` and `exact`.
 //!
 //! The paper's nondimensionalisation (Eq. 16 and the definition of ω_i after
 //! Eq. 40) is λ1 = ρ A0 ω² l⁴ / (E I0), so

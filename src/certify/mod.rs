@@ -2,7 +2,8 @@
 //! bounds, the frequency determinant's Taylor model in λ1, and the proofs of
 //! its roots and of the whole spectrum in a disc (mode index, negative real
 //! eigenvalues, complex pairs).  Only what is proved here is called certified;
-//! the plain truncated series is [`crate::truncated`].
+//! the plain truncated series is [`crate::truncated`].  Builds on `poly`,
+//! `model`, `series`, `boundary` and `roots`.
 
 mod certified;
 mod continuation;

@@ -684,7 +684,7 @@ impl Spectrum {
 /// Non-real roots u of P with |u| < ρ and Im u > 0, estimated (Aberth–Ehrlich
 /// on P rounded to `prec` bits below its largest term on the disc).
 fn pair_estimates(det: &TaylorModel, rigid: usize, rho: &Rational, prec: u32) -> Vec<(Float, Float)> {
-    use crate::stability::complex_roots::all_roots;
+    use crate::roots::complex::all_roots;
     let coeffs = &det.coeffs[rigid.min(det.coeffs.len())..];
     let big = coeffs
         .iter()
@@ -770,7 +770,7 @@ pub fn spectrum_of(
             for (re, im) in est {
                 let x = Float::with_val(prec, &re * &lam);
                 let y = Float::with_val(prec, &im * &lam);
-                let w = crate::stability::complex_roots::Complex {
+                let w = crate::roots::complex::Complex {
                     re: x.clone(),
                     im: y.clone(),
                 }

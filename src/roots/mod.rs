@@ -6,6 +6,7 @@
 //! excludes zero, or the sign is computed exactly over Q.  Points are dyadic
 //! rationals, so they convert to MPFR without rounding.
 
+pub mod complex;
 mod interval;
 mod sturm;
 

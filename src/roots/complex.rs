@@ -1,5 +1,5 @@
-//! Complex eigenvalue pairs past a coalescence: all roots of the exact
-//! D_{n,c}(λ1) by the Aberth–Ehrlich iteration in MPFR.
+//! Estimates of all complex roots of an exact polynomial (the complex pairs of
+//! D(λ1) past a coalescence) by the Aberth–Ehrlich iteration in MPFR.
 //!
 //! These are *estimates*: every operation rounds to nearest at the working
 //! precision and nothing encloses the result (the real roots keep their
@@ -76,7 +76,7 @@ impl Complex {
     /// The principal square root (Re ≥ 0): Ω = √λ1.
     ///
     /// ```
-    /// use amdm::stability::complex_roots::Complex;
+    /// use amdm::roots::complex::Complex;
     /// use rug::Float;
     /// let z = Complex { re: Float::with_val(64, -4), im: Float::with_val(64, 0) };
     /// let w = z.sqrt();
@@ -165,7 +165,7 @@ fn initial_guesses(coeffs: &[Float], prec: u32) -> Vec<Complex> {
 /// not required), estimated at `prec` bits by Aberth–Ehrlich.
 ///
 /// ```
-/// use amdm::stability::complex_roots::all_roots;
+/// use amdm::roots::complex::all_roots;
 /// use rug::Integer;
 /// // x² + 2x + 5 = 0: −1 ± 2i
 /// let p: Vec<Integer> = [5, 2, 1].iter().map(|&c| Integer::from(c)).collect();
