@@ -177,11 +177,11 @@ fn ring() -> impl Strategy<Value = TaylorModelRing> {
 /// |exact − Σ a_k u^k| ≤ rem, checked as squares in exact rationals.
 fn contains(m: &TaylorModel, exact: &C, u: &C) -> bool {
     let mut poly = C::real(&Rational::new());
-    for a in m.coeffs.iter().rev() {
+    for a in m.coeffs().iter().rev() {
         let a = a.to_rational().expect("finite coefficient");
         poly = poly.mul(u).add(&C::real(&a));
     }
-    let rem = m.rem.to_rational().expect("finite remainder");
+    let rem = m.remainder().to_rational().expect("finite remainder");
     rem >= 0 && exact.sub(&poly).abs_sq() <= Rational::from(&rem * &rem)
 }
 

@@ -245,14 +245,14 @@ struct LocalModel {
 
 impl LocalModel {
     fn new(det: &TaylorModel, rigid: usize) -> Option<LocalModel> {
-        if det.coeffs.len() <= rigid || !det.rem.is_finite() {
+        if det.coeffs().len() <= rigid || !det.remainder().is_finite() {
             return None;
         }
-        let mut bound = bound_abs(&det.rem);
-        for c in det.coeffs.iter().take(rigid) {
+        let mut bound = bound_abs(det.remainder());
+        for c in det.coeffs().iter().take(rigid) {
             bound.add_assign_round(&*c.as_abs(), Round::Up);
         }
-        let coeffs: Vec<Float> = det.coeffs[rigid..].to_vec();
+        let coeffs: Vec<Float> = det.coeffs()[rigid..].to_vec();
         let prec = coeffs.iter().map(Float::prec).max().unwrap_or(64);
         let work = prec + 64;
         let deriv = coeffs
@@ -400,7 +400,7 @@ fn lost_bits(proof: &RootProof, prec: u32) -> u32 {
 /// smaller maxima of |D| between the first K eigenvalues (measured on the
 /// presets; a shortfall costs one more pass, never a wrong result).
 fn bits_short(pass: &Pass, rigid: usize, modes: usize) -> Option<u32> {
-    let p0 = pass.determinant.coeffs.get(rigid)?;
+    let p0 = pass.determinant.coeffs().get(rigid)?;
     if p0.is_zero() || pass.proof.bound <= 0 {
         return None;
     }

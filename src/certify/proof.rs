@@ -94,14 +94,17 @@ struct Scaled {
 
 fn scaled_polynomial(det: &TaylorModel, rigid: usize) -> Result<Scaled, String> {
     let coeffs: Vec<Rational> = det
-        .coeffs
+        .coeffs()
         .iter()
         .map(|c| {
             c.to_rational()
                 .ok_or_else(|| "the determinant model is not finite".to_string())
         })
         .collect::<Result<_, _>>()?;
-    let mut e = det.rem.to_rational().ok_or("the remainder bound is not finite")?;
+    let mut e = det
+        .remainder()
+        .to_rational()
+        .ok_or("the remainder bound is not finite")?;
     for c in coeffs.iter().take(rigid) {
         e += Rational::from(c.abs_ref());
     }
@@ -679,7 +682,7 @@ impl Spectrum {
 /// on P rounded to `prec` bits below its largest term on the disc).
 fn pair_estimates(det: &TaylorModel, rigid: usize, rho: &Rational, prec: u32) -> Vec<(Float, Float)> {
     use crate::stability::complex_roots::all_roots;
-    let coeffs = &det.coeffs[rigid.min(det.coeffs.len())..];
+    let coeffs = &det.coeffs()[rigid.min(det.coeffs().len())..];
     let big = coeffs
         .iter()
         .filter(|c| !c.is_zero())

@@ -24,17 +24,86 @@ const BOUND_PREC: u32 = 64;
 
 /// A polynomial in u = λ1/Λ with MPFR coefficients plus a rigorous remainder
 /// bound valid on |u| ≤ 1.
+///
+/// The fields are private so that the invariant of the module holds for every
+/// value of the type: the remainder is a non-negative bound, rounded up, that
+/// covers everything the coefficients leave out (truncation, rounding, the
+/// operands' own remainders).  A model is built by [`TaylorModel::new`] (a
+/// polynomial and a bound known by other means) or by the operations of
+/// [`TaylorModelRing`]; it is read through [`TaylorModel::coeffs`] and
+/// [`TaylorModel::remainder`].
+///
+/// ```
+/// use amdm::series::TaylorModel;
+/// use rug::Float;
+/// // f(u) = 1 − u/2 + e(u) with |e| ≤ 1/100 on the unit disc
+/// let f = TaylorModel::new(vec![Float::with_val(64, 1), Float::with_val(64, -0.5)], &Float::with_val(64, 0.01));
+/// assert_eq!(f.coeffs().len(), 2);
+/// assert!(*f.remainder() >= 0.01);
+/// assert!(f.sup_bound() > 1.5); // Σ|a_k| + r
+/// ```
 #[derive(Clone, Debug)]
 pub struct TaylorModel {
     /// a_0..a_c, the coefficients of u^k.
-    pub coeffs: Vec<Float>,
+    coeffs: Vec<Float>,
     /// Upper bound of |f − Σ a_k u^k| on the unit disc.
-    pub rem: Float,
+    rem: Float,
     /// Upper bound of Σ|a_k|.
-    pub norm: Float,
+    norm: Float,
 }
 
 impl TaylorModel {
+    /// The model Σ a_k u^k + [−r, r] for the coefficients a_0..a_c and a bound
+    /// r of the remainder on the unit disc.  The bound is stored rounded up at
+    /// 64 bits; one that is not a non-negative number (negative or NaN) bounds
+    /// nothing and is stored as +∞, so the model then claims no more than
+    /// that f is analytic.
+    ///
+    /// ```
+    /// use amdm::series::TaylorModel;
+    /// use rug::Float;
+    /// let third = Float::with_val(10, 1) / 3u32; // 0.33349..., 10 bits
+    /// let m = TaylorModel::new(vec![Float::with_val(64, 2)], &third);
+    /// assert!(*m.remainder() >= third);
+    /// let nothing = TaylorModel::new(vec![], &Float::with_val(64, -1));
+    /// assert!(m.remainder().is_finite() && nothing.remainder().is_infinite());
+    /// ```
+    pub fn new(coeffs: Vec<Float>, remainder: &Float) -> Self {
+        let rem = if remainder.is_nan() || *remainder < 0 {
+            Float::with_val(BOUND_PREC, rug::float::Special::Infinity)
+        } else {
+            Float::with_val_round(BOUND_PREC, remainder, Round::Up).0
+        };
+        let norm = abs_sum_up(&coeffs);
+        TaylorModel { coeffs, rem, norm }
+    }
+
+    /// The coefficients a_0..a_c of u^k = (λ1/Λ)^k.
+    ///
+    /// ```
+    /// use amdm::series::{CoefficientRing, TaylorModelRing};
+    /// use rug::Rational;
+    /// let ring = TaylorModelRing::new(64, 4, Rational::from(1), Rational::new());
+    /// assert_eq!(ring.constant(&Rational::from(5)).coeffs()[0], 5);
+    /// ```
+    pub fn coeffs(&self) -> &[Float] {
+        &self.coeffs
+    }
+
+    /// The remainder bound: |f(Λu) − Σ a_k u^k| ≤ this for every |u| ≤ 1.
+    /// Never negative; rounded up; +∞ where nothing is known.
+    ///
+    /// ```
+    /// use amdm::series::{CoefficientRing, TaylorModelRing};
+    /// use rug::Rational;
+    /// let ring = TaylorModelRing::new(64, 4, Rational::from(1), Rational::new());
+    /// assert_eq!(*ring.constant(&Rational::from(5)).remainder(), 0); // 5 is exact
+    /// assert!(*ring.constant(&Rational::from((1, 3))).remainder() > 0); // 1/3 is rounded
+    /// ```
+    pub fn remainder(&self) -> &Float {
+        &self.rem
+    }
+
     /// Upper bound of |f(u)| on the unit disc: Σ|a_k| + rem.
     ///
     /// ```
@@ -49,9 +118,18 @@ impl TaylorModel {
     }
 
     /// Add `bound` to the remainder (for a term bounded elsewhere, such as a
-    /// series tail).
+    /// series tail).  Its magnitude is added, rounded up, so the remainder
+    /// can only grow.
+    ///
+    /// ```
+    /// use amdm::series::TaylorModel;
+    /// use rug::Float;
+    /// let mut m = TaylorModel::new(vec![Float::with_val(64, 1)], &Float::with_val(64, 0.25));
+    /// m.widen(&Float::with_val(64, 0.5));
+    /// assert_eq!(*m.remainder(), 0.75);
+    /// ```
     pub fn widen(&mut self, bound: &Float) {
-        self.rem = up_add(&self.rem, bound);
+        self.rem = up_add(&self.rem, &bound.as_abs());
     }
 }
 
@@ -89,7 +167,10 @@ fn rounding_factor(prec: u32, count: usize) -> Float {
 /// u^`degree`, working precision `prec` bits.
 #[derive(Clone, Debug)]
 pub struct TaylorModelRing {
+    /// Working precision of the coefficients, in bits.
     pub prec: u32,
+    /// c: the models keep a_0..a_c; what a product or a shift puts above u^c
+    /// moves into the remainder.
     pub degree: usize,
     /// Λ: the models are valid for |λ1| ≤ Λ.
     pub lambda1_scale: Rational,
@@ -121,8 +202,8 @@ impl TaylorModelRing {
     /// let ring = TaylorModelRing::new(64, 4, Rational::from(1), Rational::from(2)).with_lambda2_radius(Rational::from((1, 8)));
     /// let one = ring.constant(&Rational::from(1));
     /// let t = ring.combine(&[Term { weight: Rational::from(1), lambda1: false, lambda2: true, poly: &one }]);
-    /// assert_eq!(t.coeffs[0], 2); // centre 2·1, and λ2 ∈ [15/8, 17/8]
-    /// assert!(t.rem >= 0.125 && t.rem < 0.1251);
+    /// assert_eq!(t.coeffs()[0], 2); // centre 2·1, and λ2 ∈ [15/8, 17/8]
+    /// assert!(*t.remainder() >= 0.125 && *t.remainder() < 0.1251);
     /// ```
     pub fn with_lambda2_radius(mut self, radius: Rational) -> Self {
         self.lambda2_radius = radius.abs();
@@ -146,7 +227,7 @@ impl TaylorModelRing {
     /// let one = ring.constant(&Rational::from(1));
     /// let w = ring.prepare(&Rational::from((1, 2)), true, false); // λ1/2 = 4u
     /// let t = ring.combine_prepared(&[w], &[&one]);
-    /// assert_eq!(t.coeffs[1], 4);
+    /// assert_eq!(t.coeffs()[1], 4);
     /// ```
     pub fn prepare(&self, weight: &Rational, lambda1: bool, lambda2: bool) -> PreparedWeight {
         let mut plain = weight.clone();
@@ -327,9 +408,9 @@ mod tests {
         ]);
         let sq = ring.mul(&x, &x);
         // at u = 1 the true value is 16/9; the model must enclose it
-        let val = Float::with_val(64, &sq.coeffs[0] + &sq.coeffs[1]);
+        let val = Float::with_val(64, &sq.coeffs()[0] + &sq.coeffs()[1]);
         let err = Float::with_val(64, &val - &Float::with_val(64, &Rational::from((16, 9))));
-        assert!(*err.as_abs() <= sq.rem);
-        assert!(sq.rem >= 1.0 && sq.rem < 1.0001); // the dropped u² term
+        assert!(*err.as_abs() <= *sq.remainder());
+        assert!(*sq.remainder() >= 1.0 && *sq.remainder() < 1.0001); // the dropped u² term
     }
 }

@@ -322,7 +322,7 @@ impl Model<'_> {
     /// h(λ2) and the critical point u_e (see the module notes).
     fn h(&self, lambda2: &Rational, kind: CriticalKind, u_guess: &Float) -> Result<(Float, Float)> {
         let det = self.determinant(lambda2)?;
-        let p: Vec<Float> = det.coeffs[self.rigid.min(det.coeffs.len())..].to_vec();
+        let p: Vec<Float> = det.coeffs()[self.rigid.min(det.coeffs().len())..].to_vec();
         let prec = self.prec;
         if kind == CriticalKind::Divergence {
             let scale = p
@@ -506,7 +506,7 @@ fn sign_at_zero(problem: &Problem, lambda2: &Rational) -> std::result::Result<i3
     let det = cert.determinant.as_ref().ok_or("no determinant model")?;
     let k = cert.truncation.rigid_modes;
     let p0 = det
-        .coeffs
+        .coeffs()
         .get(k)
         .and_then(|c| c.to_rational())
         .ok_or("no constant term")?;
@@ -589,11 +589,11 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> std::re
         .with_lambda2_radius(w.clone());
     let mut stats = ContinuationStats::default();
     let det = determinant_model(problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats)?;
-    let rem = det.rem.to_rational().ok_or("the model's bound is not finite")?;
+    let rem = det.remainder().to_rational().ok_or("the model's bound is not finite")?;
     for edge in [&a, &b] {
         let u = Rational::from(edge / &lambda);
         let mut value = Rational::new();
-        for coeff in det.coeffs.iter().rev() {
+        for coeff in det.coeffs().iter().rev() {
             value *= &u;
             value += coeff.to_rational().ok_or("a coefficient is not finite")?;
         }
@@ -730,11 +730,11 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational) -> std::result
             Ok(d) => d,
             Err(why) => return partial(&reached, cells, why),
         };
-        let rem = det.rem.to_rational().ok_or("the model's bound is not finite")?;
+        let rem = det.remainder().to_rational().ok_or("the model's bound is not finite")?;
         let value = |x: &Rational| -> std::result::Result<Rational, String> {
             let u = Rational::from(x / &lambda);
             let mut v = Rational::new();
-            for coeff in det.coeffs.iter().rev() {
+            for coeff in det.coeffs().iter().rev() {
                 v *= &u;
                 v += coeff.to_rational().ok_or("a coefficient is not finite")?;
             }
