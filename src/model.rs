@@ -1,4 +1,5 @@
-//! The beam: taper, thrust and the coefficients of the governing ODE.
+//! The beam: taper, thrust and the coefficients of the governing ODE; builds
+//! on `poly` and `exact`.
 //!
 //! The paper's Eq. (17), in its own divergence form,
 //!
@@ -201,7 +202,12 @@ pub enum LoadLaw {
     /// tangential force (Beck's column: clamped at the base, follower force at
     /// the free nose); `false` a dead load of fixed direction, for which the
     /// shear at the loaded end includes N φ′.
-    EndForce { at: ThrustAt, follower: bool },
+    EndForce {
+        /// The end the force acts at.
+        at: ThrustAt,
+        /// Tangential (follower) rather than of fixed direction (dead).
+        follower: bool,
+    },
     /// A given shape N(η) (compression positive, exact polynomial), a dead
     /// load: λ2 N(η) is C(η) l²/(E I_ref).
     Given(RationalPoly),
@@ -270,7 +276,7 @@ pub struct Piece {
 /// [φ] = [φ′] = 0,   [M] = (k_r − λ1 J) φ′,   [S] = (λ1 m − k_t) φ + λ2 F φ′,
 /// ```
 ///
-/// F the follower part of [N] (a dead jump, e.g. the inertia of a point mass
+/// F the follower part of \[N\] (a dead jump, e.g. the inertia of a point mass
 /// under inertia relief, sits inside S and needs no term).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Station {

@@ -26,7 +26,9 @@ use rug::{Float, Integer, Rational};
 /// One certified root: u = λ1/Λ ∈ [lo, hi], exactly one zero of D there.
 #[derive(Clone, Debug)]
 pub struct ProvedRoot {
+    /// Lower end of the u-interval.
     pub lo: Rational,
+    /// Upper end of the u-interval.
     pub hi: Rational,
 }
 
@@ -94,14 +96,17 @@ struct Scaled {
 
 fn scaled_polynomial(det: &TaylorModel, rigid: usize) -> Result<Scaled, String> {
     let coeffs: Vec<Rational> = det
-        .coeffs
+        .coeffs()
         .iter()
         .map(|c| {
             c.to_rational()
                 .ok_or_else(|| "the determinant model is not finite".to_string())
         })
         .collect::<Result<_, _>>()?;
-    let mut e = det.rem.to_rational().ok_or("the remainder bound is not finite")?;
+    let mut e = det
+        .remainder()
+        .to_rational()
+        .ok_or("the remainder bound is not finite")?;
     for c in coeffs.iter().take(rigid) {
         e += Rational::from(c.abs_ref());
     }
@@ -615,9 +620,11 @@ pub struct NegativeEigenvalue {
     pub index: usize,
     /// Proved bounds: exactly one eigenvalue in [lambda1_lo, lambda1_hi].
     pub lambda1_lo: Float,
+    /// Upper end of the λ1 enclosure.
     pub lambda1_hi: Float,
     /// √(−λ1), rounded outward: the growth rate.
     pub growth_lo: Float,
+    /// Upper end of the growth-rate enclosure.
     pub growth_hi: Float,
     /// The enclosure is as narrow as the digits asked.
     pub certified: bool,
@@ -632,9 +639,11 @@ pub struct ComplexPair {
     /// Estimates of x = Re λ1 and y = |Im λ1| (roots of P, MPFR, round to
     /// nearest; P is within E of D on the disc).
     pub lambda1_re: Float,
+    /// Estimate of y = |Im λ1|.
     pub lambda1_im: Float,
     /// Ω = √λ1 = a ± ib (principal root): a and b ≥ 0, the growth rate.
     pub omega_re: Float,
+    /// Estimate of b = |Im Ω|, the growth rate.
     pub omega_im: Float,
 }
 
@@ -678,8 +687,8 @@ impl Spectrum {
 /// Non-real roots u of P with |u| < ρ and Im u > 0, estimated (Aberth–Ehrlich
 /// on P rounded to `prec` bits below its largest term on the disc).
 fn pair_estimates(det: &TaylorModel, rigid: usize, rho: &Rational, prec: u32) -> Vec<(Float, Float)> {
-    use crate::stability::complex_roots::all_roots;
-    let coeffs = &det.coeffs[rigid.min(det.coeffs.len())..];
+    use crate::roots::complex::all_roots;
+    let coeffs = &det.coeffs()[rigid.min(det.coeffs().len())..];
     let big = coeffs
         .iter()
         .filter(|c| !c.is_zero())
@@ -764,7 +773,7 @@ pub fn spectrum_of(
             for (re, im) in est {
                 let x = Float::with_val(prec, &re * &lam);
                 let y = Float::with_val(prec, &im * &lam);
-                let w = crate::stability::complex_roots::Complex {
+                let w = crate::roots::complex::Complex {
                     re: x.clone(),
                     im: y.clone(),
                 }
