@@ -558,7 +558,10 @@ fn winding_count(s: &Scaled, rho: &Rational) -> std::result::Result<usize, Strin
         // value = (re + i im) / qden^{d−1}
         (GaussianPoint { re, im }, qpow)
     };
-    let mut polygon: Vec<(Rational, Rational)> = Vec::new();
+    // the points as Gaussian integers over positive denominators: the tests
+    // below need only signs and one comparison of norms, so no fraction is
+    // ever reduced
+    let mut polygon: Vec<GaussianPoint> = Vec::new();
     const MAX_DEPTH: u32 = 40;
     const MAX_POINTS: usize = 200_000;
     for q in 0..4u32 {
@@ -567,9 +570,10 @@ fn winding_count(s: &Scaled, rho: &Rational) -> std::result::Result<usize, Strin
         let (mut a, mut j) = (Integer::new(), 0u32);
         while Integer::from(&a >> j) < 1u32 {
             let (g, den) = eval_at(q, &a, j);
-            let (re, im) = (Rational::from((g.re, den.clone())), Rational::from((g.im, den)));
-            let norm2 = Rational::from(&re * &re) + Rational::from(&im * &im);
-            polygon.push((re, im));
+            // |P(z_a)|² · den² as an integer, compared with margin² · den²
+            let norm2 = Integer::from(&g.re * &g.re) + Integer::from(&g.im * &g.im);
+            let den2 = Integer::from(&den * &den);
+            polygon.push(g);
             if polygon.len() > MAX_POINTS {
                 return Err("the circle needs too many points (a zero of P lies near it)".into());
             }
@@ -577,7 +581,10 @@ fn winding_count(s: &Scaled, rho: &Rational) -> std::result::Result<usize, Strin
             loop {
                 let dt = Rational::from((Integer::from(1), Integer::from(1) << k));
                 let margin = &ebar + Rational::from(&lip * 2u32) * rho * &dt;
-                if norm2 > Rational::from(&margin * &margin) {
+                let (mnum, mden) = margin.into_numer_denom();
+                let lhs = Integer::from(&norm2 * &mden) * &mden;
+                let rhs = Integer::from(&mnum * &mnum) * &den2;
+                if lhs > rhs {
                     break;
                 }
                 k += 1;
@@ -597,15 +604,15 @@ fn winding_count(s: &Scaled, rho: &Rational) -> std::result::Result<usize, Strin
             }
         }
     }
-    // winding number of the closed polygon about 0 (exact crossing count)
+    // winding number of the closed polygon about 0 (exact crossing count;
+    // the denominators are positive, so the signs are the numerators')
     let mut wn: i64 = 0;
     for i in 0..polygon.len() {
-        let (ar, ai) = &polygon[i];
-        let (br, bi) = &polygon[(i + 1) % polygon.len()];
-        let cross = Rational::from(ar * bi) - Rational::from(ai * br);
-        if *ai <= 0 && *bi > 0 && cross > 0 {
+        let (a, b) = (&polygon[i], &polygon[(i + 1) % polygon.len()]);
+        let cross = Integer::from(&a.re * &b.im) - Integer::from(&a.im * &b.re);
+        if a.im <= 0 && b.im > 0 && cross > 0 {
             wn += 1;
-        } else if *bi <= 0 && *ai > 0 && cross < 0 {
+        } else if b.im <= 0 && a.im > 0 && cross < 0 {
             wn -= 1;
         }
     }
