@@ -21,6 +21,7 @@
 
 use crate::roots::{AdaptiveSign, Dyadic, IsolatingInterval, SturmSequence, isolate_roots_in, refine_root};
 use crate::series::TaylorModel;
+use rug::float::Round;
 use rug::{Float, Integer, Rational};
 
 /// One certified root: u = λ1/Λ ∈ [lo, hi], exactly one zero of D there.
@@ -529,9 +530,19 @@ fn winding_count(s: &Scaled, rho: &Rational) -> std::result::Result<usize, Strin
         lip += Rational::from(c.abs_ref()) * k as u32 * &pw;
         pw *= rho;
     }
+    // M2 = Σ k(k−1)|p_k|ρ^{k−2} ≥ sup|P″| on the disc |u| ≤ ρ
+    let mut curv = Rational::new();
+    let mut pw = Rational::from(1);
+    for (k, c) in s.n.iter().enumerate().skip(2) {
+        curv += Rational::from(c.abs_ref()) * (k * (k - 1)) as u32 * &pw;
+        pw *= rho;
+    }
     let ebar = Rational::from(&s.ebar);
-    // P at ρ i^q ((1 − t²) + 2t i)/(1 + t²), t = a/2^j, as a Gaussian rational
-    let eval_at = |q: u32, a: &Integer, j: u32| -> (GaussianPoint, Integer) {
+    let up = |r: &Rational| Float::with_val_round(64, r, Round::Up).0;
+    let (lip_up, curv_up, ebar_up) = (up(&lip), up(&curv), up(&ebar));
+    // P and P′ at ρ i^q ((1 − t²) + 2t i)/(1 + t²), t = a/2^j, as Gaussian
+    // rationals: (P numerator, its denominator, P′ numerator, its denominator)
+    let eval_at = |q: u32, a: &Integer, j: u32| -> (GaussianPoint, Integer, GaussianPoint, Integer) {
         let two_j = Integer::from(1) << j;
         let t2 = Integer::from(a * a);
         let s2 = Integer::from(&two_j * &two_j);
@@ -545,18 +556,28 @@ fn winding_count(s: &Scaled, rho: &Rational) -> std::result::Result<usize, Strin
         let qden = Integer::from(&s2 + &t2) * rho.denom();
         let (x, y) = (x * rho.numer(), y * rho.numer());
         // Horner on numerators: acc = acc·(x + iy) + n_k qden^{d−1−k}
+        // and for P′ = Σ k p_k z^{k−1} over qden^{d−2}: dacc = dacc·(x + iy) + acc
         let mut re = Integer::from(&s.n[d - 1]);
         let mut im = Integer::new();
+        let (mut dre, mut dim) = (Integer::new(), Integer::new());
         let mut qpow = Integer::from(1);
-        for c in s.n[..d - 1].iter().rev() {
+        let mut dpow = Integer::from(1);
+        for (i, c) in s.n[..d - 1].iter().rev().enumerate() {
+            if i > 0 {
+                dpow *= &qden;
+            }
+            let ndre = Integer::from(&dre * &x) - Integer::from(&dim * &y) + &re;
+            let ndim = Integer::from(&dre * &y) + Integer::from(&dim * &x) + &im;
+            dre = ndre;
+            dim = ndim;
             qpow *= &qden;
             let nre = Integer::from(&re * &x) - Integer::from(&im * &y) + Integer::from(c * &qpow);
             let nim = Integer::from(&re * &y) + Integer::from(&im * &x);
             re = nre;
             im = nim;
         }
-        // value = (re + i im) / qden^{d−1}
-        (GaussianPoint { re, im }, qpow)
+        // value = (re + i im) / qden^{d−1}, derivative (dre + i dim) / qden^{d−2}
+        (GaussianPoint { re, im }, qpow, GaussianPoint { re: dre, im: dim }, dpow)
     };
     // the points as Gaussian integers over positive denominators: the tests
     // below need only signs and one comparison of norms, so no fraction is
@@ -569,16 +590,43 @@ fn winding_count(s: &Scaled, rho: &Rational) -> std::result::Result<usize, Strin
         // is a multiple of the step, so the walk lands on t = 1 exactly
         let (mut a, mut j) = (Integer::new(), 0u32);
         while Integer::from(&a >> j) < 1u32 {
-            let (g, den) = eval_at(q, &a, j);
+            let (g, den, dg, dden) = eval_at(q, &a, j);
             // |P(z_a)|² · den² as an integer, compared with margin² · den²
             let norm2 = Integer::from(&g.re * &g.re) + Integer::from(&g.im * &g.im);
             let den2 = Integer::from(&den * &den);
+            // |P(z_a)| rounded down and |P′(z_a)| rounded up
+            let quotient = |num: &Integer, den: &Integer, round: Round| {
+                let (n, d) = (
+                    Float::with_val_round(64, num, round).0,
+                    Float::with_val_round(64, den, if round == Round::Up { Round::Down } else { Round::Up }).0,
+                );
+                let mut q = Float::with_val_round(64, &n / &d, round).0;
+                q.sqrt_round(round);
+                q
+            };
+            let size_lo = quotient(&norm2, &den2, Round::Down);
+            let dnorm2 = Integer::from(&dg.re * &dg.re) + Integer::from(&dg.im * &dg.im);
+            let slope_hi = quotient(&dnorm2, &Integer::from(&dden * &dden), Round::Up);
             polygon.push(g);
             if polygon.len() > MAX_POINTS {
                 return Err("the circle needs too many points (a zero of P lies near it)".into());
             }
             let mut k = j.max(2);
             loop {
+                // the arc from z_a has length δ ≤ 2ρ·2^−k and stays in the disc:
+                // |P(z) − P(z_a)| ≤ |P′(z_a)|δ + M2 δ²/2 (Taylor) and ≤ L δ
+                let delta = Float::with_val_round(64, &Rational::from(rho * 2u32), Round::Up).0 >> k;
+                let taylor = {
+                    let lin = Float::with_val_round(64, &slope_hi * &delta, Round::Up).0;
+                    let d2 = Float::with_val_round(64, &delta * &delta, Round::Up).0;
+                    let quad = Float::with_val_round(64, &curv_up * &d2, Round::Up).0 >> 1u32;
+                    Float::with_val_round(64, &lin + &quad, Round::Up).0
+                };
+                let global = Float::with_val_round(64, &lip_up * &delta, Round::Up).0;
+                let moved = if taylor < global { taylor } else { global };
+                if Float::with_val_round(64, &moved + &ebar_up, Round::Up).0 < size_lo {
+                    break;
+                }
                 let dt = Rational::from((Integer::from(1), Integer::from(1) << k));
                 let margin = &ebar + Rational::from(&lip * 2u32) * rho * &dt;
                 let (mnum, mden) = margin.into_numer_denom();
