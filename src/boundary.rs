@@ -16,7 +16,7 @@
 //! fix a 2-dimensional space of initial data; its basis gives two series, and
 //! the conditions at η = 1 applied to them give the 2×2 frequency determinant.
 
-use crate::error::{AmdmError, Result};
+use crate::error::{AmdmError, Parameter, Result};
 use crate::exact::parse_rational;
 use crate::model::{Beam, LoadLaw, OdeCoefficients, ThrustModel, poly_derivative, poly_eval};
 use crate::poly::QPoly;
@@ -54,18 +54,27 @@ pub enum End {
     Right,
 }
 
-impl EndCondition {
+impl std::str::FromStr for EndCondition {
+    type Err = AmdmError;
+
     /// Parse `free`, `clamped`, `pinned`, `sliding` or `spring:kt=A,kr=B`
-    /// (an omitted stiffness is 0); `argument` names the option in errors.
+    /// (an omitted stiffness is 0; both zero is `free`). Errors name
+    /// [`Parameter::EndCondition`]; [`AmdmError::for_parameter`] assigns them
+    /// to an end.
     ///
     /// ```
     /// use amdm::boundary::EndCondition;
+    /// use amdm::error::Parameter;
     /// use rug::Rational;
-    /// let s = EndCondition::parse("spring:kt=1/2", "--left").unwrap();
+    /// let s: EndCondition = "spring:kt=1/2".parse().unwrap();
     /// assert_eq!(s, EndCondition::Spring { kt: Rational::from((1, 2)), kr: Rational::new() });
-    /// assert!(EndCondition::parse("spring:kt=-1", "--left").is_err());
+    /// assert_eq!("clamped".parse::<EndCondition>().unwrap(), EndCondition::Clamped);
+    /// assert_eq!("spring:kt=0".parse::<EndCondition>().unwrap(), EndCondition::Free);
+    /// let e = "spring:kt=-1".parse::<EndCondition>().unwrap_err();
+    /// assert_eq!(e.parameter(), Some(Parameter::EndCondition));
     /// ```
-    pub fn parse(text: &str, argument: &str) -> Result<EndCondition> {
+    fn from_str(text: &str) -> Result<EndCondition> {
+        let parameter = Parameter::EndCondition;
         match text {
             "free" => return Ok(EndCondition::Free),
             "clamped" => return Ok(EndCondition::Clamped),
@@ -78,7 +87,7 @@ impl EndCondition {
             .or(if text == "spring" { Some("") } else { None })
         else {
             return Err(AmdmError::invalid(
-                argument,
+                parameter,
                 format!("unknown end condition '{text}' (free, clamped, pinned, sliding, spring:kt=A,kr=B)"),
             ));
         };
@@ -87,21 +96,21 @@ impl EndCondition {
         for part in spec.split(',').filter(|s| !s.is_empty()) {
             let (key, value) = part
                 .split_once('=')
-                .ok_or_else(|| AmdmError::invalid(argument, format!("'{part}' should be kt=A or kr=B")))?;
-            let v = parse_rational(value, argument)?;
+                .ok_or_else(|| AmdmError::invalid(parameter, format!("'{part}' should be kt=A or kr=B")))?;
+            let v = parse_rational(value, parameter)?;
             if v < 0 {
                 return Err(AmdmError::invalid(
-                    argument,
+                    parameter,
                     format!("spring stiffness {key} = {v} must be ≥ 0"),
                 ));
             }
             match key.trim() {
                 "kt" if !seen_t => (kt, seen_t) = (v, true),
                 "kr" if !seen_r => (kr, seen_r) = (v, true),
-                "kt" | "kr" => return Err(AmdmError::invalid(argument, format!("{key} given twice"))),
+                "kt" | "kr" => return Err(AmdmError::invalid(parameter, format!("{key} given twice"))),
                 other => {
                     return Err(AmdmError::invalid(
-                        argument,
+                        parameter,
                         format!("unknown spring stiffness '{other}' (kt, kr)"),
                     ));
                 }
@@ -115,7 +124,9 @@ impl EndCondition {
         }
         Ok(EndCondition::Spring { kt, kr })
     }
+}
 
+impl EndCondition {
     /// The two rows of coefficients of (φ, φ', φ'', φ''') at `end`.
     /// `slope` is p'(end)/p(end), the shear's φ'' coefficient.
     pub fn rows(&self, end: End, slope: &Rational) -> [[Rational; 4]; 2] {

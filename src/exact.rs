@@ -2,29 +2,30 @@
 //! rationals; no binary floating point is ever involved.  Uses nothing but
 //! `error` and `limits`.
 
-use crate::error::{AmdmError, Result};
+use crate::error::{AmdmError, Parameter, Result};
 use rug::{Integer, Rational};
 
 /// Largest decimal exponent accepted in input (keeps `1e999999999` from
 /// allocating a gigantic integer).
 pub const MAX_EXPONENT: i64 = crate::limits::MAX_EXPONENT;
 
-/// Parse an exact rational from `text`; `argument` names the option in errors.
+/// Parse an exact rational from `text`; errors name `parameter`.
 ///
 /// Accepted forms: an integer (`-3`), a fraction (`1/4`, `-7/3`), a decimal
 /// (`0.25`, `.5`, `2.`), and a decimal with exponent (`25e-2`, `1.5E3`).
 ///
 /// ```
+/// use amdm::error::Parameter;
 /// use amdm::exact::parse_rational;
 /// use rug::Rational;
 /// let quarter = Rational::from((1, 4));
-/// assert_eq!(parse_rational("1/4", "--beta").unwrap(), quarter);
-/// assert_eq!(parse_rational("0.25", "--beta").unwrap(), quarter);
-/// assert_eq!(parse_rational("25e-2", "--beta").unwrap(), quarter);
-/// assert!(parse_rational("0.2.5", "--beta").is_err());
+/// assert_eq!(parse_rational("1/4", Parameter::Beta).unwrap(), quarter);
+/// assert_eq!(parse_rational("0.25", Parameter::Beta).unwrap(), quarter);
+/// assert_eq!(parse_rational("25e-2", Parameter::Beta).unwrap(), quarter);
+/// assert!(parse_rational("0.2.5", Parameter::Beta).is_err());
 /// ```
-pub fn parse_rational(text: &str, argument: &str) -> Result<Rational> {
-    parse_rational_within(text, argument, crate::limits::MAX_INPUT_BITS)
+pub fn parse_rational(text: &str, parameter: Parameter) -> Result<Rational> {
+    parse_rational_within(text, parameter, crate::limits::MAX_INPUT_BITS)
 }
 
 /// [`parse_rational`] with another limit on the size of the numerator and of
@@ -32,16 +33,17 @@ pub fn parse_rational(text: &str, argument: &str) -> Result<Rational> {
 /// enters the exact series.
 ///
 /// ```
+/// use amdm::error::Parameter;
 /// use amdm::exact::{parse_rational, parse_rational_within};
-/// assert!(parse_rational("1e-100", "--x").is_err());
-/// assert!(parse_rational_within("1e-100", "--x", 4096).is_ok());
+/// assert!(parse_rational("1e-100", Parameter::Tolerance).is_err());
+/// assert!(parse_rational_within("1e-100", Parameter::Tolerance, 4096).is_ok());
 /// ```
-pub fn parse_rational_within(text: &str, argument: &str, max_bits: u32) -> Result<Rational> {
-    let r = parse_rational_unbounded(text, argument)?;
+pub fn parse_rational_within(text: &str, parameter: Parameter, max_bits: u32) -> Result<Rational> {
+    let r = parse_rational_unbounded(text, parameter)?;
     let bits = r.numer().significant_bits().max(r.denom().significant_bits());
     if bits > max_bits {
-        return Err(AmdmError::too_large(
-            argument,
+        return Err(AmdmError::limit_exceeded(
+            parameter,
             format!(
                 "'{}' needs {bits} bits in its numerator or denominator; the limit is {max_bits} bits (about {} digits)",
                 shorten(text),
@@ -60,10 +62,10 @@ fn shorten(text: &str) -> String {
     }
 }
 
-fn parse_rational_unbounded(text: &str, argument: &str) -> Result<Rational> {
+fn parse_rational_unbounded(text: &str, parameter: Parameter) -> Result<Rational> {
     if text.len() > crate::limits::MAX_INPUT_CHARS {
-        return Err(AmdmError::too_large(
-            argument,
+        return Err(AmdmError::limit_exceeded(
+            parameter,
             format!(
                 "the value is {} characters long; the limit is {}",
                 text.len(),
@@ -74,7 +76,7 @@ fn parse_rational_unbounded(text: &str, argument: &str) -> Result<Rational> {
     let s = text.trim();
     let bad = || {
         AmdmError::invalid(
-            argument,
+            parameter,
             format!(
                 "'{}' is not an exact number (use forms like 1/4, 0.25 or 25e-2)",
                 shorten(text)
@@ -89,7 +91,7 @@ fn parse_rational_unbounded(text: &str, argument: &str) -> Result<Rational> {
         let d = parse_integer(d).ok_or_else(bad)?;
         if d.is_zero() {
             return Err(AmdmError::invalid(
-                argument,
+                parameter,
                 format!("'{}' has a zero denominator", shorten(text)),
             ));
         }
@@ -103,8 +105,8 @@ fn parse_rational_unbounded(text: &str, argument: &str) -> Result<Rational> {
         None => (s, 0),
     };
     if exponent.abs() > MAX_EXPONENT {
-        return Err(AmdmError::too_large(
-            argument,
+        return Err(AmdmError::limit_exceeded(
+            parameter,
             format!("exponent in '{}' exceeds the limit of {MAX_EXPONENT}", shorten(text)),
         ));
     }
@@ -169,7 +171,7 @@ mod tests {
 
     #[test]
     fn forms() {
-        let p = |s| parse_rational(s, "--x");
+        let p = |s| parse_rational(s, Parameter::Tolerance);
         assert_eq!(p("-3").unwrap(), Rational::from(-3));
         assert_eq!(p("-7/3").unwrap(), Rational::from((-7, 3)));
         assert_eq!(p(".5").unwrap(), Rational::from((1, 2)));
@@ -180,13 +182,13 @@ mod tests {
         ] {
             assert!(p(bad).is_err(), "{bad} should be rejected");
         }
-        assert!(matches!(p("1e100000"), Err(AmdmError::TooLarge { .. })));
+        assert!(matches!(p("1e100000"), Err(AmdmError::LimitExceeded { .. })));
         // 2^128 fits no longer: the input-size limit
         assert!(p("340282366920938463463374607431768211455").is_ok());
         assert!(matches!(
             p("340282366920938463463374607431768211456"),
-            Err(AmdmError::TooLarge { .. })
+            Err(AmdmError::LimitExceeded { .. })
         ));
-        assert!(matches!(p(&"1".repeat(20_000)), Err(AmdmError::TooLarge { .. })));
+        assert!(matches!(p(&"1".repeat(20_000)), Err(AmdmError::LimitExceeded { .. })));
     }
 }

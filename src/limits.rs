@@ -165,15 +165,18 @@ pub fn summary() -> String {
 
 /// The limits both solvers share: 1 ≤ modes ≤ [`MAX_MODES`] and digits ≥ 1.
 pub fn check_modes_and_digits(modes: usize, digits: u32) -> crate::error::Result<()> {
-    use crate::error::AmdmError;
+    use crate::error::{AmdmError, Parameter};
     if modes == 0 {
-        return Err(AmdmError::invalid("--modes", "must be at least 1"));
+        return Err(AmdmError::invalid(Parameter::Modes, "must be at least 1"));
     }
     if modes > MAX_MODES {
-        return Err(AmdmError::too_large("--modes", format!("at most {MAX_MODES} modes")));
+        return Err(AmdmError::limit_exceeded(
+            Parameter::Modes,
+            format!("at most {MAX_MODES} modes"),
+        ));
     }
     if digits == 0 {
-        return Err(AmdmError::invalid("--digits", "must be at least 1"));
+        return Err(AmdmError::invalid(Parameter::Digits, "must be at least 1"));
     }
     Ok(())
 }

@@ -13,7 +13,7 @@
 //! the cone is the paper's `3η − 3βη² + β²η³` (Eq. 13); `λ2 = P l² / (3 E I0 ∫₀¹ q)`
 //! for every taper (docs/method.md).
 
-use crate::error::{AmdmError, Result};
+use crate::error::{AmdmError, Parameter, Result};
 use crate::poly::{antiderivative, poly_axpby};
 pub use crate::poly::{compose_affine, poly_derivative, poly_eval};
 use rug::Rational;
@@ -31,20 +31,33 @@ pub enum Taper {
     Uniform,
 }
 
-impl Taper {
-    /// Parse `cone`, `wedge` or `uniform`.
-    pub fn parse(s: &str) -> Result<Taper> {
+impl std::str::FromStr for Taper {
+    type Err = AmdmError;
+
+    /// Parse `cone`, `wedge` or `uniform` (the names of [`Taper::name`]).
+    ///
+    /// ```
+    /// use amdm::model::Taper;
+    /// assert_eq!("wedge".parse::<Taper>().unwrap(), Taper::Wedge);
+    /// assert_eq!(
+    ///     "conical".parse::<Taper>().unwrap_err().to_string(),
+    ///     "taper: unknown taper 'conical' (cone, wedge, uniform)"
+    /// );
+    /// ```
+    fn from_str(s: &str) -> Result<Taper> {
         match s {
             "cone" => Ok(Taper::Cone),
             "wedge" => Ok(Taper::Wedge),
             "uniform" => Ok(Taper::Uniform),
             _ => Err(AmdmError::invalid(
-                "--taper",
+                Parameter::Taper,
                 format!("unknown taper '{s}' (cone, wedge, uniform)"),
             )),
         }
     }
+}
 
+impl Taper {
     /// Name as used on the command line.
     pub fn name(self) -> &'static str {
         match self {
@@ -76,19 +89,29 @@ pub enum ThrustModel {
     PaperEq18,
 }
 
-impl ThrustModel {
-    /// Parse `eq17` or `paper-eq18`.
-    pub fn parse(s: &str) -> Result<ThrustModel> {
+impl std::str::FromStr for ThrustModel {
+    type Err = AmdmError;
+
+    /// Parse `eq17` or `paper-eq18` (the names of [`ThrustModel::name`]).
+    ///
+    /// ```
+    /// use amdm::model::ThrustModel;
+    /// assert_eq!("paper-eq18".parse::<ThrustModel>().unwrap(), ThrustModel::PaperEq18);
+    /// assert!("eq18".parse::<ThrustModel>().is_err());
+    /// ```
+    fn from_str(s: &str) -> Result<ThrustModel> {
         match s {
             "eq17" => Ok(ThrustModel::Eq17),
             "paper-eq18" => Ok(ThrustModel::PaperEq18),
             _ => Err(AmdmError::invalid(
-                "--model",
+                Parameter::ThrustModel,
                 format!("unknown model '{s}' (eq17, paper-eq18)"),
             )),
         }
     }
+}
 
+impl ThrustModel {
     /// Name as used on the command line.
     pub fn name(self) -> &'static str {
         match self {
@@ -140,9 +163,9 @@ impl ThrustAt {
             "nose" => return Ok(ThrustAt::Nose),
             _ => {}
         }
-        let eta = crate::exact::parse_rational(s, "--thrust-at").map_err(|_| {
+        let eta = crate::exact::parse_rational(s, Parameter::ThrustStation).map_err(|_| {
             AmdmError::invalid(
-                "--thrust-at",
+                Parameter::ThrustStation,
                 format!("'{s}' is not base, nose or a station η in [0, 1]"),
             )
         })?;
@@ -160,7 +183,7 @@ impl ThrustAt {
             Ok(ThrustAt::Station(eta))
         } else {
             Err(AmdmError::invalid(
-                "--thrust-at",
+                Parameter::ThrustStation,
                 format!("station η = {eta} lies outside [0, 1]"),
             ))
         }
@@ -500,13 +523,13 @@ impl Beam {
     pub fn preset(taper: Taper, beta: Rational) -> Result<Beam> {
         if taper == Taper::Uniform && beta != 0 {
             return Err(AmdmError::invalid(
-                "--beta",
+                Parameter::Beta,
                 "the uniform taper has β = 0 (α = 1); give a cone or wedge for a tapered beam",
             ));
         }
         if !(MIN_PRESET_BETA..=1).contains(&beta) {
             return Err(AmdmError::invalid(
-                "--beta",
+                Parameter::Beta,
                 format!(
                     "β = {beta} is outside [{MIN_PRESET_BETA}, 1] (α = 1 − β must lie in [0, {}]; β = 1 is the sharp tip)",
                     1 - MIN_PRESET_BETA
@@ -533,7 +556,7 @@ impl Beam {
     pub fn general(stiffness: RationalPoly, mass: RationalPoly) -> Result<Beam> {
         let at0 = |p: &[Rational]| poly_eval(p, &Rational::new());
         if at0(&stiffness) != 1 || at0(&mass) != 1 {
-            return Err(AmdmError::invalid("stiffness/mass", "p(0) and q(0) must equal 1"));
+            return Err(AmdmError::description("stiffness/mass", "p(0) and q(0) must equal 1"));
         }
         let segment = Segment {
             start: Rational::new(),
@@ -584,7 +607,7 @@ impl Beam {
         check_segments(&segments, preset)?;
         for a in &attachments {
             if a.at < 0 || a.at > 1 {
-                return Err(AmdmError::invalid(
+                return Err(AmdmError::description(
                     "attachment",
                     format!("station η = {} lies outside [0, 1]", a.at),
                 ));
@@ -596,7 +619,7 @@ impl Beam {
                 ("kr", &a.kr),
             ] {
                 if *v < 0 {
-                    return Err(AmdmError::invalid(
+                    return Err(AmdmError::description(
                         "attachment",
                         format!("{name} = {v} at η = {} must be ≥ 0", a.at),
                     ));
@@ -696,7 +719,7 @@ impl Beam {
                         ThrustAt::Base => self.stations[0].follower = Rational::from(1),
                         ThrustAt::Nose => self.stations.last_mut().expect("two ends").follower = Rational::from(-1),
                         ThrustAt::Station(_) => {
-                            return Err(AmdmError::invalid(
+                            return Err(AmdmError::description(
                                 "load",
                                 "an end force acts at the base or the nose, not inside",
                             ));
@@ -816,17 +839,17 @@ impl Beam {
 /// Segments must cover [0, 1] in order, with positive stiffness and mass.
 fn check_segments(segments: &[Segment], allow_sharp_tip: bool) -> Result<()> {
     let Some(first) = segments.first() else {
-        return Err(AmdmError::invalid("segments", "a beam needs at least one segment"));
+        return Err(AmdmError::description("segments", "a beam needs at least one segment"));
     };
     if first.start != 0 {
-        return Err(AmdmError::invalid(
+        return Err(AmdmError::description(
             "segments",
             format!("the first segment starts at η = {}, not 0", first.start),
         ));
     }
     for (i, s) in segments.iter().enumerate() {
         if s.end <= s.start {
-            return Err(AmdmError::invalid(
+            return Err(AmdmError::description(
                 "segments",
                 format!("segment {} has end {} ≤ start {}", i + 1, s.end, s.start),
             ));
@@ -834,7 +857,7 @@ fn check_segments(segments: &[Segment], allow_sharp_tip: bool) -> Result<()> {
         if let Some(next) = segments.get(i + 1)
             && next.start != s.end
         {
-            return Err(AmdmError::invalid(
+            return Err(AmdmError::description(
                 "segments",
                 format!(
                     "segment {} ends at η = {} but segment {} starts at η = {}",
@@ -848,7 +871,7 @@ fn check_segments(segments: &[Segment], allow_sharp_tip: bool) -> Result<()> {
         let positive = |p: &[Rational], what: &str| -> Result<()> {
             match positive_on(p, &s.start, &s.end) {
                 Some(true) => Ok(()),
-                Some(false) => Err(AmdmError::invalid(
+                Some(false) => Err(AmdmError::description(
                     "segments",
                     format!(
                         "segment {}: the {what} is not positive on [{}, {}]",
@@ -857,7 +880,7 @@ fn check_segments(segments: &[Segment], allow_sharp_tip: bool) -> Result<()> {
                         s.end
                     ),
                 )),
-                None => Err(AmdmError::invalid(
+                None => Err(AmdmError::description(
                     "segments",
                     format!(
                         "segment {}: could not prove the {what} positive on [{}, {}]",
@@ -879,7 +902,7 @@ fn check_segments(segments: &[Segment], allow_sharp_tip: bool) -> Result<()> {
         }
     }
     if segments.last().expect("non-empty").end != 1 {
-        return Err(AmdmError::invalid("segments", "the last segment must end at η = 1"));
+        return Err(AmdmError::description("segments", "the last segment must end at η = 1"));
     }
     Ok(())
 }

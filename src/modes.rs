@@ -37,7 +37,7 @@ use crate::boundary::{End, Problem, initial_basis};
 
 mod piecewise;
 use crate::certify::Certificate;
-use crate::error::{AmdmError, Result};
+use crate::error::{AmdmError, Parameter, Result};
 use crate::model::{poly_derivative, poly_eval};
 use crate::poly::{QPoly, QTerm};
 use crate::roots::RootBounds;
@@ -81,7 +81,10 @@ pub fn solved_modes(sol: &Solution) -> Vec<SolvedMode> {
             status: if m.converged {
                 "converged".to_string()
             } else {
-                format!("not converged: {}", m.reason.clone().unwrap_or_default())
+                format!(
+                    "not converged: {}",
+                    m.reason.as_ref().map(ToString::to_string).unwrap_or_default()
+                )
             },
         })
         .collect()
@@ -101,7 +104,10 @@ pub fn certified_modes(cert: &Certificate) -> Vec<SolvedMode> {
             status: if m.certified {
                 "certified".to_string()
             } else {
-                format!("not certified: {}", m.reason.clone().unwrap_or_default())
+                format!(
+                    "not certified: {}",
+                    m.reason.as_ref().map(ToString::to_string).unwrap_or_default()
+                )
             },
         })
         .collect()
@@ -383,7 +389,7 @@ pub(crate) fn null_combination(rows: &[[Rational; 4]; 2], states: &[[Rational; 4
     let row = usize::from(size(&f[1]) > size(&f[0]));
     if size(&f[row]).is_zero() {
         return Err(AmdmError::invalid(
-            "--mode",
+            Parameter::Mode,
             "both end conditions at η = 1 vanish for both basis solutions (a double eigenvalue); the shape is not unique",
         ));
     }
@@ -402,11 +408,11 @@ impl ModeShape {
         prec: u32,
     ) -> Result<ModeShape> {
         if terms < 8 {
-            return Err(AmdmError::invalid("--terms", "at least 8 terms are needed"));
+            return Err(AmdmError::invalid(Parameter::Terms, "at least 8 terms are needed"));
         }
         if !crate::boundary::plain_series_applies(problem) {
             return Err(AmdmError::invalid(
-                "--beam",
+                Parameter::Beam,
                 "the shape polynomial of Eq. (39) is one series about η = 0: beams with several pieces, point masses, springs or a dead end load have no shape export (their frequencies are certified by `amdm solve`)",
             ));
         }
@@ -443,7 +449,7 @@ impl ModeShape {
         // C_0..C_3 are φ(0), φ'(0), φ''(0)/2, φ'''(0)/6 (Eq. 32), so their
         // signs are those of the derivatives.
         let Some(lead) = (0..4).map(|k| combined.coeff(k)).find(|c| !c.is_zero()) else {
-            return Err(AmdmError::invalid("--mode", "the combined initial data vanish"));
+            return Err(AmdmError::invalid(Parameter::Mode, "the combined initial data vanish"));
         };
         let inverse = Rational::from(lead.recip_ref());
         let polynomial = QPoly::linear_combination(&[QTerm {
@@ -481,7 +487,7 @@ impl ModeShape {
         let modes = solved_modes(sol);
         let Some(m) = modes.iter().find(|m| m.index == index) else {
             return Err(AmdmError::invalid(
-                "--mode",
+                Parameter::Mode,
                 format!("mode {index} was not solved ({} mode(s) available)", modes.len()),
             ));
         };
@@ -628,13 +634,13 @@ pub fn exported_bounds(problem: &Problem, shape: &ModeShape, coeffs: &[Rational]
 pub fn check_samples(samples: usize) -> Result<()> {
     if samples < 2 {
         return Err(AmdmError::invalid(
-            "--samples",
+            Parameter::Samples,
             format!("must be at least 2 (got {samples}): the grid includes both ends"),
         ));
     }
     if samples > MAX_SAMPLES {
-        return Err(AmdmError::too_large(
-            "--samples",
+        return Err(AmdmError::limit_exceeded(
+            Parameter::Samples,
             format!("at most {MAX_SAMPLES} (got {samples})"),
         ));
     }

@@ -10,7 +10,7 @@
 
 use crate::boundary::has_sharp_tip;
 use crate::boundary::{Problem, RemovedFactors, frequency_determinant};
-use crate::error::{AmdmError, Result};
+use crate::error::{AmdmError, Message, Parameter, Result};
 use crate::limits::{MAX_DIGITS, MAX_TERMS, check_modes_and_digits};
 use crate::roots::{RootBounds, SturmSequence, isolate_positive_roots, precision_for, refine_root};
 use rug::ops::Pow;
@@ -64,14 +64,26 @@ fn choose_lambda1_degree(full: &crate::poly::QPoly, lambda: &Float, digits: u32,
 pub fn check_series_reaches_end(problem: &Problem) -> Result<()> {
     if has_sharp_tip(problem) {
         return Err(AmdmError::invalid(
-            "--beta",
-            "the plain AMDM series about η = 0 cannot be evaluated at a sharp tip (β = 1, section zero at η = 1); use `amdm solve` without --terms/--uncertified (certified, Frobenius expansion at the tip)",
+            Parameter::Beta,
+            Message::text(
+                "the plain AMDM series about η = 0 cannot be evaluated at a sharp tip (β = 1, section zero at η = 1); use `amdm solve` without ",
+            )
+            .name(Parameter::Terms)
+            .then("/")
+            .name(Parameter::Uncertified)
+            .then(" (certified, Frobenius expansion at the tip)"),
         ));
     }
     if !crate::boundary::plain_series_applies(problem) {
         return Err(AmdmError::invalid(
-            "--beam",
-            "the plain AMDM series about η = 0 covers one piece with plain ends; this beam has several pieces, point masses, springs or a dead end load: use the certified path (omit --terms/--uncertified)",
+            Parameter::Beam,
+            Message::text(
+                "the plain AMDM series about η = 0 covers one piece with plain ends; this beam has several pieces, point masses, springs or a dead end load: use the certified path (omit ",
+            )
+            .name(Parameter::Terms)
+            .then("/")
+            .name(Parameter::Uncertified)
+            .then(")"),
         ));
     }
     Ok(())
@@ -177,7 +189,69 @@ pub struct Mode {
     /// Whether two successive orders agree to the digits asked (Eq. 37); evidence, not proof.
     pub converged: bool,
     /// Why it did not converge (`None` when it did).
-    pub reason: Option<String>,
+    pub reason: Option<ConvergenceReason>,
+}
+
+/// Why a mode of the plain series did not converge (Eq. 37 not met).
+///
+/// ```
+/// use amdm::truncated::ConvergenceReason;
+/// let r = ConvergenceReason::Disagree { previous: 39, terms: 40, digits: 12 };
+/// assert_eq!(r.to_string(), "orders 39 and 40 disagree in the first 12 digits (Eq. 37 not met)");
+/// assert_eq!(ConvergenceReason::NoSecondOrder.to_string(), "no second order to compare with");
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ConvergenceReason {
+    /// The automatic search reached its ceiling `max_terms` with the last two
+    /// orders still disagreeing.
+    SearchStopped {
+        /// The order before the last.
+        previous: usize,
+        /// The last order.
+        terms: usize,
+        /// Digits asked.
+        digits: u32,
+        /// The ceiling on n.
+        max_terms: usize,
+    },
+    /// At a fixed order n, orders n − 1 and n disagree.
+    Disagree {
+        /// The order n − 1.
+        previous: usize,
+        /// The order n.
+        terms: usize,
+        /// Digits asked.
+        digits: u32,
+    },
+    /// Only one order has this root.
+    NoSecondOrder,
+}
+
+impl std::fmt::Display for ConvergenceReason {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            // the sentence names the option that raises the ceiling, as the
+            // command line prints it
+            ConvergenceReason::SearchStopped {
+                previous,
+                terms,
+                digits,
+                max_terms,
+            } => write!(
+                f,
+                "orders {previous} and {terms} disagree in the first {digits} digits and the search stopped at --max-terms {max_terms}"
+            ),
+            ConvergenceReason::Disagree {
+                previous,
+                terms,
+                digits,
+            } => write!(
+                f,
+                "orders {previous} and {terms} disagree in the first {digits} digits (Eq. 37 not met)"
+            ),
+            ConvergenceReason::NoSecondOrder => f.write_str("no second order to compare with"),
+        }
+    }
 }
 
 /// How to choose the truncation order.
@@ -231,19 +305,25 @@ pub struct Solution {
 pub fn check_options(o: &SolveOptions) -> Result<()> {
     check_modes_and_digits(o.modes, o.digits)?;
     if o.digits > MAX_DIGITS {
-        return Err(AmdmError::too_large("--digits", format!("at most {MAX_DIGITS} digits")));
+        return Err(AmdmError::limit_exceeded(
+            Parameter::Digits,
+            format!("at most {MAX_DIGITS} digits"),
+        ));
     }
     if let Some(n) = o.terms {
         if n > MAX_TERMS {
-            return Err(AmdmError::too_large("--terms", format!("at most {MAX_TERMS} terms")));
+            return Err(AmdmError::limit_exceeded(
+                Parameter::Terms,
+                format!("at most {MAX_TERMS} terms"),
+            ));
         }
         if n < 8 {
-            return Err(AmdmError::invalid("--terms", "at least 8 terms are needed"));
+            return Err(AmdmError::invalid(Parameter::Terms, "at least 8 terms are needed"));
         }
     }
     if o.max_terms > MAX_TERMS {
-        return Err(AmdmError::too_large(
-            "--max-terms",
+        return Err(AmdmError::limit_exceeded(
+            Parameter::MaxTerms,
             format!("at most {MAX_TERMS} terms"),
         ));
     }
@@ -251,7 +331,7 @@ pub fn check_options(o: &SolveOptions) -> Result<()> {
         && (c == 0 || c > MAX_TERMS)
     {
         return Err(AmdmError::invalid(
-            "--lambda1-degree",
+            Parameter::Lambda1Degree,
             format!("must lie in 1..={MAX_TERMS}"),
         ));
     }
@@ -283,14 +363,12 @@ pub fn solve(problem: &Problem, lambda2: &Rational, o: &SolveOptions) -> Result<
         let cur = roots_at_order(problem, lambda2, n, o.lambda1_degree, o.modes, o.digits);
         tried.push(n);
         if cur.roots.len() < o.modes {
-            return Err(AmdmError::invalid(
-                "--terms",
-                format!(
-                    "{n} terms are too few: the truncated determinant has only {} positive root(s), {} requested",
-                    cur.roots.len(),
-                    o.modes
-                ),
-            ));
+            return Err(AmdmError::RootsNotFound {
+                order: n,
+                found: cur.roots.len(),
+                requested: o.modes,
+                fixed_order: true,
+            });
         }
         let prev = roots_at_order(problem, lambda2, n - 1, o.lambda1_degree, o.modes, o.digits);
         tried.push(n - 1);
@@ -300,15 +378,12 @@ pub fn solve(problem: &Problem, lambda2: &Rational, o: &SolveOptions) -> Result<
     if n0 > o.max_terms {
         // the series about η = 0 cannot reach these digits within the ceiling:
         // refuse at once rather than run for minutes and report failure.
-        return Err(AmdmError::too_large(
-            "--digits",
-            format!(
-                "{} digits need about {n0} terms at β = {}, above --max-terms {} (limit {MAX_TERMS})",
-                o.digits,
-                problem.beam.beta(),
-                o.max_terms
-            ),
-        ));
+        return Err(AmdmError::OrderOutOfReach {
+            digits: o.digits,
+            order: n0,
+            beta: problem.beam.beta().clone(),
+            max_terms: o.max_terms,
+        });
     }
     let mut n = n0;
     let mut prev: Option<OrderRoots> = None;
@@ -325,10 +400,12 @@ pub fn solve(problem: &Problem, lambda2: &Rational, o: &SolveOptions) -> Result<
         }
         if n + (n / 10).max(8) > o.max_terms {
             if !enough {
-                return Err(AmdmError::too_large(
-                    "--modes",
-                    format!("only {} positive root(s) found up to {n} terms", cur.roots.len()),
-                ));
+                return Err(AmdmError::RootsNotFound {
+                    order: n,
+                    found: cur.roots.len(),
+                    requested: o.modes,
+                    fixed_order: false,
+                });
             }
             return Ok(assemble(cur, prev, o, tried, true));
         }
@@ -349,18 +426,21 @@ fn assemble(cur: OrderRoots, prev: Option<OrderRoots>, o: &SolveOptions, tried: 
                 None
             } else if let Some((pn, _)) = &previous {
                 Some(if auto {
-                    format!(
-                        "orders {pn} and {} disagree in the first {} digits and the search stopped at --max-terms {}",
-                        cur.terms, o.digits, o.max_terms
-                    )
+                    ConvergenceReason::SearchStopped {
+                        previous: *pn,
+                        terms: cur.terms,
+                        digits: o.digits,
+                        max_terms: o.max_terms,
+                    }
                 } else {
-                    format!(
-                        "orders {pn} and {} disagree in the first {} digits (Eq. 37 not met)",
-                        cur.terms, o.digits
-                    )
+                    ConvergenceReason::Disagree {
+                        previous: *pn,
+                        terms: cur.terms,
+                        digits: o.digits,
+                    }
                 })
             } else {
-                Some("no second order to compare with".to_string())
+                Some(ConvergenceReason::NoSecondOrder)
             };
             Mode {
                 index: i + 1,

@@ -19,7 +19,7 @@
 //! nondimensional throughout, and the physical units are needed only when a
 //! result is reported.
 
-use crate::error::{AmdmError, Result};
+use crate::error::{AmdmError, Message, Parameter, Result};
 use rug::float::{Constant, Round};
 use rug::{Float, Rational};
 use serde_json::{Value, json};
@@ -159,23 +159,23 @@ impl PhysicalBeam {
         density: Rational,
         section: Section,
     ) -> Result<PhysicalBeam> {
-        let positive = |x: &Rational, name: &str| {
+        let positive = |x: &Rational, name: Parameter| {
             if *x > 0 {
                 Ok(())
             } else {
                 Err(AmdmError::invalid(name, format!("must be positive (got {x})")))
             }
         };
-        positive(&length, "--length")?;
-        positive(&youngs_modulus, "--youngs-modulus")?;
-        positive(&density, "--density")?;
+        positive(&length, Parameter::Length)?;
+        positive(&youngs_modulus, Parameter::YoungsModulus)?;
+        positive(&density, Parameter::Density)?;
         match &section {
             Section::AreaAndSecondMoment { area, second_moment } => {
-                positive(area, "--area")?;
-                positive(second_moment, "--second-moment")?;
+                positive(area, Parameter::Area)?;
+                positive(second_moment, Parameter::SecondMoment)?;
             }
-            Section::SolidCircle { diameter } => positive(diameter, "--diameter")?,
-            Section::Square { side } => positive(side, "--side")?,
+            Section::SolidCircle { diameter } => positive(diameter, Parameter::Diameter)?,
+            Section::Square { side } => positive(side, Parameter::Side)?,
         }
         Ok(PhysicalBeam {
             length,
@@ -271,47 +271,77 @@ pub fn from_flags(
     if !any {
         return Ok(None);
     }
-    let need = |v: Option<&str>, name: &str| -> Result<Rational> {
+    let need = |v: Option<&str>, name: Parameter| -> Result<Rational> {
         match v {
             Some(s) => parse_rational(s, name),
             None => Err(AmdmError::invalid(
                 name,
-                "needed for dimensional frequencies (give --length, --youngs-modulus, --density and one section)",
+                Message::text("needed for dimensional frequencies (give ")
+                    .name(Parameter::Length)
+                    .then(", ")
+                    .name(Parameter::YoungsModulus)
+                    .then(", ")
+                    .name(Parameter::Density)
+                    .then(" and one section)"),
             )),
         }
     };
-    let l = need(length, "--length")?;
-    let e = need(youngs_modulus, "--youngs-modulus")?;
-    let rho = need(density, "--density")?;
+    let l = need(length, Parameter::Length)?;
+    let e = need(youngs_modulus, Parameter::YoungsModulus)?;
+    let rho = need(density, Parameter::Density)?;
     let section = match (area, second_moment, diameter, side) {
         (Some(a), Some(i), None, None) => Section::AreaAndSecondMoment {
-            area: parse_rational(a, "--area")?,
-            second_moment: parse_rational(i, "--second-moment")?,
+            area: parse_rational(a, Parameter::Area)?,
+            second_moment: parse_rational(i, Parameter::SecondMoment)?,
         },
         (None, None, Some(d), None) => Section::SolidCircle {
-            diameter: parse_rational(d, "--diameter")?,
+            diameter: parse_rational(d, Parameter::Diameter)?,
         },
         (None, None, None, Some(s)) => Section::Square {
-            side: parse_rational(s, "--side")?,
+            side: parse_rational(s, Parameter::Side)?,
         },
         (Some(_), None, None, None) => {
-            return Err(AmdmError::invalid("--second-moment", "--area needs --second-moment"));
+            return Err(AmdmError::invalid(
+                Parameter::SecondMoment,
+                Message::default()
+                    .name(Parameter::Area)
+                    .then(" needs ")
+                    .name(Parameter::SecondMoment),
+            ));
         }
         (None, Some(_), None, None) => {
-            return Err(AmdmError::invalid("--area", "--second-moment needs --area"));
+            return Err(AmdmError::invalid(
+                Parameter::Area,
+                Message::default()
+                    .name(Parameter::SecondMoment)
+                    .then(" needs ")
+                    .name(Parameter::Area),
+            ));
         }
         (None, None, None, None) => {
             return Err(AmdmError::invalid(
-                "--area",
-                "give one section: --area with --second-moment, --diameter, or --side",
+                Parameter::Area,
+                Message::text("give one section: ").then_message(one_section()),
             ));
         }
         _ => {
             return Err(AmdmError::invalid(
-                "--area",
-                "give only one section: --area with --second-moment, --diameter, or --side",
+                Parameter::Area,
+                Message::text("give only one section: ").then_message(one_section()),
             ));
         }
     };
     PhysicalBeam::new(l, e, rho, section).map(Some)
+}
+
+/// "A with I, d, or s": the ways to give one reference section.
+fn one_section() -> Message {
+    Message::default()
+        .name(Parameter::Area)
+        .then(" with ")
+        .name(Parameter::SecondMoment)
+        .then(", ")
+        .name(Parameter::Diameter)
+        .then(", or ")
+        .name(Parameter::Side)
 }

@@ -39,7 +39,7 @@
 //! ```
 
 use crate::boundary::EndCondition;
-use crate::error::{AmdmError, Result};
+use crate::error::{AmdmError, Parameter, Result};
 use crate::exact::parse_rational;
 use crate::model::{Attachment, Beam, LoadLaw, RationalPoly, Segment, Taper, ThrustAt, compose_affine, positive_on};
 use rug::Rational;
@@ -180,13 +180,13 @@ impl VehicleFile {
     /// Read `path` (at most [`MAX_FILE_BYTES`]) and parse it; errors name the
     /// line and the field (the caller adds the path).
     pub fn read(path: &Path) -> Result<VehicleFile> {
-        let io = |e: std::io::Error| AmdmError::invalid("file", format!("cannot read: {e}"));
+        let io = |e: std::io::Error| AmdmError::description("file", format!("cannot read: {e}"));
         let meta = std::fs::metadata(path).map_err(io)?;
         if !meta.is_file() {
-            return Err(AmdmError::invalid("file", "not a regular file"));
+            return Err(AmdmError::description("file", "not a regular file"));
         }
         if meta.len() > MAX_FILE_BYTES {
-            return Err(AmdmError::too_large(
+            return Err(AmdmError::description_too_large(
                 "file",
                 format!("{} bytes; the limit is {MAX_FILE_BYTES}", meta.len()),
             ));
@@ -199,19 +199,19 @@ impl VehicleFile {
             .read_to_end(&mut bytes)
             .map_err(io)?;
         if bytes.len() as u64 > MAX_FILE_BYTES {
-            return Err(AmdmError::too_large(
+            return Err(AmdmError::description_too_large(
                 "file",
                 format!("the limit is {MAX_FILE_BYTES} bytes"),
             ));
         }
-        let text = String::from_utf8(bytes).map_err(|_| AmdmError::invalid("file", "not UTF-8 text"))?;
+        let text = String::from_utf8(bytes).map_err(|_| AmdmError::description("file", "not UTF-8 text"))?;
         VehicleFile::parse(&text, Format::detect(path, &text))
     }
 
     /// Parse the text of a vehicle file.
     pub fn parse(text: &str, format: Format) -> Result<VehicleFile> {
         if text.len() as u64 > MAX_FILE_BYTES {
-            return Err(AmdmError::too_large(
+            return Err(AmdmError::description_too_large(
                 "file",
                 format!("the limit is {MAX_FILE_BYTES} bytes"),
             ));
@@ -256,7 +256,7 @@ impl VehicleFile {
             Thrust::LoadOverStiffness(x) => x.clone(),
             Thrust::Newtons(p) => {
                 if self.units != Units::Si {
-                    return Err(AmdmError::invalid(
+                    return Err(AmdmError::description(
                         "thrust",
                         "a thrust in newtons needs a file in SI units (units = \"si\")",
                     ));
@@ -507,8 +507,8 @@ impl Scalar for Spanned<TomlValue> {
                 text: src.get(self.span()).unwrap_or("").replace('_', ""),
                 quoted: false,
             }),
-            TomlValue::Many(_) => Err(AmdmError::invalid(
-                &line_and_key(src, line),
+            TomlValue::Many(_) => Err(AmdmError::description(
+                line_and_key(src, line),
                 "expected a number or a string, found an array",
             )),
         }
@@ -538,8 +538,8 @@ fn line_and_key(src: &str, line: usize) -> String {
 fn toml_error(src: &str, e: &toml::de::Error) -> AmdmError {
     let message = e.message().trim().replace('\n', " ");
     match e.span() {
-        Some(span) => AmdmError::invalid(&line_and_key(src, line_of(src, span.start)), message),
-        None => AmdmError::invalid("file", message),
+        Some(span) => AmdmError::description(line_and_key(src, line_of(src, span.start)), message),
+        None => AmdmError::description("file", message),
     }
 }
 
@@ -552,7 +552,7 @@ fn json_lit(src: &str, raw: &RawValue) -> Result<Lit> {
     let t = text.trim();
     if t.starts_with('"') {
         let s: String = serde_json::from_str(t)
-            .map_err(|e| AmdmError::invalid(&format!("line {line}"), format!("bad string: {e}")))?;
+            .map_err(|e| AmdmError::description(format!("line {line}"), format!("bad string: {e}")))?;
         Ok(Lit {
             line,
             text: s,
@@ -565,8 +565,8 @@ fn json_lit(src: &str, raw: &RawValue) -> Result<Lit> {
             quoted: false,
         })
     } else {
-        Err(AmdmError::invalid(
-            &format!("line {line}"),
+        Err(AmdmError::description(
+            format!("line {line}"),
             format!("expected a number or a string, found {}", abbreviate(t)),
         ))
     }
@@ -584,10 +584,10 @@ impl PolyNode for &RawValue {
         if t.starts_with('[') {
             let line = line_of(src, (self.get().as_ptr() as usize).wrapping_sub(src.as_ptr() as usize));
             let items: Vec<&RawValue> = serde_json::from_str(self.get())
-                .map_err(|e| AmdmError::invalid(&format!("line {line}"), e.to_string()))?;
+                .map_err(|e| AmdmError::description(format!("line {line}"), e.to_string()))?;
             if items.len() > MAX_COEFFICIENTS {
-                return Err(AmdmError::too_large(
-                    &format!("line {line}"),
+                return Err(AmdmError::description_too_large(
+                    format!("line {line}"),
                     format!("more than {MAX_COEFFICIENTS} coefficients"),
                 ));
             }
@@ -606,7 +606,7 @@ fn json_error(e: &serde_json::Error) -> AmdmError {
         Some((m, rest)) => (m.to_string(), rest.split(' ').next().unwrap_or("?").to_string()),
         None => (msg.clone(), "?".to_string()),
     };
-    AmdmError::invalid(&format!("line {line}"), message)
+    AmdmError::description(format!("line {line}"), message)
 }
 
 fn abbreviate(s: &str) -> String {
@@ -618,13 +618,16 @@ fn abbreviate(s: &str) -> String {
 // From literals to the model.
 
 fn fail(lit_line: usize, field: &str, message: impl Into<String>) -> AmdmError {
-    AmdmError::invalid(&format!("line {lit_line}, {field}"), message)
+    AmdmError::description(format!("line {lit_line}, {field}"), message)
 }
 
 fn number(l: &Lit, field: &str) -> Result<Rational> {
     // the limits of every numeric input (crate::limits) hold here too
-    parse_rational(&l.text, &format!("line {}, {field}", l.line)).map_err(|e| match e {
-        AmdmError::Invalid { .. } => fail(
+    parse_rational(&l.text, Parameter::Beam).map_err(|e| match e {
+        AmdmError::LimitExceeded { message, .. } => {
+            AmdmError::description_too_large(format!("line {}, {field}", l.line), message.to_string())
+        }
+        _ => fail(
             l.line,
             field,
             format!(
@@ -632,7 +635,6 @@ fn number(l: &Lit, field: &str) -> Result<Rational> {
                 abbreviate(&l.text)
             ),
         ),
-        other => other,
     })
 }
 
@@ -693,7 +695,7 @@ struct RawSegment {
 
 fn check_version(v: Option<&impl Scalar>, src: &str) -> Result<()> {
     let Some(v) = v else {
-        return Err(AmdmError::invalid(
+        return Err(AmdmError::description(
             "line 1, version",
             format!("missing: a vehicle file starts with version = {FORMAT_VERSION}"),
         ));
@@ -731,15 +733,18 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
         None => None,
     };
     if doc.segment.is_empty() {
-        return Err(AmdmError::invalid("segment", "a beam needs at least one [[segment]]"));
+        return Err(AmdmError::description(
+            "segment",
+            "a beam needs at least one [[segment]]",
+        ));
     }
     // segments in file units
     let mut raw: Vec<RawSegment> = Vec::new();
     for (i, s) in doc.segment.iter().enumerate() {
         raw.extend(read_segment(&rd, s, i + 1)?);
         if raw.len() > MAX_SEGMENTS {
-            return Err(AmdmError::too_large(
-                &format!("line {}, segment", raw.last().map_or(1, |r| r.line)),
+            return Err(AmdmError::description_too_large(
+                format!("line {}, segment", raw.last().map_or(1, |r| r.line)),
                 format!("more than {MAX_SEGMENTS} segments (station-table intervals count one each)"),
             ));
         }
@@ -865,7 +870,7 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
     let added: Vec<RationalPoly> = raw.iter().map(|s| to_eta(&s.added, &reference.rho_a)).collect();
     // attachments
     if doc.attachment.len() > MAX_ATTACHMENTS {
-        return Err(AmdmError::too_large(
+        return Err(AmdmError::description_too_large(
             "attachment",
             format!("more than {MAX_ATTACHMENTS} attachments"),
         ));
@@ -922,7 +927,7 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
         let Some(n) = n else { return Ok(None) };
         let l = rd.lit(n)?;
         let text = word(&l, field)?;
-        let e = EndCondition::parse(&text, field).map_err(|e| fail(l.line, field, strip_argument(&e, field)))?;
+        let e: EndCondition = text.parse().map_err(|e| fail(l.line, field, strip_argument(&e)))?;
         if units == Units::Si && matches!(e, EndCondition::Spring { .. }) {
             return Err(fail(
                 l.line,
@@ -963,7 +968,7 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
                             ));
                         }
                         ThrustAt::station(Rational::from(&x / l))
-                            .map_err(|e| fail(lt.line, "load.at", e.to_string()))?
+                            .map_err(|e| fail(lt.line, "load.at", strip_argument(&e)))?
                     }
                 };
                 Some((at, lt.line))
@@ -1063,14 +1068,16 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
     };
     file.beam = file
         .beam_with(load.unwrap_or_default())
-        .map_err(|e| AmdmError::invalid("segment", strip_argument(&e, "")))?;
+        .map_err(|e| AmdmError::description("segment", strip_argument(&e)))?;
     Ok(file)
 }
 
-/// The message of a library error without its argument.
-fn strip_argument(e: &AmdmError, _: &str) -> String {
+/// The message of a library error without its parameter or location.
+fn strip_argument(e: &AmdmError) -> String {
     match e {
-        AmdmError::Invalid { message, .. } | AmdmError::TooLarge { message, .. } => message.clone(),
+        AmdmError::Invalid { .. } | AmdmError::LimitExceeded { .. } | AmdmError::Description { .. } => {
+            e.message().to_string()
+        }
         other => other.to_string(),
     }
 }
@@ -1257,14 +1264,14 @@ fn read_segment<N: Scalar, P: PolyNode>(rd: &Reader, s: &SegmentDoc<N, P>, index
 /// its two rows (exact linear interpolation).
 fn read_table<N: Scalar>(rd: &Reader, rows: &[Vec<N>], field: &str) -> Result<Vec<RawSegment>> {
     if rows.len() < 2 {
-        return Err(AmdmError::invalid(
-            &format!("{field}.table"),
+        return Err(AmdmError::description(
+            format!("{field}.table"),
             "a station table needs at least two rows [x, ei, rho_a]",
         ));
     }
     if rows.len() > MAX_SEGMENTS + 1 {
-        return Err(AmdmError::too_large(
-            &format!("{field}.table"),
+        return Err(AmdmError::description_too_large(
+            format!("{field}.table"),
             format!("more than {} rows", MAX_SEGMENTS + 1),
         ));
     }

@@ -8,12 +8,12 @@
 //! the tolerance 2^-prec) until every enclosure is as narrow as the digits
 //! asked.  What is printed as certified is what the last pass proved.
 
-use super::continuation::ContinuationStats;
+use super::continuation::{ContinuationStats, ModelFailure};
 use super::enclosure::determinant_model;
 use super::proof::{ProvedRoot, RootProof, Spectrum, number_spectrum, prove_roots, prove_spectrum, spectrum_of};
 use crate::boundary::has_sharp_tip;
 use crate::boundary::{EndCondition, Problem, zero_root_order};
-use crate::error::{AmdmError, Result};
+use crate::error::{AmdmError, Message, Parameter, Result};
 use crate::limits::{MAX_DIGITS, MAX_TERMS, check_modes_and_digits};
 use crate::roots::IntervalPoly;
 use crate::roots::RootBounds;
@@ -75,7 +75,67 @@ pub struct CertifiedMode {
     /// Whether the enclosure is proved to the digits asked (a certificate).
     pub certified: bool,
     /// Why it is not certified (`None` when it is).
-    pub reason: Option<String>,
+    pub reason: Option<NotCertifiedReason>,
+}
+
+/// Why a mode carries no certificate.
+///
+/// ```
+/// use amdm::certify::NotCertifiedReason;
+/// let r = NotCertifiedReason::EnclosureTooWide { digits: 20, passes: 4, precision: 256 };
+/// assert_eq!(
+///     r.to_string(),
+///     "the proved enclosure is wider than 20 digits within 4 passes (precision 256 bits)"
+/// );
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum NotCertifiedReason {
+    /// The root is proved, but its enclosure stayed wider than `digits`
+    /// digits in every pass.
+    EnclosureTooWide {
+        /// Digits asked.
+        digits: u32,
+        /// Passes made.
+        passes: usize,
+        /// Working precision of the last pass (bits).
+        precision: u32,
+    },
+    /// The proof did not reach the mode; its value is an estimate of the
+    /// plain AMDM series at order `terms` (Eq. 37 met or not).
+    EstimatedByPlainSeries {
+        /// Two successive orders agreed to the digits asked.
+        converged: bool,
+        /// The order n of the estimate.
+        terms: usize,
+        /// Why the certified path stopped.
+        stopped: String,
+    },
+}
+
+impl std::fmt::Display for NotCertifiedReason {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            NotCertifiedReason::EnclosureTooWide {
+                digits,
+                passes,
+                precision,
+            } => write!(
+                f,
+                "the proved enclosure is wider than {digits} digits within {passes} passes (precision {precision} bits)"
+            ),
+            NotCertifiedReason::EstimatedByPlainSeries {
+                converged,
+                terms,
+                stopped,
+            } => {
+                let status = if *converged { "converged" } else { "NOT converged" };
+                write!(
+                    f,
+                    "estimated by the plain AMDM series ({status} at n = {terms}); no certificate: {stopped}"
+                )
+            }
+        }
+    }
 }
 
 /// The truncation bound and the parameters of the pass that proved the result.
@@ -222,7 +282,7 @@ fn run_pass(
     o: &CertifyOptions,
     set: PassSettings<'_>,
     brackets: Option<&[(Rational, Rational)]>,
-) -> std::result::Result<Pass, String> {
+) -> std::result::Result<Pass, ModelFailure> {
     let PassSettings {
         lambda,
         prec,
@@ -452,16 +512,18 @@ fn bounds_of(lambda: &Rational, lo: &Rational, hi: &Rational, prec: u32) -> Root
 pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
     check_modes_and_digits(o.modes, o.digits)?;
     if o.digits > MAX_CERTIFIED_DIGITS {
-        return Err(AmdmError::too_large(
-            "--digits",
-            format!(
-                "at most {MAX_CERTIFIED_DIGITS} certified digits (the cost grows like digits³); --uncertified allows up to {MAX_DIGITS}"
-            ),
+        return Err(AmdmError::limit_exceeded(
+            Parameter::Digits,
+            Message::text(format!(
+                "at most {MAX_CERTIFIED_DIGITS} certified digits (the cost grows like digits³); "
+            ))
+            .name(Parameter::Uncertified)
+            .then(format!(" allows up to {MAX_DIGITS}")),
         ));
     }
     if o.max_terms < 16 || o.max_terms > crate::limits::MAX_STEP_TERMS {
         return Err(AmdmError::invalid(
-            "--max-terms",
+            Parameter::MaxTerms,
             format!("must lie in 16..={}", crate::limits::MAX_STEP_TERMS),
         ));
     }
@@ -469,7 +531,7 @@ pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
         && !(2..=MAX_TERMS).contains(&c)
     {
         return Err(AmdmError::invalid(
-            "--lambda1-degree",
+            Parameter::Lambda1Degree,
             format!("must lie in 2..={MAX_TERMS}"),
         ));
     }
@@ -500,13 +562,15 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
     let sharp = has_sharp_tip(problem);
     if sharp && problem.right != EndCondition::Free {
         return Err(AmdmError::invalid(
-            "--right",
-            "a sharp tip (β = 1) has zero section: only --right free is meaningful there",
+            Parameter::Right,
+            Message::text("a sharp tip (β = 1) has zero section: only ")
+                .name(Parameter::Right)
+                .then(" free is meaningful there"),
         ));
     }
     if sharp && *lambda2 != 0 {
         return Err(AmdmError::invalid(
-            "--thrust",
+            Parameter::Thrust,
             "the sharp tip (β = 1) is an irregular singular point under thrust (N(1) ≠ 0 while p and q vanish); only λ2 = 0 is supported there",
         ));
     }
@@ -532,7 +596,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
         let pass = match run_pass(problem, lambda2, o, set, None) {
             Ok(p) => p,
             Err(why) => {
-                why_not = why;
+                why_not = why.to_string();
                 break;
             }
         };
@@ -618,7 +682,16 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
             Ok(p) => p,
             Err(why) => {
                 // e.g. the per-step order cap: report what the last pass proved
-                return Ok(finish(last, &lambda, prec, rigid, sharp, passes, o, Some(why)));
+                return Ok(finish(
+                    last,
+                    &lambda,
+                    prec,
+                    rigid,
+                    sharp,
+                    passes,
+                    o,
+                    Some(why.to_string()),
+                ));
             }
         };
         let widest = pass
@@ -692,11 +765,10 @@ fn finish(
                         index: i + 1,
                         bounds: bounds_of(lambda, &r.lo, &r.hi, out_prec),
                         certified: narrow,
-                        reason: (!narrow).then(|| {
-                            format!(
-                                "the proved enclosure is wider than {} digits within {MAX_PASSES} passes (precision {prec} bits)",
-                                o.digits
-                            )
+                        reason: (!narrow).then_some(NotCertifiedReason::EnclosureTooWide {
+                            digits: o.digits,
+                            passes: MAX_PASSES,
+                            precision: prec,
                         }),
                     }
                 })

@@ -164,6 +164,78 @@ fn tolerance(ring: &TaylorModelRing, data: &[TaylorModel]) -> Float {
     size >> ring.prec as i32
 }
 
+/// Why a Taylor-model continuation (and with it the determinant model of
+/// [`crate::certify::determinant_model`]) could not be formed.
+///
+/// ```
+/// use amdm::certify::ModelFailure;
+/// let f = ModelFailure::NotSharpTip;
+/// assert_eq!(f.to_string(), "the tip η = 1 is not a sharp cone or wedge tip");
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub enum ModelFailure {
+    /// No step of positive length avoids the zero of the section near `at`.
+    NoAdmissibleStep {
+        /// The station η of the step.
+        at: Rational,
+    },
+    /// The series tail of the step at `at` stayed above 2^-`precision`
+    /// with `max_terms` terms.
+    TailTooLarge {
+        /// The station η of the step.
+        at: Rational,
+        /// The working precision (bits), the tolerance's exponent.
+        precision: u32,
+        /// The cap on the order of one step.
+        max_terms: usize,
+    },
+    /// The Frobenius series at the sharp tip did not reach `tolerance` with
+    /// `max_terms` terms.
+    TipSeriesTooLong {
+        /// The cap on the order.
+        max_terms: usize,
+        /// The tolerance asked.
+        tolerance: Float,
+    },
+    /// The section does not vanish like a cone's or a wedge's at η = 1.
+    NotSharpTip,
+    /// A sharp tip (zero section) with another end condition than free.
+    SharpTipNotFree,
+    /// A sharp tip under thrust: an irregular singular point.
+    SharpTipUnderThrust,
+}
+
+impl std::fmt::Display for ModelFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ModelFailure::NoAdmissibleStep { at } => {
+                write!(f, "no admissible step at η = {at}: the section vanishes nearby")
+            }
+            ModelFailure::TailTooLarge {
+                at,
+                precision,
+                max_terms,
+            } => write!(
+                f,
+                "the series tail at η = {at} did not fall below 2^-{precision} within {max_terms} terms per step"
+            ),
+            ModelFailure::TipSeriesTooLong { max_terms, tolerance } => write!(
+                f,
+                "the tip series did not converge within {max_terms} terms (tolerance {tolerance})"
+            ),
+            ModelFailure::NotSharpTip => f.write_str("the tip η = 1 is not a sharp cone or wedge tip"),
+            ModelFailure::SharpTipNotFree => {
+                f.write_str("a sharp tip (β = 1) has zero section: only a free tip is meaningful")
+            }
+            ModelFailure::SharpTipUnderThrust => f.write_str(
+                "under thrust the sharp tip is an irregular singular point (N(1) ≠ 0 while p, q vanish); certified only for λ2 = 0",
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ModelFailure {}
+
 /// Carry `states` (at η = `from`) to η = `to` > `from` by re-expansion.
 /// `lambda2_abs` is |λ2|; `max_terms` caps the order of one step.
 pub fn continue_states(
@@ -174,14 +246,14 @@ pub fn continue_states(
     to: &Rational,
     max_terms: usize,
     stats: &mut ContinuationStats,
-) -> Result<Vec<State>, String> {
+) -> Result<Vec<State>, ModelFailure> {
     let lambda2_abs = Rational::from(ring.lambda2.abs_ref()) + &ring.lambda2_radius;
     let mut center = from.clone();
     let mut order = 24usize;
     while center < *to {
         let remaining = Rational::from(to - &center);
         let h = choose_step(ode, &center, &remaining)
-            .ok_or_else(|| format!("no admissible step at η = {center}: the section vanishes nearby"))?;
+            .ok_or_else(|| ModelFailure::NoAdmissibleStep { at: center.clone() })?;
         let h = match eigenvalue_step_cap(ode, &center, &ring.lambda1_scale) {
             Some(cap) if cap < h => cap,
             _ => h,
@@ -210,10 +282,11 @@ pub fn continue_states(
         let mut n = order.max(16);
         let tails = loop {
             if n > max_terms {
-                return Err(format!(
-                    "the series tail at η = {center} did not fall below 2^-{} within {max_terms} terms per step",
-                    ring.prec
-                ));
+                return Err(ModelFailure::TailTooLarge {
+                    at: center.clone(),
+                    precision: ring.prec,
+                    max_terms,
+                });
             }
             extend_taylor_models(&local, ring, &mut coeffs, n);
             let rho = majorant_ratios(&local, &ring.lambda1_scale, &lambda2_abs, n - 4);
@@ -256,7 +329,7 @@ pub fn tip_states(
     matching: &Rational,
     max_terms: usize,
     stats: &mut ContinuationStats,
-) -> Result<[State; 2], String> {
+) -> Result<[State; 2], ModelFailure> {
     let h = Rational::from(matching - 1u32); // η = 1 + h x, h < 0
     let local = ode.recentred(&Rational::from(1), &h);
     let one = ring.constant(&Rational::from(1));
@@ -267,12 +340,12 @@ pub fn tip_states(
         let mut n = 24usize;
         let (coeffs, tails) = loop {
             if n > max_terms {
-                return Err(format!(
-                    "the tip series did not converge within {max_terms} terms (tolerance {tol})"
-                ));
+                return Err(ModelFailure::TipSeriesTooLong {
+                    max_terms,
+                    tolerance: tol,
+                });
             }
-            let coeffs = tip_coefficients(&local, ring, init.clone(), n)
-                .ok_or_else(|| "the tip η = 1 is not a sharp cone or wedge tip".to_string())?;
+            let coeffs = tip_coefficients(&local, ring, init.clone(), n).ok_or(ModelFailure::NotSharpTip)?;
             let rho = tip_majorant_ratios(&local, &ring.lambda1_scale, n).expect("checked by tip_coefficients");
             if let Some(r) = geometric_ratio(&rho, n) {
                 let tails = tail_bounds(&sup_window(&coeffs, rho.len() - 1), &r, n);

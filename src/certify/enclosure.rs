@@ -10,7 +10,7 @@
 //! - Sharp tip (β = 1, paper Table 2): they are continued to η = 1/2 and
 //!   matched with the two solutions bounded at the tip, D = det[Y1 Y2 Z1 Z2].
 
-use super::continuation::{ContinuationStats, State, continue_states, tip_states};
+use super::continuation::{ContinuationStats, ModelFailure, State, continue_states, tip_states};
 use crate::boundary::{
     End, EndCondition, Jump, Problem, apply_jump, beam_jumps, end_determinant, has_sharp_tip, initial_basis,
     stiffness_slope,
@@ -69,17 +69,14 @@ pub fn determinant_model(
     ring: &TaylorModelRing,
     max_terms: usize,
     stats: &mut ContinuationStats,
-) -> Result<TaylorModel, String> {
+) -> Result<TaylorModel, ModelFailure> {
     let sharp = has_sharp_tip(problem);
     if sharp {
         if problem.right != EndCondition::Free {
-            return Err("a sharp tip (β = 1) has zero section: only a free tip (--right free) is meaningful".into());
+            return Err(ModelFailure::SharpTipNotFree);
         }
         if ring.lambda2 != 0 || ring.lambda2_radius != 0 {
-            return Err(
-                "under thrust the sharp tip is an irregular singular point (N(1) ≠ 0 while p, q vanish); certified only for λ2 = 0"
-                    .into(),
-            );
+            return Err(ModelFailure::SharpTipUnderThrust);
         }
     }
     // initial_basis gives Taylor coefficients C_k; states hold φ^(k)(0) = k! C_k.

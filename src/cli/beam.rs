@@ -1,9 +1,10 @@
 //! `--beam FILE` (a general beam from a vehicle file) and the thrust given as
 //! P l²/(E I_ref) or in newtons.
 
+use super::error::{Error, Result};
 use super::{Built, ModelArgs, load_law};
 use amdm::boundary::{EndCondition, Problem};
-use amdm::error::{AmdmError, Result};
+use amdm::error::{AmdmError, Parameter};
 use amdm::exact::parse_rational;
 use amdm::model::{Beam, ThrustModel};
 use amdm::modes::SolvedMode;
@@ -33,11 +34,11 @@ impl Loaded {
 }
 
 /// The error of a file, prefixed by its path.
-fn in_file(path: &str, e: AmdmError) -> AmdmError {
-    match e {
-        AmdmError::Invalid { argument, message } => AmdmError::invalid(&format!("{path}: {argument}"), message),
-        AmdmError::TooLarge { argument, message } => AmdmError::too_large(&format!("{path}: {argument}"), message),
-        other => other,
+fn in_file(path: &str, e: AmdmError) -> Error {
+    match (&e, e.parameter()) {
+        (AmdmError::Description { location, message, .. }, _) => Error::invalid(format!("{path}: {location}"), message),
+        (_, Some(p)) => Error::invalid(format!("{path}: {}", super::error::flag(p)), super::error::message(&e)),
+        _ => e.into(),
     }
 }
 
@@ -48,9 +49,9 @@ fn in_file(path: &str, e: AmdmError) -> AmdmError {
 pub(super) fn build(m: &ModelArgs, path: &Path, dims: Option<&PhysicalBeam>) -> Result<Built> {
     let shown = path.display().to_string();
     let file = VehicleFile::read(path).map_err(|e| in_file(&shown, e))?;
-    let model = ThrustModel::parse(&m.model)?;
+    let model: ThrustModel = m.model.parse()?;
     let clash = |flag: &str, field: &str| {
-        AmdmError::invalid(
+        Error::invalid(
             flag,
             format!("{shown} sets {field}; give it in one place only (edit the file or drop the flag)"),
         )
@@ -78,7 +79,7 @@ pub(super) fn build(m: &ModelArgs, path: &Path, dims: Option<&PhysicalBeam>) -> 
         ));
     }
     if dims.is_some() && file.units == Units::Si {
-        return Err(AmdmError::invalid(
+        return Err(Error::invalid(
             "--length",
             format!("{shown} is in SI units and gives the scales itself; drop the dimensional flags"),
         ));
@@ -89,21 +90,21 @@ pub(super) fn build(m: &ModelArgs, path: &Path, dims: Option<&PhysicalBeam>) -> 
     };
     let thrust = match (&file.thrust, &m.thrust_pl2, &m.thrust_newtons) {
         (Some(t), _, _) => Some(t.clone()),
-        (None, Some(x), _) => Some(Thrust::LoadOverStiffness(parse_rational(x, "--thrust-pl2")?)),
+        (None, Some(x), _) => Some(Thrust::LoadOverStiffness(parse_rational(x, Parameter::ThrustLoad)?)),
         (None, None, Some(p)) => {
             if file.units != Units::Si {
-                return Err(AmdmError::invalid(
+                return Err(Error::invalid(
                     "--thrust-newtons",
                     format!("{shown} is nondimensional; give --thrust-pl2 (P l²/(E I_ref)) or --thrust (λ2)"),
                 ));
             }
-            Some(Thrust::Newtons(parse_rational(p, "--thrust-newtons")?))
+            Some(Thrust::Newtons(parse_rational(p, Parameter::ThrustNewtons)?))
         }
         (None, None, None) => None,
     };
     let lambda2 = match &thrust {
         Some(t) => file.lambda2_of(t, &beam).map_err(|e| in_file(&shown, e))?,
-        None => parse_rational(&m.thrust, "--thrust")?,
+        None => parse_rational(&m.thrust, Parameter::Thrust)?,
     };
     let source = if file.thrust.is_some() {
         "load (the file's thrust)"
@@ -111,14 +112,14 @@ pub(super) fn build(m: &ModelArgs, path: &Path, dims: Option<&PhysicalBeam>) -> 
         "--thrust"
     };
     super::check_thrust(&lambda2, source)?;
-    let end = |from_file: &Option<EndCondition>, flag: &Option<String>, name: &str| -> Result<EndCondition> {
+    let end = |from_file: &Option<EndCondition>, flag: &Option<String>, end: Parameter| -> Result<EndCondition> {
         match from_file {
             Some(e) => Ok(e.clone()),
-            None => EndCondition::parse(flag.as_deref().unwrap_or("free"), name),
+            None => super::end_condition(flag.as_deref(), end),
         }
     };
-    let left = end(&file.left, &m.left, "--left")?;
-    let right = end(&file.right, &m.right, "--right")?;
+    let left = end(&file.left, &m.left, Parameter::Left)?;
+    let right = end(&file.right, &m.right, Parameter::Right)?;
     Ok(Built {
         problem: Problem::new(beam, model, left, right),
         lambda2,
@@ -133,12 +134,12 @@ pub(super) fn build(m: &ModelArgs, path: &Path, dims: Option<&PhysicalBeam>) -> 
 /// (the circle's I0 = π d⁴/64 is not).
 pub(super) fn thrust_flags(m: &ModelArgs, beam: &Beam, dims: Option<&PhysicalBeam>) -> Result<Option<Rational>> {
     if let Some(x) = &m.thrust_pl2 {
-        return Ok(Some(parse_rational(x, "--thrust-pl2")? / beam.load_factor()));
+        return Ok(Some(parse_rational(x, Parameter::ThrustLoad)? / beam.load_factor()));
     }
     let Some(p) = &m.thrust_newtons else { return Ok(None) };
-    let p = parse_rational(p, "--thrust-newtons")?;
+    let p = parse_rational(p, Parameter::ThrustNewtons)?;
     let Some(d) = dims else {
-        return Err(AmdmError::invalid(
+        return Err(Error::invalid(
             "--thrust-newtons",
             "needs an SI vehicle file (--beam) or, with solve, --length, --youngs-modulus, --density and a section",
         ));
@@ -147,7 +148,7 @@ pub(super) fn thrust_flags(m: &ModelArgs, beam: &Beam, dims: Option<&PhysicalBea
         Section::AreaAndSecondMoment { second_moment, .. } => second_moment.clone(),
         Section::Square { side } => Rational::from(side.square_ref()).square() / 12u32,
         Section::SolidCircle { .. } => {
-            return Err(AmdmError::invalid(
+            return Err(Error::invalid(
                 "--thrust-newtons",
                 "E I0 of a solid circle carries π and is not exact; give --area and --second-moment, or --thrust-pl2",
             ));

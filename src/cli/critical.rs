@@ -1,8 +1,9 @@
 //! `amdm critical`: the first critical thrust (flutter or divergence).
 
+use super::error::{Error, Result};
 use super::{Built, ModelArgs, build, echo};
 use amdm::certify;
-use amdm::error::{AmdmError, Result};
+use amdm::error::Parameter;
 use amdm::exact::parse_rational;
 use amdm::report::decimal;
 use amdm::stability::critical::{CriticalOptions, CriticalThrust, first_critical};
@@ -54,16 +55,16 @@ fn value(c: &CriticalThrust, digits: u32) -> (Float, Float, Float) {
 
 pub(crate) fn run(a: &CriticalArgs, thrust_given: bool) -> Result<()> {
     if thrust_given {
-        return Err(AmdmError::invalid(
+        return Err(Error::invalid(
             "--thrust",
             "critical searches λ2 itself; give --max-thrust instead",
         ));
     }
-    let max_thrust = parse_rational(&a.max_thrust, "--max-thrust")?;
+    let max_thrust = parse_rational(&a.max_thrust, Parameter::MaxThrust)?;
     super::check_thrust(&max_thrust, "--max-thrust")?;
     let (min_n, min_d) = amdm::limits::MIN_CRITICAL_WINDOW;
     if max_thrust > 0 && max_thrust < rug::Rational::from((min_n, min_d)) {
-        return Err(AmdmError::invalid(
+        return Err(Error::invalid(
             "--max-thrust",
             format!("the search window 0 < λ2 ≤ {max_thrust} is below the smallest allowed, {min_n}/{min_d}"),
         ));
@@ -72,14 +73,14 @@ pub(crate) fn run(a: &CriticalArgs, thrust_given: bool) -> Result<()> {
         "scan" => false,
         "discriminant" => true,
         other => {
-            return Err(AmdmError::invalid(
+            return Err(Error::invalid(
                 "--route",
                 format!("unknown route '{other}' (scan, discriminant)"),
             ));
         }
     };
     if a.digits > certify::MAX_CERTIFIED_DIGITS {
-        return Err(AmdmError::too_large(
+        return Err(Error::too_large(
             "--digits",
             format!(
                 "at most {} digits (the critical thrust is found on the certified spectrum)",
@@ -89,7 +90,7 @@ pub(crate) fn run(a: &CriticalArgs, thrust_given: bool) -> Result<()> {
     }
     if let Some(list) = &a.alphas {
         if discriminant {
-            return Err(AmdmError::invalid(
+            return Err(Error::invalid(
                 "--route",
                 "--alphas maps the critical thrust by the scan route only",
             ));
@@ -97,10 +98,7 @@ pub(crate) fn run(a: &CriticalArgs, thrust_given: bool) -> Result<()> {
         return run_map(a, list, &max_thrust);
     }
     if a.plot.is_some() {
-        return Err(AmdmError::invalid(
-            "--plot",
-            "a plot is drawn only for a map (--alphas)",
-        ));
+        return Err(Error::invalid("--plot", "a plot is drawn only for a map (--alphas)"));
     }
     let b = build(&a.model)?;
     if !discriminant {
@@ -376,7 +374,7 @@ fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<(
     })?;
     let alphas: Vec<String> = list.split(',').map(|t| t.trim().to_string()).collect();
     if alphas.is_empty() || alphas.len() > amdm::limits::MAX_ALPHAS {
-        return Err(AmdmError::too_large(
+        return Err(Error::too_large(
             "--alphas",
             format!("give 1 to {} comma-separated values", amdm::limits::MAX_ALPHAS),
         ));
@@ -390,13 +388,13 @@ fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<(
     for alpha in &alphas {
         let mut m = a.model.clone();
         m.alpha = Some(alpha.clone());
-        builts.push(build(&m).map_err(|e| AmdmError::invalid("--alphas", e.to_string()))?);
+        builts.push(build(&m).map_err(|e| Error::invalid("--alphas", e.to_string()))?);
     }
     let mut rows = Vec::new();
     let mut out = Vec::new();
     for (alpha, b) in alphas.iter().zip(&builts) {
         let found = amdm::stability::scan::first_critical(&b.problem, a.modes, max_thrust, a.digits)?;
-        let alpha_f = Float::with_val(64, &parse_rational(alpha, "--alphas")?);
+        let alpha_f = Float::with_val(64, &parse_rational(alpha, Parameter::Alphas)?);
         match found {
             Some(c) => {
                 let prec = amdm::roots::precision_for(a.digits) + 16;

@@ -1,6 +1,6 @@
 //! The optional dimensional flags shared by `solve` and `mode`.
 
-use amdm::error::Result;
+use super::error::Result;
 use amdm::units::{PhysicalBeam, from_flags};
 use clap::Args;
 
@@ -62,7 +62,7 @@ pub(super) struct DimensionalArgs {
 impl DimensionalArgs {
     /// `None` when no dimensional flag was given.
     pub(super) fn parse(&self) -> Result<Option<PhysicalBeam>> {
-        from_flags(
+        Ok(from_flags(
             self.length.as_deref(),
             self.youngs_modulus.as_deref(),
             self.density.as_deref(),
@@ -70,6 +70,6 @@ impl DimensionalArgs {
             self.second_moment.as_deref(),
             self.diameter.as_deref(),
             self.side.as_deref(),
-        )
+        )?)
     }
 }

@@ -20,19 +20,21 @@ macro_rules! outln {
 mod beam;
 mod critical;
 mod dimensional;
+mod error;
 mod mode;
 mod reproduce;
 mod sweep;
 
 use amdm::boundary::{EndCondition, Problem, determinant_in, frequency_determinant};
 use amdm::certify::{self, CertifyOptions};
-use amdm::error::{AmdmError, Result};
+use amdm::error::Parameter;
 use amdm::exact::parse_rational;
 use amdm::model::{Beam, LoadLaw, MIN_PRESET_BETA, Taper, TaperInput, ThrustAt, ThrustModel};
 use amdm::report::{self, InputEcho};
 use amdm::series::Bivariate;
 use amdm::truncated::{self, SolveOptions};
 use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand};
+use error::{Error, Result};
 use rug::Rational;
 use std::io::Write;
 
@@ -216,13 +218,13 @@ fn build_with(m: &ModelArgs, dims: Option<&amdm::units::PhysicalBeam>) -> Result
     if let Some(path) = &m.beam {
         return beam::build(m, path, dims);
     }
-    let taper = Taper::parse(&m.taper)?;
+    let taper: Taper = m.taper.parse()?;
     let (beta, given) = match (&m.alpha, &m.beta) {
         (Some(a), _) => {
-            let alpha = parse_rational(a, "--alpha")?;
+            let alpha = parse_rational(a, Parameter::Alpha)?;
             let max_alpha = 1 - MIN_PRESET_BETA;
             if alpha < 0 || alpha > max_alpha {
-                return Err(AmdmError::invalid(
+                return Err(Error::invalid(
                     "--alpha",
                     format!(
                         "α = {alpha} must lie in [0, {max_alpha}] (α = b1/b0 = 1 − β; α = 0 is the sharp tip, α > 1 flares)"
@@ -231,21 +233,21 @@ fn build_with(m: &ModelArgs, dims: Option<&amdm::units::PhysicalBeam>) -> Result
             }
             (Rational::from(1) - alpha, Some(TaperInput::Alpha))
         }
-        (None, Some(b)) => (parse_rational(b, "--beta")?, Some(TaperInput::Beta)),
+        (None, Some(b)) => (parse_rational(b, Parameter::Beta)?, Some(TaperInput::Beta)),
         (None, None) => match taper {
             Taper::Uniform => (Rational::new(), None),
             _ => (Rational::from((3, 4)), None),
         },
     };
-    let model = ThrustModel::parse(&m.model)?;
+    let model: ThrustModel = m.model.parse()?;
     let beam = Beam::preset(taper, beta)?.with_load(load_law(m, model)?)?;
     let lambda2 = match beam::thrust_flags(m, &beam, dims)? {
         Some(l) => l,
-        None => parse_rational(&m.thrust, "--thrust")?,
+        None => parse_rational(&m.thrust, Parameter::Thrust)?,
     };
     check_thrust(&lambda2, thrust_flag(m))?;
-    let left = EndCondition::parse(m.left.as_deref().unwrap_or("free"), "--left")?;
-    let right = EndCondition::parse(m.right.as_deref().unwrap_or("free"), "--right")?;
+    let left = end_condition(m.left.as_deref(), Parameter::Left)?;
+    let right = end_condition(m.right.as_deref(), Parameter::Right)?;
     Ok(Built {
         problem: Problem::new(beam, model, left, right),
         lambda2,
@@ -253,6 +255,14 @@ fn build_with(m: &ModelArgs, dims: Option<&amdm::units::PhysicalBeam>) -> Result
         model,
         vehicle: None,
     })
+}
+
+/// The end condition of `--left` or `--right` (free when not given).
+fn end_condition(text: Option<&str>, end: Parameter) -> Result<EndCondition> {
+    Ok(text
+        .unwrap_or("free")
+        .parse::<EndCondition>()
+        .map_err(|e| e.for_parameter(end))?)
 }
 
 /// The load law of `--load` and `--thrust-at`.
@@ -266,7 +276,7 @@ fn load_law(m: &ModelArgs, model: ThrustModel) -> Result<LoadLaw> {
         "inertia-relief" => Ok(LoadLaw::InertiaRelief(at)),
         "follower" | "dead" => {
             if matches!(at, ThrustAt::Station(_)) {
-                return Err(AmdmError::invalid(
+                return Err(Error::invalid(
                     "--thrust-at",
                     "an end force acts at the base or the nose",
                 ));
@@ -276,7 +286,7 @@ fn load_law(m: &ModelArgs, model: ThrustModel) -> Result<LoadLaw> {
                 follower: m.load.as_deref() == Some("follower"),
             })
         }
-        other => Err(AmdmError::invalid(
+        other => Err(Error::invalid(
             "--load",
             format!("unknown load '{other}' (inertia-relief, follower, dead)"),
         )),
@@ -302,7 +312,7 @@ fn thrust_flag(m: &ModelArgs) -> &'static str {
 /// |λ2| ≤ [`amdm::limits::MAX_THRUST`] for any thrust the user gives.
 fn check_thrust(lambda2: &Rational, argument: &str) -> Result<()> {
     if Rational::from(lambda2.abs_ref()) > amdm::limits::MAX_THRUST {
-        return Err(AmdmError::too_large(
+        return Err(Error::too_large(
             argument,
             format!(
                 "|λ2| = {} is above the limit of {} (the series about η = 0 needs ever more terms as |λ2| grows)",
@@ -332,7 +342,7 @@ fn taper_argument(m: &ModelArgs) -> &'static str {
 /// gave.
 fn check_not_sharp(m: &ModelArgs, b: &Built, what: &str) -> Result<()> {
     if amdm::boundary::has_sharp_tip(&b.problem) {
-        return Err(AmdmError::invalid(
+        return Err(Error::invalid(
             taper_argument(m),
             format!(
                 "{what} uses the plain AMDM series about η = 0, which does not converge up to a sharp tip (α = 0, β = 1, section zero at η = 1)"
@@ -340,7 +350,7 @@ fn check_not_sharp(m: &ModelArgs, b: &Built, what: &str) -> Result<()> {
         ));
     }
     // a general beam: the plain series does not cross stations
-    truncated::check_series_reaches_end(&b.problem)
+    Ok(truncated::check_series_reaches_end(&b.problem)?)
 }
 
 fn echo(b: &Built) -> InputEcho {
@@ -411,7 +421,7 @@ fn solve(a: &SolveArgs) -> Result<i32> {
     if cert.modes.is_empty() {
         // never an empty table with exit 0
         let why = cert.stopped.clone().unwrap_or_default();
-        return Err(AmdmError::too_large(
+        return Err(Error::too_large(
             "--modes",
             format!("no eigenvalue could be certified or estimated: {why}"),
         ));
@@ -458,15 +468,15 @@ fn estimate_missing(b: &Built, a: &SolveArgs, cert: &mut certify::Certificate) {
         return;
     };
     for m in sol.modes.into_iter().skip(cert.modes.len()) {
-        let status = if m.converged { "converged" } else { "NOT converged" };
         cert.modes.push(certify::CertifiedMode {
             index: m.index,
             bounds: m.bounds,
             certified: false,
-            reason: Some(format!(
-                "estimated by the plain AMDM series ({status} at n = {}); no certificate: {why}",
-                m.terms
-            )),
+            reason: Some(certify::NotCertifiedReason::EstimatedByPlainSeries {
+                converged: m.converged,
+                terms: m.terms,
+                stopped: why.clone(),
+            }),
         });
     }
 }
@@ -475,10 +485,10 @@ fn convergence(a: &ConvergenceArgs) -> Result<()> {
     let b = build(&a.model)?;
     check_not_sharp(&a.model, &b, "convergence")?;
     if a.from < 8 || a.from > a.to {
-        return Err(AmdmError::invalid("--from", "need 8 ≤ --from ≤ --to"));
+        return Err(Error::invalid("--from", "need 8 ≤ --from ≤ --to"));
     }
     if a.to > amdm::limits::MAX_TERMS || a.to - a.from + 1 > MAX_CONVERGENCE_ROWS {
-        return Err(AmdmError::too_large(
+        return Err(Error::too_large(
             "--to",
             format!(
                 "at most {} terms and {MAX_CONVERGENCE_ROWS} rows (--to − --from + 1)",
@@ -496,7 +506,7 @@ fn convergence(a: &ConvergenceArgs) -> Result<()> {
     let estimate = amdm::limits::plain_series_seconds(a.from..=a.to);
     let limit = TIME_LIMIT.load(std::sync::atomic::Ordering::Relaxed);
     if estimate > limit as f64 {
-        return Err(AmdmError::too_large(
+        return Err(Error::too_large(
             "--to",
             format!(
                 "orders {}..={} would take about {estimate:.0} s (Σ n² at {:e} s each), above --time-limit {limit} s",
@@ -507,9 +517,9 @@ fn convergence(a: &ConvergenceArgs) -> Result<()> {
         ));
     }
     // ε is only compared with relative changes, never enters the series
-    let eps = amdm::exact::parse_rational_within(&a.epsilon, "--epsilon", amdm::limits::MAX_TOLERANCE_BITS)?;
+    let eps = amdm::exact::parse_rational_within(&a.epsilon, Parameter::Tolerance, amdm::limits::MAX_TOLERANCE_BITS)?;
     if eps <= 0 {
-        return Err(AmdmError::invalid("--epsilon", "must be positive"));
+        return Err(Error::invalid("--epsilon", "must be positive"));
     }
     let (rows, met) = truncated::convergence_study(&b.problem, &b.lambda2, a.from, a.to, a.modes, a.digits, &eps);
     if a.json {
@@ -525,7 +535,7 @@ fn determinant(a: &DeterminantArgs) -> Result<()> {
     let b = build(&a.model)?;
     check_not_sharp(&a.model, &b, "determinant")?;
     if a.terms < 4 || a.terms > amdm::limits::MAX_TERMS {
-        return Err(AmdmError::invalid(
+        return Err(Error::invalid(
             "--terms",
             format!("must lie in 4..={}", amdm::limits::MAX_TERMS),
         ));
@@ -533,7 +543,7 @@ fn determinant(a: &DeterminantArgs) -> Result<()> {
     let input = echo(&b);
     if a.bivariate {
         if a.terms > MAX_BIVARIATE_TERMS {
-            return Err(AmdmError::too_large(
+            return Err(Error::too_large(
                 "--terms",
                 format!("at most {MAX_BIVARIATE_TERMS} with --bivariate"),
             ));
@@ -555,7 +565,7 @@ fn determinant(a: &DeterminantArgs) -> Result<()> {
     }
     let det = frequency_determinant(&b.problem, &b.lambda2, a.terms, a.lambda1_degree);
     if det.reduced.degree().is_none() {
-        return Err(AmdmError::invalid(
+        return Err(Error::invalid(
             "--terms",
             format!(
                 "D_n is identically zero at n = {}: the truncated series is too short for these end conditions; use a larger --terms",
@@ -806,10 +816,7 @@ pub fn run() -> i32 {
         Err(e) => {
             clear_spinner();
             let _ = writeln!(std::io::stderr(), "amdm: error: {e}");
-            match e {
-                AmdmError::OutputFailed { .. } => EXIT_OUTPUT_FAILED,
-                _ => 2,
-            }
+            e.exit_code()
         }
     };
     clear_spinner();

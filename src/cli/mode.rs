@@ -2,9 +2,10 @@
 //! exported as JSON, CSV, SVG or PNG.
 
 use super::dimensional::DimensionalArgs;
+use super::error::{Error, Result, for_flag, message};
 use super::{ModelArgs, build, echo};
 use amdm::certify;
-use amdm::error::{AmdmError, Result};
+use amdm::error::{AmdmError, Parameter};
 use amdm::modes::{ModeShape, certified_modes, check_samples, solved_modes};
 use amdm::report::dimensional::dimensional_json;
 use amdm::report::files::OutputFile;
@@ -61,7 +62,7 @@ fn parse_export(name: &str, argument: &str) -> Result<Export> {
         "csv" => Ok(Export::Csv),
         "svg" => Ok(Export::Image(ImageFormat::Svg)),
         "png" => Ok(Export::Image(ImageFormat::Png)),
-        _ => Err(AmdmError::invalid(
+        _ => Err(Error::invalid(
             argument,
             format!("unknown export format '{name}' (json, csv, svg, png)"),
         )),
@@ -82,7 +83,7 @@ fn export_of(a: &ModeArgs) -> Result<Export> {
             if let Some(named) = p.as_deref().and_then(format_of_extension)
                 && named != export
             {
-                return Err(AmdmError::invalid(
+                return Err(Error::invalid(
                     "--output",
                     format!(
                         "'{}' names another format than --export {e}; give a matching extension",
@@ -93,7 +94,7 @@ fn export_of(a: &ModeArgs) -> Result<Export> {
             Ok(export)
         }
         (None, Some(p)) => format_of_extension(p).ok_or_else(|| {
-            AmdmError::invalid(
+            Error::invalid(
                 "--output",
                 format!(
                     "cannot tell the format of '{}' from its extension; give --export json|csv|svg|png",
@@ -117,13 +118,13 @@ pub(super) fn image_target(path: &Path, argument: &str) -> Result<(OutputFile, I
         Some("svg") => ImageFormat::Svg,
         Some("png") => ImageFormat::Png,
         _ => {
-            return Err(AmdmError::invalid(
+            return Err(Error::invalid(
                 argument,
                 format!("'{}' must end in .svg or .png", path.display()),
             ));
         }
     };
-    let out = OutputFile::check(path).map_err(|e| e.for_argument(argument))?;
+    let out = OutputFile::check(path).map_err(|e| for_flag(e, argument))?;
     Ok((out, format))
 }
 
@@ -133,18 +134,18 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
     let samples = a.samples.unwrap_or(if export == Export::Summary { 11 } else { 101 });
     check_samples(samples)?;
     if export == Export::Image(ImageFormat::Png) && a.output.is_none() {
-        return Err(AmdmError::invalid("--output", "a PNG export needs --output PATH"));
+        return Err(Error::invalid("--output", "a PNG export needs --output PATH"));
     }
     let output = match &a.output {
-        Some(p) => Some(OutputFile::check(p).map_err(|e| e.for_argument("--output"))?),
+        Some(p) => Some(OutputFile::check(p).map_err(|e| for_flag(e, "--output"))?),
         None => None,
     };
     let dims = a.dimensional.parse()?;
     if a.mode == 0 {
-        return Err(AmdmError::invalid("--mode", "modes are numbered from 1"));
+        return Err(Error::invalid("--mode", "modes are numbered from 1"));
     }
     if a.mode > amdm::limits::MAX_MODES {
-        return Err(AmdmError::too_large(
+        return Err(Error::too_large(
             "--mode",
             format!("at most mode {}", amdm::limits::MAX_MODES),
         ));
@@ -163,29 +164,30 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
     let sol = truncated::solve(&b.problem, &b.lambda2, &opts).map_err(|e| match e {
         // The solver names --modes (or --terms, when a fixed order has too
         // few roots); here the request was for mode --mode.
-        AmdmError::TooLarge { argument, message } | AmdmError::Invalid { argument, message }
-            if argument == "--modes" || (argument == "--terms" && message.contains("positive root")) =>
-        {
-            AmdmError::too_large("--mode", format!("mode {} could not be solved: {message}", a.mode))
+        _ if matches!(e, AmdmError::RootsNotFound { .. }) || e.parameter() == Some(Parameter::Modes) => {
+            Error::too_large(
+                "--mode",
+                format!("mode {} could not be solved: {}", a.mode, message(&e)),
+            )
         }
         // the order the digits need grows as the taper nears the sharp tip;
         // name --digits only when the user gave it
-        AmdmError::TooLarge { argument, message } if argument == "--digits" && message.contains("terms") => {
+        AmdmError::OrderOutOfReach { .. } => {
             let named = if digits_given {
                 "--digits"
             } else {
                 super::taper_argument(&a.model)
             };
-            AmdmError::too_large(
+            Error::too_large(
                 named,
-                format!("the mode shape uses the plain AMDM series about η = 0: {message}"),
+                format!("the mode shape uses the plain AMDM series about η = 0: {}", message(&e)),
             )
         }
-        other => other,
+        other => other.into(),
     })?;
     let modes = solved_modes(&sol);
     let Some(series_mode) = modes.iter().find(|m| m.index == a.mode) else {
-        return Err(AmdmError::too_large(
+        return Err(Error::too_large(
             "--mode",
             format!("mode {} was not solved: only {} mode(s) found", a.mode, modes.len()),
         ));
@@ -210,7 +212,7 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
             } else {
                 "a negative real eigenvalue (divergence)"
             };
-            return Err(AmdmError::invalid(
+            return Err(Error::invalid(
                 "--mode",
                 format!(
                     "mode {} is {what}: shapes are exported for vibration modes (λ1 > 0) only",
@@ -221,7 +223,7 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
     }
     let certified = certified_modes(&cert);
     let Some(solved) = certified.iter().find(|m| m.index == a.mode && m.converged) else {
-        return Err(AmdmError::too_large(
+        return Err(Error::too_large(
             "--mode",
             format!(
                 "mode {} is not certified: {}",
@@ -322,7 +324,7 @@ fn run_general(
 /// refused before the work, so printed bytes are text).
 fn emit(output: Option<&OutputFile>, bytes: &[u8]) -> Result<()> {
     match output {
-        Some(out) => out.write(bytes),
+        Some(out) => Ok(out.write(bytes)?),
         None => {
             out!("{}", String::from_utf8_lossy(bytes));
             Ok(())

@@ -1,7 +1,7 @@
 //! `amdm reproduce [--output DIR]`: every table and figure of Adair et al.
 //! (2020) regenerated beside amdm's values ([`amdm::reproduce`]).
 
-use amdm::error::Result;
+use super::error::Result;
 use amdm::report::files::replace_directory;
 use amdm::reproduce::{is_output_name, reproduce};
 use clap::Args;
@@ -16,7 +16,7 @@ pub(super) struct ReproduceArgs {
 }
 
 pub(super) fn run(a: &ReproduceArgs) -> Result<()> {
-    let output = |e: amdm::error::AmdmError| e.for_argument("--output");
+    let output = |e: amdm::error::AmdmError| super::error::for_flag(e, "--output");
     let staging = replace_directory(&a.output, &is_output_name).map_err(output)?;
     let set = reproduce()?;
     set.write_into(staging.path()).map_err(output)?;

@@ -1,8 +1,9 @@
 //! `amdm sweep`: frequency–thrust curves on an exact rational grid.
 
+use super::error::{Error, Result};
 use super::{ModelArgs, build, echo};
 use amdm::certify;
-use amdm::error::{AmdmError, Result};
+use amdm::error::Parameter;
 use amdm::exact::parse_rational;
 use amdm::report::stability_map::stability_map;
 use amdm::stability::sweep::{SweepOptions, stability_map_rows, sweep};
@@ -92,15 +93,15 @@ fn critical_marker(
 
 pub(crate) fn run(a: &SweepArgs, thrust_given: bool) -> Result<()> {
     if thrust_given {
-        return Err(AmdmError::invalid(
+        return Err(Error::invalid(
             "--thrust",
             "sweep takes --thrust-from and --thrust-to instead",
         ));
     }
     let b = build(&a.model)?;
     let o = SweepOptions {
-        from: parse_rational(&a.thrust_from, "--thrust-from")?,
-        to: parse_rational(&a.thrust_to, "--thrust-to")?,
+        from: parse_rational(&a.thrust_from, Parameter::ThrustFrom)?,
+        to: parse_rational(&a.thrust_to, Parameter::ThrustTo)?,
         steps: a.steps,
         modes: a.modes,
         digits: a.digits,

@@ -15,7 +15,7 @@
 use super::{AtLambda, Sample, check_samples, integral_01, product};
 use crate::boundary::{End, Problem, apply_jump, beam_jumps, initial_basis, stiffness_slope};
 use crate::certify::choose_step;
-use crate::error::{AmdmError, Result};
+use crate::error::{AmdmError, Parameter, Result};
 use crate::model::OdeCoefficients;
 use crate::poly::{QPoly, QTerm};
 use crate::series::{extend_taylor_coefficients, values_at_one};
@@ -149,8 +149,8 @@ fn sub_series(
             return Ok(c);
         }
         if n >= MAX_SUB_TERMS {
-            return Err(AmdmError::too_large(
-                "--terms",
+            return Err(AmdmError::limit_exceeded(
+                Parameter::Terms,
                 format!("the shape series of a sub-piece did not converge within {MAX_SUB_TERMS} terms"),
             ));
         }
@@ -190,7 +190,7 @@ impl PiecewiseShape {
     ) -> Result<PiecewiseShape> {
         if crate::boundary::has_sharp_tip(problem) {
             return Err(AmdmError::invalid(
-                "--beta",
+                Parameter::Beta,
                 "the sharp tip (β = 1) has no exported shape: the series about the tip is not carried to a shape",
             ));
         }
@@ -221,7 +221,7 @@ impl PiecewiseShape {
                 let remaining = Rational::from(&piece.end - &center);
                 let h = choose_step(&ode, &center, &remaining).ok_or_else(|| {
                     AmdmError::invalid(
-                        "--beam",
+                        Parameter::Beam,
                         format!("no admissible step at η = {center}: the section vanishes nearby"),
                     )
                 })?;
@@ -261,7 +261,7 @@ impl PiecewiseShape {
             &across(outer_left[1].clone(), &jumps[0]),
         );
         let Some(lead) = inside0.iter().find(|c| !c.is_zero()).cloned() else {
-            return Err(AmdmError::invalid("--mode", "the combined initial data vanish"));
+            return Err(AmdmError::invalid(Parameter::Mode, "the combined initial data vanish"));
         };
         let inv = Rational::from(lead.recip_ref());
         w = w.map(|x| x * &inv);
@@ -464,8 +464,8 @@ pub fn certified_piecewise_shape(
     )?;
     let modes = super::certified_modes(&cert);
     let Some(solved) = modes.into_iter().find(|m| m.index == index && m.converged) else {
-        return Err(AmdmError::too_large(
-            "--mode",
+        return Err(AmdmError::limit_exceeded(
+            Parameter::Mode,
             format!(
                 "mode {index} is not certified: {}",
                 cert.stopped

@@ -199,7 +199,11 @@ fn mode_json(m: &Mode, digits: u32) -> Value {
     obj.insert("certified".into(), json!(false));
     obj.insert(
         "reason".into(),
-        json!(m.reason.clone().unwrap_or_else(|| UNCERTIFIED_SERIES.to_string())),
+        json!(
+            m.reason
+                .as_ref()
+                .map_or_else(|| UNCERTIFIED_SERIES.to_string(), ToString::to_string)
+        ),
     );
     obj.insert(
         "status".into(),
@@ -272,7 +276,10 @@ pub fn solve_table(input: &InputEcho, sol: &Solution, digits: u32) -> String {
         let status = if m.converged {
             format!("converged: n = {} agrees", m.previous.as_ref().map_or(0, |p| p.0))
         } else {
-            format!("NOT CONVERGED: {}", m.reason.clone().unwrap_or_default())
+            format!(
+                "NOT CONVERGED: {}",
+                m.reason.as_ref().map(ToString::to_string).unwrap_or_default()
+            )
         };
         out.push_str(&format!(
             "{:>4}  {:<w$}  {:>6}  {:>4}  {}\n",
@@ -387,7 +394,7 @@ pub fn certificate_reason(cert: &Certificate) -> Option<String> {
         return Some(why.clone());
     }
     if let Some(m) = cert.modes.iter().find(|m| !m.certified) {
-        return m.reason.clone();
+        return m.reason.as_ref().map(ToString::to_string);
     }
     match &cert.spectrum {
         None => Some("no pass completed".into()),
@@ -474,7 +481,7 @@ pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> V
                 obj.insert("kind".into(), json!("real"));
                 obj.insert("certified".into(), json!(m.certified));
                 if let Some(r) = &m.reason {
-                    obj.insert("reason".into(), json!(r));
+                    obj.insert("reason".into(), json!(r.to_string()));
                 }
                 v
             }
@@ -584,7 +591,10 @@ pub fn certificate_table(input: &InputEcho, cert: &Certificate, digits: u32) -> 
                         decimal(&m.bounds.omega_hi, digits + 2, Round::Up)
                     )
                 } else {
-                    format!("NOT CERTIFIED: {}", m.reason.clone().unwrap_or_default())
+                    format!(
+                        "NOT CERTIFIED: {}",
+                        m.reason.as_ref().map(ToString::to_string).unwrap_or_default()
+                    )
                 };
                 format!("{:>5}  {:<w$}  {}", m.index, omega_text(&m.bounds, digits), status)
             }

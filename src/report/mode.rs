@@ -88,7 +88,7 @@ pub fn mode_json(
     // the bounds of what is exported: the decimals read back exactly
     let exact: Vec<rug::Rational> = exported
         .iter()
-        .map(|t| crate::exact::parse_rational(t, "coefficient").unwrap_or_default())
+        .map(|t| crate::exact::parse_rational(t, crate::error::Parameter::Beam).unwrap_or_default())
         .collect();
     let bounds = crate::modes::exported_bounds(problem, shape, &exact, 64);
     let mut v = json!({

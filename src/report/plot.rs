@@ -138,7 +138,9 @@ fn register_fonts() {
 
 #[cfg(feature = "plot")]
 fn draw_error(e: impl std::fmt::Display) -> AmdmError {
-    AmdmError::invalid("figure", format!("cannot draw the figure: {e}"))
+    AmdmError::Drawing {
+        message: format!("cannot draw the figure: {e}"),
+    }
 }
 
 #[cfg(feature = "plot")]

@@ -35,7 +35,7 @@ pub fn significant_digits(printed: &str) -> u32 {
 /// assert_eq!(agreeing_digits("121.0452", &ours), Some(2));
 /// ```
 pub fn agreeing_digits(printed: &str, ours: &Float) -> Option<u32> {
-    let p = parse_rational(printed, "data").ok()?;
+    let p = parse_rational(printed, crate::error::Parameter::Digits).ok()?;
     let sig = significant_digits(printed);
     let decimals = printed.split_once('.').map_or(0, |(_, d)| d.len());
     let int_digits = decimal(ours, 40, Round::Nearest).split('.').next().unwrap_or("").len();

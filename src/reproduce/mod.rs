@@ -49,7 +49,7 @@ const SHAPE_SAMPLES: usize = 201;
 const INDEX_TEMPLATE: &str = include_str!("index_template.md");
 
 fn q(s: &str) -> Rational {
-    parse_rational(s, "data").expect("the embedded data are exact decimals")
+    parse_rational(s, crate::error::Parameter::Beta).expect("the embedded data are exact decimals")
 }
 
 /// One beam case of the paper.
@@ -186,7 +186,9 @@ pub struct Reproduction {
 pub fn reproduce() -> Result<Reproduction> {
     let rows = paper::rows();
     if rows.is_empty() {
-        return Err(AmdmError::invalid("data", "the embedded paper tables are empty"));
+        return Err(AmdmError::PaperData {
+            message: "the embedded paper tables are empty".into(),
+        });
     }
     let mut solver = Solver::default();
     let t1 = tables::table1(&rows, &mut solver);

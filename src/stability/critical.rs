@@ -27,7 +27,7 @@
 use super::discriminant::ThrustDeterminant;
 use super::resultant::discriminant;
 use crate::boundary::{Problem, frequency_determinant};
-use crate::error::{AmdmError, Result};
+use crate::error::{AmdmError, Parameter, Result};
 use crate::poly::{QPoly, zpoly_derivative};
 use crate::roots::precision_for;
 use crate::roots::{Dyadic, SturmSequence, isolate_positive_roots, refine_root};
@@ -525,10 +525,10 @@ fn coarse_candidates(problem: &Problem, o: &CriticalOptions) -> (CoarseInfo, Vec
 /// Validate the options.
 pub fn check_options(o: &CriticalOptions) -> Result<()> {
     if o.max_thrust <= 0 {
-        return Err(AmdmError::invalid("--max-thrust", "must be positive"));
+        return Err(AmdmError::invalid(Parameter::MaxThrust, "must be positive"));
     }
     if o.max_thrust > 100_000 {
-        return Err(AmdmError::too_large("--max-thrust", "at most 100000"));
+        return Err(AmdmError::limit_exceeded(Parameter::MaxThrust, "at most 100000"));
     }
     truncated::check_options(&SolveOptions {
         modes: o.modes,
@@ -538,7 +538,10 @@ pub fn check_options(o: &CriticalOptions) -> Result<()> {
         max_terms: o.max_terms,
     })?;
     if o.modes < 2 {
-        return Err(AmdmError::invalid("--modes", "a coalescence needs at least 2 modes"));
+        return Err(AmdmError::invalid(
+            Parameter::Modes,
+            "a coalescence needs at least 2 modes",
+        ));
     }
     Ok(())
 }

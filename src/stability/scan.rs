@@ -28,7 +28,7 @@ use crate::boundary::{Problem, has_sharp_tip, zero_root_order};
 use crate::certify::{
     CertifyOptions, ContinuationStats, DEFAULT_MAX_STEP_TERMS, choose_degree, determinant_model, power_of_two_at_least,
 };
-use crate::error::{AmdmError, Result};
+use crate::error::{AmdmError, Message, Parameter, Result};
 use crate::series::{TaylorModel, TaylorModelRing};
 use rug::{Float, Rational};
 use std::cell::RefCell;
@@ -171,7 +171,7 @@ fn first_event_in(
 ) -> Result<Option<Event>> {
     if has_sharp_tip(problem) {
         return Err(AmdmError::invalid(
-            "--beta",
+            Parameter::Beta,
             "the sharp tip (β = 1) is certified only without thrust",
         ));
     }
@@ -181,8 +181,8 @@ fn first_event_in(
     let mut a = from.clone();
     let mut spec_a = spectrum_at(problem, &a, count)?;
     if spec_a.positive.len() < track {
-        return Err(AmdmError::too_large(
-            "--modes",
+        return Err(AmdmError::limit_exceeded(
+            Parameter::Modes,
             format!("only {} eigenvalues were certified at λ2 = {a}", spec_a.positive.len()),
         ));
     }
@@ -284,8 +284,8 @@ fn first_event_in(
         spec_a = spec_b;
         h = h_max.clone();
         if spec_a.positive.len() < track {
-            return Err(AmdmError::too_large(
-                "--max-thrust",
+            return Err(AmdmError::limit_exceeded(
+                Parameter::MaxThrust,
                 format!("at λ2 = {a} fewer than {track} real eigenvalues could be followed"),
             ));
         }
@@ -317,8 +317,12 @@ impl Model<'_> {
     fn determinant(&self, lambda2: &Rational) -> Result<TaylorModel> {
         let ring = TaylorModelRing::new(self.prec, self.degree, self.lambda.clone(), lambda2.clone());
         let mut stats = ContinuationStats::default();
-        determinant_model(self.problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats)
-            .map_err(|why| AmdmError::too_large("critical thrust", format!("the determinant model failed: {why}")))
+        determinant_model(self.problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats).map_err(|why| {
+            AmdmError::ProofNotReached {
+                quantity: "critical thrust",
+                reason: Message::text(format!("the determinant model failed: {why}")),
+            }
+        })
     }
 
     /// h(λ2) and the critical point u_e (see the module notes).
@@ -406,14 +410,14 @@ fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32) -> Result<Refin
         return Err(err);
     }
     if sa == 0 || sa == sb {
-        return Err(AmdmError::too_large(
-            "critical thrust",
-            format!(
+        return Err(AmdmError::ProofNotReached {
+            quantity: "critical thrust",
+            reason: Message::text(format!(
                 "the refinement found no sign change of h in the scan's cell [{}, {}]",
                 Float::with_val(64, &e.lo),
                 Float::with_val(64, &e.hi)
-            ),
-        ));
+            )),
+        });
     }
     let (a, b) = refine_bracket(&h, e.lo.clone(), e.hi.clone(), bits, prec);
     if let Some(err) = failure.borrow_mut().take() {
@@ -595,7 +599,7 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> std::re
     let ring = TaylorModelRing::new(prec, choose_degree(problem, &lambda, prec), lambda.clone(), c.clone())
         .with_lambda2_radius(w.clone());
     let mut stats = ContinuationStats::default();
-    let det = determinant_model(problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats)?;
+    let det = determinant_model(problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats).map_err(|why| why.to_string())?;
     let rem = det.rem.to_rational().ok_or("the model's bound is not finite")?;
     for edge in [&a, &b] {
         let u = Rational::from(edge / &lambda);
@@ -738,7 +742,7 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational) -> std::result
         let mut stats = ContinuationStats::default();
         let det = match determinant_model(problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats) {
             Ok(d) => d,
-            Err(why) => return partial(&reached, cells, why),
+            Err(why) => return partial(&reached, cells, why.to_string()),
         };
         let rem = det.rem.to_rational().ok_or("the model's bound is not finite")?;
         let value = |x: &Rational| -> std::result::Result<Rational, String> {

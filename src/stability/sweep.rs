@@ -9,7 +9,7 @@
 
 use crate::boundary::Problem;
 use crate::certify::{self, Certificate, CertifyOptions};
-use crate::error::{AmdmError, Result};
+use crate::error::{AmdmError, Message, Parameter, Result};
 use crate::roots::{RootBounds, precision_for};
 #[cfg(feature = "parallel")]
 use rayon::prelude::*;
@@ -128,33 +128,39 @@ pub fn grid(a: &Rational, b: &Rational, k: usize) -> Vec<Rational> {
 pub fn check_options(o: &SweepOptions) -> Result<()> {
     if o.steps == 0 {
         return Err(AmdmError::invalid(
-            "--steps",
+            Parameter::Steps,
             "must be at least 1 (K = 0 gives no grid)",
         ));
     }
     if o.steps > MAX_STEPS {
-        return Err(AmdmError::too_large("--steps", format!("at most {MAX_STEPS}")));
+        return Err(AmdmError::limit_exceeded(
+            Parameter::Steps,
+            format!("at most {MAX_STEPS}"),
+        ));
     }
     if o.from >= o.to {
         return Err(AmdmError::invalid(
-            "--thrust-to",
-            format!(
-                "the range must increase: --thrust-from {} is not below --thrust-to {}",
-                o.from, o.to
-            ),
+            Parameter::ThrustTo,
+            Message::text("the range must increase: ")
+                .name(Parameter::ThrustFrom)
+                .then(format!(" {} is not below ", o.from))
+                .name(Parameter::ThrustTo)
+                .then(format!(" {}", o.to)),
         ));
     }
-    for (x, name) in [(&o.from, "--thrust-from"), (&o.to, "--thrust-to")] {
+    for (x, name) in [(&o.from, Parameter::ThrustFrom), (&o.to, Parameter::ThrustTo)] {
         if Rational::from(x.abs_ref()) > MAX_SWEEP_THRUST {
-            return Err(AmdmError::too_large(
+            return Err(AmdmError::limit_exceeded(
                 name,
-                format!(
-                    "|λ2| ≤ {MAX_SWEEP_THRUST}: beyond it the series about η = 0 needs more than --max-terms terms"
-                ),
+                Message::text(format!(
+                    "|λ2| ≤ {MAX_SWEEP_THRUST}: beyond it the series about η = 0 needs more than "
+                ))
+                .name(Parameter::MaxTerms)
+                .then(" terms"),
             ));
         }
         if x.numer().significant_bits() > 4096 || x.denom().significant_bits() > 4096 {
-            return Err(AmdmError::too_large(
+            return Err(AmdmError::limit_exceeded(
                 name,
                 "numerator and denominator are limited to 4096 bits",
             ));
@@ -182,8 +188,12 @@ fn mid(lo: &Float, hi: &Float) -> Float {
 /// certificate; the first `o.modes` numbers are kept (a pair starting there
 /// whole).
 pub fn point(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<SweepPoint> {
-    let cert = frequencies_at(problem, lambda2, o)
-        .map_err(|e| AmdmError::too_large("--thrust-to", format!("at λ2 = {lambda2}: {e}")))?;
+    let cert = frequencies_at(problem, lambda2, o).map_err(|e| {
+        AmdmError::limit_exceeded(
+            Parameter::ThrustTo,
+            Message::text(format!("at λ2 = {lambda2}: ")).then_error(&e),
+        )
+    })?;
     let prec = precision_for(o.digits) + 32;
     let zero = || Float::with_val(prec, 0);
     let mut all: Vec<SweepMode> = cert

@@ -8,7 +8,7 @@ use rug::float::Round;
 use rug::{Float, Integer, Rational};
 
 pub fn q(s: &str) -> Rational {
-    amdm::exact::parse_rational(s, "test").unwrap()
+    amdm::exact::parse_rational(s, amdm::error::Parameter::Thrust).unwrap()
 }
 
 pub fn problem(taper: Taper, beta: &str, left: &str, right: &str, model: ThrustModel) -> Problem {
@@ -20,8 +20,8 @@ pub fn problem(taper: Taper, beta: &str, left: &str, right: &str, model: ThrustM
     Problem::new(
         beam,
         model,
-        EndCondition::parse(left, "--left").unwrap(),
-        EndCondition::parse(right, "--right").unwrap(),
+        left.parse::<EndCondition>().unwrap(),
+        right.parse::<EndCondition>().unwrap(),
     )
 }
 
