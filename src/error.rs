@@ -285,10 +285,11 @@ pub enum AmdmError {
         /// The description exceeds a limit (rather than being malformed).
         limit_exceeded: bool,
     },
-    /// A proof of `quantity` could not be completed.
+    /// A proof (of `quantity`, when named) could not be completed.
     ProofNotReached {
-        /// What was to be proved (`critical thrust`).
-        quantity: &'static str,
+        /// What was to be proved (`critical thrust`); the line starts with
+        /// it when given.
+        quantity: Option<&'static str>,
         /// Why not.
         reason: Message,
     },
@@ -437,7 +438,9 @@ impl AmdmError {
     pub fn line(&self) -> Message {
         let head = match self {
             AmdmError::Description { location, .. } => Message::text(format!("{location}: ")),
-            AmdmError::ProofNotReached { quantity, .. } => Message::text(format!("{quantity}: ")),
+            AmdmError::ProofNotReached { quantity, .. } => {
+                Message::text(quantity.map(|q| format!("{q}: ")).unwrap_or_default())
+            }
             AmdmError::Drawing { .. } => Message::text("figure: "),
             AmdmError::PaperData { .. } => Message::text("data: "),
             AmdmError::OutputRefused { path, .. } | AmdmError::OutputFailed { path, .. } => {

@@ -239,7 +239,7 @@ fn run_scan(a: &CriticalArgs, b: &Built, max_thrust: &rug::Rational) -> Result<(
             );
             (true, Some([lo, hi]), text)
         }
-        Err(why) => (false, None, format!("not certified: {why}")),
+        Err(why) => (false, None, format!("not certified: {}", super::error::line(why))),
     };
     if a.json {
         let v = json!({
@@ -326,7 +326,11 @@ fn print_unstable_from_zero(
                 ),
             )
         }
-        Some(Err(why)) => (false, None, format!("not certified over the range: {why}")),
+        Some(Err(why)) => (
+            false,
+            None,
+            format!("not certified over the range: {}", super::error::line(why)),
+        ),
         None => (false, None, "not certified over the range".to_string()),
     };
     if a.json {

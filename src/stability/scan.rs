@@ -319,7 +319,7 @@ impl Model<'_> {
         let mut stats = ContinuationStats::default();
         determinant_model(self.problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats).map_err(|why| {
             AmdmError::ProofNotReached {
-                quantity: "critical thrust",
+                quantity: Some("critical thrust"),
                 reason: Message::text(format!("the determinant model failed: {why}")),
             }
         })
@@ -411,7 +411,7 @@ fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32) -> Result<Refin
     }
     if sa == 0 || sa == sb {
         return Err(AmdmError::ProofNotReached {
-            quantity: "critical thrust",
+            quantity: Some("critical thrust"),
             reason: Message::text(format!(
                 "the refinement found no sign change of h in the scan's cell [{}, {}]",
                 Float::with_val(64, &e.lo),
@@ -477,23 +477,18 @@ fn mid_rational(b: &crate::roots::RootBounds) -> (Rational, Rational) {
 /// The model over the λ2 interval widens with its radius (first order, no
 /// cancellation), so when an edge check fails the value is refined to six more
 /// digits and the narrower bracket is tried, twice at most.
-pub fn certify_bracket(
-    problem: &Problem,
-    e: &Event,
-    r: &Refined,
-    digits: u32,
-) -> std::result::Result<CertifiedBracket, String> {
+pub fn certify_bracket(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> Result<CertifiedBracket> {
     if e.kind == CriticalKind::Divergence {
         return divergence_bracket(problem, r, digits);
     }
-    let mut last = String::new();
+    let mut last = not_proved("");
     for extra in [0u32, 6, 12] {
         let refined;
         let r = if extra == 0 {
             r
         } else {
             let bits = crate::roots::bits_for_digits(digits + extra) + 4;
-            refined = refine_at(problem, e, bits, bits + 80).map_err(|e| e.to_string())?;
+            refined = refine_at(problem, e, bits, bits + 80)?;
             &refined
         };
         match bracket_at(problem, e, r, digits + extra) {
@@ -506,26 +501,29 @@ pub fn certify_bracket(
 
 /// The sign of D/λ1^k at λ1 = 0 at `lambda2`, proved: the certificate's
 /// model has |p_k| > E there (checked), so D/λ1^k has the sign of p_k.
-fn sign_at_zero(problem: &Problem, lambda2: &Rational) -> std::result::Result<i32, String> {
+fn sign_at_zero(problem: &Problem, lambda2: &Rational) -> Result<i32> {
     let o = CertifyOptions {
         modes: 1,
         digits: SCAN_DIGITS,
         max_terms: DEFAULT_MAX_STEP_TERMS,
         lambda1_degree: None,
     };
-    let cert = crate::certify::certify(problem, lambda2, &o).map_err(|e| e.to_string())?;
-    let det = cert.determinant.as_ref().ok_or("no determinant model")?;
+    let cert = crate::certify::certify(problem, lambda2, &o)?;
+    let det = cert
+        .determinant
+        .as_ref()
+        .ok_or_else(|| not_proved("no determinant model"))?;
     let k = cert.truncation.rigid_modes;
     let p0 = det
         .coeffs
         .get(k)
         .and_then(|c| c.to_rational())
-        .ok_or("no constant term")?;
+        .ok_or_else(|| not_proved("no constant term"))?;
     if Rational::from(p0.abs_ref()) <= cert.truncation.bound {
-        return Err(format!(
+        return Err(not_proved(format!(
             "D/λ1^{k} is not proved away from 0 at λ1 = 0, λ2 = {:.10}",
             Float::with_val(64, lambda2)
-        ));
+        )));
     }
     Ok(p0.cmp0() as i32)
 }
@@ -534,18 +532,22 @@ fn sign_at_zero(problem: &Problem, lambda2: &Rational) -> std::result::Result<i3
 /// order, the same for every λ2 ≠ 0) has opposite proved signs at the two
 /// ends, so by continuity in λ2 it vanishes in between: λ1 = 0 is an
 /// eigenvalue at some λ2 ∈ (lo, hi).
-fn divergence_bracket(problem: &Problem, r: &Refined, digits: u32) -> std::result::Result<CertifiedBracket, String> {
+fn divergence_bracket(problem: &Problem, r: &Refined, digits: u32) -> Result<CertifiedBracket> {
     let c = centre_of(r);
     let ten = Rational::from(rug::Integer::from(rug::Integer::u_pow_u(10, digits)));
     let half = Rational::from(c.abs_ref()) / ten / 2u32;
     let w = half.max(Rational::from(&r.lambda2_hi - &r.lambda2_lo));
     let (lo, hi) = (Rational::from(&c - &w), Rational::from(&c + &w));
     if lo <= 0 {
-        return Err("the bracket reaches λ2 = 0, where the rigid-body order changes".into());
+        return Err(not_proved(
+            "the bracket reaches λ2 = 0, where the rigid-body order changes",
+        ));
     }
     let (sl, sh) = (sign_at_zero(problem, &lo)?, sign_at_zero(problem, &hi)?);
     if sl == sh {
-        return Err("D/λ1^k at λ1 = 0 has the same sign at both ends of the bracket".into());
+        return Err(not_proved(
+            "D/λ1^k at λ1 = 0 has the same sign at both ends of the bracket",
+        ));
     }
     Ok(CertifiedBracket {
         lo,
@@ -554,7 +556,7 @@ fn divergence_bracket(problem: &Problem, r: &Refined, digits: u32) -> std::resul
     })
 }
 
-fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> std::result::Result<CertifiedBracket, String> {
+fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> Result<CertifiedBracket> {
     let c = centre_of(r);
     let ten = Rational::from(rug::Integer::from(rug::Integer::u_pow_u(10, digits)));
     let half = Rational::from(c.abs_ref()) / ten / 2u32;
@@ -568,13 +570,13 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> std::re
             max_terms: DEFAULT_MAX_STEP_TERMS,
             lambda1_degree: None,
         };
-        let cert = crate::certify::certify(problem, l2, &o).map_err(|e| e.to_string())?;
+        let cert = crate::certify::certify(problem, l2, &o)?;
         if cert.modes.len() < modes || cert.modes.iter().any(|m| !m.certified) {
-            return Err(format!(
+            return Err(not_proved(format!(
                 "the spectrum at λ2 = {:.10} was not certified: {}",
                 Float::with_val(64, l2),
                 cert.stopped.unwrap_or_default()
-            ));
+            )));
         }
         Ok(cert.modes.iter().map(|m| mid_rational(&m.bounds)).collect::<Vec<_>>())
     };
@@ -589,7 +591,7 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> std::re
     // above: no real eigenvalue in (a, b)
     let above = run(&hi, p, 8)?;
     if (p >= 2 && above[p - 2].1 >= a) || above[p - 1].0 <= b {
-        return Err("at the upper end the window (a, b) is not empty".into());
+        return Err(not_proved("at the upper end the window (a, b) is not empty"));
     }
     // and no eigenvalue crosses a or b for any λ2 in [lo, hi]
     // the disc only has to hold the window (no Cauchy estimate is used here),
@@ -599,23 +601,38 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> std::re
     let ring = TaylorModelRing::new(prec, choose_degree(problem, &lambda, prec), lambda.clone(), c.clone())
         .with_lambda2_radius(w.clone());
     let mut stats = ContinuationStats::default();
-    let det = determinant_model(problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats).map_err(|why| why.to_string())?;
-    let rem = det.rem.to_rational().ok_or("the model's bound is not finite")?;
+    let det = determinant_model(problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats)
+        .map_err(|why| not_proved(why.to_string()))?;
+    let rem = det
+        .rem
+        .to_rational()
+        .ok_or_else(|| not_proved("the model's bound is not finite"))?;
     for edge in [&a, &b] {
         let u = Rational::from(edge / &lambda);
         let mut value = Rational::new();
         for coeff in det.coeffs.iter().rev() {
             value *= &u;
-            value += coeff.to_rational().ok_or("a coefficient is not finite")?;
+            value += coeff
+                .to_rational()
+                .ok_or_else(|| not_proved("a coefficient is not finite"))?;
         }
         if value.abs() <= rem {
-            return Err(format!(
+            return Err(not_proved(format!(
                 "|D| is not proved away from 0 at the window edge λ1 = {:.8} over the bracket",
                 Float::with_val(64, edge)
-            ));
+            )));
         }
     }
     Ok(CertifiedBracket { lo, hi, window: (a, b) })
+}
+
+/// A step of a proof about the critical thrust (a bracket, a range of static
+/// instability) that did not go through, and why.
+fn not_proved(why: impl Into<String>) -> AmdmError {
+    AmdmError::ProofNotReached {
+        quantity: None,
+        reason: Message::text(why),
+    }
 }
 
 /// The first critical thrust by the scan route.
@@ -632,11 +649,11 @@ pub struct ScannedCritical {
     /// F with P l²/(E I_ref) = F λ2 (`critical::load_factor`).
     pub load_factor: Rational,
     /// The proved bracket of this coalescence, or why there is none.
-    pub bracket: std::result::Result<CertifiedBracket, String>,
+    pub bracket: Result<CertifiedBracket>,
     /// For a divergence from λ2 = 0⁺ (`event.from_zero_thrust`): the proof
     /// that a negative eigenvalue exists at every thrust of a range, or why
     /// there is none.
-    pub static_instability: Option<std::result::Result<StaticInstability, String>>,
+    pub static_instability: Option<Result<StaticInstability>>,
 }
 
 /// A proof that the beam is statically unstable on a whole thrust range: for
@@ -668,7 +685,7 @@ const INSTABILITY_CELLS: usize = 600;
 /// as in §6.6) shows that D(a, λ2) and D(b, λ2) keep opposite signs, so a
 /// zero lies in (a, b) for each λ2 (intermediate values).  A cell that fails
 /// is halved.
-pub fn prove_static_instability(problem: &Problem, to: &Rational) -> std::result::Result<StaticInstability, String> {
+pub fn prove_static_instability(problem: &Problem, to: &Rational) -> Result<StaticInstability> {
     let from = Rational::from(to >> INSTABILITY_OCTAVES);
     let mut cells = 0;
     // popped lowest first, so what is proved is one interval [from, ·]
@@ -678,22 +695,22 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational) -> std::result
     let memo: RefCell<std::collections::HashMap<String, Vec<Float>>> = RefCell::new(Default::default());
     // the negative eigenvalues at λ2, most negative first (that one is the
     // branch followed from λ2 = 0⁺)
-    let negative_at = |l2: &Rational| -> std::result::Result<Vec<Float>, String> {
+    let negative_at = |l2: &Rational| -> Result<Vec<Float>> {
         if let Some(x) = memo.borrow().get(&l2.to_string()) {
             return Ok(x.clone());
         }
-        let sp = spectrum_at(problem, l2, 1).map_err(|e| e.to_string())?;
+        let sp = spectrum_at(problem, l2, 1)?;
         if sp.negative.is_empty() {
-            return Err(format!(
+            return Err(not_proved(format!(
                 "no negative eigenvalue is proved at λ2 = {:.6e}",
                 Float::with_val(64, l2)
-            ));
+            )));
         }
         memo.borrow_mut().insert(l2.to_string(), sp.negative.clone());
         Ok(sp.negative)
     };
     let mut reached = from.clone();
-    let partial = |reached: &Rational, cells: usize, why: String| {
+    let partial = |reached: &Rational, cells: usize, why: AmdmError| {
         if *reached == from {
             Err(why)
         } else {
@@ -701,13 +718,17 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational) -> std::result
                 from: from.clone(),
                 to: reached.clone(),
                 cells,
-                stopped: Some(why),
+                stopped: Some(why.to_string()),
             })
         }
     };
     while let Some((l, h, depth)) = stack.pop() {
         if cells >= INSTABILITY_CELLS {
-            return partial(&reached, cells, format!("more than {INSTABILITY_CELLS} cells needed"));
+            return partial(
+                &reached,
+                cells,
+                not_proved(format!("more than {INSTABILITY_CELLS} cells needed")),
+            );
         }
         let (rl, rh) = match (negative_at(&l), negative_at(&h)) {
             (Ok(x), Ok(y)) => (x, y),
@@ -731,8 +752,8 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational) -> std::result
         // the disc's edge −Λ is tried as the lower edge too
         let a = Float::with_val(128, lowest * 1.25f64)
             .to_rational()
-            .ok_or("not finite")?;
-        let b = top.to_rational().ok_or("not finite")?;
+            .ok_or_else(|| not_proved("not finite"))?;
+        let b = top.to_rational().ok_or_else(|| not_proved("not finite"))?;
         let c = Rational::from(&l + &h) / 2u32;
         let w = Rational::from(&h - &l) / 2u32;
         let lambda = power_of_two_at_least(&Float::with_val(64, &Rational::from(-&a)));
@@ -742,15 +763,20 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational) -> std::result
         let mut stats = ContinuationStats::default();
         let det = match determinant_model(problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats) {
             Ok(d) => d,
-            Err(why) => return partial(&reached, cells, why.to_string()),
+            Err(why) => return partial(&reached, cells, not_proved(why.to_string())),
         };
-        let rem = det.rem.to_rational().ok_or("the model's bound is not finite")?;
-        let value = |x: &Rational| -> std::result::Result<Rational, String> {
+        let rem = det
+            .rem
+            .to_rational()
+            .ok_or_else(|| not_proved("the model's bound is not finite"))?;
+        let value = |x: &Rational| -> Result<Rational> {
             let u = Rational::from(x / &lambda);
             let mut v = Rational::new();
             for coeff in det.coeffs.iter().rev() {
                 v *= &u;
-                v += coeff.to_rational().ok_or("a coefficient is not finite")?;
+                v += coeff
+                    .to_rational()
+                    .ok_or_else(|| not_proved("a coefficient is not finite"))?;
             }
             Ok(v)
         };
@@ -783,11 +809,11 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational) -> std::result
             continue;
         }
         if depth >= INSTABILITY_DEPTH {
-            let why = format!(
+            let why = not_proved(format!(
                 "the signs of D at the window edges are not proved over λ2 in [{:.6e}, {:.6e}] (is another eigenvalue close to the branch?)",
                 Float::with_val(64, &l),
                 Float::with_val(64, &h)
-            );
+            ));
             return partial(&reached, cells, why);
         }
         let m = Rational::from(&l + &h) / 2u32;
@@ -865,7 +891,7 @@ fn finish_critical(
             check: at_start,
             converged: true,
             load_factor: super::critical::load_factor(problem),
-            bracket: Err("a divergence from λ2 = 0⁺ has no bracket".into()),
+            bracket: Err(not_proved("a divergence from λ2 = 0⁺ has no bracket")),
             static_instability: Some(proof),
             event,
         }));
