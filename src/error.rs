@@ -94,6 +94,51 @@ pub enum Parameter {
     Side,
 }
 
+impl Parameter {
+    /// Every parameter, in the order of the declaration.
+    pub const ALL: [Parameter; 36] = {
+        use Parameter::*;
+        [
+            Alpha,
+            Beta,
+            Alphas,
+            Taper,
+            ThrustModel,
+            LoadLaw,
+            ThrustStation,
+            Thrust,
+            ThrustLoad,
+            ThrustNewtons,
+            ThrustFrom,
+            ThrustTo,
+            MaxThrust,
+            Steps,
+            EndCondition,
+            Left,
+            Right,
+            Beam,
+            Modes,
+            Mode,
+            Digits,
+            Terms,
+            MaxTerms,
+            Lambda1Degree,
+            Uncertified,
+            FirstOrder,
+            LastOrder,
+            Tolerance,
+            Samples,
+            Length,
+            YoungsModulus,
+            Density,
+            Area,
+            SecondMoment,
+            Diameter,
+            Side,
+        ]
+    };
+}
+
 impl fmt::Display for Parameter {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         use Parameter::*;
@@ -474,6 +519,13 @@ pub type Result<T> = std::result::Result<T, AmdmError>;
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn parameters_have_distinct_names() {
+        let names: std::collections::HashSet<String> = Parameter::ALL.iter().map(|p| p.to_string()).collect();
+        assert_eq!(names.len(), Parameter::ALL.len());
+        assert!(names.iter().all(|n| !n.starts_with('-')));
+    }
 
     #[test]
     fn lines_name_parameters_in_the_papers_terms() {

@@ -62,28 +62,30 @@ fn choose_lambda1_degree(full: &crate::poly::QPoly, lambda: &Float, digits: u32,
 /// The plain series about η = 0 reaches η = 1 only when the section does not
 /// vanish there: a sharp tip (β = 1) is singular and needs [`crate::certify`].
 pub fn check_series_reaches_end(problem: &Problem) -> Result<()> {
-    if has_sharp_tip(problem) {
-        return Err(AmdmError::invalid(
-            Parameter::Beta,
-            Message::text(
-                "the plain AMDM series about η = 0 cannot be evaluated at a sharp tip (β = 1, section zero at η = 1); use `amdm solve` without ",
-            )
+    // the two ways of asking for the plain series instead of the certified path
+    let plain = |before: &str, after: &str| {
+        Message::text(before)
             .name(Parameter::Terms)
             .then("/")
             .name(Parameter::Uncertified)
-            .then(" (certified, Frobenius expansion at the tip)"),
+            .then(after)
+    };
+    if has_sharp_tip(problem) {
+        return Err(AmdmError::invalid(
+            Parameter::Beta,
+            plain(
+                "the plain AMDM series about η = 0 cannot be evaluated at a sharp tip (β = 1, section zero at η = 1); use `amdm solve` without ",
+                " (certified, Frobenius expansion at the tip)",
+            ),
         ));
     }
     if !crate::boundary::plain_series_applies(problem) {
         return Err(AmdmError::invalid(
             Parameter::Beam,
-            Message::text(
+            plain(
                 "the plain AMDM series about η = 0 covers one piece with plain ends; this beam has several pieces, point masses, springs or a dead end load: use the certified path (omit ",
-            )
-            .name(Parameter::Terms)
-            .then("/")
-            .name(Parameter::Uncertified)
-            .then(")"),
+                ")",
+            ),
         ));
     }
     Ok(())

@@ -202,46 +202,13 @@ mod tests {
 
     #[test]
     fn every_parameter_has_its_own_flag() {
-        use Parameter::*;
-        let all = [
-            Alpha,
-            Beta,
-            Alphas,
-            Taper,
-            ThrustModel,
-            LoadLaw,
-            ThrustStation,
-            Thrust,
-            ThrustLoad,
-            ThrustNewtons,
-            ThrustFrom,
-            ThrustTo,
-            MaxThrust,
-            Steps,
-            Left,
-            Right,
-            Beam,
-            Modes,
-            Mode,
-            Digits,
-            Terms,
-            MaxTerms,
-            Lambda1Degree,
-            Uncertified,
-            FirstOrder,
-            LastOrder,
-            Tolerance,
-            Samples,
-            Length,
-            YoungsModulus,
-            Density,
-            Area,
-            SecondMoment,
-            Diameter,
-            Side,
-        ];
-        let flags: std::collections::HashSet<&str> = all.iter().map(|p| flag(*p)).collect();
-        assert_eq!(flags.len(), all.len());
+        // an end condition not yet assigned to an end is never printed
+        let printed: Vec<Parameter> = Parameter::ALL
+            .into_iter()
+            .filter(|p| *p != Parameter::EndCondition)
+            .collect();
+        let flags: std::collections::HashSet<&str> = printed.iter().map(|p| flag(*p)).collect();
+        assert_eq!(flags.len(), printed.len());
         assert!(flags.iter().all(|f| f.starts_with("--")));
     }
 
