@@ -328,7 +328,7 @@ impl Model<'_> {
     /// h(λ2) and the critical point u_e (see the module notes).
     fn h(&self, lambda2: &Rational, kind: CriticalKind, u_guess: &Float) -> Result<(Float, Float)> {
         let det = self.determinant(lambda2)?;
-        let p: Vec<Float> = det.coeffs[self.rigid.min(det.coeffs.len())..].to_vec();
+        let p: Vec<Float> = det.coeffs()[self.rigid.min(det.coeffs().len())..].to_vec();
         let prec = self.prec;
         if kind == CriticalKind::Divergence {
             let scale = p
@@ -515,7 +515,7 @@ fn sign_at_zero(problem: &Problem, lambda2: &Rational) -> Result<i32> {
         .ok_or_else(|| not_proved("no determinant model"))?;
     let k = cert.truncation.rigid_modes;
     let p0 = det
-        .coeffs
+        .coeffs()
         .get(k)
         .and_then(|c| c.to_rational())
         .ok_or_else(|| not_proved("no constant term"))?;
@@ -604,13 +604,13 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> Result<
     let det = determinant_model(problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats)
         .map_err(|why| not_proved(why.to_string()))?;
     let rem = det
-        .rem
+        .remainder()
         .to_rational()
         .ok_or_else(|| not_proved("the model's bound is not finite"))?;
     for edge in [&a, &b] {
         let u = Rational::from(edge / &lambda);
         let mut value = Rational::new();
-        for coeff in det.coeffs.iter().rev() {
+        for coeff in det.coeffs().iter().rev() {
             value *= &u;
             value += coeff
                 .to_rational()
@@ -766,13 +766,13 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational) -> Result<Stat
             Err(why) => return partial(&reached, cells, not_proved(why.to_string())),
         };
         let rem = det
-            .rem
+            .remainder()
             .to_rational()
             .ok_or_else(|| not_proved("the model's bound is not finite"))?;
         let value = |x: &Rational| -> Result<Rational> {
             let u = Rational::from(x / &lambda);
             let mut v = Rational::new();
-            for coeff in det.coeffs.iter().rev() {
+            for coeff in det.coeffs().iter().rev() {
                 v *= &u;
                 v += coeff
                     .to_rational()
