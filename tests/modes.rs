@@ -172,5 +172,11 @@ fn mode_index_beyond_the_solution_is_an_error() {
     let p = problem(Taper::Cone, "3/4", "free", "free", ThrustModel::Eq17);
     let sol = solve_auto(&p, "0", 2, 10);
     let e = ModeShape::from_solution(&p, &q("0"), &sol, 3, None, 64).unwrap_err();
-    assert!(e.to_string().starts_with("--mode"), "{e}");
+    // the library names the mode number in its own terms; the command line
+    // prints it as --mode (src/cli/error.rs)
+    assert_eq!(e.parameter(), Some(amdm::error::Parameter::Mode), "{e}");
+    assert_eq!(
+        e.to_string(),
+        "mode number: mode 3 was not solved (2 mode(s) available)"
+    );
 }
