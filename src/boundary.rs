@@ -19,7 +19,7 @@ use crate::error::{AmdmError, Result};
 use crate::exact::parse_rational;
 use crate::model::{Beam, LoadLaw, OdeCoefficients, ThrustModel, poly_derivative, poly_eval};
 use crate::poly::QPoly;
-use crate::series::{CoefficientRing, Term, Univariate, taylor_coefficients, values_at_one};
+use crate::series::{CoefficientRing, Term, Univariate, determinant_2x2, taylor_coefficients, values_at_one};
 use rug::Rational;
 use serde::Serialize;
 use std::fmt;
@@ -617,7 +617,7 @@ pub fn determinant_in<R: CoefficientRing>(problem: &Problem, ring: &R, n: usize)
 ///
 /// ```
 /// use amdm::boundary::end_determinant;
-/// use amdm::modes::AtLambda;
+/// use amdm::series::AtLambda;
 /// use rug::Rational;
 /// let r = |x: i32| Rational::from(x);
 /// let ring = AtLambda { lambda1: r(0), lambda2: r(0) };
@@ -650,9 +650,7 @@ pub fn end_determinant<R: CoefficientRing>(ring: &R, rows: &[[Rational; 4]; 2], 
                 .collect()
         })
         .collect();
-    let ad = ring.mul(&f[0][0], &f[1][1]);
-    let bc = ring.mul(&f[0][1], &f[1][0]);
-    ring.combine(&[term(Rational::from(1), &ad), term(Rational::from(-1), &bc)])
+    determinant_2x2(ring, &f[0][0], &f[0][1], &f[1][0], &f[1][1])
 }
 
 /// The frequency determinant at a fixed rational λ2, with the factors that are

@@ -40,7 +40,7 @@ use crate::error::{AmdmError, Result};
 use crate::model::{poly_derivative, poly_eval};
 use crate::poly::{QPoly, QTerm};
 use crate::roots::RootBounds;
-use crate::series::{CoefficientRing, Term, taylor_coefficients, values_at_one};
+use crate::series::{AtLambda, taylor_coefficients, values_at_one};
 use crate::truncated::Solution;
 pub use piecewise::{PiecewiseResiduals, PiecewiseShape, ShapePiece, certified_piecewise_shape};
 use rug::float::Round;
@@ -120,151 +120,6 @@ pub fn lambda1_midpoint(b: &RootBounds) -> Rational {
     let lo = b.lambda1_lo.to_rational().expect("finite enclosure");
     let hi = b.lambda1_hi.to_rational().expect("finite enclosure");
     (lo + hi) / 2u32
-}
-
-/// The coefficient ring with λ1 and λ2 both fixed to exact rationals: the
-/// "polynomials" are plain rational numbers.
-///
-/// ```
-/// use amdm::modes::AtLambda;
-/// use amdm::series::{CoefficientRing, Term};
-/// use rug::Rational;
-/// let ring = AtLambda { lambda1: Rational::from(2), lambda2: Rational::from(3) };
-/// let one = ring.constant(&Rational::from(1));
-/// let x = ring.combine(&[
-///     Term { weight: Rational::from(5), lambda1: true, lambda2: false, poly: &one },
-///     Term { weight: Rational::from(1), lambda1: false, lambda2: true, poly: &one },
-/// ]);
-/// assert_eq!(x, Rational::from(13)); // 5·λ1 + λ2
-/// ```
-#[derive(Clone, Debug)]
-pub struct AtLambda {
-    /// The eigenvalue parameter λ1 = Ω².
-    pub lambda1: Rational,
-    /// The thrust λ2.
-    pub lambda2: Rational,
-}
-
-impl CoefficientRing for AtLambda {
-    type Poly = Rational;
-
-    fn constant(&self, c: &Rational) -> Rational {
-        c.clone()
-    }
-
-    fn combine(&self, terms: &[Term<'_, Rational>]) -> Rational {
-        let mut acc = Rational::new();
-        for t in terms {
-            if t.weight.is_zero() || t.poly.is_zero() {
-                continue;
-            }
-            let mut x = Rational::from(&t.weight * t.poly);
-            if t.lambda1 {
-                x *= &self.lambda1;
-            }
-            if t.lambda2 {
-                x *= &self.lambda2;
-            }
-            acc += x;
-        }
-        acc
-    }
-
-    fn mul(&self, a: &Rational, b: &Rational) -> Rational {
-        Rational::from(a * b)
-    }
-}
-
-/// ∫₀¹ p(η) dη, exactly.
-///
-/// ```
-/// use amdm::modes::integral_01;
-/// use amdm::poly::QPoly;
-/// use rug::Rational;
-/// let p = QPoly::from_rationals(&[Rational::from(1), Rational::from(0), Rational::from(3)]);
-/// assert_eq!(integral_01(&p), Rational::from(2)); // ∫ 1 + 3η² = 2
-/// ```
-pub fn integral_01(p: &QPoly) -> Rational {
-    let nums = p.numerators();
-    if nums.is_empty() {
-        return Rational::new();
-    }
-    // one common denominator L = lcm(1, …, len) keeps the sum in integers
-    let mut l = Integer::from(1);
-    for k in 1..=nums.len() as u64 {
-        l.lcm_mut(&Integer::from(k));
-    }
-    let mut s = Integer::new();
-    for (k, c) in nums.iter().enumerate() {
-        let f = Integer::from(&l / (k as u64 + 1));
-        s += Integer::from(c * &f);
-    }
-    Rational::from((s, Integer::from(&l * p.denominator())))
-}
-
-/// The exact product of two polynomials over Q by Kronecker substitution:
-/// both integer numerator vectors are packed into one integer each (base
-/// 2^k, k a multiple of 64 above twice the largest product coefficient),
-/// multiplied once by GMP, and unpacked. For the degree-250 polynomials with
-/// 13 000-bit coefficients of a mode shape this is far faster than the
-/// schoolbook product (one GMP multiplication instead of 60 000).
-///
-/// ```
-/// use amdm::modes::product;
-/// use amdm::poly::QPoly;
-/// use rug::Rational;
-/// let a = QPoly::from_rationals(&[Rational::from(-3), Rational::from((1, 2))]);
-/// let b = QPoly::from_rationals(&[Rational::from(5), Rational::from(0), Rational::from(-7)]);
-/// assert_eq!(product(&a, &b), a.mul(&b));
-/// ```
-pub fn product(a: &QPoly, b: &QPoly) -> QPoly {
-    use rug::integer::Order;
-    if a.is_zero() || b.is_zero() {
-        return QPoly::zero();
-    }
-    let (x, y) = (a.numerators(), b.numerators());
-    let bits = |v: &[Integer]| v.iter().map(|c| c.significant_bits()).max().unwrap_or(0);
-    let len = x.len() + y.len() - 1;
-    let guard = usize::BITS - x.len().min(y.len()).leading_zeros();
-    // every product coefficient is below 2^(k−1) in absolute value
-    let need = bits(x) + bits(y) + guard + 2;
-    let limbs = need.div_ceil(64) as usize;
-    let k = 64 * limbs as u32;
-    let pack = |v: &[Integer]| {
-        let mut acc = Integer::new();
-        for c in v.iter().rev() {
-            acc <<= k;
-            acc += c;
-        }
-        acc
-    };
-    let mut c = pack(x) * pack(y);
-    // add 2^(k−1) to every digit, so that all digits are non-negative and are
-    // read off limb by limb without borrows
-    let mut offset = vec![0u64; limbs * len];
-    for i in 0..len {
-        offset[(i + 1) * limbs - 1] = 1u64 << 63;
-    }
-    c += Integer::from_digits(&offset, Order::Lsf);
-    let digits = c.to_digits::<u64>(Order::Lsf);
-    let half = Integer::from(1) << (k - 1);
-    let num: Vec<Integer> = (0..len)
-        .map(|i| {
-            let lo = (i * limbs).min(digits.len());
-            let hi = ((i + 1) * limbs).min(digits.len());
-            Integer::from_digits(&digits[lo..hi], Order::Lsf) - &half
-        })
-        .collect();
-    // numerators over the product of the denominators; canonicalised by the
-    // linear combination (content gcd, trailing zeros)
-    let den = Integer::from(a.denominator() * b.denominator());
-    let p = QPoly::from_integers(num);
-    let scale = Rational::from((Integer::from(1), den));
-    QPoly::linear_combination(&[QTerm {
-        weight: &scale,
-        shift: 0,
-        poly: &p,
-    }])
 }
 
 /// Σ |coefficients|: a bound for sup |p| on [0, 1].
@@ -450,7 +305,7 @@ impl ModeShape {
             shift: 0,
             poly: &combined,
         }]);
-        let norm_squared = integral_01(&product(&polynomial, &polynomial));
+        let norm_squared = polynomial.mul(&polynomial).integral_01();
         let guard = Float::with_val(prec + 32, &norm_squared).sqrt();
         let norm = Float::with_val(prec, &guard);
         Ok(ModeShape {
@@ -611,7 +466,7 @@ pub fn exported_bounds(problem: &Problem, shape: &ModeShape, coeffs: &[Rational]
     let p = QPoly::from_rationals(coeffs);
     let (ode, left, right) = exact_residuals(problem, &shape.lambda1, &shape.lambda2, &p);
     let up = |x: &Rational| Float::with_val_round(prec, x, Round::Up).0;
-    let norm = integral_01(&product(&p, &p)) - Rational::from(1);
+    let norm = p.mul(&p).integral_01() - Rational::from(1);
     ExportedBounds {
         residuals: Residuals {
             ode: up(&ode),
@@ -696,7 +551,7 @@ impl Horner {
 /// ```
 pub fn weighted_inner_product(a: &ModeShape, b: &ModeShape, weight: &[Rational], prec: u32) -> Float {
     let w = QPoly::from_rationals(weight);
-    let exact = integral_01(&product(&product(&w, &a.polynomial), &b.polynomial));
+    let exact = w.mul(&a.polynomial).mul(&b.polynomial).integral_01();
     let wp = prec + 32;
     let denom = Float::with_val(wp, &a.norm_squared).sqrt() * Float::with_val(wp, &b.norm_squared).sqrt();
     Float::with_val(prec, Float::with_val(wp, &exact) / denom)

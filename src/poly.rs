@@ -136,6 +136,213 @@ pub fn zpoly_sign_at(v: &[Integer], x: &Rational) -> i32 {
     }
 }
 
+/// Value of the integer polynomial `v` at the rational point `x`, exactly
+/// (Horner).
+///
+/// ```
+/// use amdm::poly::zpoly_eval;
+/// use rug::{Integer, Rational};
+/// let v = [Integer::from(-2), Integer::new(), Integer::from(1)]; // x² − 2
+/// assert_eq!(zpoly_eval(&v, &Rational::from((3, 2))), Rational::from((1, 4)));
+/// ```
+pub fn zpoly_eval(v: &[Integer], x: &Rational) -> Rational {
+    let mut acc = Rational::new();
+    for c in v.iter().rev() {
+        acc *= x;
+        acc += c;
+    }
+    acc
+}
+
+/// Value of the integer polynomial `v` at the integer point `x` (Horner in Z).
+///
+/// ```
+/// use amdm::poly::zpoly_eval_integer;
+/// use rug::Integer;
+/// let v = [Integer::from(-2), Integer::new(), Integer::from(1)]; // x² − 2
+/// assert_eq!(zpoly_eval_integer(&v, &Integer::from(-3)), 7);
+/// ```
+pub fn zpoly_eval_integer(v: &[Integer], x: &Integer) -> Integer {
+    let mut acc = Integer::new();
+    for c in v.iter().rev() {
+        acc *= x;
+        acc += c;
+    }
+    acc
+}
+
+/// Below this many coefficients in the shorter factor the schoolbook
+/// product is used; above it, Kronecker substitution.
+const KRONECKER_MIN_LEN: usize = 32;
+
+/// The product of two non-empty integer polynomials by the schoolbook rule.
+fn zpoly_mul_classical(x: &[Integer], y: &[Integer]) -> Vec<Integer> {
+    let mut num = vec![Integer::new(); x.len() + y.len() - 1];
+    for (i, a) in x.iter().enumerate() {
+        if a.is_zero() {
+            continue;
+        }
+        for (j, b) in y.iter().enumerate() {
+            num[i + j] += Integer::from(a * b);
+        }
+    }
+    num
+}
+
+/// The product of two non-empty integer polynomials by Kronecker
+/// substitution: both are packed into one integer each (base 2^k, k a
+/// multiple of 64 above twice the largest product coefficient), multiplied
+/// once by GMP, and unpacked.  For the degree-250 polynomials with 13 000-bit
+/// coefficients of a mode shape this is far faster than the schoolbook
+/// product (one GMP multiplication instead of 60 000).
+fn zpoly_mul_kronecker(x: &[Integer], y: &[Integer]) -> Vec<Integer> {
+    use rug::integer::Order;
+    let bits = |v: &[Integer]| v.iter().map(|c| c.significant_bits()).max().unwrap_or(0);
+    let len = x.len() + y.len() - 1;
+    let guard = usize::BITS - x.len().min(y.len()).leading_zeros();
+    // every product coefficient is below 2^(k−1) in absolute value
+    let need = bits(x) + bits(y) + guard + 2;
+    let limbs = need.div_ceil(64) as usize;
+    let k = 64 * limbs as u32;
+    let pack = |v: &[Integer]| {
+        let mut acc = Integer::new();
+        for c in v.iter().rev() {
+            acc <<= k;
+            acc += c;
+        }
+        acc
+    };
+    let mut c = pack(x) * pack(y);
+    // add 2^(k−1) to every digit, so that all digits are non-negative and are
+    // read off limb by limb without borrows
+    let mut offset = vec![0u64; limbs * len];
+    for i in 0..len {
+        offset[(i + 1) * limbs - 1] = 1u64 << 63;
+    }
+    c += Integer::from_digits(&offset, Order::Lsf);
+    let digits = c.to_digits::<u64>(Order::Lsf);
+    let half = Integer::from(1) << (k - 1);
+    (0..len)
+        .map(|i| {
+            let lo = (i * limbs).min(digits.len());
+            let hi = ((i + 1) * limbs).min(digits.len());
+            Integer::from_digits(&digits[lo..hi], Order::Lsf) - &half
+        })
+        .collect()
+}
+
+/// The product of two integer polynomials (constant term first): schoolbook
+/// for short factors, Kronecker substitution for long ones; the empty slice is
+/// the zero polynomial.
+///
+/// ```
+/// use amdm::poly::zpoly_mul;
+/// use rug::Integer;
+/// let z = |v: &[i64]| v.iter().map(|&c| Integer::from(c)).collect::<Vec<_>>();
+/// assert_eq!(zpoly_mul(&z(&[1, 1]), &z(&[-1, 1])), z(&[-1, 0, 1]));
+/// // long factors take the Kronecker route; the product is the same
+/// let a: Vec<Integer> = (0..40).map(|i| Integer::from(i * i - 300)).collect();
+/// let b: Vec<Integer> = (0..50).map(|i| Integer::from(7 - 3 * i)).collect();
+/// let mut c = vec![Integer::new(); 89];
+/// for (i, x) in a.iter().enumerate() {
+///     for (j, y) in b.iter().enumerate() {
+///         c[i + j] += Integer::from(x * y);
+///     }
+/// }
+/// assert_eq!(zpoly_mul(&a, &b), c);
+/// ```
+pub fn zpoly_mul(x: &[Integer], y: &[Integer]) -> Vec<Integer> {
+    if x.is_empty() || y.is_empty() {
+        return Vec::new();
+    }
+    if x.len().min(y.len()) < KRONECKER_MIN_LEN {
+        zpoly_mul_classical(x, y)
+    } else {
+        zpoly_mul_kronecker(x, y)
+    }
+}
+
+/// The subresultant pseudo-remainder sequence of two integer polynomials
+/// (Collins 1967; Brown–Traub 1971; Cohen, *A Course in Computational
+/// Algebraic Number Theory*, Algorithm 3.3.1): each step replaces (A, B) by
+/// (B, prem(A, B)/(g·h^δ)) with δ = deg A − deg B, g = lc(A) and h updated as
+/// h^(1−δ)·g^δ.  Only exact divisions, no content gcds, so coefficient growth
+/// stays linear along the chain.  The Sturm sequences of [`crate::roots`] and
+/// the resultants of [`crate::stability::resultant`] both walk this one chain.
+///
+/// ```
+/// use amdm::poly::SubresultantChain;
+/// use rug::Integer;
+/// let z = |v: &[i64]| v.iter().map(|&c| Integer::from(c)).collect::<Vec<_>>();
+/// // x³ − 3x + 2 = (x − 1)²(x + 2) and its derivative 3x² − 3
+/// let mut c = SubresultantChain::new(z(&[2, -3, 0, 1]), z(&[-3, 0, 3]));
+/// assert_eq!(c.step(), Some(1));
+/// assert_eq!(c.b(), &z(&[18, -18])[..]); // 9·rem = 18 − 18x, a multiple of gcd = x − 1
+/// assert_eq!(c.step(), None); // x − 1 divides 3x² − 3
+/// ```
+#[derive(Clone, Debug)]
+pub struct SubresultantChain {
+    a: Vec<Integer>,
+    b: Vec<Integer>,
+    g: Integer,
+    h: Integer,
+}
+
+impl SubresultantChain {
+    /// The chain started at (A, B) = (`a`, `b`), g = h = 1.  Both must be
+    /// normalised (no trailing zeros), `b` non-zero, and deg a ≥ deg b.
+    pub fn new(a: Vec<Integer>, b: Vec<Integer>) -> Self {
+        SubresultantChain {
+            a,
+            b,
+            g: Integer::from(1),
+            h: Integer::from(1),
+        }
+    }
+
+    /// The current A.
+    pub fn a(&self) -> &[Integer] {
+        &self.a
+    }
+
+    /// The current B (the newest member of the chain).
+    pub fn b(&self) -> &[Integer] {
+        &self.b
+    }
+
+    /// The current g (1 at the start, then the leading coefficient of A).
+    pub fn g(&self) -> &Integer {
+        &self.g
+    }
+
+    /// The current h (1 at the start).
+    pub fn h(&self) -> &Integer {
+        &self.h
+    }
+
+    /// One step: the next subresultant from prem(A, B).  Returns δ = deg A −
+    /// deg B of the step, or `None` (the chain unchanged) when B divides A,
+    /// so B is the last member (a multiple of gcd(A, B)).
+    pub fn step(&mut self) -> Option<u32> {
+        let delta = (self.a.len() - self.b.len()) as u32;
+        let mut next = zpoly_pseudo_rem(&self.a, &self.b);
+        if next.is_empty() {
+            return None;
+        }
+        let divisor = &self.g * (&self.h).pow(delta).complete();
+        zvec_divexact(&mut next, &divisor);
+        self.a = std::mem::replace(&mut self.b, next);
+        self.g = self.a[self.a.len() - 1].clone();
+        // h ← g^δ / h^(δ−1)
+        if delta != 0 {
+            let num = (&self.g).pow(delta).complete();
+            let den = (&self.h).pow(delta - 1).complete();
+            self.h = num.div_exact(&den);
+        }
+        Some(delta)
+    }
+}
+
 // Kernels on rational coefficient slices (constant term first): the
 // polynomials of the model (stiffness, mass, axial force) live in this form.
 
@@ -344,22 +551,24 @@ impl QPoly {
         p
     }
 
-    /// Product of two polynomials (schoolbook; the degrees here are modest).
+    /// The exact product ([`zpoly_mul`] on the numerators: schoolbook for
+    /// short factors, Kronecker substitution for long ones).
+    ///
+    /// ```
+    /// use amdm::poly::QPoly;
+    /// use rug::Rational;
+    /// let a = QPoly::from_rationals(&[Rational::from(-3), Rational::from((1, 2))]);
+    /// let b = QPoly::from_rationals(&[Rational::from(5), Rational::from(0), Rational::from(-7)]);
+    /// let ab = a.mul(&b);
+    /// let x = Rational::from((2, 7));
+    /// assert_eq!(ab.eval(&x), a.eval(&x) * b.eval(&x));
+    /// ```
     pub fn mul(&self, other: &QPoly) -> QPoly {
         if self.is_zero() || other.is_zero() {
             return QPoly::zero();
         }
-        let mut num = vec![Integer::new(); self.num.len() + other.num.len() - 1];
-        for (i, a) in self.num.iter().enumerate() {
-            if a.is_zero() {
-                continue;
-            }
-            for (j, b) in other.num.iter().enumerate() {
-                num[i + j] += Integer::from(a * b);
-            }
-        }
         let mut p = QPoly {
-            num,
+            num: zpoly_mul(&self.num, &other.num),
             den: Integer::from(&self.den * &other.den),
         };
         p.canonicalise();
@@ -441,12 +650,32 @@ impl QPoly {
 
     /// Exact value at a rational point.
     pub fn eval(&self, x: &Rational) -> Rational {
-        let mut acc = Rational::new();
-        for c in self.num.iter().rev() {
-            acc *= x;
-            acc += c;
+        zpoly_eval(&self.num, x) / &self.den
+    }
+
+    /// ∫₀¹ p(x) dx, exactly: Σ num_k/(k+1) over one common denominator
+    /// lcm(1, …, len)·den, so the sum stays in integers.
+    ///
+    /// ```
+    /// use amdm::poly::QPoly;
+    /// use rug::Rational;
+    /// let p = QPoly::from_rationals(&[Rational::from(1), Rational::from(0), Rational::from(3)]);
+    /// assert_eq!(p.integral_01(), Rational::from(2)); // ∫ 1 + 3η² = 2
+    /// ```
+    pub fn integral_01(&self) -> Rational {
+        if self.num.is_empty() {
+            return Rational::new();
         }
-        acc / &self.den
+        let mut l = Integer::from(1);
+        for k in 1..=self.num.len() as u64 {
+            l.lcm_mut(&Integer::from(k));
+        }
+        let mut s = Integer::new();
+        for (k, c) in self.num.iter().enumerate() {
+            let f = Integer::from(&l / (k as u64 + 1));
+            s += Integer::from(c * &f);
+        }
+        Rational::from((s, Integer::from(&l * &self.den)))
     }
 
     /// Formal derivative.

@@ -148,8 +148,9 @@ pub fn agree_to_digits(a: &RootBounds, b: &RootBounds, digits: u32) -> bool {
     spread <= unit
 }
 
-/// Half a unit in the `digits`-th significant decimal place of `x > 0`.
-fn digit_unit(x: &Float, digits: u32, prec: u32) -> Float {
+/// Half a unit in the `digits`-th significant decimal place of `x > 0`: the
+/// tolerance of every digit-agreement check.
+pub(crate) fn digit_unit(x: &Float, digits: u32, prec: u32) -> Float {
     let e = x.clone().log10().floor().to_i32_saturating().unwrap_or(0);
     let ten = Float::with_val(prec, 10);
     Float::with_val(prec, ten.pow(e - digits as i32 + 1)) / 2u32
@@ -245,7 +246,7 @@ pub fn check_options(o: &SolveOptions) -> Result<()> {
 
 /// A first guess of the order n needed for `digits` digits: the series about
 /// η = 0 converges like β^m (singular point η = 1/β).
-fn initial_order(beta: &Rational, digits: u32, modes: usize) -> usize {
+pub(crate) fn initial_order(beta: &Rational, digits: u32, modes: usize) -> usize {
     let base = 24 + 4 * modes;
     if *beta == 0 {
         return base + 2 * digits as usize;

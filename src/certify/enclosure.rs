@@ -15,7 +15,7 @@ use crate::boundary::{
     End, EndCondition, Jump, Problem, apply_jump, beam_jumps, end_determinant, has_sharp_tip, initial_basis,
     stiffness_slope,
 };
-use crate::series::{CoefficientRing, TaylorModel, TaylorModelRing, Term};
+use crate::series::{CoefficientRing, TaylorModel, TaylorModelRing, Term, determinant_2x2};
 use rug::Rational;
 
 fn weighted<'a>(weight: &Rational, poly: &'a TaylorModel) -> Term<'a, TaylorModel> {
@@ -30,11 +30,7 @@ fn weighted<'a>(weight: &Rational, poly: &'a TaylorModel) -> Term<'a, TaylorMode
 /// The determinant of a 4×4 matrix of models, columns given, by Laplace
 /// expansion along the first two columns (six 2×2 minors of each pair).
 fn determinant_4x4(ring: &TaylorModelRing, cols: [&State; 4]) -> TaylorModel {
-    let minor = |a: &State, b: &State, i: usize, j: usize| {
-        let x = ring.mul(&a[i], &b[j]);
-        let y = ring.mul(&a[j], &b[i]);
-        ring.combine(&[weighted(&Rational::from(1), &x), weighted(&Rational::from(-1), &y)])
-    };
+    let minor = |a: &State, b: &State, i: usize, j: usize| determinant_2x2(ring, &a[i], &a[j], &b[i], &b[j]);
     let pairs = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
     let mut products = Vec::with_capacity(6);
     let mut signs = Vec::with_capacity(6);

@@ -19,6 +19,7 @@
 //! D/u^k − P_{≥k}/u^k is analytic on the disc, and by the maximum principle it is
 //! bounded by E + Σ_{i<k}|p_i| there.
 
+use crate::poly::{zpoly_derivative, zpoly_eval};
 use crate::roots::{AdaptiveSign, Dyadic, IsolatingInterval, SturmSequence, isolate_roots_in, refine_root};
 use crate::series::TaylorModel;
 use rug::{Float, Integer, Rational};
@@ -52,23 +53,6 @@ pub struct RootProof {
 /// A short decimal for messages (6 significant digits).
 fn approx(x: &Rational) -> String {
     format!("{:.6}", rug::Float::with_val(64, x))
-}
-
-fn eval(p: &[Integer], x: &Rational) -> Rational {
-    let mut acc = Rational::new();
-    for c in p.iter().rev() {
-        acc *= x;
-        acc += c;
-    }
-    acc
-}
-
-fn derivative(p: &[Integer]) -> Vec<Integer> {
-    p.iter()
-        .enumerate()
-        .skip(1)
-        .map(|(k, c)| Integer::from(c * k as u32))
-        .collect()
 }
 
 fn dyadic_of(r: &Rational) -> Option<Dyadic> {
@@ -224,7 +208,7 @@ fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
         next_event: next,
     };
     let zero = Rational::new();
-    let p0 = eval(&s.n, &zero);
+    let p0 = zpoly_eval(&s.n, &zero);
     let mut upper = s.n.clone();
     upper[0] -= &s.ebar;
     let mut lower = s.n.clone();
@@ -272,7 +256,7 @@ fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
     let mut sign = p0.cmp0() as i32;
     let mut roots = Vec::new();
     let mut k = 0;
-    let deriv = derivative(&s.n);
+    let deriv = zpoly_derivative(&s.n);
     let m2: Integer =
         s.n.iter()
             .enumerate()
@@ -319,12 +303,12 @@ fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
         let (l, _) = refine(enter);
         let (_, r) = refine(exit);
         let ebar = Rational::from(&s.ebar);
-        let at_l = eval(&s.n, &l) * sign;
-        let at_r = eval(&s.n, &r) * -sign;
+        let at_l = zpoly_eval(&s.n, &l) * sign;
+        let at_r = zpoly_eval(&s.n, &r) * -sign;
         if at_l <= ebar || at_r <= ebar {
             return done(roots, Some("an edge check failed after refinement".into()), false, next);
         }
-        let slope = eval(&deriv, &l).abs();
+        let slope = zpoly_eval(&deriv, &l).abs();
         let drift = &m2 * Rational::from(&r - &l);
         let cauchy = &ebar / (1 - Rational::from(&r));
         if slope - drift <= cauchy {
@@ -359,7 +343,7 @@ pub fn prove_roots(det: &TaylorModel, rigid: usize, wanted: usize, u_end: &Ratio
         Err(why) => return fail(Rational::new(), Rational::new(), why),
     };
     let (bound, scale) = (s.bound.clone(), s.scale.clone());
-    let p0 = eval(&s.n, &Rational::new());
+    let p0 = zpoly_eval(&s.n, &Rational::new());
     if Rational::from(p0.abs_ref()) <= s.ebar {
         return fail(
             bound,
@@ -426,7 +410,7 @@ pub fn prove_spectrum(
         Ok(s) => s,
         Err(why) => return fail(why),
     };
-    if Rational::from(eval(&s.n, &Rational::new()).abs_ref()) <= s.ebar {
+    if Rational::from(zpoly_eval(&s.n, &Rational::new()).abs_ref()) <= s.ebar {
         return fail("|D| is not separated from 0 at λ1 = 0".into());
     }
     let Some(end) = dyadic_of(u_end) else {

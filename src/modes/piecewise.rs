@@ -12,13 +12,13 @@
 //! `prec + 64` bits (so the numbers stay small), and what that and the
 //! truncation leave is reported as residuals, never hidden.
 
-use super::{AtLambda, Sample, check_samples, integral_01, product};
+use super::{Sample, check_samples};
 use crate::boundary::{End, Problem, apply_jump, beam_jumps, initial_basis, stiffness_slope};
 use crate::certify::choose_step;
 use crate::error::{AmdmError, Result};
 use crate::model::OdeCoefficients;
 use crate::poly::{QPoly, QTerm};
-use crate::series::{extend_taylor_coefficients, values_at_one};
+use crate::series::{AtLambda, extend_taylor_coefficients, values_at_one};
 use rug::float::Round;
 use rug::{Float, Rational};
 
@@ -290,7 +290,7 @@ impl PiecewiseShape {
         let mut norm_squared = Rational::new();
         for p in &pieces {
             let h = Rational::from(&p.end - &p.start);
-            norm_squared += integral_01(&product(&p.polynomial, &p.polynomial)) * h;
+            norm_squared += p.polynomial.mul(&p.polynomial).integral_01() * h;
         }
         let norm = Float::with_val(prec, &Float::with_val(prec + 32, &norm_squared).sqrt());
         let outer = [
@@ -413,10 +413,10 @@ pub(super) fn local_residual(ode: &OdeCoefficients, lambda1: &Rational, lambda2:
     let poly = |c: &[Rational]| QPoly::from_rationals(c);
     let d1 = phi.derivative();
     let d2 = d1.derivative();
-    let bending = product(&poly(&ode.p), &d2).derivative().derivative();
-    let thrust_a = product(&poly(&ode.a2), &d2);
-    let thrust_b = product(&poly(&ode.a1), &d1);
-    let inertia = product(&poly(&ode.q), phi);
+    let bending = poly(&ode.p).mul(&d2).derivative().derivative();
+    let thrust_a = poly(&ode.a2).mul(&d2);
+    let thrust_b = poly(&ode.a1).mul(&d1);
+    let inertia = poly(&ode.q).mul(phi);
     let minus_l1 = -lambda1.clone();
     let one = Rational::from(1);
     QPoly::linear_combination(&[

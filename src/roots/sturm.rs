@@ -2,10 +2,9 @@
 
 use super::{Dyadic, IntervalPoly, sign_at};
 use crate::poly::{
-    zpoly_derivative, zpoly_divexact_primitive, zpoly_make_primitive, zpoly_pseudo_rem, zvec_divexact, zvec_normalise,
+    SubresultantChain, zpoly_derivative, zpoly_divexact_primitive, zpoly_make_primitive, zvec_normalise,
 };
-use rug::ops::Pow;
-use rug::{Complete, Integer};
+use rug::Integer;
 
 /// The Sturm sequence p_0 = p, p_1 = p', p_{i+1} = −rem(p_{i−1}, p_i), each
 /// scaled by a positive constant to be primitive over Z (positive scaling does
@@ -29,8 +28,8 @@ pub struct SturmSequence {
 /// exact evaluation takes over whenever an enclosure straddles zero.
 const STURM_PREC: u32 = 256;
 
-/// The Sturm chain of `p` computed as a subresultant PRS (Collins; Brown–Traub):
-/// no content gcds, only exact divisions, so coefficient growth stays linear.
+/// The Sturm chain of `p` computed as the subresultant PRS of p and p'
+/// ([`SubresultantChain`]): no content gcds, only exact divisions.
 /// Returns the polynomials and, for each, the sign ε with
 /// `S_i = ε_i · (positive constant) · R_i`, where S is the Sturm sequence
 /// p, p', −rem(·,·), ….  The last entry is gcd(p, p') up to a constant.
@@ -46,35 +45,20 @@ fn chain(p: &[Integer]) -> (Vec<Vec<Integer>>, Vec<i32>) {
     }
     seq.push(b.clone());
     signs.push(1);
-    let mut g = Integer::from(1);
-    let mut h = Integer::from(1);
-    while b.len() > 1 {
-        let delta = (a.len() - b.len()) as u32;
-        let r = zpoly_pseudo_rem(&a, &b);
-        if r.is_empty() {
-            break;
-        }
-        // R/(g h^δ) is the next subresultant; its sign relative to −rem:
-        // prem = lc(b)^(δ+1) · rem, rem(A, B) = ε_A · rem(S_{i−1}, S_i).
-        let n = signs.len();
+    let mut chain = SubresultantChain::new(a, b);
+    while chain.b().len() > 1 {
+        // the next subresultant's sign relative to −rem: prem = lc(b)^(δ+1) ·
+        // rem, divided by g·h^δ; rem(A, B) = ε_A · rem(S_{i−1}, S_i).
+        let b = chain.b();
         let lb_sign = b[b.len() - 1].cmp0() as i32;
-        let sign_g = g.cmp0() as i32;
-        let sign_h = h.cmp0() as i32;
-        let eps = -signs[n - 2] * lb_sign.pow(delta + 1) * sign_g * sign_h.pow(delta);
-        let divisor = &g * (&h).pow(delta).complete();
-        let mut next = r;
-        zvec_divexact(&mut next, &divisor);
-        a = std::mem::replace(&mut b, next);
-        g = a[a.len() - 1].clone();
-        // h ← g^δ / h^(δ−1)
-        h = if delta == 0 {
-            h
-        } else {
-            let num = (&g).pow(delta).complete();
-            let den = (&h).pow(delta - 1).complete();
-            num.div_exact(&den)
+        let sign_g = chain.g().cmp0() as i32;
+        let sign_h = chain.h().cmp0() as i32;
+        let Some(delta) = chain.step() else {
+            break;
         };
-        seq.push(b.clone());
+        let n = signs.len();
+        let eps = -signs[n - 2] * lb_sign.pow(delta + 1) * sign_g * sign_h.pow(delta);
+        seq.push(chain.b().to_vec());
         signs.push(eps);
     }
     (seq, signs)

@@ -171,45 +171,189 @@ impl CoefficientRing for Bivariate {
     }
 
     fn combine(&self, terms: &[Term<'_, BiPoly>]) -> BiPoly {
-        let len = terms
-            .iter()
-            .map(|t| t.poly.by_lambda2.len() + usize::from(t.lambda2))
-            .max()
-            .unwrap_or(0);
-        let by_lambda2 = (0..len)
-            .map(|b| {
-                let q: Vec<QTerm> = terms
-                    .iter()
-                    .filter_map(|t| {
-                        let src = b.checked_sub(usize::from(t.lambda2))?;
-                        let poly = t.poly.by_lambda2.get(src)?;
-                        Some(QTerm {
-                            weight: &t.weight,
-                            shift: usize::from(t.lambda1),
-                            poly,
-                        })
-                    })
-                    .collect();
-                QPoly::linear_combination(&q)
-            })
-            .collect();
-        BiPoly { by_lambda2 }.normalised()
+        bipoly_combine(terms, None, None)
     }
 
     fn mul(&self, a: &BiPoly, b: &BiPoly) -> BiPoly {
-        if a.by_lambda2.is_empty() || b.by_lambda2.is_empty() {
-            return BiPoly { by_lambda2: Vec::new() };
-        }
-        let len = a.by_lambda2.len() + b.by_lambda2.len() - 1;
-        let mut products: Vec<Vec<QPoly>> = vec![Vec::new(); len];
-        for (i, pa) in a.by_lambda2.iter().enumerate() {
-            for (j, pb) in b.by_lambda2.iter().enumerate() {
-                products[i + j].push(pa.mul(pb));
-            }
-        }
-        let by_lambda2 = products.iter().map(|ps| QPoly::sum(ps)).collect();
-        BiPoly { by_lambda2 }.normalised()
+        bipoly_mul(a, b, None, None)
     }
+}
+
+/// `Σ weight · λ1^a · λ2^b · poly` of bivariate polynomials, one λ2 power at a
+/// time, optionally modulo λ1^(c+1) (`lambda1_degree = Some(c)`) and
+/// λ2^(d+1) (`lambda2_degree = Some(d)`).
+fn bipoly_combine(terms: &[Term<'_, BiPoly>], lambda1_degree: Option<usize>, lambda2_degree: Option<usize>) -> BiPoly {
+    let mut len = terms
+        .iter()
+        .map(|t| t.poly.by_lambda2.len() + usize::from(t.lambda2))
+        .max()
+        .unwrap_or(0);
+    if let Some(d) = lambda2_degree {
+        len = len.min(d + 1);
+    }
+    let by_lambda2 = (0..len)
+        .map(|b| {
+            let q: Vec<QTerm> = terms
+                .iter()
+                .filter_map(|t| {
+                    let src = b.checked_sub(usize::from(t.lambda2))?;
+                    Some(QTerm {
+                        weight: &t.weight,
+                        shift: usize::from(t.lambda1),
+                        poly: t.poly.by_lambda2.get(src)?,
+                    })
+                })
+                .collect();
+            let p = QPoly::linear_combination(&q);
+            match lambda1_degree {
+                Some(c) => p.truncate(c),
+                None => p,
+            }
+        })
+        .collect();
+    BiPoly { by_lambda2 }.normalised()
+}
+
+/// The product of two bivariate polynomials, optionally truncated as in
+/// [`bipoly_combine`] (each λ1-product truncated before the sum).
+fn bipoly_mul(a: &BiPoly, b: &BiPoly, lambda1_degree: Option<usize>, lambda2_degree: Option<usize>) -> BiPoly {
+    if a.by_lambda2.is_empty() || b.by_lambda2.is_empty() {
+        return BiPoly { by_lambda2: Vec::new() };
+    }
+    let mut len = a.by_lambda2.len() + b.by_lambda2.len() - 1;
+    if let Some(d) = lambda2_degree {
+        len = len.min(d + 1);
+    }
+    let by_lambda2 = (0..len)
+        .map(|s| {
+            let products: Vec<QPoly> = (0..=s)
+                .filter_map(|i| {
+                    let (pa, pb) = (a.by_lambda2.get(i)?, b.by_lambda2.get(s - i)?);
+                    let p = pa.mul(pb);
+                    Some(match lambda1_degree {
+                        Some(c) => p.truncate(c),
+                        None => p,
+                    })
+                })
+                .collect();
+            QPoly::sum(&products)
+        })
+        .collect();
+    BiPoly { by_lambda2 }.normalised()
+}
+
+/// Polynomials in λ1 and λ2 computed modulo λ1^(c+1) and λ2^(d+1): the
+/// recurrence of Eq. (M3) in a ring where the high powers, which only carry the
+/// η-truncation (docs/method.md §4), never appear.
+///
+/// ```
+/// use amdm::series::{CoefficientRing, Term};
+/// use amdm::series::TruncatedBivariate;
+/// use rug::Rational;
+/// let ring = TruncatedBivariate { lambda1_degree: 1, lambda2_degree: 0 };
+/// let one = ring.constant(&Rational::from(1));
+/// // λ2·1 vanishes modulo λ2^1
+/// let p = ring.combine(&[Term { weight: Rational::from(3), lambda1: false, lambda2: true, poly: &one }]);
+/// assert!(p.by_lambda2.is_empty());
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct TruncatedBivariate {
+    /// Highest power of λ1 kept (c).
+    pub lambda1_degree: usize,
+    /// Highest power of λ2 kept (d).
+    pub lambda2_degree: usize,
+}
+
+impl CoefficientRing for TruncatedBivariate {
+    type Poly = BiPoly;
+
+    fn constant(&self, c: &Rational) -> BiPoly {
+        Bivariate.constant(c)
+    }
+
+    fn combine(&self, terms: &[Term<'_, BiPoly>]) -> BiPoly {
+        bipoly_combine(terms, Some(self.lambda1_degree), Some(self.lambda2_degree))
+    }
+
+    fn mul(&self, a: &BiPoly, b: &BiPoly) -> BiPoly {
+        bipoly_mul(a, b, Some(self.lambda1_degree), Some(self.lambda2_degree))
+    }
+}
+
+/// The coefficient ring with λ1 and λ2 both fixed to exact rationals: the
+/// "polynomials" are plain rational numbers.
+///
+/// ```
+/// use amdm::series::AtLambda;
+/// use amdm::series::{CoefficientRing, Term};
+/// use rug::Rational;
+/// let ring = AtLambda { lambda1: Rational::from(2), lambda2: Rational::from(3) };
+/// let one = ring.constant(&Rational::from(1));
+/// let x = ring.combine(&[
+///     Term { weight: Rational::from(5), lambda1: true, lambda2: false, poly: &one },
+///     Term { weight: Rational::from(1), lambda1: false, lambda2: true, poly: &one },
+/// ]);
+/// assert_eq!(x, Rational::from(13)); // 5·λ1 + λ2
+/// ```
+#[derive(Clone, Debug)]
+pub struct AtLambda {
+    /// The eigenvalue parameter λ1 = Ω².
+    pub lambda1: Rational,
+    /// The thrust λ2.
+    pub lambda2: Rational,
+}
+
+impl CoefficientRing for AtLambda {
+    type Poly = Rational;
+
+    fn constant(&self, c: &Rational) -> Rational {
+        c.clone()
+    }
+
+    fn combine(&self, terms: &[Term<'_, Rational>]) -> Rational {
+        let mut acc = Rational::new();
+        for t in terms {
+            if t.weight.is_zero() || t.poly.is_zero() {
+                continue;
+            }
+            let mut x = Rational::from(&t.weight * t.poly);
+            if t.lambda1 {
+                x *= &self.lambda1;
+            }
+            if t.lambda2 {
+                x *= &self.lambda2;
+            }
+            acc += x;
+        }
+        acc
+    }
+
+    fn mul(&self, a: &Rational, b: &Rational) -> Rational {
+        Rational::from(a * b)
+    }
+}
+
+/// The 2×2 determinant |a b; c d| = a·d − b·c in any coefficient ring: the
+/// two products (in that operand order) and one combination.  The frequency
+/// determinant of Eq. (36) and the minors of a Laplace expansion are this.
+///
+/// ```
+/// use amdm::series::{AtLambda, determinant_2x2};
+/// use rug::Rational;
+/// let ring = AtLambda { lambda1: Rational::new(), lambda2: Rational::new() };
+/// let r = |n: i64| Rational::from(n);
+/// assert_eq!(determinant_2x2(&ring, &r(3), &r(5), &r(2), &r(7)), 11);
+/// ```
+pub fn determinant_2x2<R: CoefficientRing>(ring: &R, a: &R::Poly, b: &R::Poly, c: &R::Poly, d: &R::Poly) -> R::Poly {
+    let ad = ring.mul(a, d);
+    let bc = ring.mul(b, c);
+    let term = |weight: i32, poly| Term {
+        weight: Rational::from(weight),
+        lambda1: false,
+        lambda2: false,
+        poly,
+    };
+    ring.combine(&[term(1, &ad), term(-1, &bc)])
 }
 
 /// The exact Taylor coefficients C_0 … C_{n−1} of one solution of the ODE.

@@ -422,17 +422,6 @@ fn confirm_at_order(
     None
 }
 
-/// A first guess of the order for `digits` digits (as `solve` does: the series
-/// about η = 0 converges like β^m; a step-size heuristic only).
-fn order_guess(beta: &Rational, digits: u32, modes: usize) -> usize {
-    let base = 24 + 4 * modes;
-    if *beta == 0 {
-        return base + 2 * digits as usize;
-    }
-    let b = beta.to_f64();
-    base + 24 + (f64::from(digits) * std::f64::consts::LN_10 / -b.ln()) as usize
-}
-
 /// The coarse candidates: (λ2 approximations as rationals, kind), sorted.
 fn coarse_candidates(problem: &Problem, o: &CriticalOptions) -> (CoarseInfo, Vec<(Rational, CriticalKind)>) {
     // the largest weight W whose discriminant fits the degree budget
@@ -447,7 +436,7 @@ fn coarse_candidates(problem: &Problem, o: &CriticalOptions) -> (CoarseInfo, Vec
         }
         weight = w;
     }
-    let n1 = (weight + 2).max(order_guess(problem.beam.beta(), 8, o.modes));
+    let n1 = (weight + 2).max(truncated::initial_order(problem.beam.beta(), 8, o.modes));
     let mut t = ThrustDeterminant::new(problem, n1, weight / 4, weight / 3);
     // if fewer λ1 powers were removed than guessed, shrink W to stay in budget
     loop {
@@ -563,9 +552,7 @@ fn agree(a: &CriticalAtOrder, b: &CriticalAtOrder, digits: u32) -> bool {
     let hi = a.lambda2_hi.clone().max(b.lambda2_hi.clone());
     let spread = Float::with_val(precision_for(digits), &(hi - &lo));
     let l = Float::with_val(precision_for(digits), &lo);
-    let e = l.clone().log10().floor().to_i32_saturating().unwrap_or(0);
-    let unit = Float::with_val(precision_for(digits), 10).pow(e - digits as i32 + 1) / 2u32;
-    spread <= unit
+    spread <= truncated::digit_unit(&l, digits, precision_for(digits))
 }
 
 /// The first critical thrust in (0, B], or `None` if there is none.

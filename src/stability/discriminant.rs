@@ -19,86 +19,9 @@
 
 use super::resultant::discriminant;
 use crate::boundary::{Problem, determinant_in};
-use crate::poly::{QPoly, QTerm, zpoly_make_primitive, zvec_content, zvec_divexact, zvec_normalise};
-use crate::series::{BiPoly, CoefficientRing, Term};
+use crate::poly::{QPoly, zpoly_eval_integer, zpoly_make_primitive, zvec_content, zvec_divexact, zvec_normalise};
+use crate::series::TruncatedBivariate;
 use rug::{Integer, Rational};
-
-/// Polynomials in λ1 and λ2 computed modulo λ1^(c+1) and λ2^(d+1): the
-/// recurrence of Eq. (M3) in a ring where the high powers, which only carry the
-/// η-truncation (docs/method.md §4), never appear.
-///
-/// ```
-/// use amdm::series::{CoefficientRing, Term};
-/// use amdm::stability::discriminant::TruncatedBivariate;
-/// use rug::Rational;
-/// let ring = TruncatedBivariate { lambda1_degree: 1, lambda2_degree: 0 };
-/// let one = ring.constant(&Rational::from(1));
-/// // λ2·1 vanishes modulo λ2^1
-/// let p = ring.combine(&[Term { weight: Rational::from(3), lambda1: false, lambda2: true, poly: &one }]);
-/// assert!(p.by_lambda2.is_empty());
-/// ```
-#[derive(Clone, Copy, Debug)]
-pub struct TruncatedBivariate {
-    /// Highest power of λ1 kept (c).
-    pub lambda1_degree: usize,
-    /// Highest power of λ2 kept (d).
-    pub lambda2_degree: usize,
-}
-
-impl CoefficientRing for TruncatedBivariate {
-    type Poly = BiPoly;
-
-    fn constant(&self, c: &Rational) -> BiPoly {
-        BiPoly::normalised(BiPoly {
-            by_lambda2: vec![QPoly::constant(c)],
-        })
-    }
-
-    fn combine(&self, terms: &[Term<'_, BiPoly>]) -> BiPoly {
-        let len = terms
-            .iter()
-            .map(|t| t.poly.by_lambda2.len() + usize::from(t.lambda2))
-            .max()
-            .unwrap_or(0)
-            .min(self.lambda2_degree + 1);
-        let by_lambda2 = (0..len)
-            .map(|b| {
-                let q: Vec<QTerm> = terms
-                    .iter()
-                    .filter_map(|t| {
-                        let src = b.checked_sub(usize::from(t.lambda2))?;
-                        Some(QTerm {
-                            weight: &t.weight,
-                            shift: usize::from(t.lambda1),
-                            poly: t.poly.by_lambda2.get(src)?,
-                        })
-                    })
-                    .collect();
-                QPoly::linear_combination(&q).truncate(self.lambda1_degree)
-            })
-            .collect();
-        BiPoly::normalised(BiPoly { by_lambda2 })
-    }
-
-    fn mul(&self, a: &BiPoly, b: &BiPoly) -> BiPoly {
-        if a.by_lambda2.is_empty() || b.by_lambda2.is_empty() {
-            return BiPoly { by_lambda2: Vec::new() };
-        }
-        let len = (a.by_lambda2.len() + b.by_lambda2.len() - 1).min(self.lambda2_degree + 1);
-        let by_lambda2 = (0..len)
-            .map(|s| {
-                let products: Vec<QPoly> = (0..=s)
-                    .filter_map(|i| {
-                        let (pa, pb) = (a.by_lambda2.get(i)?, b.by_lambda2.get(s - i)?);
-                        Some(pa.mul(pb).truncate(self.lambda1_degree))
-                    })
-                    .collect();
-                QPoly::sum(&products)
-            })
-            .collect();
-        BiPoly::normalised(BiPoly { by_lambda2 })
-    }
-}
 
 /// The exact, reduced thrust determinant: D_n(λ1, λ2) modulo λ1^(c+1) and
 /// λ2^(d+1), with the common factor λ1^k (rigid-body modes) and the rational
@@ -270,7 +193,7 @@ impl ThrustDeterminant {
         let mut x = Integer::new();
         while xs.len() <= bound {
             let xr = Rational::from(&x);
-            let lead_at = eval_int(lead, &x);
+            let lead_at = zpoly_eval_integer(lead, &x);
             if !lead_at.is_zero() {
                 let p = self.at_lambda2(&xr);
                 ys.push(Rational::from(discriminant(&p)));
@@ -282,16 +205,6 @@ impl ThrustDeterminant {
         zpoly_make_primitive(&mut poly);
         poly
     }
-}
-
-/// Value of an integer polynomial at an integer point.
-fn eval_int(v: &[Integer], x: &Integer) -> Integer {
-    let mut acc = Integer::new();
-    for c in v.iter().rev() {
-        acc *= x;
-        acc += c;
-    }
-    acc
 }
 
 /// The interpolating polynomial through (x_i, y_i), exactly, by Newton's

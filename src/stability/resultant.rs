@@ -1,13 +1,13 @@
 //! Exact resultants and discriminants of integer polynomials in one variable.
 //!
-//! The resultant is computed by the subresultant pseudo-remainder sequence
-//! (Collins 1967; Brown–Traub 1971), in the form of Cohen, *A Course in
+//! The resultant is computed along the subresultant pseudo-remainder sequence
+//! of [`crate::poly::SubresultantChain`] (Collins 1967; Brown–Traub 1971), in the form of Cohen, *A Course in
 //! Computational Algebraic Number Theory*, Algorithm 3.3.7: only exact
 //! divisions, no gcds, so the coefficient size grows linearly along the chain.
 //! The sign is kept exactly, because the critical-thrust search reads the sign
 //! of the discriminant (docs/method.md §6).
 
-use crate::poly::{zpoly_derivative, zpoly_pseudo_rem, zvec_content, zvec_divexact, zvec_normalise};
+use crate::poly::{SubresultantChain, zpoly_derivative, zvec_content, zvec_divexact, zvec_normalise};
 use rug::ops::Pow;
 use rug::{Complete, Integer};
 
@@ -53,41 +53,26 @@ pub fn resultant(a: &[Integer], b: &[Integer]) -> Integer {
         // Res(a, c) = c^deg a for a constant c.
         return Integer::from(s) * t * b[0].clone().pow(degree(&a) as u32);
     }
-    let mut g = Integer::from(1);
-    let mut h = Integer::from(1);
+    let mut chain = SubresultantChain::new(a, b);
     loop {
         // step 2: one pseudo-division of the subresultant chain.
-        let delta = (degree(&a) - degree(&b)) as u32;
-        if degree(&a) % 2 == 1 && degree(&b) % 2 == 1 {
+        if degree(chain.a()) % 2 == 1 && degree(chain.b()) % 2 == 1 {
             s = -s;
         }
-        let r = zpoly_pseudo_rem(&a, &b);
-        if r.is_empty() {
+        if chain.step().is_none() {
             return Integer::new(); // a common factor: the resultant vanishes
         }
-        let mut next = r;
-        let divisor = &g * (&h).pow(delta).complete();
-        zvec_divexact(&mut next, &divisor);
-        a = std::mem::replace(&mut b, next);
-        g = a[degree(&a)].clone();
-        // h ← h^{1−δ} g^δ (an exact division when δ > 1)
-        h = if delta == 0 {
-            h
-        } else {
-            let num = (&g).pow(delta).complete();
-            let den = (&h).pow(delta - 1).complete();
-            num.div_exact(&den)
-        };
         // step 3
-        if degree(&b) == 0 {
-            let da = degree(&a) as u32;
-            let lb = b[0].clone();
+        if degree(chain.b()) == 0 {
+            let da = degree(chain.a()) as u32;
+            let lb = chain.b()[0].clone();
+            let h = chain.h();
             // h ← h^{1−deg a} lc(b)^{deg a}
             let num = lb.pow(da);
             let res = if da == 0 {
-                Integer::from(&h * &num)
+                Integer::from(h * &num)
             } else {
-                num.div_exact(&(&h).pow(da - 1).complete())
+                num.div_exact(&h.pow(da - 1).complete())
             };
             return Integer::from(s) * t * res;
         }
