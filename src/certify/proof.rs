@@ -808,3 +808,183 @@ pub fn number_spectrum(spectrum: &mut Spectrum, positive: &[Float]) -> Vec<usize
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    //! Synthetic models: a polynomial P with dyadic coefficients and a bound E
+    //! chosen by hand, so the function the model stands for (D = P itself, or
+    //! any analytic D within E of P on the disc) and its roots are known.
+    use super::*;
+
+    fn q(n: i64, d: u64) -> Rational {
+        Rational::from((n, d))
+    }
+
+    /// The model P + [−E, E] (coefficients exact at 128 bits).
+    fn model(p: &[Rational], e: &Rational) -> TaylorModel {
+        let coeffs = p.iter().map(|c| Float::with_val(128, c)).collect();
+        TaylorModel::new(coeffs, &Float::with_val(64, e))
+    }
+
+    fn contains(r: &ProvedRoot, x: &Rational) -> bool {
+        r.lo <= *x && *x <= r.hi
+    }
+
+    #[test]
+    fn a_crossing_component_proves_its_root() {
+        // P = 1 − 4u, one root at u = 1/4; E = 2^-10
+        let det = model(&[q(1, 1), q(-4, 1)], &q(1, 1024));
+        let p = prove_roots(&det, 0, 1, &q(1, 2), 20);
+        assert_eq!(p.stopped, None);
+        assert_eq!(p.roots.len(), 1);
+        let r = &p.roots[0];
+        assert!(contains(r, &q(1, 4)), "[{}, {}]", r.lo, r.hi);
+        // the enclosure is the component [(1 − E)/4, (1 + E)/4], edges refined outward
+        assert!(r.lo <= q(1023, 4096) && r.hi >= q(1025, 4096));
+        assert!(Rational::from(&r.hi - &r.lo) < q(1, 2000));
+        assert_eq!(p.bound, q(1, 1024));
+        assert_eq!(p.next_event, None);
+    }
+
+    #[test]
+    fn asking_beyond_the_last_root_exhausts_the_range() {
+        // the same model, two roots wanted: only one lies in (0, 1/2]
+        let det = model(&[q(1, 1), q(-4, 1)], &q(1, 1024));
+        let p = prove_roots(&det, 0, 2, &q(1, 2), 20);
+        assert_eq!(p.roots.len(), 1);
+        assert!(p.range_exhausted);
+        assert!(
+            p.stopped
+                .as_deref()
+                .is_some_and(|s| s.starts_with("no further eigenvalue"))
+        );
+    }
+
+    #[test]
+    fn a_touching_component_is_not_proved() {
+        // P = (1 − 4u)², a double root at 1/4: P − E has two roots there, P + E
+        // none, so |P| ≤ E is entered and left from the same side.  Both
+        // D = P − E/2 (two roots) and D = P + E/2 (none) fit the model.
+        let det = model(&[q(1, 1), q(-8, 1), q(16, 1)], &q(1, 128));
+        let p = prove_roots(&det, 0, 1, &q(1, 2), 20);
+        assert!(p.roots.is_empty());
+        assert!(!p.range_exhausted);
+        let why = p.stopped.expect("a reason");
+        assert!(why.contains("dips below the bound without crossing"), "{why}");
+        // the band begins where P = E: (1 − 4u)² = 1/128, u = (1 − 1/√128)/4 ≈ 0.2279;
+        // the event is a lower bound of that (the left end of its bracket)
+        let next = p.next_event.expect("the band's left end");
+        assert!(next <= q(2279, 10000), "{next}");
+    }
+
+    #[test]
+    fn a_band_reaching_the_end_of_the_range_is_too_wide() {
+        // P = 1 − 4u, E = 1/2: |P| ≤ E on [1/8, 3/8], past u_end = 1/4
+        let det = model(&[q(1, 1), q(-4, 1)], &q(1, 2));
+        let p = prove_roots(&det, 0, 1, &q(1, 4), 20);
+        assert!(p.roots.is_empty());
+        assert_eq!(
+            p.stopped.as_deref(),
+            Some("|D| ≤ E up to the end of the range: the bound is too large")
+        );
+        assert!(p.next_event.is_some_and(|x| x <= q(1, 8)));
+    }
+
+    #[test]
+    fn a_band_covering_zero_is_too_wide() {
+        // E = 2 > |P(0)| = 1: no separation at λ1 = 0
+        let det = model(&[q(1, 1), q(-4, 1)], &q(2, 1));
+        let p = prove_roots(&det, 0, 1, &q(1, 2), 20);
+        assert!(p.roots.is_empty());
+        assert!(
+            p.stopped
+                .expect("a reason")
+                .starts_with("|D| is not separated from 0 at λ1 = 0")
+        );
+    }
+
+    #[test]
+    fn a_slope_below_cauchys_bound_does_not_prove_uniqueness() {
+        // P = 1 − 9u/8 (root 8/9), E = 3/32: P crosses the band on
+        // [5/6, 35/36], but |P'| = 9/8 < E/(1 − 35/36) = 27/8, so D may wiggle
+        let det = model(&[q(1, 1), q(-9, 8)], &q(3, 32));
+        let p = prove_roots(&det, 0, 1, &q(63, 64), 20);
+        assert!(p.roots.is_empty());
+        let why = p.stopped.expect("a reason");
+        assert!(why.contains("uniqueness not proved"), "{why}");
+    }
+
+    #[test]
+    fn the_rigid_order_must_be_right() {
+        // P = u²(1 − 4u): two roots at 0, one at 1/4
+        let det = model(&[q(0, 1), q(0, 1), q(1, 1), q(-4, 1)], &q(1, 1024));
+        // dividing out only u¹ leaves P/u vanishing at 0: not separated
+        let wrong = prove_roots(&det, 1, 1, &q(1, 2), 20);
+        assert!(wrong.roots.is_empty());
+        let why = wrong.stopped.expect("a reason");
+        assert!(why.contains("order above 1"), "{why}");
+        // with the order 2 the root at 1/4 is proved
+        let right = prove_roots(&det, 2, 1, &q(1, 2), 20);
+        assert_eq!(right.stopped, None);
+        assert!(contains(&right.roots[0], &q(1, 4)));
+    }
+
+    #[test]
+    fn a_negative_eigenvalue_is_proved_and_counted() {
+        // P = (1 + 4u)(1 − 2u) = 1 + 2u − 8u²: roots −1/4 and 1/2
+        let det = model(&[q(1, 1), q(2, 1), q(-8, 1)], &q(1, 1 << 20));
+        let end = q(3, 4);
+        let positive = prove_roots(&det, 0, 1, &end, 20);
+        assert!(contains(&positive.roots[0], &q(1, 2)));
+        let sp = prove_spectrum(&det, 0, &positive, &end, 20);
+        assert_eq!(sp.negative.len(), 1);
+        assert!(contains(&sp.negative[0], &q(-1, 4)));
+        assert!(sp.negative[0].hi < 0);
+        assert_eq!(sp.negative_stopped, None);
+        assert_eq!(sp.neg_end, end);
+        let (rho, zeros) = sp.disc.expect("a proved count");
+        assert!(rho > q(1, 2) && rho < end, "{rho}");
+        assert_eq!(zeros, 2);
+        assert_eq!(sp.complex_count, Some(0));
+    }
+
+    #[test]
+    fn a_complex_pair_is_counted_by_the_winding_number() {
+        // P = (1 − 2u)(1/16 + u²): the real root 1/2 and the pair ±i/4
+        let det = model(&[q(1, 16), q(-1, 8), q(1, 1), q(-2, 1)], &q(1, 1 << 24));
+        let end = q(3, 4);
+        let positive = prove_roots(&det, 0, 1, &end, 20);
+        assert_eq!(positive.stopped, None);
+        assert!(contains(&positive.roots[0], &q(1, 2)));
+        let sp = prove_spectrum(&det, 0, &positive, &end, 20);
+        assert!(sp.negative.is_empty());
+        assert_eq!(sp.negative_stopped, None);
+        assert_eq!(sp.disc.as_ref().map(|d| d.1), Ok(3));
+        assert_eq!(sp.complex_count, Some(2));
+        // the pair's estimate, in λ1 units with Λ = 8: λ1 = ±2i
+        let spectrum = spectrum_of(&sp, &det, 0, &Rational::from(8), &|_, _| true, 64);
+        assert_eq!(spectrum.count_failure, None);
+        assert_eq!(spectrum.pairs.len(), 1);
+        let pair = &spectrum.pairs[0];
+        assert!(Float::with_val(64, pair.lambda1_re.abs_ref()) < 1e-12);
+        assert!(Float::with_val(64, &pair.lambda1_im - 2u32).abs() < 1e-12);
+    }
+
+    #[test]
+    fn no_circle_without_the_negative_range() {
+        // P = (1 − 2u)(1 + 4u)² = 1 + 6u − 32u³: the root 1/2 is proved, but
+        // the double root at −1/4 stops the negative walk short of it, so no
+        // circle holds the proved modes and the count is not claimed
+        let det = model(&[q(1, 1), q(6, 1), q(0, 1), q(-32, 1)], &q(1, 128));
+        let end = q(3, 4);
+        let positive = prove_roots(&det, 0, 1, &end, 20);
+        assert!(contains(&positive.roots[0], &q(1, 2)));
+        let sp = prove_spectrum(&det, 0, &positive, &end, 20);
+        assert!(sp.negative.is_empty());
+        let why = sp.negative_stopped.expect("a reason");
+        assert!(why.contains("without crossing"), "{why}");
+        assert!(sp.neg_end < q(1, 4));
+        assert!(sp.disc.expect_err("no count").starts_with("no circle separates"));
+        assert_eq!(sp.complex_count, None);
+    }
+}
