@@ -1,16 +1,8 @@
 //! The binary: defaults, JSON shape, and bad input (one line on stderr naming
 //! the argument, exit code 2, never a panic).
 
-use std::process::Command;
-
-fn amdm(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_amdm")).args(args).output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod common;
+use common::cli::{amdm, refused};
 
 #[test]
 fn default_run_is_the_papers_rocket() {
@@ -188,11 +180,6 @@ fn bad_input_gives_one_line_and_exit_code_2() {
         (&["determinant", "--terms", "2"], "--terms"),
     ];
     for (args, name) in cases {
-        let (code, out, err) = amdm(args);
-        assert_eq!(code, 2, "{args:?}: {err}");
-        assert!(out.is_empty(), "{args:?} printed to stdout");
-        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
-        assert!(err.contains(name), "{args:?}: {err}");
-        assert!(!err.contains("panicked"), "{args:?}: {err}");
+        refused(args, name);
     }
 }

@@ -3,16 +3,9 @@
 //! half-written left behind).
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
-fn amdm(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_amdm")).args(args).output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod common;
+use common::cli::{amdm, refused};
 
 /// A fresh scratch directory for one test.
 fn scratch(name: &str) -> PathBuf {
@@ -225,13 +218,7 @@ fn bad_input_gives_one_line_and_exit_code_2() {
         ),
     ];
     for (args, name) in &cases {
-        let (code, out, err) = amdm(args);
-        assert_eq!(code, 2, "{args:?}: {err}");
-        assert!(out.is_empty(), "{args:?} printed to stdout: {out}");
-        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
-        assert!(err.starts_with("amdm: error: "), "{args:?}: {err}");
-        assert!(err.contains(name), "{args:?}: {err}");
-        assert!(!err.contains("panicked"), "{args:?}: {err}");
+        refused(args, name);
     }
     // nothing was left in the scratch directory by the failed runs
     assert!(entries(&d).is_empty(), "{:?}", entries(&d));

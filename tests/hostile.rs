@@ -3,39 +3,23 @@
 //! beyond the limits; options that do not apply; and a property test over the
 //! command-line grammar that allows no exit code but 0, 2 and 3.
 
+mod common;
+use common::cli::{amdm_in, refused_in};
 use proptest::prelude::*;
 use std::io::Read;
 use std::os::unix::fs::{FileTypeExt, PermissionsExt};
 use std::path::Path;
 use std::process::{Command, Stdio};
 
-fn amdm_in(dir: &Path, args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_amdm"))
-        .args(args)
-        .current_dir(dir)
-        .stdin(Stdio::null())
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
+/// The runs here start in the temporary directory, so that relative output
+/// names land there.
 fn amdm(args: &[&str]) -> (i32, String, String) {
     amdm_in(&std::env::temp_dir(), args)
 }
 
 /// Exit 2 with one line on stderr that names `argument`.
 fn refused(args: &[&str], argument: &str) -> String {
-    let (code, out, err) = amdm(args);
-    assert_eq!(code, 2, "{args:?}: exit {code}, stdout {out}, stderr {err}");
-    assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
-    assert!(err.starts_with("amdm: error: "), "{args:?}: {err}");
-    assert!(err.contains(argument), "{args:?} should name {argument}: {err}");
-    assert!(!err.contains("panicked"), "{args:?}: {err}");
-    err
+    refused_in(&std::env::temp_dir(), args, argument)
 }
 
 /// A mode shape export: the uniform free–free beam's first mode is quick.

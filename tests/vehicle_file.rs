@@ -6,21 +6,8 @@ use amdm::model::LoadLaw;
 use amdm::vehicle::{Format, Thrust, Units, VehicleFile};
 use rug::Rational;
 use serde_json::Value;
-use std::process::{Command, Output};
-
-fn amdm(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_amdm")).args(args).output().unwrap()
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = amdm(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
-}
+mod common;
+use common::cli::{amdm, json};
 
 fn r(a: i64, b: i64) -> Rational {
     Rational::from((a, b))
@@ -205,15 +192,7 @@ fn the_whole_beam_preset_is_the_preset() {
 /// every one of `needles`.
 fn refused(text: &str, ext: &str, needles: &[&str]) {
     let f = temp(text, ext);
-    let out = amdm(&["solve", "--beam", f.arg()]);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(
-        out.stdout.is_empty(),
-        "something was computed: {}",
-        String::from_utf8_lossy(&out.stdout)
-    );
-    assert_eq!(err.trim_end().lines().count(), 1, "not one line: {err}");
+    let err = common::cli::refused(&["solve", "--beam", f.arg()], needles[0]);
     for n in needles {
         assert!(err.contains(n), "'{n}' missing from: {err}");
     }
@@ -396,22 +375,21 @@ fn flags_that_clash_with_the_file_are_refused() {
     ] {
         let mut a = vec!["solve", "--beam", beck];
         a.extend(args.iter());
-        let out = amdm(&a);
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{a:?}: {err}");
+        let (code, _, err) = amdm(&a);
+        assert_eq!(code, 2, "{a:?}: {err}");
         assert!(err.contains(needle), "{a:?}: {err}");
     }
     // the two-stage file sets its thrust in newtons: no second thrust
-    let out = amdm(&["solve", "--beam", "data/vehicles/two-stage.toml", "--thrust-pl2", "3"]);
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--thrust-pl2"));
+    let (code, _, err) = amdm(&["solve", "--beam", "data/vehicles/two-stage.toml", "--thrust-pl2", "3"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--thrust-pl2"));
     // newtons on a nondimensional file
-    let out = amdm(&["solve", "--beam", "data/vehicles/stepped.toml", "--thrust-newtons", "3"]);
-    assert_eq!(out.status.code(), Some(2));
+    let (code, _, _) = amdm(&["solve", "--beam", "data/vehicles/stepped.toml", "--thrust-newtons", "3"]);
+    assert_eq!(code, 2);
     // a missing file
-    let out = amdm(&["solve", "--beam", "data/vehicles/none.toml"]);
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("none.toml"));
+    let (code, _, err) = amdm(&["solve", "--beam", "data/vehicles/none.toml"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("none.toml"));
 }
 
 // ---------------------------------------------------------------------------
@@ -421,14 +399,13 @@ fn flags_that_clash_with_the_file_are_refused() {
 fn paper_rocket_is_amdm_solve() {
     let a = amdm(&["solve"]);
     let b = amdm(&["solve", "--beam", "data/vehicles/paper-rocket.toml"]);
-    let strip = |o: &Output| -> Vec<String> {
-        String::from_utf8_lossy(&o.stdout)
-            .lines()
+    let strip = |o: &(i32, String, String)| -> Vec<String> {
+        o.1.lines()
             .filter(|l| !l.starts_with("beam: "))
             .map(String::from)
             .collect()
     };
-    assert!(a.status.success() && b.status.success());
+    assert!(a.0 == 0 && b.0 == 0);
     assert_eq!(strip(&a), strip(&b));
     // and under thrust, through --thrust-pl2: P l²/(E I0) = 3 λ2 ∫q = 21/16 λ2
     let c = json(&["solve", "--json", "--thrust", "2", "--modes", "2"]);
@@ -702,16 +679,15 @@ fn every_text_output_says_where_the_thrust_acts() {
     ] {
         let mut a = args.clone();
         a.extend(["--beam", file]);
-        let out = amdm(&a);
-        let text = String::from_utf8_lossy(&out.stdout);
-        assert!(out.status.success(), "{a:?}: {}", String::from_utf8_lossy(&out.stderr));
+        let (code, text, err) = amdm(&a);
+        assert_eq!(code, 0, "{a:?}: {err}");
         assert!(text.contains("load: "), "{a:?}: {text}");
         assert!(text.contains(&format!("beam: {file}")), "{a:?}: {text}");
     }
     // the presets too, at λ2 = 0 and for an end force
-    let out = amdm(&["solve", "--modes", "1"]);
-    assert!(String::from_utf8_lossy(&out.stdout).contains("load: thrust at the base (η = 0), inertia relief"));
-    let out = amdm(&[
+    let (_, text, _) = amdm(&["solve", "--modes", "1"]);
+    assert!(text.contains("load: thrust at the base (η = 0), inertia relief"));
+    let (_, text, _) = amdm(&[
         "solve",
         "--modes",
         "1",
@@ -724,7 +700,6 @@ fn every_text_output_says_where_the_thrust_acts() {
         "--thrust-pl2",
         "2",
     ]);
-    let text = String::from_utf8_lossy(&out.stdout);
     assert!(
         text.contains("load: constant dead force at the nose (η = 1); P l²/(E I_ref) = 1 λ2 = 2"),
         "{text}"

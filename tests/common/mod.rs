@@ -1,5 +1,6 @@
 #![allow(dead_code)]
 pub mod beck;
+pub mod cli;
 pub mod closed_form;
 pub mod engine;
 pub mod segments;
