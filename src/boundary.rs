@@ -1,4 +1,5 @@
-//! End conditions (Eq. 21–23) and the frequency determinant (Eq. 34–36).
+//! End conditions (Eq. 21–23) and the frequency determinant (Eq. 34–36);
+//! builds on `poly`, `model` and `series`.
 //!
 //! Each end condition is two linear functionals on (φ, φ', φ'', φ''') at the
 //! end.  With the moment `p φ''` and the shear `(p φ'')' = p φ''' + p' φ''`
@@ -15,7 +16,7 @@
 //! fix a 2-dimensional space of initial data; its basis gives two series, and
 //! the conditions at η = 1 applied to them give the 2×2 frequency determinant.
 
-use crate::error::{AmdmError, Result};
+use crate::error::{AmdmError, Parameter, Result};
 use crate::exact::parse_rational;
 use crate::model::{Beam, LoadLaw, OdeCoefficients, ThrustModel, poly_derivative, poly_eval};
 use crate::poly::QPoly;
@@ -36,7 +37,12 @@ pub enum EndCondition {
     /// φ' = 0, shear (pφ'')' = 0.
     Sliding,
     /// Translational spring K_T and rotational spring K_R (Eq. 21–23), both ≥ 0.
-    Spring { kt: Rational, kr: Rational },
+    Spring {
+        /// K_T, the translational stiffness.
+        kt: Rational,
+        /// K_R, the rotational stiffness.
+        kr: Rational,
+    },
 }
 
 /// Which end of the beam.
@@ -48,18 +54,27 @@ pub enum End {
     Right,
 }
 
-impl EndCondition {
+impl std::str::FromStr for EndCondition {
+    type Err = AmdmError;
+
     /// Parse `free`, `clamped`, `pinned`, `sliding` or `spring:kt=A,kr=B`
-    /// (an omitted stiffness is 0); `argument` names the option in errors.
+    /// (an omitted stiffness is 0; both zero is `free`). Errors name
+    /// [`Parameter::EndCondition`]; [`AmdmError::for_parameter`] assigns them
+    /// to an end.
     ///
     /// ```
     /// use amdm::boundary::EndCondition;
+    /// use amdm::error::Parameter;
     /// use rug::Rational;
-    /// let s = EndCondition::parse("spring:kt=1/2", "--left").unwrap();
+    /// let s: EndCondition = "spring:kt=1/2".parse().unwrap();
     /// assert_eq!(s, EndCondition::Spring { kt: Rational::from((1, 2)), kr: Rational::new() });
-    /// assert!(EndCondition::parse("spring:kt=-1", "--left").is_err());
+    /// assert_eq!("clamped".parse::<EndCondition>().unwrap(), EndCondition::Clamped);
+    /// assert_eq!("spring:kt=0".parse::<EndCondition>().unwrap(), EndCondition::Free);
+    /// let e = "spring:kt=-1".parse::<EndCondition>().unwrap_err();
+    /// assert_eq!(e.parameter(), Some(Parameter::EndCondition));
     /// ```
-    pub fn parse(text: &str, argument: &str) -> Result<EndCondition> {
+    fn from_str(text: &str) -> Result<EndCondition> {
+        let parameter = Parameter::EndCondition;
         match text {
             "free" => return Ok(EndCondition::Free),
             "clamped" => return Ok(EndCondition::Clamped),
@@ -72,7 +87,7 @@ impl EndCondition {
             .or(if text == "spring" { Some("") } else { None })
         else {
             return Err(AmdmError::invalid(
-                argument,
+                parameter,
                 format!("unknown end condition '{text}' (free, clamped, pinned, sliding, spring:kt=A,kr=B)"),
             ));
         };
@@ -81,21 +96,21 @@ impl EndCondition {
         for part in spec.split(',').filter(|s| !s.is_empty()) {
             let (key, value) = part
                 .split_once('=')
-                .ok_or_else(|| AmdmError::invalid(argument, format!("'{part}' should be kt=A or kr=B")))?;
-            let v = parse_rational(value, argument)?;
+                .ok_or_else(|| AmdmError::invalid(parameter, format!("'{part}' should be kt=A or kr=B")))?;
+            let v = parse_rational(value, parameter)?;
             if v < 0 {
                 return Err(AmdmError::invalid(
-                    argument,
+                    parameter,
                     format!("spring stiffness {key} = {v} must be ≥ 0"),
                 ));
             }
             match key.trim() {
                 "kt" if !seen_t => (kt, seen_t) = (v, true),
                 "kr" if !seen_r => (kr, seen_r) = (v, true),
-                "kt" | "kr" => return Err(AmdmError::invalid(argument, format!("{key} given twice"))),
+                "kt" | "kr" => return Err(AmdmError::invalid(parameter, format!("{key} given twice"))),
                 other => {
                     return Err(AmdmError::invalid(
-                        argument,
+                        parameter,
                         format!("unknown spring stiffness '{other}' (kt, kr)"),
                     ));
                 }
@@ -109,7 +124,9 @@ impl EndCondition {
         }
         Ok(EndCondition::Spring { kt, kr })
     }
+}
 
+impl EndCondition {
     /// The two rows of coefficients of (φ, φ', φ'', φ''') at `end`.
     /// `slope` is p'(end)/p(end), the shear's φ'' coefficient.
     pub fn rows(&self, end: End, slope: &Rational) -> [[Rational; 4]; 2] {
@@ -269,7 +286,7 @@ impl SideValues {
 /// The map ψ⁺ = J ψ⁻ of (φ, φ′, φ″, φ‴) across a station, from the jump
 /// conditions of [`crate::model::Station`]: with M = pφ″ and
 /// S = pφ‴ + p′φ″ + λ2 N φ′ on each side,
-/// [M] = (k_r − λ1 J) φ′ and [S] = (λ1 m − k_t) φ + λ2 F φ′.  At the ends the
+/// \[M\] = (k_r − λ1 J) φ′ and \[S\] = (λ1 m − k_t) φ + λ2 F φ′.  At the ends the
 /// outer side has N = 0 and the end conditions of Eq. 21–23 apply to it.
 /// `None` from [`station_jump`] means J = I.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -483,8 +500,8 @@ pub fn rigid_mode_count(problem: &Problem, lambda2: &Rational, sharp_tip: bool) 
 /// mode, but λ1 = 0 is still a double root (a Jordan chain): with
 /// N′ = ∓3q (distributionally, point masses included), the λ1-derivative of the
 /// translation solution is Z = (±η − W)/(3λ2), W the λ1 = 0 solution with
-/// W'(0) = 1; Z meets every jump condition (the follower part of [N] is what
-/// [S] asks of ±η/(3λ2), a point mass's [S] = m is its dead jump of N), and
+/// W'(0) = 1; Z meets every jump condition (the follower part of \[N\] is what
+/// \[S\] asks of ±η/(3λ2), a point mass's \[S\] = m is its dead jump of N), and
 /// the conditions at the far end applied to Z are those of W, so the order-λ1
 /// term of the determinant cancels (docs/method.md §5.4).
 ///

@@ -1,6 +1,7 @@
 //! Mode shapes: the eigenfunction polynomial of Eq. (39) at a computed
 //! eigenvalue, with the coefficient pair of Eq. (38) and the normalisation of
-//! Eq. (40); builds on `poly`, `series`, `boundary` and `certify`.
+//! Eq. (40); builds on `poly`, `series`, `boundary`, `roots`, `truncated` and
+//! `certify`.
 //!
 //! For mode i, λ1 is fixed to an exact rational inside the mode's enclosure
 //! (the midpoint of the λ1 enclosure, which is a dyadic rational). With λ1 and
@@ -36,7 +37,7 @@ use crate::boundary::{End, Problem, initial_basis};
 
 mod piecewise;
 use crate::certify::Certificate;
-use crate::error::{AmdmError, Result};
+use crate::error::{AmdmError, Parameter, Result};
 use crate::model::{poly_derivative, poly_eval};
 use crate::poly::{QPoly, QTerm};
 use crate::roots::RootBounds;
@@ -80,7 +81,10 @@ pub fn solved_modes(sol: &Solution) -> Vec<SolvedMode> {
             status: if m.converged {
                 "converged".to_string()
             } else {
-                format!("not converged: {}", m.reason.clone().unwrap_or_default())
+                format!(
+                    "not converged: {}",
+                    m.reason.as_ref().map(ToString::to_string).unwrap_or_default()
+                )
             },
         })
         .collect()
@@ -100,7 +104,10 @@ pub fn certified_modes(cert: &Certificate) -> Vec<SolvedMode> {
             status: if m.certified {
                 "certified".to_string()
             } else {
-                format!("not certified: {}", m.reason.clone().unwrap_or_default())
+                format!(
+                    "not certified: {}",
+                    m.reason.as_ref().map(ToString::to_string).unwrap_or_default()
+                )
             },
         })
         .collect()
@@ -169,7 +176,7 @@ pub struct Sample {
 /// Residuals of the exported (normalised, truncated) polynomial.
 #[derive(Clone, Debug)]
 pub struct Residuals {
-    /// An upper bound of sup_{[0,1]} |(p φ̄'')'' + λ2 (a2 φ̄'' + a1 φ̄') − λ1 q φ̄|:
+    /// An upper bound of sup_{\[0,1\]} |(p φ̄'')'' + λ2 (a2 φ̄'' + a1 φ̄') − λ1 q φ̄|:
     /// the sum of the absolute values of the residual's exact coefficients,
     /// rounded up.
     pub ode: Float,
@@ -211,7 +218,7 @@ pub struct ModeShape {
     /// Which condition at η = 1 (0 or 1, the order of
     /// [`crate::boundary::EndCondition::rows`]) gave the null vector of Eq. (38).
     pub row: usize,
-    /// φ_i[n] of Eq. (39), exact, scaled so that its first non-zero initial
+    /// φ_i\[n\] of Eq. (39), exact, scaled so that its first non-zero initial
     /// value is 1.
     pub polynomial: QPoly,
     /// N = ∫₀¹ φ_i² dη, exact.
@@ -237,7 +244,7 @@ pub(crate) fn null_combination(rows: &[[Rational; 4]; 2], states: &[[Rational; 4
     let row = usize::from(size(&f[1]) > size(&f[0]));
     if size(&f[row]).is_zero() {
         return Err(AmdmError::invalid(
-            "--mode",
+            Parameter::Mode,
             "both end conditions at η = 1 vanish for both basis solutions (a double eigenvalue); the shape is not unique",
         ));
     }
@@ -256,11 +263,11 @@ impl ModeShape {
         prec: u32,
     ) -> Result<ModeShape> {
         if terms < 8 {
-            return Err(AmdmError::invalid("--terms", "at least 8 terms are needed"));
+            return Err(AmdmError::invalid(Parameter::Terms, "at least 8 terms are needed"));
         }
         if !crate::boundary::plain_series_applies(problem) {
             return Err(AmdmError::invalid(
-                "--beam",
+                Parameter::Beam,
                 "the shape polynomial of Eq. (39) is one series about η = 0: beams with several pieces, point masses, springs or a dead end load have no shape export (their frequencies are certified by `amdm solve`)",
             ));
         }
@@ -297,7 +304,7 @@ impl ModeShape {
         // C_0..C_3 are φ(0), φ'(0), φ''(0)/2, φ'''(0)/6 (Eq. 32), so their
         // signs are those of the derivatives.
         let Some(lead) = (0..4).map(|k| combined.coeff(k)).find(|c| !c.is_zero()) else {
-            return Err(AmdmError::invalid("--mode", "the combined initial data vanish"));
+            return Err(AmdmError::invalid(Parameter::Mode, "the combined initial data vanish"));
         };
         let inverse = Rational::from(lead.recip_ref());
         let polynomial = QPoly::linear_combination(&[QTerm {
@@ -335,7 +342,7 @@ impl ModeShape {
         let modes = solved_modes(sol);
         let Some(m) = modes.iter().find(|m| m.index == index) else {
             return Err(AmdmError::invalid(
-                "--mode",
+                Parameter::Mode,
                 format!("mode {index} was not solved ({} mode(s) available)", modes.len()),
             ));
         };
@@ -454,6 +461,7 @@ fn exact_residuals(
 /// polynomial with exactly those coefficients, and |∫₀¹ φ̄² dη − 1|.
 #[derive(Clone, Debug)]
 pub struct ExportedBounds {
+    /// Residual bounds of the polynomial with exactly the exported coefficients.
     pub residuals: Residuals,
     /// |∫₀¹ φ̄² dη − 1| for the exported φ̄, rounded up.
     pub normalisation_error: Float,
@@ -481,13 +489,13 @@ pub fn exported_bounds(problem: &Problem, shape: &ModeShape, coeffs: &[Rational]
 pub fn check_samples(samples: usize) -> Result<()> {
     if samples < 2 {
         return Err(AmdmError::invalid(
-            "--samples",
+            Parameter::Samples,
             format!("must be at least 2 (got {samples}): the grid includes both ends"),
         ));
     }
     if samples > MAX_SAMPLES {
-        return Err(AmdmError::too_large(
-            "--samples",
+        return Err(AmdmError::limit_exceeded(
+            Parameter::Samples,
             format!("at most {MAX_SAMPLES} (got {samples})"),
         ));
     }

@@ -2,7 +2,8 @@
 //! bounds, the frequency determinant's Taylor model in λ1, and the proofs of
 //! its roots and of the whole spectrum in a disc (mode index, negative real
 //! eigenvalues, complex pairs).  Only what is proved here is called certified;
-//! the plain truncated series is [`crate::truncated`].
+//! the plain truncated series is [`crate::truncated`].  Builds on `poly`,
+//! `model`, `series`, `boundary` and `roots`.
 
 mod certified;
 mod continuation;
@@ -11,10 +12,10 @@ mod proof;
 mod tail;
 
 pub use certified::{
-    Certificate, CertifiedMode, CertifyOptions, DEFAULT_MAX_STEP_TERMS, MAX_CERTIFIED_DIGITS, TruncationBound, certify,
-    check_certify_options, choose_degree, power_of_two_at_least,
+    Certificate, CertifiedMode, CertifyOptions, DEFAULT_MAX_STEP_TERMS, MAX_CERTIFIED_DIGITS, NotCertifiedReason,
+    TruncationBound, certify, check_certify_options, choose_degree, power_of_two_at_least,
 };
-pub use continuation::{ContinuationStats, State, choose_step, continue_states, tip_states};
+pub use continuation::{ContinuationStats, ModelFailure, State, choose_step, continue_states, tip_states};
 pub use enclosure::determinant_model;
 pub use proof::{
     ComplexPair, NegativeEigenvalue, ProvedRoot, RootProof, Spectrum, SpectrumProof, number_spectrum, prove_roots,

@@ -373,7 +373,7 @@ impl CoefficientRing for TaylorModelRing {
     }
 }
 
-/// An upper bound of a rational at [`BOUND_PREC`] bits.
+/// An upper bound of a rational at `BOUND_PREC` bits.
 pub fn bound_of(r: &Rational) -> Float {
     Float::with_val_round(BOUND_PREC, r, Round::Up).0
 }
