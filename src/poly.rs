@@ -136,6 +136,20 @@ pub fn zpoly_sign_at(v: &[Integer], x: &Rational) -> i32 {
     }
 }
 
+/// Horner's rule Σ c_k x^k, exactly, for coefficients of type `C` and a
+/// point (and value) of type `T`: the one evaluation kernel of the module.
+fn horner<T, C>(coeffs: &[C], x: &T) -> T
+where
+    T: Default + for<'a> std::ops::MulAssign<&'a T> + for<'a> std::ops::AddAssign<&'a C>,
+{
+    let mut acc = T::default();
+    for c in coeffs.iter().rev() {
+        acc *= x;
+        acc += c;
+    }
+    acc
+}
+
 /// Value of the integer polynomial `v` at the rational point `x`, exactly
 /// (Horner).
 ///
@@ -146,12 +160,7 @@ pub fn zpoly_sign_at(v: &[Integer], x: &Rational) -> i32 {
 /// assert_eq!(zpoly_eval(&v, &Rational::from((3, 2))), Rational::from((1, 4)));
 /// ```
 pub fn zpoly_eval(v: &[Integer], x: &Rational) -> Rational {
-    let mut acc = Rational::new();
-    for c in v.iter().rev() {
-        acc *= x;
-        acc += c;
-    }
-    acc
+    horner(v, x)
 }
 
 /// Value of the integer polynomial `v` at the integer point `x` (Horner in Z).
@@ -163,12 +172,7 @@ pub fn zpoly_eval(v: &[Integer], x: &Rational) -> Rational {
 /// assert_eq!(zpoly_eval_integer(&v, &Integer::from(-3)), 7);
 /// ```
 pub fn zpoly_eval_integer(v: &[Integer], x: &Integer) -> Integer {
-    let mut acc = Integer::new();
-    for c in v.iter().rev() {
-        acc *= x;
-        acc += c;
-    }
-    acc
+    horner(v, x)
 }
 
 /// Below this many coefficients in the shorter factor the schoolbook
@@ -397,12 +401,7 @@ pub fn poly_axpby(a: &Rational, x: &[Rational], b: &Rational, y: &[Rational]) ->
 
 /// Value of a rational polynomial at `x`.
 pub fn poly_eval(poly: &[Rational], x: &Rational) -> Rational {
-    let mut acc = Rational::new();
-    for c in poly.iter().rev() {
-        acc *= x;
-        acc += c;
-    }
-    acc
+    horner(poly, x)
 }
 
 /// Derivative of a rational polynomial.
