@@ -37,11 +37,11 @@ use crate::boundary::{End, Problem, initial_basis};
 
 mod piecewise;
 use crate::certify::Certificate;
-use crate::error::{AmdmError, Result};
+use crate::error::{AmdmError, Parameter, Result};
 use crate::model::{poly_derivative, poly_eval};
 use crate::poly::{QPoly, QTerm};
 use crate::roots::RootBounds;
-use crate::series::{CoefficientRing, Term, taylor_coefficients, values_at_one};
+use crate::series::{AtLambda, taylor_coefficients, values_at_one};
 use crate::truncated::Solution;
 pub use piecewise::{PiecewiseResiduals, PiecewiseShape, ShapePiece, certified_piecewise_shape};
 use rug::float::Round;
@@ -81,7 +81,10 @@ pub fn solved_modes(sol: &Solution) -> Vec<SolvedMode> {
             status: if m.converged {
                 "converged".to_string()
             } else {
-                format!("not converged: {}", m.reason.clone().unwrap_or_default())
+                format!(
+                    "not converged: {}",
+                    m.reason.as_ref().map(ToString::to_string).unwrap_or_default()
+                )
             },
         })
         .collect()
@@ -101,7 +104,10 @@ pub fn certified_modes(cert: &Certificate) -> Vec<SolvedMode> {
             status: if m.certified {
                 "certified".to_string()
             } else {
-                format!("not certified: {}", m.reason.clone().unwrap_or_default())
+                format!(
+                    "not certified: {}",
+                    m.reason.as_ref().map(ToString::to_string).unwrap_or_default()
+                )
             },
         })
         .collect()
@@ -121,151 +127,6 @@ pub fn lambda1_midpoint(b: &RootBounds) -> Rational {
     let lo = b.lambda1_lo.to_rational().expect("finite enclosure");
     let hi = b.lambda1_hi.to_rational().expect("finite enclosure");
     (lo + hi) / 2u32
-}
-
-/// The coefficient ring with λ1 and λ2 both fixed to exact rationals: the
-/// "polynomials" are plain rational numbers.
-///
-/// ```
-/// use amdm::modes::AtLambda;
-/// use amdm::series::{CoefficientRing, Term};
-/// use rug::Rational;
-/// let ring = AtLambda { lambda1: Rational::from(2), lambda2: Rational::from(3) };
-/// let one = ring.constant(&Rational::from(1));
-/// let x = ring.combine(&[
-///     Term { weight: Rational::from(5), lambda1: true, lambda2: false, poly: &one },
-///     Term { weight: Rational::from(1), lambda1: false, lambda2: true, poly: &one },
-/// ]);
-/// assert_eq!(x, Rational::from(13)); // 5·λ1 + λ2
-/// ```
-#[derive(Clone, Debug)]
-pub struct AtLambda {
-    /// The eigenvalue parameter λ1 = Ω².
-    pub lambda1: Rational,
-    /// The thrust λ2.
-    pub lambda2: Rational,
-}
-
-impl CoefficientRing for AtLambda {
-    type Poly = Rational;
-
-    fn constant(&self, c: &Rational) -> Rational {
-        c.clone()
-    }
-
-    fn combine(&self, terms: &[Term<'_, Rational>]) -> Rational {
-        let mut acc = Rational::new();
-        for t in terms {
-            if t.weight.is_zero() || t.poly.is_zero() {
-                continue;
-            }
-            let mut x = Rational::from(&t.weight * t.poly);
-            if t.lambda1 {
-                x *= &self.lambda1;
-            }
-            if t.lambda2 {
-                x *= &self.lambda2;
-            }
-            acc += x;
-        }
-        acc
-    }
-
-    fn mul(&self, a: &Rational, b: &Rational) -> Rational {
-        Rational::from(a * b)
-    }
-}
-
-/// ∫₀¹ p(η) dη, exactly.
-///
-/// ```
-/// use amdm::modes::integral_01;
-/// use amdm::poly::QPoly;
-/// use rug::Rational;
-/// let p = QPoly::from_rationals(&[Rational::from(1), Rational::from(0), Rational::from(3)]);
-/// assert_eq!(integral_01(&p), Rational::from(2)); // ∫ 1 + 3η² = 2
-/// ```
-pub fn integral_01(p: &QPoly) -> Rational {
-    let nums = p.numerators();
-    if nums.is_empty() {
-        return Rational::new();
-    }
-    // one common denominator L = lcm(1, …, len) keeps the sum in integers
-    let mut l = Integer::from(1);
-    for k in 1..=nums.len() as u64 {
-        l.lcm_mut(&Integer::from(k));
-    }
-    let mut s = Integer::new();
-    for (k, c) in nums.iter().enumerate() {
-        let f = Integer::from(&l / (k as u64 + 1));
-        s += Integer::from(c * &f);
-    }
-    Rational::from((s, Integer::from(&l * p.denominator())))
-}
-
-/// The exact product of two polynomials over Q by Kronecker substitution:
-/// both integer numerator vectors are packed into one integer each (base
-/// 2^k, k a multiple of 64 above twice the largest product coefficient),
-/// multiplied once by GMP, and unpacked. For the degree-250 polynomials with
-/// 13 000-bit coefficients of a mode shape this is far faster than the
-/// schoolbook product (one GMP multiplication instead of 60 000).
-///
-/// ```
-/// use amdm::modes::product;
-/// use amdm::poly::QPoly;
-/// use rug::Rational;
-/// let a = QPoly::from_rationals(&[Rational::from(-3), Rational::from((1, 2))]);
-/// let b = QPoly::from_rationals(&[Rational::from(5), Rational::from(0), Rational::from(-7)]);
-/// assert_eq!(product(&a, &b), a.mul(&b));
-/// ```
-pub fn product(a: &QPoly, b: &QPoly) -> QPoly {
-    use rug::integer::Order;
-    if a.is_zero() || b.is_zero() {
-        return QPoly::zero();
-    }
-    let (x, y) = (a.numerators(), b.numerators());
-    let bits = |v: &[Integer]| v.iter().map(|c| c.significant_bits()).max().unwrap_or(0);
-    let len = x.len() + y.len() - 1;
-    let guard = usize::BITS - x.len().min(y.len()).leading_zeros();
-    // every product coefficient is below 2^(k−1) in absolute value
-    let need = bits(x) + bits(y) + guard + 2;
-    let limbs = need.div_ceil(64) as usize;
-    let k = 64 * limbs as u32;
-    let pack = |v: &[Integer]| {
-        let mut acc = Integer::new();
-        for c in v.iter().rev() {
-            acc <<= k;
-            acc += c;
-        }
-        acc
-    };
-    let mut c = pack(x) * pack(y);
-    // add 2^(k−1) to every digit, so that all digits are non-negative and are
-    // read off limb by limb without borrows
-    let mut offset = vec![0u64; limbs * len];
-    for i in 0..len {
-        offset[(i + 1) * limbs - 1] = 1u64 << 63;
-    }
-    c += Integer::from_digits(&offset, Order::Lsf);
-    let digits = c.to_digits::<u64>(Order::Lsf);
-    let half = Integer::from(1) << (k - 1);
-    let num: Vec<Integer> = (0..len)
-        .map(|i| {
-            let lo = (i * limbs).min(digits.len());
-            let hi = ((i + 1) * limbs).min(digits.len());
-            Integer::from_digits(&digits[lo..hi], Order::Lsf) - &half
-        })
-        .collect();
-    // numerators over the product of the denominators; canonicalised by the
-    // linear combination (content gcd, trailing zeros)
-    let den = Integer::from(a.denominator() * b.denominator());
-    let p = QPoly::from_integers(num);
-    let scale = Rational::from((Integer::from(1), den));
-    QPoly::linear_combination(&[QTerm {
-        weight: &scale,
-        shift: 0,
-        poly: &p,
-    }])
 }
 
 /// Σ |coefficients|: a bound for sup |p| on [0, 1].
@@ -383,7 +244,7 @@ pub(crate) fn null_combination(rows: &[[Rational; 4]; 2], states: &[[Rational; 4
     let row = usize::from(size(&f[1]) > size(&f[0]));
     if size(&f[row]).is_zero() {
         return Err(AmdmError::invalid(
-            "--mode",
+            Parameter::Mode,
             "both end conditions at η = 1 vanish for both basis solutions (a double eigenvalue); the shape is not unique",
         ));
     }
@@ -402,11 +263,11 @@ impl ModeShape {
         prec: u32,
     ) -> Result<ModeShape> {
         if terms < 8 {
-            return Err(AmdmError::invalid("--terms", "at least 8 terms are needed"));
+            return Err(AmdmError::invalid(Parameter::Terms, "at least 8 terms are needed"));
         }
         if !crate::boundary::plain_series_applies(problem) {
             return Err(AmdmError::invalid(
-                "--beam",
+                Parameter::Beam,
                 "the shape polynomial of Eq. (39) is one series about η = 0: beams with several pieces, point masses, springs or a dead end load have no shape export (their frequencies are certified by `amdm solve`)",
             ));
         }
@@ -443,7 +304,7 @@ impl ModeShape {
         // C_0..C_3 are φ(0), φ'(0), φ''(0)/2, φ'''(0)/6 (Eq. 32), so their
         // signs are those of the derivatives.
         let Some(lead) = (0..4).map(|k| combined.coeff(k)).find(|c| !c.is_zero()) else {
-            return Err(AmdmError::invalid("--mode", "the combined initial data vanish"));
+            return Err(AmdmError::invalid(Parameter::Mode, "the combined initial data vanish"));
         };
         let inverse = Rational::from(lead.recip_ref());
         let polynomial = QPoly::linear_combination(&[QTerm {
@@ -451,7 +312,7 @@ impl ModeShape {
             shift: 0,
             poly: &combined,
         }]);
-        let norm_squared = integral_01(&product(&polynomial, &polynomial));
+        let norm_squared = polynomial.mul(&polynomial).integral_01();
         let guard = Float::with_val(prec + 32, &norm_squared).sqrt();
         let norm = Float::with_val(prec, &guard);
         Ok(ModeShape {
@@ -481,7 +342,7 @@ impl ModeShape {
         let modes = solved_modes(sol);
         let Some(m) = modes.iter().find(|m| m.index == index) else {
             return Err(AmdmError::invalid(
-                "--mode",
+                Parameter::Mode,
                 format!("mode {index} was not solved ({} mode(s) available)", modes.len()),
             ));
         };
@@ -613,7 +474,7 @@ pub fn exported_bounds(problem: &Problem, shape: &ModeShape, coeffs: &[Rational]
     let p = QPoly::from_rationals(coeffs);
     let (ode, left, right) = exact_residuals(problem, &shape.lambda1, &shape.lambda2, &p);
     let up = |x: &Rational| Float::with_val_round(prec, x, Round::Up).0;
-    let norm = integral_01(&product(&p, &p)) - Rational::from(1);
+    let norm = p.mul(&p).integral_01() - Rational::from(1);
     ExportedBounds {
         residuals: Residuals {
             ode: up(&ode),
@@ -628,13 +489,13 @@ pub fn exported_bounds(problem: &Problem, shape: &ModeShape, coeffs: &[Rational]
 pub fn check_samples(samples: usize) -> Result<()> {
     if samples < 2 {
         return Err(AmdmError::invalid(
-            "--samples",
+            Parameter::Samples,
             format!("must be at least 2 (got {samples}): the grid includes both ends"),
         ));
     }
     if samples > MAX_SAMPLES {
-        return Err(AmdmError::too_large(
-            "--samples",
+        return Err(AmdmError::limit_exceeded(
+            Parameter::Samples,
             format!("at most {MAX_SAMPLES} (got {samples})"),
         ));
     }
@@ -698,7 +559,7 @@ impl Horner {
 /// ```
 pub fn weighted_inner_product(a: &ModeShape, b: &ModeShape, weight: &[Rational], prec: u32) -> Float {
     let w = QPoly::from_rationals(weight);
-    let exact = integral_01(&product(&product(&w, &a.polynomial), &b.polynomial));
+    let exact = w.mul(&a.polynomial).mul(&b.polynomial).integral_01();
     let wp = prec + 32;
     let denom = Float::with_val(wp, &a.norm_squared).sqrt() * Float::with_val(wp, &b.norm_squared).sqrt();
     Float::with_val(prec, Float::with_val(wp, &exact) / denom)

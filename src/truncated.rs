@@ -10,7 +10,7 @@
 
 use crate::boundary::has_sharp_tip;
 use crate::boundary::{Problem, RemovedFactors, frequency_determinant};
-use crate::error::{AmdmError, Result};
+use crate::error::{AmdmError, Message, Parameter, Result};
 use crate::limits::{MAX_DIGITS, MAX_TERMS, check_modes_and_digits};
 use crate::roots::{RootBounds, SturmSequence, isolate_positive_roots, precision_for, refine_root};
 use rug::ops::Pow;
@@ -62,16 +62,30 @@ fn choose_lambda1_degree(full: &crate::poly::QPoly, lambda: &Float, digits: u32,
 /// The plain series about η = 0 reaches η = 1 only when the section does not
 /// vanish there: a sharp tip (β = 1) is singular and needs [`crate::certify`].
 pub fn check_series_reaches_end(problem: &Problem) -> Result<()> {
+    // the two ways of asking for the plain series instead of the certified path
+    let plain = |before: &str, after: &str| {
+        Message::text(before)
+            .name(Parameter::Terms)
+            .then("/")
+            .name(Parameter::Uncertified)
+            .then(after)
+    };
     if has_sharp_tip(problem) {
         return Err(AmdmError::invalid(
-            "--beta",
-            "the plain AMDM series about η = 0 cannot be evaluated at a sharp tip (β = 1, section zero at η = 1); use `amdm solve` without --terms/--uncertified (certified, Frobenius expansion at the tip)",
+            Parameter::Beta,
+            plain(
+                "the plain AMDM series about η = 0 cannot be evaluated at a sharp tip (β = 1, section zero at η = 1); use `amdm solve` without ",
+                " (certified, Frobenius expansion at the tip)",
+            ),
         ));
     }
     if !crate::boundary::plain_series_applies(problem) {
         return Err(AmdmError::invalid(
-            "--beam",
-            "the plain AMDM series about η = 0 covers one piece with plain ends; this beam has several pieces, point masses, springs or a dead end load: use the certified path (omit --terms/--uncertified)",
+            Parameter::Beam,
+            plain(
+                "the plain AMDM series about η = 0 covers one piece with plain ends; this beam has several pieces, point masses, springs or a dead end load: use the certified path (omit ",
+                ")",
+            ),
         ));
     }
     Ok(())
@@ -154,8 +168,9 @@ pub fn agree_to_digits(a: &RootBounds, b: &RootBounds, digits: u32) -> bool {
     spread <= unit
 }
 
-/// Half a unit in the `digits`-th significant decimal place of `x > 0`.
-fn digit_unit(x: &Float, digits: u32, prec: u32) -> Float {
+/// Half a unit in the `digits`-th significant decimal place of `x > 0`: the
+/// tolerance of every digit-agreement check.
+pub(crate) fn digit_unit(x: &Float, digits: u32, prec: u32) -> Float {
     let e = x.clone().log10().floor().to_i32_saturating().unwrap_or(0);
     let ten = Float::with_val(prec, 10);
     Float::with_val(prec, ten.pow(e - digits as i32 + 1)) / 2u32
@@ -177,7 +192,69 @@ pub struct Mode {
     /// Whether two successive orders agree to the digits asked (Eq. 37); evidence, not proof.
     pub converged: bool,
     /// Why it did not converge (`None` when it did).
-    pub reason: Option<String>,
+    pub reason: Option<ConvergenceReason>,
+}
+
+/// Why a mode of the plain series did not converge (Eq. 37 not met).
+///
+/// ```
+/// use amdm::truncated::ConvergenceReason;
+/// let r = ConvergenceReason::Disagree { previous: 39, terms: 40, digits: 12 };
+/// assert_eq!(r.to_string(), "orders 39 and 40 disagree in the first 12 digits (Eq. 37 not met)");
+/// assert_eq!(ConvergenceReason::NoSecondOrder.to_string(), "no second order to compare with");
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ConvergenceReason {
+    /// The automatic search reached its ceiling `max_terms` with the last two
+    /// orders still disagreeing.
+    SearchStopped {
+        /// The order before the last.
+        previous: usize,
+        /// The last order.
+        terms: usize,
+        /// Digits asked.
+        digits: u32,
+        /// The ceiling on n.
+        max_terms: usize,
+    },
+    /// At a fixed order n, orders n − 1 and n disagree.
+    Disagree {
+        /// The order n − 1.
+        previous: usize,
+        /// The order n.
+        terms: usize,
+        /// Digits asked.
+        digits: u32,
+    },
+    /// Only one order has this root.
+    NoSecondOrder,
+}
+
+impl std::fmt::Display for ConvergenceReason {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            // the sentence names the option that raises the ceiling, as the
+            // command line prints it
+            ConvergenceReason::SearchStopped {
+                previous,
+                terms,
+                digits,
+                max_terms,
+            } => write!(
+                f,
+                "orders {previous} and {terms} disagree in the first {digits} digits and the search stopped at --max-terms {max_terms}"
+            ),
+            ConvergenceReason::Disagree {
+                previous,
+                terms,
+                digits,
+            } => write!(
+                f,
+                "orders {previous} and {terms} disagree in the first {digits} digits (Eq. 37 not met)"
+            ),
+            ConvergenceReason::NoSecondOrder => f.write_str("no second order to compare with"),
+        }
+    }
 }
 
 /// How to choose the truncation order.
@@ -231,19 +308,25 @@ pub struct Solution {
 pub fn check_options(o: &SolveOptions) -> Result<()> {
     check_modes_and_digits(o.modes, o.digits)?;
     if o.digits > MAX_DIGITS {
-        return Err(AmdmError::too_large("--digits", format!("at most {MAX_DIGITS} digits")));
+        return Err(AmdmError::limit_exceeded(
+            Parameter::Digits,
+            format!("at most {MAX_DIGITS} digits"),
+        ));
     }
     if let Some(n) = o.terms {
         if n > MAX_TERMS {
-            return Err(AmdmError::too_large("--terms", format!("at most {MAX_TERMS} terms")));
+            return Err(AmdmError::limit_exceeded(
+                Parameter::Terms,
+                format!("at most {MAX_TERMS} terms"),
+            ));
         }
         if n < 8 {
-            return Err(AmdmError::invalid("--terms", "at least 8 terms are needed"));
+            return Err(AmdmError::invalid(Parameter::Terms, "at least 8 terms are needed"));
         }
     }
     if o.max_terms > MAX_TERMS {
-        return Err(AmdmError::too_large(
-            "--max-terms",
+        return Err(AmdmError::limit_exceeded(
+            Parameter::MaxTerms,
             format!("at most {MAX_TERMS} terms"),
         ));
     }
@@ -251,7 +334,7 @@ pub fn check_options(o: &SolveOptions) -> Result<()> {
         && (c == 0 || c > MAX_TERMS)
     {
         return Err(AmdmError::invalid(
-            "--lambda1-degree",
+            Parameter::Lambda1Degree,
             format!("must lie in 1..={MAX_TERMS}"),
         ));
     }
@@ -260,7 +343,7 @@ pub fn check_options(o: &SolveOptions) -> Result<()> {
 
 /// A first guess of the order n needed for `digits` digits: the series about
 /// η = 0 converges like β^m (singular point η = 1/β).
-fn initial_order(beta: &Rational, digits: u32, modes: usize) -> usize {
+pub(crate) fn initial_order(beta: &Rational, digits: u32, modes: usize) -> usize {
     let base = 24 + 4 * modes;
     if *beta == 0 {
         return base + 2 * digits as usize;
@@ -283,14 +366,12 @@ pub fn solve(problem: &Problem, lambda2: &Rational, o: &SolveOptions) -> Result<
         let cur = roots_at_order(problem, lambda2, n, o.lambda1_degree, o.modes, o.digits);
         tried.push(n);
         if cur.roots.len() < o.modes {
-            return Err(AmdmError::invalid(
-                "--terms",
-                format!(
-                    "{n} terms are too few: the truncated determinant has only {} positive root(s), {} requested",
-                    cur.roots.len(),
-                    o.modes
-                ),
-            ));
+            return Err(AmdmError::RootsNotFound {
+                order: n,
+                found: cur.roots.len(),
+                requested: o.modes,
+                fixed_order: true,
+            });
         }
         let prev = roots_at_order(problem, lambda2, n - 1, o.lambda1_degree, o.modes, o.digits);
         tried.push(n - 1);
@@ -300,15 +381,12 @@ pub fn solve(problem: &Problem, lambda2: &Rational, o: &SolveOptions) -> Result<
     if n0 > o.max_terms {
         // the series about η = 0 cannot reach these digits within the ceiling:
         // refuse at once rather than run for minutes and report failure.
-        return Err(AmdmError::too_large(
-            "--digits",
-            format!(
-                "{} digits need about {n0} terms at β = {}, above --max-terms {} (limit {MAX_TERMS})",
-                o.digits,
-                problem.beam.beta(),
-                o.max_terms
-            ),
-        ));
+        return Err(AmdmError::OrderOutOfReach {
+            digits: o.digits,
+            order: n0,
+            beta: problem.beam.beta().clone(),
+            max_terms: o.max_terms,
+        });
     }
     let mut n = n0;
     let mut prev: Option<OrderRoots> = None;
@@ -325,10 +403,12 @@ pub fn solve(problem: &Problem, lambda2: &Rational, o: &SolveOptions) -> Result<
         }
         if n + (n / 10).max(8) > o.max_terms {
             if !enough {
-                return Err(AmdmError::too_large(
-                    "--modes",
-                    format!("only {} positive root(s) found up to {n} terms", cur.roots.len()),
-                ));
+                return Err(AmdmError::RootsNotFound {
+                    order: n,
+                    found: cur.roots.len(),
+                    requested: o.modes,
+                    fixed_order: false,
+                });
             }
             return Ok(assemble(cur, prev, o, tried, true));
         }
@@ -349,18 +429,21 @@ fn assemble(cur: OrderRoots, prev: Option<OrderRoots>, o: &SolveOptions, tried: 
                 None
             } else if let Some((pn, _)) = &previous {
                 Some(if auto {
-                    format!(
-                        "orders {pn} and {} disagree in the first {} digits and the search stopped at --max-terms {}",
-                        cur.terms, o.digits, o.max_terms
-                    )
+                    ConvergenceReason::SearchStopped {
+                        previous: *pn,
+                        terms: cur.terms,
+                        digits: o.digits,
+                        max_terms: o.max_terms,
+                    }
                 } else {
-                    format!(
-                        "orders {pn} and {} disagree in the first {} digits (Eq. 37 not met)",
-                        cur.terms, o.digits
-                    )
+                    ConvergenceReason::Disagree {
+                        previous: *pn,
+                        terms: cur.terms,
+                        digits: o.digits,
+                    }
                 })
             } else {
-                Some("no second order to compare with".to_string())
+                Some(ConvergenceReason::NoSecondOrder)
             };
             Mode {
                 index: i + 1,

@@ -10,12 +10,12 @@
 //! - Sharp tip (β = 1, paper Table 2): they are continued to η = 1/2 and
 //!   matched with the two solutions bounded at the tip, D = det[Y1 Y2 Z1 Z2].
 
-use super::continuation::{ContinuationStats, State, continue_states, tip_states};
+use super::continuation::{ContinuationStats, ModelFailure, State, continue_states, tip_states};
 use crate::boundary::{
     End, EndCondition, Jump, Problem, apply_jump, beam_jumps, end_determinant, has_sharp_tip, initial_basis,
     stiffness_slope,
 };
-use crate::series::{CoefficientRing, TaylorModel, TaylorModelRing, Term};
+use crate::series::{CoefficientRing, TaylorModel, TaylorModelRing, Term, determinant_2x2};
 use rug::Rational;
 
 fn weighted<'a>(weight: &Rational, poly: &'a TaylorModel) -> Term<'a, TaylorModel> {
@@ -30,11 +30,7 @@ fn weighted<'a>(weight: &Rational, poly: &'a TaylorModel) -> Term<'a, TaylorMode
 /// The determinant of a 4×4 matrix of models, columns given, by Laplace
 /// expansion along the first two columns (six 2×2 minors of each pair).
 fn determinant_4x4(ring: &TaylorModelRing, cols: [&State; 4]) -> TaylorModel {
-    let minor = |a: &State, b: &State, i: usize, j: usize| {
-        let x = ring.mul(&a[i], &b[j]);
-        let y = ring.mul(&a[j], &b[i]);
-        ring.combine(&[weighted(&Rational::from(1), &x), weighted(&Rational::from(-1), &y)])
-    };
+    let minor = |a: &State, b: &State, i: usize, j: usize| determinant_2x2(ring, &a[i], &a[j], &b[i], &b[j]);
     let pairs = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
     let mut products = Vec::with_capacity(6);
     let mut signs = Vec::with_capacity(6);
@@ -69,17 +65,14 @@ pub fn determinant_model(
     ring: &TaylorModelRing,
     max_terms: usize,
     stats: &mut ContinuationStats,
-) -> Result<TaylorModel, String> {
+) -> Result<TaylorModel, ModelFailure> {
     let sharp = has_sharp_tip(problem);
     if sharp {
         if problem.right != EndCondition::Free {
-            return Err("a sharp tip (β = 1) has zero section: only a free tip (--right free) is meaningful".into());
+            return Err(ModelFailure::SharpTipNotFree);
         }
         if ring.lambda2 != 0 || ring.lambda2_radius != 0 {
-            return Err(
-                "under thrust the sharp tip is an irregular singular point (N(1) ≠ 0 while p, q vanish); certified only for λ2 = 0"
-                    .into(),
-            );
+            return Err(ModelFailure::SharpTipUnderThrust);
         }
     }
     // initial_basis gives Taylor coefficients C_k; states hold φ^(k)(0) = k! C_k.
