@@ -33,9 +33,10 @@
 //! - [`reproduce`]: every table and figure of the paper regenerated beside
 //!   amdm's values.
 //!
-//! Each module uses only those above it in this list (the crate's `cli`
-//! binary uses them all), with one exception left: the stability map's rows
-//! format their numbers with `report::decimal`. Where the paper is wrong, and how we checked, is in
+//! Each module uses only those above it in this list, and [`limits`] (which
+//! needs only `error`) is used by all; the crate's `cli` binary uses them
+//! all. There is no exception: `stability` formats nothing, its sweep's rows
+//! are written by `report::sweep`. Where the paper is wrong, and how we checked, is in
 //! `docs/paper-errata.md`; the method, with equation references, in
 //! `docs/method.md`.
 //!

@@ -2,8 +2,9 @@
 //! results of any engine module (which it may all use; they do not use it).
 //!
 //! Submodules: [`files`] (writing through a temporary file), [`plot`] (SVG and
-//! PNG figures), [`mode`] (mode-shape exports) and [`dimensional`] (ω and f
-//! beside Ω).
+//! PNG figures), [`mode`] (mode-shape exports), [`dimensional`] (ω and f
+//! beside Ω), [`sweep`] (the sweep's rows, CSV, JSON and table) and
+//! [`stability_map`] (its figures).
 
 pub mod dimensional;
 pub mod files;
@@ -11,6 +12,7 @@ pub mod mode;
 pub mod mode_pieces;
 pub mod plot;
 pub mod stability_map;
+pub mod sweep;
 
 use crate::boundary::{FrequencyDeterminant, Problem};
 use crate::certify::Certificate;

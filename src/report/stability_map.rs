@@ -6,16 +6,6 @@
 use super::plot::{Figure, Legend, Panel, Series, Style};
 use crate::stability::sweep::{ModeKind, SweepMode, SweepPoint};
 
-/// The first grid cell [λ2_k, λ2_{k+1}] where the spectrum's kinds change: a
-/// complex pair or a negative λ1 more than at the point before.
-pub fn first_change(points: &[SweepPoint]) -> Option<(&SweepPoint, &SweepPoint)> {
-    let unstable = |p: &SweepPoint| p.modes.iter().filter(|m| m.kind != ModeKind::Real).count();
-    points
-        .windows(2)
-        .find(|w| unstable(&w[1]) > unstable(&w[0]))
-        .map(|w| (&w[0], &w[1]))
-}
-
 /// The stability map of a sweep: for each mode index, Re Ω against λ2 (solid)
 /// and, where the mode is one of a complex pair or a negative λ1, its growth
 /// rate (dashed); a vertical marker at `critical` (λ2 and its legend label:

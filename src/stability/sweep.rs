@@ -267,45 +267,39 @@ pub fn sweep(problem: &Problem, o: &SweepOptions, progress: &(dyn Fn() + Sync)) 
         .collect()
 }
 
-/// The data a stability-map plot needs, one row per (grid point, mode): λ2
-/// (exact and decimal), the mode index, its kind, Re Ω (solid line) and the
-/// growth rate (dashed line).  The plot (`report::stability_map`) draws these
-/// rows, with the critical
-/// thrust of [`super::critical::first_critical`] marked.
-pub fn stability_map_rows(points: &[SweepPoint], digits: u32) -> Vec<[String; 8]> {
-    use crate::report::decimal;
-    use rug::float::Round;
-    let mut rows = Vec::new();
-    for p in points {
-        let l2 = decimal(
-            &Float::with_val(precision_for(digits), &p.lambda2),
-            digits,
-            Round::Nearest,
-        );
-        for m in &p.modes {
-            let (lo, hi) = match &m.bounds {
-                Some(b) => (
-                    decimal(&b.omega_lo, digits + 3, Round::Down),
-                    decimal(&b.omega_hi, digits + 3, Round::Up),
-                ),
-                None => (String::new(), String::new()),
-            };
-            rows.push([
-                p.lambda2.to_string(),
-                l2.clone(),
-                m.index.to_string(),
-                match m.kind {
-                    ModeKind::Real => "real",
-                    ModeKind::ComplexPair => "complex-pair",
-                    ModeKind::Negative => "negative",
-                }
-                .to_string(),
-                decimal(&m.omega_re, digits, Round::Nearest),
-                decimal(&m.growth_rate, digits, Round::Nearest),
-                lo,
-                hi,
-            ]);
-        }
-    }
-    rows
+/// The first grid cell [λ2_k, λ2_{k+1}] where the spectrum's kinds change: a
+/// complex pair or a negative λ1 more than at the point before.
+pub fn first_change(points: &[SweepPoint]) -> Option<(&SweepPoint, &SweepPoint)> {
+    let unstable = |p: &SweepPoint| p.modes.iter().filter(|m| m.kind != ModeKind::Real).count();
+    points
+        .windows(2)
+        .find(|w| unstable(&w[1]) > unstable(&w[0]))
+        .map(|w| (&w[0], &w[1]))
+}
+
+/// A sweep's [`first_change`] cell and the critical thrust inside it.
+pub struct FirstChange<'a> {
+    /// The grid point before the change.
+    pub before: &'a SweepPoint,
+    /// The grid point after it.
+    pub after: &'a SweepPoint,
+    /// The critical thrust inside the cell, or why it was not found.
+    pub critical: Result<Option<super::scan::ScannedCritical>>,
+}
+
+/// The [`FirstChange`] of `points` (the stability map's marker): the critical
+/// thrust in the first cell where the kinds change, found, refined and
+/// bracketed by the scan route at 10 digits among the first `modes` modes
+/// ([`super::scan::critical_in_cell`]); `None` when the kinds never change.
+pub fn critical_in_first_change<'a>(
+    problem: &Problem,
+    points: &'a [SweepPoint],
+    modes: usize,
+) -> Option<FirstChange<'a>> {
+    let (before, after) = first_change(points)?;
+    Some(FirstChange {
+        before,
+        after,
+        critical: super::scan::critical_in_cell(problem, modes, &before.lambda2, &after.lambda2, 10),
+    })
 }
