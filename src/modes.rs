@@ -35,6 +35,7 @@
 use crate::boundary::{End, Problem, initial_basis};
 
 mod piecewise;
+mod request;
 use crate::certify::Certificate;
 use crate::error::{AmdmError, Result};
 use crate::model::{poly_derivative, poly_eval};
@@ -43,6 +44,7 @@ use crate::roots::RootBounds;
 use crate::series::{CoefficientRing, Term, taylor_coefficients, values_at_one};
 use crate::truncated::Solution;
 pub use piecewise::{PiecewiseResiduals, PiecewiseShape, ShapePiece, certified_piecewise_shape};
+pub use request::estimate_missing;
 use rug::float::Round;
 use rug::{Float, Integer, Rational};
 

@@ -405,9 +405,7 @@ fn solve(a: &SolveArgs) -> Result<i32> {
             ));
         }
     }
-    if cert.modes.len() < a.modes {
-        estimate_missing(&b, a, &mut cert);
-    }
+    amdm::modes::estimate_missing(&b.problem, &b.lambda2, &mut cert, a.modes, a.digits);
     if cert.modes.is_empty() {
         // never an empty table with exit 0
         let why = cert.stopped.clone().unwrap_or_default();
@@ -437,38 +435,6 @@ fn solve(a: &SolveArgs) -> Result<i32> {
     } else {
         0
     })
-}
-
-/// Modes the certified path could not reach are estimated by the plain AMDM
-/// series (its convergence check in n) and labelled as such, so the user gets
-/// a value and the reason it is not certified.
-fn estimate_missing(b: &Built, a: &SolveArgs, cert: &mut certify::Certificate) {
-    let why = cert.stopped.clone().unwrap_or_default();
-    if truncated::check_series_reaches_end(&b.problem).is_err() {
-        return;
-    }
-    let opts = SolveOptions {
-        modes: a.modes,
-        digits: a.digits,
-        terms: None,
-        lambda1_degree: None,
-        max_terms: truncated::DEFAULT_MAX_TERMS,
-    };
-    let Ok(sol) = truncated::solve(&b.problem, &b.lambda2, &opts) else {
-        return;
-    };
-    for m in sol.modes.into_iter().skip(cert.modes.len()) {
-        let status = if m.converged { "converged" } else { "NOT converged" };
-        cert.modes.push(certify::CertifiedMode {
-            index: m.index,
-            bounds: m.bounds,
-            certified: false,
-            reason: Some(format!(
-                "estimated by the plain AMDM series ({status} at n = {}); no certificate: {why}",
-                m.terms
-            )),
-        });
-    }
 }
 
 fn convergence(a: &ConvergenceArgs) -> Result<()> {
