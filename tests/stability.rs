@@ -3,7 +3,7 @@
 mod common;
 
 use amdm::model::{Taper, ThrustModel};
-use amdm::stability::critical::{CriticalKind, CriticalOptions, critical_by_root_count, first_critical};
+use amdm::stability::critical::{CriticalKind, CriticalOptions, CriticalRoute, critical_by_root_count, first_critical};
 use amdm::stability::sweep::{ModeKind, SweepOptions, point};
 use common::engine::{problem, q, solve_auto};
 use rug::{Float, Rational};
@@ -18,6 +18,7 @@ fn opts(digits: u32) -> CriticalOptions {
         max_thrust: Rational::from(100),
         modes: 3,
         max_terms: 600,
+        route: CriticalRoute::Discriminant,
     }
 }
 

@@ -1,11 +1,12 @@
 //! Output: readable tables, one JSON object per run, plots and files, for the
 //! results of any engine module (which it may all use; they do not use it).
 //!
-//! Submodules: [`files`] (writing through a temporary file), [`plot`] (SVG and
+//! Submodules: [`critical`] (the critical thrust and its map), [`files`] (writing through a temporary file), [`plot`] (SVG and
 //! PNG figures), [`mode`] (mode-shape exports), [`dimensional`] (ω and f
 //! beside Ω), [`sweep`] (the sweep's rows, CSV, JSON and table) and
 //! [`stability_map`] (its figures).
 
+pub mod critical;
 pub mod dimensional;
 pub mod files;
 pub mod mode;

@@ -50,11 +50,61 @@ pub struct CriticalOptions {
     pub modes: usize,
     /// Ceiling of the order n.
     pub max_terms: usize,
+    /// Which route [`critical_thrust`] takes.
+    pub route: CriticalRoute,
+}
+
+/// The two routes to the first critical thrust (docs/method.md §6).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum CriticalRoute {
+    /// Follow the certified spectrum from λ2 = 0 upward and refine on the
+    /// Taylor model of the true determinant ([`super::scan`]); the default.
+    #[default]
+    Scan,
+    /// The real roots of the exact discriminant of a coarse truncation,
+    /// confirmed and converged in n ([`first_critical`]).
+    Discriminant,
+}
+
+/// The first critical thrust found by one of the routes.
+#[derive(Clone, Debug)]
+pub enum Critical {
+    /// By the scan route (with the proved bracket, or the proof of
+    /// instability for every thrust, when there is one).
+    Scan(super::scan::ScannedCritical),
+    /// By the discriminant route (converged in n; not certified).
+    Discriminant(CriticalThrust),
+}
+
+/// The first critical thrust in (0, B] by the route `o.route` asks for, or
+/// `None` if there is none; the options are checked first.
+///
+/// ```no_run
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use amdm::stability::critical::{Critical, CriticalOptions, critical_thrust};
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+/// let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
+/// let o = CriticalOptions { digits: 10, ..CriticalOptions::default() };
+/// let Some(Critical::Scan(c)) = critical_thrust(&p, &o).unwrap() else { panic!() };
+/// // Beal (1965): P l²/(EI) ≈ 109.9 = 3 λ2 for the uniform beam
+/// assert!(c.refined.lambda2_lo > 36.56 && c.refined.lambda2_hi < 36.57);
+/// ```
+pub fn critical_thrust(problem: &Problem, o: &CriticalOptions) -> Result<Option<Critical>> {
+    match o.route {
+        CriticalRoute::Discriminant => Ok(first_critical(problem, o)?.map(Critical::Discriminant)),
+        CriticalRoute::Scan => {
+            check_options(o)?;
+            Ok(super::scan::first_critical(problem, o.modes, &o.max_thrust, o.digits)?.map(Critical::Scan))
+        }
+    }
 }
 
 impl Default for CriticalOptions {
     /// What `amdm critical` searches by default: 20 digits, 0 < λ2 ≤ 100,
-    /// coalescences among the first 3 modes, n ≤ [`crate::truncated::DEFAULT_MAX_TERMS`].
+    /// coalescences among the first 3 modes, n ≤ [`crate::truncated::DEFAULT_MAX_TERMS`],
+    /// by the scan route.
     ///
     /// ```
     /// let o = amdm::stability::critical::CriticalOptions::default();
@@ -67,6 +117,7 @@ impl Default for CriticalOptions {
             max_thrust: Rational::from(100),
             modes: 3,
             max_terms: crate::truncated::DEFAULT_MAX_TERMS,
+            route: CriticalRoute::Scan,
         }
     }
 }
@@ -587,11 +638,11 @@ fn agree(a: &CriticalAtOrder, b: &CriticalAtOrder, digits: u32) -> bool {
 /// ```no_run
 /// use amdm::boundary::{EndCondition, Problem};
 /// use amdm::model::{Beam, Taper, ThrustModel};
-/// use amdm::stability::critical::{first_critical, CriticalOptions};
+/// use amdm::stability::critical::{first_critical, CriticalOptions, CriticalRoute};
 /// use rug::Rational;
 /// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
 /// let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
-/// let o = CriticalOptions { digits: 12, max_thrust: Rational::from(100), modes: 3, max_terms: 600 };
+/// let o = CriticalOptions { digits: 12, route: CriticalRoute::Discriminant, ..CriticalOptions::default() };
 /// let c = first_critical(&p, &o).unwrap().unwrap();
 /// // Beal (1965): P l²/(EI) ≈ 109.9 = 3 λ2 for the uniform beam
 /// assert!(c.last.lambda2_lo > 36 && c.last.lambda2_hi < 37);
