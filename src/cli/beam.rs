@@ -7,12 +7,11 @@ use amdm::error::{AmdmError, Result};
 use amdm::exact::parse_rational;
 use amdm::model::{Beam, ThrustModel};
 use amdm::modes::SolvedMode;
-use amdm::report::{InputEcho, decimal, midpoint};
-use amdm::roots::precision_for;
-use amdm::units::{PhysicalBeam, Section, frequencies_for_scale};
+use amdm::report::InputEcho;
+use amdm::report::dimensional::{vehicle_dimensional_json, vehicle_dimensional_table};
+use amdm::units::{PhysicalBeam, Section};
 use amdm::vehicle::{Thrust, Units, VehicleFile};
 use rug::Rational;
-use rug::float::Round;
 use serde_json::{Value, json};
 use std::path::Path;
 
@@ -165,57 +164,11 @@ fn si_file(b: &Built) -> Option<&VehicleFile> {
 /// The frequencies in rad/s and Hz of an SI vehicle file, for the text output.
 pub(super) fn dimensional_table(b: &Built, modes: &[SolvedMode], digits: u32) -> String {
     let Some(f) = si_file(b) else { return String::new() };
-    let r = &f.reference;
-    let mut out = format!(
-        "dimensional: l = {} m, EI_ref = {} N·m², ρA_ref = {} kg/m; ω = Ω·√(EI_ref/(ρA_ref l⁴)), f = ω/2π\n",
-        r.length, r.ei, r.rho_a
-    );
-    if b.lambda2 != 0 {
-        let p = Rational::from(&b.lambda2 * &b.problem.beam.load_factor()) * r.force_scale();
-        out.push_str(&format!("thrust: P = {p} N\n"));
-    }
-    let w = digits as usize + 2;
-    out.push_str(&format!("{:>4}  {:<w$}  {:<w$}\n", "mode", "ω [rad/s]", "f [Hz]"));
-    for m in modes {
-        let fr = frequencies_for_scale(
-            &r.frequency_scale(),
-            &m.bounds.omega_lo,
-            &m.bounds.omega_hi,
-            precision_for(digits),
-        );
-        out.push_str(&format!(
-            "{:>4}  {:<w$}  {:<w$}\n",
-            m.index,
-            decimal(&midpoint(&fr.omega_lo, &fr.omega_hi), digits, Round::Nearest),
-            decimal(&midpoint(&fr.hertz_lo, &fr.hertz_hi), digits, Round::Nearest),
-        ));
-    }
-    out
+    vehicle_dimensional_table(&f.reference, &b.lambda2, &b.problem.beam.load_factor(), modes, digits)
 }
 
 /// The `dimensional` object of the JSON for an SI vehicle file.
 pub(super) fn dimensional_json(b: &Built, modes: &[SolvedMode], digits: u32, v: &mut Value) {
     let Some(f) = si_file(b) else { return };
-    let r = &f.reference;
-    let prec = precision_for(digits);
-    let p = Rational::from(&b.lambda2 * &b.problem.beam.load_factor()) * r.force_scale();
-    v["dimensional"] = json!({
-        "units": {"length": "m", "ei": "N m^2", "rho_a": "kg/m", "thrust": "N", "omega": "rad/s", "frequency": "Hz"},
-        "reference": {"length_m": r.length.to_string(), "ei_n_m2": r.ei.to_string(), "rho_a_kg_per_m": r.rho_a.to_string(),
-                      "frequency_scale_per_s2": r.frequency_scale().to_string()},
-        "relation": "omega = Omega * sqrt(EI_ref / (rhoA_ref l^4)), f = omega / (2 pi)",
-        "thrust_n": p.to_string(),
-        "modes": modes.iter().map(|m| {
-            let fr = frequencies_for_scale(&r.frequency_scale(), &m.bounds.omega_lo, &m.bounds.omega_hi, prec);
-            json!({
-                "index": m.index,
-                "omega_rad_per_s": decimal(&midpoint(&fr.omega_lo, &fr.omega_hi), digits, Round::Nearest),
-                "omega_rad_per_s_lower": decimal(&fr.omega_lo, digits + 5, Round::Down),
-                "omega_rad_per_s_upper": decimal(&fr.omega_hi, digits + 5, Round::Up),
-                "frequency_hz": decimal(&midpoint(&fr.hertz_lo, &fr.hertz_hi), digits, Round::Nearest),
-                "frequency_hz_lower": decimal(&fr.hertz_lo, digits + 5, Round::Down),
-                "frequency_hz_upper": decimal(&fr.hertz_hi, digits + 5, Round::Up),
-            })
-        }).collect::<Vec<_>>(),
-    });
+    v["dimensional"] = vehicle_dimensional_json(&f.reference, &b.lambda2, &b.problem.beam.load_factor(), modes, digits);
 }

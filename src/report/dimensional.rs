@@ -1,10 +1,12 @@
 //! ω (rad/s) and f (Hz) beside Ω, for `solve` and `mode` with the dimensional
-//! flags (the conversion itself is [`crate::units`]).
+//! flags or an SI vehicle file (the conversion itself is [`crate::units`]).
 
 use crate::modes::SolvedMode;
 use crate::report::decimal;
 use crate::roots::precision_for;
-use crate::units::{Frequency, PhysicalBeam};
+use crate::units::{Frequency, PhysicalBeam, frequencies_for_scale};
+use crate::vehicle::Reference;
+use rug::Rational;
 use rug::float::Round;
 use serde_json::{Value, json};
 
@@ -84,4 +86,79 @@ pub fn dimensional_table(beam: &PhysicalBeam, modes: &[SolvedMode], digits: u32)
         ));
     }
     out
+}
+
+/// P in newtons of the nondimensional thrust λ2 for an SI vehicle file's
+/// reference scales: P = F λ2 · E I_ref / l² (`load_factor` is F).
+fn thrust_newtons(reference: &Reference, lambda2: &Rational, load_factor: &Rational) -> Rational {
+    Rational::from(lambda2 * load_factor) * reference.force_scale()
+}
+
+/// The frequencies in rad/s and Hz of an SI vehicle file (its reference
+/// scales), for the text output; the thrust in newtons when λ2 ≠ 0.
+pub fn vehicle_dimensional_table(
+    reference: &Reference,
+    lambda2: &Rational,
+    load_factor: &Rational,
+    modes: &[SolvedMode],
+    digits: u32,
+) -> String {
+    let r = reference;
+    let mut out = format!(
+        "dimensional: l = {} m, EI_ref = {} N·m², ρA_ref = {} kg/m; ω = Ω·√(EI_ref/(ρA_ref l⁴)), f = ω/2π\n",
+        r.length, r.ei, r.rho_a
+    );
+    if *lambda2 != 0 {
+        out.push_str(&format!("thrust: P = {} N\n", thrust_newtons(r, lambda2, load_factor)));
+    }
+    let w = digits as usize + 2;
+    out.push_str(&format!("{:>4}  {:<w$}  {:<w$}\n", "mode", "ω [rad/s]", "f [Hz]"));
+    for m in modes {
+        let fr = frequencies_for_scale(
+            &r.frequency_scale(),
+            &m.bounds.omega_lo,
+            &m.bounds.omega_hi,
+            precision_for(digits),
+        );
+        out.push_str(&format!(
+            "{:>4}  {:<w$}  {:<w$}\n",
+            m.index,
+            mid(&fr.omega_lo, &fr.omega_hi, digits),
+            mid(&fr.hertz_lo, &fr.hertz_hi, digits),
+        ));
+    }
+    out
+}
+
+/// The `dimensional` object of the JSON for an SI vehicle file (its
+/// reference scales): the units, the scales, the thrust in newtons and per
+/// mode ω and f with outward-rounded bounds.
+pub fn vehicle_dimensional_json(
+    reference: &Reference,
+    lambda2: &Rational,
+    load_factor: &Rational,
+    modes: &[SolvedMode],
+    digits: u32,
+) -> Value {
+    let r = reference;
+    let prec = precision_for(digits);
+    json!({
+        "units": {"length": "m", "ei": "N m^2", "rho_a": "kg/m", "thrust": "N", "omega": "rad/s", "frequency": "Hz"},
+        "reference": {"length_m": r.length.to_string(), "ei_n_m2": r.ei.to_string(), "rho_a_kg_per_m": r.rho_a.to_string(),
+                      "frequency_scale_per_s2": r.frequency_scale().to_string()},
+        "relation": "omega = Omega * sqrt(EI_ref / (rhoA_ref l^4)), f = omega / (2 pi)",
+        "thrust_n": thrust_newtons(r, lambda2, load_factor).to_string(),
+        "modes": modes.iter().map(|m| {
+            let fr = frequencies_for_scale(&r.frequency_scale(), &m.bounds.omega_lo, &m.bounds.omega_hi, prec);
+            json!({
+                "index": m.index,
+                "omega_rad_per_s": mid(&fr.omega_lo, &fr.omega_hi, digits),
+                "omega_rad_per_s_lower": decimal(&fr.omega_lo, digits + 5, Round::Down),
+                "omega_rad_per_s_upper": decimal(&fr.omega_hi, digits + 5, Round::Up),
+                "frequency_hz": mid(&fr.hertz_lo, &fr.hertz_hi, digits),
+                "frequency_hz_lower": decimal(&fr.hertz_lo, digits + 5, Round::Down),
+                "frequency_hz_upper": decimal(&fr.hertz_hi, digits + 5, Round::Up),
+            })
+        }).collect::<Vec<_>>(),
+    })
 }
