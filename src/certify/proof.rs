@@ -96,14 +96,17 @@ struct Scaled {
 
 fn scaled_polynomial(det: &TaylorModel, rigid: usize) -> Result<Scaled, String> {
     let coeffs: Vec<Rational> = det
-        .coeffs
+        .coeffs()
         .iter()
         .map(|c| {
             c.to_rational()
                 .ok_or_else(|| "the determinant model is not finite".to_string())
         })
         .collect::<Result<_, _>>()?;
-    let mut e = det.rem.to_rational().ok_or("the remainder bound is not finite")?;
+    let mut e = det
+        .remainder()
+        .to_rational()
+        .ok_or("the remainder bound is not finite")?;
     for c in coeffs.iter().take(rigid) {
         e += Rational::from(c.abs_ref());
     }
@@ -684,8 +687,8 @@ impl Spectrum {
 /// Non-real roots u of P with |u| < ρ and Im u > 0, estimated (Aberth–Ehrlich
 /// on P rounded to `prec` bits below its largest term on the disc).
 fn pair_estimates(det: &TaylorModel, rigid: usize, rho: &Rational, prec: u32) -> Vec<(Float, Float)> {
-    use crate::stability::complex_roots::all_roots;
-    let coeffs = &det.coeffs[rigid.min(det.coeffs.len())..];
+    use crate::roots::complex::all_roots;
+    let coeffs = &det.coeffs()[rigid.min(det.coeffs().len())..];
     let big = coeffs
         .iter()
         .filter(|c| !c.is_zero())
@@ -770,7 +773,7 @@ pub fn spectrum_of(
             for (re, im) in est {
                 let x = Float::with_val(prec, &re * &lam);
                 let y = Float::with_val(prec, &im * &lam);
-                let w = crate::stability::complex_roots::Complex {
+                let w = crate::roots::complex::Complex {
                     re: x.clone(),
                     im: y.clone(),
                 }
