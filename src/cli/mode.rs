@@ -3,15 +3,12 @@
 
 use super::dimensional::DimensionalArgs;
 use super::{ModelArgs, build, echo};
-use amdm::certify;
 use amdm::error::{AmdmError, Result};
-use amdm::modes::{ModeShape, certified_modes, check_samples, solved_modes};
-use amdm::report::dimensional::dimensional_json;
+use amdm::modes::{ShapeError, ShapeRequest, certified_shape, check_samples, shape_is_piecewise};
 use amdm::report::files::OutputFile;
-use amdm::report::mode::{mode_csv, mode_figure, mode_json, mode_summary};
+use amdm::report::mode::{certified_shape_figure, certified_shape_json, certified_shape_summary, mode_csv};
 use amdm::report::plot::ImageFormat;
-use amdm::roots::precision_for;
-use amdm::truncated::{self, SolveOptions};
+use amdm::truncated;
 use clap::Args;
 use std::path::{Path, PathBuf};
 
@@ -149,18 +146,45 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
             format!("at most mode {}", amdm::limits::MAX_MODES),
         ));
     }
-    if !amdm::boundary::has_sharp_tip(&b.problem) && !amdm::boundary::plain_series_applies(&b.problem) {
-        return run_general(a, &b, export, samples, dims.as_ref(), output.as_ref());
+    if !shape_is_piecewise(&b.problem) {
+        super::check_not_sharp(&a.model, &b, "the mode shape")?;
     }
-    super::check_not_sharp(&a.model, &b, "the mode shape")?;
-    let opts = SolveOptions {
-        modes: a.mode,
+    let request = ShapeRequest {
+        mode: a.mode,
         digits: a.digits,
         terms: a.terms,
-        lambda1_degree: None,
         max_terms: a.max_terms,
     };
-    let sol = truncated::solve(&b.problem, &b.lambda2, &opts).map_err(|e| match e {
+    let shape = certified_shape(&b.problem, &b.lambda2, &request).map_err(|e| match e {
+        ShapeError::Series(e) => series_error(a, digits_given, e),
+        ShapeError::Other(e) => e,
+    })?;
+    let grid = shape.sample(samples)?;
+    let input = echo(&b);
+    let text = match export {
+        Export::Summary => certified_shape_summary(&b.problem, &input, &shape, &grid, a.digits, dims.as_ref()).into_bytes(),
+        Export::Json => {
+            let v = certified_shape_json(
+                &b.problem,
+                &input,
+                &shape,
+                &grid,
+                a.samples.is_some(),
+                a.digits,
+                dims.as_ref(),
+            );
+            format!("{v}\n").into_bytes()
+        }
+        Export::Csv => mode_csv(&grid, a.digits).into_bytes(),
+        Export::Image(format) => certified_shape_figure(&input, &shape, &grid).to_bytes(format)?,
+    };
+    emit(output.as_ref(), &text)
+}
+
+/// An error of the plain series that chose the shape's order, said of the
+/// mode asked for.
+fn series_error(a: &ModeArgs, digits_given: bool, e: AmdmError) -> AmdmError {
+    match e {
         // The solver names --modes (or --terms, when a fixed order has too
         // few roots); here the request was for mode --mode.
         AmdmError::TooLarge { argument, message } | AmdmError::Invalid { argument, message }
@@ -182,140 +206,7 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
             )
         }
         other => other,
-    })?;
-    let modes = solved_modes(&sol);
-    let Some(series_mode) = modes.iter().find(|m| m.index == a.mode) else {
-        return Err(AmdmError::too_large(
-            "--mode",
-            format!("mode {} was not solved: only {} mode(s) found", a.mode, modes.len()),
-        ));
-    };
-    // The eigenvalue the shape is evaluated at is the certified one (docs/method.md §5);
-    // a mode the proof does not reach is refused rather than shaped.
-    let cert = certify::certify(
-        &b.problem,
-        &b.lambda2,
-        &certify::CertifyOptions {
-            modes: a.mode,
-            digits: a.digits,
-            max_terms: certify::DEFAULT_MAX_STEP_TERMS,
-            lambda1_degree: None,
-        },
-    )?;
-    if let Some(sp) = &cert.spectrum {
-        let pair = sp.pairs.iter().find(|p| p.index == a.mode || p.index + 1 == a.mode);
-        if sp.negative.iter().any(|n| n.index == a.mode) || pair.is_some() {
-            let what = if pair.is_some() {
-                "one of a complex pair (flutter)"
-            } else {
-                "a negative real eigenvalue (divergence)"
-            };
-            return Err(AmdmError::invalid(
-                "--mode",
-                format!(
-                    "mode {} is {what}: shapes are exported for vibration modes (λ1 > 0) only",
-                    a.mode
-                ),
-            ));
-        }
     }
-    let certified = certified_modes(&cert);
-    let Some(solved) = certified.iter().find(|m| m.index == a.mode && m.converged) else {
-        return Err(AmdmError::too_large(
-            "--mode",
-            format!(
-                "mode {} is not certified: {}",
-                a.mode,
-                cert.stopped
-                    .clone()
-                    .unwrap_or_else(|| "its enclosure is too wide".into())
-            ),
-        ));
-    };
-    let shape = ModeShape::at(
-        &b.problem,
-        &b.lambda2,
-        &amdm::modes::lambda1_midpoint(&solved.bounds),
-        a.mode,
-        series_mode.terms,
-        precision_for(a.digits),
-    )?;
-    let residuals = shape.residuals(&b.problem);
-    let grid = shape.sample(samples)?;
-    let input = echo(&b);
-    let text = match export {
-        Export::Summary => {
-            let mut s = mode_summary(&input, solved, &shape, &residuals, &grid, a.digits);
-            if let Some(i) = s.find('\n') {
-                s.insert_str(i + 1, &input.context_lines());
-            }
-            if let Some(d) = &dims {
-                s.push_str(&amdm::report::dimensional::dimensional_table(
-                    d,
-                    std::slice::from_ref(solved),
-                    a.digits,
-                ));
-            }
-            s.into_bytes()
-        }
-        Export::Json => {
-            let d = dims
-                .as_ref()
-                .map(|d| dimensional_json(d, std::slice::from_ref(solved), a.digits));
-            let mut v = mode_json(&b.problem, &input, solved, &shape, &residuals, a.digits, d);
-            if a.samples.is_some() {
-                v["samples"] = samples_json(&mode_csv(&grid, a.digits));
-            }
-            format!("{v}\n").into_bytes()
-        }
-        Export::Csv => mode_csv(&grid, a.digits).into_bytes(),
-        Export::Image(format) => mode_figure(&input, solved, &shape, &grid).to_bytes(format)?,
-    };
-    emit(output.as_ref(), &text)
-}
-
-/// `amdm mode` for a beam with several pieces, point masses, springs or a dead
-/// end load: the piecewise shape of [`amdm::modes::PiecewiseShape`].
-fn run_general(
-    a: &ModeArgs,
-    b: &super::Built,
-    export: Export,
-    samples: usize,
-    dims: Option<&amdm::units::PhysicalBeam>,
-    output: Option<&OutputFile>,
-) -> Result<()> {
-    use amdm::report::mode_pieces::{piecewise_figure, piecewise_json, piecewise_summary};
-    let (solved, shape) = amdm::modes::certified_piecewise_shape(&b.problem, &b.lambda2, a.mode, a.digits)?;
-    let residuals = shape.residuals(&b.problem);
-    let grid = shape.sample(samples)?;
-    let input = echo(b);
-    let text = match export {
-        Export::Summary => {
-            let mut s = piecewise_summary(&input, &solved, &shape, &residuals, &grid, a.digits);
-            if let Some(i) = s.find('\n') {
-                s.insert_str(i + 1, &input.context_lines());
-            }
-            if let Some(d) = dims {
-                s.push_str(&amdm::report::dimensional::dimensional_table(
-                    d,
-                    std::slice::from_ref(&solved),
-                    a.digits,
-                ));
-            }
-            s.into_bytes()
-        }
-        Export::Json => {
-            let d = dims.map(|d| dimensional_json(d, std::slice::from_ref(&solved), a.digits));
-            let mut v = piecewise_json(&input, &solved, &shape, &residuals, a.digits, d);
-            if a.samples.is_some() {
-                v["samples"] = samples_json(&mode_csv(&grid, a.digits));
-            }
-            format!("{v}\n").into_bytes()
-        }
-        Export::Csv => mode_csv(&grid, a.digits).into_bytes(),
-        Export::Image(format) => piecewise_figure(&input, &solved, &shape, &grid).to_bytes(format)?,
-    };
-    emit(output, &text)
 }
 
 /// Write the export to its file, or print it (a PNG without --output is
@@ -328,12 +219,4 @@ fn emit(output: Option<&OutputFile>, bytes: &[u8]) -> Result<()> {
             Ok(())
         }
     }
-}
-
-/// The sampled shape in JSON: the CSV's columns and rows (the same rounding).
-fn samples_json(csv: &str) -> serde_json::Value {
-    let mut lines = csv.lines();
-    let columns: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
-    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
-    serde_json::json!({"columns": columns, "rows": rows})
 }

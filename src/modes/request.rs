@@ -2,8 +2,14 @@
 //! completed by labelled estimates where the proof stopped, and the
 //! certified shape of one mode by the single series or the piecewise route.
 
-use crate::boundary::Problem;
-use crate::certify::{Certificate, CertifiedMode};
+use super::{
+    ModeShape, PiecewiseShape, Sample, SolvedMode, certified_modes, certified_piecewise_shape, lambda1_midpoint,
+    solved_modes,
+};
+use crate::boundary::{Problem, has_sharp_tip, plain_series_applies};
+use crate::certify::{self, Certificate, CertifiedMode};
+use crate::error::{AmdmError, Result};
+use crate::roots::precision_for;
 use crate::truncated::{self, SolveOptions};
 use rug::Rational;
 
@@ -60,4 +66,188 @@ pub fn estimate_missing(problem: &Problem, lambda2: &Rational, cert: &mut Certif
             )),
         });
     }
+}
+
+/// What [`certified_shape`] is asked for.
+#[derive(Clone, Debug)]
+pub struct ShapeRequest {
+    /// Mode number, from 1.
+    pub mode: usize,
+    /// Significant digits of Ω and of the shape's working precision.
+    pub digits: u32,
+    /// A fixed order n of the single series (default: chosen by convergence).
+    pub terms: Option<usize>,
+    /// Ceiling of the automatic search in n of the single series.
+    pub max_terms: usize,
+}
+
+/// A mode shape at its certified eigenvalue: the single series about η = 0
+/// (Eq. 39) or, for a beam with stations, point masses, springs or a dead end
+/// load, the piecewise shape.
+#[derive(Clone, Debug)]
+pub enum CertifiedShape {
+    /// The single series of Eq. (39).
+    Series {
+        /// The certified mode (its `terms` the order of the series).
+        solved: SolvedMode,
+        /// The shape.
+        shape: ModeShape,
+    },
+    /// The piecewise shape of [`PiecewiseShape`].
+    Piecewise {
+        /// The certified mode.
+        solved: SolvedMode,
+        /// The shape.
+        shape: PiecewiseShape,
+    },
+}
+
+impl CertifiedShape {
+    /// The certified mode the shape belongs to.
+    pub fn solved(&self) -> &SolvedMode {
+        match self {
+            CertifiedShape::Series { solved, .. } | CertifiedShape::Piecewise { solved, .. } => solved,
+        }
+    }
+
+    /// The shape on the grid η_k = k/(K−1), k = 0 … K−1.
+    pub fn sample(&self, samples: usize) -> Result<Vec<Sample>> {
+        match self {
+            CertifiedShape::Series { shape, .. } => shape.sample(samples),
+            CertifiedShape::Piecewise { shape, .. } => shape.sample(samples),
+        }
+    }
+}
+
+/// Why [`certified_shape`] failed: in the plain series about η = 0 that
+/// chooses the order of the single series (its errors speak of modes, terms
+/// and digits of that solve), or elsewhere.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ShapeError {
+    /// The plain series could not solve the modes up to the one asked.
+    Series(AmdmError),
+    /// Any other failure (the certificate, the mode's kind, the shape).
+    Other(AmdmError),
+}
+
+impl From<AmdmError> for ShapeError {
+    fn from(e: AmdmError) -> Self {
+        ShapeError::Other(e)
+    }
+}
+
+impl From<ShapeError> for AmdmError {
+    fn from(e: ShapeError) -> Self {
+        match e {
+            ShapeError::Series(e) | ShapeError::Other(e) => e,
+        }
+    }
+}
+
+impl std::fmt::Display for ShapeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ShapeError::Series(e) | ShapeError::Other(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for ShapeError {}
+
+/// Whether the shape of `problem` is piecewise (several pieces, point masses,
+/// springs or a dead end load, and no sharp tip): the single series about
+/// η = 0 does not apply.
+pub fn shape_is_piecewise(problem: &Problem) -> bool {
+    !has_sharp_tip(problem) && !plain_series_applies(problem)
+}
+
+/// The shape of mode `request.mode` at its certified eigenvalue (docs/method.md
+/// §5): the order of the single series is the one at which the plain series
+/// converged for the mode; the eigenvalue is the certified one, and a mode the
+/// proof does not reach, or one that is not a vibration (λ1 ≤ 0 or one of a
+/// complex pair), is refused rather than shaped.
+///
+/// ```no_run
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use amdm::modes::{ShapeRequest, certified_shape};
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+/// let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
+/// let r = ShapeRequest { mode: 1, digits: 12, terms: None, max_terms: 600 };
+/// let s = certified_shape(&p, &Rational::new(), &r).unwrap();
+/// assert!(s.solved().converged);
+/// ```
+pub fn certified_shape(
+    problem: &Problem,
+    lambda2: &Rational,
+    request: &ShapeRequest,
+) -> std::result::Result<CertifiedShape, ShapeError> {
+    let index = request.mode;
+    if shape_is_piecewise(problem) {
+        let (solved, shape) = certified_piecewise_shape(problem, lambda2, index, request.digits)?;
+        return Ok(CertifiedShape::Piecewise { solved, shape });
+    }
+    let opts = SolveOptions {
+        modes: index,
+        digits: request.digits,
+        terms: request.terms,
+        lambda1_degree: None,
+        max_terms: request.max_terms,
+    };
+    let sol = truncated::solve(problem, lambda2, &opts).map_err(ShapeError::Series)?;
+    let modes = solved_modes(&sol);
+    let Some(series_mode) = modes.iter().find(|m| m.index == index) else {
+        return Err(ShapeError::Other(AmdmError::too_large(
+            "--mode",
+            format!("mode {index} was not solved: only {} mode(s) found", modes.len()),
+        )));
+    };
+    // The eigenvalue the shape is evaluated at is the certified one (docs/method.md §5);
+    // a mode the proof does not reach is refused rather than shaped.
+    let cert = certify::certify(
+        problem,
+        lambda2,
+        &certify::CertifyOptions {
+            modes: index,
+            digits: request.digits,
+            max_terms: certify::DEFAULT_MAX_STEP_TERMS,
+            lambda1_degree: None,
+        },
+    )?;
+    if let Some(sp) = &cert.spectrum {
+        let pair = sp.pairs.iter().find(|p| p.index == index || p.index + 1 == index);
+        if sp.negative.iter().any(|n| n.index == index) || pair.is_some() {
+            let what = if pair.is_some() {
+                "one of a complex pair (flutter)"
+            } else {
+                "a negative real eigenvalue (divergence)"
+            };
+            return Err(ShapeError::Other(AmdmError::invalid(
+                "--mode",
+                format!("mode {index} is {what}: shapes are exported for vibration modes (λ1 > 0) only"),
+            )));
+        }
+    }
+    let certified = certified_modes(&cert);
+    let Some(solved) = certified.into_iter().find(|m| m.index == index && m.converged) else {
+        return Err(ShapeError::Other(AmdmError::too_large(
+            "--mode",
+            format!(
+                "mode {index} is not certified: {}",
+                cert.stopped
+                    .clone()
+                    .unwrap_or_else(|| "its enclosure is too wide".into())
+            ),
+        )));
+    };
+    let shape = ModeShape::at(
+        problem,
+        lambda2,
+        &lambda1_midpoint(&solved.bounds),
+        index,
+        series_mode.terms,
+        precision_for(request.digits),
+    )?;
+    Ok(CertifiedShape::Series { solved, shape })
 }

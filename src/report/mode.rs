@@ -1,7 +1,9 @@
 //! Exports of one mode shape (`amdm mode`): JSON, CSV, a readable summary and
 //! a figure.
 
-use crate::modes::{ModeShape, Residuals, Sample, SolvedMode};
+use crate::boundary::Problem;
+use crate::modes::{CertifiedShape, ModeShape, Residuals, Sample, SolvedMode};
+use crate::units::PhysicalBeam;
 use crate::report::plot::{Figure, Panel, Series, Style};
 use crate::report::{InputEcho, decimal, midpoint};
 use rug::float::Round;
@@ -285,5 +287,86 @@ pub fn shape_figure(title: String, detail: &str, solved: &SolvedMode, index: usi
             ..Default::default()
         }],
         size: (900, 620),
+    }
+}
+
+/// The sampled shape in JSON: the CSV's columns and rows (the same rounding).
+///
+/// ```
+/// use amdm::report::mode::samples_json;
+/// let v = samples_json("eta,phi\n0,1.0\n1,-1.0\n");
+/// assert_eq!(v["columns"][1], "phi");
+/// assert_eq!(v["rows"][1][1], "-1.0");
+/// ```
+pub fn samples_json(csv: &str) -> Value {
+    let mut lines = csv.lines();
+    let columns: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    json!({"columns": columns, "rows": rows})
+}
+
+/// The readable summary of `amdm mode` for either shape: its first line, the
+/// input's context lines, Ω, the shape, its residual bounds and the sampled
+/// table, and ω and f when `dimensional` gives the SI beam.
+pub fn certified_shape_summary(
+    problem: &Problem,
+    input: &InputEcho,
+    shape: &CertifiedShape,
+    grid: &[Sample],
+    digits: u32,
+    dimensional: Option<&PhysicalBeam>,
+) -> String {
+    let mut s = match shape {
+        CertifiedShape::Series { solved, shape } => {
+            mode_summary(input, solved, shape, &shape.residuals(problem), grid, digits)
+        }
+        CertifiedShape::Piecewise { solved, shape } => {
+            super::mode_pieces::piecewise_summary(input, solved, shape, &shape.residuals(problem), grid, digits)
+        }
+    };
+    if let Some(i) = s.find('\n') {
+        s.insert_str(i + 1, &input.context_lines());
+    }
+    if let Some(d) = dimensional {
+        s.push_str(&super::dimensional::dimensional_table(
+            d,
+            std::slice::from_ref(shape.solved()),
+            digits,
+        ));
+    }
+    s
+}
+
+/// `mode --export json` for either shape, with ω and f when `dimensional`
+/// gives the SI beam, and the sampled `grid` when `with_samples`.
+pub fn certified_shape_json(
+    problem: &Problem,
+    input: &InputEcho,
+    shape: &CertifiedShape,
+    grid: &[Sample],
+    with_samples: bool,
+    digits: u32,
+    dimensional: Option<&PhysicalBeam>,
+) -> Value {
+    let d = dimensional.map(|d| super::dimensional::dimensional_json(d, std::slice::from_ref(shape.solved()), digits));
+    let mut v = match shape {
+        CertifiedShape::Series { solved, shape } => {
+            mode_json(problem, input, solved, shape, &shape.residuals(problem), digits, d)
+        }
+        CertifiedShape::Piecewise { solved, shape } => {
+            super::mode_pieces::piecewise_json(input, solved, shape, &shape.residuals(problem), digits, d)
+        }
+    };
+    if with_samples {
+        v["samples"] = samples_json(&mode_csv(grid, digits));
+    }
+    v
+}
+
+/// The figure of either shape (φ̄, φ̄', φ̄'' on the grid).
+pub fn certified_shape_figure(input: &InputEcho, shape: &CertifiedShape, grid: &[Sample]) -> Figure {
+    match shape {
+        CertifiedShape::Series { solved, shape } => mode_figure(input, solved, shape, grid),
+        CertifiedShape::Piecewise { solved, shape } => super::mode_pieces::piecewise_figure(input, solved, shape, grid),
     }
 }
