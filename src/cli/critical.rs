@@ -146,7 +146,7 @@ fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<(
     let mut entries = Vec::with_capacity(alphas.len());
     for (alpha, b) in alphas.iter().zip(&builts) {
         let critical = match critical_thrust(&b.problem, &o)? {
-            Some(Critical::Scan(c)) => Some(c),
+            Some(Critical::Scan(c)) => Some(*c),
             _ => None,
         };
         entries.push(CriticalMapEntry {

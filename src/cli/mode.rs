@@ -162,7 +162,9 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
     let grid = shape.sample(samples)?;
     let input = echo(&b);
     let text = match export {
-        Export::Summary => certified_shape_summary(&b.problem, &input, &shape, &grid, a.digits, dims.as_ref()).into_bytes(),
+        Export::Summary => {
+            certified_shape_summary(&b.problem, &input, &shape, &grid, a.digits, dims.as_ref()).into_bytes()
+        }
         Export::Json => {
             let v = certified_shape_json(
                 &b.problem,

@@ -97,8 +97,8 @@ pub enum CertifiedShape {
     Piecewise {
         /// The certified mode.
         solved: SolvedMode,
-        /// The shape.
-        shape: PiecewiseShape,
+        /// The shape (boxed: it is the larger variant).
+        shape: Box<PiecewiseShape>,
     },
 }
 
@@ -186,7 +186,10 @@ pub fn certified_shape(
     let index = request.mode;
     if shape_is_piecewise(problem) {
         let (solved, shape) = certified_piecewise_shape(problem, lambda2, index, request.digits)?;
-        return Ok(CertifiedShape::Piecewise { solved, shape });
+        return Ok(CertifiedShape::Piecewise {
+            solved,
+            shape: Box::new(shape),
+        });
     }
     let opts = SolveOptions {
         modes: index,

@@ -71,7 +71,14 @@ impl Values {
 
 /// The lines both routes print: header, kind, λ2, the load and Ω at the
 /// meeting point.
-fn common_text(input: &InputEcho, kind: CriticalKind, modes: (usize, usize), v: &Values, load_factor: &Rational, d: u32) -> String {
+fn common_text(
+    input: &InputEcho,
+    kind: CriticalKind,
+    modes: (usize, usize),
+    v: &Values,
+    load_factor: &Rational,
+    d: u32,
+) -> String {
     let mut s = format!(
         "amdm critical: {}, ends {}–{}, model {}\n",
         input.beam_words(),

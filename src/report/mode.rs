@@ -3,9 +3,9 @@
 
 use crate::boundary::Problem;
 use crate::modes::{CertifiedShape, ModeShape, Residuals, Sample, SolvedMode};
-use crate::units::PhysicalBeam;
 use crate::report::plot::{Figure, Panel, Series, Style};
 use crate::report::{InputEcho, decimal, midpoint};
+use crate::units::PhysicalBeam;
 use rug::float::Round;
 use serde_json::{Value, json};
 

@@ -48,7 +48,9 @@ pub struct CriticalOptions {
     pub max_thrust: Rational,
     /// Coalescences among the first `modes` modes count.
     pub modes: usize,
-    /// Ceiling of the order n.
+    /// Ceiling of the order n of the truncated D_n (discriminant route; the
+    /// scan route's certified spectra take at most
+    /// [`crate::certify::DEFAULT_MAX_STEP_TERMS`] terms per re-expansion step).
     pub max_terms: usize,
     /// Which route [`critical_thrust`] takes.
     pub route: CriticalRoute,
@@ -71,9 +73,9 @@ pub enum CriticalRoute {
 pub enum Critical {
     /// By the scan route (with the proved bracket, or the proof of
     /// instability for every thrust, when there is one).
-    Scan(super::scan::ScannedCritical),
+    Scan(Box<super::scan::ScannedCritical>),
     /// By the discriminant route (converged in n; not certified).
-    Discriminant(CriticalThrust),
+    Discriminant(Box<CriticalThrust>),
 }
 
 /// The first critical thrust in (0, B] by the route `o.route` asks for, or
@@ -93,10 +95,11 @@ pub enum Critical {
 /// ```
 pub fn critical_thrust(problem: &Problem, o: &CriticalOptions) -> Result<Option<Critical>> {
     match o.route {
-        CriticalRoute::Discriminant => Ok(first_critical(problem, o)?.map(Critical::Discriminant)),
+        CriticalRoute::Discriminant => Ok(first_critical(problem, o)?.map(|c| Critical::Discriminant(Box::new(c)))),
         CriticalRoute::Scan => {
             check_options(o)?;
-            Ok(super::scan::first_critical(problem, o.modes, &o.max_thrust, o.digits)?.map(Critical::Scan))
+            Ok(super::scan::first_critical(problem, o.modes, &o.max_thrust, o.digits)?
+                .map(|c| Critical::Scan(Box::new(c))))
         }
     }
 }
