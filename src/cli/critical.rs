@@ -1,8 +1,9 @@
 //! `amdm critical`: the first critical thrust (flutter or divergence).
 
+use super::error::{Error, Result, flag};
 use super::{ModelArgs, build, echo};
 use amdm::certify;
-use amdm::error::{AmdmError, Result};
+use amdm::error::Parameter;
 use amdm::exact::parse_rational;
 use amdm::report::critical::{
     CriticalMapEntry, critical_json, critical_map_json, critical_map_points, critical_map_table, critical_map_title,
@@ -46,16 +47,16 @@ pub(crate) struct CriticalArgs {
 
 pub(crate) fn run(a: &CriticalArgs, thrust_given: bool) -> Result<()> {
     if thrust_given {
-        return Err(AmdmError::invalid(
+        return Err(Error::invalid(
             "--thrust",
             "critical searches λ2 itself; give --max-thrust instead",
         ));
     }
-    let max_thrust = parse_rational(&a.max_thrust, "--max-thrust")?;
+    let max_thrust = parse_rational(&a.max_thrust, Parameter::MaxThrust)?;
     super::check_thrust(&max_thrust, "--max-thrust")?;
     let (min_n, min_d) = amdm::limits::MIN_CRITICAL_WINDOW;
     if max_thrust > 0 && max_thrust < rug::Rational::from((min_n, min_d)) {
-        return Err(AmdmError::invalid(
+        return Err(Error::invalid(
             "--max-thrust",
             format!("the search window 0 < λ2 ≤ {max_thrust} is below the smallest allowed, {min_n}/{min_d}"),
         ));
@@ -64,14 +65,14 @@ pub(crate) fn run(a: &CriticalArgs, thrust_given: bool) -> Result<()> {
         "scan" => CriticalRoute::Scan,
         "discriminant" => CriticalRoute::Discriminant,
         other => {
-            return Err(AmdmError::invalid(
+            return Err(Error::invalid(
                 "--route",
                 format!("unknown route '{other}' (scan, discriminant)"),
             ));
         }
     };
     if a.digits > certify::MAX_CERTIFIED_DIGITS {
-        return Err(AmdmError::too_large(
+        return Err(Error::too_large(
             "--digits",
             format!(
                 "at most {} digits (the critical thrust is found on the certified spectrum)",
@@ -81,7 +82,7 @@ pub(crate) fn run(a: &CriticalArgs, thrust_given: bool) -> Result<()> {
     }
     if let Some(list) = &a.alphas {
         if route == CriticalRoute::Discriminant {
-            return Err(AmdmError::invalid(
+            return Err(Error::invalid(
                 "--route",
                 "--alphas maps the critical thrust by the scan route only",
             ));
@@ -89,10 +90,7 @@ pub(crate) fn run(a: &CriticalArgs, thrust_given: bool) -> Result<()> {
         return run_map(a, list, &max_thrust);
     }
     if a.plot.is_some() {
-        return Err(AmdmError::invalid(
-            "--plot",
-            "a plot is drawn only for a map (--alphas)",
-        ));
+        return Err(Error::invalid("--plot", "a plot is drawn only for a map (--alphas)"));
     }
     let b = build(&a.model)?;
     if route == CriticalRoute::Discriminant {
@@ -108,9 +106,15 @@ pub(crate) fn run(a: &CriticalArgs, thrust_given: bool) -> Result<()> {
     let found = critical_thrust(&b.problem, &o)?;
     let input = echo(&b);
     if a.json {
-        outln!("{}", critical_json(&input, found.as_ref(), &max_thrust, a.digits));
+        outln!(
+            "{}",
+            critical_json(&input, found.as_ref(), &max_thrust, a.digits, &flag_name)
+        );
     } else {
-        out!("{}", critical_text(&input, found.as_ref(), &max_thrust, a.digits));
+        out!(
+            "{}",
+            critical_text(&input, found.as_ref(), &max_thrust, a.digits, &flag_name)
+        );
     }
     Ok(())
 }
@@ -127,7 +131,7 @@ fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<(
     amdm::stability::critical::check_options(&o)?;
     let alphas: Vec<String> = list.split(',').map(|t| t.trim().to_string()).collect();
     if alphas.is_empty() || alphas.len() > amdm::limits::MAX_ALPHAS {
-        return Err(AmdmError::too_large(
+        return Err(Error::too_large(
             "--alphas",
             format!("give 1 to {} comma-separated values", amdm::limits::MAX_ALPHAS),
         ));
@@ -141,7 +145,7 @@ fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<(
     for alpha in &alphas {
         let mut m = a.model.clone();
         m.alpha = Some(alpha.clone());
-        builts.push(build(&m).map_err(|e| AmdmError::invalid("--alphas", e.to_string()))?);
+        builts.push(build(&m).map_err(|e| Error::invalid("--alphas", e.to_string()))?);
     }
     let mut entries = Vec::with_capacity(alphas.len());
     for (alpha, b) in alphas.iter().zip(&builts) {
@@ -151,7 +155,7 @@ fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<(
         };
         entries.push(CriticalMapEntry {
             alpha_text: alpha.clone(),
-            alpha: parse_rational(alpha, "--alphas")?,
+            alpha: parse_rational(alpha, Parameter::Alphas)?,
             critical,
         });
     }
@@ -171,4 +175,9 @@ fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<(
         out!("{}", critical_map_table(&entries, max_thrust, a.digits));
     }
     Ok(())
+}
+
+/// The flag of a parameter, for the reasons a proof was not reached.
+fn flag_name(p: Parameter) -> String {
+    flag(p).to_string()
 }

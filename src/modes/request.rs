@@ -8,7 +8,7 @@ use super::{
 };
 use crate::boundary::{Problem, has_sharp_tip, plain_series_applies};
 use crate::certify::{self, Certificate, CertifiedMode};
-use crate::error::{AmdmError, Result};
+use crate::error::{AmdmError, Parameter, Result};
 use crate::roots::precision_for;
 use crate::truncated::{self, SolveOptions};
 use rug::Rational;
@@ -35,7 +35,7 @@ use rug::Rational;
 /// estimate_missing(&p, &Rational::new(), &mut cert, 2, 10);
 /// assert_eq!(cert.modes.len(), 2);
 /// assert!(cert.modes.iter().all(|m| !m.certified));
-/// assert!(cert.modes[1].reason.as_deref().unwrap().starts_with("estimated by the plain AMDM series"));
+/// assert!(cert.modes[1].reason.as_ref().unwrap().to_string().starts_with("estimated by the plain AMDM series"));
 /// // Ω1 of the uniform free–free beam is 22.37328… (cos x cosh x = 1, Ω = x²)
 /// assert!(cert.modes[0].bounds.omega_lo < 22.3733 && cert.modes[0].bounds.omega_hi > 22.3732);
 /// ```
@@ -55,15 +55,15 @@ pub fn estimate_missing(problem: &Problem, lambda2: &Rational, cert: &mut Certif
         return;
     };
     for m in sol.modes.into_iter().skip(cert.modes.len()) {
-        let status = if m.converged { "converged" } else { "NOT converged" };
         cert.modes.push(CertifiedMode {
             index: m.index,
             bounds: m.bounds,
             certified: false,
-            reason: Some(format!(
-                "estimated by the plain AMDM series ({status} at n = {}); no certificate: {why}",
-                m.terms
-            )),
+            reason: Some(certify::NotCertifiedReason::EstimatedByPlainSeries {
+                converged: m.converged,
+                terms: m.terms,
+                stopped: why.clone(),
+            }),
         });
     }
 }
@@ -201,8 +201,8 @@ pub fn certified_shape(
     let sol = truncated::solve(problem, lambda2, &opts).map_err(ShapeError::Series)?;
     let modes = solved_modes(&sol);
     let Some(series_mode) = modes.iter().find(|m| m.index == index) else {
-        return Err(ShapeError::Other(AmdmError::too_large(
-            "--mode",
+        return Err(ShapeError::Other(AmdmError::limit_exceeded(
+            Parameter::Mode,
             format!("mode {index} was not solved: only {} mode(s) found", modes.len()),
         )));
     };
@@ -227,15 +227,15 @@ pub fn certified_shape(
                 "a negative real eigenvalue (divergence)"
             };
             return Err(ShapeError::Other(AmdmError::invalid(
-                "--mode",
+                Parameter::Mode,
                 format!("mode {index} is {what}: shapes are exported for vibration modes (λ1 > 0) only"),
             )));
         }
     }
     let certified = certified_modes(&cert);
     let Some(solved) = certified.into_iter().find(|m| m.index == index && m.converged) else {
-        return Err(ShapeError::Other(AmdmError::too_large(
-            "--mode",
+        return Err(ShapeError::Other(AmdmError::limit_exceeded(
+            Parameter::Mode,
             format!(
                 "mode {index} is not certified: {}",
                 cert.stopped

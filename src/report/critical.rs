@@ -3,6 +3,7 @@
 //! for every thrust, nothing found, and the map against α.
 
 use super::{InputEcho, decimal};
+use crate::error::Parameter;
 use crate::roots::precision_for;
 use crate::stability::critical::{Critical, CriticalKind, CriticalThrust};
 use crate::stability::scan::ScannedCritical;
@@ -21,23 +22,36 @@ fn centre(lo: &Rational, hi: &Rational, prec: u32) -> Float {
 }
 
 /// The first critical thrust in (0, B], or none: the JSON object `amdm
-/// critical --json` prints (`max_thrust` is B).
-pub fn critical_json(input: &InputEcho, found: Option<&Critical>, max_thrust: &Rational, digits: u32) -> Value {
+/// critical --json` prints (`max_thrust` is B). A proof that was not reached
+/// says why, with each parameter named by `name` (a front end's names).
+pub fn critical_json(
+    input: &InputEcho,
+    found: Option<&Critical>,
+    max_thrust: &Rational,
+    digits: u32,
+    name: &dyn Fn(Parameter) -> String,
+) -> Value {
     match found {
         None => none_json(input, max_thrust),
         Some(Critical::Discriminant(c)) => discriminant_json(input, c, digits),
-        Some(Critical::Scan(c)) if c.event.from_zero_thrust => unstable_json(input, c, max_thrust, digits),
-        Some(Critical::Scan(c)) => scan_json(input, c, digits),
+        Some(Critical::Scan(c)) if c.event.from_zero_thrust => unstable_json(input, c, max_thrust, digits, name),
+        Some(Critical::Scan(c)) => scan_json(input, c, digits, name),
     }
 }
 
 /// The text `amdm critical` prints for the same result as [`critical_json`].
-pub fn critical_text(input: &InputEcho, found: Option<&Critical>, max_thrust: &Rational, digits: u32) -> String {
+pub fn critical_text(
+    input: &InputEcho,
+    found: Option<&Critical>,
+    max_thrust: &Rational,
+    digits: u32,
+    name: &dyn Fn(Parameter) -> String,
+) -> String {
     match found {
         None => format!("no critical thrust below {max_thrust}\n"),
         Some(Critical::Discriminant(c)) => discriminant_text(input, c, digits),
-        Some(Critical::Scan(c)) if c.event.from_zero_thrust => unstable_text(input, c, digits),
-        Some(Critical::Scan(c)) => scan_text(input, c, digits),
+        Some(Critical::Scan(c)) if c.event.from_zero_thrust => unstable_text(input, c, digits, name),
+        Some(Critical::Scan(c)) => scan_text(input, c, digits, name),
     }
 }
 
@@ -180,7 +194,11 @@ fn discriminant_text(input: &InputEcho, c: &CriticalThrust, d: u32) -> String {
 
 /// What the scan route proved, for the text and the JSON alike: certified,
 /// the bracket's ends, and the one statement of it.
-fn scan_statement(c: &ScannedCritical, d: u32) -> (bool, Option<[String; 2]>, String) {
+fn scan_statement(
+    c: &ScannedCritical,
+    d: u32,
+    name: &dyn Fn(Parameter) -> String,
+) -> (bool, Option<[String; 2]>, String) {
     let prec = precision(d);
     match &c.bracket {
         Ok(br) if c.event.kind == CriticalKind::Divergence => {
@@ -203,7 +221,7 @@ fn scan_statement(c: &ScannedCritical, d: u32) -> (bool, Option<[String; 2]>, St
             );
             (true, Some([lo, hi]), text)
         }
-        Err(why) => (false, None, format!("not certified: {why}")),
+        Err(why) => (false, None, format!("not certified: {}", why.render(name))),
     }
 }
 
@@ -216,9 +234,9 @@ fn scan_values(c: &ScannedCritical, d: u32) -> (Values, Float) {
     (Values::new(mid, l1, &c.load_factor), other)
 }
 
-fn scan_json(input: &InputEcho, c: &ScannedCritical, d: u32) -> Value {
+fn scan_json(input: &InputEcho, c: &ScannedCritical, d: u32, name: &dyn Fn(Parameter) -> String) -> Value {
     let (v, other) = scan_values(c, d);
-    let (certified, bracket, statement) = scan_statement(c, d);
+    let (certified, bracket, statement) = scan_statement(c, d, name);
     json!({
         "input": input,
         "route": "scan",
@@ -240,9 +258,9 @@ fn scan_json(input: &InputEcho, c: &ScannedCritical, d: u32) -> Value {
     })
 }
 
-fn scan_text(input: &InputEcho, c: &ScannedCritical, d: u32) -> String {
+fn scan_text(input: &InputEcho, c: &ScannedCritical, d: u32, name: &dyn Fn(Parameter) -> String) -> String {
     let (v, other) = scan_values(c, d);
-    let (_, _, statement) = scan_statement(c, d);
+    let (_, _, statement) = scan_statement(c, d, name);
     let mut s = common_text(input, c.event.kind, c.event.modes, &v, &c.load_factor, d);
     s.push_str(&format!(
         "found between λ2 = {} and {} by following the certified spectrum ({} points); refined on the true determinant at {} and {} bits: {}\n",
@@ -267,7 +285,7 @@ fn scan_text(input: &InputEcho, c: &ScannedCritical, d: u32) -> String {
 
 /// A beam with a negative eigenvalue from λ2 = 0⁺ on: what is proved over the
 /// range of thrusts (certified, the range, the statement).
-fn unstable_statement(c: &ScannedCritical) -> (bool, Option<[String; 2]>, String) {
+fn unstable_statement(c: &ScannedCritical, name: &dyn Fn(Parameter) -> String) -> (bool, Option<[String; 2]>, String) {
     match c.static_instability.as_ref() {
         Some(Ok(p)) => {
             let from = decimal(&Float::with_val(64, &p.from), 6, Round::Down);
@@ -285,7 +303,11 @@ fn unstable_statement(c: &ScannedCritical) -> (bool, Option<[String; 2]>, String
                 ),
             )
         }
-        Some(Err(why)) => (false, None, format!("not certified over the range: {why}")),
+        Some(Err(why)) => (
+            false,
+            None,
+            format!("not certified over the range: {}", why.render(name)),
+        ),
         None => (false, None, "not certified over the range".to_string()),
     }
 }
@@ -296,8 +318,14 @@ fn growth_rate(c: &ScannedCritical) -> Float {
     Float::with_val(l1.prec(), -l1).sqrt()
 }
 
-fn unstable_json(input: &InputEcho, c: &ScannedCritical, max_thrust: &Rational, digits: u32) -> Value {
-    let (certified, range, statement) = unstable_statement(c);
+fn unstable_json(
+    input: &InputEcho,
+    c: &ScannedCritical,
+    max_thrust: &Rational,
+    digits: u32,
+    name: &dyn Fn(Parameter) -> String,
+) -> Value {
+    let (certified, range, statement) = unstable_statement(c, name);
     json!({
         "input": input,
         "route": "scan",
@@ -315,8 +343,8 @@ fn unstable_json(input: &InputEcho, c: &ScannedCritical, max_thrust: &Rational, 
     })
 }
 
-fn unstable_text(input: &InputEcho, c: &ScannedCritical, digits: u32) -> String {
-    let (_, _, statement) = unstable_statement(c);
+fn unstable_text(input: &InputEcho, c: &ScannedCritical, digits: u32, name: &dyn Fn(Parameter) -> String) -> String {
+    let (_, _, statement) = unstable_statement(c, name);
     format!(
         "amdm critical: {} taper, α = {}, β = {} (given: {}), ends {}–{}, model {}\n\
          first critical thrust: none above zero — unstable for every thrust > 0 (divergence: a negative eigenvalue λ1 < 0 from λ2 = 0⁺ on)\n\

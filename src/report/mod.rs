@@ -202,7 +202,11 @@ fn mode_json(m: &Mode, digits: u32) -> Value {
     obj.insert("certified".into(), json!(false));
     obj.insert(
         "reason".into(),
-        json!(m.reason.clone().unwrap_or_else(|| UNCERTIFIED_SERIES.to_string())),
+        json!(
+            m.reason
+                .as_ref()
+                .map_or_else(|| UNCERTIFIED_SERIES.to_string(), ToString::to_string)
+        ),
     );
     obj.insert(
         "status".into(),
@@ -275,7 +279,10 @@ pub fn solve_table(input: &InputEcho, sol: &Solution, digits: u32) -> String {
         let status = if m.converged {
             format!("converged: n = {} agrees", m.previous.as_ref().map_or(0, |p| p.0))
         } else {
-            format!("NOT CONVERGED: {}", m.reason.clone().unwrap_or_default())
+            format!(
+                "NOT CONVERGED: {}",
+                m.reason.as_ref().map(ToString::to_string).unwrap_or_default()
+            )
         };
         out.push_str(&format!(
             "{:>4}  {:<w$}  {:>6}  {:>4}  {}\n",
@@ -390,7 +397,7 @@ pub fn certificate_reason(cert: &Certificate) -> Option<String> {
         return Some(why.clone());
     }
     if let Some(m) = cert.modes.iter().find(|m| !m.certified) {
-        return m.reason.clone();
+        return m.reason.as_ref().map(ToString::to_string);
     }
     match &cert.spectrum {
         None => Some("no pass completed".into()),
@@ -477,7 +484,7 @@ pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> V
                 obj.insert("kind".into(), json!("real"));
                 obj.insert("certified".into(), json!(m.certified));
                 if let Some(r) = &m.reason {
-                    obj.insert("reason".into(), json!(r));
+                    obj.insert("reason".into(), json!(r.to_string()));
                 }
                 v
             }
@@ -587,7 +594,10 @@ pub fn certificate_table(input: &InputEcho, cert: &Certificate, digits: u32) -> 
                         decimal(&m.bounds.omega_hi, digits + 2, Round::Up)
                     )
                 } else {
-                    format!("NOT CERTIFIED: {}", m.reason.clone().unwrap_or_default())
+                    format!(
+                        "NOT CERTIFIED: {}",
+                        m.reason.as_ref().map(ToString::to_string).unwrap_or_default()
+                    )
                 };
                 format!("{:>5}  {:<w$}  {}", m.index, omega_text(&m.bounds, digits), status)
             }
