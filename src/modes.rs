@@ -45,6 +45,7 @@ use crate::roots::RootBounds;
 use crate::series::{CoefficientRing, Term, taylor_coefficients, values_at_one};
 use crate::truncated::Solution;
 pub use piecewise::{PiecewiseResiduals, PiecewiseShape, ShapePiece, certified_piecewise_shape};
+use request::certified_mode;
 pub use request::{CertifiedShape, ShapeError, ShapeRequest, certified_shape, estimate_missing, shape_is_piecewise};
 use rug::float::Round;
 use rug::{Float, Integer, Rational};

@@ -462,18 +462,7 @@ pub fn certified_piecewise_shape(
             lambda1_degree: None,
         },
     )?;
-    let modes = super::certified_modes(&cert);
-    let Some(solved) = modes.into_iter().find(|m| m.index == index && m.converged) else {
-        return Err(AmdmError::limit_exceeded(
-            Parameter::Mode,
-            format!(
-                "mode {index} is not certified: {}",
-                cert.stopped
-                    .clone()
-                    .unwrap_or_else(|| "its enclosure is too wide".into())
-            ),
-        ));
-    };
+    let solved = super::certified_mode(&cert, index)?;
     let lambda1 = super::lambda1_midpoint(&solved.bounds);
     let shape = PiecewiseShape::at(problem, lambda2, &lambda1, index, crate::roots::precision_for(digits))?;
     Ok((solved, shape))

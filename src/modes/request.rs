@@ -154,6 +154,25 @@ impl std::fmt::Display for ShapeError {
 
 impl std::error::Error for ShapeError {}
 
+/// Mode `index` of a certificate, refused (with why the proof stopped) when
+/// it is not certified.
+pub(super) fn certified_mode(cert: &Certificate, index: usize) -> Result<SolvedMode> {
+    certified_modes(cert)
+        .into_iter()
+        .find(|m| m.index == index && m.converged)
+        .ok_or_else(|| {
+            AmdmError::limit_exceeded(
+                Parameter::Mode,
+                format!(
+                    "mode {index} is not certified: {}",
+                    cert.stopped
+                        .clone()
+                        .unwrap_or_else(|| "its enclosure is too wide".into())
+                ),
+            )
+        })
+}
+
 /// Whether the shape of `problem` is piecewise (several pieces, point masses,
 /// springs or a dead end load, and no sharp tip): the single series about
 /// η = 0 does not apply.
@@ -232,18 +251,7 @@ pub fn certified_shape(
             )));
         }
     }
-    let certified = certified_modes(&cert);
-    let Some(solved) = certified.into_iter().find(|m| m.index == index && m.converged) else {
-        return Err(ShapeError::Other(AmdmError::limit_exceeded(
-            Parameter::Mode,
-            format!(
-                "mode {index} is not certified: {}",
-                cert.stopped
-                    .clone()
-                    .unwrap_or_else(|| "its enclosure is too wide".into())
-            ),
-        )));
-    };
+    let solved = certified_mode(&cert, index)?;
     let shape = ModeShape::at(
         problem,
         lambda2,

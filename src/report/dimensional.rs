@@ -16,6 +16,19 @@ pub fn frequency_of(beam: &PhysicalBeam, m: &SolvedMode, digits: u32) -> Frequen
     beam.frequencies(&m.bounds.omega_lo, &m.bounds.omega_hi, precision_for(digits))
 }
 
+/// One mode's ω and f in JSON: midpoints and outward-rounded bounds.
+fn frequency_json(index: usize, f: &Frequency, digits: u32) -> Value {
+    json!({
+        "index": index,
+        "omega_rad_per_s": mid(&f.omega_lo, &f.omega_hi, digits),
+        "omega_rad_per_s_lower": decimal(&f.omega_lo, digits + 5, Round::Down),
+        "omega_rad_per_s_upper": decimal(&f.omega_hi, digits + 5, Round::Up),
+        "frequency_hz": mid(&f.hertz_lo, &f.hertz_hi, digits),
+        "frequency_hz_lower": decimal(&f.hertz_lo, digits + 5, Round::Down),
+        "frequency_hz_upper": decimal(&f.hertz_hi, digits + 5, Round::Up),
+    })
+}
+
 fn mid(lo: &rug::Float, hi: &rug::Float, digits: u32) -> String {
     decimal(&crate::report::midpoint(lo, hi), digits, Round::Nearest)
 }
@@ -45,16 +58,7 @@ pub fn dimensional_json(beam: &PhysicalBeam, modes: &[SolvedMode], digits: u32) 
         },
         "beam": beam.describe(),
         "modes": modes.iter().map(|m| {
-            let f = frequency_of(beam, m, digits);
-            json!({
-                "index": m.index,
-                "omega_rad_per_s": mid(&f.omega_lo, &f.omega_hi, digits),
-                "omega_rad_per_s_lower": decimal(&f.omega_lo, digits + 5, Round::Down),
-                "omega_rad_per_s_upper": decimal(&f.omega_hi, digits + 5, Round::Up),
-                "frequency_hz": mid(&f.hertz_lo, &f.hertz_hi, digits),
-                "frequency_hz_lower": decimal(&f.hertz_lo, digits + 5, Round::Down),
-                "frequency_hz_upper": decimal(&f.hertz_hi, digits + 5, Round::Up),
-            })
+            frequency_json(m.index, &frequency_of(beam, m, digits), digits)
         }).collect::<Vec<_>>(),
     })
 }
@@ -150,15 +154,7 @@ pub fn vehicle_dimensional_json(
         "thrust_n": thrust_newtons(r, lambda2, load_factor).to_string(),
         "modes": modes.iter().map(|m| {
             let fr = frequencies_for_scale(&r.frequency_scale(), &m.bounds.omega_lo, &m.bounds.omega_hi, prec);
-            json!({
-                "index": m.index,
-                "omega_rad_per_s": mid(&fr.omega_lo, &fr.omega_hi, digits),
-                "omega_rad_per_s_lower": decimal(&fr.omega_lo, digits + 5, Round::Down),
-                "omega_rad_per_s_upper": decimal(&fr.omega_hi, digits + 5, Round::Up),
-                "frequency_hz": mid(&fr.hertz_lo, &fr.hertz_hi, digits),
-                "frequency_hz_lower": decimal(&fr.hertz_lo, digits + 5, Round::Down),
-                "frequency_hz_upper": decimal(&fr.hertz_hi, digits + 5, Round::Up),
-            })
+            frequency_json(m.index, &fr, digits)
         }).collect::<Vec<_>>(),
     })
 }
