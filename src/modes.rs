@@ -36,6 +36,7 @@
 use crate::boundary::{End, Problem, initial_basis};
 
 mod piecewise;
+mod request;
 use crate::certify::Certificate;
 use crate::error::{AmdmError, Parameter, Result};
 use crate::model::{poly_derivative, poly_eval};
@@ -44,6 +45,8 @@ use crate::roots::RootBounds;
 use crate::series::{AtLambda, taylor_coefficients, values_at_one};
 use crate::truncated::Solution;
 pub use piecewise::{PiecewiseResiduals, PiecewiseShape, ShapePiece, certified_piecewise_shape};
+use request::certified_mode;
+pub use request::{CertifiedShape, ShapeError, ShapeRequest, certified_shape, estimate_missing, shape_is_piecewise};
 use rug::float::Round;
 use rug::{Float, Integer, Rational};
 

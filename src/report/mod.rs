@@ -1,16 +1,19 @@
 //! Output: readable tables, one JSON object per run, plots and files, for the
 //! results of any engine module (which it may all use; they do not use it).
 //!
-//! Submodules: [`files`] (writing through a temporary file), [`plot`] (SVG and
-//! PNG figures), [`mode`] (mode-shape exports) and [`dimensional`] (ω and f
-//! beside Ω).
+//! Submodules: [`critical`] (the critical thrust and its map), [`files`] (writing through a temporary file), [`plot`] (SVG and
+//! PNG figures), [`mode`] (mode-shape exports), [`dimensional`] (ω and f
+//! beside Ω), [`sweep`] (the sweep's rows, CSV, JSON and table) and
+//! [`stability_map`] (its figures).
 
+pub mod critical;
 pub mod dimensional;
 pub mod files;
 pub mod mode;
 pub mod mode_pieces;
 pub mod plot;
 pub mod stability_map;
+pub mod sweep;
 
 use crate::boundary::{FrequencyDeterminant, Problem};
 use crate::certify::Certificate;
