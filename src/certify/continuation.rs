@@ -256,8 +256,24 @@ pub fn tip_states(
     max_terms: usize,
     stats: &mut ContinuationStats,
 ) -> Result<[State; 2], String> {
-    let h = Rational::from(matching - 1u32); // η = 1 + h x, h < 0
-    let local = ode.recentred(&Rational::from(1), &h);
+    let [(_, _, first), (_, _, second)] = tip_series(ode, ring, &Rational::from(1), matching, max_terms, stats)?;
+    Ok([first, second])
+}
+
+/// The two Frobenius solutions bounded at the singular point η = `tip` of a
+/// cone or wedge (C_0 = 1, C_1 = 0 and C_0 = 0, C_1 = 1 in
+/// x = (tip − η)/(tip − η_m)): for each, the coefficients C_0..C_{n−1}, the
+/// tail bounds T_d ≥ Σ_{m≥n} m^(d)|C_m| and the state at η = `matching`.
+pub fn tip_series(
+    ode: &OdeCoefficients,
+    ring: &TaylorModelRing,
+    tip: &Rational,
+    matching: &Rational,
+    max_terms: usize,
+    stats: &mut ContinuationStats,
+) -> Result<[(Vec<TaylorModel>, [Float; 4], State); 2], String> {
+    let h = Rational::from(matching - tip); // η = tip + h x, h < 0
+    let local = ode.recentred(tip, &h);
     let one = ring.constant(&Rational::from(1));
     let zero = ring.constant(&Rational::new());
     let mut out = Vec::with_capacity(2);
@@ -271,7 +287,7 @@ pub fn tip_states(
                 ));
             }
             let coeffs = tip_coefficients(&local, ring, init.clone(), n)
-                .ok_or_else(|| "the tip η = 1 is not a sharp cone or wedge tip".to_string())?;
+                .ok_or_else(|| format!("η = {tip} is not a cone or wedge tip"))?;
             let rho = tip_majorant_ratios(&local, &ring.lambda1_scale, n).expect("checked by tip_coefficients");
             if let Some(r) = geometric_ratio(&rho, n) {
                 let tails = tail_bounds(&sup_window(&coeffs, rho.len() - 1), &r, n);
@@ -285,7 +301,7 @@ pub fn tip_states(
         stats.total_terms += n;
         let mut state = end_values(ring, &end_weights(ring, &h, n), &coeffs);
         widen_by_tails(&mut state, &tails, &h);
-        out.push(state);
+        out.push((coeffs, tails, state));
     }
     let second = out.pop().expect("two states");
     let first = out.pop().expect("two states");

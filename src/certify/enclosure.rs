@@ -10,13 +10,14 @@
 //! - Sharp tip (β = 1, paper Table 2): they are continued to η = 1/2 and
 //!   matched with the two solutions bounded at the tip, D = det[Y1 Y2 Z1 Z2].
 
-use super::continuation::{ContinuationStats, State, continue_states, tip_states};
+use super::continuation::{ContinuationStats, State, continue_states, tip_series, tip_states};
+use super::tip::{near_tip, near_tip_states};
 use crate::boundary::{
     End, EndCondition, Jump, Problem, apply_jump, beam_jumps, end_determinant, has_sharp_tip, initial_basis,
     stiffness_slope,
 };
 use crate::series::{CoefficientRing, TaylorModel, TaylorModelRing, Term};
-use rug::Rational;
+use rug::{Integer, Rational};
 
 fn weighted<'a>(weight: &Rational, poly: &'a TaylorModel) -> Term<'a, TaylorModel> {
     Term {
@@ -99,6 +100,31 @@ pub fn determinant_model(
         let y = continue_states(&problem.ode, ring, states, &zero, &matching, max_terms, stats)?;
         let z = tip_states(&problem.ode, ring, &matching, max_terms, stats)?;
         return Ok(determinant_4x4(ring, [&y[0], &y[1], &z[0], &z[1]]));
+    }
+    // a near-sharp tip: match at η = 1/2 with the free-end solutions built
+    // from the Frobenius solutions about η_s = 1/β (docs/method.md §5.9),
+    // unless their correction costs accuracy and re-expansion to η = 1 can
+    // still reach the end (ε ≥ 2^-64)
+    if let Some(near) = near_tip(problem)
+        && ring.lambda2 == 0
+        && ring.lambda2_radius == 0
+        && near.gap <= Rational::from((1, 64))
+    {
+        let matching = Rational::from((1, 2));
+        let mut tip_stats = ContinuationStats::default();
+        let z = tip_series(&problem.ode, ring, &near.tip, &matching, max_terms, &mut tip_stats)
+            .and_then(|series| near_tip_states(&near, series, ring.prec, &ring.lambda1_scale, &matching));
+        let unreachable = near.gap < Rational::from((1, Integer::from(1) << 64u32));
+        match z {
+            Ok((z, accurate)) if accurate || unreachable => {
+                stats.max_terms = stats.max_terms.max(tip_stats.max_terms);
+                stats.total_terms += tip_stats.total_terms;
+                let y = continue_states(&problem.ode, ring, states, &zero, &matching, max_terms, stats)?;
+                return Ok(determinant_4x4(ring, [&y[0], &y[1], &z[0], &z[1]]));
+            }
+            Err(why) if unreachable => return Err(why),
+            _ => {}
+        }
     }
     // outside → first piece, along each piece, across each station, → outside
     states = across(states, &jumps[0]);

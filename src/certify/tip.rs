@@ -1,0 +1,292 @@
+//! A cone or wedge whose section almost vanishes at the free end (β just
+//! below 1): the solutions that are free at η = 1 are the solutions bounded
+//! at the singular point η_s = 1/β, corrected by a proved bound
+//! (docs/method.md §5.9).
+//!
+//! With σ = η_s − η, p = P σ^a and q = Q σ^(a−2) (a = 4 cone, a = 3 wedge),
+//! Eq. (17) at λ2 = 0 reads (σ^a φ'')'' = ν σ^(a−2) φ, ν = λ1 Q/P: a regular
+//! singular point at σ = 0, the free end at σ = ε = 1/β − 1.  The bounded
+//! Frobenius solutions u (exponents 0 and 1, [`crate::series::tip_coefficients`])
+//! leave M = σ^a u'' and M' nonzero at ε, of order ε^(a−1).  Z = u − w, with w
+//! the solution whose moment data at ε are those of u, is free at ε; w is
+//! w0 (the ν = 0 solution σ^-1, σ^-2 or log σ carrying the same moment,
+//! closed form) plus v, bounded by the Volterra series of the integral
+//! equation for v.  Every bound is rounded outward in MPFR.
+
+use super::continuation::State;
+use crate::boundary::{EndCondition, Problem, plain_series_applies};
+use crate::model::Taper;
+use crate::series::TaylorModel;
+use rug::float::Round;
+use rug::{Float, Rational};
+
+/// Precision of the bounds (they are only upper bounds).
+const PREC: u32 = 64;
+
+/// The singular point just past the free end of a near-sharp cone or wedge.
+#[derive(Clone, Debug)]
+pub struct NearTip {
+    /// η_s = 1/β.
+    pub tip: Rational,
+    /// a: p = P σ^a, q = Q σ^(a−2).
+    pub order: u32,
+    /// |Q/P|: |ν| ≤ Λ |Q/P|.
+    pub nu_per_lambda1: Rational,
+    /// ε = η_s − 1, the distance of the free end from the singular point.
+    pub gap: Rational,
+}
+
+/// The near-sharp tip of `problem`, when it has one: a cone or wedge preset
+/// with 1/2 < β < 1, a free right end, one piece and no stations, whose
+/// coefficients about η_s = 1/β are the monomials P σ^a and Q σ^(a−2).
+pub fn near_tip(problem: &Problem) -> Option<NearTip> {
+    let beam = &problem.beam;
+    let order = match beam.taper()? {
+        Taper::Cone => 4u32,
+        Taper::Wedge => 3,
+        Taper::Uniform => return None,
+    };
+    let beta = beam.beta();
+    if *beta <= Rational::from((1, 2)) || *beta >= 1 || problem.right != EndCondition::Free {
+        return None;
+    }
+    if !plain_series_applies(problem) {
+        return None;
+    }
+    let tip = Rational::from(beta.recip_ref());
+    let local = problem.ode.recentred(&tip, &Rational::from(-1));
+    let monomial = |c: &[Rational], k: usize| {
+        c.iter()
+            .enumerate()
+            .all(|(i, x)| (i == k) != x.is_zero())
+            .then(|| c[k].clone())
+    };
+    let p = monomial(&local.p, order as usize)?;
+    let q = monomial(&local.q, order as usize - 2)?;
+    let gap = Rational::from(&tip - 1u32);
+    Some(NearTip {
+        tip,
+        order,
+        nu_per_lambda1: Rational::from(q / p).abs(),
+        gap,
+    })
+}
+
+fn up(x: &Rational) -> Float {
+    Float::with_val_round(PREC, x, Round::Up).0
+}
+
+fn mul(a: &Float, b: &Float) -> Float {
+    Float::with_val_round(PREC, a * b, Round::Up).0
+}
+
+fn add(a: &Float, b: &Float) -> Float {
+    Float::with_val_round(PREC, a + b, Round::Up).0
+}
+
+fn scale(a: &Float, k: u32) -> Float {
+    Float::with_val_round(PREC, a * k, Round::Up).0
+}
+
+fn shrink(a: &Float, k: u32) -> Float {
+    Float::with_val_round(PREC, a / k, Round::Up).0
+}
+
+fn pow(a: &Float, k: u32) -> Float {
+    let mut r = Float::with_val(PREC, 1);
+    for _ in 0..k {
+        r = mul(&r, a);
+    }
+    r
+}
+
+/// Σ_{m=from}^{n−1} m^(d) sup|C_m| x^(m−d) + x^(n−d) T_d: a bound of
+/// |d^d/dx^d Σ_{m≥from} C_m x^m| at 0 ≤ x ≤ 1, T_d bounding Σ_{m≥n} m^(d)|C_m|.
+fn derivative_bound(coeffs: &[TaylorModel], tail: &Float, from: usize, d: usize, x: &Float) -> Float {
+    let n = coeffs.len();
+    let mut sum = Float::with_val(PREC, 0);
+    for (m, c) in coeffs.iter().enumerate().skip(from.max(d)) {
+        let falling: u64 = (0..d as u64).map(|i| m as u64 - i).product();
+        let term = mul(&scale_u64(&c.sup_bound(), falling), &pow(x, (m - d) as u32));
+        sum = add(&sum, &term);
+    }
+    add(&sum, &mul(tail, &pow(x, (n - d) as u32)))
+}
+
+fn scale_u64(a: &Float, k: u64) -> Float {
+    Float::with_val_round(PREC, a * Float::with_val(PREC, k), Round::Up).0
+}
+
+/// Σ_{n≥0} x^n / ((2n+1)!)², rounded up (the Volterra series of §5.9).
+fn volterra_sum(x: &Float) -> Float {
+    let mut term = Float::with_val(PREC, 1);
+    let mut sum = Float::with_val(PREC, 1);
+    for n in 0u32..100_000 {
+        let f = u64::from(2 * n + 2) * u64::from(2 * n + 3);
+        let ratio = Float::with_val_round(PREC, x / Float::with_val(PREC, f * f), Round::Up).0;
+        term = mul(&term, &ratio);
+        // the ratios fall from here on: the rest is at most term·r/(1−r) ≤ term
+        if ratio <= 0.5 && term <= Float::with_val(PREC, &sum >> 70u32) {
+            return add(&sum, &scale(&term, 2));
+        }
+        sum = add(&sum, &term);
+    }
+    Float::with_val(PREC, rug::float::Special::Infinity)
+}
+
+/// Bounds of the correction w = w0 + v of one bounded solution u.
+struct Correction {
+    /// |w^(k)| at the matching point σ = S, k = 0..3 (σ- and η-derivatives
+    /// agree in size).
+    at_matching: [Float; 4],
+    /// |w0| and |dw0/dσ| at the free end σ = ε (v and v' vanish there).
+    at_end: [Float; 2],
+}
+
+/// The bounds of docs/method.md §5.9 for a solution u with |u''| ≤ `u2` and
+/// |u'''| ≤ `u3` at σ = ε (σ-derivatives), |ν| ≤ `nu`, matching at σ = `s`.
+fn correction(a: u32, eps: &Rational, s: &Rational, nu: &Float, u2: &Float, u3: &Float) -> Correction {
+    let eps_up = up(eps);
+    let inv_eps = up(&Rational::from(eps.recip_ref()));
+    let s_up = up(s);
+    let inv_s = up(&Rational::from(s.recip_ref()));
+    // L ≥ ln(1/ε) ≥ |ln σ| on [ε, S] (S ≤ 1)
+    let log = Float::with_val_round(PREC, inv_eps.ln_ref(), Round::Up).0;
+    // moment data of u at ε: m0 = ε^a u'', m1 = a ε^(a−1) u'' + ε^a u'''
+    let ea = pow(&eps_up, a);
+    let c1 = add(&scale(&mul(&pow(&eps_up, a - 1), u2), a), &mul(&ea, u3));
+    let c0 = add(&mul(&ea, u2), &mul(&eps_up, &c1));
+    // w0 = c0 σ^-2/6 + c1 σ^-1/2 (cone) or c0 σ^-1/2 − c1 ln σ (wedge), and
+    // G = ∫(t−r) r^(a−2)|w0|, G1 = ∫ r^(a−2)|w0|, B ≥ ∫ t^-a G, at S
+    let at = |inv: &Float| -> [Float; 4] {
+        if a == 4 {
+            [
+                add(&shrink(&mul(&c0, &pow(inv, 2)), 6), &shrink(&mul(&c1, inv), 2)),
+                add(&shrink(&mul(&c0, &pow(inv, 3)), 3), &shrink(&mul(&c1, &pow(inv, 2)), 2)),
+                add(&mul(&c0, &pow(inv, 4)), &mul(&c1, &pow(inv, 3))),
+                add(&scale(&mul(&c0, &pow(inv, 5)), 4), &scale(&mul(&c1, &pow(inv, 4)), 3)),
+            ]
+        } else {
+            [
+                add(&shrink(&mul(&c0, inv), 2), &mul(&c1, &log)),
+                add(&shrink(&mul(&c0, &pow(inv, 2)), 2), &mul(&c1, inv)),
+                add(&mul(&c0, &pow(inv, 3)), &mul(&c1, &pow(inv, 2))),
+                add(&scale(&mul(&c0, &pow(inv, 4)), 3), &scale(&mul(&c1, &pow(inv, 3)), 2)),
+            ]
+        }
+    };
+    let w0_s = at(&inv_s);
+    let w0_e = at(&inv_eps);
+    let (g, g1, b) = if a == 4 {
+        (
+            add(
+                &shrink(&mul(&c0, &pow(&s_up, 2)), 12),
+                &shrink(&mul(&c1, &pow(&s_up, 3)), 12),
+            ),
+            add(&shrink(&mul(&c0, &s_up), 6), &shrink(&mul(&c1, &pow(&s_up, 2)), 4)),
+            add(&shrink(&mul(&c0, &inv_eps), 12), &shrink(&mul(&c1, &log), 12)),
+        )
+    } else {
+        (
+            add(
+                &shrink(&mul(&c0, &pow(&s_up, 2)), 4),
+                &shrink(&mul(&mul(&c1, &log), &pow(&s_up, 3)), 6),
+            ),
+            add(
+                &shrink(&mul(&c0, &s_up), 2),
+                &shrink(&mul(&mul(&c1, &log), &pow(&s_up, 2)), 2),
+            ),
+            mul(&log, &add(&shrink(&c0, 4), &shrink(&mul(&c1, &s_up), 6))),
+        )
+    };
+    // |v(σ)| ≤ K σ on [ε, S], K = |ν| B F(|ν| S²)
+    let k = mul(&mul(nu, &b), &volterra_sum(&mul(nu, &pow(&s_up, 2))));
+    let v0 = mul(&k, &s_up);
+    let m = mul(nu, &add(&g, &shrink(&mul(&k, &pow(&s_up, a + 1)), a * (a + 1))));
+    let m1 = mul(nu, &add(&g1, &shrink(&mul(&k, &pow(&s_up, a)), a)));
+    let v1 = mul(nu, &add(&b, &shrink(&mul(&k, &pow(&s_up, 2)), 2 * a * (a + 1))));
+    let inv_sa = pow(&inv_s, a);
+    let v2 = mul(&m, &inv_sa);
+    let v3 = mul(&add(&m1, &scale(&mul(&pow(&s_up, a - 1), &v2), a)), &inv_sa);
+    let v = [v0, v1, v2, v3];
+    let [e0, e1, ..] = w0_e;
+    Correction {
+        at_matching: std::array::from_fn(|i| add(&w0_s[i], &v[i])),
+        at_end: [e0, e1],
+    }
+}
+
+/// The two solutions free at η = 1 of a near-sharp beam, at η = `matching`
+/// (as [`super::continuation::tip_states`] gives the bounded ones of the sharp
+/// tip): the bounded solutions about η_s, each widened by its correction.
+/// Also returns whether every widening is below 2^-prec of the state's size
+/// (else the correction costs accuracy and re-expansion to η = 1 is better).
+pub fn near_tip_states(
+    near: &NearTip,
+    series: [(Vec<TaylorModel>, [Float; 4], State); 2],
+    ring_prec: u32,
+    lambda1_scale: &Rational,
+    matching: &Rational,
+) -> Result<([State; 2], bool), String> {
+    let s = Rational::from(&near.tip - matching);
+    if s > 1 || s <= near.gap {
+        return Err(format!(
+            "the matching point η = {matching} is not between 1/β − 1 and the free end"
+        ));
+    }
+    let nu = up(&Rational::from(lambda1_scale * &near.nu_per_lambda1));
+    let inv_s = up(&Rational::from(s.recip_ref()));
+    // x = σ/S: the free end is at x_ε = ε/S
+    let x_end = up(&Rational::from(&near.gap / &s));
+    let mut accurate = true;
+    let mut edges = Vec::with_capacity(2);
+    let mut states = Vec::with_capacity(2);
+    for (coeffs, tails, mut state) in series {
+        let u2 = mul(&derivative_bound(&coeffs, &tails[2], 2, 2, &x_end), &pow(&inv_s, 2));
+        let u3 = mul(&derivative_bound(&coeffs, &tails[3], 3, 3, &x_end), &pow(&inv_s, 3));
+        let c = correction(near.order, &near.gap, &s, &nu, &u2, &u3);
+        for (v, e) in state.iter_mut().zip(&c.at_matching) {
+            let size = v.sup_bound();
+            if !e.is_finite() || *e > Float::with_val(PREC, &size >> ring_prec as i32) {
+                accurate = false;
+            }
+            v.widen(e);
+        }
+        // φ − C_0 − C_1 x and dφ/dx − C_1 at x_ε, plus the w0 part
+        let s_up = up(&s);
+        let value = add(&derivative_bound(&coeffs, &tails[0], 2, 0, &x_end), &c.at_end[0]);
+        let slope = add(
+            &derivative_bound(&coeffs, &tails[1], 2, 1, &x_end),
+            &mul(&s_up, &c.at_end[1]),
+        );
+        edges.push((value, slope));
+        states.push(state);
+    }
+    // Z1, Z2 are independent (so D vanishes only at eigenvalues) when the
+    // matrix of (Z, dZ/dx) at x_ε, within (e11, x_ε + e12; e21, 1 ± e22) of
+    // (1, x_ε; 0, 1), stays nonsingular.
+    let one = Float::with_val(PREC, 1);
+    let (e11, e21) = &edges[0];
+    let (e12, e22) = &edges[1];
+    let low = |e: &Float| Float::with_val_round(PREC, &one - e, Round::Down).0;
+    let diag = Float::with_val_round(PREC, low(e11) * low(e22), Round::Down).0;
+    let off = mul(&add(&x_end, e12), e21);
+    if !(*e11 < 1 && *e22 < 1 && diag > off) {
+        return Err("the free-end solutions of the near-sharp tip could not be proved independent".into());
+    }
+    let second = states.pop().expect("two states");
+    let first = states.pop().expect("two states");
+    Ok(([first, second], accurate))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn volterra_sum_matches_its_first_terms() {
+        // x = 36: 1 + 36/36 + 36²/14400 + … = 2.09…
+        let f = volterra_sum(&Float::with_val(PREC, 36));
+        assert!(f > 2.09 && f < 2.1, "{f}");
+    }
+}
