@@ -16,6 +16,7 @@ use amdm::certify::{CertifyOptions, certify};
 use amdm::model::{Beam, LoadLaw, Taper, ThrustModel};
 use amdm::stability::sweep::{ModeKind, SweepOptions, point};
 use common::engine::q;
+use rug::ops::Pow;
 use rug::{Float, Rational};
 use std::process::Command;
 
@@ -473,4 +474,96 @@ fn no_mode_certified_is_worded_plainly() {
     let (_, out, _) = amdm(&["solve", "--lambda1-degree", "6", "--digits", "10"]);
     assert!(!out.contains("beyond mode 0"), "{out}");
     assert!(out.contains("no mode certified"), "{out}");
+}
+
+/// The certified Ω of the free-free preset `taper` at β, λ2 = 0.
+fn free_free_omegas(taper: Taper, beta: &Rational, modes: usize, digits: u32) -> Vec<(Float, Float)> {
+    let beam = Beam::preset(taper, beta.clone()).unwrap();
+    let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
+    let o = CertifyOptions {
+        modes,
+        digits,
+        max_terms: 1000,
+        lambda1_degree: None,
+    };
+    let c = certify(&problem, &Rational::new(), &o).unwrap();
+    assert_eq!(c.modes.len(), modes, "β = {beta}: {:?}", c.stopped);
+    c.modes
+        .iter()
+        .map(|m| {
+            assert!(m.certified, "β = {beta}: {:?}", m.reason);
+            (m.bounds.omega_lo.clone(), m.bounds.omega_hi.clone())
+        })
+        .collect()
+}
+
+/// 1 − 10^-k.
+fn one_minus_ten_to(k: u32) -> Rational {
+    1 - Rational::from((1, rug::Integer::from(10).pow(k)))
+}
+
+/// β = 1 − 10^-30: the free end sits 10^-30 short of the singular point
+/// 1/β. The certified enclosures lie within 4ε Ω of the sharp cone's and the
+/// sharp wedge's Bessel roots (the equation itself moves the eigenvalue by
+/// O(ε): continuity in β), so they agree with β = 1 to about 29 digits, while
+/// being 10^-32 narrow: a wrong free-end correction would show.
+#[test]
+fn near_sharp_tip_converges_to_the_sharp_tip() {
+    let beta = one_minus_ten_to(30);
+    let eps = Float::with_val(PREC, 1e-30f64);
+    for (taper, sharp) in [
+        (
+            Taper::Cone,
+            common::closed_form::cone_free_free_omegas(&Rational::from(1), 3, PREC),
+        ),
+        (
+            Taper::Wedge,
+            common::closed_form::wedge_free_free_omegas(&Rational::from(1), 3, PREC),
+        ),
+    ] {
+        let near = free_free_omegas(taper, &beta, 3, 32);
+        for ((lo, hi), omega) in near.iter().zip(&sharp) {
+            let gap = Float::with_val(PREC, &eps * omega) * 4u32;
+            let d_lo = Float::with_val(PREC, lo - omega).abs();
+            let d_hi = Float::with_val(PREC, hi - omega).abs();
+            assert!(d_lo < gap && d_hi < gap, "{taper:?}: [{lo}, {hi}] vs Ω(1) = {omega}");
+            let width = Float::with_val(PREC, hi - lo);
+            assert!(
+                width < Float::with_val(PREC, omega * 1e-31f64),
+                "{taper:?}: width {width}"
+            );
+        }
+    }
+}
+
+/// β = 1 − 2^-70 against the truncated cone's own 4×4 Bessel determinant
+/// (J, Y, I, K at both ends, at 600 bits): the Frobenius start with the
+/// proved correction gives the truncated beam's eigenvalues, not the sharp
+/// cone's (they differ at the 21st digit).
+#[test]
+fn near_sharp_cone_matches_its_bessel_determinant() {
+    let beta = 1 - Rational::from((1, rug::Integer::from(1) << 70u32));
+    let exact = common::closed_form::cone_free_free_omegas(&beta, 2, 600);
+    let sharp = common::closed_form::cone_free_free_omegas(&Rational::from(1), 2, 600);
+    let near = free_free_omegas(Taper::Cone, &beta, 2, 25);
+    for (((lo, hi), omega), s) in near.iter().zip(&exact).zip(&sharp) {
+        assert!(*lo <= *omega && *omega <= *hi, "[{lo}, {hi}] vs Ω = {omega}");
+        assert!(!(*lo <= *s && *s <= *hi), "the sharp cone's Ω = {s} should lie outside");
+    }
+}
+
+/// β = 1 − 10^-100 (beyond the command line's 128-bit inputs, through the
+/// library): certified to 40 digits and within 4ε Ω of the sharp cone.
+#[test]
+fn cone_one_googolth_short_of_sharp_is_solved() {
+    let beta = one_minus_ten_to(100);
+    let sharp = common::closed_form::cone_free_free_omegas(&Rational::from(1), 2, PREC);
+    let near = free_free_omegas(Taper::Cone, &beta, 2, 40);
+    for ((lo, hi), omega) in near.iter().zip(&sharp) {
+        let slack = Float::with_val(PREC, omega * 1e-42f64);
+        assert!(
+            Float::with_val(PREC, lo - &slack) <= *omega && *omega <= Float::with_val(PREC, hi + &slack),
+            "[{lo}, {hi}] vs Ω(1) = {omega}"
+        );
+    }
 }
