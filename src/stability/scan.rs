@@ -43,6 +43,7 @@ const CELL_BITS: u32 = 12;
 /// The first change of the real spectrum found by the scan.
 #[derive(Clone, Debug)]
 pub struct Event {
+    /// Flutter or divergence.
     pub kind: CriticalKind,
     /// The modes that meet, in the one numbering of the spectrum (negative
     /// eigenvalues first, docs/method.md §5.7), below the event; (i, i) for
@@ -56,6 +57,7 @@ pub struct Event {
     pub from_zero_thrust: bool,
     /// The cell [lo, hi] of λ2 that holds it.
     pub lo: Rational,
+    /// Upper end of the cell.
     pub hi: Rational,
     /// λ1 of the merging pair at `lo` (its midpoint; 0 for divergence).
     pub lambda1: Float,
@@ -322,7 +324,7 @@ impl Model<'_> {
     /// h(λ2) and the critical point u_e (see the module notes).
     fn h(&self, lambda2: &Rational, kind: CriticalKind, u_guess: &Float) -> Result<(Float, Float)> {
         let det = self.determinant(lambda2)?;
-        let p: Vec<Float> = det.coeffs[self.rigid.min(det.coeffs.len())..].to_vec();
+        let p: Vec<Float> = det.coeffs()[self.rigid.min(det.coeffs().len())..].to_vec();
         let prec = self.prec;
         if kind == CriticalKind::Divergence {
             let scale = p
@@ -352,10 +354,13 @@ impl Model<'_> {
 /// A refined critical thrust.
 #[derive(Clone, Debug)]
 pub struct Refined {
+    /// Lower end of the λ2 bracket.
     pub lambda2_lo: Rational,
+    /// Upper end of the λ2 bracket.
     pub lambda2_hi: Rational,
     /// λ1 where the branches meet (0 for divergence).
     pub lambda1: Float,
+    /// Working precision, bits.
     pub precision: u32,
 }
 
@@ -443,7 +448,9 @@ pub fn refine(problem: &Problem, e: &Event, digits: u32) -> Result<(Refined, Ref
 /// λ2 ∈ (lo, hi).
 #[derive(Clone, Debug)]
 pub struct CertifiedBracket {
+    /// Lower end of the proved λ2 bracket.
     pub lo: Rational,
+    /// Upper end of the proved λ2 bracket.
     pub hi: Rational,
     /// The λ1 window (a, b).
     pub window: (Rational, Rational),
@@ -506,7 +513,7 @@ fn sign_at_zero(problem: &Problem, lambda2: &Rational) -> std::result::Result<i3
     let det = cert.determinant.as_ref().ok_or("no determinant model")?;
     let k = cert.truncation.rigid_modes;
     let p0 = det
-        .coeffs
+        .coeffs()
         .get(k)
         .and_then(|c| c.to_rational())
         .ok_or("no constant term")?;
@@ -589,11 +596,11 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> std::re
         .with_lambda2_radius(w.clone());
     let mut stats = ContinuationStats::default();
     let det = determinant_model(problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats)?;
-    let rem = det.rem.to_rational().ok_or("the model's bound is not finite")?;
+    let rem = det.remainder().to_rational().ok_or("the model's bound is not finite")?;
     for edge in [&a, &b] {
         let u = Rational::from(edge / &lambda);
         let mut value = Rational::new();
-        for coeff in det.coeffs.iter().rev() {
+        for coeff in det.coeffs().iter().rev() {
             value *= &u;
             value += coeff.to_rational().ok_or("a coefficient is not finite")?;
         }
@@ -610,6 +617,7 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> std::re
 /// The first critical thrust by the scan route.
 #[derive(Clone, Debug)]
 pub struct ScannedCritical {
+    /// The event the scan found.
     pub event: Event,
     /// The refinement at the higher precision (the printed value).
     pub refined: Refined,
@@ -631,12 +639,14 @@ pub struct ScannedCritical {
 /// every λ2 in [from, to] some eigenvalue λ1 < 0 exists.
 #[derive(Clone, Debug)]
 pub struct StaticInstability {
+    /// The proof covers λ2 from here.
     pub from: Rational,
     /// The proof covers [from, to]; `to` is below the thrust asked when the
     /// cover stopped (`stopped` says why).
     pub to: Rational,
     /// λ2 cells of the cover, each with its own window (a, b), b ≤ 0.
     pub cells: usize,
+    /// Why the cover stopped short of the thrust asked (`None`: it did not).
     pub stopped: Option<String>,
 }
 
@@ -730,11 +740,11 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational) -> std::result
             Ok(d) => d,
             Err(why) => return partial(&reached, cells, why),
         };
-        let rem = det.rem.to_rational().ok_or("the model's bound is not finite")?;
+        let rem = det.remainder().to_rational().ok_or("the model's bound is not finite")?;
         let value = |x: &Rational| -> std::result::Result<Rational, String> {
             let u = Rational::from(x / &lambda);
             let mut v = Rational::new();
-            for coeff in det.coeffs.iter().rev() {
+            for coeff in det.coeffs().iter().rev() {
                 v *= &u;
                 v += coeff.to_rational().ok_or("a coefficient is not finite")?;
             }
