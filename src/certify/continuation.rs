@@ -257,14 +257,25 @@ pub fn tip_states(
     max_terms: usize,
     stats: &mut ContinuationStats,
 ) -> Result<[State; 2], String> {
-    let [(_, _, first), (_, _, second)] = tip_series(ode, ring, &Rational::from(1), matching, max_terms, stats)?;
-    Ok([first, second])
+    let [first, second] = tip_series(ode, ring, &Rational::from(1), matching, max_terms, stats)?;
+    Ok([first.state, second.state])
+}
+
+/// One Frobenius solution bounded at a tip: its coefficients C_0..C_{n−1} in
+/// x, the tail bounds T_d ≥ Σ_{m≥n} m^(d)|C_m| and its state at the
+/// matching point.
+pub struct TipSolution {
+    /// C_0..C_{n−1}.
+    pub coeffs: Vec<TaylorModel>,
+    /// T_0..T_3.
+    pub tails: [Float; 4],
+    /// (φ, φ', φ'', φ''') at the matching point, tails included.
+    pub state: State,
 }
 
 /// The two Frobenius solutions bounded at the singular point η = `tip` of a
 /// cone or wedge (C_0 = 1, C_1 = 0 and C_0 = 0, C_1 = 1 in
-/// x = (tip − η)/(tip − η_m)): for each, the coefficients C_0..C_{n−1}, the
-/// tail bounds T_d ≥ Σ_{m≥n} m^(d)|C_m| and the state at η = `matching`.
+/// x = (tip − η)/(tip − η_m)), with the state at η = `matching`.
 pub fn tip_series(
     ode: &OdeCoefficients,
     ring: &TaylorModelRing,
@@ -272,7 +283,7 @@ pub fn tip_series(
     matching: &Rational,
     max_terms: usize,
     stats: &mut ContinuationStats,
-) -> Result<[(Vec<TaylorModel>, [Float; 4], State); 2], String> {
+) -> Result<[TipSolution; 2], String> {
     let h = Rational::from(matching - tip); // η = tip + h x, h < 0
     let local = ode.recentred(tip, &h);
     let one = ring.constant(&Rational::from(1));
@@ -302,7 +313,7 @@ pub fn tip_series(
         stats.total_terms += n;
         let mut state = end_values(ring, &end_weights(ring, &h, n), &coeffs);
         widen_by_tails(&mut state, &tails, &h);
-        out.push((coeffs, tails, state));
+        out.push(TipSolution { coeffs, tails, state });
     }
     let second = out.pop().expect("two states");
     let first = out.pop().expect("two states");

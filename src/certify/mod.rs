@@ -16,7 +16,7 @@ pub use certified::{
     Certificate, CertifiedMode, CertifyOptions, DEFAULT_MAX_STEP_TERMS, MAX_CERTIFIED_DIGITS, TruncationBound, certify,
     check_certify_options, choose_degree, power_of_two_at_least,
 };
-pub use continuation::{ContinuationStats, State, choose_step, continue_states, tip_series, tip_states};
+pub use continuation::{ContinuationStats, State, TipSolution, choose_step, continue_states, tip_series, tip_states};
 pub use enclosure::determinant_model;
 pub use proof::{
     ComplexPair, NegativeEigenvalue, ProvedRoot, RootProof, Spectrum, SpectrumProof, number_spectrum, prove_roots,

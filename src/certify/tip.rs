@@ -13,7 +13,7 @@
 //! closed form) plus v, bounded by the Volterra series of the integral
 //! equation for v.  Every bound is rounded outward in MPFR.
 
-use super::continuation::State;
+use super::continuation::{State, TipSolution};
 use crate::boundary::{EndCondition, Problem, plain_series_applies};
 use crate::model::Taper;
 use crate::series::TaylorModel;
@@ -67,7 +67,7 @@ pub fn near_tip(problem: &Problem) -> Option<NearTip> {
     Some(NearTip {
         tip,
         order,
-        nu_per_lambda1: Rational::from(q / p).abs(),
+        nu_per_lambda1: (q / p).abs(),
         gap,
     })
 }
@@ -223,7 +223,7 @@ fn correction(a: u32, eps: &Rational, s: &Rational, nu: &Float, u2: &Float, u3: 
 /// (else the correction costs accuracy and re-expansion to η = 1 is better).
 pub fn near_tip_states(
     near: &NearTip,
-    series: [(Vec<TaylorModel>, [Float; 4], State); 2],
+    series: [TipSolution; 2],
     ring_prec: u32,
     lambda1_scale: &Rational,
     matching: &Rational,
@@ -241,7 +241,12 @@ pub fn near_tip_states(
     let mut accurate = true;
     let mut edges = Vec::with_capacity(2);
     let mut states = Vec::with_capacity(2);
-    for (coeffs, tails, mut state) in series {
+    for TipSolution {
+        coeffs,
+        tails,
+        mut state,
+    } in series
+    {
         let u2 = mul(&derivative_bound(&coeffs, &tails[2], 2, 2, &x_end), &pow(&inv_s, 2));
         let u3 = mul(&derivative_bound(&coeffs, &tails[3], 3, 3, &x_end), &pow(&inv_s, 3));
         let c = correction(near.order, &near.gap, &s, &nu, &u2, &u3);
