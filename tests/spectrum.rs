@@ -567,3 +567,28 @@ fn cone_one_googolth_short_of_sharp_is_solved() {
         );
     }
 }
+
+/// From the command line, β = 1 − 10^-30: three certified modes at once
+/// (the sharp cone's 17.4164576741972735…, 35.0269759566952659…,
+/// 57.3796409776707552… to the digits continuity allows); under thrust,
+/// where 1/β is an irregular singular point, a one-line error and exit 2,
+/// never an empty table with exit 0.
+#[test]
+fn near_sharp_cone_from_the_command_line() {
+    let beta = format!("0.{}", "9".repeat(30));
+    let (code, out, err) = amdm(&["solve", "--taper", "cone", "--beta", &beta, "--modes", "3"]);
+    assert_eq!(code, 0, "{err}");
+    let sharp = common::closed_form::cone_free_free_omegas(&Rational::from(1), 3, 128);
+    let rows: Vec<&str> = out.lines().filter(|l| l.contains("certified: Ω ∈")).collect();
+    assert_eq!(rows.len(), 3, "{out}");
+    for (row, omega) in rows.iter().zip(&sharp) {
+        let value: f64 = row.split_whitespace().nth(1).unwrap().parse().unwrap();
+        assert!((value - omega.to_f64()).abs() < 1e-12, "{row} vs {omega}");
+    }
+    let (code, out, err) = amdm(&["solve", "--taper", "cone", "--beta", &beta, "--thrust", "1"]);
+    assert_eq!(code, 2, "{out}");
+    assert!(
+        err.contains("irregular singular point") && err.lines().count() == 1,
+        "{err}"
+    );
+}

@@ -105,6 +105,16 @@ pub fn determinant_model(
     // from the Frobenius solutions about η_s = 1/β (docs/method.md §5.9),
     // unless their correction costs accuracy and re-expansion to η = 1 can
     // still reach the end (ε ≥ 2^-64)
+    let far = Rational::from((1, Integer::from(1) << 64u32));
+    if let Some(near) = near_tip(problem)
+        && (ring.lambda2 != 0 || ring.lambda2_radius != 0)
+        && near.gap < far
+    {
+        return Err(format!(
+            "under thrust the point η = 1/β, {} past the free end, is an irregular singular point (N ≠ 0 where p and q vanish): re-expansion cannot reach η = 1 closer than 2^-64 to it",
+            rug::Float::with_val(32, &near.gap).to_string_radix(10, Some(3))
+        ));
+    }
     if let Some(near) = near_tip(problem)
         && ring.lambda2 == 0
         && ring.lambda2_radius == 0
@@ -114,7 +124,7 @@ pub fn determinant_model(
         let mut tip_stats = ContinuationStats::default();
         let z = tip_series(&problem.ode, ring, &near.tip, &matching, max_terms, &mut tip_stats)
             .and_then(|series| near_tip_states(&near, series, ring.prec, &ring.lambda1_scale, &matching));
-        let unreachable = near.gap < Rational::from((1, Integer::from(1) << 64u32));
+        let unreachable = near.gap < far;
         match z {
             Ok((z, accurate)) if accurate || unreachable => {
                 stats.max_terms = stats.max_terms.max(tip_stats.max_terms);
