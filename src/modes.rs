@@ -36,7 +36,7 @@
 use crate::boundary::{End, Problem, initial_basis};
 
 mod piecewise;
-use crate::certify::Certificate;
+use crate::certify::{Certificate, NegativeEigenvalue};
 use crate::error::{AmdmError, Result};
 use crate::model::{poly_derivative, poly_eval};
 use crate::poly::{QPoly, QTerm};
@@ -105,6 +105,29 @@ pub fn certified_modes(cert: &Certificate) -> Vec<SolvedMode> {
             },
         })
         .collect()
+}
+
+/// The record of a proved negative real eigenvalue λ1 < 0 (a statically
+/// unstable, divergent mode) in the form the mode shapes take: `bounds` hold
+/// its λ1 enclosure and, in the Ω fields, the growth rate √(−λ1), which is
+/// what the shape reports print for λ1 < 0 (docs/modes.md).
+pub fn negative_mode(negative: &NegativeEigenvalue, terms: usize) -> SolvedMode {
+    SolvedMode {
+        index: negative.index,
+        bounds: RootBounds {
+            lambda1_lo: negative.lambda1_lo.clone(),
+            lambda1_hi: negative.lambda1_hi.clone(),
+            omega_lo: negative.growth_lo.clone(),
+            omega_hi: negative.growth_hi.clone(),
+        },
+        terms,
+        converged: negative.certified,
+        status: if negative.certified {
+            "certified: λ1 < 0, statically unstable (divergence), growth rate √(−λ1)".to_string()
+        } else {
+            "not certified: the proved enclosure of λ1 < 0 is wider than the digits asked".to_string()
+        },
+    }
 }
 
 /// The midpoint of the λ1 enclosure as an exact rational.

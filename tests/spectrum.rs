@@ -592,3 +592,51 @@ fn near_sharp_cone_from_the_command_line() {
         "{err}"
     );
 }
+
+/// `mode --mode 1` of the free–pinned beam under thrust is the statically
+/// unstable mode λ1 ≈ −4.5179: its shape is exported (not refused), labelled
+/// by its growth rate, at a λ1 inside the independent root, and its slope
+/// ratio c̄_1/c̄_0 = φ'(0)/φ(0) is the reference's −Y_10(1)/Y_01(1) (the
+/// combination of the two free-end solutions of the series above that is
+/// pinned at η = 1); a complex pair stays refused with its reason.
+#[test]
+fn negative_eigenvalue_shape_is_exported() {
+    let (code, out, err) = amdm(&[
+        "mode", "--taper", "uniform", "--left", "free", "--right", "pinned", "--thrust", "1", "--mode", "1",
+        "--digits", "30", "--export", "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["mode"]["kind"], "negative", "{out}");
+    assert!(v["mode"]["status"].as_str().unwrap().contains("statically unstable"));
+    let l2 = Float::with_val(PREC, 1);
+    let reference = bisect(&|x: &Float| determinant(x, &l2, "pinned", false), -5.0, -4.0);
+    let parse = |s: &serde_json::Value| Float::with_val(PREC, Float::parse(s.as_str().unwrap()).unwrap());
+    let lambda1 = Float::with_val(
+        PREC,
+        Rational::from_str_radix(v["lambda1_exact"].as_str().unwrap(), 10).unwrap(),
+    );
+    let rel = Float::with_val(PREC, Float::with_val(PREC, &lambda1 - &reference) / &reference).abs();
+    assert!(rel < 1e-29, "λ1 = {lambda1} vs {reference}");
+    let growth = parse(&v["mode"]["growth_rate"]);
+    let expected = Float::with_val(PREC, -&reference).sqrt();
+    assert!(
+        Float::with_val(PREC, &growth - &expected).abs() < 1e-28,
+        "{growth} vs {expected}"
+    );
+    let a = state_at_one(1, 0, &reference, &l2, false);
+    let b = state_at_one(0, 1, &reference, &l2, false);
+    let ratio = -Float::with_val(PREC, &a[0] / &b[0]);
+    let c = &v["coefficients"];
+    let exported = Float::with_val(PREC, parse(&c[1]) / parse(&c[0]));
+    assert!(
+        Float::with_val(PREC, &exported - &ratio).abs() < 1e-25,
+        "{exported} vs {ratio}"
+    );
+    // the summary names the growth rate, not Ω
+    let (code, out, _) = amdm(&[
+        "mode", "--taper", "uniform", "--left", "free", "--right", "pinned", "--thrust", "1", "--mode", "1",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.contains("√(−λ1) = 2.1255337027") && !out.contains("Ω = "), "{out}");
+}

@@ -202,25 +202,31 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
             lambda1_degree: None,
         },
     )?;
+    // a negative real eigenvalue is shaped like the others (at the exact λ1
+    // inside its enclosure); a complex pair is refused (docs/modes.md)
+    let mut negative = None;
     if let Some(sp) = &cert.spectrum {
-        let pair = sp.pairs.iter().find(|p| p.index == a.mode || p.index + 1 == a.mode);
-        if sp.negative.iter().any(|n| n.index == a.mode) || pair.is_some() {
-            let what = if pair.is_some() {
-                "one of a complex pair (flutter)"
-            } else {
-                "a negative real eigenvalue (divergence)"
-            };
+        if sp.pairs.iter().any(|p| p.index == a.mode || p.index + 1 == a.mode) {
             return Err(AmdmError::invalid(
                 "--mode",
                 format!(
-                    "mode {} is {what}: shapes are exported for vibration modes (λ1 > 0) only",
+                    "mode {} is one of a complex pair (flutter): its shape is complex and its enclosure not certified, so no shape is exported",
                     a.mode
                 ),
             ));
         }
+        negative = sp
+            .negative
+            .iter()
+            .find(|n| n.index == a.mode)
+            .map(|n| amdm::modes::negative_mode(n, cert.truncation.max_terms));
     }
     let certified = certified_modes(&cert);
-    let Some(solved) = certified.iter().find(|m| m.index == a.mode && m.converged) else {
+    let Some(solved) = negative
+        .iter()
+        .chain(&certified)
+        .find(|m| m.index == a.mode && m.converged)
+    else {
         return Err(AmdmError::too_large(
             "--mode",
             format!(

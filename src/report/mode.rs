@@ -62,6 +62,19 @@ pub fn mode_object(solved: &SolvedMode, index: usize, digits: u32, determinant_t
         "omega_upper": decimal(&b.omega_hi, digits + 5, Round::Up),
         "status": solved.status,
     });
+    if b.lambda1_hi < 0 {
+        // the Ω fields hold the growth rate √(−λ1) (modes::negative_mode)
+        v = json!({
+            "index": index,
+            "kind": "negative",
+            "lambda1_lower": decimal(&b.lambda1_lo, digits + 5, Round::Down),
+            "lambda1_upper": decimal(&b.lambda1_hi, digits + 5, Round::Up),
+            "growth_rate": decimal(&midpoint(&b.omega_lo, &b.omega_hi), digits, Round::Nearest),
+            "growth_rate_lower": decimal(&b.omega_lo, digits + 5, Round::Down),
+            "growth_rate_upper": decimal(&b.omega_hi, digits + 5, Round::Up),
+            "status": solved.status,
+        });
+    }
     if let Some(n) = determinant_terms {
         v["determinant_terms"] = json!(n);
     }
@@ -168,7 +181,8 @@ pub fn mode_summary(
         shape.index, input.taper, input.alpha, input.beta, input.thrust_lambda2, input.left, input.right, input.model
     );
     out.push_str(&format!(
-        "Ω = {} ({}), λ1 = {} (exact rational at which C_m were evaluated: {})\n",
+        "{} = {} ({}), λ1 = {} (exact rational at which C_m were evaluated: {})\n",
+        frequency_name(solved),
         decimal(&midpoint(&b.omega_lo, &b.omega_hi), digits, Round::Nearest),
         solved.status,
         decimal(
@@ -247,6 +261,16 @@ pub fn mode_figure(input: &InputEcho, solved: &SolvedMode, shape: &ModeShape, sa
     )
 }
 
+/// "Ω", or "√(−λ1)" for a negative real eigenvalue (a statically unstable
+/// mode, whose bounds carry the growth rate in the Ω fields).
+fn frequency_name(solved: &SolvedMode) -> &'static str {
+    if solved.bounds.lambda1_hi < 0 {
+        "√(−λ1)"
+    } else {
+        "Ω"
+    }
+}
+
 /// φ̄ and φ̄''/Ω of mode `index` on one set of axes, under `title`; `detail`
 /// (the truncation order or the sub-pieces) goes into the panel's title.
 pub fn shape_figure(title: String, detail: &str, solved: &SolvedMode, index: usize, samples: &[Sample]) -> Figure {
@@ -265,7 +289,10 @@ pub fn shape_figure(title: String, detail: &str, solved: &SolvedMode, index: usi
     Figure {
         title,
         panels: vec![Panel {
-            title: format!("Ω{index} = {omega}, {detail}, normalised ∫₀¹ φ² dη = 1"),
+            title: format!(
+                "{}{index} = {omega}, {detail}, normalised ∫₀¹ φ² dη = 1",
+                frequency_name(solved)
+            ),
             x_label: "η = x/l".into(),
             y_label: "normalised deflection".into(),
             series: vec![
@@ -276,7 +303,7 @@ pub fn shape_figure(title: String, detail: &str, solved: &SolvedMode, index: usi
                     colour: 0,
                 },
                 Series {
-                    label: format!("curvature φ{index}''(η) / Ω{index}"),
+                    label: format!("curvature φ{index}''(η) / {}{index}", frequency_name(solved)),
                     points: curvature,
                     style: Style::Dashed,
                     colour: 1,
