@@ -639,4 +639,10 @@ fn negative_eigenvalue_shape_is_exported() {
     ]);
     assert_eq!(code, 0);
     assert!(out.contains("√(−λ1) = 2.1255337027") && !out.contains("Ω = "), "{out}");
+    // past the rocket's first flutter (α = 1/4, λ2 = 5) modes 2–3 are a pair
+    let (code, _, err) = amdm(&[
+        "mode", "--taper", "cone", "--alpha", "1/4", "--thrust", "5", "--mode", "2",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("complex pair") && err.lines().count() == 1, "{err}");
 }
