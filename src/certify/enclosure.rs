@@ -10,7 +10,7 @@
 //! - Sharp tip (β = 1, paper Table 2): they are continued to η = 1/2 and
 //!   matched with the two solutions bounded at the tip, D = det[Y1 Y2 Z1 Z2].
 
-use super::continuation::{ContinuationStats, State, continue_states, tip_series, tip_states};
+use super::continuation::{ContinuationStats, ModelFailure, State, continue_states, tip_series, tip_states};
 use super::tip::{near_tip, near_tip_states};
 use crate::boundary::{
     End, EndCondition, Jump, Problem, apply_jump, beam_jumps, end_determinant, has_sharp_tip, initial_basis,
@@ -70,17 +70,14 @@ pub fn determinant_model(
     ring: &TaylorModelRing,
     max_terms: usize,
     stats: &mut ContinuationStats,
-) -> Result<TaylorModel, String> {
+) -> Result<TaylorModel, ModelFailure> {
     let sharp = has_sharp_tip(problem);
     if sharp {
         if problem.right != EndCondition::Free {
-            return Err("a sharp tip (β = 1) has zero section: only a free tip (--right free) is meaningful".into());
+            return Err(ModelFailure::SharpTipNotFree);
         }
         if ring.lambda2 != 0 || ring.lambda2_radius != 0 {
-            return Err(
-                "under thrust the sharp tip is an irregular singular point (N(1) ≠ 0 while p, q vanish); certified only for λ2 = 0"
-                    .into(),
-            );
+            return Err(ModelFailure::SharpTipUnderThrust);
         }
     }
     // initial_basis gives Taylor coefficients C_k; states hold φ^(k)(0) = k! C_k.
@@ -110,15 +107,11 @@ pub fn determinant_model(
         && (ring.lambda2 != 0 || ring.lambda2_radius != 0)
         && near.gap < far
     {
-        return Err(format!(
-            "under thrust the point η = 1/β, {} past the free end, is an irregular singular point (N ≠ 0 where p and q vanish): re-expansion cannot reach η = 1 closer than 2^-64 to it",
-            rug::Float::with_val(32, &near.gap).to_string_radix(10, Some(3))
-        ));
+        return Err(ModelFailure::NearTipUnderThrust { gap: near.gap });
     }
     if let Some(near) = near_tip(problem)
         && ring.lambda2 == 0
         && ring.lambda2_radius == 0
-        && near.gap <= Rational::from((1, 64))
     {
         let matching = Rational::from((1, 2));
         let mut tip_stats = ContinuationStats::default();

@@ -13,7 +13,7 @@
 //! closed form) plus v, bounded by the Volterra series of the integral
 //! equation for v.  Every bound is rounded outward in MPFR.
 
-use super::continuation::{State, TipSolution};
+use super::continuation::{ModelFailure, State, TipSolution};
 use crate::boundary::{EndCondition, Problem, plain_series_applies};
 use crate::model::Taper;
 use crate::series::TaylorModel;
@@ -37,7 +37,7 @@ pub struct NearTip {
 }
 
 /// The near-sharp tip of `problem`, when it has one: a cone or wedge preset
-/// with 1/2 < β < 1, a free right end, one piece and no stations, whose
+/// with 1/β − 1 ≤ 1/64, a free right end, one piece and no stations, whose
 /// coefficients about η_s = 1/β are the monomials P σ^a and Q σ^(a−2).
 pub fn near_tip(problem: &Problem) -> Option<NearTip> {
     let beam = &problem.beam;
@@ -64,6 +64,9 @@ pub fn near_tip(problem: &Problem) -> Option<NearTip> {
     let p = monomial(&local.p, order as usize)?;
     let q = monomial(&local.q, order as usize - 2)?;
     let gap = Rational::from(&tip - 1u32);
+    if gap > Rational::from((1, 64)) {
+        return None;
+    }
     Some(NearTip {
         tip,
         order,
@@ -227,12 +230,11 @@ pub fn near_tip_states(
     ring_prec: u32,
     lambda1_scale: &Rational,
     matching: &Rational,
-) -> Result<([State; 2], bool), String> {
+) -> Result<([State; 2], bool), ModelFailure> {
     let s = Rational::from(&near.tip - matching);
+    // near_tip keeps ε ≤ 1/64, so ε < S = η_s − 1/2 ≤ 1 for the matching point 1/2
     if s > 1 || s <= near.gap {
-        return Err(format!(
-            "the matching point η = {matching} is not between 1/β − 1 and the free end"
-        ));
+        return Err(ModelFailure::NearTipNotSeparated);
     }
     let nu = up(&Rational::from(lambda1_scale * &near.nu_per_lambda1));
     let inv_s = up(&Rational::from(s.recip_ref()));
@@ -277,7 +279,7 @@ pub fn near_tip_states(
     let diag = Float::with_val_round(PREC, low(e11) * low(e22), Round::Down).0;
     let off = mul(&add(&x_end, e12), e21);
     if !(*e11 < 1 && *e22 < 1 && diag > off) {
-        return Err("the free-end solutions of the near-sharp tip could not be proved independent".into());
+        return Err(ModelFailure::NearTipNotSeparated);
     }
     let second = states.pop().expect("two states");
     let first = states.pop().expect("two states");
