@@ -19,8 +19,10 @@
 //! D/u^k − P_{≥k}/u^k is analytic on the disc, and by the maximum principle it is
 //! bounded by E + Σ_{i<k}|p_i| there.
 
+use crate::poly::{zpoly_derivative, zpoly_eval};
 use crate::roots::{AdaptiveSign, Dyadic, IsolatingInterval, SturmSequence, isolate_roots_in, refine_root};
 use crate::series::TaylorModel;
+use rug::float::Round;
 use rug::{Float, Integer, Rational};
 
 /// One certified root: u = λ1/Λ ∈ [lo, hi], exactly one zero of D there.
@@ -54,23 +56,6 @@ pub struct RootProof {
 /// A short decimal for messages (6 significant digits).
 fn approx(x: &Rational) -> String {
     format!("{:.6}", rug::Float::with_val(64, x))
-}
-
-fn eval(p: &[Integer], x: &Rational) -> Rational {
-    let mut acc = Rational::new();
-    for c in p.iter().rev() {
-        acc *= x;
-        acc += c;
-    }
-    acc
-}
-
-fn derivative(p: &[Integer]) -> Vec<Integer> {
-    p.iter()
-        .enumerate()
-        .skip(1)
-        .map(|(k, c)| Integer::from(c * k as u32))
-        .collect()
 }
 
 fn dyadic_of(r: &Rational) -> Option<Dyadic> {
@@ -226,7 +211,7 @@ fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
         next_event: next,
     };
     let zero = Rational::new();
-    let p0 = eval(&s.n, &zero);
+    let p0 = zpoly_eval(&s.n, &zero);
     let mut upper = s.n.clone();
     upper[0] -= &s.ebar;
     let mut lower = s.n.clone();
@@ -274,7 +259,7 @@ fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
     let mut sign = p0.cmp0() as i32;
     let mut roots = Vec::new();
     let mut k = 0;
-    let deriv = derivative(&s.n);
+    let deriv = zpoly_derivative(&s.n);
     let m2: Integer =
         s.n.iter()
             .enumerate()
@@ -321,12 +306,12 @@ fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
         let (l, _) = refine(enter);
         let (_, r) = refine(exit);
         let ebar = Rational::from(&s.ebar);
-        let at_l = eval(&s.n, &l) * sign;
-        let at_r = eval(&s.n, &r) * -sign;
+        let at_l = zpoly_eval(&s.n, &l) * sign;
+        let at_r = zpoly_eval(&s.n, &r) * -sign;
         if at_l <= ebar || at_r <= ebar {
             return done(roots, Some("an edge check failed after refinement".into()), false, next);
         }
-        let slope = eval(&deriv, &l).abs();
+        let slope = zpoly_eval(&deriv, &l).abs();
         let drift = &m2 * Rational::from(&r - &l);
         let cauchy = &ebar / (1 - Rational::from(&r));
         if slope - drift <= cauchy {
@@ -361,7 +346,7 @@ pub fn prove_roots(det: &TaylorModel, rigid: usize, wanted: usize, u_end: &Ratio
         Err(why) => return fail(Rational::new(), Rational::new(), why),
     };
     let (bound, scale) = (s.bound.clone(), s.scale.clone());
-    let p0 = eval(&s.n, &Rational::new());
+    let p0 = zpoly_eval(&s.n, &Rational::new());
     if Rational::from(p0.abs_ref()) <= s.ebar {
         return fail(
             bound,
@@ -428,7 +413,7 @@ pub fn prove_spectrum(
         Ok(s) => s,
         Err(why) => return fail(why),
     };
-    if Rational::from(eval(&s.n, &Rational::new()).abs_ref()) <= s.ebar {
+    if Rational::from(zpoly_eval(&s.n, &Rational::new()).abs_ref()) <= s.ebar {
         return fail("|D| is not separated from 0 at λ1 = 0".into());
     }
     let Some(end) = dyadic_of(u_end) else {
@@ -529,9 +514,19 @@ fn winding_count(s: &Scaled, rho: &Rational) -> std::result::Result<usize, Strin
         lip += Rational::from(c.abs_ref()) * k as u32 * &pw;
         pw *= rho;
     }
+    // M2 = Σ k(k−1)|p_k|ρ^{k−2} ≥ sup|P″| on the disc |u| ≤ ρ
+    let mut curv = Rational::new();
+    let mut pw = Rational::from(1);
+    for (k, c) in s.n.iter().enumerate().skip(2) {
+        curv += Rational::from(c.abs_ref()) * (k * (k - 1)) as u32 * &pw;
+        pw *= rho;
+    }
     let ebar = Rational::from(&s.ebar);
-    // P at ρ i^q ((1 − t²) + 2t i)/(1 + t²), t = a/2^j, as a Gaussian rational
-    let eval_at = |q: u32, a: &Integer, j: u32| -> (GaussianPoint, Integer) {
+    let up = |r: &Rational| Float::with_val_round(64, r, Round::Up).0;
+    let (lip_up, curv_up, ebar_up) = (up(&lip), up(&curv), up(&ebar));
+    // P and P′ at ρ i^q ((1 − t²) + 2t i)/(1 + t²), t = a/2^j, as Gaussian
+    // rationals: (P numerator, its denominator, P′ numerator, its denominator)
+    let eval_at = |q: u32, a: &Integer, j: u32| -> (GaussianPoint, Integer, GaussianPoint, Integer) {
         let two_j = Integer::from(1) << j;
         let t2 = Integer::from(a * a);
         let s2 = Integer::from(&two_j * &two_j);
@@ -545,20 +540,33 @@ fn winding_count(s: &Scaled, rho: &Rational) -> std::result::Result<usize, Strin
         let qden = Integer::from(&s2 + &t2) * rho.denom();
         let (x, y) = (x * rho.numer(), y * rho.numer());
         // Horner on numerators: acc = acc·(x + iy) + n_k qden^{d−1−k}
+        // and for P′ = Σ k p_k z^{k−1} over qden^{d−2}: dacc = dacc·(x + iy) + acc
         let mut re = Integer::from(&s.n[d - 1]);
         let mut im = Integer::new();
+        let (mut dre, mut dim) = (Integer::new(), Integer::new());
         let mut qpow = Integer::from(1);
-        for c in s.n[..d - 1].iter().rev() {
+        let mut dpow = Integer::from(1);
+        for (i, c) in s.n[..d - 1].iter().rev().enumerate() {
+            if i > 0 {
+                dpow *= &qden;
+            }
+            let ndre = Integer::from(&dre * &x) - Integer::from(&dim * &y) + &re;
+            let ndim = Integer::from(&dre * &y) + Integer::from(&dim * &x) + &im;
+            dre = ndre;
+            dim = ndim;
             qpow *= &qden;
             let nre = Integer::from(&re * &x) - Integer::from(&im * &y) + Integer::from(c * &qpow);
             let nim = Integer::from(&re * &y) + Integer::from(&im * &x);
             re = nre;
             im = nim;
         }
-        // value = (re + i im) / qden^{d−1}
-        (GaussianPoint { re, im }, qpow)
+        // value = (re + i im) / qden^{d−1}, derivative (dre + i dim) / qden^{d−2}
+        (GaussianPoint { re, im }, qpow, GaussianPoint { re: dre, im: dim }, dpow)
     };
-    let mut polygon: Vec<(Rational, Rational)> = Vec::new();
+    // the points as Gaussian integers over positive denominators: the tests
+    // below need only signs and one comparison of norms, so no fraction is
+    // ever reduced
+    let mut polygon: Vec<GaussianPoint> = Vec::new();
     const MAX_DEPTH: u32 = 40;
     const MAX_POINTS: usize = 200_000;
     for q in 0..4u32 {
@@ -566,18 +574,49 @@ fn winding_count(s: &Scaled, rho: &Rational) -> std::result::Result<usize, Strin
         // is a multiple of the step, so the walk lands on t = 1 exactly
         let (mut a, mut j) = (Integer::new(), 0u32);
         while Integer::from(&a >> j) < 1u32 {
-            let (g, den) = eval_at(q, &a, j);
-            let (re, im) = (Rational::from((g.re, den.clone())), Rational::from((g.im, den)));
-            let norm2 = Rational::from(&re * &re) + Rational::from(&im * &im);
-            polygon.push((re, im));
+            let (g, den, dg, dden) = eval_at(q, &a, j);
+            // |P(z_a)|² · den² as an integer, compared with margin² · den²
+            let norm2 = Integer::from(&g.re * &g.re) + Integer::from(&g.im * &g.im);
+            let den2 = Integer::from(&den * &den);
+            // |P(z_a)| rounded down and |P′(z_a)| rounded up
+            let quotient = |num: &Integer, den: &Integer, round: Round| {
+                let (n, d) = (
+                    Float::with_val_round(64, num, round).0,
+                    Float::with_val_round(64, den, if round == Round::Up { Round::Down } else { Round::Up }).0,
+                );
+                let mut q = Float::with_val_round(64, &n / &d, round).0;
+                q.sqrt_round(round);
+                q
+            };
+            let size_lo = quotient(&norm2, &den2, Round::Down);
+            let dnorm2 = Integer::from(&dg.re * &dg.re) + Integer::from(&dg.im * &dg.im);
+            let slope_hi = quotient(&dnorm2, &Integer::from(&dden * &dden), Round::Up);
+            polygon.push(g);
             if polygon.len() > MAX_POINTS {
                 return Err("the circle needs too many points (a zero of P lies near it)".into());
             }
             let mut k = j.max(2);
             loop {
+                // the arc from z_a has length δ ≤ 2ρ·2^−k and stays in the disc:
+                // |P(z) − P(z_a)| ≤ |P′(z_a)|δ + M2 δ²/2 (Taylor) and ≤ L δ
+                let delta = Float::with_val_round(64, &Rational::from(rho * 2u32), Round::Up).0 >> k;
+                let taylor = {
+                    let lin = Float::with_val_round(64, &slope_hi * &delta, Round::Up).0;
+                    let d2 = Float::with_val_round(64, &delta * &delta, Round::Up).0;
+                    let quad = Float::with_val_round(64, &curv_up * &d2, Round::Up).0 >> 1u32;
+                    Float::with_val_round(64, &lin + &quad, Round::Up).0
+                };
+                let global = Float::with_val_round(64, &lip_up * &delta, Round::Up).0;
+                let moved = if taylor < global { taylor } else { global };
+                if Float::with_val_round(64, &moved + &ebar_up, Round::Up).0 < size_lo {
+                    break;
+                }
                 let dt = Rational::from((Integer::from(1), Integer::from(1) << k));
                 let margin = &ebar + Rational::from(&lip * 2u32) * rho * &dt;
-                if norm2 > Rational::from(&margin * &margin) {
+                let (mnum, mden) = margin.into_numer_denom();
+                let lhs = Integer::from(&norm2 * &mden) * &mden;
+                let rhs = Integer::from(&mnum * &mnum) * &den2;
+                if lhs > rhs {
                     break;
                 }
                 k += 1;
@@ -597,15 +636,15 @@ fn winding_count(s: &Scaled, rho: &Rational) -> std::result::Result<usize, Strin
             }
         }
     }
-    // winding number of the closed polygon about 0 (exact crossing count)
+    // winding number of the closed polygon about 0 (exact crossing count;
+    // the denominators are positive, so the signs are the numerators')
     let mut wn: i64 = 0;
     for i in 0..polygon.len() {
-        let (ar, ai) = &polygon[i];
-        let (br, bi) = &polygon[(i + 1) % polygon.len()];
-        let cross = Rational::from(ar * bi) - Rational::from(ai * br);
-        if *ai <= 0 && *bi > 0 && cross > 0 {
+        let (a, b) = (&polygon[i], &polygon[(i + 1) % polygon.len()]);
+        let cross = Integer::from(&a.re * &b.im) - Integer::from(&a.im * &b.re);
+        if a.im <= 0 && b.im > 0 && cross > 0 {
             wn += 1;
-        } else if *bi <= 0 && *ai > 0 && cross < 0 {
+        } else if b.im <= 0 && a.im > 0 && cross < 0 {
             wn -= 1;
         }
     }
@@ -829,4 +868,184 @@ pub fn number_spectrum(spectrum: &mut Spectrum, positive: &[Float]) -> Vec<usize
         next += 2;
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    //! Synthetic models: a polynomial P with dyadic coefficients and a bound E
+    //! chosen by hand, so the function the model stands for (D = P itself, or
+    //! any analytic D within E of P on the disc) and its roots are known.
+    use super::*;
+
+    fn q(n: i64, d: u64) -> Rational {
+        Rational::from((n, d))
+    }
+
+    /// The model P + [−E, E] (coefficients exact at 128 bits).
+    fn model(p: &[Rational], e: &Rational) -> TaylorModel {
+        let coeffs = p.iter().map(|c| Float::with_val(128, c)).collect();
+        TaylorModel::new(coeffs, &Float::with_val(64, e))
+    }
+
+    fn contains(r: &ProvedRoot, x: &Rational) -> bool {
+        r.lo <= *x && *x <= r.hi
+    }
+
+    #[test]
+    fn a_crossing_component_proves_its_root() {
+        // P = 1 − 4u, one root at u = 1/4; E = 2^-10
+        let det = model(&[q(1, 1), q(-4, 1)], &q(1, 1024));
+        let p = prove_roots(&det, 0, 1, &q(1, 2), 20);
+        assert_eq!(p.stopped, None);
+        assert_eq!(p.roots.len(), 1);
+        let r = &p.roots[0];
+        assert!(contains(r, &q(1, 4)), "[{}, {}]", r.lo, r.hi);
+        // the enclosure is the component [(1 − E)/4, (1 + E)/4], edges refined outward
+        assert!(r.lo <= q(1023, 4096) && r.hi >= q(1025, 4096));
+        assert!(Rational::from(&r.hi - &r.lo) < q(1, 2000));
+        assert_eq!(p.bound, q(1, 1024));
+        assert_eq!(p.next_event, None);
+    }
+
+    #[test]
+    fn asking_beyond_the_last_root_exhausts_the_range() {
+        // the same model, two roots wanted: only one lies in (0, 1/2]
+        let det = model(&[q(1, 1), q(-4, 1)], &q(1, 1024));
+        let p = prove_roots(&det, 0, 2, &q(1, 2), 20);
+        assert_eq!(p.roots.len(), 1);
+        assert!(p.range_exhausted);
+        assert!(
+            p.stopped
+                .as_deref()
+                .is_some_and(|s| s.starts_with("no further eigenvalue"))
+        );
+    }
+
+    #[test]
+    fn a_touching_component_is_not_proved() {
+        // P = (1 − 4u)², a double root at 1/4: P − E has two roots there, P + E
+        // none, so |P| ≤ E is entered and left from the same side.  Both
+        // D = P − E/2 (two roots) and D = P + E/2 (none) fit the model.
+        let det = model(&[q(1, 1), q(-8, 1), q(16, 1)], &q(1, 128));
+        let p = prove_roots(&det, 0, 1, &q(1, 2), 20);
+        assert!(p.roots.is_empty());
+        assert!(!p.range_exhausted);
+        let why = p.stopped.expect("a reason");
+        assert!(why.contains("dips below the bound without crossing"), "{why}");
+        // the band begins where P = E: (1 − 4u)² = 1/128, u = (1 − 1/√128)/4 ≈ 0.2279;
+        // the event is a lower bound of that (the left end of its bracket)
+        let next = p.next_event.expect("the band's left end");
+        assert!(next <= q(2279, 10000), "{next}");
+    }
+
+    #[test]
+    fn a_band_reaching_the_end_of_the_range_is_too_wide() {
+        // P = 1 − 4u, E = 1/2: |P| ≤ E on [1/8, 3/8], past u_end = 1/4
+        let det = model(&[q(1, 1), q(-4, 1)], &q(1, 2));
+        let p = prove_roots(&det, 0, 1, &q(1, 4), 20);
+        assert!(p.roots.is_empty());
+        assert_eq!(
+            p.stopped.as_deref(),
+            Some("|D| ≤ E up to the end of the range: the bound is too large")
+        );
+        assert!(p.next_event.is_some_and(|x| x <= q(1, 8)));
+    }
+
+    #[test]
+    fn a_band_covering_zero_is_too_wide() {
+        // E = 2 > |P(0)| = 1: no separation at λ1 = 0
+        let det = model(&[q(1, 1), q(-4, 1)], &q(2, 1));
+        let p = prove_roots(&det, 0, 1, &q(1, 2), 20);
+        assert!(p.roots.is_empty());
+        assert!(
+            p.stopped
+                .expect("a reason")
+                .starts_with("|D| is not separated from 0 at λ1 = 0")
+        );
+    }
+
+    #[test]
+    fn a_slope_below_cauchys_bound_does_not_prove_uniqueness() {
+        // P = 1 − 9u/8 (root 8/9), E = 3/32: P crosses the band on
+        // [5/6, 35/36], but |P'| = 9/8 < E/(1 − 35/36) = 27/8, so D may wiggle
+        let det = model(&[q(1, 1), q(-9, 8)], &q(3, 32));
+        let p = prove_roots(&det, 0, 1, &q(63, 64), 20);
+        assert!(p.roots.is_empty());
+        let why = p.stopped.expect("a reason");
+        assert!(why.contains("uniqueness not proved"), "{why}");
+    }
+
+    #[test]
+    fn the_rigid_order_must_be_right() {
+        // P = u²(1 − 4u): two roots at 0, one at 1/4
+        let det = model(&[q(0, 1), q(0, 1), q(1, 1), q(-4, 1)], &q(1, 1024));
+        // dividing out only u¹ leaves P/u vanishing at 0: not separated
+        let wrong = prove_roots(&det, 1, 1, &q(1, 2), 20);
+        assert!(wrong.roots.is_empty());
+        let why = wrong.stopped.expect("a reason");
+        assert!(why.contains("order above 1"), "{why}");
+        // with the order 2 the root at 1/4 is proved
+        let right = prove_roots(&det, 2, 1, &q(1, 2), 20);
+        assert_eq!(right.stopped, None);
+        assert!(contains(&right.roots[0], &q(1, 4)));
+    }
+
+    #[test]
+    fn a_negative_eigenvalue_is_proved_and_counted() {
+        // P = (1 + 4u)(1 − 2u) = 1 + 2u − 8u²: roots −1/4 and 1/2
+        let det = model(&[q(1, 1), q(2, 1), q(-8, 1)], &q(1, 1 << 20));
+        let end = q(3, 4);
+        let positive = prove_roots(&det, 0, 1, &end, 20);
+        assert!(contains(&positive.roots[0], &q(1, 2)));
+        let sp = prove_spectrum(&det, 0, &positive, &end, 20);
+        assert_eq!(sp.negative.len(), 1);
+        assert!(contains(&sp.negative[0], &q(-1, 4)));
+        assert!(sp.negative[0].hi < 0);
+        assert_eq!(sp.negative_stopped, None);
+        assert_eq!(sp.neg_end, end);
+        let (rho, zeros) = sp.disc.expect("a proved count");
+        assert!(rho > q(1, 2) && rho < end, "{rho}");
+        assert_eq!(zeros, 2);
+        assert_eq!(sp.complex_count, Some(0));
+    }
+
+    #[test]
+    fn a_complex_pair_is_counted_by_the_winding_number() {
+        // P = (1 − 2u)(1/16 + u²): the real root 1/2 and the pair ±i/4
+        let det = model(&[q(1, 16), q(-1, 8), q(1, 1), q(-2, 1)], &q(1, 1 << 24));
+        let end = q(3, 4);
+        let positive = prove_roots(&det, 0, 1, &end, 20);
+        assert_eq!(positive.stopped, None);
+        assert!(contains(&positive.roots[0], &q(1, 2)));
+        let sp = prove_spectrum(&det, 0, &positive, &end, 20);
+        assert!(sp.negative.is_empty());
+        assert_eq!(sp.negative_stopped, None);
+        assert_eq!(sp.disc.as_ref().map(|d| d.1), Ok(3));
+        assert_eq!(sp.complex_count, Some(2));
+        // the pair's estimate, in λ1 units with Λ = 8: λ1 = ±2i
+        let spectrum = spectrum_of(&sp, &det, 0, &Rational::from(8), &|_, _| true, 64);
+        assert_eq!(spectrum.count_failure, None);
+        assert_eq!(spectrum.pairs.len(), 1);
+        let pair = &spectrum.pairs[0];
+        assert!(Float::with_val(64, pair.lambda1_re.abs_ref()) < 1e-12);
+        assert!(Float::with_val(64, &pair.lambda1_im - 2u32).abs() < 1e-12);
+    }
+
+    #[test]
+    fn no_circle_without_the_negative_range() {
+        // P = (1 − 2u)(1 + 4u)² = 1 + 6u − 32u³: the root 1/2 is proved, but
+        // the double root at −1/4 stops the negative walk short of it, so no
+        // circle holds the proved modes and the count is not claimed
+        let det = model(&[q(1, 1), q(6, 1), q(0, 1), q(-32, 1)], &q(1, 128));
+        let end = q(3, 4);
+        let positive = prove_roots(&det, 0, 1, &end, 20);
+        assert!(contains(&positive.roots[0], &q(1, 2)));
+        let sp = prove_spectrum(&det, 0, &positive, &end, 20);
+        assert!(sp.negative.is_empty());
+        let why = sp.negative_stopped.expect("a reason");
+        assert!(why.contains("without crossing"), "{why}");
+        assert!(sp.neg_end < q(1, 4));
+        assert!(sp.disc.expect_err("no count").starts_with("no circle separates"));
+        assert_eq!(sp.complex_count, None);
+    }
 }
