@@ -16,6 +16,7 @@ use amdm::certify::{CertifyOptions, certify};
 use amdm::model::{Beam, LoadLaw, Taper, ThrustModel};
 use amdm::stability::sweep::{ModeKind, SweepOptions, point};
 use common::engine::q;
+use rug::ops::Pow;
 use rug::{Float, Rational};
 use std::process::Command;
 
@@ -473,4 +474,175 @@ fn no_mode_certified_is_worded_plainly() {
     let (_, out, _) = amdm(&["solve", "--lambda1-degree", "6", "--digits", "10"]);
     assert!(!out.contains("beyond mode 0"), "{out}");
     assert!(out.contains("no mode certified"), "{out}");
+}
+
+/// The certified Ω of the free-free preset `taper` at β, λ2 = 0.
+fn free_free_omegas(taper: Taper, beta: &Rational, modes: usize, digits: u32) -> Vec<(Float, Float)> {
+    let beam = Beam::preset(taper, beta.clone()).unwrap();
+    let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
+    let o = CertifyOptions {
+        modes,
+        digits,
+        max_terms: 1000,
+        lambda1_degree: None,
+    };
+    let c = certify(&problem, &Rational::new(), &o).unwrap();
+    assert_eq!(c.modes.len(), modes, "β = {beta}: {:?}", c.stopped);
+    c.modes
+        .iter()
+        .map(|m| {
+            assert!(m.certified, "β = {beta}: {:?}", m.reason);
+            (m.bounds.omega_lo.clone(), m.bounds.omega_hi.clone())
+        })
+        .collect()
+}
+
+/// 1 − 10^-k.
+fn one_minus_ten_to(k: u32) -> Rational {
+    1 - Rational::from((1, rug::Integer::from(10).pow(k)))
+}
+
+/// β = 1 − 10^-30: the free end sits 10^-30 short of the singular point
+/// 1/β. The certified enclosures lie within 4ε Ω of the sharp cone's and the
+/// sharp wedge's Bessel roots (the equation itself moves the eigenvalue by
+/// O(ε): continuity in β), so they agree with β = 1 to about 29 digits, while
+/// being 10^-32 narrow: a wrong free-end correction would show.
+#[test]
+fn near_sharp_tip_converges_to_the_sharp_tip() {
+    let beta = one_minus_ten_to(30);
+    let eps = Float::with_val(PREC, 1e-30f64);
+    for (taper, sharp) in [
+        (
+            Taper::Cone,
+            common::closed_form::cone_free_free_omegas(&Rational::from(1), 3, PREC),
+        ),
+        (
+            Taper::Wedge,
+            common::closed_form::wedge_free_free_omegas(&Rational::from(1), 3, PREC),
+        ),
+    ] {
+        let near = free_free_omegas(taper, &beta, 3, 32);
+        for ((lo, hi), omega) in near.iter().zip(&sharp) {
+            let gap = Float::with_val(PREC, &eps * omega) * 4u32;
+            let d_lo = Float::with_val(PREC, lo - omega).abs();
+            let d_hi = Float::with_val(PREC, hi - omega).abs();
+            assert!(d_lo < gap && d_hi < gap, "{taper:?}: [{lo}, {hi}] vs Ω(1) = {omega}");
+            let width = Float::with_val(PREC, hi - lo);
+            assert!(
+                width < Float::with_val(PREC, omega * 1e-31f64),
+                "{taper:?}: width {width}"
+            );
+        }
+    }
+}
+
+/// β = 1 − 2^-70 against the truncated cone's own 4×4 Bessel determinant
+/// (J, Y, I, K at both ends, at 600 bits): the Frobenius start with the
+/// proved correction gives the truncated beam's eigenvalues, not the sharp
+/// cone's (they differ at the 21st digit).
+#[test]
+fn near_sharp_cone_matches_its_bessel_determinant() {
+    let beta = 1 - Rational::from((1, rug::Integer::from(1) << 70u32));
+    let exact = common::closed_form::cone_free_free_omegas(&beta, 2, 600);
+    let sharp = common::closed_form::cone_free_free_omegas(&Rational::from(1), 2, 600);
+    let near = free_free_omegas(Taper::Cone, &beta, 2, 25);
+    for (((lo, hi), omega), s) in near.iter().zip(&exact).zip(&sharp) {
+        assert!(*lo <= *omega && *omega <= *hi, "[{lo}, {hi}] vs Ω = {omega}");
+        assert!(!(*lo <= *s && *s <= *hi), "the sharp cone's Ω = {s} should lie outside");
+    }
+}
+
+/// β = 1 − 10^-100 (beyond the command line's 128-bit inputs, through the
+/// library): certified to 40 digits and within 4ε Ω of the sharp cone.
+#[test]
+fn cone_one_googolth_short_of_sharp_is_solved() {
+    let beta = one_minus_ten_to(100);
+    let sharp = common::closed_form::cone_free_free_omegas(&Rational::from(1), 2, PREC);
+    let near = free_free_omegas(Taper::Cone, &beta, 2, 40);
+    for ((lo, hi), omega) in near.iter().zip(&sharp) {
+        let slack = Float::with_val(PREC, omega * 1e-42f64);
+        assert!(
+            Float::with_val(PREC, lo - &slack) <= *omega && *omega <= Float::with_val(PREC, hi + &slack),
+            "[{lo}, {hi}] vs Ω(1) = {omega}"
+        );
+    }
+}
+
+/// From the command line, β = 1 − 10^-30: three certified modes at once
+/// (the sharp cone's 17.4164576741972735…, 35.0269759566952659…,
+/// 57.3796409776707552… to the digits continuity allows); under thrust,
+/// where 1/β is an irregular singular point, a one-line error and exit 2,
+/// never an empty table with exit 0.
+#[test]
+fn near_sharp_cone_from_the_command_line() {
+    let beta = format!("0.{}", "9".repeat(30));
+    let (code, out, err) = amdm(&["solve", "--taper", "cone", "--beta", &beta, "--modes", "3"]);
+    assert_eq!(code, 0, "{err}");
+    let sharp = common::closed_form::cone_free_free_omegas(&Rational::from(1), 3, 128);
+    let rows: Vec<&str> = out.lines().filter(|l| l.contains("certified: Ω ∈")).collect();
+    assert_eq!(rows.len(), 3, "{out}");
+    for (row, omega) in rows.iter().zip(&sharp) {
+        let value: f64 = row.split_whitespace().nth(1).unwrap().parse().unwrap();
+        assert!((value - omega.to_f64()).abs() < 1e-12, "{row} vs {omega}");
+    }
+    let (code, out, err) = amdm(&["solve", "--taper", "cone", "--beta", &beta, "--thrust", "1"]);
+    assert_eq!(code, 2, "{out}");
+    assert!(
+        err.contains("irregular singular point") && err.lines().count() == 1,
+        "{err}"
+    );
+}
+
+/// `mode --mode 1` of the free–pinned beam under thrust is the statically
+/// unstable mode λ1 ≈ −4.5179: its shape is exported (not refused), labelled
+/// by its growth rate, at a λ1 inside the independent root, and its slope
+/// ratio c̄_1/c̄_0 = φ'(0)/φ(0) is the reference's −Y_10(1)/Y_01(1) (the
+/// combination of the two free-end solutions of the series above that is
+/// pinned at η = 1); a complex pair stays refused with its reason.
+#[test]
+fn negative_eigenvalue_shape_is_exported() {
+    let (code, out, err) = amdm(&[
+        "mode", "--taper", "uniform", "--left", "free", "--right", "pinned", "--thrust", "1", "--mode", "1",
+        "--digits", "30", "--export", "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["mode"]["kind"], "negative", "{out}");
+    assert!(v["mode"]["status"].as_str().unwrap().contains("statically unstable"));
+    let l2 = Float::with_val(PREC, 1);
+    let reference = bisect(&|x: &Float| determinant(x, &l2, "pinned", false), -5.0, -4.0);
+    let parse = |s: &serde_json::Value| Float::with_val(PREC, Float::parse(s.as_str().unwrap()).unwrap());
+    let lambda1 = Float::with_val(
+        PREC,
+        Rational::from_str_radix(v["lambda1_exact"].as_str().unwrap(), 10).unwrap(),
+    );
+    let rel = Float::with_val(PREC, Float::with_val(PREC, &lambda1 - &reference) / &reference).abs();
+    assert!(rel < 1e-29, "λ1 = {lambda1} vs {reference}");
+    let growth = parse(&v["mode"]["growth_rate"]);
+    let expected = Float::with_val(PREC, -&reference).sqrt();
+    assert!(
+        Float::with_val(PREC, &growth - &expected).abs() < 1e-28,
+        "{growth} vs {expected}"
+    );
+    let a = state_at_one(1, 0, &reference, &l2, false);
+    let b = state_at_one(0, 1, &reference, &l2, false);
+    let ratio = -Float::with_val(PREC, &a[0] / &b[0]);
+    let c = &v["coefficients"];
+    let exported = Float::with_val(PREC, parse(&c[1]) / parse(&c[0]));
+    assert!(
+        Float::with_val(PREC, &exported - &ratio).abs() < 1e-25,
+        "{exported} vs {ratio}"
+    );
+    // the summary names the growth rate, not Ω
+    let (code, out, _) = amdm(&[
+        "mode", "--taper", "uniform", "--left", "free", "--right", "pinned", "--thrust", "1", "--mode", "1",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.contains("√(−λ1) = 2.1255337027") && !out.contains("Ω = "), "{out}");
+    // past the rocket's first flutter (α = 1/4, λ2 = 5) modes 2–3 are a pair
+    let (code, _, err) = amdm(&[
+        "mode", "--taper", "cone", "--alpha", "1/4", "--thrust", "5", "--mode", "2",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("complex pair") && err.lines().count() == 1, "{err}");
 }

@@ -245,6 +245,16 @@ pub enum ModelFailure {
     SharpTipNotFree,
     /// A sharp tip under thrust: an irregular singular point.
     SharpTipUnderThrust,
+    /// A near-sharp tip under thrust, its singular point 1/β closer than
+    /// 2^-64 past the free end (`gap` = 1/β − 1): re-expansion cannot reach
+    /// η = 1 and the point is irregular.
+    NearTipUnderThrust {
+        /// 1/β − 1.
+        gap: Rational,
+    },
+    /// The two free-end solutions built from the near-sharp tip's Frobenius
+    /// solutions could not be proved independent.
+    NearTipNotSeparated,
 }
 
 impl std::fmt::Display for ModelFailure {
@@ -268,6 +278,14 @@ impl std::fmt::Display for ModelFailure {
             ModelFailure::NotSharpTip => f.write_str("the tip η = 1 is not a sharp cone or wedge tip"),
             ModelFailure::SharpTipNotFree => {
                 f.write_str("a sharp tip (β = 1) has zero section: only a free tip is meaningful")
+            }
+            ModelFailure::NearTipUnderThrust { gap } => write!(
+                f,
+                "under thrust the point η = 1/β, {} past the free end, is an irregular singular point (N ≠ 0 where p and q vanish): re-expansion cannot reach η = 1 closer than 2^-64 to it",
+                Float::with_val(32, gap).to_string_radix(10, Some(3))
+            ),
+            ModelFailure::NearTipNotSeparated => {
+                f.write_str("the free-end solutions of the near-sharp tip could not be proved independent")
             }
             ModelFailure::SharpTipUnderThrust => f.write_str(
                 "under thrust the sharp tip is an irregular singular point (N(1) ≠ 0 while p, q vanish); certified only for λ2 = 0",
@@ -377,8 +395,35 @@ pub fn tip_states(
     max_terms: usize,
     stats: &mut ContinuationStats,
 ) -> Result<[State; 2], ModelFailure> {
-    let h = Rational::from(matching - 1u32); // η = 1 + h x, h < 0
-    let local = ode.recentred(&Rational::from(1), &h);
+    let [first, second] = tip_series(ode, ring, &Rational::from(1), matching, max_terms, stats)?;
+    Ok([first.state, second.state])
+}
+
+/// One Frobenius solution bounded at a tip: its coefficients C_0..C_{n−1} in
+/// x, the tail bounds T_d ≥ Σ_{m≥n} m^(d)|C_m| and its state at the
+/// matching point.
+pub struct TipSolution {
+    /// C_0..C_{n−1}.
+    pub coeffs: Vec<TaylorModel>,
+    /// T_0..T_3.
+    pub tails: [Float; 4],
+    /// (φ, φ', φ'', φ''') at the matching point, tails included.
+    pub state: State,
+}
+
+/// The two Frobenius solutions bounded at the singular point η = `tip` of a
+/// cone or wedge (C_0 = 1, C_1 = 0 and C_0 = 0, C_1 = 1 in
+/// x = (tip − η)/(tip − η_m)), with the state at η = `matching`.
+pub fn tip_series(
+    ode: &OdeCoefficients,
+    ring: &TaylorModelRing,
+    tip: &Rational,
+    matching: &Rational,
+    max_terms: usize,
+    stats: &mut ContinuationStats,
+) -> Result<[TipSolution; 2], ModelFailure> {
+    let h = Rational::from(matching - tip); // η = tip + h x, h < 0
+    let local = ode.recentred(tip, &h);
     let one = ring.constant(&Rational::from(1));
     let zero = ring.constant(&Rational::new());
     let mut out = Vec::with_capacity(2);
@@ -406,7 +451,7 @@ pub fn tip_states(
         stats.total_terms += n;
         let mut state = end_values(ring, &end_weights(ring, &h, n), &coeffs);
         widen_by_tails(&mut state, &tails, &h);
-        out.push(state);
+        out.push(TipSolution { coeffs, tails, state });
     }
     let second = out.pop().expect("two states");
     let first = out.pop().expect("two states");

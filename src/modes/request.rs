@@ -4,7 +4,7 @@
 
 use super::{
     ModeShape, PiecewiseShape, Sample, SolvedMode, certified_modes, certified_piecewise_shape, lambda1_midpoint,
-    solved_modes,
+    negative_mode, solved_modes,
 };
 use crate::boundary::{Problem, has_sharp_tip, plain_series_applies};
 use crate::certify::{self, Certificate, CertifiedMode};
@@ -182,9 +182,10 @@ pub fn shape_is_piecewise(problem: &Problem) -> bool {
 
 /// The shape of mode `request.mode` at its certified eigenvalue (docs/method.md
 /// §5): the order of the single series is the one at which the plain series
-/// converged for the mode; the eigenvalue is the certified one, and a mode the
-/// proof does not reach, or one that is not a vibration (λ1 ≤ 0 or one of a
-/// complex pair), is refused rather than shaped.
+/// converged for the mode; the eigenvalue is the certified one.  A mode the
+/// proof does not reach, or one of a complex pair, is refused rather than
+/// shaped; a negative real eigenvalue (λ1 < 0, statically unstable) is shaped
+/// at its certified λ1 (docs/modes.md).
 ///
 /// ```no_run
 /// use amdm::boundary::{EndCondition, Problem};
@@ -237,21 +238,28 @@ pub fn certified_shape(
             lambda1_degree: None,
         },
     )?;
+    // a negative real eigenvalue is shaped like the others (at the exact λ1
+    // inside its enclosure); a complex pair is refused (docs/modes.md)
+    let mut negative = None;
     if let Some(sp) = &cert.spectrum {
-        let pair = sp.pairs.iter().find(|p| p.index == index || p.index + 1 == index);
-        if sp.negative.iter().any(|n| n.index == index) || pair.is_some() {
-            let what = if pair.is_some() {
-                "one of a complex pair (flutter)"
-            } else {
-                "a negative real eigenvalue (divergence)"
-            };
+        if sp.pairs.iter().any(|p| p.index == index || p.index + 1 == index) {
             return Err(ShapeError::Other(AmdmError::invalid(
                 Parameter::Mode,
-                format!("mode {index} is {what}: shapes are exported for vibration modes (λ1 > 0) only"),
+                format!(
+                    "mode {index} is one of a complex pair (flutter): its shape is complex and its enclosure not certified, so no shape is exported"
+                ),
             )));
         }
+        negative = sp
+            .negative
+            .iter()
+            .find(|n| n.index == index && n.certified)
+            .map(|n| negative_mode(n, cert.truncation.max_terms));
     }
-    let solved = certified_mode(&cert, index)?;
+    let solved = match negative {
+        Some(n) => n,
+        None => certified_mode(&cert, index)?,
+    };
     let shape = ModeShape::at(
         problem,
         lambda2,
