@@ -54,6 +54,23 @@ pub fn parse_rational_within(text: &str, parameter: Parameter, max_bits: u32) ->
     Ok(r)
 }
 
+/// The exact value of a decimal that amdm printed itself (`0.25`, `-1.5e-37`),
+/// with no limit on its size; `None` if it is not such a decimal.  For reading
+/// back exported numbers exactly, never for user input (which
+/// [`parse_rational`] bounds).
+///
+/// ```
+/// use amdm::exact::decimal_value;
+/// use rug::Rational;
+/// use rug::ops::Pow;
+/// let tiny = decimal_value("-1.25e-37").unwrap();
+/// assert_eq!(tiny, Rational::from((-125, 1)) / Rational::from(rug::Integer::from(10).pow(39)));
+/// assert!(decimal_value("x").is_none());
+/// ```
+pub fn decimal_value(text: &str) -> Option<Rational> {
+    parse_rational_unbounded(text, Parameter::Digits).ok()
+}
+
 /// The start of a long input, for error messages.
 fn shorten(text: &str) -> String {
     match text.char_indices().nth(40) {

@@ -511,6 +511,22 @@ pub fn exported_bounds(problem: &Problem, shape: &ModeShape, coeffs: &[Rational]
     }
 }
 
+impl ExportedBounds {
+    /// Bounds that claim nothing (+∞), for coefficients that could not be read
+    /// back exactly.
+    pub fn unknown() -> Self {
+        let inf = || Float::with_val(64, rug::float::Special::Infinity);
+        ExportedBounds {
+            residuals: Residuals {
+                ode: inf(),
+                left: [inf(), inf()],
+                right: [inf(), inf()],
+            },
+            normalisation_error: inf(),
+        }
+    }
+}
+
 /// Validate a grid size.
 pub fn check_samples(samples: usize) -> Result<()> {
     if samples < 2 {

@@ -224,3 +224,65 @@ fn bad_input_gives_one_line_and_exit_code_2() {
     assert!(entries(&d).is_empty(), "{:?}", entries(&d));
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// A decimal `d.ddd[e±x]` as an exact rational, read here independently of
+/// the library's parser.
+fn exact_decimal(text: &str) -> rug::Rational {
+    let (mantissa, exponent) = match text.split_once('e') {
+        Some((m, e)) => (m, e.parse::<i32>().unwrap()),
+        None => (text, 0),
+    };
+    let (int, frac) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    let digits = rug::Integer::from_str_radix(&format!("{int}{frac}"), 10).unwrap();
+    let scale = exponent - frac.len() as i32;
+    let factor = if scale >= 0 {
+        rug::Rational::from(rug::ops::Pow::pow(rug::Integer::from(10), scale as u32))
+    } else {
+        rug::Rational::from(1) / rug::Rational::from(rug::ops::Pow::pow(rug::Integer::from(10), (-scale) as u32))
+    };
+    rug::Rational::from(digits) * factor
+}
+
+#[test]
+fn exported_coefficients_carry_their_own_bounds() {
+    // mode 2 of the default cone at 30 digits: tiny coefficients (≈ 1e-37)
+    // used to be read back as 0, so the reported |∫φ̄² − 1| (1.4e-10) was that
+    // of another polynomial; it must be the exported polynomial's own.
+    let (code, out, err) = amdm(&["mode", "--mode", "2", "--export", "json", "--digits", "30"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let c: Vec<rug::Rational> = v["coefficients"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| exact_decimal(x.as_str().unwrap()))
+        .collect();
+    // ∫₀¹ φ̄² dη = Σ_ij c_i c_j / (i + j + 1), exactly
+    let mut integral = rug::Rational::new();
+    for (i, a) in c.iter().enumerate() {
+        for (j, b) in c.iter().enumerate() {
+            integral += rug::Rational::from(a * b) / rug::Rational::from((i + j + 1) as u32);
+        }
+    }
+    let actual = rug::Float::with_val(64, (integral - 1u32).abs());
+    let reported = rug::Float::with_val(
+        64,
+        rug::Float::parse(v["normalisation_error"].as_str().unwrap()).unwrap(),
+    );
+    assert!(actual <= reported, "{actual} > {reported}");
+    assert!(
+        reported <= actual.clone() * 1.01f64 + 1e-60f64,
+        "{reported} vs {actual}"
+    );
+    assert!(reported < 1e-30f64, "{reported}");
+    let ode = rug::Float::with_val(
+        64,
+        rug::Float::parse(v["residuals"]["ode_sup_bound"].as_str().unwrap()).unwrap(),
+    );
+    let before = rug::Float::with_val(
+        64,
+        rug::Float::parse(v["residuals_before_rounding"]["ode_sup_bound"].as_str().unwrap()).unwrap(),
+    );
+    assert!(ode <= before.clone() * 2u32, "{ode} vs {before}");
+    assert!(v["coefficient_digits"].as_u64().unwrap() >= 30);
+}

@@ -83,6 +83,55 @@ pub fn mode_object(solved: &SolvedMode, index: usize, digits: u32, determinant_t
     v
 }
 
+/// The coefficients of φ̄ as exported, their number of significant digits, and
+/// the bounds of exactly those decimals (read back exactly, never through a
+/// bounded parser).  A coefficient's rounding error reaches the residual of
+/// Eq. (17) amplified by up to m⁴ (through (pφ̄'')''), so when `digits` digits
+/// would leave the exported bounds above 10^-digits (or above twice those of
+/// the unrounded polynomial, when larger), more digits are exported, as many
+/// as the shape's working precision carries.
+pub fn exported_coefficients(
+    problem: &Problem,
+    shape: &ModeShape,
+    before: &Residuals,
+    digits: u32,
+) -> (Vec<String>, u32, crate::modes::ExportedBounds) {
+    let prec = shape.prec;
+    // a tolerance, not a bound: its rounding does not matter
+    let tol = rug::Float::with_val(
+        64,
+        rug::ops::Pow::pow(rug::Float::with_val(64, 10u32), -(digits as i32)),
+    );
+    let allowed = |b: &rug::Float| {
+        let twice = rug::Float::with_val(64, b * 2u32);
+        if twice > tol { twice } else { tol.clone() }
+    };
+    // digits the working precision carries (4 guard bits kept)
+    let carried = ((prec.saturating_sub(4)) as f64 * std::f64::consts::LOG10_2) as u32;
+    let mut d = digits;
+    loop {
+        let exported: Vec<String> = shape
+            .coefficients()
+            .iter()
+            .map(|c| number(c, d, Round::Nearest))
+            .collect();
+        let exact: Option<Vec<rug::Rational>> = exported.iter().map(|t| crate::exact::decimal_value(t)).collect();
+        let bounds = match &exact {
+            Some(e) => crate::modes::exported_bounds(problem, shape, e, 64),
+            None => crate::modes::ExportedBounds::unknown(),
+        };
+        let r = &bounds.residuals;
+        let good = r.ode <= allowed(&before.ode)
+            && r.right.iter().zip(&before.right).all(|(x, b)| *x <= allowed(b))
+            && r.left.iter().zip(&before.left).all(|(x, b)| *x <= allowed(b))
+            && bounds.normalisation_error <= tol;
+        if good || d >= carried || exact.is_none() {
+            return (exported, d, bounds);
+        }
+        d = (d + 3).min(carried);
+    }
+}
+
 /// The `mode --export json` object: the mode, the exact λ1 the coefficients
 /// were evaluated at, the normalisation constant √N, the coefficients of φ̄ as
 /// decimal strings with `digits` significant digits, and the residuals.
@@ -95,17 +144,7 @@ pub fn mode_json(
     digits: u32,
     dimensional: Option<Value>,
 ) -> Value {
-    let exported: Vec<String> = shape
-        .coefficients()
-        .iter()
-        .map(|c| number(c, digits, Round::Nearest))
-        .collect();
-    // the bounds of what is exported: the decimals read back exactly
-    let exact: Vec<rug::Rational> = exported
-        .iter()
-        .map(|t| crate::exact::parse_rational(t, crate::error::Parameter::Beam).unwrap_or_default())
-        .collect();
-    let bounds = crate::modes::exported_bounds(problem, shape, &exact, 64);
+    let (exported, coefficient_digits, bounds) = exported_coefficients(problem, shape, residuals, digits);
     let mut v = json!({
         "input": input,
         "mode": mode_object(solved, shape.index, digits, Some(solved.terms)),
@@ -120,6 +159,8 @@ pub fn mode_json(
         "sign_convention": SIGN_CONVENTION,
         "variable": "eta",
         "coefficients": exported,
+        "coefficient_digits": coefficient_digits,
+        "coefficient_digits_are": "significant digits of each exported coefficient: the digits asked, or more where the rounding to those would leave the exported polynomial's bounds above 10^-digits (or above twice the unrounded polynomial's)",
         "residuals": residuals_json(&bounds.residuals, "the polynomial with exactly the exported decimal coefficients (evaluated exactly at lambda1_exact)"),
         "normalisation_error": number(&bounds.normalisation_error, 3, Round::Up),
         "normalisation_error_is": "|∫₀¹ φ̄² dη − 1| for the exported coefficients, exactly, rounded up",

@@ -19,7 +19,7 @@ fn residuals_json(r: &PiecewiseResiduals) -> Value {
         "left": r.left.iter().map(up).collect::<Vec<_>>(),
         "right": r.right.iter().map(up).collect::<Vec<_>>(),
         "continuity": up(&r.continuity),
-        "meaning": "upper bounds for the normalised shape: sup of |Eq. (17) residual| on each sub-piece (sum of |exact residual coefficients|), |condition| at each end, and the largest mismatch of (φ, φ', φ'', φ''') where one sub-piece hands over to the next",
+        "meaning": "upper bounds for the normalised shape φ/√N with the exact sub-piece polynomials, before their coefficients were rounded to the decimals exported (those are not bounded here): sup of |Eq. (17) residual| on each sub-piece (sum of |exact residual coefficients|), |condition| at each end, and the largest mismatch of (φ, φ', φ'', φ''') where one sub-piece hands over to the next",
     })
 }
 
