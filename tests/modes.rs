@@ -180,3 +180,86 @@ fn mode_index_beyond_the_solution_is_an_error() {
         "mode number: mode 3 was not solved (2 mode(s) available)"
     );
 }
+
+/// The sharp tip's bounded closed form at λ1 = k⁴ (tests/common/closed_form.rs,
+/// "Tapered beams"): φ(η) = ξ^{-n/2} [I_{n+2}(2k) J_n(z) − J_{n+2}(2k) I_n(z)],
+/// ξ = 1 − η, z = 2k√ξ, free at η = 0 (the moment row) for every k.
+fn sharp_tip_closed_form(n: u32, lambda1: &Rational, eta: &Rational) -> Float {
+    let p = 192;
+    let k = Float::with_val(p, lambda1).sqrt().sqrt();
+    let two_k = Float::with_val(p, &k * 2u32);
+    let a = common::closed_form::bessel_i(n + 2, &two_k, p);
+    let b = Float::with_val(p, &two_k).jn((n + 2) as i32);
+    let xi = Float::with_val(p, 1 - eta.clone());
+    if xi.is_zero() {
+        // the limit ξ → 0: J_n(z) ~ I_n(z) ~ (z/2)^n / n! = k^n ξ^{n/2} / n!
+        let fact: u32 = (1..=n).product();
+        let kn = Float::with_val(p, rug::ops::Pow::pow(&k, n)) / fact;
+        return Float::with_val(p, a - b) * kn;
+    }
+    let z = Float::with_val(p, xi.sqrt_ref()) * &two_k;
+    let j = Float::with_val(p, &z).jn(n as i32);
+    let i = common::closed_form::bessel_i(n, &z, p);
+    let phi = Float::with_val(p, a * j) - Float::with_val(p, b * i);
+    phi / Float::with_val(p, rug::ops::Pow::pow(&xi, Float::with_val(p, n) / 2u32))
+}
+
+/// Mode 1 of the free–free sharp cone (n = 2) and wedge (n = 1): the exported
+/// two-piece shape (the series from η = 0 on [0, 1/2], the bounded Frobenius
+/// series about the tip on [1/2, 1]) is the Bessel closed form at the same λ1,
+/// scaled to φ̄(0); its residuals are small and ∫φ̄² = 1.
+#[test]
+fn sharp_tip_shapes_match_the_bessel_closed_form() {
+    use amdm::modes::{CertifiedShape, ShapeRequest, certified_shape};
+    for (taper, n) in [(Taper::Cone, 2u32), (Taper::Wedge, 1)] {
+        let p = problem(taper, "1", "free", "free", ThrustModel::Eq17);
+        let r = ShapeRequest {
+            mode: 1,
+            digits: 16,
+            terms: None,
+            max_terms: 600,
+        };
+        let CertifiedShape::Piecewise { solved, shape } = certified_shape(&p, &Rational::new(), &r).unwrap() else {
+            panic!("{taper:?}: the sharp tip's shape is piecewise");
+        };
+        assert!(solved.converged, "{taper:?}: mode 1 certified");
+        assert_eq!(
+            shape.pieces.last().unwrap().start,
+            1,
+            "{taper:?}: the last piece is about the tip"
+        );
+        let zero = Rational::new();
+        let phi0 = shape.values_at(&zero)[0].clone();
+        let ref0 = sharp_tip_closed_form(n, &shape.lambda1, &zero);
+        assert!(phi0 > 0, "{taper:?}: sign convention φ̄(0) > 0");
+        for k in 0..=8 {
+            let eta = Rational::from((k, 8));
+            let got = Float::with_val(PREC, &shape.values_at(&eta)[0] / &phi0);
+            let want = Float::with_val(PREC, sharp_tip_closed_form(n, &shape.lambda1, &eta) / &ref0);
+            let d = Float::with_val(PREC, &got - &want).abs();
+            assert!(d < 1e-15, "{taper:?} η = {eta}: {got} vs closed form {want}");
+        }
+        let res = shape.residuals(&p);
+        assert!(res.ode < 1e-20 && res.continuity < 1e-15, "{taper:?}: {res:?}");
+        assert!(res.left.iter().all(|v| v.is_zero()), "{taper:?}: {res:?}");
+        // ∫φ̄² by Simpson's rule on 2000 intervals
+        let m = 2000;
+        let mut sum = Float::with_val(PREC, 0);
+        for k in 0..=m {
+            let w = if k == 0 || k == m {
+                1
+            } else if k % 2 == 1 {
+                4
+            } else {
+                2
+            };
+            let v = shape.values_at(&Rational::from((k, m)))[0].clone();
+            sum += Float::with_val(PREC, v.square_ref()) * w;
+        }
+        let integral = sum / (3 * m);
+        assert!(
+            Float::with_val(PREC, integral - 1u32).abs() < 1e-9,
+            "{taper:?}: ∫φ̄² ≠ 1"
+        );
+    }
+}

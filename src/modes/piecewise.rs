@@ -139,13 +139,7 @@ fn sub_series(
     let mut n = 24;
     loop {
         extend_taylor_coefficients(local, ring, &mut c, n);
-        let size = c.iter().map(|x| Rational::from(x.abs_ref())).max().unwrap_or_default();
-        let tail = c[n - 4..]
-            .iter()
-            .map(|x| Rational::from(x.abs_ref()))
-            .max()
-            .unwrap_or_default();
-        if size == 0 || tail <= Rational::from(&size >> (prec + 40)) {
+        if tail_is_small(&c, prec) {
             return Ok(c);
         }
         if n >= MAX_SUB_TERMS {
@@ -188,12 +182,16 @@ impl PiecewiseShape {
         index: usize,
         prec: u32,
     ) -> Result<PiecewiseShape> {
-        if crate::boundary::has_sharp_tip(problem) {
+        // a sharp tip (docs/method.md §5.5): the series from η = 0 stop at
+        // η = 1/2, where the bounded Frobenius solutions about the tip take over
+        let sharp = crate::boundary::has_sharp_tip(problem);
+        if sharp && *lambda2 != 0 {
             return Err(AmdmError::invalid(
-                Parameter::Beta,
-                "the sharp tip (β = 1) has no exported shape: the series about the tip is not carried to a shape",
+                Parameter::Thrust,
+                "the sharp tip (β = 1) is an irregular singular point under thrust; only λ2 = 0 has a shape there",
             ));
         }
+        let matching = Rational::from((1, 2));
         let ring = AtLambda {
             lambda1: lambda1.clone(),
             lambda2: lambda2.clone(),
@@ -217,8 +215,13 @@ impl PiecewiseShape {
         let mut terms = 0;
         for (i, (piece, ode)) in beam.pieces().iter().zip(problem.piece_odes()).enumerate() {
             let mut center = piece.start.clone();
-            while center < piece.end {
-                let remaining = Rational::from(&piece.end - &center);
+            let stop = if sharp && piece.end > matching {
+                matching.clone()
+            } else {
+                piece.end.clone()
+            };
+            while center < stop {
+                let remaining = Rational::from(&stop - &center);
                 let h = choose_step(&ode, &center, &remaining).ok_or_else(|| {
                     AmdmError::invalid(
                         Parameter::Beam,
@@ -248,18 +251,31 @@ impl PiecewiseShape {
                 states = next;
                 center = end;
             }
-            states = states.into_iter().map(|s| across(s, &jumps[i + 1])).collect();
+            if !sharp {
+                states = states.into_iter().map(|s| across(s, &jumps[i + 1])).collect();
+            }
+        }
+        let first_inside = [
+            across(outer_left[0].clone(), &jumps[0]),
+            across(outer_left[1].clone(), &jumps[0]),
+        ];
+        if sharp {
+            let base = BaseSolutions {
+                outer_left: [outer_left[0].clone(), outer_left[1].clone()],
+                first_inside,
+                at_matching: [states[0].clone(), states[1].clone()],
+                subs,
+                handover,
+                terms,
+            };
+            return sharp_tip_shape(problem, &ring, base, index, prec);
         }
         // Eq. (38): the null vector of the condition at η = 1 that is larger
         let one = Rational::from(1);
         let rows = problem.right.rows(End::Right, &stiffness_slope(beam, &one));
         let (row, mut w) = super::null_combination(&rows, &states)?;
         // sign and scale: the first non-zero of φ(0), φ'(0), φ''(0), φ'''(0) is 1
-        let inside0 = combine2(
-            &w,
-            &across(outer_left[0].clone(), &jumps[0]),
-            &across(outer_left[1].clone(), &jumps[0]),
-        );
+        let inside0 = combine2(&w, &first_inside[0], &first_inside[1]);
         let Some(lead) = inside0.iter().find(|c| !c.is_zero()).cloned() else {
             return Err(AmdmError::invalid(Parameter::Mode, "the combined initial data vanish"));
         };
@@ -287,12 +303,7 @@ impl PiecewiseShape {
                 }
             })
             .collect();
-        let mut norm_squared = Rational::new();
-        for p in &pieces {
-            let h = Rational::from(&p.end - &p.start);
-            norm_squared += p.polynomial.mul(&p.polynomial).integral_01() * h;
-        }
-        let norm = Float::with_val(prec, &Float::with_val(prec + 32, &norm_squared).sqrt());
+        let (norm_squared, norm) = norm_of(&pieces, prec);
         let outer = [
             combine2(&w, &outer_left[0], &outer_left[1]),
             combine2(&w, &states[0], &states[1]),
@@ -398,14 +409,208 @@ impl PiecewiseShape {
         }
         let slope = |at: i32| stiffness_slope(&problem.beam, &Rational::from(at));
         let left = problem.left.rows(End::Left, &slope(0));
-        let right = problem.right.rows(End::Right, &slope(1));
+        // at a sharp tip p and p' vanish, so the moment p φ'' and the shear
+        // (p φ'')' of the bounded Frobenius solutions are zero there exactly
+        let right = if crate::boundary::has_sharp_tip(problem) {
+            [Float::with_val(64, 0), Float::with_val(64, 0)]
+        } else {
+            let rows = problem.right.rows(End::Right, &slope(1));
+            rows.map(|r| up(&dot(&r, &self.outer[1]).abs()))
+        };
         PiecewiseResiduals {
             ode: up(&ode_sup),
             left: left.map(|r| up(&dot(&r, &self.outer[0]).abs())),
-            right: right.map(|r| up(&dot(&r, &self.outer[1]).abs())),
+            right,
             continuity: up(&self.handover),
         }
     }
+}
+
+/// N = ∫₀¹ φ² dη of the pieces, exactly, and √N rounded to nearest at `prec`
+/// bits (Eq. 40); a piece may run from its end towards η = 0 (the tip piece).
+fn norm_of(pieces: &[ShapePiece], prec: u32) -> (Rational, Float) {
+    let mut norm_squared = Rational::new();
+    for p in pieces {
+        let h = Rational::from(&p.end - &p.start).abs();
+        norm_squared += p.polynomial.mul(&p.polynomial).integral_01() * h;
+    }
+    let norm = Float::with_val(prec, &Float::with_val(prec + 32, &norm_squared).sqrt());
+    (norm_squared, norm)
+}
+
+/// The two basis solutions of the conditions at η = 0 carried to the
+/// matching point η = 1/2 of a sharp tip.
+struct BaseSolutions {
+    /// Their states outside the beam at η = 0.
+    outer_left: [[Rational; 4]; 2],
+    /// Their states inside the first piece at η = 0.
+    first_inside: [[Rational; 4]; 2],
+    /// Their (rounded) states at η = 1/2.
+    at_matching: [[Rational; 4]; 2],
+    /// Per sub-piece of [0, 1/2]: start, end, series of each solution.
+    subs: Vec<(Rational, Rational, [Vec<Rational>; 2])>,
+    /// Largest rounding of a handed-over state (unweighted).
+    handover: Rational,
+    /// Largest order of a sub-piece's series.
+    terms: usize,
+}
+
+/// The 3×3 determinant of `m`, exactly.
+fn det3(m: [[&Rational; 3]; 3]) -> Rational {
+    let minor = |a: &Rational, b: &Rational, c: &Rational, d: &Rational| Rational::from(a * d) - Rational::from(b * c);
+    Rational::from(m[0][0] * &minor(m[1][1], m[1][2], m[2][1], m[2][2]))
+        - Rational::from(m[0][1] * &minor(m[1][0], m[1][2], m[2][0], m[2][2]))
+        + Rational::from(m[0][2] * &minor(m[1][0], m[1][1], m[2][0], m[2][1]))
+}
+
+/// The shape of a sharp tip (docs/modes.md, "Sharp tips"): the base solutions
+/// on [0, 1/2] and the two bounded Frobenius solutions about η = 1 (power
+/// series in x = 2(1 − η), [`crate::series::tip_coefficients`]) are combined
+/// by the null vector of the four matching conditions at η = 1/2 with the
+/// condition dropped whose mismatch is smallest (docs/method.md §5.5); that
+/// mismatch is reported as the hand-over continuity.
+fn sharp_tip_shape(
+    problem: &Problem,
+    ring: &AtLambda,
+    base: BaseSolutions,
+    index: usize,
+    prec: u32,
+) -> Result<PiecewiseShape> {
+    let h = Rational::from((-1, 2)); // η = 1 + h x
+    let local = problem.ode.recentred(&Rational::from(1), &h);
+    let mut tip: Vec<Vec<Rational>> = Vec::with_capacity(2);
+    for init in [[1, 0], [0, 1]] {
+        let mut n = 24;
+        let c = loop {
+            let c = crate::series::tip_coefficients(&local, ring, init.map(Rational::from), n).ok_or_else(|| {
+                AmdmError::invalid(Parameter::Beta, "the tip η = 1 is not the tip of a sharp cone or wedge")
+            })?;
+            if tail_is_small(&c, prec) {
+                break c;
+            }
+            if n >= MAX_SUB_TERMS {
+                return Err(AmdmError::limit_exceeded(
+                    Parameter::Terms,
+                    format!("the shape series about the sharp tip did not converge within {MAX_SUB_TERMS} terms"),
+                ));
+            }
+            n = (n + n / 2).min(MAX_SUB_TERMS);
+        };
+        tip.push(c);
+    }
+    let z: Vec<[Rational; 4]> = tip.iter().map(|c| end_state(ring, c, &h)).collect();
+    let [y0, y1] = &base.at_matching;
+    // columns y0, y1, −z0, −z1; rows the value and three η-derivatives at η = 1/2
+    let columns: [[Rational; 4]; 4] = [
+        y0.clone(),
+        y1.clone(),
+        z[0].clone().map(|x| -x),
+        z[1].clone().map(|x| -x),
+    ];
+    let mut best: Option<(Rational, usize, [Rational; 4])> = None;
+    for dropped in 0..4 {
+        let rows: Vec<usize> = (0..4).filter(|&r| r != dropped).collect();
+        let v: [Rational; 4] = std::array::from_fn(|j| {
+            let cols: Vec<usize> = (0..4).filter(|&c| c != j).collect();
+            let d = det3(std::array::from_fn(|a| {
+                std::array::from_fn(|b| &columns[cols[b]][rows[a]])
+            }));
+            if j % 2 == 0 { d } else { -d }
+        });
+        let inside0 = combine2(
+            &[v[0].clone(), v[1].clone()],
+            &base.first_inside[0],
+            &base.first_inside[1],
+        );
+        let Some(lead) = inside0.iter().find(|c| !c.is_zero()).cloned() else {
+            continue;
+        };
+        let inv = Rational::from(lead.recip_ref());
+        let v = v.map(|x| x * &inv);
+        let mismatch: Rational = (0..4)
+            .map(|j| Rational::from(&columns[j][dropped] * &v[j]))
+            .sum::<Rational>()
+            .abs();
+        if best.as_ref().is_none_or(|(m, _, _)| mismatch < *m) {
+            best = Some((mismatch, dropped, v));
+        }
+    }
+    let Some((mismatch, dropped, v)) = best else {
+        return Err(AmdmError::invalid(Parameter::Mode, "the combined initial data vanish"));
+    };
+    let w = [v[0].clone(), v[1].clone()];
+    let combined = |a: &Rational, s0: &[Rational], b: &Rational, s1: &[Rational]| {
+        let (p0, p1) = (QPoly::from_rationals(s0), QPoly::from_rationals(s1));
+        QPoly::linear_combination(&[
+            QTerm {
+                weight: a,
+                shift: 0,
+                poly: &p0,
+            },
+            QTerm {
+                weight: b,
+                shift: 0,
+                poly: &p1,
+            },
+        ])
+    };
+    let mut pieces: Vec<ShapePiece> = base
+        .subs
+        .iter()
+        .map(|(a, b, [s0, s1])| ShapePiece {
+            start: a.clone(),
+            end: b.clone(),
+            polynomial: combined(&w[0], s0, &w[1], s1),
+        })
+        .collect();
+    pieces.push(ShapePiece {
+        start: Rational::from(1),
+        end: Rational::from((1, 2)),
+        polynomial: combined(&v[2], &tip[0], &v[3], &tip[1]),
+    });
+    let (norm_squared, norm) = norm_of(&pieces, prec);
+    // the state at the tip: φ^(d)(1) = d! C_d / h^d
+    let fact = [1u32, 1, 2, 6];
+    let inv = Rational::from(h.recip_ref());
+    let at_tip = |c: &[Rational]| -> [Rational; 4] {
+        let mut scale = Rational::from(1);
+        std::array::from_fn(|d| {
+            let out = (c.get(d).cloned().unwrap_or_default() * fact[d]) * &scale;
+            scale *= &inv;
+            out
+        })
+    };
+    let outer = [
+        combine2(&w, &base.outer_left[0], &base.outer_left[1]),
+        combine2(&[v[2].clone(), v[3].clone()], &at_tip(&tip[0]), &at_tip(&tip[1])),
+    ];
+    let weight = Rational::from(w[0].abs_ref()) + Rational::from(w[1].abs_ref());
+    let terms = base.terms.max(tip.iter().map(Vec::len).max().unwrap_or(0));
+    Ok(PiecewiseShape {
+        index,
+        lambda1: ring.lambda1.clone(),
+        lambda2: ring.lambda2.clone(),
+        pieces,
+        terms,
+        row: dropped,
+        norm_squared,
+        norm,
+        prec,
+        outer,
+        handover: base.handover * weight + mismatch,
+    })
+}
+
+/// Whether the last four coefficients of `c` fall below 2^-(prec+40) of the
+/// largest (the series is carried far enough for `prec` bits).
+fn tail_is_small(c: &[Rational], prec: u32) -> bool {
+    let size = c.iter().map(|x| Rational::from(x.abs_ref())).max().unwrap_or_default();
+    let tail = c[c.len().saturating_sub(4)..]
+        .iter()
+        .map(|x| Rational::from(x.abs_ref()))
+        .max()
+        .unwrap_or_default();
+    size == 0 || tail <= Rational::from(&size >> (prec + 40))
 }
 
 /// (p φ'')'' + λ2 (a2 φ'' + a1 φ') − λ1 q φ for the local coefficients, exactly.

@@ -174,10 +174,10 @@ pub(super) fn certified_mode(cert: &Certificate, index: usize) -> Result<SolvedM
 }
 
 /// Whether the shape of `problem` is piecewise (several pieces, point masses,
-/// springs or a dead end load, and no sharp tip): the single series about
+/// springs or a dead end load, or a sharp tip): the single series about
 /// η = 0 does not apply.
 pub fn shape_is_piecewise(problem: &Problem) -> bool {
-    !has_sharp_tip(problem) && !plain_series_applies(problem)
+    has_sharp_tip(problem) || !plain_series_applies(problem)
 }
 
 /// The shape of mode `request.mode` at its certified eigenvalue (docs/method.md
