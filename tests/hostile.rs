@@ -273,10 +273,11 @@ fn output_problems_are_found_before_the_work() {
 
 #[test]
 fn sharp_tips_on_the_plain_series_are_refused_not_panics() {
-    refused(&["mode", "--beta", "1", "--mode", "1"], "--beta");
+    // the sharp tip's shape exists only where its eigenvalue is certified
+    refused(&["mode", "--beta", "1", "--mode", "1", "--thrust", "1"], "--thrust");
     refused(
         &["mode", "--alpha", "0", "--mode", "1", "--right", "clamped"],
-        "--alpha",
+        "--right",
     );
     refused(&["critical", "--alpha", "0", "--route", "discriminant"], "--alpha");
     refused(
