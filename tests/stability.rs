@@ -17,7 +17,7 @@ fn opts(digits: u32) -> CriticalOptions {
         digits,
         max_thrust: Rational::from(100),
         modes: 3,
-        max_terms: 600,
+        max_terms: Some(600),
         route: CriticalRoute::Discriminant,
     }
 }
@@ -215,4 +215,25 @@ fn the_rocket_cone_flutters_at_lambda2_3_7054() {
         above[1],
         below[3]
     );
+}
+
+#[test]
+fn the_scan_route_honours_a_too_small_term_ceiling() {
+    // 40 terms per step cannot carry the certified spectrum at λ2 = 0 (the
+    // default of 1000 does, as the Beal test above shows): the scan must stop
+    // with the typed error instead of quietly taking the default
+    let p = uniform(ThrustModel::Eq17);
+    let o = CriticalOptions {
+        digits: 10,
+        max_terms: Some(40),
+        ..CriticalOptions::default()
+    };
+    assert_eq!(o.route, CriticalRoute::Scan);
+    match amdm::stability::critical::critical_thrust(&p, &o) {
+        Err(amdm::error::AmdmError::LimitExceeded { parameter, .. }) => {
+            assert_eq!(parameter, amdm::error::Parameter::Modes)
+        }
+        Err(e) => panic!("another error: {e}"),
+        Ok(_) => panic!("the scan ignored max_terms = 40"),
+    }
 }

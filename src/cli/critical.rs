@@ -25,9 +25,11 @@ pub(crate) struct CriticalArgs {
     /// Coalescences among the first M modes count.
     #[arg(long, default_value_t = 3)]
     modes: usize,
-    /// Ceiling of the truncation order n (discriminant route).
-    #[arg(long, default_value_t = amdm::truncated::DEFAULT_MAX_TERMS)]
-    max_terms: usize,
+    /// Term ceiling: with --route scan the most terms per re-expansion step
+    /// of the certified spectra and determinant models [default: 1000]; with
+    /// --route discriminant the ceiling of the truncation order n [default: 600].
+    #[arg(long)]
+    max_terms: Option<usize>,
     /// scan (default: follow the certified spectrum, refine on the true
     /// determinant) or discriminant (the exact discriminant of the truncated
     /// D_n, for comparison).

@@ -48,10 +48,14 @@ pub struct CriticalOptions {
     pub max_thrust: Rational,
     /// Coalescences among the first `modes` modes count.
     pub modes: usize,
-    /// Ceiling of the order n of the truncated D_n (discriminant route; the
-    /// scan route's certified spectra take at most
-    /// [`crate::certify::DEFAULT_MAX_STEP_TERMS`] terms per re-expansion step).
-    pub max_terms: usize,
+    /// The term ceiling, read per route ([`CriticalOptions::terms_ceiling`]):
+    /// on the discriminant route the ceiling of the order n of the truncated
+    /// D_n (`None`: [`crate::truncated::DEFAULT_MAX_TERMS`]); on the scan
+    /// route the most terms per re-expansion step of every certified
+    /// spectrum and determinant model (`None`:
+    /// [`crate::certify::DEFAULT_MAX_STEP_TERMS`]), a proof that needs more
+    /// stopping with its typed error.
+    pub max_terms: Option<usize>,
     /// Which route [`critical_thrust`] takes.
     pub route: CriticalRoute,
 }
@@ -98,20 +102,22 @@ pub fn critical_thrust(problem: &Problem, o: &CriticalOptions) -> Result<Option<
         CriticalRoute::Discriminant => Ok(first_critical(problem, o)?.map(|c| Critical::Discriminant(Box::new(c)))),
         CriticalRoute::Scan => {
             check_options(o)?;
-            Ok(super::scan::first_critical(problem, o.modes, &o.max_thrust, o.digits)?
-                .map(|c| Critical::Scan(Box::new(c))))
+            Ok(
+                super::scan::first_critical_capped(problem, o.modes, &o.max_thrust, o.digits, o.terms_ceiling())?
+                    .map(|c| Critical::Scan(Box::new(c))),
+            )
         }
     }
 }
 
 impl Default for CriticalOptions {
     /// What `amdm critical` searches by default: 20 digits, 0 < λ2 ≤ 100,
-    /// coalescences among the first 3 modes, n ≤ [`crate::truncated::DEFAULT_MAX_TERMS`],
+    /// coalescences among the first 3 modes, the route's own term ceiling,
     /// by the scan route.
     ///
     /// ```
     /// let o = amdm::stability::critical::CriticalOptions::default();
-    /// assert_eq!((o.digits, o.modes, o.max_terms), (20, 3, 600));
+    /// assert_eq!((o.digits, o.modes, o.max_terms, o.terms_ceiling()), (20, 3, None, 1000));
     /// assert_eq!(o.max_thrust, 100);
     /// ```
     fn default() -> Self {
@@ -119,9 +125,27 @@ impl Default for CriticalOptions {
             digits: 20,
             max_thrust: Rational::from(100),
             modes: 3,
-            max_terms: crate::truncated::DEFAULT_MAX_TERMS,
+            max_terms: None,
             route: CriticalRoute::Scan,
         }
+    }
+}
+
+impl CriticalOptions {
+    /// The term ceiling in force: `max_terms`, or the route's default
+    /// ([`crate::truncated::DEFAULT_MAX_TERMS`] in n on the discriminant
+    /// route, [`crate::certify::DEFAULT_MAX_STEP_TERMS`] per step on the scan).
+    ///
+    /// ```
+    /// use amdm::stability::critical::{CriticalOptions, CriticalRoute};
+    /// let o = CriticalOptions { route: CriticalRoute::Discriminant, ..CriticalOptions::default() };
+    /// assert_eq!(o.terms_ceiling(), 600);
+    /// ```
+    pub fn terms_ceiling(&self) -> usize {
+        self.max_terms.unwrap_or(match self.route {
+            CriticalRoute::Scan => crate::certify::DEFAULT_MAX_STEP_TERMS,
+            CriticalRoute::Discriminant => crate::truncated::DEFAULT_MAX_TERMS,
+        })
     }
 }
 
@@ -578,7 +602,7 @@ pub fn check_options(o: &CriticalOptions) -> Result<()> {
         digits: o.digits,
         terms: None,
         lambda1_degree: None,
-        max_terms: o.max_terms,
+        max_terms: o.terms_ceiling(),
     })?;
     if o.modes < 2 {
         return Err(AmdmError::invalid(
@@ -603,7 +627,7 @@ fn solve_orders(
         digits: o.digits,
         terms: None,
         lambda1_degree: None,
-        max_terms: o.max_terms,
+        max_terms: o.terms_ceiling(),
     };
     let sol = truncated::solve(problem, x, &so)?;
     let k = sol.removed.lambda1_power;
@@ -669,7 +693,7 @@ pub fn first_critical(problem: &Problem, o: &CriticalOptions) -> Result<Option<C
                 Some(v) => v,
                 None => {
                     let n = last.terms + (last.terms / 10).max(8);
-                    if n > o.max_terms {
+                    if n > o.terms_ceiling() {
                         break;
                     }
                     let mid = Rational::from(&last.lambda2_lo + &last.lambda2_hi) / 2u32;

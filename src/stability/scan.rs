@@ -71,7 +71,7 @@ pub struct Event {
 /// first `count` positive modes at `lambda2`; fewer if the proof stopped (as it
 /// does when two eigenvalues are closer than its resolution).
 pub fn certified_spectrum(problem: &Problem, lambda2: &Rational, count: usize) -> Result<Vec<Float>> {
-    Ok(spectrum_at(problem, lambda2, count)?.positive)
+    Ok(spectrum_at(problem, lambda2, count, DEFAULT_MAX_STEP_TERMS)?.positive)
 }
 
 /// What the scan sees of the spectrum at one thrust: the certified positive
@@ -87,12 +87,13 @@ pub struct ScanSpectrum {
     pub pairs: Option<usize>,
 }
 
-/// The certified spectrum at `lambda2` (`count` positive modes, 8 digits).
-pub fn spectrum_at(problem: &Problem, lambda2: &Rational, count: usize) -> Result<ScanSpectrum> {
+/// The certified spectrum at `lambda2` (`count` positive modes, 8 digits),
+/// with at most `step_terms` terms per re-expansion step.
+pub fn spectrum_at(problem: &Problem, lambda2: &Rational, count: usize, step_terms: usize) -> Result<ScanSpectrum> {
     let o = CertifyOptions {
         modes: count,
         digits: SCAN_DIGITS,
-        max_terms: DEFAULT_MAX_STEP_TERMS,
+        max_terms: step_terms,
         lambda1_degree: None,
     };
     let c = crate::certify::certify(problem, lambda2, &o)?;
@@ -156,8 +157,15 @@ fn first_thrust(max_thrust: &Rational) -> Rational {
 /// end.  The kind of a change is read from the proved counts of negative
 /// eigenvalues and complex pairs, so a branch that moves fast without meeting
 /// another does not count.
-pub fn first_event(problem: &Problem, modes: usize, max_thrust: &Rational) -> Result<Option<Event>> {
-    first_event_in(problem, modes, &Rational::new(), max_thrust, STEPS_PER_RANGE)
+pub fn first_event(problem: &Problem, modes: usize, max_thrust: &Rational, step_terms: usize) -> Result<Option<Event>> {
+    first_event_in(
+        problem,
+        modes,
+        &Rational::new(),
+        max_thrust,
+        STEPS_PER_RANGE,
+        step_terms,
+    )
 }
 
 /// [`first_event`] on [from, to] with steps up to (to − from)/steps; the
@@ -168,6 +176,7 @@ fn first_event_in(
     from: &Rational,
     max_thrust: &Rational,
     steps: u32,
+    step_terms: usize,
 ) -> Result<Option<Event>> {
     if has_sharp_tip(problem) {
         return Err(AmdmError::invalid(
@@ -179,7 +188,7 @@ fn first_event_in(
     let count = modes + 1;
     let mut evaluations = 1;
     let mut a = from.clone();
-    let mut spec_a = spectrum_at(problem, &a, count)?;
+    let mut spec_a = spectrum_at(problem, &a, count, step_terms)?;
     if spec_a.positive.len() < track {
         return Err(AmdmError::limit_exceeded(
             Parameter::Modes,
@@ -191,7 +200,7 @@ fn first_event_in(
     let sharp = has_sharp_tip(problem);
     let start = first_thrust(max_thrust);
     if a == 0 && zero_root_order(problem, &start, sharp) < zero_root_order(problem, &a, sharp) {
-        let spec = spectrum_at(problem, &start, count)?;
+        let spec = spectrum_at(problem, &start, count, step_terms)?;
         evaluations += 1;
         if !spec.negative.is_empty() {
             return Ok(Some(Event {
@@ -217,7 +226,7 @@ fn first_event_in(
     let mut h = h_max.clone();
     while a < *max_thrust {
         let b = Rational::from(&a + &h).min(max_thrust.clone());
-        let spec_b = spectrum_at(problem, &b, count)?;
+        let spec_b = spectrum_at(problem, &b, count, step_terms)?;
         evaluations += 1;
         let same_counts = spec_b.negative.len() == spec_a.negative.len() && spec_b.pairs == spec_a.pairs;
         if same_counts && continues(&spec_a.positive, &spec_b.positive, track) {
@@ -311,17 +320,16 @@ struct Model<'a> {
     prec: u32,
     degree: usize,
     rigid: usize,
+    step_terms: usize,
 }
 
 impl Model<'_> {
     fn determinant(&self, lambda2: &Rational) -> Result<TaylorModel> {
         let ring = TaylorModelRing::new(self.prec, self.degree, self.lambda.clone(), lambda2.clone());
         let mut stats = ContinuationStats::default();
-        determinant_model(self.problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats).map_err(|why| {
-            AmdmError::ProofNotReached {
-                quantity: Some("critical thrust"),
-                reason: Message::text(format!("the determinant model failed: {why}")),
-            }
+        determinant_model(self.problem, &ring, self.step_terms, &mut stats).map_err(|why| AmdmError::ProofNotReached {
+            quantity: Some("critical thrust"),
+            reason: Message::text(format!("the determinant model failed: {why}")),
         })
     }
 
@@ -370,7 +378,7 @@ pub struct Refined {
 
 /// Refine the event's cell to 2^-bits relative by Illinois on h(λ2) at
 /// working precision `prec`.
-fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32) -> Result<Refined> {
+fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32, step_terms: usize) -> Result<Refined> {
     // Λ only has to hold the meeting point (no proof is drawn here)
     let top = if e.kind == CriticalKind::Divergence {
         Float::with_val(64, &e.lambda1_above)
@@ -385,6 +393,7 @@ fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32) -> Result<Refin
         lambda: lambda.clone(),
         prec,
         rigid: zero_root_order(problem, &e.lo, sharp).max(zero_root_order(problem, &e.hi, sharp)),
+        step_terms,
     };
     let u = RefCell::new(Float::with_val(prec, &e.lambda1) / Float::with_val(prec, &lambda));
     let failure: RefCell<Option<AmdmError>> = RefCell::new(None);
@@ -434,11 +443,11 @@ fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32) -> Result<Refin
 
 /// Refine `e` to `digits` significant digits, twice (at precision p and 1.5 p);
 /// returns both and whether they agree.
-pub fn refine(problem: &Problem, e: &Event, digits: u32) -> Result<(Refined, Refined, bool)> {
+pub fn refine(problem: &Problem, e: &Event, digits: u32, step_terms: usize) -> Result<(Refined, Refined, bool)> {
     let bits = crate::roots::bits_for_digits(digits) + 4;
     let prec = bits + 80;
-    let first = refine_at(problem, e, bits, prec)?;
-    let second = refine_at(problem, e, bits, prec + prec / 2)?;
+    let first = refine_at(problem, e, bits, prec, step_terms)?;
+    let second = refine_at(problem, e, bits, prec + prec / 2, step_terms)?;
     let centre = |r: &Refined| Rational::from(&r.lambda2_lo + &r.lambda2_hi) / 2u32;
     let diff = (centre(&first) - centre(&second)).abs();
     let agree = diff <= Rational::from(centre(&second).abs_ref()) >> (bits - 2);
@@ -477,9 +486,15 @@ fn mid_rational(b: &crate::roots::RootBounds) -> (Rational, Rational) {
 /// The model over the λ2 interval widens with its radius (first order, no
 /// cancellation), so when an edge check fails the value is refined to six more
 /// digits and the narrower bracket is tried, twice at most.
-pub fn certify_bracket(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> Result<CertifiedBracket> {
+pub fn certify_bracket(
+    problem: &Problem,
+    e: &Event,
+    r: &Refined,
+    digits: u32,
+    step_terms: usize,
+) -> Result<CertifiedBracket> {
     if e.kind == CriticalKind::Divergence {
-        return divergence_bracket(problem, r, digits);
+        return divergence_bracket(problem, r, digits, step_terms);
     }
     let mut last = not_proved("");
     for extra in [0u32, 6, 12] {
@@ -488,10 +503,10 @@ pub fn certify_bracket(problem: &Problem, e: &Event, r: &Refined, digits: u32) -
             r
         } else {
             let bits = crate::roots::bits_for_digits(digits + extra) + 4;
-            refined = refine_at(problem, e, bits, bits + 80)?;
+            refined = refine_at(problem, e, bits, bits + 80, step_terms)?;
             &refined
         };
-        match bracket_at(problem, e, r, digits + extra) {
+        match bracket_at(problem, e, r, digits + extra, step_terms) {
             Ok(b) => return Ok(b),
             Err(why) => last = why,
         }
@@ -501,11 +516,11 @@ pub fn certify_bracket(problem: &Problem, e: &Event, r: &Refined, digits: u32) -
 
 /// The sign of D/λ1^k at λ1 = 0 at `lambda2`, proved: the certificate's
 /// model has |p_k| > E there (checked), so D/λ1^k has the sign of p_k.
-fn sign_at_zero(problem: &Problem, lambda2: &Rational) -> Result<i32> {
+fn sign_at_zero(problem: &Problem, lambda2: &Rational, step_terms: usize) -> Result<i32> {
     let o = CertifyOptions {
         modes: 1,
         digits: SCAN_DIGITS,
-        max_terms: DEFAULT_MAX_STEP_TERMS,
+        max_terms: step_terms,
         lambda1_degree: None,
     };
     let cert = crate::certify::certify(problem, lambda2, &o)?;
@@ -532,7 +547,7 @@ fn sign_at_zero(problem: &Problem, lambda2: &Rational) -> Result<i32> {
 /// order, the same for every λ2 ≠ 0) has opposite proved signs at the two
 /// ends, so by continuity in λ2 it vanishes in between: λ1 = 0 is an
 /// eigenvalue at some λ2 ∈ (lo, hi).
-fn divergence_bracket(problem: &Problem, r: &Refined, digits: u32) -> Result<CertifiedBracket> {
+fn divergence_bracket(problem: &Problem, r: &Refined, digits: u32, step_terms: usize) -> Result<CertifiedBracket> {
     let c = centre_of(r);
     let ten = Rational::from(rug::Integer::from(rug::Integer::u_pow_u(10, digits)));
     let half = Rational::from(c.abs_ref()) / ten / 2u32;
@@ -543,7 +558,10 @@ fn divergence_bracket(problem: &Problem, r: &Refined, digits: u32) -> Result<Cer
             "the bracket reaches λ2 = 0, where the rigid-body order changes",
         ));
     }
-    let (sl, sh) = (sign_at_zero(problem, &lo)?, sign_at_zero(problem, &hi)?);
+    let (sl, sh) = (
+        sign_at_zero(problem, &lo, step_terms)?,
+        sign_at_zero(problem, &hi, step_terms)?,
+    );
     if sl == sh {
         return Err(not_proved(
             "D/λ1^k at λ1 = 0 has the same sign at both ends of the bracket",
@@ -556,7 +574,7 @@ fn divergence_bracket(problem: &Problem, r: &Refined, digits: u32) -> Result<Cer
     })
 }
 
-fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> Result<CertifiedBracket> {
+fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32, step_terms: usize) -> Result<CertifiedBracket> {
     let c = centre_of(r);
     let ten = Rational::from(rug::Integer::from(rug::Integer::u_pow_u(10, digits)));
     let half = Rational::from(c.abs_ref()) / ten / 2u32;
@@ -567,7 +585,7 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> Result<
         let o = CertifyOptions {
             modes,
             digits,
-            max_terms: DEFAULT_MAX_STEP_TERMS,
+            max_terms: step_terms,
             lambda1_degree: None,
         };
         let cert = crate::certify::certify(problem, l2, &o)?;
@@ -601,8 +619,7 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32) -> Result<
     let ring = TaylorModelRing::new(prec, choose_degree(problem, &lambda, prec), lambda.clone(), c.clone())
         .with_lambda2_radius(w.clone());
     let mut stats = ContinuationStats::default();
-    let det = determinant_model(problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats)
-        .map_err(|why| not_proved(why.to_string()))?;
+    let det = determinant_model(problem, &ring, step_terms, &mut stats).map_err(|why| not_proved(why.to_string()))?;
     let rem = det
         .remainder()
         .to_rational()
@@ -685,7 +702,7 @@ const INSTABILITY_CELLS: usize = 600;
 /// as in §6.6) shows that D(a, λ2) and D(b, λ2) keep opposite signs, so a
 /// zero lies in (a, b) for each λ2 (intermediate values).  A cell that fails
 /// is halved.
-pub fn prove_static_instability(problem: &Problem, to: &Rational) -> Result<StaticInstability> {
+pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: usize) -> Result<StaticInstability> {
     let from = Rational::from(to >> INSTABILITY_OCTAVES);
     let mut cells = 0;
     // popped lowest first, so what is proved is one interval [from, ·]
@@ -699,7 +716,7 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational) -> Result<Stat
         if let Some(x) = memo.borrow().get(&l2.to_string()) {
             return Ok(x.clone());
         }
-        let sp = spectrum_at(problem, l2, 1)?;
+        let sp = spectrum_at(problem, l2, 1, step_terms)?;
         if sp.negative.is_empty() {
             return Err(not_proved(format!(
                 "no negative eigenvalue is proved at λ2 = {:.6e}",
@@ -761,7 +778,7 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational) -> Result<Stat
         let ring =
             TaylorModelRing::new(prec, choose_degree(problem, &lambda, prec), lambda.clone(), c).with_lambda2_radius(w);
         let mut stats = ContinuationStats::default();
-        let det = match determinant_model(problem, &ring, DEFAULT_MAX_STEP_TERMS, &mut stats) {
+        let det = match determinant_model(problem, &ring, step_terms, &mut stats) {
             Ok(d) => d,
             Err(why) => return partial(&reached, cells, not_proved(why.to_string())),
         };
@@ -849,10 +866,24 @@ pub fn first_critical(
     max_thrust: &Rational,
     digits: u32,
 ) -> Result<Option<ScannedCritical>> {
-    let Some(event) = first_event(problem, modes, max_thrust)? else {
+    first_critical_capped(problem, modes, max_thrust, digits, DEFAULT_MAX_STEP_TERMS)
+}
+
+/// [`first_critical`] with at most `step_terms` terms per re-expansion step
+/// of every certified spectrum and determinant model it draws on (the
+/// default is [`DEFAULT_MAX_STEP_TERMS`]); a proof that needs more stops with
+/// its typed error.
+pub fn first_critical_capped(
+    problem: &Problem,
+    modes: usize,
+    max_thrust: &Rational,
+    digits: u32,
+    step_terms: usize,
+) -> Result<Option<ScannedCritical>> {
+    let Some(event) = first_event(problem, modes, max_thrust, step_terms)? else {
         return Ok(None);
     };
-    finish_critical(problem, event, max_thrust, digits)
+    finish_critical(problem, event, max_thrust, digits, step_terms)
 }
 
 /// The first critical thrust in the cell [lo, hi] of a grid (a sweep's cell
@@ -865,10 +896,10 @@ pub fn critical_in_cell(
     hi: &Rational,
     digits: u32,
 ) -> Result<Option<ScannedCritical>> {
-    let Some(event) = first_event_in(problem, modes, lo, hi, 8)? else {
+    let Some(event) = first_event_in(problem, modes, lo, hi, 8, DEFAULT_MAX_STEP_TERMS)? else {
         return Ok(None);
     };
-    finish_critical(problem, event, hi, digits)
+    finish_critical(problem, event, hi, digits, DEFAULT_MAX_STEP_TERMS)
 }
 
 fn finish_critical(
@@ -876,6 +907,7 @@ fn finish_critical(
     event: Event,
     max_thrust: &Rational,
     digits: u32,
+    step_terms: usize,
 ) -> Result<Option<ScannedCritical>> {
     if event.from_zero_thrust {
         // unstable from λ2 = 0⁺: nothing to refine; prove it on the range
@@ -885,7 +917,7 @@ fn finish_critical(
             lambda1: event.lambda1.clone(),
             precision: 0,
         };
-        let proof = prove_static_instability(problem, max_thrust);
+        let proof = prove_static_instability(problem, max_thrust, step_terms);
         return Ok(Some(ScannedCritical {
             refined: at_start.clone(),
             check: at_start,
@@ -896,8 +928,8 @@ fn finish_critical(
             event,
         }));
     }
-    let (check, refined, converged) = refine(problem, &event, digits)?;
-    let bracket = certify_bracket(problem, &event, &refined, digits);
+    let (check, refined, converged) = refine(problem, &event, digits, step_terms)?;
+    let bracket = certify_bracket(problem, &event, &refined, digits, step_terms);
     Ok(Some(ScannedCritical {
         event,
         refined,
