@@ -515,17 +515,7 @@ fn determinant(a: &DeterminantArgs) -> Result<()> {
             ));
         }
         let d = determinant_in(&b.problem, &Bivariate, a.terms);
-        let rows: Vec<Vec<String>> = d
-            .by_lambda2
-            .iter()
-            .map(|p| p.coefficients().iter().map(|c| c.to_string()).collect())
-            .collect();
-        let v = serde_json::json!({
-            "input": input,
-            "terms": a.terms,
-            "variables": ["lambda1", "lambda2"],
-            "coefficients_by_lambda2_then_lambda1": rows,
-        });
+        let v = report::bivariate_determinant_json(&input, a.terms, &d);
         outln!("{v}");
         return Ok(());
     }
@@ -542,18 +532,7 @@ fn determinant(a: &DeterminantArgs) -> Result<()> {
     if a.json {
         outln!("{}", report::determinant_json(&input, &det));
     } else {
-        outln!(
-            "D_n(λ1) for n = {}: degree {} after removing λ1^{} and the constant {}",
-            a.terms,
-            det.reduced
-                .degree()
-                .map_or("−∞ (D_n is 0)".to_string(), |d| d.to_string()),
-            det.removed.lambda1_power,
-            det.removed.content
-        );
-        for (k, c) in det.reduced.coefficients().iter().enumerate() {
-            outln!("λ1^{k}: {c}");
-        }
+        out!("{}", report::determinant_text(&det));
     }
     Ok(())
 }

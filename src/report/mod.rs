@@ -378,6 +378,40 @@ pub fn determinant_json(input: &InputEcho, det: &FrequencyDeterminant) -> Value 
     })
 }
 
+/// The text printed by `determinant`: the degree of D_n after the removed
+/// factors, then one line per coefficient of the reduced polynomial.
+pub fn determinant_text(det: &FrequencyDeterminant) -> String {
+    let mut s = format!(
+        "D_n(λ1) for n = {}: degree {} after removing λ1^{} and the constant {}\n",
+        det.terms,
+        det.reduced
+            .degree()
+            .map_or("−∞ (D_n is 0)".to_string(), |d| d.to_string()),
+        det.removed.lambda1_power,
+        det.removed.content
+    );
+    for (k, c) in det.reduced.coefficients().iter().enumerate() {
+        s.push_str(&format!("λ1^{k}: {c}\n"));
+    }
+    s
+}
+
+/// The JSON object printed by `determinant --bivariate`: the exact D_n(λ1, λ2)
+/// as its coefficients by power of λ2, then of λ1.
+pub fn bivariate_determinant_json(input: &InputEcho, terms: usize, det: &crate::series::BiPoly) -> Value {
+    let rows: Vec<Vec<String>> = det
+        .by_lambda2
+        .iter()
+        .map(|p| p.coefficients().iter().map(|c| c.to_string()).collect())
+        .collect();
+    json!({
+        "input": input,
+        "terms": terms,
+        "variables": ["lambda1", "lambda2"],
+        "coefficients_by_lambda2_then_lambda1": rows,
+    })
+}
+
 /// Whether every listed eigenvalue of `cert` is certified and numbered by
 /// proof: the positive and negative real ones enclosed to the digits asked,
 /// the count of the complex pairs in the disc proved, and every requested
