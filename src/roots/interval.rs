@@ -16,16 +16,19 @@ pub struct IntervalPoly {
 impl IntervalPoly {
     /// Enclose the coefficients of `v` at `prec` bits.
     pub fn new(v: &[Integer], prec: u32) -> Self {
-        let lo = v
-            .iter()
-            .map(|c| Float::with_val_round(prec, c, Round::Down).0)
-            .collect();
-        let hi = v.iter().map(|c| Float::with_val_round(prec, c, Round::Up).0).collect();
-        IntervalPoly { prec, lo, hi }
+        Self::enclose(v, prec)
     }
 
     /// Enclose MPFR coefficients (exact dyadics of any precision) at `prec` bits.
     pub fn from_floats(v: &[Float], prec: u32) -> Self {
+        Self::enclose(v, prec)
+    }
+
+    /// Each coefficient rounded down and up at `prec` bits.
+    fn enclose<T>(v: &[T], prec: u32) -> Self
+    where
+        for<'a> Float: rug::ops::AssignRound<&'a T, Round = Round, Ordering = std::cmp::Ordering>,
+    {
         let lo = v
             .iter()
             .map(|c| Float::with_val_round(prec, c, Round::Down).0)
