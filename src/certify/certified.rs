@@ -10,6 +10,7 @@
 
 use super::continuation::{ContinuationStats, ModelFailure};
 use super::enclosure::determinant_model;
+use super::local::{LocalRefinement, refine_eigenvalue};
 use super::proof::{ProvedRoot, RootProof, Spectrum, number_spectrum, prove_roots, prove_spectrum, spectrum_of};
 use crate::boundary::has_sharp_tip;
 use crate::boundary::{EndCondition, Problem, zero_root_order};
@@ -167,6 +168,10 @@ pub struct TruncationBound {
     pub rigid_modes: usize,
     /// Whether the beam ends in a sharp tip (Frobenius expansion at η = 1).
     pub sharp_tip: bool,
+    /// The local models on which the eigenvalues were narrowed after this
+    /// pass proved their count and brackets (docs/method.md §5.10); `None`
+    /// when this pass's model itself gave the enclosures.
+    pub local: Option<LocalRefinement>,
 }
 
 /// Result of [`certify`].
@@ -313,7 +318,7 @@ fn run_pass(
 /// The reduced model of a pass for local refinement: P = Σ_{i≥k} a_i u^{i−k}
 /// and E ≥ |D/u^k − P| on the unit disc (remainder plus Σ_{i<k}|a_i|, by the
 /// maximum principle as in [`prove_roots`]), P enclosed at `work` bits.
-struct LocalModel {
+pub(super) struct LocalModel {
     coeffs: Vec<Float>,
     deriv: Vec<Float>,
     enclosure: IntervalPoly,
@@ -322,7 +327,7 @@ struct LocalModel {
 }
 
 impl LocalModel {
-    fn new(det: &TaylorModel, rigid: usize) -> Option<LocalModel> {
+    pub(super) fn new(det: &TaylorModel, rigid: usize) -> Option<LocalModel> {
         if det.coeffs().len() <= rigid || !det.remainder().is_finite() {
             return None;
         }
@@ -394,7 +399,7 @@ impl LocalModel {
 /// model, proved by an earlier pass) with a finer model: Newton finds where P
 /// meets ±E, and two points just outside, inside [lo, hi], where D has proved
 /// opposite signs enclose the eigenvalue (docs/method.md §5.8).
-fn refine_in_bracket(m: &LocalModel, lo: &Rational, hi: &Rational) -> Option<ProvedRoot> {
+pub(super) fn refine_in_bracket(m: &LocalModel, lo: &Rational, hi: &Rational) -> Option<ProvedRoot> {
     let w = m.work;
     let (lo_f, hi_f) = (Float::with_val(w, lo), Float::with_val(w, hi));
     let mid = Float::with_val(w, &lo_f + &hi_f) / 2u32;
@@ -458,6 +463,54 @@ fn refine_locally(det: &TaylorModel, rigid: usize, brackets: &[(Rational, Ration
         bound: m.bound.to_rational().unwrap_or_default(),
         scale,
         next_event: None,
+    }
+}
+
+/// What the local refinement of a pass's eigenvalues needs (docs/method.md
+/// §5.10).
+struct Refiner<'a> {
+    problem: &'a Problem,
+    lambda2: &'a Rational,
+    max_terms: usize,
+    coarse_prec: u32,
+    target_bits: u32,
+}
+
+impl Refiner<'_> {
+    /// One proved root (u of the pass's Λ) narrowed on local models, in u of
+    /// the same Λ; `None` when the refinement did not finish.
+    fn refine_root(&self, r: &ProvedRoot, lambda: &Rational, work: &mut LocalRefinement) -> Option<ProvedRoot> {
+        let lo = Rational::from(&r.lo * lambda);
+        let hi = Rational::from(&r.hi * lambda);
+        let (l, h) = refine_eigenvalue(
+            self.problem,
+            self.lambda2,
+            self.max_terms,
+            (&lo, &hi),
+            self.coarse_prec,
+            self.target_bits,
+            work,
+        )?;
+        Some(ProvedRoot {
+            lo: l / lambda,
+            hi: h / lambda,
+        })
+    }
+
+    /// The pass's proof with its first `modes` roots narrowed, or `None`
+    /// when one of them could not be.
+    fn refine_proof(
+        &self,
+        proof: &RootProof,
+        lambda: &Rational,
+        modes: usize,
+        work: &mut LocalRefinement,
+    ) -> Option<RootProof> {
+        let mut out = proof.clone();
+        for r in out.roots.iter_mut().take(modes) {
+            *r = self.refine_root(r, lambda, work)?;
+        }
+        Some(out)
     }
 }
 
@@ -630,6 +683,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
             coarse_passes,
             o,
             Some(why),
+            None,
         ));
     };
     // a coarse pass that already reached the digits asked is the answer
@@ -644,7 +698,35 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
             coarse_passes,
             o,
             None,
+            None,
         ));
+    }
+    // refine each eigenvalue on local models about it (docs/method.md §5.10);
+    // global fine passes remain the route when that fails or c is fixed
+    let refiner = Refiner {
+        problem,
+        lambda2,
+        max_terms: o.max_terms,
+        coarse_prec,
+        target_bits: target_bits + 1,
+    };
+    if o.lambda1_degree.is_none() {
+        let mut work = LocalRefinement::default();
+        if let Some(proof) = refiner.refine_proof(&coarse.proof, &lambda, o.modes, &mut work) {
+            let pass = Pass { proof, ..coarse };
+            let local = Some((&refiner, work));
+            return Ok(finish(
+                Some(pass),
+                &lambda,
+                coarse_prec,
+                rigid,
+                sharp,
+                coarse_passes,
+                o,
+                None,
+                local,
+            ));
+        }
     }
     // the widths the coarse pass reached tell the bits the fine pass needs
     let achieved = coarse
@@ -696,6 +778,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
                     passes,
                     o,
                     Some(why.to_string()),
+                    None,
                 ));
             }
         };
@@ -709,7 +792,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
         let complete = pass.proof.roots.len() >= o.modes;
         let narrow = pass.proof.roots.iter().all(|r| narrow_enough(&r.lo, &r.hi, o.digits));
         if complete && narrow {
-            return Ok(finish(Some(pass), &lambda, prec, rigid, sharp, passes, o, None));
+            return Ok(finish(Some(pass), &lambda, prec, rigid, sharp, passes, o, None, None));
         }
         // raise the precision by the deficit (at least by half)
         let deficit = (widest + target_bits as i64 + i64::from(FINE_MARGIN_BITS) - 8).max(0) as u32;
@@ -721,7 +804,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
             last = Some(pass);
         }
     }
-    Ok(finish(last, &lambda, prec, rigid, sharp, passes, o, None))
+    Ok(finish(last, &lambda, prec, rigid, sharp, passes, o, None, None))
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -734,19 +817,25 @@ fn finish(
     passes: usize,
     o: &CertifyOptions,
     failure: Option<String>,
+    local: Option<(&Refiner<'_>, LocalRefinement)>,
 ) -> Certificate {
     let target_bits = i64::from(crate::roots::bits_for_digits(o.digits)) + 1;
     let out_prec = target_bits as u32 + 64;
     let determinant = pass.as_ref().map(|p| p.determinant.clone());
     // the rest of the spectrum from the same model, and the one numbering
     let mut spectrum = pass.as_ref().map(|p| {
-        let sp = prove_spectrum(
-            &p.determinant,
-            rigid,
-            &p.proof,
-            &Rational::from(U_END),
-            target_bits as u32 + 1,
-        );
+        // on the local route the walk only brackets the negative eigenvalues,
+        // which are then narrowed like the positive ones
+        let walk_bits = if local.is_some() { 24 } else { target_bits as u32 + 1 };
+        let mut sp = prove_spectrum(&p.determinant, rigid, &p.proof, &Rational::from(U_END), walk_bits);
+        if let Some((refiner, _)) = &local {
+            let mut work = LocalRefinement::default();
+            for r in sp.negative.iter_mut() {
+                if let Some(narrow) = refiner.refine_root(r, lambda, &mut work) {
+                    *r = narrow;
+                }
+            }
+        }
         spectrum_of(
             &sp,
             &p.determinant,
@@ -794,6 +883,7 @@ fn finish(
                 total_terms: p.stats.total_terms,
                 rigid_modes: rigid,
                 sharp_tip: sharp,
+                local: local.as_ref().map(|(_, w)| w.clone()),
             };
             (modes, stopped, t)
         }
@@ -811,6 +901,7 @@ fn finish(
                 total_terms: 0,
                 rigid_modes: rigid,
                 sharp_tip: sharp,
+                local: None,
             },
         ),
     };

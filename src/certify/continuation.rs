@@ -308,6 +308,7 @@ pub fn continue_states(
     stats: &mut ContinuationStats,
 ) -> Result<Vec<State>, ModelFailure> {
     let lambda2_abs = Rational::from(ring.lambda2.abs_ref()) + &ring.lambda2_radius;
+    let lambda1_abs = ring.lambda1_bound();
     let mut center = from.clone();
     let mut order = 24usize;
     while center < *to {
@@ -315,7 +316,7 @@ pub fn continue_states(
         let base = Rational::from(CERTIFIED_STEP_BASE);
         let h = longest_step(ode, &center, &remaining, &base)
             .ok_or_else(|| ModelFailure::NoAdmissibleStep { at: center.clone() })?;
-        let h = match eigenvalue_step_cap(ode, &center, &ring.lambda1_scale) {
+        let h = match eigenvalue_step_cap(ode, &center, &lambda1_abs) {
             Some(cap) if cap < h => cap,
             _ => h,
         };
@@ -350,7 +351,7 @@ pub fn continue_states(
                 });
             }
             extend_taylor_models(&local, ring, &mut coeffs, n);
-            let rho = majorant_ratios(&local, &ring.lambda1_scale, &lambda2_abs, n - 4);
+            let rho = majorant_ratios(&local, &lambda1_abs, &lambda2_abs, n - 4);
             let mut more = (n / 4).max(8);
             if let Some(r) = geometric_ratio(&rho, n) {
                 let tails: Vec<[Float; 4]> = coeffs
@@ -438,7 +439,7 @@ pub fn tip_series(
                 });
             }
             let coeffs = tip_coefficients(&local, ring, init.clone(), n).ok_or(ModelFailure::NotSharpTip)?;
-            let rho = tip_majorant_ratios(&local, &ring.lambda1_scale, n).expect("checked by tip_coefficients");
+            let rho = tip_majorant_ratios(&local, &ring.lambda1_bound(), n).expect("checked by tip_coefficients");
             if let Some(r) = geometric_ratio(&rho, n) {
                 let tails = tail_bounds(&sup_window(&coeffs, rho.len() - 1), &r, n);
                 if tails.iter().all(|t| *t <= tol) {

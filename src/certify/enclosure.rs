@@ -59,7 +59,8 @@ fn determinant_4x4(ring: &TaylorModelRing, cols: [&State; 4]) -> TaylorModel {
     ring.combine(&terms)
 }
 
-/// D(λ1) as a Taylor model in `ring` (valid for |λ1| ≤ Λ = `ring.lambda1_scale`),
+/// D(λ1) as a Taylor model in `ring` (valid for |λ1 − λ*| ≤ Λ, λ* =
+/// `ring.lambda1_centre`, Λ = `ring.lambda1_scale`),
 /// or the reason it cannot be formed.  `max_terms` caps the order per step.
 pub fn determinant_model(
     problem: &Problem,
@@ -112,7 +113,7 @@ pub fn determinant_model(
         let matching = Rational::from((1, 2));
         let mut tip_stats = ContinuationStats::default();
         let z = tip_series(&problem.ode, ring, &near.tip, &matching, max_terms, &mut tip_stats)
-            .and_then(|series| near_tip_states(&near, series, ring.prec, &ring.lambda1_scale, &matching));
+            .and_then(|series| near_tip_states(&near, series, ring.prec, &ring.lambda1_bound(), &matching));
         let unreachable = near.gap < far;
         match z {
             Ok((z, accurate)) if accurate || unreachable => {

@@ -8,6 +8,7 @@
 mod certified;
 mod continuation;
 mod enclosure;
+mod local;
 mod proof;
 mod tail;
 mod tip;
@@ -20,6 +21,7 @@ pub use continuation::{
     ContinuationStats, ModelFailure, State, TipSolution, choose_step, continue_states, tip_series, tip_states,
 };
 pub use enclosure::determinant_model;
+pub use local::LocalRefinement;
 pub use proof::{
     ComplexPair, NegativeEigenvalue, ProvedRoot, RootProof, Spectrum, SpectrumProof, number_spectrum, prove_roots,
     prove_spectrum, spectrum_of,

@@ -581,6 +581,13 @@ pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> V
             "total_terms": t.total_terms,
             "sharp_tip": t.sharp_tip,
             "passes": cert.passes,
+            "local_refinement": t.local.as_ref().map(|l| json!({
+                "statement": "each eigenvalue narrowed inside the bracket this model proved, by two proved opposite signs of D on Taylor models of small discs about it",
+                "models": l.models,
+                "max_lambda1_degree": l.max_degree,
+                "max_precision_bits": l.max_precision,
+                "total_terms": l.total_terms,
+            })),
         })},
         "truncation_bound_reason": if t.steps == 0 && !t.sharp_tip {
             json!(format!("no pass of the proof completed: {}", cert.stopped.as_deref().unwrap_or("it was not run")))
@@ -601,7 +608,7 @@ pub fn certificate_table(input: &InputEcho, cert: &Certificate, digits: u32) -> 
         out.push_str("proof: no pass completed\n");
     } else {
         out.push_str(&format!(
-            "proof: |D/λ1^{} − P| ≤ {:.3e} on |λ1| ≤ {} ({} steps, n ≤ {} per step, c = {}, {} bits){}\n",
+            "proof: |D/λ1^{} − P| ≤ {:.3e} on |λ1| ≤ {} ({} steps, n ≤ {} per step, c = {}, {} bits){}{}\n",
             t.rigid_modes,
             Float::with_val(64, &t.bound),
             t.lambda1_range,
@@ -613,6 +620,13 @@ pub fn certificate_table(input: &InputEcho, cert: &Certificate, digits: u32) -> 
                 ", Frobenius expansion at the sharp tip"
             } else {
                 ""
+            },
+            match &t.local {
+                Some(l) => format!(
+                    "; eigenvalues narrowed on {} local models (c ≤ {}, ≤ {} bits)",
+                    l.models, l.max_degree, l.max_precision
+                ),
+                None => String::new(),
             }
         ));
     }

@@ -1,11 +1,13 @@
 //! Taylor models in λ1: the coefficient ring of the certified path.
 //!
-//! A [`TaylorModel`] stands for an analytic function f(λ1) on the closed
-//! complex disc |λ1| ≤ Λ.  With u = λ1/Λ it holds MPFR coefficients a_0..a_c
-//! and a bound `rem` such that
+//! A [`TaylorModel`] stands for an analytic function f(λ1) on a closed
+//! complex disc |λ1 − λ*| ≤ Λ (λ* = 0 for the global models of the whole
+//! range; a centre λ* ≠ 0 for the local models of docs/method.md §5.10).  With
+//! u = (λ1 − λ*)/Λ it holds MPFR coefficients a_0..a_c and a bound `rem` such
+//! that
 //!
 //! ```text
-//! |f(Λu) − Σ_k a_k u^k| ≤ rem     for every complex u with |u| ≤ 1.
+//! |f(λ* + Λu) − Σ_k a_k u^k| ≤ rem     for every complex u with |u| ≤ 1.
 //! ```
 //!
 //! Every operation of [`TaylorModelRing`] keeps this true: rounding errors of
@@ -172,8 +174,11 @@ pub struct TaylorModelRing {
     /// c: the models keep a_0..a_c; what a product or a shift puts above u^c
     /// moves into the remainder.
     pub degree: usize,
-    /// Λ: the models are valid for |λ1| ≤ Λ.
+    /// Λ: the models are valid for |λ1 − λ*| ≤ Λ (the radius of the disc).
     pub lambda1_scale: Rational,
+    /// λ*: the centre of the disc (0 for the whole range |λ1| ≤ Λ), so that
+    /// λ1 = λ* + Λu.
+    pub lambda1_centre: Rational,
     /// The centre of λ2.
     pub lambda2: Rational,
     /// The models are valid for every λ2 with |λ2 − lambda2| ≤ this radius
@@ -188,9 +193,35 @@ impl TaylorModelRing {
             prec,
             degree,
             lambda1_scale,
+            lambda1_centre: Rational::new(),
             lambda2,
             lambda2_radius: Rational::new(),
         }
+    }
+
+    /// The same ring on the disc |λ1 − centre| ≤ Λ: λ1 = centre + Λu, so a
+    /// term λ1·f becomes centre·f + Λ·u·f (a local model about one
+    /// eigenvalue, docs/method.md §5.10).
+    ///
+    /// ```
+    /// use amdm::series::{CoefficientRing, TaylorModelRing, Term};
+    /// use rug::Rational;
+    /// // λ1 = 100 + u/4 on |λ1 − 100| ≤ 1/4
+    /// let ring = TaylorModelRing::new(64, 4, Rational::from((1, 4)), Rational::new()).with_lambda1_centre(Rational::from(100));
+    /// let one = ring.constant(&Rational::from(1));
+    /// let t = ring.combine(&[Term { weight: Rational::from(2), lambda1: true, lambda2: false, poly: &one }]);
+    /// assert_eq!((t.coeffs()[0].to_f64(), t.coeffs()[1].to_f64()), (200.0, 0.5));
+    /// assert_eq!(ring.lambda1_bound(), Rational::from((401, 4)));
+    /// ```
+    pub fn with_lambda1_centre(mut self, centre: Rational) -> Self {
+        self.lambda1_centre = centre;
+        self
+    }
+
+    /// sup |λ1| on the disc of the models: |λ*| + Λ (what the tail bounds of
+    /// docs/method.md §5.2 take for |λ1|).
+    pub fn lambda1_bound(&self) -> Rational {
+        Rational::from(self.lambda1_centre.abs_ref()) + &self.lambda1_scale
     }
 
     /// The same ring valid for every λ2 in [λ2 − radius, λ2 + radius]: each
@@ -234,22 +265,37 @@ impl TaylorModelRing {
         if lambda1 {
             plain *= &self.lambda1_scale;
         }
+        // λ1 = λ* + Λu: the part λ*·weight multiplies f itself (no shift)
+        let mut centred = (lambda1 && self.lambda1_centre != 0).then(|| Rational::from(weight * &self.lambda1_centre));
         let radius_part = (lambda2 && self.lambda2_radius != 0).then(|| {
-            // (λ2 − centre)·weight·f, bounded by radius·|weight|·sup|f|
-            let pw = Float::with_val_round(BOUND_PREC, &*plain.as_abs(), Round::Up).0;
+            // (λ2 − centre)·weight·λ1·f, bounded by radius·|weight|·sup|λ1|·sup|f|
+            let mut size = Rational::from(plain.abs_ref());
+            if let Some(c) = &centred {
+                size += Rational::from(c.abs_ref());
+            }
+            let pw = Float::with_val_round(BOUND_PREC, &size, Round::Up).0;
             let r = Float::with_val_round(BOUND_PREC, &self.lambda2_radius, Round::Up).0;
             up_mul(&pw, &r)
         });
         if lambda2 {
             plain *= &self.lambda2;
+            if let Some(c) = centred.as_mut() {
+                *c *= &self.lambda2;
+            }
         }
         let value = Float::with_val(self.prec, &plain);
         let abs_up = up_abs(&value);
+        let centre_part = centred.map(|c| {
+            let v = Float::with_val(self.prec, &c);
+            let a = up_abs(&v);
+            (v, a)
+        });
         PreparedWeight {
             value,
             abs_up,
             radius_part,
             shift: usize::from(lambda1),
+            centre_part,
         }
     }
 
@@ -267,6 +313,7 @@ impl TaylorModelRing {
             .unwrap_or(0);
         let mut out: Vec<Float> = (0..len).map(|_| Float::new(prec)).collect();
         let mut tmp = Float::new(prec);
+        let mut parts = weights.len();
         for (w, f) in weights.iter().zip(polys) {
             for (o, x) in out[w.shift..].iter_mut().zip(&f.coeffs) {
                 // a product and a sum, each rounded once (covered by the factor below);
@@ -274,23 +321,32 @@ impl TaylorModelRing {
                 tmp.assign(&w.value * x);
                 *o += &tmp;
             }
+            if let Some((v, _)) = &w.centre_part {
+                parts += 1;
+                for (o, x) in out.iter_mut().zip(&f.coeffs) {
+                    tmp.assign(v * x);
+                    *o += &tmp;
+                }
+            }
         }
         // rem = Σ|W_i|·rem_i + rounding of the coefficients and of the weights
         let mut rem = Float::new(BOUND_PREC);
         let mut mass = Float::new(BOUND_PREC);
         let mut scratch = Float::new(BOUND_PREC);
         for (w, f) in weights.iter().zip(polys) {
-            scratch.assign_round(&w.abs_up * &f.rem, Round::Up);
-            rem.add_assign_round(&scratch, Round::Up);
             let sup = f.sup_bound();
-            scratch.assign_round(&w.abs_up * &sup, Round::Up);
-            mass.add_assign_round(&scratch, Round::Up);
+            for abs_up in std::iter::once(&w.abs_up).chain(w.centre_part.as_ref().map(|(_, a)| a)) {
+                scratch.assign_round(abs_up * &f.rem, Round::Up);
+                rem.add_assign_round(&scratch, Round::Up);
+                scratch.assign_round(abs_up * &sup, Round::Up);
+                mass.add_assign_round(&scratch, Round::Up);
+            }
             if let Some(r) = &w.radius_part {
                 scratch.assign_round(r * &sup, Round::Up);
                 rem.add_assign_round(&scratch, Round::Up);
             }
         }
-        let factor = rounding_factor(prec, 2 * weights.len() + 2);
+        let factor = rounding_factor(prec, 2 * parts + 2);
         scratch.assign_round(&mass * &factor, Round::Up);
         rem.add_assign_round(&scratch, Round::Up);
         // the term of degree c+1 (from a shift by λ1) leaves the model
@@ -310,6 +366,9 @@ pub struct PreparedWeight {
     abs_up: Float,
     radius_part: Option<Float>,
     shift: usize,
+    /// The unshifted part λ*·weight of a λ1 term on a disc centred at λ* ≠ 0
+    /// (its value and an upper bound of its magnitude).
+    centre_part: Option<(Float, Float)>,
 }
 
 impl CoefficientRing for TaylorModelRing {

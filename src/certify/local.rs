@@ -1,0 +1,156 @@
+//! Refinement of one proved eigenvalue on local Taylor models
+//! (docs/method.md §5.10).
+//!
+//! The global model of a coarse pass proves the count, the mode index and a
+//! bracket [a, b] that holds exactly one eigenvalue.  The eigenvalue is then
+//! narrowed on models of D on small discs |λ1 − λ*| ≤ r about it: the
+//! solutions are continued along the beam in Taylor models in
+//! u = (λ1 − λ*)/r, whose λ1-degree falls with r, and two proved opposite
+//! signs of D inside [a, b] make the new bracket.  Each step roughly doubles
+//! the precision and shrinks the disc to the bracket it proved.
+
+use super::certified::{LocalModel, choose_degree, refine_in_bracket};
+use super::continuation::ContinuationStats;
+use super::enclosure::determinant_model;
+use crate::boundary::Problem;
+use crate::series::TaylorModelRing;
+use rug::{Float, Integer, Rational};
+
+/// Most local steps for one eigenvalue before the refinement gives up (the
+/// caller then falls back on global fine passes).
+const MAX_LOCAL_STEPS: usize = 10;
+/// Bits the last local step aims below the width asked, so that the proved
+/// bracket is well inside it (and inside the enclosures of global passes).
+pub(super) const LOCAL_MARGIN_BITS: u32 = 32;
+
+/// The work of the local refinement, for the `proof:` line.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct LocalRefinement {
+    /// Local models built (over all eigenvalues refined).
+    pub models: usize,
+    /// Largest λ1-degree of a local model.
+    pub max_degree: usize,
+    /// Highest working precision of a local model, bits.
+    pub max_precision: u32,
+    /// Series terms summed over all steps of all local models.
+    pub total_terms: usize,
+}
+
+/// A power of two (as an exact rational) at or above `x > 0`.
+fn power_of_two_above(x: &Rational) -> Rational {
+    let mut r = Rational::from(1);
+    while r < *x {
+        r *= 2u32;
+    }
+    while Rational::from(&r / 2u32) >= *x {
+        r /= 2u32;
+    }
+    r
+}
+
+/// log2 of a positive rational, as f64 (a choice of parameters only).
+fn log2(x: &Rational) -> f64 {
+    Float::with_val(64, x).log2().to_f64()
+}
+
+/// The λ1-degree of a local model of `bits` bits on |λ1 − c| ≤ r: the
+/// solutions' Taylor coefficients about c fall like ρ^k with
+/// ρ ≈ 2r(1/|c| + X/|c|^{3/4}), X from the global choice (the phase L λ1^{1/4}
+/// changes by L r/(4|c|^{3/4}) over the disc, and λ1^{1/4} has its branch
+/// point at distance |c|).  A choice, not a bound: a too-small degree only
+/// widens the proved remainder.
+fn local_degree(problem: &Problem, c: &Rational, r: &Rational, bits: u32) -> usize {
+    let abs = Rational::from(c.abs_ref());
+    let global = choose_degree(problem, &Rational::from(&abs + r), bits);
+    let abs_c = Float::with_val(64, &abs);
+    let rf = Float::with_val(64, r);
+    // X^4 ~ the degree the global choice needs on |λ1| ≤ |c|: its phase rate
+    let phase = Float::with_val(64, &abs_c.clone().sqrt().sqrt()) * 3u32;
+    let rho = Float::with_val(64, &rf * 2u32) * (Float::with_val(64, abs_c.recip_ref()) + phase / &abs_c);
+    if rho >= 0.5 {
+        return global;
+    }
+    let per_term = -rho.log2().to_f64();
+    let c_loc = (f64::from(bits + 16) / per_term).ceil() as usize;
+    (c_loc + 1).min(global)
+}
+
+/// Whether [lo, hi] (λ1 units, not containing 0) has relative width at most
+/// 2^-bits, exactly.
+fn narrow_to(lo: &Rational, hi: &Rational, bits: u32) -> bool {
+    let width = Rational::from(hi - lo);
+    let size = Rational::from(lo.abs_ref()).min(Rational::from(hi.abs_ref()));
+    width * Rational::from(Integer::from(1) << bits) <= size
+}
+
+/// Narrow the eigenvalue known (from a global pass at `coarse_prec` bits) to
+/// be the only one in [lo, hi] (λ1 units, 0 outside) until its relative width
+/// is at most 2^-`target_bits`, on local models.  `None` when a model cannot
+/// be formed or a step does not prove its signs; the bracket is then
+/// unchanged and the caller keeps the global route.
+pub(super) fn refine_eigenvalue(
+    problem: &Problem,
+    lambda2: &Rational,
+    max_terms: usize,
+    bracket: (&Rational, &Rational),
+    coarse_prec: u32,
+    target_bits: u32,
+    work: &mut LocalRefinement,
+) -> Option<(Rational, Rational)> {
+    let (mut lo, mut hi) = (bracket.0.clone(), bracket.1.clone());
+    if lo >= hi || (lo <= 0 && hi >= 0) {
+        return None;
+    }
+    let aim = target_bits + LOCAL_MARGIN_BITS;
+    let mut prec = coarse_prec;
+    let mut width_bits = -log2(&Rational::from(&hi - &lo)) + log2(&Rational::from(lo.abs_ref()));
+    for _ in 0..MAX_LOCAL_STEPS {
+        if narrow_to(&lo, &hi, aim) {
+            return Some((lo, hi));
+        }
+        // the disc: centre a dyadic just below lo, radius a power of two, so
+        // the bracket lies in u ∈ [0, 1] and stays far from λ1 = 0
+        let width = Rational::from(&hi - &lo);
+        let grid = power_of_two_above(&Rational::from(&width / 16u32));
+        let centre = Rational::from(&lo / &grid).floor() * &grid;
+        let radius = power_of_two_above(&Rational::from(&hi - &centre));
+        if Rational::from(&radius * 4u32) > Rational::from(centre.abs_ref()) {
+            return None;
+        }
+        // the width shrinks like 2^-prec: predict the bits still needed
+        // (an estimate; the signs below decide), at most doubling the precision
+        let need = (f64::from(prec) + f64::from(aim) - width_bits).ceil().max(0.0) as u32 + 8;
+        let next = need.min(2 * prec).max(prec + 16);
+        let degree = local_degree(problem, &centre, &radius, next);
+        let ring =
+            TaylorModelRing::new(next, degree, radius.clone(), lambda2.clone()).with_lambda1_centre(centre.clone());
+        let mut stats = ContinuationStats::default();
+        let det = determinant_model(problem, &ring, max_terms, &mut stats).ok()?;
+        work.models += 1;
+        work.max_degree = work.max_degree.max(degree);
+        work.max_precision = work.max_precision.max(next);
+        work.total_terms += stats.total_terms;
+        let model = LocalModel::new(&det, 0)?;
+        let u_lo = Rational::from(&lo - &centre) / &radius;
+        let u_hi = Rational::from(&hi - &centre) / &radius;
+        let root = refine_in_bracket(&model, &u_lo, &u_hi)?;
+        let new_lo = Rational::from(&centre + &Rational::from(&radius * &root.lo));
+        let new_hi = Rational::from(&centre + &Rational::from(&radius * &root.hi));
+        // the new signs lie inside the old bracket, so its eigenvalue is the one
+        if new_lo < lo || new_hi > hi || new_lo >= new_hi {
+            return None;
+        }
+        let gained = log2(&Rational::from(&hi - &lo)) - log2(&Rational::from(&new_hi - &new_lo));
+        lo = new_lo;
+        hi = new_hi;
+        width_bits = -log2(&Rational::from(&hi - &lo)) + log2(&Rational::from(lo.abs_ref()));
+        if gained < 1.0 {
+            // the model could not narrow it: more precision next time
+            prec = next;
+            width_bits = width_bits.min(f64::from(prec) / 2.0);
+            continue;
+        }
+        prec = next;
+    }
+    narrow_to(&lo, &hi, target_bits).then_some((lo, hi))
+}
