@@ -12,6 +12,7 @@ mod local;
 mod proof;
 mod tail;
 mod tip;
+mod winding;
 
 pub use certified::{
     Certificate, CertifiedMode, CertifyOptions, DEFAULT_MAX_STEP_TERMS, MAX_CERTIFIED_DIGITS, NotCertifiedReason,

@@ -458,7 +458,9 @@ pub fn prove_spectrum(
             "no circle separates the proved modes from the rest (the negative range proved is shorter than the positive one)"
                 .to_string(),
         ),
-        Some(rho) => winding_count(&s, &rho).map(|z| (rho, z)),
+        Some(rho) => super::winding::winding_count(&s.n, &s.ebar, &rho)
+            .or_else(|_| winding_count(&s, &rho))
+            .map(|z| (rho, z)),
     };
     let complex_count = match &disc {
         Ok((rho, z)) => {
