@@ -20,7 +20,9 @@
 //! bounded by E + Σ_{i<k}|p_i| there.
 
 use crate::poly::{zpoly_derivative, zpoly_eval};
-use crate::roots::{AdaptiveSign, Dyadic, IsolatingInterval, SturmSequence, isolate_roots_in, refine_root};
+use crate::roots::{
+    AdaptiveSign, Dyadic, IsolatingInterval, SturmSequence, descartes_root_free, isolate_roots_in, refine_root,
+};
 use crate::series::TaylorModel;
 use rug::float::Round;
 use rug::{Float, Integer, Rational};
@@ -219,6 +221,10 @@ fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
     let bands = [Band::new(upper), Band::new(lower)];
     let mut events: Vec<Event> = Vec::new();
     for (b, kind) in bands.iter().zip([1, -1]) {
+        if descartes_root_free(&b.poly, end) {
+            // no band edge in [0, end]: nothing to isolate
+            continue;
+        }
         let sturm = SturmSequence::new(&b.poly);
         if sturm.polynomial().len() != b.poly.len() {
             return done(

@@ -7,9 +7,11 @@
 //! rationals, so they convert to MPFR without rounding.
 
 pub mod complex;
+mod descartes;
 mod interval;
 mod sturm;
 
+pub use descartes::descartes_root_free;
 pub use interval::IntervalPoly;
 pub use sturm::{SturmSequence, square_free_part};
 
