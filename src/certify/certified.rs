@@ -11,6 +11,7 @@
 use super::continuation::{ContinuationStats, ModelFailure};
 use super::enclosure::determinant_model;
 use super::proof::{ProvedRoot, RootProof, Spectrum, number_spectrum, prove_roots, prove_spectrum, spectrum_of};
+use super::stop::ProofStop;
 use crate::boundary::has_sharp_tip;
 use crate::boundary::{EndCondition, Problem, zero_root_order};
 use crate::error::{AmdmError, Message, Parameter, Result};
@@ -427,16 +428,16 @@ fn refine_in_bracket(m: &LocalModel, lo: &Rational, hi: &Rational) -> Option<Pro
 /// The pass's proof by local refinement: the i-th eigenvalue is the only one in
 /// `brackets[i]` (u of this pass), each narrowed by [`refine_in_bracket`].
 fn refine_locally(det: &TaylorModel, rigid: usize, brackets: &[(Rational, Rational)]) -> RootProof {
-    let fail = |why: &str| RootProof {
+    let fail = |why: ProofStop| RootProof {
         roots: Vec::new(),
-        stopped: Some(why.to_string()),
+        stopped: Some(why),
         range_exhausted: false,
         bound: Rational::new(),
         scale: Rational::new(),
         next_event: None,
     };
     let Some(m) = LocalModel::new(det, rigid) else {
-        return fail("the determinant model is degenerate");
+        return fail(ProofStop::DegenerateModel);
     };
     let mut scale = Rational::new();
     for c in &m.coeffs {
@@ -449,8 +450,7 @@ fn refine_locally(det: &TaylorModel, rigid: usize, brackets: &[(Rational, Ration
             None => break,
         }
     }
-    let stopped = (roots.len() < brackets.len())
-        .then(|| "the finer model did not separate D from 0 at the bracket edges".to_string());
+    let stopped = (roots.len() < brackets.len()).then_some(ProofStop::BracketNotKept);
     RootProof {
         roots,
         stopped,
@@ -609,7 +609,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
             coarse = Some(pass);
             break;
         }
-        why_not = pass.proof.stopped.clone().unwrap_or_default();
+        why_not = pass.proof.stopped.as_ref().map(ToString::to_string).unwrap_or_default();
         coarse_passes += 1;
         if pass.proof.range_exhausted {
             lambda *= 4u32;
@@ -779,7 +779,12 @@ fn finish(
                 })
                 .collect();
             let stopped = if modes.len() < o.modes {
-                Some(failure.clone().or(p.proof.stopped.clone()).unwrap_or_default())
+                Some(
+                    failure
+                        .clone()
+                        .or(p.proof.stopped.as_ref().map(ToString::to_string))
+                        .unwrap_or_default(),
+                )
             } else {
                 failure.clone()
             };

@@ -9,6 +9,7 @@ mod certified;
 mod continuation;
 mod enclosure;
 mod proof;
+mod stop;
 mod tail;
 mod tip;
 
@@ -24,5 +25,6 @@ pub use proof::{
     ComplexPair, NegativeEigenvalue, ProvedRoot, RootProof, Spectrum, SpectrumProof, number_spectrum, prove_roots,
     prove_spectrum, spectrum_of,
 };
+pub use stop::ProofStop;
 pub use tail::{geometric_ratio, tail_bounds};
 pub use tip::{NearTip, near_tip, near_tip_states};

@@ -19,6 +19,7 @@
 //! D/u^k − P_{≥k}/u^k is analytic on the disc, and by the maximum principle it is
 //! bounded by E + Σ_{i<k}|p_i| there.
 
+use super::stop::ProofStop;
 use crate::poly::{zpoly_derivative, zpoly_eval};
 use crate::roots::{AdaptiveSign, Dyadic, IsolatingInterval, SturmSequence, isolate_roots_in, refine_root};
 use crate::series::TaylorModel;
@@ -40,7 +41,7 @@ pub struct RootProof {
     /// The first eigenvalues in (0, Λ·u_end], in order, each proved.
     pub roots: Vec<ProvedRoot>,
     /// Why no further root is certified (`None` if all wanted were).
-    pub stopped: Option<String>,
+    pub stopped: Option<ProofStop>,
     /// True when the proof ran out of range: no further eigenvalue below
     /// Λ·u_end (proved), so a larger Λ is needed for more modes.
     pub range_exhausted: bool,
@@ -51,11 +52,6 @@ pub struct RootProof {
     /// Where the band |P| ≤ E next begins above the last proved root
     /// (`None`: nowhere below u_end); |D| > 0 on the gap in between.
     pub next_event: Option<Rational>,
-}
-
-/// A short decimal for messages (6 significant digits).
-fn approx(x: &Rational) -> String {
-    format!("{:.6}", rug::Float::with_val(64, x))
 }
 
 fn dyadic_of(r: &Rational) -> Option<Dyadic> {
@@ -79,25 +75,19 @@ struct Scaled {
     scale: Rational,
 }
 
-fn scaled_polynomial(det: &TaylorModel, rigid: usize) -> Result<Scaled, String> {
+fn scaled_polynomial(det: &TaylorModel, rigid: usize) -> Result<Scaled, ProofStop> {
     let coeffs: Vec<Rational> = det
         .coeffs()
         .iter()
-        .map(|c| {
-            c.to_rational()
-                .ok_or_else(|| "the determinant model is not finite".to_string())
-        })
+        .map(|c| c.to_rational().ok_or(ProofStop::DeterminantNotFinite))
         .collect::<Result<_, _>>()?;
-    let mut e = det
-        .remainder()
-        .to_rational()
-        .ok_or("the remainder bound is not finite")?;
+    let mut e = det.remainder().to_rational().ok_or(ProofStop::RemainderNotFinite)?;
     for c in coeffs.iter().take(rigid) {
         e += Rational::from(c.abs_ref());
     }
     let reduced: Vec<Rational> = coeffs.into_iter().skip(rigid).collect();
     if reduced.is_empty() || e == 0 {
-        return Err("the determinant model is degenerate".into());
+        return Err(ProofStop::DegenerateModel);
     }
     // round the coefficients to the grid 2^g ≤ E/(4·len), adding the change to E
     let target = Rational::from(&e / (4 * reduced.len() as u32));
@@ -194,7 +184,7 @@ fn lt(a: &Dyadic, b: &Dyadic) -> bool {
 /// What one walk along (0, end] of the band |P| ≤ E established.
 struct Walk {
     roots: Vec<ProvedRoot>,
-    stopped: Option<String>,
+    stopped: Option<ProofStop>,
     range_exhausted: bool,
     /// The left end of the first band event not consumed by a proved root
     /// (`None`: no further event up to `end`): |P| > E on [last root, this).
@@ -204,7 +194,7 @@ struct Walk {
 /// Walk the components of |P| ≤ E on (0, end] from u = 0 (|P(0)| > E
 /// checked by the caller) and prove the first `wanted` roots (module notes).
 fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
-    let done = |roots: Vec<ProvedRoot>, why: Option<String>, exhausted: bool, next: Option<Rational>| Walk {
+    let done = |roots: Vec<ProvedRoot>, why: Option<ProofStop>, exhausted: bool, next: Option<Rational>| Walk {
         roots,
         stopped: why,
         range_exhausted: exhausted,
@@ -221,20 +211,10 @@ fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
     for (b, kind) in bands.iter().zip([1, -1]) {
         let sturm = SturmSequence::new(&b.poly);
         if sturm.polynomial().len() != b.poly.len() {
-            return done(
-                Vec::new(),
-                Some("P ∓ E has a multiple root (P touches the band edge)".into()),
-                false,
-                Some(zero),
-            );
+            return done(Vec::new(), Some(ProofStop::BandEdgeTouched), false, Some(zero));
         }
         if b.sign(end) == 0 {
-            return done(
-                Vec::new(),
-                Some("the band edge meets the end of the range".into()),
-                false,
-                Some(zero),
-            );
+            return done(Vec::new(), Some(ProofStop::BandEdgeAtEnd), false, Some(zero));
         }
         for iso in isolate_roots_in(&sturm, &Dyadic::zero(), end) {
             events.push(Event {
@@ -269,28 +249,22 @@ fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
         let Some(enter) = events.get(k) else {
             return done(
                 roots,
-                Some(format!("no further eigenvalue below λ1 = {} Λ", end.to_rational())),
+                Some(ProofStop::RangeExhausted { end: end.to_rational() }),
                 true,
                 None,
             );
         };
         let next = Some(enter.lo.to_rational());
         if enter.kind != sign {
-            return done(roots, Some("internal: band edges out of order".into()), false, next);
+            return done(roots, Some(ProofStop::BandEdgesOutOfOrder), false, next);
         }
         let Some(exit) = events.get(k + 1) else {
-            return done(
-                roots,
-                Some("|D| ≤ E up to the end of the range: the bound is too large".into()),
-                false,
-                next,
-            );
+            return done(roots, Some(ProofStop::BoundTooLarge), false, next);
         };
         if exit.kind == enter.kind {
-            let why = format!(
-                "near λ1 ≈ {} Λ, |P| dips below the bound without crossing: two close eigenvalues or none, so the mode index above is not proved",
-                approx(&enter.lo.to_rational())
-            );
+            let why = ProofStop::ComponentNotCrossed {
+                near: enter.lo.to_rational(),
+            };
             return done(roots, Some(why), false, next);
         }
         // refine both edges, then check the component's theorems exactly
@@ -309,16 +283,13 @@ fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
         let at_l = zpoly_eval(&s.n, &l) * sign;
         let at_r = zpoly_eval(&s.n, &r) * -sign;
         if at_l <= ebar || at_r <= ebar {
-            return done(roots, Some("an edge check failed after refinement".into()), false, next);
+            return done(roots, Some(ProofStop::EdgeCheckFailed), false, next);
         }
         let slope = zpoly_eval(&deriv, &l).abs();
         let drift = &m2 * Rational::from(&r - &l);
         let cauchy = &ebar / (1 - Rational::from(&r));
         if slope - drift <= cauchy {
-            let why = format!(
-                "near λ1 ≈ {} Λ the slope of P does not dominate the bound: uniqueness not proved",
-                approx(&l)
-            );
+            let why = ProofStop::UniquenessNotProved { near: l.clone() };
             return done(roots, Some(why), false, next);
         }
         roots.push(ProvedRoot { lo: l, hi: r });
@@ -333,7 +304,7 @@ fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
 /// `det` of D(Λu), with `rigid` rigid-body roots at 0, each root enclosed to
 /// a relative width 2^-rel_bits.
 pub fn prove_roots(det: &TaylorModel, rigid: usize, wanted: usize, u_end: &Rational, rel_bits: u32) -> RootProof {
-    let fail = |bound: Rational, scale: Rational, why: String| RootProof {
+    let fail = |bound: Rational, scale: Rational, why: ProofStop| RootProof {
         roots: Vec::new(),
         stopped: Some(why),
         range_exhausted: false,
@@ -348,16 +319,10 @@ pub fn prove_roots(det: &TaylorModel, rigid: usize, wanted: usize, u_end: &Ratio
     let (bound, scale) = (s.bound.clone(), s.scale.clone());
     let p0 = zpoly_eval(&s.n, &Rational::new());
     if Rational::from(p0.abs_ref()) <= s.ebar {
-        return fail(
-            bound,
-            scale,
-            format!(
-                "|D| is not separated from 0 at λ1 = 0 (the bound is too large, or λ1 = 0 has order above {rigid})"
-            ),
-        );
+        return fail(bound, scale, ProofStop::NotSeparatedAtZero { rigid: Some(rigid) });
     }
     let Some(end) = dyadic_of(u_end) else {
-        return fail(bound, scale, "u_end must be dyadic".into());
+        return fail(bound, scale, ProofStop::EndNotDyadic);
     };
     let w = walk(&s, wanted, &end, rel_bits);
     RootProof {
@@ -382,11 +347,11 @@ pub struct SpectrumProof {
     /// Less than the range asked when the walk stopped (`negative_stopped`).
     pub neg_end: Rational,
     /// Why the negative walk did not reach the end of the range.
-    pub negative_stopped: Option<String>,
+    pub negative_stopped: Option<ProofStop>,
     /// The radius ρ (in u) of the circle of the count, and the number of
     /// zeros of D/λ1^k inside |u| < ρ (Rouché and the argument principle on
     /// the exact P); `Err` says why no count was proved.
-    pub disc: std::result::Result<(Rational, usize), String>,
+    pub disc: std::result::Result<(Rational, usize), ProofStop>,
     /// Non-real zeros of D in |u| < ρ (total minus the proved real ones).
     pub complex_count: Option<usize>,
 }
@@ -402,7 +367,7 @@ pub fn prove_spectrum(
     u_end: &Rational,
     rel_bits: u32,
 ) -> SpectrumProof {
-    let fail = |why: String| SpectrumProof {
+    let fail = |why: ProofStop| SpectrumProof {
         negative: Vec::new(),
         neg_end: Rational::new(),
         negative_stopped: Some(why.clone()),
@@ -414,10 +379,10 @@ pub fn prove_spectrum(
         Err(why) => return fail(why),
     };
     if Rational::from(zpoly_eval(&s.n, &Rational::new()).abs_ref()) <= s.ebar {
-        return fail("|D| is not separated from 0 at λ1 = 0".into());
+        return fail(ProofStop::NotSeparatedAtZero { rigid: None });
     }
     let Some(end) = dyadic_of(u_end) else {
-        return fail("u_end must be dyadic".into());
+        return fail(ProofStop::EndNotDyadic);
     };
     // P(−u): the negative half-line walked as the positive one
     let reflected = Scaled {
@@ -447,17 +412,15 @@ pub fn prove_spectrum(
         })
         .collect();
     negative.reverse();
-    let negative_stopped = (!w.range_exhausted).then(|| w.stopped.clone().unwrap_or_default());
+    // a walk for every root ends exhausted or with a reason
+    let negative_stopped = if w.range_exhausted { None } else { w.stopped.clone() };
     // the circle: in the gap above the last proved positive root, inside the
     // negative range proved, and below the end of the range
     let gap_top = positive.next_event.clone().unwrap_or_else(|| u_end.clone());
     let gap_bottom = positive.roots.last().map(|r| r.hi.clone()).unwrap_or_default();
     let rho = dyadic_between(&gap_bottom, &Rational::from(&gap_top).min(neg_end.clone()));
     let disc = match rho {
-        None => Err(
-            "no circle separates the proved modes from the rest (the negative range proved is shorter than the positive one)"
-                .to_string(),
-        ),
+        None => Err(ProofStop::NoSeparatingCircle),
         Some(rho) => winding_count(&s, &rho).map(|z| (rho, z)),
     };
     let complex_count = match &disc {
@@ -506,7 +469,7 @@ struct GaussianPoint {
 /// L = Σ k|p_k|ρ^{k−1} ≥ sup|P'|, and the arc is accepted when that is below
 /// |P(z_a)| − E.  Then P stays in a disc about P(z_a) that excludes 0, so the
 /// polygon of the P(z_a) has P's winding number, counted exactly.
-fn winding_count(s: &Scaled, rho: &Rational) -> std::result::Result<usize, String> {
+fn winding_count(s: &Scaled, rho: &Rational) -> std::result::Result<usize, ProofStop> {
     let d = s.n.len();
     let mut lip = Rational::new();
     let mut pw = Rational::from(1);
@@ -593,7 +556,7 @@ fn winding_count(s: &Scaled, rho: &Rational) -> std::result::Result<usize, Strin
             let slope_hi = quotient(&dnorm2, &Integer::from(&dden * &dden), Round::Up);
             polygon.push(g);
             if polygon.len() > MAX_POINTS {
-                return Err("the circle needs too many points (a zero of P lies near it)".into());
+                return Err(ProofStop::CircleTooManyPoints);
             }
             let mut k = j.max(2);
             loop {
@@ -621,10 +584,7 @@ fn winding_count(s: &Scaled, rho: &Rational) -> std::result::Result<usize, Strin
                 }
                 k += 1;
                 if k > MAX_DEPTH {
-                    return Err(format!(
-                        "|P| is not proved above the bound on the circle |λ1| = {} Λ",
-                        approx(rho)
-                    ));
+                    return Err(ProofStop::CircleNotAboveBound { radius: rho.clone() });
                 }
             }
             a = (a << (k - j)) + 1u32;
@@ -648,7 +608,7 @@ fn winding_count(s: &Scaled, rho: &Rational) -> std::result::Result<usize, Strin
             wn -= 1;
         }
     }
-    usize::try_from(wn).map_err(|_| "internal: negative winding number".to_string())
+    usize::try_from(wn).map_err(|_| ProofStop::NegativeWinding)
 }
 
 /// A negative real eigenvalue λ1 < 0: a statically unstable (divergent)
@@ -696,7 +656,7 @@ pub struct Spectrum {
     /// No other real eigenvalue lies in [−negative_range, 0) (proved).
     pub negative_range: Rational,
     /// Why the negative range is shorter than the disc of the proof.
-    pub negative_stopped: Option<String>,
+    pub negative_stopped: Option<ProofStop>,
     /// The complex pairs inside |λ1| < disc_radius, by Re λ1.
     pub pairs: Vec<ComplexPair>,
     /// The radius of the disc of the count (λ1 units), when proved.
@@ -705,7 +665,7 @@ pub struct Spectrum {
     /// each pair counted).
     pub complex_count: Option<usize>,
     /// Why the count (or the placement of the pairs) is not proved.
-    pub count_failure: Option<String>,
+    pub count_failure: Option<ProofStop>,
 }
 
 impl Spectrum {
@@ -797,17 +757,16 @@ pub fn spectrum_of(
     let mut pairs = Vec::new();
     if let (Ok((rho, _)), Some(count)) = (&sp.disc, sp.complex_count) {
         if count % 2 == 1 {
-            count_failure = Some("internal: an odd number of non-real eigenvalues".into());
+            count_failure = Some(ProofStop::OddComplexCount);
         } else if count > 0 {
             let prec = 192;
             let lam = Float::with_val(prec, lambda);
             let est = pair_estimates(det, rigid, rho, prec);
             if est.len() != count / 2 {
-                count_failure = Some(format!(
-                    "{} complex pair(s) proved in the disc, but {} located: their places among the real modes are not known",
-                    count / 2,
-                    est.len()
-                ));
+                count_failure = Some(ProofStop::PairsNotLocated {
+                    proved: count / 2,
+                    located: est.len(),
+                });
             }
             for (re, im) in est {
                 let x = Float::with_val(prec, &re * &lam);
@@ -916,8 +875,7 @@ mod tests {
         assert!(p.range_exhausted);
         assert!(
             p.stopped
-                .as_deref()
-                .is_some_and(|s| s.starts_with("no further eigenvalue"))
+                .is_some_and(|s| s.to_string().starts_with("no further eigenvalue"))
         );
     }
 
@@ -930,7 +888,7 @@ mod tests {
         let p = prove_roots(&det, 0, 1, &q(1, 2), 20);
         assert!(p.roots.is_empty());
         assert!(!p.range_exhausted);
-        let why = p.stopped.expect("a reason");
+        let why = p.stopped.expect("a reason").to_string();
         assert!(why.contains("dips below the bound without crossing"), "{why}");
         // the band begins where P = E: (1 − 4u)² = 1/128, u = (1 − 1/√128)/4 ≈ 0.2279;
         // the event is a lower bound of that (the left end of its bracket)
@@ -945,7 +903,7 @@ mod tests {
         let p = prove_roots(&det, 0, 1, &q(1, 4), 20);
         assert!(p.roots.is_empty());
         assert_eq!(
-            p.stopped.as_deref(),
+            p.stopped.map(|s| s.to_string()).as_deref(),
             Some("|D| ≤ E up to the end of the range: the bound is too large")
         );
         assert!(p.next_event.is_some_and(|x| x <= q(1, 8)));
@@ -960,6 +918,7 @@ mod tests {
         assert!(
             p.stopped
                 .expect("a reason")
+                .to_string()
                 .starts_with("|D| is not separated from 0 at λ1 = 0")
         );
     }
@@ -971,7 +930,7 @@ mod tests {
         let det = model(&[q(1, 1), q(-9, 8)], &q(3, 32));
         let p = prove_roots(&det, 0, 1, &q(63, 64), 20);
         assert!(p.roots.is_empty());
-        let why = p.stopped.expect("a reason");
+        let why = p.stopped.expect("a reason").to_string();
         assert!(why.contains("uniqueness not proved"), "{why}");
     }
 
@@ -982,7 +941,7 @@ mod tests {
         // dividing out only u¹ leaves P/u vanishing at 0: not separated
         let wrong = prove_roots(&det, 1, 1, &q(1, 2), 20);
         assert!(wrong.roots.is_empty());
-        let why = wrong.stopped.expect("a reason");
+        let why = wrong.stopped.expect("a reason").to_string();
         assert!(why.contains("order above 1"), "{why}");
         // with the order 2 the root at 1/4 is proved
         let right = prove_roots(&det, 2, 1, &q(1, 2), 20);
@@ -1042,10 +1001,15 @@ mod tests {
         assert!(contains(&positive.roots[0], &q(1, 2)));
         let sp = prove_spectrum(&det, 0, &positive, &end, 20);
         assert!(sp.negative.is_empty());
-        let why = sp.negative_stopped.expect("a reason");
+        let why = sp.negative_stopped.expect("a reason").to_string();
         assert!(why.contains("without crossing"), "{why}");
         assert!(sp.neg_end < q(1, 4));
-        assert!(sp.disc.expect_err("no count").starts_with("no circle separates"));
+        assert!(
+            sp.disc
+                .expect_err("no count")
+                .to_string()
+                .starts_with("no circle separates")
+        );
         assert_eq!(sp.complex_count, None);
     }
 }

@@ -556,7 +556,7 @@ pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> V
             "complex_pairs_in_disc": sp.complex_count.map(|c| c / 2),
             "disc_radius": sp.disc_radius.as_ref().map(short),
             "numbering_proved": sp.numbering_proved(),
-            "reason": sp.count_failure.clone().or(sp.negative_stopped.clone()),
+            "reason": sp.count_failure.as_ref().or(sp.negative_stopped.as_ref()).map(ToString::to_string),
         })
     });
     let all = certificate_complete(cert);
