@@ -137,11 +137,12 @@ fn circle_point(rho: &Rational, q: u32, a: &Integer, j: u32, prec: u32) -> Cx {
 
 /// The number of zeros of Σ n_k u^k (and, by Rouché, of D/λ1^k, with
 /// |D/λ1^k − P| ≤ `ebar` on the disc, on P's integer scale) inside |u| < ρ,
-/// or why it could not be proved this way.
-pub(super) fn winding_count(n: &[Integer], ebar: &Integer, rho: &Rational) -> Result<usize, String> {
+/// or `None` when this way does not prove it (a zero of P near the circle,
+/// or too many points: the exact count of `proof` then decides).
+pub(super) fn winding_count(n: &[Integer], ebar: &Integer, rho: &Rational) -> Option<usize> {
     let d = n.len();
     if d < 2 {
-        return Err("the polynomial is constant".into());
+        return None;
     }
     // ρ̄ = ρ(1 + 2^-32) ≥ |z̃| for every rounded point
     let rho_up = Float::with_val_round(BOUND, rho, Round::Up).0;
@@ -152,7 +153,7 @@ pub(super) fn winding_count(n: &[Integer], ebar: &Integer, rho: &Rational) -> Re
     let g = absolute_taylor(n, &rho_bar);
     let ebar_up = Float::with_val_round(BOUND, ebar, Round::Up).0;
     if ebar_up <= 0 {
-        return Err("the bound E vanishes".into());
+        return None;
     }
     // precision: the cancellation from G_0 = Σ|n_k|ρ̄^k down to E, and 40 bits more
     let range = Float::with_val(BOUND, &g[0] / &ebar_up).log2().to_f64();
@@ -188,12 +189,12 @@ pub(super) fn winding_count(n: &[Integer], ebar: &Integer, rho: &Rational) -> Re
                 s
             };
             if size_lo <= 0 {
-                return Err("|P| is not proved above the bound at a point of the circle".into());
+                return None;
             }
             let coef: Vec<Float> = t.iter().zip(&err).map(|(c, e)| up_add(&c.abs_up(), e)).collect();
             polygon.push(t.into_iter().next().expect("T_0"));
             if polygon.len() > MAX_POINTS {
-                return Err("the circle needs too many points".into());
+                return None;
             }
             let mut k = j.max(2);
             loop {
@@ -211,7 +212,7 @@ pub(super) fn winding_count(n: &[Integer], ebar: &Integer, rho: &Rational) -> Re
                 }
                 k += 1;
                 if k > MAX_DEPTH {
-                    return Err("|P| is not proved above the bound on the circle".into());
+                    return None;
                 }
             }
             a = (a << (k - j)) + 1u32;
@@ -236,7 +237,7 @@ pub(super) fn winding_count(n: &[Integer], ebar: &Integer, rho: &Rational) -> Re
             wn -= 1;
         }
     }
-    usize::try_from(wn).map_err(|_| "internal: negative winding number".to_string())
+    usize::try_from(wn).ok()
 }
 
 trait SubDown {
@@ -274,15 +275,15 @@ mod tests {
     fn counts_the_zeros_inside_the_circle() {
         let p = sample();
         let e = Integer::from(1);
-        assert_eq!(winding_count(&p, &e, &Rational::from((1, 2))), Ok(4));
-        assert_eq!(winding_count(&p, &e, &Rational::from((1, 8))), Ok(3));
-        assert_eq!(winding_count(&p, &e, &Rational::from((1, 16))), Ok(0));
+        assert_eq!(winding_count(&p, &e, &Rational::from((1, 2))), Some(4));
+        assert_eq!(winding_count(&p, &e, &Rational::from((1, 8))), Some(3));
+        assert_eq!(winding_count(&p, &e, &Rational::from((1, 16))), Some(0));
     }
 
     #[test]
     fn refuses_a_circle_through_a_zero() {
         // |P| ≤ E somewhere on |u| = 1/10 (the zeros 1/10 and ±i/10 lie on it)
         let p = sample();
-        assert!(winding_count(&p, &Integer::from(1), &Rational::from((1, 10))).is_err());
+        assert!(winding_count(&p, &Integer::from(1), &Rational::from((1, 10))).is_none());
     }
 }
