@@ -8,7 +8,7 @@
 
 mod common;
 
-use amdm::certify::{CertifyOptions, certify};
+use amdm::certify::{CertifyOptions, certify, certify_on_local_models};
 use amdm::model::{Taper, ThrustModel};
 use common::engine::{problem, q};
 use rug::Rational;
@@ -45,7 +45,9 @@ const CASES: &[(&str, Taper, &str, &str, &str, &str, usize)] = &[
 ];
 
 /// The λ1 enclosures of one case, as exact rationals.
-fn enclosures(case: &(&str, Taper, &str, &str, &str, &str, usize)) -> Vec<(Rational, Rational)> {
+/// `local`: by [`certify_on_local_models`] (the route of high digits), else by
+/// [`certify`] (the route it predicts cheaper).
+fn enclosures(case: &(&str, Taper, &str, &str, &str, &str, usize), local: bool) -> Vec<(Rational, Rational)> {
     let &(name, taper, beta, left, right, lambda2, modes) = case;
     let p = problem(taper, beta, left, right, ThrustModel::Eq17);
     let o = CertifyOptions {
@@ -54,7 +56,11 @@ fn enclosures(case: &(&str, Taper, &str, &str, &str, &str, usize)) -> Vec<(Ratio
         max_terms: 400,
         lambda1_degree: None,
     };
-    let c = certify(&p, &q(lambda2), &o).unwrap();
+    let c = if local {
+        certify_on_local_models(&p, &q(lambda2), &o).unwrap()
+    } else {
+        certify(&p, &q(lambda2), &o).unwrap()
+    };
     assert_eq!(c.modes.len(), modes, "{name}: {:?}", c.stopped);
     c.modes
         .iter()
@@ -70,10 +76,19 @@ fn enclosures(case: &(&str, Taper, &str, &str, &str, &str, usize)) -> Vec<(Ratio
 
 #[test]
 fn enclosures_lie_inside_the_recorded_ones() {
-    if let Ok(path) = std::env::var("AMDM_RECORD_ENCLOSURES") {
+    compare_with_recorded(false);
+}
+
+#[test]
+fn local_model_enclosures_lie_inside_the_recorded_ones() {
+    compare_with_recorded(true);
+}
+
+fn compare_with_recorded(local: bool) {
+    if let (false, Ok(path)) = (local, std::env::var("AMDM_RECORD_ENCLOSURES")) {
         let mut out = String::new();
         for case in CASES {
-            for (i, (lo, hi)) in enclosures(case).iter().enumerate() {
+            for (i, (lo, hi)) in enclosures(case, false).iter().enumerate() {
                 out.push_str(&format!("{} {} {lo} {hi}\n", case.0, i + 1));
             }
         }
@@ -91,7 +106,7 @@ fn enclosures_lie_inside_the_recorded_ones() {
     let mut checked = 0;
     let mut outside = Vec::new();
     for case in CASES {
-        for (i, (lo, hi)) in enclosures(case).iter().enumerate() {
+        for (i, (lo, hi)) in enclosures(case, local).iter().enumerate() {
             let (olo, ohi) = old
                 .get(&(case.0.to_string(), i + 1))
                 .unwrap_or_else(|| panic!("{} mode {} not recorded", case.0, i + 1));

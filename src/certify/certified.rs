@@ -10,7 +10,7 @@
 
 use super::continuation::{ContinuationStats, ModelFailure};
 use super::enclosure::determinant_model;
-use super::local::{LocalRefinement, refine_eigenvalue};
+use super::local::{LocalRefinement, model_cost, predicted_local_cost, refine_eigenvalue};
 use super::proof::{ProvedRoot, RootProof, Spectrum, number_spectrum, prove_roots, prove_spectrum, spectrum_of};
 use super::stop::ProofStop;
 use crate::boundary::has_sharp_tip;
@@ -616,6 +616,32 @@ pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
 /// assert!(c.modes[0].bounds.omega_lo > 3.5160152684 && c.modes[0].bounds.omega_hi < 3.5160152686);
 /// ```
 pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Result<Certificate> {
+    certify_by(problem, lambda2, o, false)
+}
+
+/// [`certify`], narrowing the eigenvalues on local models about each one
+/// (docs/method.md §5.10) whatever a global fine pass is predicted to cost;
+/// the global fine passes remain the fallback when the local refinement does
+/// not finish.  The enclosures are proved the same way; only the route and
+/// the cost differ.
+///
+/// ```
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::certify::{certify_on_local_models, CertifyOptions};
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+/// let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Clamped, EndCondition::Free);
+/// let o = CertifyOptions { modes: 1, digits: 30, max_terms: 400, lambda1_degree: None };
+/// let c = certify_on_local_models(&problem, &Rational::new(), &o).unwrap();
+/// assert!(c.modes[0].certified && c.truncation.local.is_some());
+/// assert!(c.modes[0].bounds.omega_lo > 3.5160152684 && c.modes[0].bounds.omega_hi < 3.5160152686);
+/// ```
+pub fn certify_on_local_models(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Result<Certificate> {
+    certify_by(problem, lambda2, o, true)
+}
+
+fn certify_by(problem: &Problem, lambda2: &Rational, o: &CertifyOptions, force_local: bool) -> Result<Certificate> {
     check_certify_options(o)?;
     let sharp = has_sharp_tip(problem);
     if sharp && problem.right != EndCondition::Free {
@@ -701,6 +727,19 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
             None,
         ));
     }
+    // the widths the coarse pass reached tell the bits the fine pass needs
+    let achieved = coarse
+        .proof
+        .roots
+        .iter()
+        .take(o.modes)
+        .map(|r| -width_bits(&r.lo, &r.hi))
+        .min()
+        .unwrap_or(0)
+        .max(0) as u32;
+    let top = Float::with_val(64, &Rational::from(&lambda * &coarse.proof.roots[o.modes - 1].hi));
+    let fine_lambda = power_of_two_at_least(&Float::with_val(64, &top * 2u32));
+    let fine_prec = coarse_prec + target_bits.saturating_sub(achieved) + FINE_MARGIN_BITS;
     // refine each eigenvalue on local models about it (docs/method.md §5.10);
     // global fine passes remain the route when that fails or c is fixed
     let refiner = Refiner {
@@ -710,7 +749,15 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
         coarse_prec,
         target_bits: target_bits + 1,
     };
-    if o.lambda1_degree.is_none() {
+    // when predicted cheaper than a global fine pass
+    let in_lambda1: Vec<(Rational, Rational)> = coarse_roots
+        .iter()
+        .map(|r| (Rational::from(&r.lo * &lambda), Rational::from(&r.hi * &lambda)))
+        .collect();
+    let global_cost = model_cost(choose_degree(problem, &fine_lambda, fine_prec), fine_prec);
+    if o.lambda1_degree.is_none()
+        && (force_local || predicted_local_cost(problem, &in_lambda1, coarse_prec, target_bits + 1) < global_cost)
+    {
         let mut work = LocalRefinement::default();
         if let Some(proof) = refiner.refine_proof(&coarse.proof, &lambda, o.modes, &mut work) {
             let pass = Pass { proof, ..coarse };
@@ -728,19 +775,8 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
             ));
         }
     }
-    // the widths the coarse pass reached tell the bits the fine pass needs
-    let achieved = coarse
-        .proof
-        .roots
-        .iter()
-        .take(o.modes)
-        .map(|r| -width_bits(&r.lo, &r.hi))
-        .min()
-        .unwrap_or(0)
-        .max(0) as u32;
-    let top = Float::with_val(64, &Rational::from(&lambda * &coarse.proof.roots[o.modes - 1].hi));
     let coarse_lambda = lambda.clone();
-    lambda = power_of_two_at_least(&Float::with_val(64, &top * 2u32));
+    lambda = fine_lambda;
     // the coarse pass proved the count and a bracket of each eigenvalue; the
     // fine passes only narrow them (in u of the fine Λ)
     let rescale = Rational::from(&coarse_lambda / &lambda);
@@ -749,7 +785,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
         .map(|r| (Rational::from(&r.lo * &rescale), Rational::from(&r.hi * &rescale)))
         .collect();
     // fine passes
-    let mut prec = coarse_prec + target_bits.saturating_sub(achieved) + FINE_MARGIN_BITS;
+    let mut prec = fine_prec;
     let mut passes = coarse_passes;
     let mut last: Option<Pass> = None;
     for _ in 0..MAX_PASSES {

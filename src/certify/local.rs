@@ -154,3 +154,48 @@ pub(super) fn refine_eigenvalue(
     }
     narrow_to(&lo, &hi, target_bits).then_some((lo, hi))
 }
+
+/// Relative cost of one model of the determinant: (c + 9)·prec^2.5 — its
+/// coefficient slots plus a per-model overhead of about eight slots (the
+/// exact step data and bounds), times the cost of one order at `prec` bits
+/// (the orders per step grow about like prec, an MPFR product like prec^1.5).
+/// An estimate for choosing a route, never for a bound.
+pub(super) fn model_cost(degree: usize, prec: u32) -> f64 {
+    (degree as f64 + 9.0) * f64::from(prec).powf(2.5)
+}
+
+/// The predicted cost ([`model_cost`] units) of narrowing the brackets
+/// `brackets` (λ1 units, from a pass at `coarse_prec` bits) to a relative
+/// width 2^-`target_bits` on local models: the steps of [`refine_eigenvalue`]
+/// replayed with the loss of bits the coarse pass showed.
+pub(super) fn predicted_local_cost(
+    problem: &Problem,
+    brackets: &[(Rational, Rational)],
+    coarse_prec: u32,
+    target_bits: u32,
+) -> f64 {
+    let aim = f64::from(target_bits + LOCAL_MARGIN_BITS);
+    let mut total = 0.0;
+    for (lo, hi) in brackets {
+        if *lo <= 0 && *hi >= 0 {
+            return f64::INFINITY;
+        }
+        let size = Rational::from(lo.abs_ref());
+        let mut width = -log2(&Rational::from(hi - lo)) + log2(&size);
+        let loss = (f64::from(coarse_prec) - width).max(0.0);
+        let mut prec = coarse_prec;
+        for _ in 0..MAX_LOCAL_STEPS {
+            if width >= aim {
+                break;
+            }
+            let need = (aim + loss).ceil() as u32 + 8;
+            let next = need.min(2 * prec).max(prec + 16);
+            let radius =
+                Rational::from(&size * 2u32) * Float::with_val(64, -width).exp2().to_rational().unwrap_or_default();
+            total += model_cost(local_degree(problem, &size, &radius, next), next);
+            width = f64::from(next) - loss;
+            prec = next;
+        }
+    }
+    total
+}

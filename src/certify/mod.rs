@@ -17,7 +17,7 @@ mod winding;
 
 pub use certified::{
     Certificate, CertifiedMode, CertifyOptions, DEFAULT_MAX_STEP_TERMS, MAX_CERTIFIED_DIGITS, NotCertifiedReason,
-    TruncationBound, certify, check_certify_options, choose_degree, power_of_two_at_least,
+    TruncationBound, certify, certify_on_local_models, check_certify_options, choose_degree, power_of_two_at_least,
 };
 pub use continuation::{
     ContinuationStats, ModelFailure, State, TipSolution, choose_step, continue_states, tip_series, tip_states,
