@@ -712,11 +712,10 @@ fn certify_by(problem: &Problem, lambda2: &Rational, o: &CertifyOptions, force_l
             None,
         ));
     };
-    // a coarse pass that already reached the digits asked is the answer
-    let coarse_roots = &coarse.proof.roots[..o.modes];
-    if coarse_roots.iter().all(|r| narrow_enough(&r.lo, &r.hi, o.digits)) {
-        return Ok(finish(
-            Some(coarse),
+    // the certificate of the coarse pass's model (its roots narrowed or not)
+    let from_coarse = |pass: Pass, local: Option<(&Refiner<'_>, LocalRefinement)>| {
+        finish(
+            Some(pass),
             &lambda,
             coarse_prec,
             rigid,
@@ -724,8 +723,13 @@ fn certify_by(problem: &Problem, lambda2: &Rational, o: &CertifyOptions, force_l
             coarse_passes,
             o,
             None,
-            None,
-        ));
+            local,
+        )
+    };
+    // a coarse pass that already reached the digits asked is the answer
+    let coarse_roots = &coarse.proof.roots[..o.modes];
+    if coarse_roots.iter().all(|r| narrow_enough(&r.lo, &r.hi, o.digits)) {
+        return Ok(from_coarse(coarse, None));
     }
     // the widths the coarse pass reached tell the bits the fine pass needs
     let achieved = coarse
@@ -760,19 +764,7 @@ fn certify_by(problem: &Problem, lambda2: &Rational, o: &CertifyOptions, force_l
     {
         let mut work = LocalRefinement::default();
         if let Some(proof) = refiner.refine_proof(&coarse.proof, &lambda, o.modes, &mut work) {
-            let pass = Pass { proof, ..coarse };
-            let local = Some((&refiner, work));
-            return Ok(finish(
-                Some(pass),
-                &lambda,
-                coarse_prec,
-                rigid,
-                sharp,
-                coarse_passes,
-                o,
-                None,
-                local,
-            ));
+            return Ok(from_coarse(Pass { proof, ..coarse }, Some((&refiner, work))));
         }
     }
     let coarse_lambda = lambda.clone();
