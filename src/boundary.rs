@@ -502,8 +502,9 @@ pub fn rigid_mode_count(problem: &Problem, lambda2: &Rational, sharp_tip: bool) 
 /// translation solution is Z = (±η − W)/(3λ2), W the λ1 = 0 solution with
 /// W'(0) = 1; Z meets every jump condition (the follower part of \[N\] is what
 /// \[S\] asks of ±η/(3λ2), a point mass's \[S\] = m is its dead jump of N), and
-/// the conditions at the far end applied to Z are those of W, so the order-λ1
-/// term of the determinant cancels (docs/method.md §5.4).
+/// the conditions at the far end applied to Z are those of W (at a sharp tip,
+/// boundedness: Z is bounded there when W is), so the order-λ1 term of the
+/// determinant cancels (docs/method.md §5.4).
 ///
 /// ```
 /// use amdm::boundary::{zero_root_order, EndCondition, Problem};
@@ -521,7 +522,6 @@ pub fn zero_root_order(problem: &Problem, lambda2: &Rational, sharp_tip: bool) -
     if eq17_thrust
         && inertia_relief
         && no_springs
-        && !sharp_tip
         && problem.left == EndCondition::Free
         && problem.right == EndCondition::Free
     {

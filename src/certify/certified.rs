@@ -573,11 +573,10 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
                 .then(" free is meaningful there"),
         ));
     }
-    if sharp && *lambda2 != 0 {
-        return Err(AmdmError::invalid(
-            Parameter::Thrust,
-            "the sharp tip (β = 1) is an irregular singular point under thrust (N(1) ≠ 0 while p and q vanish); only λ2 = 0 is supported there",
-        ));
+    if *lambda2 != 0
+        && let Some(reason) = super::tip::sharp_tip_thrust_refusal(problem)
+    {
+        return Err(AmdmError::invalid(Parameter::Thrust, reason));
     }
     let rigid = zero_root_order(problem, lambda2, sharp);
     let target_bits = crate::roots::bits_for_digits(o.digits) + 1;

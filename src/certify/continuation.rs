@@ -243,8 +243,9 @@ pub enum ModelFailure {
     NotSharpTip,
     /// A sharp tip (zero section) with another end condition than free.
     SharpTipNotFree,
-    /// A sharp tip under thrust: an irregular singular point.
-    SharpTipUnderThrust,
+    /// A sharp tip under a thrust it cannot be solved for
+    /// ([`super::sharp_tip_thrust_refusal`] gives the reason).
+    SharpTipUnderThrust(&'static str),
     /// A near-sharp tip under thrust, its singular point 1/β closer than
     /// 2^-64 past the free end (`gap` = 1/β − 1): re-expansion cannot reach
     /// η = 1 and the point is irregular.
@@ -287,9 +288,7 @@ impl std::fmt::Display for ModelFailure {
             ModelFailure::NearTipNotSeparated => {
                 f.write_str("the free-end solutions of the near-sharp tip could not be proved independent")
             }
-            ModelFailure::SharpTipUnderThrust => f.write_str(
-                "under thrust the sharp tip is an irregular singular point (N(1) ≠ 0 while p, q vanish); certified only for λ2 = 0",
-            ),
+            ModelFailure::SharpTipUnderThrust(reason) => f.write_str(reason),
         }
     }
 }
@@ -424,6 +423,7 @@ pub fn tip_series(
 ) -> Result<[TipSolution; 2], ModelFailure> {
     let h = Rational::from(matching - tip); // η = tip + h x, h < 0
     let local = ode.recentred(tip, &h);
+    let lambda2_abs = Rational::from(ring.lambda2.abs_ref()) + &ring.lambda2_radius;
     let one = ring.constant(&Rational::from(1));
     let zero = ring.constant(&Rational::new());
     let mut out = Vec::with_capacity(2);
@@ -438,7 +438,8 @@ pub fn tip_series(
                 });
             }
             let coeffs = tip_coefficients(&local, ring, init.clone(), n).ok_or(ModelFailure::NotSharpTip)?;
-            let rho = tip_majorant_ratios(&local, &ring.lambda1_scale, n).expect("checked by tip_coefficients");
+            let rho =
+                tip_majorant_ratios(&local, &ring.lambda1_scale, &lambda2_abs, n).expect("checked by tip_coefficients");
             if let Some(r) = geometric_ratio(&rho, n) {
                 let tails = tail_bounds(&sup_window(&coeffs, rho.len() - 1), &r, n);
                 if tails.iter().all(|t| *t <= tol) {

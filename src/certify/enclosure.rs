@@ -11,7 +11,7 @@
 //!   matched with the two solutions bounded at the tip, D = det[Y1 Y2 Z1 Z2].
 
 use super::continuation::{ContinuationStats, ModelFailure, State, continue_states, tip_series, tip_states};
-use super::tip::{near_tip, near_tip_states};
+use super::tip::{near_tip, near_tip_states, sharp_tip_thrust_refusal};
 use crate::boundary::{
     End, EndCondition, Jump, Problem, apply_jump, beam_jumps, end_determinant, has_sharp_tip, initial_basis,
     stiffness_slope,
@@ -72,8 +72,10 @@ pub fn determinant_model(
         if problem.right != EndCondition::Free {
             return Err(ModelFailure::SharpTipNotFree);
         }
-        if ring.lambda2 != 0 || ring.lambda2_radius != 0 {
-            return Err(ModelFailure::SharpTipUnderThrust);
+        if (ring.lambda2 != 0 || ring.lambda2_radius != 0)
+            && let Some(reason) = sharp_tip_thrust_refusal(problem)
+        {
+            return Err(ModelFailure::SharpTipUnderThrust(reason));
         }
     }
     // initial_basis gives Taylor coefficients C_k; states hold φ^(k)(0) = k! C_k.

@@ -25,4 +25,4 @@ pub use proof::{
     prove_spectrum, spectrum_of,
 };
 pub use tail::{geometric_ratio, tail_bounds};
-pub use tip::{NearTip, near_tip, near_tip_states};
+pub use tip::{NearTip, near_tip, near_tip_states, sharp_tip_thrust_refusal};

@@ -14,9 +14,9 @@
 //! equation for v.  Every bound is rounded outward in MPFR.
 
 use super::continuation::{ModelFailure, State, TipSolution};
-use crate::boundary::{EndCondition, Problem, plain_series_applies};
+use crate::boundary::{EndCondition, Problem, has_sharp_tip, plain_series_applies};
 use crate::model::Taper;
-use crate::series::TaylorModel;
+use crate::series::{TaylorModel, TipThrust, tip_thrust};
 use rug::float::Round;
 use rug::{Float, Rational};
 
@@ -73,6 +73,42 @@ pub fn near_tip(problem: &Problem) -> Option<NearTip> {
         nu_per_lambda1: (q / p).abs(),
         gap,
     })
+}
+
+/// Why the sharp tip η = 1 of `problem` cannot be solved under a thrust
+/// λ2 ≠ 0, or `None` when it can (or the beam has no sharp tip).  The tip
+/// series ([`crate::series::tip_coefficients`]) carry the thrust terms when N,
+/// read from the exact model about the tip, vanishes there like the mass
+/// ahead of the section ([`TipThrust::Unchanged`]).
+///
+/// ```
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::certify::sharp_tip_thrust_refusal;
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use rug::Rational;
+/// // thrust at the base: N = 3∫_η^1 q vanishes like σ³ at the tip of the cone
+/// let beam = Beam::preset(Taper::Cone, Rational::from(1)).unwrap();
+/// let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
+/// assert_eq!(sharp_tip_thrust_refusal(&problem), None);
+/// ```
+pub fn sharp_tip_thrust_refusal(problem: &Problem) -> Option<&'static str> {
+    if !has_sharp_tip(problem) {
+        return None;
+    }
+    if problem.beam.pieces().len() > 1 {
+        return Some(
+            "a sharp tip (β = 1) under thrust is solved only for a beam of one piece (thrust at the base or at the nose, no engine inside the body)",
+        );
+    }
+    match tip_thrust(&problem.ode.recentred(&Rational::from(1), &Rational::from((-1, 2)))) {
+        Some(TipThrust::Unchanged) => None,
+        Some(TipThrust::ShiftedExponents) => Some(
+            "under this load the sharp tip (β = 1) is a regular singular point whose exponents depend on λ2 (N vanishes there only like q); a sharp tip under thrust is solved where N vanishes like the mass ahead of the section (thrust at the base)",
+        ),
+        Some(TipThrust::Irregular) | None => Some(
+            "under this load the sharp tip (β = 1) is an irregular singular point (N does not vanish there while p and q do); a sharp tip under thrust is solved where N vanishes like the mass ahead of the section (thrust at the base)",
+        ),
+    }
 }
 
 fn up(x: &Rational) -> Float {

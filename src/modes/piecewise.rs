@@ -185,11 +185,10 @@ impl PiecewiseShape {
         // a sharp tip (docs/method.md §5.5): the series from η = 0 stop at
         // η = 1/2, where the bounded Frobenius solutions about the tip take over
         let sharp = crate::boundary::has_sharp_tip(problem);
-        if sharp && *lambda2 != 0 {
-            return Err(AmdmError::invalid(
-                Parameter::Thrust,
-                "the sharp tip (β = 1) is an irregular singular point under thrust; only λ2 = 0 has a shape there",
-            ));
+        if *lambda2 != 0
+            && let Some(reason) = crate::certify::sharp_tip_thrust_refusal(problem)
+        {
+            return Err(AmdmError::invalid(Parameter::Thrust, reason));
         }
         let matching = Rational::from((1, 2));
         let ring = AtLambda {

@@ -337,6 +337,10 @@ impl CoefficientRing for AtLambda {
     fn mul(&self, a: &Rational, b: &Rational) -> Rational {
         Rational::from(a * b)
     }
+
+    fn lambda2_vanishes(&self) -> bool {
+        self.lambda2 == 0
+    }
 }
 
 /// The 2×2 determinant |a b; c d| = a·d − b·c in any coefficient ring: the
@@ -483,36 +487,7 @@ fn recurrence_plan(ode: &OdeCoefficients, m: usize, with_lambda2: bool, plan: &m
     // −(j+2)(j+1) Σ_{k≥1} p_k (j+4−k)(j+3−k) C_{j+4−k}
     stiffness_terms(&ode.p, 1, jj, &lead, plan);
     if with_lambda2 {
-        // −λ2 Σ_k a2_k (j+2−k)(j+1−k) C_{j+2−k}
-        for (k, ak) in ode.a2.iter().enumerate() {
-            let idx = jj + 2 - k as i64;
-            if ak.is_zero() || idx < 0 {
-                continue;
-            }
-            let f = idx * (idx - 1);
-            if f == 0 {
-                continue;
-            }
-            plan.push(PlanTerm {
-                weight: -Rational::from(ak * f) / &lead,
-                lambda1: false,
-                lambda2: true,
-                index: idx as usize,
-            });
-        }
-        // −λ2 Σ_k a1_k (j+1−k) C_{j+1−k}
-        for (k, ak) in ode.a1.iter().enumerate() {
-            let idx = jj + 1 - k as i64;
-            if ak.is_zero() || idx <= 0 {
-                continue;
-            }
-            plan.push(PlanTerm {
-                weight: -Rational::from(ak * idx) / &lead,
-                lambda1: false,
-                lambda2: true,
-                index: idx as usize,
-            });
-        }
+        thrust_terms(ode, jj, &lead, plan);
     }
     // +λ1 Σ_k q_k C_{j−k}
     mass_terms(&ode.q, jj, &lead, plan);
@@ -575,11 +550,12 @@ pub fn majorant_ratios(
     rho
 }
 
-/// The order i0 of a sharp tip at x = 0 of a local ODE (no thrust): p starts at
-/// p_i0 x^i0 with i0 ∈ {3, 4} (wedge, cone) and q at x^(i0−2).
-/// Then the solutions bounded at the tip are the power series with C_0, C_1
-/// free (the indicial roots are 0, 1 and two roots ≤ 0 whose solutions carry
-/// x^-1, x^-2 or log x); `None` if the point is not such a tip.
+/// The order i0 of a sharp tip at x = 0 of a local ODE (p and q; the thrust
+/// terms are classified by [`tip_thrust`]): p starts at p_i0 x^i0 with
+/// i0 ∈ {3, 4} (wedge, cone) and q at x^(i0−2).
+/// Then at λ2 = 0 the solutions bounded at the tip are the power series with
+/// C_0, C_1 free (the indicial roots are 0, 1 and two roots ≤ 0 whose solutions
+/// carry x^-1, x^-2 or log x); `None` if the point is not such a tip.
 pub fn sharp_tip_order(ode: &OdeCoefficients) -> Option<usize> {
     let i0 = ode.p.iter().position(|c| !c.is_zero())?;
     if !(3..=4).contains(&i0) || ode.q.iter().take(i0 - 2).any(|c| !c.is_zero()) {
@@ -588,13 +564,66 @@ pub fn sharp_tip_order(ode: &OdeCoefficients) -> Option<usize> {
     Some(i0)
 }
 
+/// How the thrust terms λ2 (a2 φ'' + a1 φ') of a local ODE act at a sharp tip
+/// x = 0 of order i0 ([`sharp_tip_order`]).  Divided by p ~ x^i0, Eq. M1 is
+/// regular singular (Fuchs) when a2/p has a pole of order ≤ 2 and a1/p one of
+/// order ≤ 3, i.e. ord a2 ≥ i0 − 2 and ord a1 ≥ i0 − 3; its exponents are those
+/// of λ2 = 0 when the thrust terms of M3 fall on lower indices than C_i,
+/// ord a2 ≥ i0 − 1 and ord a1 ≥ i0 − 2.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TipThrust {
+    /// N vanishes at the tip to order ≥ i0 − 1 (the mass ahead of a section,
+    /// thrust at the base: N = σ³/β for the cone, 3σ²/(2β) for the wedge):
+    /// the exponents of λ2 = 0, and the bounded solutions are the power series
+    /// of [`tip_coefficients`] with the thrust terms.
+    Unchanged,
+    /// ord N = i0 − 2: regular singular, but the exponents depend on λ2.
+    ShiftedExponents,
+    /// ord N < i0 − 2 (N(tip) ≠ 0, as under the paper's nose load or an end
+    /// force): an irregular singular point.
+    Irregular,
+}
+
+/// The order of vanishing of a polynomial at 0 (`usize::MAX` for zero).
+fn vanishing_order(c: &[Rational]) -> usize {
+    c.iter().position(|x| !x.is_zero()).unwrap_or(usize::MAX)
+}
+
+/// The thrust terms' behaviour at a sharp tip x = 0 ([`TipThrust`]); `None`
+/// if the point is not a sharp tip.
+///
+/// ```
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use amdm::series::{tip_thrust, TipThrust};
+/// use rug::Rational;
+/// // the complete cone about its tip x = 2(1 − η), thrust at the base: N = (x/2)³
+/// let ode = Beam::preset(Taper::Cone, Rational::from(1)).unwrap().ode(ThrustModel::Eq17);
+/// let tip = ode.recentred(&Rational::from(1), &Rational::from((-1, 2)));
+/// assert_eq!(tip_thrust(&tip), Some(TipThrust::Unchanged));
+/// ```
+pub fn tip_thrust(ode: &OdeCoefficients) -> Option<TipThrust> {
+    let i0 = sharp_tip_order(ode)?;
+    let (n2, n1) = (vanishing_order(&ode.a2), vanishing_order(&ode.a1));
+    Some(if n2 >= i0 - 1 && n1 >= i0 - 2 {
+        TipThrust::Unchanged
+    } else if n2 >= i0 - 2 && n1 >= i0 - 3 {
+        TipThrust::ShiftedExponents
+    } else {
+        TipThrust::Irregular
+    })
+}
+
 /// The Taylor coefficients C_0..C_{n−1} of a solution bounded at a sharp tip
-/// x = 0 ([`sharp_tip_order`]) with C_0, C_1 given, for λ2 = 0 (the thrust
-/// terms of `ode` are ignored: under thrust the tip is an irregular point).
+/// x = 0 ([`sharp_tip_order`]) with C_0, C_1 given.  The thrust terms enter
+/// unless `ring` fixes λ2 = 0; then the tip must be [`TipThrust::Unchanged`]
+/// (else `None`, as when the point is not a sharp tip).
 ///
 /// Equation M3 at j = i + i0 − 4 is solved for C_i (i ≥ 2):
 /// `p_i0 (j+2)(j+1) i (i−1) C_i = −(j+2)(j+1) Σ_{k>i0} p_k (j+4−k)(j+3−k) C_{j+4−k}
+///  − λ2 Σ_k a2_k (j+2−k)(j+1−k) C_{j+2−k} − λ2 Σ_k a1_k (j+1−k) C_{j+1−k}
 ///  + λ1 Σ_k q_k C_{j−k}`.
+/// The thrust indices are below i, and at i = 0, 1 every term vanishes (the
+/// factors (j+2−k)(j+1−k) and (j+1−k) are zero on C_0, C_1): C_0, C_1 stay free.
 ///
 /// ```
 /// use amdm::model::OdeCoefficients;
@@ -606,6 +635,12 @@ pub fn sharp_tip_order(ode: &OdeCoefficients) -> Option<usize> {
 /// let ring = Univariate { lambda2: Rational::new(), lambda1_degree: None };
 /// let c = tip_coefficients(&ode, &ring, [ring.constant(&r(1)), ring.constant(&r(0))], 3).unwrap();
 /// assert_eq!(c[2].coeff(1), Rational::from((1, 24)));
+/// // under a thrust with N = x³: (x⁴φ'')'' + λ2 (x³φ')' = λ1 x²φ; from φ = x + C_2 x²,
+/// // 24 C_2 + 3 λ2 = 0 at x², so C_2 = −λ2/8
+/// let thrust = OdeCoefficients { a2: vec![r(0), r(0), r(0), r(1)], a1: vec![r(0), r(0), r(3)], ..ode };
+/// let ring = Univariate { lambda2: r(1), lambda1_degree: None };
+/// let c = tip_coefficients(&thrust, &ring, [ring.constant(&r(0)), ring.constant(&r(1))], 3).unwrap();
+/// assert_eq!(c[2].coeff(0), Rational::from((-1, 8)));
 /// ```
 pub fn tip_coefficients<R: CoefficientRing>(
     ode: &OdeCoefficients,
@@ -614,13 +649,21 @@ pub fn tip_coefficients<R: CoefficientRing>(
     n: usize,
 ) -> Option<Vec<R::Poly>> {
     let i0 = sharp_tip_order(ode)?;
+    let with_thrust = !ring.lambda2_vanishes();
+    if with_thrust && tip_thrust(ode) != Some(TipThrust::Unchanged) {
+        return None;
+    }
     let mut c: Vec<R::Poly> = initial.into_iter().take(n).collect();
+    let mut plan = Vec::with_capacity(8);
     for i in 2..n {
         let j = (i + i0 - 4) as i64;
         let ii = i as i64;
         let lead = Rational::from(&ode.p[i0] * ((j + 2) * (j + 1) * ii * (ii - 1)));
-        let mut plan = Vec::with_capacity(8);
+        plan.clear();
         stiffness_terms(&ode.p, i0 + 1, j, &lead, &mut plan);
+        if with_thrust {
+            thrust_terms(ode, j, &lead, &mut plan);
+        }
         mass_terms(&ode.q, j, &lead, &mut plan);
         let next = ring.combine(&plan_terms(&plan, &c));
         c.push(next);
@@ -629,17 +672,36 @@ pub fn tip_coefficients<R: CoefficientRing>(
 }
 
 /// Majorant bounds for [`tip_coefficients`], as [`majorant_ratios`] for the
-/// ordinary recurrence: for every i ≥ `i_start` ≥ 2 and |λ1| ≤ `lambda1_bound`,
-/// `|C_i| ≤ Σ_s ρ_s |C_{i−s}|`.  Stiffness terms k > i0 have shift k − i0 and
-/// weight ≤ |p_k/p_i0|; the λ1 terms have shift k + 4 − i0 and weight
-/// |q_k| λ1/(|p_i0| (j+2)(j+1) i (i−1)), decreasing in i.
-pub fn tip_majorant_ratios(ode: &OdeCoefficients, lambda1_bound: &Rational, i_start: usize) -> Option<Vec<Rational>> {
+/// ordinary recurrence: for every i ≥ `i_start` ≥ 2, |λ1| ≤ `lambda1_bound` and
+/// |λ2| ≤ `lambda2_abs`, `|C_i| ≤ Σ_s ρ_s |C_{i−s}|`.  Stiffness terms k > i0
+/// have shift k − i0 and weight ≤ |p_k/p_i0|; the λ1 terms have shift
+/// k + 4 − i0 and weight |q_k| λ1/(|p_i0| (j+2)(j+1) i (i−1)); the a2 terms shift
+/// k + 2 − i0 and weight ≤ |a2_k| λ2/(|p_i0| (j+2)(j+1)) (their factor
+/// m(m−1) ≤ i(i−1)), the a1 terms shift k + 3 − i0 and weight
+/// ≤ |a1_k| λ2/(|p_i0| (j+2)(j+1) i) (m ≤ i − 1); all decrease in i.  `None`
+/// unless the tip is sharp and, for λ2 ≠ 0, [`TipThrust::Unchanged`].
+pub fn tip_majorant_ratios(
+    ode: &OdeCoefficients,
+    lambda1_bound: &Rational,
+    lambda2_abs: &Rational,
+    i_start: usize,
+) -> Option<Vec<Rational>> {
     let i0 = sharp_tip_order(ode)?;
+    let with_thrust = *lambda2_abs != 0;
+    if with_thrust && tip_thrust(ode) != Some(TipThrust::Unchanged) {
+        return None;
+    }
     let i = i_start.max(2) as u64;
     let j = i + i0 as u64 - 4;
     let pl = Rational::from(ode.p[i0].abs_ref());
-    let d = Rational::from((j + 2) * (j + 1) * i * (i - 1)) * &pl;
-    let len = (ode.p.len() - i0).max(ode.q.len() + 4 - i0).max(3);
+    let d2 = Rational::from((j + 2) * (j + 1)) * &pl;
+    let d = Rational::from(&d2 * (i * (i - 1)));
+    let mut len = (ode.p.len() - i0).max(ode.q.len() + 4 - i0).max(3);
+    if with_thrust {
+        len = len
+            .max((ode.a2.len() + 2).saturating_sub(i0))
+            .max((ode.a1.len() + 3).saturating_sub(i0));
+    }
     let mut rho = vec![Rational::new(); len];
     for (k, pk) in ode.p.iter().enumerate().skip(i0 + 1) {
         rho[k - i0] += Rational::from(pk.abs_ref()) / &pl;
@@ -647,6 +709,15 @@ pub fn tip_majorant_ratios(ode: &OdeCoefficients, lambda1_bound: &Rational, i_st
     for (k, qk) in ode.q.iter().enumerate() {
         if !qk.is_zero() {
             rho[k + 4 - i0] += Rational::from(qk.abs_ref()) * lambda1_bound / &d;
+        }
+    }
+    if with_thrust {
+        // Unchanged: every nonzero a2_k has k ≥ i0 − 1, every a1_k has k ≥ i0 − 2
+        for (k, a) in ode.a2.iter().enumerate().filter(|(_, a)| !a.is_zero()) {
+            rho[k + 2 - i0] += Rational::from(a.abs_ref()) * lambda2_abs / &d2;
+        }
+        for (k, a) in ode.a1.iter().enumerate().filter(|(_, a)| !a.is_zero()) {
+            rho[k + 3 - i0] += Rational::from(a.abs_ref()) * lambda2_abs / Rational::from(&d2 * i);
         }
     }
     Some(rho)
@@ -669,6 +740,41 @@ fn stiffness_terms(p: &[Rational], from: usize, j: i64, lead: &Rational, terms: 
                 index: idx as usize,
             });
         }
+    }
+}
+
+/// The thrust terms of M3 at index j, divided by `lead`:
+/// −λ2 a2_k (j+2−k)(j+1−k) C_{j+2−k} and −λ2 a1_k (j+1−k) C_{j+1−k}.
+fn thrust_terms(ode: &OdeCoefficients, j: i64, lead: &Rational, plan: &mut Vec<PlanTerm>) {
+    // −λ2 Σ_k a2_k (j+2−k)(j+1−k) C_{j+2−k}
+    for (k, ak) in ode.a2.iter().enumerate() {
+        let idx = j + 2 - k as i64;
+        if ak.is_zero() || idx < 0 {
+            continue;
+        }
+        let f = idx * (idx - 1);
+        if f == 0 {
+            continue;
+        }
+        plan.push(PlanTerm {
+            weight: -Rational::from(ak * f) / lead,
+            lambda1: false,
+            lambda2: true,
+            index: idx as usize,
+        });
+    }
+    // −λ2 Σ_k a1_k (j+1−k) C_{j+1−k}
+    for (k, ak) in ode.a1.iter().enumerate() {
+        let idx = j + 1 - k as i64;
+        if ak.is_zero() || idx <= 0 {
+            continue;
+        }
+        plan.push(PlanTerm {
+            weight: -Rational::from(ak * idx) / lead,
+            lambda1: false,
+            lambda2: true,
+            index: idx as usize,
+        });
     }
 }
 

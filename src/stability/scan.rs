@@ -178,11 +178,8 @@ fn first_event_in(
     steps: u32,
     step_terms: usize,
 ) -> Result<Option<Event>> {
-    if has_sharp_tip(problem) {
-        return Err(AmdmError::invalid(
-            Parameter::Beta,
-            "the sharp tip (β = 1) is certified only without thrust",
-        ));
+    if let Some(reason) = crate::certify::sharp_tip_thrust_refusal(problem) {
+        return Err(AmdmError::invalid(Parameter::Beta, reason));
     }
     let track = modes;
     let count = modes + 1;
