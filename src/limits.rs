@@ -37,6 +37,15 @@ pub const MIN_CRITICAL_WINDOW: (u32, u32) = (1, 100);
 /// every exact coefficient of the series grows with them.
 pub const MAX_INPUT_BITS: u32 = 128;
 
+/// Largest number of bits of the numerator and of the denominator of the
+/// taper parameter (`--alpha`, `--beta`) within 2^-64 of the sharp tip
+/// (1 − β < 2^-64; elsewhere [`MAX_INPUT_BITS`]), about 451 decimal digits:
+/// there the near-sharp tip's Frobenius expansion (docs/method.md §5.9) solves
+/// it at a cost that hardly grows with the bits (`--alpha 1e-450`, 5 modes at
+/// 30 digits: 0.4 s), while a long generic β slows every re-expansion step
+/// (`--beta 1e-450`: 42 s, and no mode certified).
+pub const MAX_TAPER_BITS: u32 = 1500;
+
 /// Largest number of bits of a tolerance (`convergence --epsilon`), which
 /// is only compared, never enters the series.
 pub const MAX_TOLERANCE_BITS: u32 = 4096;
@@ -127,6 +136,10 @@ pub fn summary() -> String {
         (
             "every number".into(),
             format!("numerator, denominator ≤ {MAX_INPUT_BITS} bits; ≤ {MAX_INPUT_CHARS} characters"),
+        ),
+        (
+            "--alpha, --beta".into(),
+            format!("≤ {MAX_TAPER_BITS} bits within 2^-64 of the sharp tip (1 − β < 2^-64)"),
         ),
         (
             "convergence".into(),

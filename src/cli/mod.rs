@@ -28,7 +28,7 @@ mod sweep;
 use amdm::boundary::{EndCondition, Problem, determinant_in, frequency_determinant};
 use amdm::certify::{self, CertifyOptions};
 use amdm::error::Parameter;
-use amdm::exact::parse_rational;
+use amdm::exact::{parse_rational, parse_rational_within};
 use amdm::model::{Beam, LoadLaw, MIN_PRESET_BETA, Taper, TaperInput, ThrustAt, ThrustModel};
 use amdm::report::{self, InputEcho};
 use amdm::series::Bivariate;
@@ -198,7 +198,7 @@ struct DeterminantArgs {
     json: bool,
 }
 
-use amdm::limits::{MAX_BIVARIATE_TERMS, MAX_CONVERGENCE_ROWS};
+use amdm::limits::{MAX_BIVARIATE_TERMS, MAX_CONVERGENCE_ROWS, MAX_TAPER_BITS};
 
 pub(super) struct Built {
     problem: Problem,
@@ -213,6 +213,41 @@ fn build(m: &ModelArgs) -> Result<Built> {
     build_with(m, None)
 }
 
+/// α or β (`alpha` says which): at most [`amdm::limits::MAX_INPUT_BITS`]
+/// bits like every number, or [`MAX_TAPER_BITS`] within 2^-64 of the sharp
+/// tip (1 − β = α < 2^-64), where the near-sharp tip's expansion solves it
+/// at a cost that hardly grows with the bits (a long generic β makes every
+/// re-expansion step slow instead).
+fn parse_taper(text: &str, parameter: Parameter, alpha: bool) -> Result<Rational> {
+    // the text itself is bounded by limits::MAX_INPUT_CHARS and MAX_EXPONENT
+    let value = parse_rational_within(text, parameter, u32::MAX)?;
+    let bits = value.numer().significant_bits().max(value.denom().significant_bits());
+    let gap = if alpha {
+        value.clone()
+    } else {
+        Rational::from(1) - &value
+    };
+    let near_tip = gap >= 0 && gap < Rational::from((1, rug::Integer::from(1) << 64u32));
+    let limit = if near_tip {
+        MAX_TAPER_BITS
+    } else {
+        amdm::limits::MAX_INPUT_BITS
+    };
+    if bits > limit {
+        return Err(amdm::error::AmdmError::limit_exceeded(
+            parameter,
+            format!(
+                "the value needs {bits} bits in its numerator or denominator; the limit is {} bits (about {} digits), or {MAX_TAPER_BITS} bits (about {} digits) within 2^-64 of the sharp tip (1 − β < 2^-64)",
+                amdm::limits::MAX_INPUT_BITS,
+                amdm::limits::MAX_INPUT_BITS * 30103 / 100000,
+                MAX_TAPER_BITS * 30103 / 100000
+            ),
+        )
+        .into());
+    }
+    Ok(value)
+}
+
 /// [`build`] with the dimensional flags of `solve` (for `--thrust-newtons` on a preset).
 fn build_with(m: &ModelArgs, dims: Option<&amdm::units::PhysicalBeam>) -> Result<Built> {
     if let Some(path) = &m.beam {
@@ -221,7 +256,7 @@ fn build_with(m: &ModelArgs, dims: Option<&amdm::units::PhysicalBeam>) -> Result
     let taper: Taper = m.taper.parse()?;
     let (beta, given) = match (&m.alpha, &m.beta) {
         (Some(a), _) => {
-            let alpha = parse_rational(a, Parameter::Alpha)?;
+            let alpha = parse_taper(a, Parameter::Alpha, true)?;
             let max_alpha = 1 - MIN_PRESET_BETA;
             if alpha < 0 || alpha > max_alpha {
                 return Err(Error::invalid(
@@ -233,7 +268,7 @@ fn build_with(m: &ModelArgs, dims: Option<&amdm::units::PhysicalBeam>) -> Result
             }
             (Rational::from(1) - alpha, Some(TaperInput::Alpha))
         }
-        (None, Some(b)) => (parse_rational(b, Parameter::Beta)?, Some(TaperInput::Beta)),
+        (None, Some(b)) => (parse_taper(b, Parameter::Beta, false)?, Some(TaperInput::Beta)),
         (None, None) => match taper {
             Taper::Uniform => (Rational::new(), None),
             _ => (Rational::from((3, 4)), None),

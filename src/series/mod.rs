@@ -622,6 +622,7 @@ pub fn tip_thrust(ode: &OdeCoefficients) -> Option<TipThrust> {
 /// `p_i0 (j+2)(j+1) i (i−1) C_i = −(j+2)(j+1) Σ_{k>i0} p_k (j+4−k)(j+3−k) C_{j+4−k}
 ///  − λ2 Σ_k a2_k (j+2−k)(j+1−k) C_{j+2−k} − λ2 Σ_k a1_k (j+1−k) C_{j+1−k}
 ///  + λ1 Σ_k q_k C_{j−k}`.
+///
 /// The thrust indices are below i, and at i = 0, 1 every term vanishes (the
 /// factors (j+2−k)(j+1−k) and (j+1−k) are zero on C_0, C_1): C_0, C_1 stay free.
 ///
