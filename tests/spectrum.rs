@@ -13,7 +13,7 @@ mod common;
 
 use amdm::boundary::{EndCondition, Problem};
 use amdm::certify::{CertifyOptions, certify};
-use amdm::model::{Beam, LoadLaw, Taper, ThrustModel};
+use amdm::model::{Beam, LoadLaw, Taper, ThrustAt, ThrustModel};
 use amdm::stability::sweep::{ModeKind, SweepOptions, point};
 use common::engine::q;
 use rug::ops::Pow;
@@ -645,4 +645,221 @@ fn negative_eigenvalue_shape_is_exported() {
     ]);
     assert_eq!(code, 2);
     assert!(err.contains("complex pair") && err.lines().count() == 1, "{err}");
+}
+
+// ---------------------------------------------------------------------------
+// The sharp tip under thrust at the base.  There N = 3∫_η^1 q vanishes at the
+// tip like the mass ahead of the section, so the tip stays a regular singular
+// point with the exponents of λ2 = 0; the reference below is the tip's own
+// Frobenius series, written here and summed in MPFR.
+
+/// Coefficients c_0..c_{299} in σ = 1 − η of the solution bounded at the tip
+/// of the sharp cone (a = 4) or wedge (a = 3) under thrust at the base, with
+/// (c_0, c_1) given: p = σ^a, q = σ^(a−2), N = 3∫_η^1 q = 3σ^(a−1)/(a−1), and
+/// the coefficient of σ^(i+a−4) of (σ^a φ'')'' + λ2 (N φ')' − λ1 σ^(a−2) φ = 0
+/// gives i(i−1)(i+a−2)(i+a−3) c_i = λ1 c_{i−2} − λ2 (3/(a−1)) (i−1)(i+a−3) c_{i−1}.
+/// The solutions are entire; at |λ1| ≤ 4000 the terms past 300 are far below
+/// 2^-256 on σ ≤ 1.
+fn sharp_tip_series(a: u32, c0: u32, c1: u32, l1: &Float, l2: &Float) -> Vec<Float> {
+    let mut c = vec![Float::with_val(PREC, c0), Float::with_val(PREC, c1)];
+    for i in 2..300u32 {
+        let mass = Float::with_val(PREC, l1 * &c[i as usize - 2]);
+        let thrust = Float::with_val(PREC, l2 * &c[i as usize - 1]) * (3 * (i - 1) * (i + a - 3)) / (a - 1);
+        let lead = i * (i - 1) * (i + a - 2) * (i + a - 3);
+        c.push((mass - thrust) / lead);
+    }
+    c
+}
+
+/// The d-th σ-derivative at σ of the series `c`.
+fn series_derivative(c: &[Float], d: u32, sigma: &Float) -> Float {
+    let mut sum = Float::new(PREC);
+    for (i, ci) in c.iter().enumerate().skip(d as usize).rev() {
+        let falling: u32 = (0..d).map(|k| i as u32 - k).product();
+        sum = sum * sigma + Float::with_val(PREC, ci * falling);
+    }
+    // the loop is Horner in σ for Σ i^(d) c_i σ^(i−d)
+    sum
+}
+
+/// The frequency determinant of the sharp tip under base thrust with the base
+/// η = 0 (σ = 1) free (φ'' = (σ^a φ'')' = 0, so φ'' = φ''' = 0 in σ: a follower
+/// thrust cancels its N φ' there) or clamped (φ = φ' = 0), at λ1 = `l1`.
+fn sharp_tip_determinant(a: u32, clamped: bool, l1: &Float, l2: &Float) -> Float {
+    let one = Float::with_val(PREC, 1);
+    let first = sharp_tip_series(a, 1, 0, l1, l2);
+    let second = sharp_tip_series(a, 0, 1, l1, l2);
+    let (d0, d1) = if clamped { (0, 1) } else { (2, 3) };
+    let at = |c: &[Float], d| series_derivative(c, d, &one);
+    Float::with_val(PREC, at(&first, d0) * at(&second, d1)) - Float::with_val(PREC, at(&second, d0) * at(&first, d1))
+}
+
+/// The first `count` Ω = √λ1 > 0 of [`sharp_tip_determinant`], by a scan in Ω
+/// (step 1/4, far below the spacing of these roots) and bisection.
+fn sharp_tip_omegas(a: u32, clamped: bool, l2: &Float, count: usize) -> Vec<Float> {
+    let g = |omega: &Float| sharp_tip_determinant(a, clamped, &Float::with_val(PREC, omega.square_ref()), l2);
+    common::closed_form::scan_roots(g, 0.5, 0.25, 80.0, count, 200)
+}
+
+fn base_thrust_problem(taper: Taper, beta: Rational, left: EndCondition) -> Problem {
+    let beam = Beam::preset(taper, beta).unwrap();
+    assert!(matches!(beam.load(), LoadLaw::InertiaRelief(ThrustAt::Base)));
+    Problem::new(beam, ThrustModel::Eq17, left, EndCondition::Free)
+}
+
+/// `solve --beta 1 --thrust λ2` (thrust at the base, the default load) for the
+/// cone and the wedge, free–free and clamped–free: three certified modes at
+/// 30 digits, each enclosing the root of the tip series written above.
+#[test]
+fn sharp_tip_under_base_thrust_matches_its_frobenius_series() {
+    for (taper, a, clamped, lambda2) in [
+        (Taper::Cone, 4, false, 1),
+        (Taper::Cone, 4, false, 5),
+        (Taper::Cone, 4, true, 1),
+        (Taper::Wedge, 3, false, 1),
+        (Taper::Wedge, 3, false, -2),
+    ] {
+        let left = if clamped {
+            EndCondition::Clamped
+        } else {
+            EndCondition::Free
+        };
+        let problem = base_thrust_problem(taper, Rational::from(1), left);
+        let c = certify(&problem, &Rational::from(lambda2), &opts(3, 30)).unwrap();
+        let reference = sharp_tip_omegas(a, clamped, &Float::with_val(PREC, lambda2), 3);
+        let what = format!("{taper:?} clamped = {clamped}, λ2 = {lambda2}");
+        assert_eq!(c.modes.len(), 3, "{what}: {:?}", c.stopped);
+        for (m, omega) in c.modes.iter().zip(&reference) {
+            assert!(m.certified, "{what}: {:?}", m.reason);
+            let slack = Float::with_val(PREC, omega * 1e-45f64);
+            let (lo, hi) = (&m.bounds.omega_lo, &m.bounds.omega_hi);
+            assert!(
+                Float::with_val(PREC, lo - &slack) <= *omega && *omega <= Float::with_val(PREC, hi + &slack),
+                "{what} mode {}: [{lo}, {hi}] vs the tip series' {omega}",
+                m.index
+            );
+        }
+    }
+}
+
+/// Continuity at the tip under base thrust: β = 1 − 2^-40 (re-expanded up to
+/// the free end) against β = 1 (the tip series): Ω1 moves by 2ε to 3 digits
+/// of the factor (ε = 1/β − 1; the first-order change is that of the equation
+/// itself, 2.08 ε here, as it is 2ε at λ2 = 0, docs/method.md §5.9).
+#[test]
+fn near_sharp_cone_under_base_thrust_joins_the_sharp_tip() {
+    let beta: Rational = 1 - Rational::from((1, rug::Integer::from(1) << 40u32));
+    let eps = Float::with_val(PREC, Rational::from(beta.recip_ref()) - 1u32);
+    let near = certify(
+        &base_thrust_problem(Taper::Cone, beta, EndCondition::Free),
+        &Rational::from(1),
+        &opts(1, 16),
+    )
+    .unwrap();
+    let sharp = sharp_tip_omegas(4, false, &Float::with_val(PREC, 1), 1);
+    assert!(near.modes[0].certified, "{:?}", near.modes[0].reason);
+    let mid = Float::with_val(PREC, &near.modes[0].bounds.omega_lo + &near.modes[0].bounds.omega_hi) / 2u32;
+    let factor = Float::with_val(PREC, 1 - Float::with_val(PREC, &mid / &sharp[0])) / &eps;
+    assert!(factor > 1.5 && factor < 2.5, "(1 − Ω(β)/Ω(1))/ε = {factor}");
+}
+
+/// The mode shape of the sharp cone under base thrust (`mode --beta 1
+/// --thrust 1`): the exported two-piece φ̄, divided by φ̄(0), is the tip series'
+/// combination free at the base, φ = B''(1)·A − A''(1)·B, divided by φ(σ = 1),
+/// at the same exact λ1.
+#[test]
+fn sharp_tip_shape_under_base_thrust_is_the_tip_series() {
+    use amdm::modes::{CertifiedShape, ShapeRequest, certified_shape};
+    let problem = base_thrust_problem(Taper::Cone, Rational::from(1), EndCondition::Free);
+    let r = ShapeRequest {
+        mode: 1,
+        digits: 20,
+        terms: None,
+        max_terms: 600,
+    };
+    let CertifiedShape::Piecewise { solved, shape } = certified_shape(&problem, &Rational::from(1), &r).unwrap() else {
+        panic!("the sharp tip's shape is piecewise");
+    };
+    assert!(solved.converged);
+    let (l1, l2) = (Float::with_val(PREC, &shape.lambda1), Float::with_val(PREC, 1));
+    let a = sharp_tip_series(4, 1, 0, &l1, &l2);
+    let b = sharp_tip_series(4, 0, 1, &l1, &l2);
+    let one = Float::with_val(PREC, 1);
+    let (wa, wb) = (series_derivative(&b, 2, &one), -series_derivative(&a, 2, &one));
+    let phi = |sigma: &Float| {
+        Float::with_val(PREC, &wa * series_derivative(&a, 0, sigma))
+            + Float::with_val(PREC, &wb * series_derivative(&b, 0, sigma))
+    };
+    let phi_base = phi(&one);
+    let phi0 = shape.values_at(&Rational::new())[0].clone();
+    for k in 0..=8 {
+        let eta = Rational::from((k, 8));
+        let got = Float::with_val(PREC, &shape.values_at(&eta)[0] / &phi0);
+        let want = Float::with_val(PREC, phi(&Float::with_val(PREC, 1 - eta.clone())) / &phi_base);
+        assert!(
+            Float::with_val(PREC, &got - &want).abs() < 1e-18,
+            "η = {eta}: {got} vs the tip series' {want}"
+        );
+    }
+    let res = shape.residuals(&problem);
+    assert!(res.ode < 1e-25 && res.continuity < 1e-18, "{res:?}");
+}
+
+/// Where the tip does not stay regular under thrust the request is refused
+/// with the reason, one line, exit 2: the paper's nose load (N(1) = 3M ≠ 0),
+/// an end force, and an engine inside the body (more than one piece).
+#[test]
+fn sharp_tip_under_other_loads_is_refused_with_the_reason() {
+    for (extra, needle) in [
+        (&["--thrust-at", "nose"][..], "irregular singular point"),
+        (&["--load", "follower"][..], "irregular singular point"),
+        (&["--thrust-at", "1/2"][..], "one piece"),
+    ] {
+        for command in ["solve", "mode"] {
+            let mut args = vec![command, "--beta", "1", "--thrust", "1"];
+            if command == "mode" {
+                args.extend(["--mode", "1"]);
+            }
+            args.extend(extra);
+            let (code, out, err) = common::cli::amdm(&args);
+            assert_eq!(code, 2, "{args:?}: {out}");
+            assert!(err.contains(needle) && err.lines().count() == 1, "{args:?}: {err}");
+        }
+    }
+    // the default load is solved, from the command line too
+    let (code, out, err) = common::cli::amdm(&["solve", "--beta", "1", "--thrust", "1", "--modes", "1"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("16.96312367176389") && out.contains("certified: Ω ∈"),
+        "{out}"
+    );
+}
+
+/// `--alpha`/`--beta` take up to 1500 bits within 2^-64 of the sharp tip:
+/// α = 10^-450 is solved (Ω1 is the sharp cone's Bessel root to the 30 digits
+/// asked, the change being 2·10^-450 relative); a long β away from the tip and
+/// a longer α are refused with both limits named.
+#[test]
+fn taper_parameters_take_long_decimals_near_the_sharp_tip() {
+    let (code, out, err) = common::cli::amdm(&["solve", "--alpha", "1e-450", "--modes", "1", "--digits", "30"]);
+    assert_eq!(code, 0, "{err}");
+    let sharp = common::closed_form::cone_free_free_omegas(&Rational::from(1), 1, 160);
+    let row = out
+        .lines()
+        .find(|l| l.contains("certified: Ω ∈"))
+        .expect("a certified row");
+    let value = Float::with_val(PREC, Float::parse(row.split_whitespace().nth(1).unwrap()).unwrap());
+    assert!(
+        Float::with_val(PREC, &value - &sharp[0]).abs() < 1e-27,
+        "{row} vs Ω(1) = {}",
+        sharp[0]
+    );
+    for (flag, value) in [("--beta", "1e-450"), ("--alpha", "1e-460")] {
+        let (code, _, err) = common::cli::amdm(&["solve", flag, value]);
+        assert_eq!(code, 2, "{flag} {value}");
+        assert!(
+            err.contains(flag) && err.contains("128 bits") && err.contains("1500 bits") && err.lines().count() == 1,
+            "{err}"
+        );
+    }
 }
