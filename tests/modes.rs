@@ -182,14 +182,16 @@ fn mode_index_beyond_the_solution_is_an_error() {
 }
 
 /// The sharp tip's bounded closed form at λ1 = k⁴ (tests/common/closed_form.rs,
-/// "Tapered beams"): φ(η) = ξ^{-n/2} [I_{n+2}(2k) J_n(z) − J_{n+2}(2k) I_n(z)],
-/// ξ = 1 − η, z = 2k√ξ, free at η = 0 (the moment row) for every k.
-fn sharp_tip_closed_form(n: u32, lambda1: &Rational, eta: &Rational) -> Float {
+/// "Tapered beams"): φ(η) = ξ^{-n/2} [I_m(2k) J_n(z) − J_m(2k) I_n(z)],
+/// ξ = 1 − η, z = 2k√ξ; with m = n + 2 it is free at η = 0 (the moment row)
+/// for every k, with m = n it vanishes there (clamped: the slope row is the
+/// eigenvalue condition).
+fn sharp_tip_closed_form(n: u32, m: u32, lambda1: &Rational, eta: &Rational) -> Float {
     let p = 192;
     let k = Float::with_val(p, lambda1).sqrt().sqrt();
     let two_k = Float::with_val(p, &k * 2u32);
-    let a = common::closed_form::bessel_i(n + 2, &two_k, p);
-    let b = Float::with_val(p, &two_k).jn((n + 2) as i32);
+    let a = common::closed_form::bessel_i(m, &two_k, p);
+    let b = Float::with_val(p, &two_k).jn(m as i32);
     let xi = Float::with_val(p, 1 - eta.clone());
     if xi.is_zero() {
         // the limit ξ → 0: J_n(z) ~ I_n(z) ~ (z/2)^n / n! = k^n ξ^{n/2} / n!
@@ -230,12 +232,12 @@ fn sharp_tip_shapes_match_the_bessel_closed_form() {
         );
         let zero = Rational::new();
         let phi0 = shape.values_at(&zero)[0].clone();
-        let ref0 = sharp_tip_closed_form(n, &shape.lambda1, &zero);
+        let ref0 = sharp_tip_closed_form(n, n + 2, &shape.lambda1, &zero);
         assert!(phi0 > 0, "{taper:?}: sign convention φ̄(0) > 0");
         for k in 0..=8 {
             let eta = Rational::from((k, 8));
             let got = Float::with_val(PREC, &shape.values_at(&eta)[0] / &phi0);
-            let want = Float::with_val(PREC, sharp_tip_closed_form(n, &shape.lambda1, &eta) / &ref0);
+            let want = Float::with_val(PREC, sharp_tip_closed_form(n, n + 2, &shape.lambda1, &eta) / &ref0);
             let d = Float::with_val(PREC, &got - &want).abs();
             assert!(d < 1e-15, "{taper:?} η = {eta}: {got} vs closed form {want}");
         }
@@ -261,5 +263,38 @@ fn sharp_tip_shapes_match_the_bessel_closed_form() {
             Float::with_val(PREC, integral - 1u32).abs() < 1e-9,
             "{taper:?}: ∫φ̄² ≠ 1"
         );
+    }
+}
+
+/// Mode 2 of the clamped–free sharp cone (n = 2) and wedge (n = 1): the
+/// exported shape, divided by its value at the tip, is the clamped Bessel
+/// combination I_n(2k) J_n(z) − J_n(2k) I_n(z) at the same λ1, divided by its
+/// limit at the tip; φ̄ vanishes at the clamped base.
+#[test]
+fn clamped_sharp_tip_shapes_match_the_bessel_closed_form() {
+    use amdm::modes::{CertifiedShape, ShapeRequest, certified_shape};
+    for (taper, n) in [(Taper::Cone, 2u32), (Taper::Wedge, 1)] {
+        let p = problem(taper, "1", "clamped", "free", ThrustModel::Eq17);
+        let r = ShapeRequest {
+            mode: 2,
+            digits: 16,
+            terms: None,
+            max_terms: 600,
+        };
+        let CertifiedShape::Piecewise { solved, shape } = certified_shape(&p, &Rational::new(), &r).unwrap() else {
+            panic!("{taper:?}: the sharp tip's shape is piecewise");
+        };
+        assert!(solved.converged, "{taper:?}: mode 2 certified");
+        let one = Rational::from(1);
+        let tip = shape.values_at(&one)[0].clone();
+        let ref_tip = sharp_tip_closed_form(n, n, &shape.lambda1, &one);
+        assert!(shape.values_at(&Rational::new())[0].is_zero(), "{taper:?}: φ̄(0) = 0");
+        for k in 0..=8 {
+            let eta = Rational::from((k, 8));
+            let got = Float::with_val(PREC, &shape.values_at(&eta)[0] / &tip);
+            let want = Float::with_val(PREC, sharp_tip_closed_form(n, n, &shape.lambda1, &eta) / &ref_tip);
+            let d = Float::with_val(PREC, &got - &want).abs();
+            assert!(d < 1e-15, "{taper:?} η = {eta}: {got} vs closed form {want}");
+        }
     }
 }
