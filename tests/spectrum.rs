@@ -807,7 +807,8 @@ fn sharp_tip_shape_under_base_thrust_is_the_tip_series() {
 
 /// Where the tip does not stay regular under thrust the request is refused
 /// with the reason, one line, exit 2: the paper's nose load (N(1) = 3M ≠ 0),
-/// an end force, and an engine inside the body (more than one piece).
+/// an end force, an engine inside the body (more than one piece), and a
+/// near-sharp tip closer than 2^-64 under any load.
 #[test]
 fn sharp_tip_under_other_loads_is_refused_with_the_reason() {
     for (extra, needle) in [
@@ -826,6 +827,15 @@ fn sharp_tip_under_other_loads_is_refused_with_the_reason() {
             assert!(err.contains(needle) && err.lines().count() == 1, "{args:?}: {err}");
         }
     }
+    // 10^-30 short of the tip, 1/β is irregular under base thrust too
+    // (N(1/β) = −(1 − β)³/β ≠ 0): refused, saying so
+    let beta = format!("0.{}", "9".repeat(30));
+    let (code, out, err) = common::cli::amdm(&["solve", "--beta", &beta, "--thrust", "1"]);
+    assert_eq!(code, 2, "{out}");
+    assert!(
+        err.contains("irregular singular point for every load") && err.lines().count() == 1,
+        "{err}"
+    );
     // the default load is solved, from the command line too
     let (code, out, err) = common::cli::amdm(&["solve", "--beta", "1", "--thrust", "1", "--modes", "1"]);
     assert_eq!(code, 0, "{err}");

@@ -248,7 +248,8 @@ pub enum ModelFailure {
     SharpTipUnderThrust(&'static str),
     /// A near-sharp tip under thrust, its singular point 1/β closer than
     /// 2^-64 past the free end (`gap` = 1/β − 1): re-expansion cannot reach
-    /// η = 1 and the point is irregular.
+    /// η = 1 and the point is irregular under every load (N(1/β) ≠ 0, also
+    /// with the thrust at the base, where N vanishes at η = 1 instead).
     NearTipUnderThrust {
         /// 1/β − 1.
         gap: Rational,
@@ -282,7 +283,7 @@ impl std::fmt::Display for ModelFailure {
             }
             ModelFailure::NearTipUnderThrust { gap } => write!(
                 f,
-                "under thrust the point η = 1/β, {} past the free end, is an irregular singular point (N ≠ 0 where p and q vanish): re-expansion cannot reach η = 1 closer than 2^-64 to it",
+                "under thrust the point η = 1/β, {} past the free end, is an irregular singular point for every load (N(1/β) ≠ 0 where p and q vanish; with the thrust at the base N(1/β) = −3∫_1^(1/β) q; the solutions behave like exp(c/σ) (cone) or exp(c/√σ) (wedge) there): re-expansion cannot reach η = 1 closer than 2^-64 to it (β = 1 itself is solved under base thrust)",
                 Float::with_val(32, gap).to_string_radix(10, Some(3))
             ),
             ModelFailure::NearTipNotSeparated => {
