@@ -155,7 +155,10 @@ fn determinant_divides_out_the_rigid_body_factor() {
 fn bad_input_gives_one_line_and_exit_code_2() {
     let cases: &[(&[&str], &str)] = &[
         (&["solve", "--beta", "0.2.5"], "--beta"),
-        (&["solve", "--beta", "1", "--thrust", "1"], "--thrust"),
+        (
+            &["solve", "--beta", "1", "--thrust", "1", "--thrust-at", "nose"],
+            "--thrust",
+        ),
         (&["solve", "--beta", "1", "--right", "clamped"], "--right"),
         (&["solve", "--beta", "1", "--terms", "40"], "--beta"),
         (&["determinant", "--beta", "1", "--terms", "40"], "--beta"),

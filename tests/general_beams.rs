@@ -735,9 +735,16 @@ fn what_cannot_be_certified_says_why() {
     };
     let err = Beam::from_segments(vec![sharp], vec![], LoadLaw::default()).unwrap_err();
     assert!(err.to_string().contains("not positive"), "{err}");
-    // ... and the preset's sharp tip is certified without thrust only
-    let cone = Beam::preset(Taper::Cone, q("1")).unwrap();
+    // ... and the preset's sharp tip under the paper's nose load (N(1) ≠ 0,
+    // an irregular singular point) is refused with that reason
+    let cone = Beam::preset(Taper::Cone, q("1"))
+        .unwrap()
+        .with_load(LoadLaw::paper())
+        .unwrap();
     let p = Problem::new(cone, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
     let err = certify(&p, &q("1"), &options(2, 10)).unwrap_err();
-    assert!(err.to_string().contains("sharp tip"), "{err}");
+    assert!(
+        err.to_string().contains("sharp tip") && err.to_string().contains("irregular"),
+        "{err}"
+    );
 }

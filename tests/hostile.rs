@@ -274,7 +274,21 @@ fn output_problems_are_found_before_the_work() {
 #[test]
 fn sharp_tips_on_the_plain_series_are_refused_not_panics() {
     // the sharp tip's shape exists only where its eigenvalue is certified
-    refused(&["mode", "--beta", "1", "--mode", "1", "--thrust", "1"], "--thrust");
+    // (under the nose load the tip is an irregular singular point)
+    refused(
+        &[
+            "mode",
+            "--beta",
+            "1",
+            "--mode",
+            "1",
+            "--thrust",
+            "1",
+            "--thrust-at",
+            "nose",
+        ],
+        "--thrust",
+    );
     refused(
         &["mode", "--alpha", "0", "--mode", "1", "--right", "clamped"],
         "--right",
