@@ -206,25 +206,32 @@ fn sharp_tip_closed_form(n: u32, m: u32, lambda1: &Rational, eta: &Rational) -> 
     phi / Float::with_val(p, rug::ops::Pow::pow(&xi, Float::with_val(p, n) / 2u32))
 }
 
+/// The certified shape of mode `mode` of the sharp `taper` (β = 1, free tip)
+/// with the base `left`, at λ2 = 0 and 16 digits, with its problem.
+fn sharp_tip_shape(taper: Taper, left: &str, mode: usize) -> (Problem, Box<amdm::modes::PiecewiseShape>) {
+    use amdm::modes::{CertifiedShape, ShapeRequest, certified_shape};
+    let p = problem(taper, "1", left, "free", ThrustModel::Eq17);
+    let r = ShapeRequest {
+        mode,
+        digits: 16,
+        terms: None,
+        max_terms: 600,
+    };
+    let CertifiedShape::Piecewise { solved, shape } = certified_shape(&p, &Rational::new(), &r).unwrap() else {
+        panic!("{taper:?}: the sharp tip's shape is piecewise");
+    };
+    assert!(solved.converged, "{taper:?} {left}: mode {mode} certified");
+    (p, shape)
+}
+
 /// Mode 1 of the free–free sharp cone (n = 2) and wedge (n = 1): the exported
 /// two-piece shape (the series from η = 0 on [0, 1/2], the bounded Frobenius
 /// series about the tip on [1/2, 1]) is the Bessel closed form at the same λ1,
 /// scaled to φ̄(0); its residuals are small and ∫φ̄² = 1.
 #[test]
 fn sharp_tip_shapes_match_the_bessel_closed_form() {
-    use amdm::modes::{CertifiedShape, ShapeRequest, certified_shape};
     for (taper, n) in [(Taper::Cone, 2u32), (Taper::Wedge, 1)] {
-        let p = problem(taper, "1", "free", "free", ThrustModel::Eq17);
-        let r = ShapeRequest {
-            mode: 1,
-            digits: 16,
-            terms: None,
-            max_terms: 600,
-        };
-        let CertifiedShape::Piecewise { solved, shape } = certified_shape(&p, &Rational::new(), &r).unwrap() else {
-            panic!("{taper:?}: the sharp tip's shape is piecewise");
-        };
-        assert!(solved.converged, "{taper:?}: mode 1 certified");
+        let (p, shape) = sharp_tip_shape(taper, "free", 1);
         assert_eq!(
             shape.pieces.last().unwrap().start,
             1,
@@ -272,19 +279,8 @@ fn sharp_tip_shapes_match_the_bessel_closed_form() {
 /// limit at the tip; φ̄ vanishes at the clamped base.
 #[test]
 fn clamped_sharp_tip_shapes_match_the_bessel_closed_form() {
-    use amdm::modes::{CertifiedShape, ShapeRequest, certified_shape};
     for (taper, n) in [(Taper::Cone, 2u32), (Taper::Wedge, 1)] {
-        let p = problem(taper, "1", "clamped", "free", ThrustModel::Eq17);
-        let r = ShapeRequest {
-            mode: 2,
-            digits: 16,
-            terms: None,
-            max_terms: 600,
-        };
-        let CertifiedShape::Piecewise { solved, shape } = certified_shape(&p, &Rational::new(), &r).unwrap() else {
-            panic!("{taper:?}: the sharp tip's shape is piecewise");
-        };
-        assert!(solved.converged, "{taper:?}: mode 2 certified");
+        let (_, shape) = sharp_tip_shape(taper, "clamped", 2);
         let one = Rational::from(1);
         let tip = shape.values_at(&one)[0].clone();
         let ref_tip = sharp_tip_closed_form(n, n, &shape.lambda1, &one);

@@ -747,35 +747,22 @@ fn stiffness_terms(p: &[Rational], from: usize, j: i64, lead: &Rational, terms: 
 /// The thrust terms of M3 at index j, divided by `lead`:
 /// −λ2 a2_k (j+2−k)(j+1−k) C_{j+2−k} and −λ2 a1_k (j+1−k) C_{j+1−k}.
 fn thrust_terms(ode: &OdeCoefficients, j: i64, lead: &Rational, plan: &mut Vec<PlanTerm>) {
-    // −λ2 Σ_k a2_k (j+2−k)(j+1−k) C_{j+2−k}
-    for (k, ak) in ode.a2.iter().enumerate() {
-        let idx = j + 2 - k as i64;
-        if ak.is_zero() || idx < 0 {
-            continue;
+    // a2 multiplies φ'' (index j+2−k, factor idx(idx−1)), a1 multiplies φ'
+    // (index j+1−k, factor idx)
+    for (poly, shift, second) in [(&ode.a2, 2, true), (&ode.a1, 1, false)] {
+        for (k, ak) in poly.iter().enumerate() {
+            let idx = j + shift - k as i64;
+            let f = if second { idx * (idx - 1) } else { idx };
+            if ak.is_zero() || idx < 0 || f == 0 {
+                continue;
+            }
+            plan.push(PlanTerm {
+                weight: -Rational::from(ak * f) / lead,
+                lambda1: false,
+                lambda2: true,
+                index: idx as usize,
+            });
         }
-        let f = idx * (idx - 1);
-        if f == 0 {
-            continue;
-        }
-        plan.push(PlanTerm {
-            weight: -Rational::from(ak * f) / lead,
-            lambda1: false,
-            lambda2: true,
-            index: idx as usize,
-        });
-    }
-    // −λ2 Σ_k a1_k (j+1−k) C_{j+1−k}
-    for (k, ak) in ode.a1.iter().enumerate() {
-        let idx = j + 1 - k as i64;
-        if ak.is_zero() || idx <= 0 {
-            continue;
-        }
-        plan.push(PlanTerm {
-            weight: -Rational::from(ak * idx) / lead,
-            lambda1: false,
-            lambda2: true,
-            index: idx as usize,
-        });
     }
 }
 
