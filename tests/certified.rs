@@ -113,7 +113,7 @@ fn too_small_an_order_is_reported_not_certified() {
     let c = certify(&p, &Rational::new(), &o).unwrap();
     assert!(c.modes.iter().all(|m| !m.certified));
     assert!(
-        c.stopped.as_deref().unwrap_or("").contains("16 terms"),
+        c.stopped.as_ref().is_some_and(|s| s.to_string().contains("16 terms")),
         "{:?}",
         c.stopped
     );
@@ -129,6 +129,14 @@ fn too_small_an_order_is_reported_not_certified() {
         c.modes.len() < 3 || c.modes.iter().any(|m| !m.certified),
         "c = 3 cannot certify 3 modes"
     );
+    // and the reason names the fixed c and the one the range needs
+    match &c.stopped {
+        Some(amdm::certify::ProofStop::FixedDegreeTooLow { degree, needed, .. }) => {
+            assert_eq!(*degree, 3);
+            assert!(*needed > 3, "{needed}");
+        }
+        other => panic!("{other:?}"),
+    }
 }
 
 #[test]

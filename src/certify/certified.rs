@@ -94,7 +94,7 @@ pub struct CertifiedMode {
 ///     "the proved enclosure is wider than 20 digits within 4 passes (precision 256 bits)"
 /// );
 /// ```
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum NotCertifiedReason {
     /// The root is proved, but its enclosure stayed wider than `digits`
     /// digits in every pass.
@@ -114,33 +114,40 @@ pub enum NotCertifiedReason {
         /// The order n of the estimate.
         terms: usize,
         /// Why the certified path stopped.
-        stopped: String,
+        stopped: ProofStop,
     },
 }
 
-impl std::fmt::Display for NotCertifiedReason {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+impl NotCertifiedReason {
+    /// The sentence, with the parameters it names kept as [`Parameter`]s
+    /// (a front end names them its own way, [`Message::render`]).
+    pub fn message(&self) -> Message {
         match self {
             NotCertifiedReason::EnclosureTooWide {
                 digits,
                 passes,
                 precision,
-            } => write!(
-                f,
+            } => Message::text(format!(
                 "the proved enclosure is wider than {digits} digits within {passes} passes (precision {precision} bits)"
-            ),
+            )),
             NotCertifiedReason::EstimatedByPlainSeries {
                 converged,
                 terms,
                 stopped,
             } => {
                 let status = if *converged { "converged" } else { "NOT converged" };
-                write!(
-                    f,
-                    "estimated by the plain AMDM series ({status} at n = {terms}); no certificate: {stopped}"
-                )
+                Message::text(format!(
+                    "estimated by the plain AMDM series ({status} at n = {terms}); no certificate: "
+                ))
+                .then_message(stopped.message())
             }
         }
+    }
+}
+
+impl std::fmt::Display for NotCertifiedReason {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.message().fmt(f)
     }
 }
 
@@ -177,8 +184,10 @@ pub struct Certificate {
     pub requested: usize,
     /// The modes, from the lowest, certified or labelled with the reason.
     pub modes: Vec<CertifiedMode>,
-    /// Why modes beyond the certified ones are missing (`None`: all certified).
-    pub stopped: Option<String>,
+    /// Why modes beyond the certified ones are missing, or why the result is
+    /// incomplete (`None`: nothing stopped the proof); always given when
+    /// fewer modes than requested are listed.
+    pub stopped: Option<ProofStop>,
     /// The truncation bound of the pass that proved them.
     pub truncation: TruncationBound,
     /// Passes made (coarse and fine).
@@ -189,6 +198,20 @@ pub struct Certificate {
     /// The negative eigenvalues and the complex pairs of the same proof, and
     /// the count that numbers them with `modes` (docs/method.md §5.7).
     pub spectrum: Option<Spectrum>,
+}
+
+impl Certificate {
+    /// Whether everything listed is certified: every mode asked, each to the
+    /// digits asked, and the rest of the spectrum in the disc (the negative
+    /// range and the count, so the numbering is proved).
+    pub fn complete(&self) -> bool {
+        let real = self.modes.len() >= self.requested && self.modes.iter().all(|m| m.certified);
+        let rest = self
+            .spectrum
+            .as_ref()
+            .is_some_and(|sp| sp.numbering_proved() && sp.negative.iter().all(|n| n.certified));
+        real && rest
+    }
 }
 
 /// The least power of two (as an exact rational, ≥ 1) at or above `x`.
@@ -563,6 +586,29 @@ pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
 /// assert!(c.modes[0].bounds.omega_lo > 3.5160152684 && c.modes[0].bounds.omega_hi < 3.5160152686);
 /// ```
 pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Result<Certificate> {
+    let mut cert = certify_in_passes(problem, lambda2, o)?;
+    // a fixed c below the one the range needs shows only as a large E: say so
+    if let Some(degree) = o.lambda1_degree
+        && !cert.complete()
+    {
+        let t = &cert.truncation;
+        let needed = choose_degree(problem, &t.lambda1_range, t.precision);
+        if degree < needed {
+            cert.stopped = Some(ProofStop::FixedDegreeTooLow {
+                degree,
+                needed,
+                range: t.lambda1_range.clone(),
+                precision: t.precision,
+                cause: cert.stopped.take().map(Box::new),
+            });
+        }
+    }
+    Ok(cert)
+}
+
+/// [`certify`] without the note on a fixed λ1-degree: the coarse and the
+/// fine passes.
+fn certify_in_passes(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Result<Certificate> {
     check_certify_options(o)?;
     let sharp = has_sharp_tip(problem);
     if sharp && problem.right != EndCondition::Free {
@@ -586,7 +632,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
     let mut coarse_prec = 96u32;
     let mut coarse_passes = 1;
     let mut coarse = None;
-    let mut why_not = String::new();
+    let mut why_not = None;
     for _ in 0..10 {
         let degree = o
             .lambda1_degree
@@ -601,7 +647,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
         let pass = match run_pass(problem, lambda2, o, set, None) {
             Ok(p) => p,
             Err(why) => {
-                why_not = why.to_string();
+                why_not = Some(ProofStop::Model(why));
                 break;
             }
         };
@@ -609,7 +655,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
             coarse = Some(pass);
             break;
         }
-        why_not = pass.proof.stopped.as_ref().map(ToString::to_string).unwrap_or_default();
+        why_not = pass.proof.stopped.clone();
         coarse_passes += 1;
         if pass.proof.range_exhausted {
             lambda *= 4u32;
@@ -620,7 +666,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
         }
     }
     let Some(coarse) = coarse else {
-        let why = format!("the eigenvalues could not be separated in the first pass: {why_not}");
+        let why = ProofStop::FirstPass(Box::new(why_not.unwrap_or(ProofStop::NoPassCompleted)));
         return Ok(finish(
             None,
             &lambda,
@@ -695,7 +741,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
                     sharp,
                     passes,
                     o,
-                    Some(why.to_string()),
+                    Some(ProofStop::Model(why)),
                 ));
             }
         };
@@ -733,7 +779,7 @@ fn finish(
     sharp: bool,
     passes: usize,
     o: &CertifyOptions,
-    failure: Option<String>,
+    failure: Option<ProofStop>,
 ) -> Certificate {
     let target_bits = i64::from(crate::roots::bits_for_digits(o.digits)) + 1;
     let out_prec = target_bits as u32 + 64;
@@ -779,12 +825,7 @@ fn finish(
                 })
                 .collect();
             let stopped = if modes.len() < o.modes {
-                Some(
-                    failure
-                        .clone()
-                        .or(p.proof.stopped.as_ref().map(ToString::to_string))
-                        .unwrap_or_default(),
-                )
+                failure.clone().or(p.proof.stopped.clone())
             } else {
                 failure.clone()
             };
@@ -804,7 +845,7 @@ fn finish(
         }
         None => (
             Vec::new(),
-            Some(failure.unwrap_or_else(|| "no pass completed".into())),
+            Some(failure.unwrap_or(ProofStop::NoPassCompleted)),
             TruncationBound {
                 bound: Rational::new(),
                 scale: Rational::new(),

@@ -4,6 +4,7 @@
 //! report shows.
 
 use super::continuation::ModelFailure;
+use crate::error::{Message, Parameter};
 use rug::Rational;
 use std::fmt;
 
@@ -95,6 +96,22 @@ pub enum ProofStop {
     FirstPass(Box<ProofStop>),
     /// No pass of the proof completed.
     NoPassCompleted,
+    /// The λ1-degree c fixed by the caller is below the `needed` one that
+    /// |λ1| ≤ `range` needs at `precision` bits (the λ1-terms left out then
+    /// only show as a large E); `cause` is why the proof stopped.
+    FixedDegreeTooLow {
+        /// The c asked.
+        degree: usize,
+        /// The c that [`super::choose_degree`] picks for the range.
+        needed: usize,
+        /// Λ of the last pass.
+        range: Rational,
+        /// Working precision of the last pass (bits).
+        precision: u32,
+        /// Why the proof stopped (`None`: it did not, but the result is
+        /// incomplete).
+        cause: Option<Box<ProofStop>>,
+    },
 }
 
 /// A short decimal for messages (6 significant digits).
@@ -102,55 +119,93 @@ fn approx(x: &Rational) -> String {
     format!("{:.6}", rug::Float::with_val(64, x))
 }
 
-impl fmt::Display for ProofStop {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl ProofStop {
+    /// The sentence, with the parameters it names kept as [`Parameter`]s
+    /// (so a front end names them its own way, [`Message::render`]).
+    ///
+    /// ```
+    /// use amdm::certify::ProofStop;
+    /// use rug::Rational;
+    /// let s = ProofStop::FixedDegreeTooLow {
+    ///     degree: 6,
+    ///     needed: 40,
+    ///     range: Rational::from(4096),
+    ///     precision: 96,
+    ///     cause: Some(Box::new(ProofStop::BoundTooLarge)),
+    /// };
+    /// assert!(s.message().render(&|_| "c".into()).starts_with("c 6 is below the 40 that |λ1| ≤ 4096 needs"));
+    /// assert!(s.to_string().starts_with("λ1-degree c 6 is below"));
+    /// ```
+    pub fn message(&self) -> Message {
+        match self {
+            ProofStop::FixedDegreeTooLow {
+                degree,
+                needed,
+                range,
+                precision,
+                cause,
+            } => Message::default().name(Parameter::Lambda1Degree).then(format!(
+                " {degree} is below the {needed} that |λ1| ≤ {range} needs at {precision} bits, so the bound E is too large ("
+            ))
+            .then_message(cause.as_ref().map(|c| c.message()).unwrap_or_default())
+            .then(")"),
+            ProofStop::FirstPass(why) => {
+                Message::text("the eigenvalues could not be separated in the first pass: ").then_message(why.message())
+            }
+            other => Message::text(other.sentence()),
+        }
+    }
+
+    /// The sentence of a reason that names no parameter.
+    fn sentence(&self) -> String {
         use ProofStop::*;
         match self {
-            DeterminantNotFinite => f.write_str("the determinant model is not finite"),
-            RemainderNotFinite => f.write_str("the remainder bound is not finite"),
-            DegenerateModel => f.write_str("the determinant model is degenerate"),
-            BandEdgeTouched => f.write_str("P ∓ E has a multiple root (P touches the band edge)"),
-            BandEdgeAtEnd => f.write_str("the band edge meets the end of the range"),
-            RangeExhausted { end } => write!(f, "no further eigenvalue below λ1 = {end} Λ"),
-            BandEdgesOutOfOrder => f.write_str("internal: band edges out of order"),
-            BoundTooLarge => f.write_str("|D| ≤ E up to the end of the range: the bound is too large"),
-            ComponentNotCrossed { near } => write!(
-                f,
+            DeterminantNotFinite => String::from("the determinant model is not finite"),
+            RemainderNotFinite => String::from("the remainder bound is not finite"),
+            DegenerateModel => String::from("the determinant model is degenerate"),
+            BandEdgeTouched => String::from("P ∓ E has a multiple root (P touches the band edge)"),
+            BandEdgeAtEnd => String::from("the band edge meets the end of the range"),
+            RangeExhausted { end } => format!("no further eigenvalue below λ1 = {end} Λ"),
+            BandEdgesOutOfOrder => String::from("internal: band edges out of order"),
+            BoundTooLarge => String::from("|D| ≤ E up to the end of the range: the bound is too large"),
+            ComponentNotCrossed { near } => format!(
                 "near λ1 ≈ {} Λ, |P| dips below the bound without crossing: two close eigenvalues or none, so the mode index above is not proved",
                 approx(near)
             ),
-            EdgeCheckFailed => f.write_str("an edge check failed after refinement"),
-            UniquenessNotProved { near } => write!(
-                f,
+            EdgeCheckFailed => String::from("an edge check failed after refinement"),
+            UniquenessNotProved { near } => format!(
                 "near λ1 ≈ {} Λ the slope of P does not dominate the bound: uniqueness not proved",
                 approx(near)
             ),
-            NotSeparatedAtZero { rigid: None } => f.write_str("|D| is not separated from 0 at λ1 = 0"),
-            NotSeparatedAtZero { rigid: Some(k) } => write!(
-                f,
-                "|D| is not separated from 0 at λ1 = 0 (the bound is too large, or λ1 = 0 has order above {k})"
-            ),
-            EndNotDyadic => f.write_str("u_end must be dyadic"),
-            NoSeparatingCircle => f.write_str(
+            NotSeparatedAtZero { rigid: None } => String::from("|D| is not separated from 0 at λ1 = 0"),
+            NotSeparatedAtZero { rigid: Some(k) } => {
+                format!("|D| is not separated from 0 at λ1 = 0 (the bound is too large, or λ1 = 0 has order above {k})")
+            }
+            EndNotDyadic => String::from("u_end must be dyadic"),
+            NoSeparatingCircle => String::from(
                 "no circle separates the proved modes from the rest (the negative range proved is shorter than the positive one)",
             ),
-            CircleTooManyPoints => f.write_str("the circle needs too many points (a zero of P lies near it)"),
-            CircleNotAboveBound { radius } => write!(
-                f,
+            CircleTooManyPoints => String::from("the circle needs too many points (a zero of P lies near it)"),
+            CircleNotAboveBound { radius } => format!(
                 "|P| is not proved above the bound on the circle |λ1| = {} Λ",
                 approx(radius)
             ),
-            NegativeWinding => f.write_str("internal: negative winding number"),
-            OddComplexCount => f.write_str("internal: an odd number of non-real eigenvalues"),
-            PairsNotLocated { proved, located } => write!(
-                f,
+            NegativeWinding => String::from("internal: negative winding number"),
+            OddComplexCount => String::from("internal: an odd number of non-real eigenvalues"),
+            PairsNotLocated { proved, located } => format!(
                 "{proved} complex pair(s) proved in the disc, but {located} located: their places among the real modes are not known"
             ),
-            BracketNotKept => f.write_str("the finer model did not separate D from 0 at the bracket edges"),
-            Model(m) => m.fmt(f),
-            FirstPass(why) => write!(f, "the eigenvalues could not be separated in the first pass: {why}"),
-            NoPassCompleted => f.write_str("no pass completed"),
+            BracketNotKept => String::from("the finer model did not separate D from 0 at the bracket edges"),
+            Model(m) => m.to_string(),
+            NoPassCompleted => String::from("no pass completed"),
+            FirstPass(_) | FixedDegreeTooLow { .. } => self.message().to_string(),
         }
+    }
+}
+
+impl fmt::Display for ProofStop {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.message().fmt(f)
     }
 }
 

@@ -49,14 +49,20 @@ pub(super) fn flag(p: Parameter) -> &'static str {
     }
 }
 
+/// The flag of `p` as an owned string: the namer the library's messages
+/// and reports are rendered with.
+pub(super) fn flag_name(p: Parameter) -> String {
+    flag(p).to_string()
+}
+
 /// The one line printed after `amdm: error: ` for a library error.
 pub(super) fn line(e: &AmdmError) -> String {
-    e.render(&|p| flag(p).to_string())
+    e.render(&flag_name)
 }
 
 /// The sentence of a library error (after its parameter), with flags.
 pub(super) fn message(e: &AmdmError) -> String {
-    e.message().render(&|p| flag(p).to_string())
+    e.message().render(&flag_name)
 }
 
 /// An error of the command line.

@@ -402,23 +402,14 @@ fn solve(a: &SolveArgs) -> Result<i32> {
         lambda1_degree: a.lambda1_degree,
     };
     let mut cert = certify::certify(&b.problem, &b.lambda2, &opts)?;
-    if let Some(c) = a.lambda1_degree
-        && !report::certificate_complete(&cert)
-    {
-        // a fixed c below the one the range needs shows only as a large E
-        let needed = certify::choose_degree(&b.problem, &cert.truncation.lambda1_range, cert.truncation.precision);
-        if c < needed {
-            let why = cert.stopped.take().unwrap_or_default();
-            cert.stopped = Some(format!(
-                "--lambda1-degree {c} is below the {needed} that |λ1| ≤ {} needs at {} bits, so the bound E is too large ({why})",
-                cert.truncation.lambda1_range, cert.truncation.precision
-            ));
-        }
-    }
     amdm::modes::estimate_missing(&b.problem, &b.lambda2, &mut cert, a.modes, a.digits);
     if cert.modes.is_empty() {
         // never an empty table with exit 0
-        let why = cert.stopped.clone().unwrap_or_default();
+        let why = cert
+            .stopped
+            .as_ref()
+            .map(|s| s.message().render(&error::flag_name))
+            .unwrap_or_default();
         return Err(Error::too_large(
             "--modes",
             format!("no eigenvalue could be certified or estimated: {why}"),
@@ -426,14 +417,17 @@ fn solve(a: &SolveArgs) -> Result<i32> {
     }
     let solved = amdm::modes::certified_modes(&cert);
     if a.json {
-        let mut v = report::certificate_json(&input, &cert, a.digits);
+        let mut v = report::certificate_json(&input, &cert, a.digits, &error::flag_name);
         if let Some(d) = &dims {
             v["dimensional"] = report::dimensional::dimensional_json(d, &solved, a.digits);
         }
         beam::dimensional_json(&b, &solved, a.digits, &mut v);
         outln!("{v}");
     } else {
-        out!("{}", report::certificate_table(&input, &cert, a.digits));
+        out!(
+            "{}",
+            report::certificate_table(&input, &cert, a.digits, &error::flag_name)
+        );
         if let Some(d) = &dims {
             out!("{}", report::dimensional::dimensional_table(d, &solved, a.digits));
         }

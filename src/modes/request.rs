@@ -8,7 +8,7 @@ use super::{
 };
 use crate::boundary::{Problem, has_sharp_tip, plain_series_applies};
 use crate::certify::{self, Certificate, CertifiedMode};
-use crate::error::{AmdmError, Parameter, Result};
+use crate::error::{AmdmError, Message, Parameter, Result};
 use crate::roots::precision_for;
 use crate::truncated::{self, SolveOptions};
 use rug::Rational;
@@ -43,7 +43,10 @@ pub fn estimate_missing(problem: &Problem, lambda2: &Rational, cert: &mut Certif
     if cert.modes.len() >= modes || truncated::check_series_reaches_end(problem).is_err() {
         return;
     }
-    let why = cert.stopped.clone().unwrap_or_default();
+    // fewer modes than asked always come with the reason
+    let Some(why) = cert.stopped.clone() else {
+        return;
+    };
     let opts = SolveOptions {
         modes,
         digits,
@@ -163,11 +166,10 @@ pub(super) fn certified_mode(cert: &Certificate, index: usize) -> Result<SolvedM
         .ok_or_else(|| {
             AmdmError::limit_exceeded(
                 Parameter::Mode,
-                format!(
-                    "mode {index} is not certified: {}",
+                Message::text(format!("mode {index} is not certified: ")).then_message(
                     cert.stopped
-                        .clone()
-                        .unwrap_or_else(|| "its enclosure is too wide".into())
+                        .as_ref()
+                        .map_or_else(|| Message::text("its enclosure is too wide"), |s| s.message()),
                 ),
             )
         })

@@ -17,6 +17,7 @@ pub mod sweep;
 
 use crate::boundary::{FrequencyDeterminant, Problem};
 use crate::certify::Certificate;
+use crate::error::Parameter;
 use crate::model::{TaperInput, ThrustModel};
 use crate::roots::RootBounds;
 use crate::truncated::{ConvergenceRow, Mode, Solution};
@@ -412,26 +413,14 @@ pub fn bivariate_determinant_json(input: &InputEcho, terms: usize, det: &crate::
     })
 }
 
-/// Whether every listed eigenvalue of `cert` is certified and numbered by
-/// proof: the positive and negative real ones enclosed to the digits asked,
-/// the count of the complex pairs in the disc proved, and every requested
-/// positive mode reached.
-pub fn certificate_complete(cert: &Certificate) -> bool {
-    let real = cert.modes.len() >= cert.requested && cert.modes.iter().all(|m| m.certified);
-    let rest = cert
-        .spectrum
-        .as_ref()
-        .is_some_and(|sp| sp.numbering_proved() && sp.negative.iter().all(|n| n.certified));
-    real && rest
-}
-
-/// Why [`certificate_complete`] is false (`None` when it is true).
-pub fn certificate_reason(cert: &Certificate) -> Option<String> {
+/// Why [`Certificate::complete`] is false (`None` when it is true), each
+/// parameter it mentions named by `name`.
+pub fn certificate_reason(cert: &Certificate, name: &dyn Fn(Parameter) -> String) -> Option<String> {
     if let Some(why) = &cert.stopped {
-        return Some(why.clone());
+        return Some(why.message().render(name));
     }
     if let Some(m) = cert.modes.iter().find(|m| !m.certified) {
-        return m.reason.as_ref().map(ToString::to_string);
+        return m.reason.as_ref().map(|r| r.message().render(name));
     }
     match &cert.spectrum {
         None => Some("no pass completed".into()),
@@ -504,8 +493,14 @@ fn enclosure_statement(model: &str) -> String {
     )
 }
 
-/// The JSON object printed by `solve --json` on the certified path.
-pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> Value {
+/// The JSON object printed by `solve --json` on the certified path, each
+/// parameter a reason mentions named by `name`.
+pub fn certificate_json(
+    input: &InputEcho,
+    cert: &Certificate,
+    digits: u32,
+    name: &dyn Fn(Parameter) -> String,
+) -> Value {
     let t = &cert.truncation;
     let d5 = digits + 5;
     let modes: Vec<Value> = entries(cert)
@@ -518,7 +513,7 @@ pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> V
                 obj.insert("kind".into(), json!("real"));
                 obj.insert("certified".into(), json!(m.certified));
                 if let Some(r) = &m.reason {
-                    obj.insert("reason".into(), json!(r.to_string()));
+                    obj.insert("reason".into(), json!(r.message().render(name)));
                 }
                 v
             }
@@ -559,7 +554,7 @@ pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> V
             "reason": sp.count_failure.as_ref().or(sp.negative_stopped.as_ref()).map(ToString::to_string),
         })
     });
-    let all = certificate_complete(cert);
+    let all = cert.complete();
     let no_proof = t.steps == 0 && !t.sharp_tip;
     json!({
         "input": input,
@@ -567,7 +562,7 @@ pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> V
         "method": "certified",
         "enclosure_of": enclosure_statement(&input.model),
         "certified": all,
-        "reason": if all { None } else { certificate_reason(cert) },
+        "reason": if all { None } else { certificate_reason(cert, name) },
         "truncation_bound": if t.steps == 0 && !t.sharp_tip { Value::Null } else { json!({
             "statement": "|D(λ1)/λ1^k − P(λ1)| ≤ bound for every complex λ1 with |λ1| ≤ lambda1_range, P the exact polynomial whose band |P| ≤ bound is isolated by Sturm sequences; all series tails, λ1-truncations and roundings included",
             "bound": (!no_proof).then(|| format!("{:.6e}", Float::with_val(64, &t.bound))),
@@ -583,7 +578,10 @@ pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> V
             "passes": cert.passes,
         })},
         "truncation_bound_reason": if t.steps == 0 && !t.sharp_tip {
-            json!(format!("no pass of the proof completed: {}", cert.stopped.as_deref().unwrap_or("it was not run")))
+            json!(format!(
+                "no pass of the proof completed: {}",
+                cert.stopped.as_ref().map_or_else(|| "it was not run".to_string(), |s| s.message().render(name))
+            ))
         } else {
             Value::Null
         },
@@ -592,8 +590,14 @@ pub fn certificate_json(input: &InputEcho, cert: &Certificate, digits: u32) -> V
     })
 }
 
-/// The readable table printed by `solve` on the certified path.
-pub fn certificate_table(input: &InputEcho, cert: &Certificate, digits: u32) -> String {
+/// The readable table printed by `solve` on the certified path, each
+/// parameter a reason mentions named by `name`.
+pub fn certificate_table(
+    input: &InputEcho,
+    cert: &Certificate,
+    digits: u32,
+    name: &dyn Fn(Parameter) -> String,
+) -> String {
     let t = &cert.truncation;
     let mut out = String::new();
     out.push_str(&solve_header(input));
@@ -630,7 +634,7 @@ pub fn certificate_table(input: &InputEcho, cert: &Certificate, digits: u32) -> 
                 } else {
                     format!(
                         "NOT CERTIFIED: {}",
-                        m.reason.as_ref().map(ToString::to_string).unwrap_or_default()
+                        m.reason.as_ref().map(|r| r.message().render(name)).unwrap_or_default()
                     )
                 };
                 format!("{:>5}  {:<w$}  {}", m.index, omega_text(&m.bounds, digits), status)
@@ -702,6 +706,7 @@ pub fn certificate_table(input: &InputEcho, cert: &Certificate, digits: u32) -> 
     if let Some(why) = &cert.stopped
         && cert.modes.iter().filter(|m| m.certified).count() < cert.requested
     {
+        let why = why.message().render(name);
         let proved = cert.modes.iter().filter(|m| m.certified).count();
         if proved == 0 {
             out.push_str(&format!("no mode certified: {why}\n"));

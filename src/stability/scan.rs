@@ -593,7 +593,7 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32, step_terms
             return Err(not_proved(format!(
                 "the spectrum at λ2 = {:.10} was not certified: {}",
                 Float::with_val(64, l2),
-                cert.stopped.unwrap_or_default()
+                cert.stopped.map(|s| s.to_string()).unwrap_or_default()
             )));
         }
         Ok(cert.modes.iter().map(|m| mid_rational(&m.bounds)).collect::<Vec<_>>())
@@ -685,7 +685,7 @@ pub struct StaticInstability {
     /// λ2 cells of the cover, each with its own window (a, b), b ≤ 0.
     pub cells: usize,
     /// Why the cover stopped short of the thrust asked (`None`: it did not).
-    pub stopped: Option<String>,
+    pub stopped: Option<AmdmError>,
 }
 
 /// Cells of the static-instability cover: geometric from `to`·2^-16 up.
@@ -735,7 +735,7 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
                 from: from.clone(),
                 to: reached.clone(),
                 cells,
-                stopped: Some(why.to_string()),
+                stopped: Some(why),
             })
         }
     };
