@@ -57,6 +57,15 @@ fn critical_json_and_none_below_bound() {
     assert_eq!(out.trim(), "no critical thrust below 10");
 }
 
+/// A term ceiling too small for the proof at λ2 = 0 is named as the cause,
+/// not the number of modes.
+#[test]
+fn a_too_small_term_ceiling_names_max_terms() {
+    let err = refused(&["critical", "--max-terms", "16"], "--max-terms");
+    assert!(!err.contains("--modes"), "{err}");
+    assert!(err.contains("within 16 terms per step"), "{err}");
+}
+
 #[test]
 fn bad_input_gives_one_line_and_exit_code_2() {
     let cases: &[(&[&str], &str)] = &[

@@ -230,8 +230,9 @@ fn the_scan_route_honours_a_too_small_term_ceiling() {
     };
     assert_eq!(o.route, CriticalRoute::Scan);
     match amdm::stability::critical::critical_thrust(&p, &o) {
-        Err(amdm::error::AmdmError::LimitExceeded { parameter, .. }) => {
-            assert_eq!(parameter, amdm::error::Parameter::Modes)
+        Err(amdm::error::AmdmError::LimitExceeded { parameter, message }) => {
+            assert_eq!(parameter, amdm::error::Parameter::MaxTerms);
+            assert!(message.to_string().contains("within 40 terms per step"), "{message}");
         }
         Err(e) => panic!("another error: {e}"),
         Ok(_) => panic!("the scan ignored max_terms = 40"),

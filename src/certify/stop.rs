@@ -156,6 +156,28 @@ impl ProofStop {
         }
     }
 
+    /// Whether the proof stopped at the cap on the terms of one series step
+    /// (the tail of a re-expansion step or the tip's Frobenius series did not
+    /// converge within it): more terms per step may carry it further.
+    ///
+    /// ```
+    /// use amdm::certify::{ModelFailure, ProofStop};
+    /// let tip = ModelFailure::TipSeriesTooLong { max_terms: 16, tolerance: rug::Float::with_val(53, 1e-20) };
+    /// assert!(ProofStop::FirstPass(Box::new(ProofStop::Model(tip))).term_ceiling_reached());
+    /// assert!(!ProofStop::BoundTooLarge.term_ceiling_reached());
+    /// ```
+    pub fn term_ceiling_reached(&self) -> bool {
+        match self {
+            ProofStop::Model(m) => matches!(
+                m,
+                ModelFailure::TailTooLarge { .. } | ModelFailure::TipSeriesTooLong { .. }
+            ),
+            ProofStop::FirstPass(why) => why.term_ceiling_reached(),
+            ProofStop::FixedDegreeTooLow { cause, .. } => cause.as_ref().is_some_and(|c| c.term_ceiling_reached()),
+            _ => false,
+        }
+    }
+
     /// The sentence of a reason that names no parameter.
     fn sentence(&self) -> String {
         use ProofStop::*;

@@ -85,6 +85,8 @@ pub struct ScanSpectrum {
     pub negative: Vec<Float>,
     /// Complex pairs inside the disc of the count (`None`: not proved).
     pub pairs: Option<usize>,
+    /// Why the proof stopped before the modes asked (`None`: it did not).
+    pub stopped: Option<crate::certify::ProofStop>,
 }
 
 /// The certified spectrum at `lambda2` (`count` positive modes, 8 digits),
@@ -114,6 +116,7 @@ pub fn spectrum_at(problem: &Problem, lambda2: &Rational, count: usize, step_ter
             .collect(),
         negative,
         pairs,
+        stopped: c.stopped,
     })
 }
 
@@ -190,10 +193,15 @@ fn first_event_in(
     let mut a = from.clone();
     let mut spec_a = spectrum_at(problem, &a, count, step_terms)?;
     if spec_a.positive.len() < track {
-        return Err(AmdmError::limit_exceeded(
-            Parameter::Modes,
-            format!("only {} eigenvalues were certified at λ2 = {a}", spec_a.positive.len()),
-        ));
+        let found = format!("only {} eigenvalues were certified at λ2 = {a}", spec_a.positive.len());
+        // a proof cut short by the cap on the terms of a step names that cap
+        return Err(match spec_a.stopped.as_ref().filter(|s| s.term_ceiling_reached()) {
+            Some(why) => AmdmError::limit_exceeded(
+                Parameter::MaxTerms,
+                Message::text(found + ": ").then_message(why.message()),
+            ),
+            None => AmdmError::limit_exceeded(Parameter::Modes, found),
+        });
     }
     // a rigid-body root of λ2 = 0 that thrust moves off λ1 = 0: the scan
     // starts just above 0, where it is the lowest eigenvalue
