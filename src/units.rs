@@ -244,94 +244,111 @@ pub fn frequencies_for_scale(k: &Rational, omega_lo: &Float, omega_hi: &Float, p
     }
 }
 
-/// Parse the optional dimensional flags into a [`PhysicalBeam`]: `None` when none of
-/// them is given; an error naming the missing or conflicting flag otherwise.
+/// The length, material and base section of a beam as a front end collects
+/// them, each value exact and optional: [`PhysicalBeamParts::build`] checks
+/// that they describe one [`PhysicalBeam`] (all of l, E, ρ and exactly one
+/// section) or none at all.
 ///
 /// ```
-/// use amdm::units::from_flags;
-/// let b = from_flags(Some("3"), Some("70e9"), Some("2700"), None, None, None, Some("0.1")).unwrap();
-/// assert!(b.is_some());
-/// assert!(from_flags(None, None, None, None, None, None, None).unwrap().is_none());
-/// assert!(from_flags(Some("3"), None, Some("2700"), None, None, None, Some("0.1")).is_err());
+/// use amdm::error::Parameter;
+/// use amdm::units::PhysicalBeamParts;
+/// use rug::Rational;
+/// let parts = PhysicalBeamParts {
+///     length: Some(Rational::from(3)),
+///     youngs_modulus: Some(Rational::from(70_000_000_000u64)),
+///     density: Some(Rational::from(2700)),
+///     side: Some(Rational::from((1, 10))),
+///     ..PhysicalBeamParts::default()
+/// };
+/// assert!(parts.clone().build().unwrap().is_some());
+/// assert!(PhysicalBeamParts::default().build().unwrap().is_none());
+/// let no_e = PhysicalBeamParts { youngs_modulus: None, ..parts };
+/// assert_eq!(no_e.build().unwrap_err().parameter(), Some(Parameter::YoungsModulus));
 /// ```
-#[allow(clippy::too_many_arguments)]
-pub fn from_flags(
-    length: Option<&str>,
-    youngs_modulus: Option<&str>,
-    density: Option<&str>,
-    area: Option<&str>,
-    second_moment: Option<&str>,
-    diameter: Option<&str>,
-    side: Option<&str>,
-) -> Result<Option<PhysicalBeam>> {
-    use crate::exact::parse_rational;
-    let any = [length, youngs_modulus, density, area, second_moment, diameter, side]
-        .iter()
-        .any(Option::is_some);
-    if !any {
-        return Ok(None);
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct PhysicalBeamParts {
+    /// l (m).
+    pub length: Option<Rational>,
+    /// E (Pa).
+    pub youngs_modulus: Option<Rational>,
+    /// ρ (kg/m³).
+    pub density: Option<Rational>,
+    /// A0 (m²), with `second_moment`.
+    pub area: Option<Rational>,
+    /// I0 (m⁴), with `area`.
+    pub second_moment: Option<Rational>,
+    /// Diameter (m) of a solid circular section.
+    pub diameter: Option<Rational>,
+    /// Side (m) of a square section.
+    pub side: Option<Rational>,
+}
+
+impl PhysicalBeamParts {
+    /// Whether no value is given.
+    pub fn is_empty(&self) -> bool {
+        *self == PhysicalBeamParts::default()
     }
-    let need = |v: Option<&str>, name: Parameter| -> Result<Rational> {
-        match v {
-            Some(s) => parse_rational(s, name),
-            None => Err(AmdmError::invalid(
-                name,
-                Message::text("needed for dimensional frequencies (give ")
-                    .name(Parameter::Length)
-                    .then(", ")
-                    .name(Parameter::YoungsModulus)
-                    .then(", ")
-                    .name(Parameter::Density)
-                    .then(" and one section)"),
-            )),
+
+    /// The beam the parts describe: `None` when none is given; an error
+    /// naming the missing or conflicting parameter when some are.
+    pub fn build(self) -> Result<Option<PhysicalBeam>> {
+        if self.is_empty() {
+            return Ok(None);
         }
-    };
-    let l = need(length, Parameter::Length)?;
-    let e = need(youngs_modulus, Parameter::YoungsModulus)?;
-    let rho = need(density, Parameter::Density)?;
-    let section = match (area, second_moment, diameter, side) {
-        (Some(a), Some(i), None, None) => Section::AreaAndSecondMoment {
-            area: parse_rational(a, Parameter::Area)?,
-            second_moment: parse_rational(i, Parameter::SecondMoment)?,
-        },
-        (None, None, Some(d), None) => Section::SolidCircle {
-            diameter: parse_rational(d, Parameter::Diameter)?,
-        },
-        (None, None, None, Some(s)) => Section::Square {
-            side: parse_rational(s, Parameter::Side)?,
-        },
-        (Some(_), None, None, None) => {
-            return Err(AmdmError::invalid(
-                Parameter::SecondMoment,
-                Message::default()
-                    .name(Parameter::Area)
-                    .then(" needs ")
-                    .name(Parameter::SecondMoment),
-            ));
-        }
-        (None, Some(_), None, None) => {
-            return Err(AmdmError::invalid(
-                Parameter::Area,
-                Message::default()
-                    .name(Parameter::SecondMoment)
-                    .then(" needs ")
-                    .name(Parameter::Area),
-            ));
-        }
-        (None, None, None, None) => {
-            return Err(AmdmError::invalid(
-                Parameter::Area,
-                Message::text("give one section: ").then_message(one_section()),
-            ));
-        }
-        _ => {
-            return Err(AmdmError::invalid(
-                Parameter::Area,
-                Message::text("give only one section: ").then_message(one_section()),
-            ));
-        }
-    };
-    PhysicalBeam::new(l, e, rho, section).map(Some)
+        let need = |v: Option<Rational>, name: Parameter| -> Result<Rational> {
+            v.ok_or_else(|| {
+                AmdmError::invalid(
+                    name,
+                    Message::text("needed for dimensional frequencies (give ")
+                        .name(Parameter::Length)
+                        .then(", ")
+                        .name(Parameter::YoungsModulus)
+                        .then(", ")
+                        .name(Parameter::Density)
+                        .then(" and one section)"),
+                )
+            })
+        };
+        let l = need(self.length, Parameter::Length)?;
+        let e = need(self.youngs_modulus, Parameter::YoungsModulus)?;
+        let rho = need(self.density, Parameter::Density)?;
+        let section = match (self.area, self.second_moment, self.diameter, self.side) {
+            (Some(area), Some(second_moment), None, None) => Section::AreaAndSecondMoment { area, second_moment },
+            (None, None, Some(diameter), None) => Section::SolidCircle { diameter },
+            (None, None, None, Some(side)) => Section::Square { side },
+            (Some(_), None, None, None) => {
+                return Err(AmdmError::invalid(
+                    Parameter::SecondMoment,
+                    Message::default()
+                        .name(Parameter::Area)
+                        .then(" needs ")
+                        .name(Parameter::SecondMoment),
+                ));
+            }
+            (None, Some(_), None, None) => {
+                return Err(AmdmError::invalid(
+                    Parameter::Area,
+                    Message::default()
+                        .name(Parameter::SecondMoment)
+                        .then(" needs ")
+                        .name(Parameter::Area),
+                ));
+            }
+            (None, None, None, None) => {
+                return Err(AmdmError::invalid(
+                    Parameter::Area,
+                    Message::text("give one section: ").then_message(one_section()),
+                ));
+            }
+            _ => {
+                return Err(AmdmError::invalid(
+                    Parameter::Area,
+                    Message::text("give only one section: ").then_message(one_section()),
+                ));
+            }
+        };
+        PhysicalBeam::new(l, e, rho, section).map(Some)
+    }
 }
 
 /// "A with I, d, or s": the ways to give one reference section.

@@ -1,7 +1,9 @@
 //! The optional dimensional flags shared by `solve` and `mode`.
 
 use super::error::Result;
-use amdm::units::{PhysicalBeam, from_flags};
+use amdm::error::Parameter;
+use amdm::exact::parse_rational;
+use amdm::units::{PhysicalBeam, PhysicalBeamParts};
 use clap::Args;
 
 /// Length, material and base section: give all of --length,
@@ -62,14 +64,16 @@ pub(super) struct DimensionalArgs {
 impl DimensionalArgs {
     /// `None` when no dimensional flag was given.
     pub(super) fn parse(&self) -> Result<Option<PhysicalBeam>> {
-        Ok(from_flags(
-            self.length.as_deref(),
-            self.youngs_modulus.as_deref(),
-            self.density.as_deref(),
-            self.area.as_deref(),
-            self.second_moment.as_deref(),
-            self.diameter.as_deref(),
-            self.side.as_deref(),
-        )?)
+        let value = |text: &Option<String>, p: Parameter| text.as_deref().map(|t| parse_rational(t, p)).transpose();
+        let parts = PhysicalBeamParts {
+            length: value(&self.length, Parameter::Length)?,
+            youngs_modulus: value(&self.youngs_modulus, Parameter::YoungsModulus)?,
+            density: value(&self.density, Parameter::Density)?,
+            area: value(&self.area, Parameter::Area)?,
+            second_moment: value(&self.second_moment, Parameter::SecondMoment)?,
+            diameter: value(&self.diameter, Parameter::Diameter)?,
+            side: value(&self.side, Parameter::Side)?,
+        };
+        Ok(parts.build()?)
     }
 }
