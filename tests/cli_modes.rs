@@ -2,27 +2,8 @@
 //! and bad input (one `amdm: error:` line on stderr, exit code 2, nothing
 //! half-written left behind).
 
-use std::path::{Path, PathBuf};
-
 mod common;
-use common::cli::{amdm, refused};
-
-/// A fresh scratch directory for one test.
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("amdm-cli-modes-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn entries(d: &Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(d)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    v.sort();
-    v
-}
+use common::cli::{amdm, entries, refused, scratch};
 
 #[test]
 fn json_export_has_the_exact_lambda1_and_the_normalisation() {
@@ -73,7 +54,8 @@ fn csv_export_is_the_grid() {
 
 #[test]
 fn figures_are_written_through_a_temporary_file() {
-    let d = scratch("figures");
+    let dir = scratch("figures");
+    let d = dir.path();
     let svg = d.join("m.svg");
     let png = d.join("m.png");
     let (code, _, err) = amdm(&["mode", "--mode", "2", "--output", svg.to_str().unwrap()]);
@@ -92,8 +74,7 @@ fn figures_are_written_through_a_temporary_file() {
     let bytes = std::fs::read(&png).unwrap();
     assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
     // only the two files: no temporary left over
-    assert_eq!(entries(&d), vec!["m.png", "m.svg"]);
-    std::fs::remove_dir_all(&d).unwrap();
+    assert_eq!(entries(d), vec!["m.png", "m.svg"]);
 }
 
 #[test]
@@ -141,7 +122,12 @@ fn solve_prints_dimensional_frequencies_with_units() {
 
 #[test]
 fn bad_input_gives_one_line_and_exit_code_2() {
-    let d = scratch("bad");
+    let dir = scratch("bad");
+    let d = dir.path();
+    // l, E and ρ without a section
+    let material = ["--length", "3", "--youngs-modulus", "1", "--density", "1"];
+    let mode_with_material = [&["mode", "--mode", "1"][..], &material].concat();
+    let two_sections = [&["solve"][..], &material, &["--side", "1", "--diameter", "1"]].concat();
     let missing_dir = d.join("no/such/dir/x.json");
     let missing = missing_dir.to_str().unwrap();
     let is_dir = d.to_str().unwrap();
@@ -168,20 +154,7 @@ fn bad_input_gives_one_line_and_exit_code_2() {
         (vec!["mode", "--mode", "51"], "--mode"),
         (vec!["mode", "--mode", "9", "--terms", "12"], "--mode"),
         (vec!["mode", "--mode", "1", "--length", "3"], "--youngs-modulus"),
-        (
-            vec![
-                "mode",
-                "--mode",
-                "1",
-                "--length",
-                "3",
-                "--youngs-modulus",
-                "1",
-                "--density",
-                "1",
-            ],
-            "--area",
-        ),
+        (mode_with_material, "--area"),
         (
             vec![
                 "solve",
@@ -196,22 +169,7 @@ fn bad_input_gives_one_line_and_exit_code_2() {
             ],
             "--length",
         ),
-        (
-            vec![
-                "solve",
-                "--length",
-                "3",
-                "--youngs-modulus",
-                "1",
-                "--density",
-                "1",
-                "--side",
-                "1",
-                "--diameter",
-                "1",
-            ],
-            "--area",
-        ),
+        (two_sections, "--area"),
         (
             vec!["reproduce", "--output", "/proc/amdm-cannot-write-here"],
             "--output",
@@ -221,8 +179,7 @@ fn bad_input_gives_one_line_and_exit_code_2() {
         refused(args, name);
     }
     // nothing was left in the scratch directory by the failed runs
-    assert!(entries(&d).is_empty(), "{:?}", entries(&d));
-    std::fs::remove_dir_all(&d).unwrap();
+    assert!(entries(d).is_empty(), "{:?}", entries(d));
 }
 
 /// A decimal `d.ddd[e±x]` as an exact rational, read here independently of

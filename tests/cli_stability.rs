@@ -1,25 +1,11 @@
 //! `amdm sweep` and `amdm critical`: output shapes and bad input.
 
 mod common;
-use common::cli::{amdm, refused};
+use common::cli::{amdm, refused, scratch, uniform_sweep};
 
 #[test]
 fn sweep_csv_and_json() {
-    let base = [
-        "sweep",
-        "--taper",
-        "uniform",
-        "--thrust-from",
-        "36",
-        "--thrust-to",
-        "37",
-        "--steps",
-        "2",
-        "--modes",
-        "3",
-        "--digits",
-        "8",
-    ];
+    let base = uniform_sweep("36", "37", "2", &["--modes", "3", "--digits", "8"]);
     let (code, out, err) = amdm(&[&base[..], &["--csv"]].concat());
     assert_eq!(code, 0, "{err}");
     assert!(err.is_empty(), "no progress bar when stderr is piped: {err}");
@@ -114,22 +100,7 @@ fn bad_input_gives_one_line_and_exit_code_2() {
             &["critical", "--alphas", "0.25", "--plot", "/nonexistent/dir/map.svg"],
             "--plot",
         ),
-        (
-            &[
-                "sweep",
-                "--taper",
-                "uniform",
-                "--thrust-from",
-                "0",
-                "--thrust-to",
-                "1",
-                "--steps",
-                "2",
-                "--plot",
-                "map.pdf",
-            ],
-            "--plot",
-        ),
+        (&uniform_sweep("0", "1", "2", &["--plot", "map.pdf"]), "--plot"),
     ];
     for (args, name) in cases {
         refused(args, name);
@@ -138,33 +109,18 @@ fn bad_input_gives_one_line_and_exit_code_2() {
 
 #[test]
 fn sweep_draws_the_stability_map() {
-    let dir = std::env::temp_dir().join(format!("amdm-map-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let svg = dir.join("map.svg");
-    let (code, _, err) = amdm(&[
-        "sweep",
-        "--taper",
-        "uniform",
-        "--thrust-from",
+    let dir = scratch("map");
+    let svg = dir.path().join("map.svg");
+    let (code, _, err) = amdm(&uniform_sweep(
         "30",
-        "--thrust-to",
         "40",
-        "--steps",
         "10",
-        "--modes",
-        "3",
-        "--csv",
-        "--plot",
-        svg.to_str().unwrap(),
-    ]);
+        &["--modes", "3", "--csv", "--plot", svg.to_str().unwrap()],
+    ));
     assert_eq!(code, 0, "{err}");
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(text.contains("<svg") && text.contains("growth rate") && text.contains("critical thrust λ2 = 36.563064"));
     // only the figure is left in the directory (written through a temporary file)
-    let names: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name())
-        .collect();
+    let names = common::cli::entries(dir.path());
     assert_eq!(names.len(), 1, "{names:?}");
-    std::fs::remove_dir_all(&dir).unwrap();
 }

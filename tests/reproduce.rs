@@ -2,24 +2,21 @@
 //! command prints now, and every table and figure is written (SVG and PNG),
 //! with nothing half-written left behind; an earlier set is replaced whole.
 
+mod common;
+use common::cli::{amdm, scratch};
 use std::path::Path;
-use std::process::Command;
 
 const DOCS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/reproduce");
 
 #[test]
 fn reproduce_writes_every_table_and_figure_and_matches_the_committed_docs() {
-    let dir = std::env::temp_dir().join(format!("amdm-reproduce-test-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let scratch_dir = scratch("reproduce");
+    let dir = scratch_dir.path();
     // an earlier set is replaced as a whole
-    std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("table1.md"), "an earlier set").unwrap();
     std::fs::write(dir.join("figure9.svg"), "a file the new set does not have").unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_amdm"))
-        .args(["reproduce", "--output", dir.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let (code, _, err) = amdm(&["reproduce", "--output", dir.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
 
     let tables = ["table1", "table2", "table3", "table4", "figure6"];
     for t in tables {
@@ -54,7 +51,7 @@ fn reproduce_writes_every_table_and_figure_and_matches_the_committed_docs() {
 
     // no temporary file is left, nothing of the earlier set survives, and no
     // staging directory is left beside the output
-    for e in std::fs::read_dir(&dir).unwrap() {
+    for e in std::fs::read_dir(dir).unwrap() {
         let name = e.unwrap().file_name().to_string_lossy().into_owned();
         assert!(!name.starts_with('.'), "left over: {name}");
     }
@@ -67,28 +64,21 @@ fn reproduce_writes_every_table_and_figure_and_matches_the_committed_docs() {
             "left beside the output: {name}"
         );
     }
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn reproduce_refuses_a_directory_holding_other_files_and_leaves_it_as_it_was() {
-    let dir = std::env::temp_dir().join(format!("amdm-reproduce-foreign-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+    let scratch_dir = scratch("reproduce-foreign");
+    let dir = scratch_dir.path();
     std::fs::write(dir.join("notes.txt"), "mine").unwrap();
     std::fs::write(dir.join("table1.md"), "an earlier set").unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_amdm"))
-        .args(["reproduce", "--output", dir.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&out.stderr);
+    let (code, _, err) = amdm(&["reproduce", "--output", dir.to_str().unwrap()]);
+    assert_eq!(code, 2);
     assert!(err.contains("notes.txt") && err.lines().count() == 1, "{err}");
     assert_eq!(std::fs::read_to_string(dir.join("notes.txt")).unwrap(), "mine");
     assert_eq!(
         std::fs::read_to_string(dir.join("table1.md")).unwrap(),
         "an earlier set"
     );
-    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2);
-    std::fs::remove_dir_all(&dir).unwrap();
+    assert_eq!(std::fs::read_dir(dir).unwrap().count(), 2);
 }

@@ -18,7 +18,6 @@ use amdm::stability::sweep::{ModeKind, SweepOptions, point};
 use common::engine::q;
 use rug::ops::Pow;
 use rug::{Float, Rational};
-use std::process::Command;
 
 const PREC: u32 = 256;
 const TERMS: usize = 500;
@@ -30,12 +29,7 @@ fn amdm(args: &[&str]) -> (i32, String, String) {
     if matches!(args[0], "critical" | "sweep") || args.contains(&"--thrust") {
         all.extend(["--thrust-at", "nose"]);
     }
-    let out = Command::new(env!("CARGO_BIN_EXE_amdm")).args(&all).output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    common::cli::amdm(&all)
 }
 
 /// The uniform beam under the paper's load (thrust at the nose: N = 3η).
@@ -407,29 +401,16 @@ fn one_digit_is_not_rounded_inside_the_integer_part() {
 /// the cell's midpoint (36.5 for this grid).
 #[test]
 fn sweep_marks_the_certified_critical_thrust() {
-    let dir = std::env::temp_dir().join(format!("amdm-spectrum-test-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("map.svg");
-    let (code, _, err) = amdm(&[
-        "sweep",
-        "--taper",
-        "uniform",
-        "--thrust-from",
+    let dir = common::cli::scratch("spectrum");
+    let path = dir.path().join("map.svg");
+    let (code, _, err) = amdm(&common::cli::uniform_sweep(
         "36",
-        "--thrust-to",
         "37",
-        "--steps",
         "1",
-        "--modes",
-        "3",
-        "--digits",
-        "8",
-        "--plot",
-        path.to_str().unwrap(),
-    ]);
+        &["--modes", "3", "--digits", "8", "--plot", path.to_str().unwrap()],
+    ));
     assert_eq!(code, 0, "{err}");
     let svg = std::fs::read_to_string(&path).unwrap();
-    std::fs::remove_dir_all(&dir).unwrap();
     assert!(
         svg.contains("critical thrust λ2 = 36.563064 (certified bracket"),
         "no certified marker"

@@ -24,33 +24,16 @@ fn all_certified(v: &Value, n: usize) {
     assert!(modes.iter().all(|m| m["certified"] == true), "{v}");
 }
 
-/// Write `text` to a fresh temporary file with extension `ext`.
-fn temp(text: &str, ext: &str) -> tempfile_path::TempPath {
-    tempfile_path::TempPath::new(text, ext)
-}
-
-/// A minimal temporary file that removes itself (no extra dependency).
-mod tempfile_path {
-    use std::path::PathBuf;
-    use std::sync::atomic::{AtomicUsize, Ordering};
-    static N: AtomicUsize = AtomicUsize::new(0);
-    pub struct TempPath(pub PathBuf);
-    impl TempPath {
-        pub fn new(text: &str, ext: &str) -> TempPath {
-            let n = N.fetch_add(1, Ordering::SeqCst);
-            let p = std::env::temp_dir().join(format!("amdm-vehicle-{}-{n}.{ext}", std::process::id()));
-            std::fs::write(&p, text).unwrap();
-            TempPath(p)
-        }
-        pub fn arg(&self) -> &str {
-            self.0.to_str().unwrap()
-        }
-    }
-    impl Drop for TempPath {
-        fn drop(&mut self) {
-            let _ = std::fs::remove_file(&self.0);
-        }
-    }
+/// Write `text` to a fresh temporary file with extension `ext` (removed
+/// when dropped).
+fn temp(text: &str, ext: &str) -> tempfile::NamedTempFile {
+    let mut f = tempfile::Builder::new()
+        .prefix("amdm-vehicle-")
+        .suffix(&format!(".{ext}"))
+        .tempfile()
+        .unwrap();
+    std::io::Write::write_all(&mut f, text.as_bytes()).unwrap();
+    f
 }
 
 const UNIFORM: &str = r#"version = 1
@@ -192,7 +175,7 @@ fn the_whole_beam_preset_is_the_preset() {
 /// every one of `needles`.
 fn refused(text: &str, ext: &str, needles: &[&str]) {
     let f = temp(text, ext);
-    let err = common::cli::refused(&["solve", "--beam", f.arg()], needles[0]);
+    let err = common::cli::refused(&["solve", "--beam", f.path().to_str().unwrap()], needles[0]);
     for n in needles {
         assert!(err.contains(n), "'{n}' missing from: {err}");
     }

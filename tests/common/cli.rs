@@ -49,3 +49,39 @@ pub fn json(args: &[&str]) -> serde_json::Value {
     assert_eq!(code, 0, "{args:?}: {err}");
     serde_json::from_str(&out).unwrap_or_else(|e| panic!("{args:?}: {e}: {out}"))
 }
+
+/// A fresh, empty scratch directory for one test (`amdm-{name}-…` in the
+/// temporary directory), removed with everything in it when dropped.
+pub fn scratch(name: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("amdm-{name}-"))
+        .tempdir()
+        .unwrap()
+}
+
+/// The names of the entries of `dir`, sorted.
+pub fn entries(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+/// `amdm sweep` of the uniform beam over λ2 from `from` to `to` in `steps`
+/// steps, then `rest`.
+pub fn uniform_sweep<'a>(from: &'a str, to: &'a str, steps: &'a str, rest: &[&'a str]) -> Vec<&'a str> {
+    let head = [
+        "sweep",
+        "--taper",
+        "uniform",
+        "--thrust-from",
+        from,
+        "--thrust-to",
+        to,
+        "--steps",
+        steps,
+    ];
+    [&head[..], rest].concat()
+}
