@@ -18,8 +18,9 @@
 
 use crate::error::{AmdmError, Parameter, Result};
 use crate::exact::parse_rational;
-use crate::model::{Beam, LoadLaw, OdeCoefficients, ThrustModel, poly_derivative, poly_eval};
+use crate::model::{Beam, LoadLaw, OdeCoefficients, ThrustModel};
 use crate::poly::QPoly;
+use crate::poly::{poly_derivative, poly_eval};
 use crate::series::{CoefficientRing, Term, Univariate, determinant_2x2, taylor_coefficients, values_at_one};
 use rug::Rational;
 use serde::Serialize;

@@ -14,8 +14,7 @@
 //! for every taper (docs/method.md).
 
 use crate::error::{AmdmError, Parameter, Result};
-use crate::poly::{antiderivative, poly_axpby};
-pub use crate::poly::{compose_affine, poly_derivative, poly_eval};
+use crate::poly::{antiderivative, compose_affine, poly_axpby, poly_derivative, poly_eval};
 use rug::Rational;
 use serde::Serialize;
 

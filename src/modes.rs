@@ -33,13 +33,12 @@
 //! working precision chosen from Higham's a-priori error bound for Horner's
 //! rule (see [`ModeShape::sample`]).
 
-use crate::boundary::{End, Problem, initial_basis};
+use crate::boundary::{End, Problem, initial_basis, stiffness_slope};
 
 mod piecewise;
 mod request;
 use crate::certify::{Certificate, NegativeEigenvalue};
 use crate::error::{AmdmError, Parameter, Result};
-use crate::model::{poly_derivative, poly_eval};
 use crate::poly::{QPoly, QTerm};
 use crate::roots::RootBounds;
 use crate::series::{AtLambda, taylor_coefficients, values_at_one};
@@ -183,13 +182,6 @@ fn end_values(p: &QPoly, end: End) -> [Rational; 4] {
     }
 }
 
-/// p'(η)/p(η) of the beam's stiffness at an end (the φ'' coefficient of the
-/// shear condition, as in [`crate::boundary`]).
-fn stiffness_slope(problem: &Problem, at: &Rational) -> Rational {
-    let s = problem.beam.stiffness();
-    poly_eval(&poly_derivative(s), at) / poly_eval(s, at)
-}
-
 /// One sample of a mode shape on the grid.
 #[derive(Clone, Debug)]
 pub struct Sample {
@@ -308,7 +300,7 @@ impl ModeShape {
             .collect();
         let rows = problem
             .right
-            .rows(End::Right, &stiffness_slope(problem, &Rational::from(1)));
+            .rows(End::Right, &stiffness_slope(&problem.beam, &Rational::from(1)));
         let vals: Vec<[Rational; 4]> = series.iter().map(|c| values_at_one(&ring, c, terms)).collect();
         let (row, [w0, w1]) = null_combination(&rows, &vals)?;
         // The combination runs over one common denominator (QPoly), not
@@ -469,7 +461,7 @@ fn exact_residuals(
 ) -> (Rational, [Rational; 2], [Rational; 2]) {
     let r = piecewise::local_residual(&problem.ode, lambda1, lambda2, p);
     let ends = |end: End, at: Rational, cond: &crate::boundary::EndCondition| -> [Rational; 2] {
-        let rows = cond.rows(end, &stiffness_slope(problem, &at));
+        let rows = cond.rows(end, &stiffness_slope(&problem.beam, &at));
         let v = end_values(p, end);
         rows.map(|row| {
             let x: Rational = row.iter().zip(&v).map(|(a, b)| Rational::from(a * b)).sum();

@@ -41,7 +41,8 @@
 use crate::boundary::EndCondition;
 use crate::error::{AmdmError, Parameter, Result};
 use crate::exact::parse_rational;
-use crate::model::{Attachment, Beam, LoadLaw, RationalPoly, Segment, Taper, ThrustAt, compose_affine, positive_on};
+use crate::model::{Attachment, Beam, LoadLaw, RationalPoly, Segment, Taper, ThrustAt, positive_on};
+use crate::poly::compose_affine;
 use rug::Rational;
 use serde::Deserialize;
 use serde::de::{self, Deserializer, SeqAccess, Visitor};
@@ -784,7 +785,7 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
         // added mass ≥ 0: zero, proved positive, or linear with ends ≥ 0 (a
         // propellant column may run out at one end of a table interval)
         let a = &s.added;
-        let ends_nonnegative = || crate::model::poly_eval(a, &s.from) >= 0 && crate::model::poly_eval(a, &s.to) >= 0;
+        let ends_nonnegative = || crate::poly::poly_eval(a, &s.from) >= 0 && crate::poly::poly_eval(a, &s.to) >= 0;
         if !(a.is_empty() || (a.len() <= 2 && ends_nonnegative()) || positive_on(a, &s.from, &s.to) == Some(true)) {
             return Err(fail(
                 s.line,
@@ -822,8 +823,8 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
             ));
         }
         (r, Units::Si) => {
-            let ei0 = crate::model::poly_eval(&raw[0].ei, &Rational::new());
-            let rho0 = crate::model::poly_eval(&raw[0].rho_a, &Rational::new());
+            let ei0 = crate::poly::poly_eval(&raw[0].ei, &Rational::new());
+            let rho0 = crate::poly::poly_eval(&raw[0].rho_a, &Rational::new());
             let ei = rd.opt_num(r.as_ref().and_then(|r| r.ei.as_ref()), "reference.ei")?;
             let rho = rd.opt_num(r.as_ref().and_then(|r| r.rho_a.as_ref()), "reference.rho_a")?;
             for (v, f) in [(&ei, "reference.ei"), (&rho, "reference.rho_a")] {
@@ -1042,8 +1043,8 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
     let preset = match (&raw[..], attachments.is_empty()) {
         ([s], true)
             if s.added.is_empty()
-                && crate::model::poly_eval(&s.ei, &Rational::new()) == reference.ei
-                && crate::model::poly_eval(&s.rho_a, &Rational::new()) == reference.rho_a =>
+                && crate::poly::poly_eval(&s.ei, &Rational::new()) == reference.ei
+                && crate::poly::poly_eval(&s.rho_a, &Rational::new()) == reference.rho_a =>
         {
             s.preset
                 .clone()

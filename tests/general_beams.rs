@@ -601,7 +601,7 @@ fn cone_split_at_a_junction_and_interior_thrust() {
 /// p(1 − η), q(1 − η), attachments at 1 − η_s.
 fn mirrored_segments(segments: &[Segment], attachments: &[Attachment]) -> (Vec<Segment>, Vec<Attachment>) {
     let one = Rational::from(1);
-    let flip = |poly: &[Rational]| amdm::model::compose_affine(poly, &one, &Rational::from(-1));
+    let flip = |poly: &[Rational]| amdm::poly::compose_affine(poly, &one, &Rational::from(-1));
     let segs = segments
         .iter()
         .rev()

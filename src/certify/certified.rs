@@ -275,8 +275,8 @@ fn wave_length(beam: &crate::model::Beam, prec: u32) -> Float {
         let h = Rational::from(&piece.end - &piece.start) / POINTS;
         for k in 0..POINTS {
             let at = Rational::from(&piece.start + &Rational::from(&h * k)) + Rational::from(&h / 2u32);
-            let q = Float::with_val(prec, &crate::model::poly_eval(&piece.mass, &at));
-            let p = Float::with_val(prec, &crate::model::poly_eval(&piece.stiffness, &at));
+            let q = Float::with_val(prec, &crate::poly::poly_eval(&piece.mass, &at));
+            let p = Float::with_val(prec, &crate::poly::poly_eval(&piece.stiffness, &at));
             let ratio = Float::with_val(prec, &q / &p).sqrt().sqrt();
             total += ratio * Float::with_val(prec, &h);
         }
