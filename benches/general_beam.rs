@@ -7,6 +7,10 @@
 //! Run with `cargo bench --bench general_beam`; the figure quoted in the
 //! README came from here.
 
+// criterion_group! defines a public function and has no place for its doc
+// comment; nothing else in a benchmark is public.
+#![allow(missing_docs)]
+
 use amdm::boundary::{EndCondition, Problem};
 use amdm::certify::{CertifyOptions, DEFAULT_MAX_STEP_TERMS, certify};
 use amdm::model::{Attachment, Beam, LoadLaw, Segment, ThrustModel};

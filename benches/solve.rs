@@ -3,6 +3,10 @@
 //!
 //! Run with `cargo bench`; the figures quoted in the README came from here.
 
+// criterion_group! defines a public function and has no place for its doc
+// comment; nothing else in a benchmark is public.
+#![allow(missing_docs)]
+
 use amdm::boundary::{EndCondition, Problem, frequency_determinant};
 use amdm::model::{Beam, Taper, ThrustModel};
 use amdm::truncated::{DEFAULT_MAX_TERMS, SolveOptions, solve};

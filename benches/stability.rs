@@ -3,6 +3,10 @@
 //! rocket cone's (α = 1/4) to 12 digits.  The 200-point sweep is timed with
 //! /usr/bin/time instead (README), being too long for repeated sampling.
 
+// criterion_group! defines a public function and has no place for its doc
+// comment; nothing else in a benchmark is public.
+#![allow(missing_docs)]
+
 use amdm::boundary::{EndCondition, Problem};
 use amdm::model::{Beam, Taper, ThrustModel};
 use amdm::stability::scan::first_critical;
