@@ -16,6 +16,8 @@
 //!   in λ1 (a polynomial plus a proved remainder bound), the sharp-tip series;
 //! - [`boundary`]: end conditions (Eq. 21–23) and the frequency determinant
 //!   (Eq. 34–36);
+//! - [`vehicle`]: the vehicle description file (TOML or JSON, every number
+//!   read exactly) turned into a beam, its ends and its axial load;
 //! - [`roots`]: square-free part, Sturm isolation and MPFR refinement of real
 //!   roots, and estimates of complex roots (Aberth–Ehrlich);
 //! - [`truncated`]: the plain truncated series, its roots at successive
