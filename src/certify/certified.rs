@@ -570,7 +570,10 @@ pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
 /// Eq. (17), each at relative width ≤ 10^-digits, with the mode index proved.
 /// What cannot be certified within the limits is not an error: modes proved
 /// only to a wider enclosure have `certified = false` and a reason, and modes
-/// with no proved enclosure are left out, with `stopped` saying why.
+/// with no proved enclosure are left out, with `stopped` saying why.  With
+/// a fixed `lambda1_degree` below the one [`choose_degree`] picks for the
+/// range, an incomplete certificate says so first
+/// ([`ProofStop::FixedDegreeTooLow`]).
 ///
 /// ```
 /// use amdm::boundary::{EndCondition, Problem};
