@@ -5,6 +5,9 @@
 mod common;
 use common::cli::{amdm, entries, refused, scratch};
 
+/// The uniform cantilever (clamped at η = 0, free at η = 1).
+const CANTILEVER: [&str; 6] = ["--taper", "uniform", "--left", "clamped", "--right", "free"];
+
 #[test]
 fn json_export_has_the_exact_lambda1_and_the_normalisation() {
     let (code, out, err) = amdm(&["mode", "--mode", "1", "--export", "json", "--digits", "12"]);
@@ -26,21 +29,14 @@ fn json_export_has_the_exact_lambda1_and_the_normalisation() {
 
 #[test]
 fn csv_export_is_the_grid() {
-    let (code, out, err) = amdm(&[
-        "mode",
-        "--taper",
-        "uniform",
-        "--left",
-        "clamped",
-        "--right",
-        "free",
-        "--mode",
-        "1",
-        "--export",
-        "csv",
-        "--samples",
-        "5",
-    ]);
+    let (code, out, err) = amdm(
+        &[
+            &["mode"][..],
+            &CANTILEVER,
+            &["--mode", "1", "--export", "csv", "--samples", "5"],
+        ]
+        .concat(),
+    );
     assert_eq!(code, 0, "{err}");
     let lines: Vec<&str> = out.lines().collect();
     assert_eq!(lines[0], "eta,phi,dphi_deta,d2phi_deta2");
@@ -80,28 +76,26 @@ fn figures_are_written_through_a_temporary_file() {
 #[test]
 fn solve_prints_dimensional_frequencies_with_units() {
     let args = [
-        "solve",
-        "--taper",
-        "uniform",
-        "--left",
-        "clamped",
-        "--right",
-        "free",
-        "--modes",
-        "2",
-        "--digits",
-        "10",
-        "--length",
-        "3",
-        "--youngs-modulus",
-        "70e9",
-        "--density",
-        "2700",
-        "--area",
-        "0.03",
-        "--second-moment",
-        "7.5e-5",
-    ];
+        &["solve"][..],
+        &CANTILEVER,
+        &[
+            "--modes",
+            "2",
+            "--digits",
+            "10",
+            "--length",
+            "3",
+            "--youngs-modulus",
+            "70e9",
+            "--density",
+            "2700",
+            "--area",
+            "0.03",
+            "--second-moment",
+            "7.5e-5",
+        ],
+    ]
+    .concat();
     let (code, out, err) = amdm(&args);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("ω [rad/s]") && out.contains("f [Hz]"), "{out}");
