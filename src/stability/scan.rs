@@ -85,6 +85,8 @@ pub struct ScanSpectrum {
     pub negative: Vec<Float>,
     /// Complex pairs inside the disc of the count (`None`: not proved).
     pub pairs: Option<usize>,
+    /// Why the proof stopped before the modes asked (`None`: it did not).
+    pub stopped: Option<crate::certify::ProofStop>,
 }
 
 /// The certified spectrum at `lambda2` (`count` positive modes, 8 digits),
@@ -114,6 +116,7 @@ pub fn spectrum_at(problem: &Problem, lambda2: &Rational, count: usize, step_ter
             .collect(),
         negative,
         pairs,
+        stopped: c.stopped,
     })
 }
 
@@ -178,11 +181,8 @@ fn first_event_in(
     steps: u32,
     step_terms: usize,
 ) -> Result<Option<Event>> {
-    if has_sharp_tip(problem) {
-        return Err(AmdmError::invalid(
-            Parameter::Beta,
-            "the sharp tip (β = 1) is certified only without thrust",
-        ));
+    if let Some(reason) = crate::certify::sharp_tip_thrust_refusal(problem) {
+        return Err(AmdmError::invalid(Parameter::Beta, reason));
     }
     let track = modes;
     let count = modes + 1;
@@ -190,10 +190,15 @@ fn first_event_in(
     let mut a = from.clone();
     let mut spec_a = spectrum_at(problem, &a, count, step_terms)?;
     if spec_a.positive.len() < track {
-        return Err(AmdmError::limit_exceeded(
-            Parameter::Modes,
-            format!("only {} eigenvalues were certified at λ2 = {a}", spec_a.positive.len()),
-        ));
+        let found = format!("only {} eigenvalues were certified at λ2 = {a}", spec_a.positive.len());
+        // a proof cut short by the cap on the terms of a step names that cap
+        return Err(match spec_a.stopped.as_ref().filter(|s| s.term_ceiling_reached()) {
+            Some(why) => AmdmError::limit_exceeded(
+                Parameter::MaxTerms,
+                Message::text(found + ": ").then_message(why.message()),
+            ),
+            None => AmdmError::limit_exceeded(Parameter::Modes, found),
+        });
     }
     // a rigid-body root of λ2 = 0 that thrust moves off λ1 = 0: the scan
     // starts just above 0, where it is the lowest eigenvalue
@@ -593,7 +598,7 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32, step_terms
             return Err(not_proved(format!(
                 "the spectrum at λ2 = {:.10} was not certified: {}",
                 Float::with_val(64, l2),
-                cert.stopped.unwrap_or_default()
+                cert.stopped.map(|s| s.to_string()).unwrap_or_default()
             )));
         }
         Ok(cert.modes.iter().map(|m| mid_rational(&m.bounds)).collect::<Vec<_>>())
@@ -685,7 +690,7 @@ pub struct StaticInstability {
     /// λ2 cells of the cover, each with its own window (a, b), b ≤ 0.
     pub cells: usize,
     /// Why the cover stopped short of the thrust asked (`None`: it did not).
-    pub stopped: Option<String>,
+    pub stopped: Option<AmdmError>,
 }
 
 /// Cells of the static-instability cover: geometric from `to`·2^-16 up.
@@ -735,7 +740,7 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
                 from: from.clone(),
                 to: reached.clone(),
                 cells,
-                stopped: Some(why.to_string()),
+                stopped: Some(why),
             })
         }
     };
