@@ -296,6 +296,80 @@ impl std::fmt::Display for ModelFailure {
 
 impl std::error::Error for ModelFailure {}
 
+/// Most halvings of the step length over one continuation, each taken when a
+/// step's order would otherwise pass the cap: the halved length h' caps every
+/// later step, so the continuation takes at most the steps of the rule plus
+/// its length over h' ≥ h/2^4, each of at most the capped order, and its work
+/// stays bounded; past that the step fails with the cap named.
+const MAX_STEP_HALVINGS: u32 = 4;
+
+/// The local coefficients of every state over the step of length `h` from
+/// `center`, to the order n at which every tail is below its tolerance, with
+/// n and the tails; `None` when n would pass `max_terms`, as soon as the
+/// decay of the coefficients predicts it (an estimate: the tails decide
+/// otherwise) or n reaches it.  `order` is where the search for n starts;
+/// `lambda_abs` = (|λ1|, |λ2|) bound the majorant.
+#[allow(clippy::too_many_arguments)]
+fn expand_step(
+    ode: &OdeCoefficients,
+    ring: &TaylorModelRing,
+    states: &[State],
+    center: &Rational,
+    h: &Rational,
+    order: usize,
+    max_terms: usize,
+    lambda_abs: [&Rational; 2],
+) -> Option<(usize, Vec<Vec<TaylorModel>>, Vec<[Float; 4]>)> {
+    let [lambda1_abs, lambda2_abs] = lambda_abs;
+    let local = ode.recentred(center, h);
+    // C_0..C_3 = φ, hφ', h²φ''/2, h³φ'''/6 (Eq. 32 in the local variable)
+    let h2 = Rational::from(h * h);
+    let h3 = Rational::from(&h2 * h);
+    let scales = [
+        ring.prepare(h, false, false),
+        ring.prepare(&Rational::from(&h2 / 2u32), false, false),
+        ring.prepare(&Rational::from(&h3 / 6u32), false, false),
+    ];
+    let mut coeffs: Vec<Vec<TaylorModel>> = states
+        .iter()
+        .map(|state| {
+            let mut c = Vec::with_capacity(order + order / 2);
+            c.push(state[0].clone());
+            for (w, v) in scales.iter().zip(&state[1..]) {
+                c.push(ring.combine_prepared(std::slice::from_ref(w), &[v]));
+            }
+            c
+        })
+        .collect();
+    let tols: Vec<Float> = coeffs.iter().map(|c| tolerance(ring, c)).collect();
+    let mut n = order.max(16);
+    let tails = loop {
+        if n > max_terms {
+            return None;
+        }
+        extend_taylor_models(&local, ring, &mut coeffs, n);
+        let rho = majorant_ratios(&local, lambda1_abs, lambda2_abs, n - 4);
+        let mut more = (n / 4).max(8);
+        if let Some(r) = geometric_ratio(&rho, n) {
+            let tails: Vec<[Float; 4]> = coeffs
+                .iter()
+                .map(|c| tail_bounds(&sup_window(c, rho.len() - 1), &r, n))
+                .collect();
+            if tails.iter().zip(&tols).all(|(t, tol)| t.iter().all(|x| x <= tol)) {
+                break tails;
+            }
+            if let Some(k) = predicted_extra_terms(&coeffs, &tails, &tols) {
+                if n + k > max_terms {
+                    return None;
+                }
+                more = k.clamp(4, more);
+            }
+        }
+        n += more;
+    };
+    Some((n, coeffs, tails))
+}
+
 /// Carry `states` (at η = `from`) to η = `to` > `from` by re-expansion.
 /// `lambda2_abs` is |λ2|; `max_terms` caps the order of one step.
 pub fn continue_states(
@@ -311,6 +385,8 @@ pub fn continue_states(
     let lambda1_abs = ring.lambda1_bound();
     let mut center = from.clone();
     let mut order = 24usize;
+    let mut halvings = 0u32;
+    let mut shorter: Option<Rational> = None;
     while center < *to {
         let remaining = Rational::from(to - &center);
         let base = Rational::from(CERTIFIED_STEP_BASE);
@@ -320,52 +396,39 @@ pub fn continue_states(
             Some(cap) if cap < h => cap,
             _ => h,
         };
-        let local = ode.recentred(&center, &h);
-        // C_0..C_3 = φ, hφ', h²φ''/2, h³φ'''/6 (Eq. 32 in the local variable)
-        let h2 = Rational::from(&h * &h);
-        let h3 = Rational::from(&h2 * &h);
-        let scales = [
-            ring.prepare(&h, false, false),
-            ring.prepare(&Rational::from(&h2 / 2u32), false, false),
-            ring.prepare(&Rational::from(&h3 / 6u32), false, false),
-        ];
-        let mut coeffs: Vec<Vec<TaylorModel>> = states
-            .iter()
-            .map(|state| {
-                let mut c = Vec::with_capacity(order + order / 2);
-                c.push(state[0].clone());
-                for (w, v) in scales.iter().zip(&state[1..]) {
-                    c.push(ring.combine_prepared(std::slice::from_ref(w), &[v]));
+        // a step whose order would pass the cap is retried at half the length
+        // (its local series then converges about one bit per term faster),
+        // and that length stays a cap on the rest of the continuation
+        let mut h = match &shorter {
+            Some(cap) if cap < &h => cap.clone(),
+            _ => h,
+        };
+        let (n, coeffs, tails) = loop {
+            match expand_step(
+                ode,
+                ring,
+                &states,
+                &center,
+                &h,
+                order,
+                max_terms,
+                [&lambda1_abs, &lambda2_abs],
+            ) {
+                Some(step) => break step,
+                None if halvings < MAX_STEP_HALVINGS => {
+                    halvings += 1;
+                    h /= 2u32;
+                    shorter = Some(h.clone());
+                    order = 24;
                 }
-                c
-            })
-            .collect();
-        let tols: Vec<Float> = coeffs.iter().map(|c| tolerance(ring, c)).collect();
-        let mut n = order.max(16);
-        let tails = loop {
-            if n > max_terms {
-                return Err(ModelFailure::TailTooLarge {
-                    at: center.clone(),
-                    precision: ring.prec,
-                    max_terms,
-                });
-            }
-            extend_taylor_models(&local, ring, &mut coeffs, n);
-            let rho = majorant_ratios(&local, &lambda1_abs, &lambda2_abs, n - 4);
-            let mut more = (n / 4).max(8);
-            if let Some(r) = geometric_ratio(&rho, n) {
-                let tails: Vec<[Float; 4]> = coeffs
-                    .iter()
-                    .map(|c| tail_bounds(&sup_window(c, rho.len() - 1), &r, n))
-                    .collect();
-                if tails.iter().zip(&tols).all(|(t, tol)| t.iter().all(|x| x <= tol)) {
-                    break tails;
-                }
-                if let Some(k) = predicted_extra_terms(&coeffs, &tails, &tols) {
-                    more = k.clamp(4, more);
+                None => {
+                    return Err(ModelFailure::TailTooLarge {
+                        at: center.clone(),
+                        precision: ring.prec,
+                        max_terms,
+                    });
                 }
             }
-            n += more;
         };
         let weights = end_weights(ring, &h, n);
         states = coeffs

@@ -75,6 +75,20 @@ fn local_degree(problem: &Problem, c: &Rational, r: &Rational, bits: u32) -> usi
     (c_loc + 1).min(global)
 }
 
+/// The precision of the next local model, from `prec` bits towards `need`:
+/// at most double (the width a model proves shrinks like 2^-prec, so a model
+/// far beyond twice the bits of the bracket it starts from would be wasted),
+/// and, when `need` is more than one doubling away, need/2^k with k the fewest
+/// halvings that bring it within one, so the last model lands on `need`
+/// instead of overshooting it by a step at almost the same cost.
+fn next_precision(need: u32, prec: u32) -> u32 {
+    let mut next = need;
+    while next > 2 * prec {
+        next = next.div_ceil(2);
+    }
+    next.max(prec + 16)
+}
+
 /// Whether [lo, hi] (λ1 units, not containing 0) has relative width at most
 /// 2^-bits, exactly.
 fn narrow_to(lo: &Rational, hi: &Rational, bits: u32) -> bool {
@@ -120,7 +134,7 @@ pub(super) fn refine_eigenvalue(
         // the width shrinks like 2^-prec: predict the bits still needed
         // (an estimate; the signs below decide), at most doubling the precision
         let need = (f64::from(prec) + f64::from(aim) - width_bits).ceil().max(0.0) as u32 + 8;
-        let next = need.min(2 * prec).max(prec + 16);
+        let next = next_precision(need, prec);
         let degree = local_degree(problem, &centre, &radius, next);
         let ring =
             TaylorModelRing::new(next, degree, radius.clone(), lambda2.clone()).with_lambda1_centre(centre.clone());
@@ -189,7 +203,7 @@ pub(super) fn predicted_local_cost(
                 break;
             }
             let need = (aim + loss).ceil() as u32 + 8;
-            let next = need.min(2 * prec).max(prec + 16);
+            let next = next_precision(need, prec);
             let radius =
                 Rational::from(&size * 2u32) * Float::with_val(64, -width).exp2().to_rational().unwrap_or_default();
             total += model_cost(local_degree(problem, &size, &radius, next), next);
