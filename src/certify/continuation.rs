@@ -303,6 +303,14 @@ impl std::error::Error for ModelFailure {}
 /// stays bounded; past that the step fails with the cap named.
 const MAX_STEP_HALVINGS: u32 = 4;
 
+/// One step's local series: the order n, each state's coefficients C_0..C_{n−1}
+/// and their tail bounds.
+struct ExpandedStep {
+    order: usize,
+    coeffs: Vec<Vec<TaylorModel>>,
+    tails: Vec<[Float; 4]>,
+}
+
 /// The local coefficients of every state over the step of length `h` from
 /// `center`, to the order n at which every tail is below its tolerance, with
 /// n and the tails; `None` when n would pass `max_terms`, as soon as the
@@ -319,7 +327,7 @@ fn expand_step(
     order: usize,
     max_terms: usize,
     lambda_abs: [&Rational; 2],
-) -> Option<(usize, Vec<Vec<TaylorModel>>, Vec<[Float; 4]>)> {
+) -> Option<ExpandedStep> {
     let [lambda1_abs, lambda2_abs] = lambda_abs;
     let local = ode.recentred(center, h);
     // C_0..C_3 = φ, hφ', h²φ''/2, h³φ'''/6 (Eq. 32 in the local variable)
@@ -367,7 +375,11 @@ fn expand_step(
         }
         n += more;
     };
-    Some((n, coeffs, tails))
+    Some(ExpandedStep {
+        order: n,
+        coeffs,
+        tails,
+    })
 }
 
 /// Carry `states` (at η = `from`) to η = `to` > `from` by re-expansion.
@@ -414,7 +426,7 @@ pub fn continue_states(
                 max_terms,
                 [&lambda1_abs, &lambda2_abs],
             ) {
-                Some(step) => break step,
+                Some(step) => break (step.order, step.coeffs, step.tails),
                 None if halvings < MAX_STEP_HALVINGS => {
                     halvings += 1;
                     h /= 2u32;
