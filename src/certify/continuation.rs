@@ -398,6 +398,13 @@ pub fn continue_states(
     let mut center = from.clone();
     let mut order = 24usize;
     let mut halvings = 0u32;
+    // a ceiling below the default is a request to bound the work of a step:
+    // it is honoured as it stands, never by more, shorter steps
+    let max_halvings = if max_terms >= super::DEFAULT_MAX_STEP_TERMS {
+        MAX_STEP_HALVINGS
+    } else {
+        0
+    };
     let mut shorter: Option<Rational> = None;
     while center < *to {
         let remaining = Rational::from(to - &center);
@@ -427,7 +434,7 @@ pub fn continue_states(
                 [&lambda1_abs, &lambda2_abs],
             ) {
                 Some(step) => break (step.order, step.coeffs, step.tails),
-                None if halvings < MAX_STEP_HALVINGS => {
+                None if halvings < max_halvings => {
                     halvings += 1;
                     h /= 2u32;
                     shorter = Some(h.clone());
