@@ -296,12 +296,13 @@ impl std::fmt::Display for ModelFailure {
 
 impl std::error::Error for ModelFailure {}
 
-/// Most halvings of the step length over one continuation, each taken when a
-/// step's order would otherwise pass the cap: the halved length h' caps every
-/// later step, so the continuation takes at most the steps of the rule plus
-/// its length over h' ≥ h/2^4, each of at most the capped order, and its work
-/// stays bounded; past that the step fails with the cap named.
-const MAX_STEP_HALVINGS: u32 = 4;
+/// Most shortenings of the step rule (by 13/16 each) over one continuation,
+/// each taken when a step's order would otherwise pass the cap: the factor
+/// stays on every later step, so the continuation takes at most
+/// (16/13)^8 ≈ 5.3 times the steps of the rule, each of at most the capped
+/// order, and its work stays bounded; past that the step fails with the cap
+/// named.
+const MAX_STEP_SHORTENINGS: u32 = 8;
 
 /// One step's local series: the order n, each state's coefficients C_0..C_{n−1}
 /// and their tail bounds.
@@ -397,31 +398,33 @@ pub fn continue_states(
     let lambda1_abs = ring.lambda1_bound();
     let mut center = from.clone();
     let mut order = 24usize;
-    let mut halvings = 0u32;
-    // a ceiling below the default is a request to bound the work of a step:
-    // it is honoured as it stands, never by more, shorter steps
-    let max_halvings = if max_terms >= super::DEFAULT_MAX_STEP_TERMS {
-        MAX_STEP_HALVINGS
+    // a step whose order would pass the cap is retried 13/16 as long (its
+    // local series then converges about 0.3 bit per term faster), and the
+    // factor stays on every later step; a ceiling below the default is a
+    // request to bound the work of a step and is honoured as it stands
+    let max_shortenings = if max_terms >= super::DEFAULT_MAX_STEP_TERMS {
+        MAX_STEP_SHORTENINGS
     } else {
         0
     };
-    let mut shorter: Option<Rational> = None;
+    let mut shortenings = 0u32;
+    let mut shortening = Rational::from(1);
     while center < *to {
         let remaining = Rational::from(to - &center);
         let base = Rational::from(CERTIFIED_STEP_BASE);
-        let h = longest_step(ode, &center, &remaining, &base)
-            .ok_or_else(|| ModelFailure::NoAdmissibleStep { at: center.clone() })?;
-        let h = match eigenvalue_step_cap(ode, &center, &lambda1_abs) {
-            Some(cap) if cap < h => cap,
-            _ => h,
+        // the rule's length over reach = remaining/factor, times the factor:
+        // the last step still ends on `to`
+        let step_length = |factor: &Rational| -> Result<Rational, ModelFailure> {
+            let reach = Rational::from(&remaining / factor);
+            let h = longest_step(ode, &center, &reach, &base)
+                .ok_or_else(|| ModelFailure::NoAdmissibleStep { at: center.clone() })?;
+            let h = match eigenvalue_step_cap(ode, &center, &lambda1_abs) {
+                Some(cap) if cap < h => cap,
+                _ => h,
+            };
+            Ok(Rational::from(&h * factor).min(remaining.clone()))
         };
-        // a step whose order would pass the cap is retried at half the length
-        // (its local series then converges about one bit per term faster),
-        // and that length stays a cap on the rest of the continuation
-        let mut h = match &shorter {
-            Some(cap) if cap < &h => cap.clone(),
-            _ => h,
-        };
+        let mut h = step_length(&shortening)?;
         let (n, coeffs, tails) = loop {
             match expand_step(
                 ode,
@@ -434,10 +437,10 @@ pub fn continue_states(
                 [&lambda1_abs, &lambda2_abs],
             ) {
                 Some(step) => break (step.order, step.coeffs, step.tails),
-                None if halvings < max_halvings => {
-                    halvings += 1;
-                    h /= 2u32;
-                    shorter = Some(h.clone());
+                None if shortenings < max_shortenings => {
+                    shortenings += 1;
+                    shortening *= Rational::from((13, 16));
+                    h = step_length(&shortening)?;
                     order = 24;
                 }
                 None => {
