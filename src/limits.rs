@@ -18,7 +18,7 @@ pub const MAX_DIGITS: u32 = 1000;
 
 /// Largest number of significant digits of a certified result (solve, mode,
 /// sweep, critical).
-pub const MAX_CERTIFIED_DIGITS: u32 = 1000;
+pub const MAX_CERTIFIED_DIGITS: u32 = 300;
 
 /// Largest number of modes of one request (solve, convergence, sweep,
 /// critical) and the highest mode number of `mode --mode`.

@@ -314,9 +314,10 @@ struct ExpandedStep {
 
 /// The local coefficients of every state over the step of length `h` from
 /// `center`, to the order n at which every tail is below its tolerance, with
-/// n and the tails; `None` when n would pass `max_terms`, as soon as the
-/// decay of the coefficients predicts it (an estimate: the tails decide
-/// otherwise) or n reaches it.  `order` is where the search for n starts;
+/// n and the tails; `None` when n would pass `max_terms`: once n reaches it,
+/// or, with `give_up_early` (a shorter step is still to be tried), as soon as
+/// the decay of the coefficients predicts it (an estimate: the tails decide
+/// otherwise).  `order` is where the search for n starts;
 /// `lambda_abs` = (|λ1|, |λ2|) bound the majorant.
 #[allow(clippy::too_many_arguments)]
 fn expand_step(
@@ -326,7 +327,7 @@ fn expand_step(
     center: &Rational,
     h: &Rational,
     order: usize,
-    max_terms: usize,
+    (max_terms, give_up_early): (usize, bool),
     lambda_abs: [&Rational; 2],
 ) -> Option<ExpandedStep> {
     let [lambda1_abs, lambda2_abs] = lambda_abs;
@@ -368,7 +369,7 @@ fn expand_step(
                 break tails;
             }
             if let Some(k) = predicted_extra_terms(&coeffs, &tails, &tols) {
-                if n + k > max_terms {
+                if give_up_early && n + k > max_terms {
                     return None;
                 }
                 more = k.clamp(4, more);
@@ -433,7 +434,7 @@ pub fn continue_states(
                 &center,
                 &h,
                 order,
-                max_terms,
+                (max_terms, shortenings < max_shortenings),
                 [&lambda1_abs, &lambda2_abs],
             ) {
                 Some(step) => break (step.order, step.coeffs, step.tails),
