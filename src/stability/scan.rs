@@ -685,30 +685,83 @@ pub struct StaticInstability {
     /// λ2 cells of the cover, each with its own window (a, b), b ≤ 0.
     pub cells: usize,
     /// Why the cover stopped short of the thrust asked (`None`: it did not).
-    pub stopped: Option<String>,
+    pub stopped: Option<CoverStop>,
 }
 
-/// Cells of the static-instability cover: geometric from `to`·2^-16 up.
+/// Why a cover of static instability ([`prove_static_instability`]) stopped
+/// short of the thrust asked.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CoverStop {
+    /// The cover used its budget of [`INSTABILITY_TRIES`] models; `width`
+    /// is the last cell width the model's widening allowed at λ2 = `at`, so
+    /// about `(thrust asked − at)/width` more cells would be needed.
+    Budget {
+        /// Where the cover stood.
+        at: Rational,
+        /// The last cell width that the edge signs allowed there.
+        width: Rational,
+        /// The thrust asked.
+        to: Rational,
+    },
+    /// The cell the edge signs allow at λ2 = `at` is narrower than
+    /// 2^-[`INSTABILITY_MIN_CELL_BITS`] λ2 (an eigenvalue close to a window
+    /// edge, or the widening too large).
+    TooNarrow {
+        /// Where the cover stood.
+        at: Rational,
+    },
+    /// A step of the cover failed (no negative eigenvalue proved, a model
+    /// that could not be built); the reason is the step's own.
+    Step(String),
+}
+
+impl std::fmt::Display for CoverStop {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let x = |r: &Rational| Float::with_val(64, r);
+        match self {
+            CoverStop::Budget { at, width, to } => {
+                let more = Rational::from(to - at) / width;
+                write!(
+                    f,
+                    "the cover stopped after {INSTABILITY_TRIES} Taylor models: the model's widening over a λ2 cell (first order, not cancelled) allows cells of only {:.3e} at λ2 = {:.6}, about {:.0} more cells to λ2 = {:.6}",
+                    x(width),
+                    x(at),
+                    x(&more).ceil().to_f64(),
+                    x(to)
+                )
+            }
+            CoverStop::TooNarrow { at } => write!(
+                f,
+                "the signs of D at the window edges are not proved over any λ2 cell of width 2^-{INSTABILITY_MIN_CELL_BITS} λ2 at λ2 = {:.6e} (is another eigenvalue close to the branch?)",
+                x(at)
+            ),
+            CoverStop::Step(why) => f.write_str(why),
+        }
+    }
+}
+
+/// The cover starts at `to`·2^-INSTABILITY_OCTAVES.
 const INSTABILITY_OCTAVES: u32 = 16;
-/// Largest bisection depth of one octave.
-const INSTABILITY_DEPTH: u32 = 12;
-/// Most cells of one cover (each costs a certified spectrum and a model).
-const INSTABILITY_CELLS: usize = 600;
+/// Cells narrower than 2^-INSTABILITY_MIN_CELL_BITS λ2 stop the cover.
+pub const INSTABILITY_MIN_CELL_BITS: u32 = 20;
+/// Most Taylor models one cover builds (each also costs a certified
+/// spectrum; together a few seconds), proved cells and failed tries alike.
+pub const INSTABILITY_TRIES: usize = 200;
 
 /// Prove that D(·, λ2) has a zero λ1 < 0 for every λ2 in [to·2^-16, to]: the
-/// range is covered by cells [l, h]; in each, the negative eigenvalues
-/// certified at l and h give a window a < (both) < b < 0, and one Taylor model
-/// valid for every λ2 in the cell (`TaylorModelRing::with_lambda2_radius`,
-/// as in §6.6) shows that D(a, λ2) and D(b, λ2) keep opposite signs, so a
-/// zero lies in (a, b) for each λ2 (intermediate values).  A cell that fails
-/// is halved.
+/// range is covered by consecutive cells [l, h] from below; in each, the
+/// negative eigenvalues certified at l and h give a window a < (both) < b < 0,
+/// and one Taylor model valid for every λ2 in the cell
+/// (`TaylorModelRing::with_lambda2_radius`, as in §6.6) shows that D(a, λ2)
+/// and D(b, λ2) keep opposite signs, so a zero lies in (a, b) for each λ2
+/// (intermediate values).  The model's remainder grows linearly with the
+/// cell's width, so the next width is chosen from the margin min|D(edge)|/E
+/// the last model left (at most doubled, at least an octave's 2^-12); a cell
+/// that fails is retried narrower.  At most [`INSTABILITY_TRIES`] models are
+/// built; what was proved by then is returned with the typed reason
+/// ([`CoverStop`]).
 pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: usize) -> Result<StaticInstability> {
     let from = Rational::from(to >> INSTABILITY_OCTAVES);
-    let mut cells = 0;
-    // popped lowest first, so what is proved is one interval [from, ·]
-    let mut stack: Vec<(Rational, Rational, u32)> = (0..INSTABILITY_OCTAVES)
-        .map(|k| (Rational::from(to >> (k + 1)), Rational::from(to >> k), 0))
-        .collect();
     let memo: RefCell<std::collections::HashMap<String, Vec<Float>>> = RefCell::new(Default::default());
     // the negative eigenvalues at λ2, most negative first (that one is the
     // branch followed from λ2 = 0⁺)
@@ -726,116 +779,50 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
         memo.borrow_mut().insert(l2.to_string(), sp.negative.clone());
         Ok(sp.negative)
     };
-    let mut reached = from.clone();
-    let partial = |reached: &Rational, cells: usize, why: AmdmError| {
+    let mut cells = 0;
+    let mut l = from.clone();
+    let mut width = from.clone();
+    let partial = |reached: &Rational, cells: usize, why: CoverStop| {
         if *reached == from {
-            Err(why)
+            Err(not_proved(why.to_string()))
         } else {
             Ok(StaticInstability {
                 from: from.clone(),
                 to: reached.clone(),
                 cells,
-                stopped: Some(why.to_string()),
+                stopped: Some(why),
             })
         }
     };
-    while let Some((l, h, depth)) = stack.pop() {
-        if cells >= INSTABILITY_CELLS {
-            return partial(
-                &reached,
-                cells,
-                not_proved(format!("more than {INSTABILITY_CELLS} cells needed")),
-            );
+    let mut tries = 0;
+    while l < *to {
+        if tries >= INSTABILITY_TRIES {
+            let why = CoverStop::Budget {
+                at: l.clone(),
+                width,
+                to: to.clone(),
+            };
+            return partial(&l, cells, why);
         }
-        let (rl, rh) = match (negative_at(&l), negative_at(&h)) {
-            (Ok(x), Ok(y)) => (x, y),
-            (Err(why), _) | (_, Err(why)) => return partial(&reached, cells, why),
+        tries += 1;
+        let h = Rational::from(&l + &width).min(to.clone());
+        let (proved, margin) = match cell_margin(problem, &l, &h, &negative_at, step_terms) {
+            Ok(m) => m,
+            Err(why) => return partial(&l, cells, CoverStop::Step(why.to_string())),
         };
-        // the window: a little below the branch at both ends, and above it
-        // halfway to the next negative eigenvalue (or to 0)
-        let lowest = if rl[0] < rh[0] { &rl[0] } else { &rh[0] };
-        let highest = if rl[0] < rh[0] { &rh[0] } else { &rl[0] };
-        let mut top = Float::with_val(128, highest / 2u32);
-        for r in [&rl, &rh] {
-            if let Some(next) = r.get(1) {
-                let m = Float::with_val(128, &r[0] + next) / 2u32;
-                if m < top {
-                    top = m;
-                }
-            }
-        }
-        let separated = top > *highest;
-        // a little below both (a small disc keeps the model's widening small);
-        // the disc's edge −Λ is tried as the lower edge too
-        let a = Float::with_val(128, lowest * 1.25f64)
-            .to_rational()
-            .ok_or_else(|| not_proved("not finite"))?;
-        let b = top.to_rational().ok_or_else(|| not_proved("not finite"))?;
-        let c = Rational::from(&l + &h) / 2u32;
-        let w = Rational::from(&h - &l) / 2u32;
-        let lambda = power_of_two_at_least(&Float::with_val(64, &Rational::from(-&a)));
-        let prec = 160;
-        let ring =
-            TaylorModelRing::new(prec, choose_degree(problem, &lambda, prec), lambda.clone(), c).with_lambda2_radius(w);
-        let mut stats = ContinuationStats::default();
-        let det = match determinant_model(problem, &ring, step_terms, &mut stats) {
-            Ok(d) => d,
-            Err(why) => return partial(&reached, cells, not_proved(why.to_string())),
-        };
-        let rem = det
-            .remainder()
-            .to_rational()
-            .ok_or_else(|| not_proved("the model's bound is not finite"))?;
-        let value = |x: &Rational| -> Result<Rational> {
-            let u = Rational::from(x / &lambda);
-            let mut v = Rational::new();
-            for coeff in det.coeffs().iter().rev() {
-                v *= &u;
-                v += coeff
-                    .to_rational()
-                    .ok_or_else(|| not_proved("a coefficient is not finite"))?;
-            }
-            Ok(v)
-        };
-        // the window edges: |D| is larger away from the root, so try the
-        // disc's edge below and λ1 = 0 above (when it is no root) first
-        let zero_ok = zero_root_order(problem, &l, false) == 0 && zero_root_order(problem, &h, false) == 0;
-        let lows = [Rational::from(-&lambda), a.clone()];
-        let single = rl.len() == 1 && rh.len() == 1;
-        let mut highs = vec![b.clone()];
-        if zero_ok && single {
-            highs.insert(0, Rational::new());
-        }
-        let mut proved = false;
-        'edges: for x in lows.iter().filter(|_| separated) {
-            let vx = value(x)?;
-            if Rational::from(vx.abs_ref()) <= rem {
-                continue;
-            }
-            for y in &highs {
-                let vy = value(y)?;
-                if Rational::from(vy.abs_ref()) > rem && vx.cmp0() != vy.cmp0() {
-                    proved = true;
-                    break 'edges;
-                }
-            }
-        }
+        let cell = Rational::from(&h - &l);
+        // the remainder is first order in the width: aim at a margin of 2
+        let factor = |m: f64| Rational::from_f64(m.clamp(1.0 / 16.0, 4.0) / 2.0).expect("finite");
         if proved {
             cells += 1;
-            reached = h;
+            l = h;
+            width = (cell * factor(margin)).min(l.clone());
             continue;
         }
-        if depth >= INSTABILITY_DEPTH {
-            let why = not_proved(format!(
-                "the signs of D at the window edges are not proved over λ2 in [{:.6e}, {:.6e}] (is another eigenvalue close to the branch?)",
-                Float::with_val(64, &l),
-                Float::with_val(64, &h)
-            ));
-            return partial(&reached, cells, why);
+        width = cell * factor(margin.min(1.0));
+        if width < Rational::from(&l >> INSTABILITY_MIN_CELL_BITS) {
+            return partial(&l, cells, CoverStop::TooNarrow { at: l.clone() });
         }
-        let m = Rational::from(&l + &h) / 2u32;
-        stack.push((m.clone(), h, depth + 1));
-        stack.push((l, m, depth + 1));
     }
     Ok(StaticInstability {
         from,
@@ -843,6 +830,99 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
         cells,
         stopped: None,
     })
+}
+
+/// The proof of one cell [l, h] of [`prove_static_instability`]: whether
+/// some window edges x < y ≤ 0 have opposite signs of D with |D| > E at both
+/// (checked exactly; E the model's remainder over the whole cell), and the
+/// best margin min(|D(x)|, |D(y)|)/E of such edges (0 when no pair has
+/// opposite signs), which steers the next cell's width.
+fn cell_margin(
+    problem: &Problem,
+    l: &Rational,
+    h: &Rational,
+    negative_at: &dyn Fn(&Rational) -> Result<Vec<Float>>,
+    step_terms: usize,
+) -> Result<(bool, f64)> {
+    let (rl, rh) = (negative_at(l)?, negative_at(h)?);
+    // the window: a little below the branch at both ends, and above it
+    // halfway to the next negative eigenvalue (or to 0)
+    let lowest = if rl[0] < rh[0] { &rl[0] } else { &rh[0] };
+    let highest = if rl[0] < rh[0] { &rh[0] } else { &rl[0] };
+    let mut top = Float::with_val(128, highest / 2u32);
+    for r in [&rl, &rh] {
+        if let Some(next) = r.get(1) {
+            let m = Float::with_val(128, &r[0] + next) / 2u32;
+            if m < top {
+                top = m;
+            }
+        }
+    }
+    if top <= *highest {
+        return Ok((false, 0.0));
+    }
+    // a little below both (a small disc keeps the model's widening small);
+    // the disc's edge −Λ is tried as the lower edge too
+    let a = Float::with_val(128, lowest * 1.25f64)
+        .to_rational()
+        .ok_or_else(|| not_proved("not finite"))?;
+    let b = top.to_rational().ok_or_else(|| not_proved("not finite"))?;
+    let c = Rational::from(l + h) / 2u32;
+    let w = Rational::from(h - l) / 2u32;
+    let lambda = power_of_two_at_least(&Float::with_val(64, &Rational::from(-&a)));
+    let prec = 160;
+    let ring =
+        TaylorModelRing::new(prec, choose_degree(problem, &lambda, prec), lambda.clone(), c).with_lambda2_radius(w);
+    let mut stats = ContinuationStats::default();
+    let det = determinant_model(problem, &ring, step_terms, &mut stats).map_err(|why| not_proved(why.to_string()))?;
+    let rem = det
+        .remainder()
+        .to_rational()
+        .ok_or_else(|| not_proved("the model's bound is not finite"))?;
+    let value = |x: &Rational| -> Result<Rational> {
+        let u = Rational::from(x / &lambda);
+        let mut v = Rational::new();
+        for coeff in det.coeffs().iter().rev() {
+            v *= &u;
+            v += coeff
+                .to_rational()
+                .ok_or_else(|| not_proved("a coefficient is not finite"))?;
+        }
+        Ok(v)
+    };
+    // the window edges: |D| is larger away from the root, so try the disc's
+    // edge below and λ1 = 0 above (when it is no root) too
+    let zero_ok = zero_root_order(problem, l, false) == 0 && zero_root_order(problem, h, false) == 0;
+    let lows = [Rational::from(-&lambda), a];
+    let single = rl.len() == 1 && rh.len() == 1;
+    let mut highs = vec![b];
+    if zero_ok && single {
+        highs.insert(0, Rational::new());
+    }
+    let ratio = |v: &Rational| -> f64 {
+        if rem.is_zero() {
+            f64::INFINITY
+        } else {
+            (Rational::from(v.abs_ref()) / &rem).to_f64()
+        }
+    };
+    let mut best = (false, 0.0f64);
+    for x in &lows {
+        let vx = value(x)?;
+        for y in &highs {
+            let vy = value(y)?;
+            if vx.cmp0() == vy.cmp0() || vx.is_zero() || vy.is_zero() {
+                continue;
+            }
+            // the proof itself is exact: |D| > E at both edges
+            let proved = Rational::from(vx.abs_ref()) > rem && Rational::from(vy.abs_ref()) > rem;
+            let margin = ratio(&vx).min(ratio(&vy));
+            if (proved, margin) > best {
+                best = (proved, margin);
+            }
+        }
+    }
+    Ok(best)
 }
 
 /// The first critical thrust below `max_thrust` among the first `modes`
