@@ -36,7 +36,7 @@ use std::cell::RefCell;
 /// Digits of the scan's spectra (enough to match branches).
 const SCAN_DIGITS: u32 = 8;
 /// The scan's largest step is B / STEPS_PER_RANGE.
-const STEPS_PER_RANGE: u32 = 256;
+const STEPS_PER_RANGE: u32 = 64;
 /// Cells narrower than 2^-CELL_BITS · λ2 end the scan's bisection.
 const CELL_BITS: u32 = 12;
 
@@ -133,6 +133,18 @@ fn spacing(a: &[Float], j: usize) -> Float {
     }
 }
 
+/// The room a branch has to move while it is still matched: the distance
+/// from a[j] to its nearest neighbouring eigenvalue.  λ1 = 0 is no
+/// neighbour here (unlike [`spacing`]): a branch crossing it changes the
+/// proved count of negative eigenvalues, which the scan sees anyway.
+fn match_room(a: &[Float], j: usize) -> Float {
+    if j == 0 && a.len() > 1 {
+        Float::with_val(128, &a[1] - &a[0])
+    } else {
+        spacing(a, j)
+    }
+}
+
 /// True when `b` continues `a` branch by branch on the first `track` modes.
 fn continues(a: &[Float], b: &[Float], track: usize) -> bool {
     if a.len() < track || b.len() < track {
@@ -140,7 +152,7 @@ fn continues(a: &[Float], b: &[Float], track: usize) -> bool {
     }
     (0..track).all(|j| {
         let moved = Float::with_val(128, &b[j] - &a[j]).abs();
-        moved * 3u32 < spacing(a, j)
+        moved * 3u32 < match_room(a, j)
     })
 }
 
@@ -158,24 +170,59 @@ fn first_thrust(max_thrust: &Rational) -> Rational {
 /// eigenvalues and complex pairs, so a branch that moves fast without meeting
 /// another does not count.
 pub fn first_event(problem: &Problem, modes: usize, max_thrust: &Rational, step_terms: usize) -> Result<Option<Event>> {
-    first_event_in(
-        problem,
-        modes,
-        &Rational::new(),
-        max_thrust,
-        STEPS_PER_RANGE,
-        step_terms,
-    )
+    let h_max = Rational::from(max_thrust / STEPS_PER_RANGE);
+    first_event_in(problem, modes, &Rational::new(), max_thrust, &h_max, true, step_terms)
 }
 
-/// [`first_event`] on [from, to] with steps up to (to − from)/steps; the
-/// rigid-body start of λ2 = 0⁺ is looked at only when `from` is 0.
+/// How the scan ends on a change of the counts.
+fn clean_event(
+    spec_a: &ScanSpectrum,
+    spec_b: &ScanSpectrum,
+    track: usize,
+    modes: usize,
+) -> Option<(CriticalKind, usize)> {
+    let (pa, pb) = (&spec_a.positive, &spec_b.positive);
+    let matches = |i: usize, k: usize| {
+        pb.get(i)
+            .zip(pa.get(k))
+            .is_some_and(|(x, y)| Float::with_val(128, x - y).abs() * 3u32 < spacing(pa, k))
+    };
+    let negatives = spec_a.negative.len();
+    match (spec_a.pairs, spec_b.pairs) {
+        (Some(x), Some(y)) if y == x && spec_b.negative.len() == negatives + 1 => {
+            // the lowest positive one went below 0; the others continue
+            (0..track.saturating_sub(1))
+                .all(|i| matches(i, i + 1))
+                .then_some((CriticalKind::Divergence, 0))
+        }
+        (Some(x), Some(y)) if y == x + 1 && spec_b.negative.len() == negatives => {
+            // exactly one adjacent pair (j, j+1) left the real axis
+            let fits: Vec<usize> = (0..modes.saturating_sub(1))
+                .filter(|&j| {
+                    pa.len() > j + 1
+                        && (0..j).all(|i| matches(i, i))
+                        && (j..track.saturating_sub(2)).all(|i| matches(i, i + 2))
+                })
+                .collect();
+            (fits.len() == 1).then(|| (CriticalKind::Flutter, fits[0]))
+        }
+        _ => None,
+    }
+}
+
+/// [`first_event`] on [from, to] with steps up to `h_max`; the rigid-body
+/// start of λ2 = 0⁺ is looked at only when `from` is 0.  With `coarse`, a
+/// step where the proved counts change in one clean way ([`clean_event`]:
+/// one more negative eigenvalue and the rest continuing, or one more complex
+/// pair and exactly one adjacent pair gone) ends the scan at once, however
+/// wide; otherwise the cell is halved down to 2^-CELL_BITS λ2 first.
 fn first_event_in(
     problem: &Problem,
     modes: usize,
     from: &Rational,
     max_thrust: &Rational,
-    steps: u32,
+    h_max: &Rational,
+    coarse: bool,
     step_terms: usize,
 ) -> Result<Option<Event>> {
     if has_sharp_tip(problem) {
@@ -222,7 +269,7 @@ fn first_event_in(
         a = start;
         spec_a = spec;
     }
-    let h_max = Rational::from(max_thrust - &a) / steps;
+    let h_max = h_max.clone();
     let mut h = h_max.clone();
     while a < *max_thrust {
         let b = Rational::from(&a + &h).min(max_thrust.clone());
@@ -230,10 +277,58 @@ fn first_event_in(
         evaluations += 1;
         let same_counts = spec_b.negative.len() == spec_a.negative.len() && spec_b.pairs == spec_a.pairs;
         if same_counts && continues(&spec_a.positive, &spec_b.positive, track) {
+            // the next step from the largest move relative to what the
+            // matching allows (a rejected step costs a spectrum): doubled
+            // below a quarter of it, else kept (never shrunk here, so a branch
+            // falling to λ1 = 0 is crossed, not approached); steps stay
+            // h_max·2^-k, so every λ2 is a short dyadic multiple of it
+            let worst = (0..track)
+                .map(|j| {
+                    let moved = Float::with_val(64, &spec_b.positive[j] - &spec_a.positive[j]).abs() * 3u32;
+                    (moved / match_room(&spec_a.positive, j)).to_f64()
+                })
+                .fold(0.0f64, f64::max);
+            if worst < 0.25 {
+                h = Rational::from(&h * 2u32).min(h_max.clone());
+            }
             a = b;
             spec_a = spec_b;
-            h = Rational::from(&h * 2u32).min(h_max.clone());
             continue;
+        }
+        let (pa, pb) = (&spec_a.positive, &spec_b.positive);
+        let negatives = spec_a.negative.len();
+        let event = |kind: CriticalKind, j: usize| {
+            let lambda1 = match kind {
+                CriticalKind::Divergence => Float::with_val(128, 0),
+                CriticalKind::Flutter => Float::with_val(128, &pa[j] + &pa[j + 1]) / 2u32,
+            };
+            let above = match kind {
+                CriticalKind::Divergence => pa.get(1).cloned().unwrap_or_else(|| pa[0].clone() * 2u32),
+                CriticalKind::Flutter => pa
+                    .get(j + 2)
+                    .cloned()
+                    .unwrap_or_else(|| Float::with_val(128, &pa[j + 1] * 2u32)),
+            };
+            let modes = match kind {
+                CriticalKind::Divergence => (negatives + 1, negatives + 1),
+                CriticalKind::Flutter => (negatives + j + 1, negatives + j + 2),
+            };
+            Event {
+                kind,
+                modes,
+                positive_position: j + 1,
+                from_zero_thrust: false,
+                lo: a.clone(),
+                hi: b.clone(),
+                lambda1,
+                lambda1_above: above,
+                evaluations,
+            }
+        };
+        if coarse && !same_counts {
+            if let Some((kind, j)) = clean_event(&spec_a, &spec_b, track, modes) {
+                return Ok(Some(event(kind, j)));
+            }
         }
         let scale = Rational::from(b.abs_ref()).max(Rational::from(1));
         if Rational::from(&b - &a) > scale >> CELL_BITS {
@@ -241,20 +336,8 @@ fn first_event_in(
             continue;
         }
         // a cell too narrow to split further: classify what changed
-        let (pa, pb) = (&spec_a.positive, &spec_b.positive);
-        let negatives = spec_a.negative.len();
         if spec_b.negative.len() > negatives {
-            return Ok(Some(Event {
-                kind: CriticalKind::Divergence,
-                modes: (negatives + 1, negatives + 1),
-                positive_position: 1,
-                from_zero_thrust: false,
-                lo: a,
-                hi: b,
-                lambda1: Float::with_val(128, 0),
-                lambda1_above: pa.get(1).cloned().unwrap_or_else(|| pa[0].clone() * 2u32),
-                evaluations,
-            }));
+            return Ok(Some(event(CriticalKind::Divergence, 0)));
         }
         let more_pairs = match (spec_a.pairs, spec_b.pairs) {
             (Some(x), Some(y)) => y > x,
@@ -269,22 +352,7 @@ fn first_event_in(
                 })
                 .unwrap_or(0);
             if j + 1 < modes && pa.len() > j + 1 {
-                let pair = Float::with_val(128, &pa[j] + &pa[j + 1]) / 2u32;
-                let above = pa
-                    .get(j + 2)
-                    .cloned()
-                    .unwrap_or_else(|| Float::with_val(128, &pa[j + 1] * 2u32));
-                return Ok(Some(Event {
-                    kind: CriticalKind::Flutter,
-                    modes: (negatives + j + 1, negatives + j + 2),
-                    positive_position: j + 1,
-                    from_zero_thrust: false,
-                    lo: a,
-                    hi: b,
-                    lambda1: pair,
-                    lambda1_above: above,
-                    evaluations,
-                }));
+                return Ok(Some(event(CriticalKind::Flutter, j)));
             }
         }
         // a pair appearing (complex → real), a change above the tracked
@@ -377,8 +445,17 @@ pub struct Refined {
 }
 
 /// Refine the event's cell to 2^-bits relative by Illinois on h(λ2) at
-/// working precision `prec`.
-fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32, step_terms: usize) -> Result<Refined> {
+/// working precision `prec`; with `near` (a refinement at another precision
+/// or to fewer bits), its bracket widened by 2^-bits relative is tried first,
+/// and the whole cell only when h does not change sign there.
+fn refine_at(
+    problem: &Problem,
+    e: &Event,
+    bits: u32,
+    prec: u32,
+    step_terms: usize,
+    near: Option<&Refined>,
+) -> Result<Refined> {
     // Λ only has to hold the meeting point (no proof is drawn here)
     let top = if e.kind == CriticalKind::Divergence {
         Float::with_val(64, &e.lambda1_above)
@@ -413,6 +490,39 @@ fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32, step_terms: usi
             }
         }
     };
+    if let Some(r) = near {
+        let c = centre_of(r);
+        let slack = Rational::from(c.abs_ref()) >> (bits + 8);
+        let lo = Rational::from(&r.lambda2_lo - &slack).max(e.lo.clone());
+        let hi = Rational::from(&r.lambda2_hi + &slack).min(e.hi.clone());
+        *u.borrow_mut() = Float::with_val(prec, &r.lambda1) / Float::with_val(prec, &lambda);
+        let (sa, _) = h(&lo);
+        let (sb, _) = h(&hi);
+        if let Some(err) = failure.borrow_mut().take() {
+            return Err(err);
+        }
+        if sa != 0 && sb != 0 && sa != sb {
+            // a bracket already within the resolution (plus the slack) is the
+            // result; a wider one (`near` refined to fewer bits) is refined
+            let resolution = Rational::from(c.abs_ref()) >> bits;
+            let (a, b) = if Rational::from(&hi - &lo) <= resolution + slack * 2u32 {
+                (lo, hi)
+            } else {
+                refine_bracket(&h, lo, hi, bits, prec)
+            };
+            if let Some(err) = failure.borrow_mut().take() {
+                return Err(err);
+            }
+            let u = u.into_inner();
+            return Ok(Refined {
+                lambda2_lo: a,
+                lambda2_hi: b,
+                lambda1: Float::with_val(prec, &u * Float::with_val(prec, &lambda)),
+                precision: prec,
+            });
+        }
+        *u.borrow_mut() = Float::with_val(prec, &e.lambda1) / Float::with_val(prec, &lambda);
+    }
     let (sa, _) = h(&e.lo);
     let (sb, _) = h(&e.hi);
     if let Some(err) = failure.borrow_mut().take() {
@@ -446,8 +556,9 @@ fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32, step_terms: usi
 pub fn refine(problem: &Problem, e: &Event, digits: u32, step_terms: usize) -> Result<(Refined, Refined, bool)> {
     let bits = crate::roots::bits_for_digits(digits) + 4;
     let prec = bits + 80;
-    let first = refine_at(problem, e, bits, prec, step_terms)?;
-    let second = refine_at(problem, e, bits, prec + prec / 2, step_terms)?;
+    let first = refine_at(problem, e, bits, prec, step_terms, None)?;
+    // the check at 1.5 times the precision starts from the first bracket
+    let second = refine_at(problem, e, bits, prec + prec / 2, step_terms, Some(&first))?;
     let centre = |r: &Refined| Rational::from(&r.lambda2_lo + &r.lambda2_hi) / 2u32;
     let diff = (centre(&first) - centre(&second)).abs();
     let agree = diff <= Rational::from(centre(&second).abs_ref()) >> (bits - 2);
@@ -467,6 +578,18 @@ pub struct CertifiedBracket {
     pub hi: Rational,
     /// The λ1 window (a, b).
     pub window: (Rational, Rational),
+}
+
+/// The half-width of a proved bracket around the refined centre c: c·10^-digits/2
+/// less twice the refinement's resolution c·2^-bits (so brackets around two
+/// refinements of the same root, each within its resolution, nest), and never
+/// below the refinement's own last bracket.
+fn bracket_half_width(c: &Rational, r: &Refined, digits: u32) -> Rational {
+    let ten = Rational::from(rug::Integer::from(rug::Integer::u_pow_u(10, digits)));
+    let bits = crate::roots::bits_for_digits(digits) + 4;
+    let resolution = Rational::from(c.abs_ref()) >> bits;
+    let half = Rational::from(c.abs_ref()) / ten / 2u32 - resolution * 2u32;
+    half.max(Rational::from(&r.lambda2_hi - &r.lambda2_lo))
 }
 
 fn centre_of(r: &Refined) -> Rational {
@@ -503,7 +626,7 @@ pub fn certify_bracket(
             r
         } else {
             let bits = crate::roots::bits_for_digits(digits + extra) + 4;
-            refined = refine_at(problem, e, bits, bits + 80, step_terms)?;
+            refined = refine_at(problem, e, bits, bits + 80, step_terms, Some(r))?;
             &refined
         };
         match bracket_at(problem, e, r, digits + extra, step_terms) {
@@ -549,9 +672,7 @@ fn sign_at_zero(problem: &Problem, lambda2: &Rational, step_terms: usize) -> Res
 /// eigenvalue at some λ2 ∈ (lo, hi).
 fn divergence_bracket(problem: &Problem, r: &Refined, digits: u32, step_terms: usize) -> Result<CertifiedBracket> {
     let c = centre_of(r);
-    let ten = Rational::from(rug::Integer::from(rug::Integer::u_pow_u(10, digits)));
-    let half = Rational::from(c.abs_ref()) / ten / 2u32;
-    let w = half.max(Rational::from(&r.lambda2_hi - &r.lambda2_lo));
+    let w = bracket_half_width(&c, r, digits);
     let (lo, hi) = (Rational::from(&c - &w), Rational::from(&c + &w));
     if lo <= 0 {
         return Err(not_proved(
@@ -576,9 +697,7 @@ fn divergence_bracket(problem: &Problem, r: &Refined, digits: u32, step_terms: u
 
 fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32, step_terms: usize) -> Result<CertifiedBracket> {
     let c = centre_of(r);
-    let ten = Rational::from(rug::Integer::from(rug::Integer::u_pow_u(10, digits)));
-    let half = Rational::from(c.abs_ref()) / ten / 2u32;
-    let w = half.max(Rational::from(&r.lambda2_hi - &r.lambda2_lo));
+    let w = bracket_half_width(&c, r, digits);
     let (lo, hi) = (Rational::from(&c - &w), Rational::from(&c + &w));
     let p = e.positive_position;
     let run = |l2: &Rational, modes: usize, digits: u32| {
@@ -963,7 +1082,7 @@ pub fn first_critical_capped(
     let Some(event) = first_event(problem, modes, max_thrust, step_terms)? else {
         return Ok(None);
     };
-    finish_critical(problem, event, max_thrust, digits, step_terms)
+    finish_critical(problem, modes, event, max_thrust, digits, step_terms)
 }
 
 /// The first critical thrust in the cell [lo, hi] of a grid (a sweep's cell
@@ -976,14 +1095,18 @@ pub fn critical_in_cell(
     hi: &Rational,
     digits: u32,
 ) -> Result<Option<ScannedCritical>> {
-    let Some(event) = first_event_in(problem, modes, lo, hi, 8, DEFAULT_MAX_STEP_TERMS)? else {
+    let h_max = Rational::from(hi - lo) / 8u32;
+    let Some(event) = first_event_in(problem, modes, lo, hi, &h_max, true, DEFAULT_MAX_STEP_TERMS)? else {
         return Ok(None);
     };
-    finish_critical(problem, event, hi, digits, DEFAULT_MAX_STEP_TERMS)
+    finish_critical(problem, modes, event, hi, digits, DEFAULT_MAX_STEP_TERMS)
 }
 
+/// Refine, check and bracket the scan's event; a wide cell whose refinement
+/// fails is first narrowed as the scan does (halving to 2^-CELL_BITS λ2).
 fn finish_critical(
     problem: &Problem,
+    modes: usize,
     event: Event,
     max_thrust: &Rational,
     digits: u32,
@@ -1008,7 +1131,20 @@ fn finish_critical(
             event,
         }));
     }
-    let (check, refined, converged) = refine(problem, &event, digits, step_terms)?;
+    let (event, (check, refined, converged)) = match refine(problem, &event, digits, step_terms) {
+        Ok(r) => (event, r),
+        Err(first_try) => {
+            let h_max = Rational::from(&event.hi - &event.lo) / 2u32;
+            match first_event_in(problem, modes, &event.lo, &event.hi, &h_max, false, step_terms)? {
+                Some(mut narrow) if !narrow.from_zero_thrust => {
+                    narrow.evaluations += event.evaluations;
+                    let r = refine(problem, &narrow, digits, step_terms)?;
+                    (narrow, r)
+                }
+                _ => return Err(first_try),
+            }
+        }
+    };
     let bracket = certify_bracket(problem, &event, &refined, digits, step_terms);
     Ok(Some(ScannedCritical {
         event,
