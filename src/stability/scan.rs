@@ -325,10 +325,11 @@ fn first_event_in(
                 evaluations,
             }
         };
-        if coarse && !same_counts {
-            if let Some((kind, j)) = clean_event(&spec_a, &spec_b, track, modes) {
-                return Ok(Some(event(kind, j)));
-            }
+        if coarse
+            && !same_counts
+            && let Some((kind, j)) = clean_event(&spec_a, &spec_b, track, modes)
+        {
+            return Ok(Some(event(kind, j)));
         }
         let scale = Rational::from(b.abs_ref()).max(Rational::from(1));
         if Rational::from(&b - &a) > scale >> CELL_BITS {
