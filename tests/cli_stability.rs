@@ -159,3 +159,34 @@ fn sweep_draws_the_stability_map() {
     assert_eq!(names.len(), 1, "{names:?}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn critical_free_pinned_under_the_nose_load_proves_a_range_and_says_where_it_stopped() {
+    let args = [
+        "critical",
+        "--taper",
+        "uniform",
+        "--left",
+        "free",
+        "--right",
+        "pinned",
+        "--thrust-at",
+        "nose",
+        "--digits",
+        "8",
+    ];
+    let (code, out, err) = amdm(&args);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("unstable for every thrust > 0"), "{out}");
+    assert!(
+        out.contains("certified: a negative eigenvalue λ1 < 0 exists for every λ2 in [0.00152587, "),
+        "{out}"
+    );
+    assert!(out.contains("not proved above "), "{out}");
+    assert!(out.contains("the cover stopped after 200 Taylor models"), "{out}");
+    let (code, out, _) = amdm(&[&args[..], &["--json"]].concat());
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["unstable_for_every_thrust"], true);
+    assert_eq!(v["certified_range"][0], "25/16384");
+}

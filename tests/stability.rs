@@ -237,3 +237,35 @@ fn the_scan_route_honours_a_too_small_term_ceiling() {
         Ok(_) => panic!("the scan ignored max_terms = 40"),
     }
 }
+
+#[test]
+fn free_pinned_under_the_nose_load_is_unstable_and_its_cover_stops_with_a_reason() {
+    // the rotation about the pin becomes a negative eigenvalue as soon as
+    // λ2 > 0; at λ2 = 1 it is λ1 ≈ −4.5178935216 (README, two independent
+    // computations in the tests of `solve`)
+    use amdm::stability::scan::{self, CoverStop, INSTABILITY_TRIES};
+    let p = problem(Taper::Uniform, "0", "free", "pinned", ThrustModel::Eq17);
+    let c = scan::first_critical(&p, 3, &Rational::from(100), 10).unwrap().unwrap();
+    assert!(c.event.from_zero_thrust);
+    let proof = c.static_instability.expect("a cover").expect("a proved range");
+    assert_eq!(proof.from, Rational::from(100) >> 16u32);
+    // the cover is bounded: its models widen first order over a λ2 cell, so
+    // it cannot reach λ2 = 100 and must say so with its typed reason
+    match &proof.stopped {
+        Some(CoverStop::Budget { at, width, to }) => {
+            assert_eq!(*at, proof.to);
+            assert_eq!(*to, 100);
+            assert!(*width > 0 && *width < 1);
+        }
+        other => panic!("the cover should stop on its budget: {other:?}"),
+    }
+    assert!(proof.cells <= INSTABILITY_TRIES);
+    assert!(proof.to > 5 && proof.to < 100, "{}", proof.to);
+    // inside the proved range, the certified spectrum at a point (another
+    // computation) holds the negative eigenvalue
+    let at_one = scan::spectrum_at(&p, &Rational::from(1), 1, 1000).unwrap();
+    let l1 = &at_one.negative[0];
+    assert!(*l1 > -4.517893522 && *l1 < -4.517893521, "{l1}");
+    let near_end = Rational::from(&proof.to * Rational::from((9, 10)));
+    assert!(!scan::spectrum_at(&p, &near_end, 1, 1000).unwrap().negative.is_empty());
+}
