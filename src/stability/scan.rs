@@ -823,9 +823,20 @@ pub enum CoverStop {
         /// The thrust asked.
         to: Rational,
     },
-    /// The cell the edge signs allow at λ2 = `at` is narrower than
-    /// 2^-[`INSTABILITY_MIN_CELL_BITS`] λ2 (an eigenvalue close to a window
-    /// edge, or the widening too large).
+    /// The width the last proved cell's margin allows at λ2 = `at` is below
+    /// 2^-[`INSTABILITY_CELL_BITS`] λ2: the model's widening makes the cover
+    /// too costly to go on (about `(to − at)/width` more cells).
+    Widening {
+        /// Where the cover stood.
+        at: Rational,
+        /// The next cell width the margin allowed there.
+        width: Rational,
+        /// The thrust asked.
+        to: Rational,
+    },
+    /// A cell that failed at λ2 = `at` was retried down to
+    /// 2^-[`INSTABILITY_MIN_CELL_BITS`] λ2 without a proof (an eigenvalue
+    /// close to a window edge).
     TooNarrow {
         /// Where the cover stood.
         at: Rational,
@@ -850,6 +861,17 @@ impl std::fmt::Display for CoverStop {
                     x(to)
                 )
             }
+            CoverStop::Widening { at, width, to } => {
+                let more = Rational::from(to - at) / width;
+                write!(
+                    f,
+                    "the model's widening over a λ2 cell (first order, not cancelled) allows cells of only {:.3e} at λ2 = {:.6e}, below 2^-{INSTABILITY_CELL_BITS} λ2: about {:.0} more cells to λ2 = {:.6}",
+                    x(width),
+                    x(at),
+                    x(&more).ceil().to_f64(),
+                    x(to)
+                )
+            }
             CoverStop::TooNarrow { at } => write!(
                 f,
                 "the signs of D at the window edges are not proved over any λ2 cell of width 2^-{INSTABILITY_MIN_CELL_BITS} λ2 at λ2 = {:.6e} (is another eigenvalue close to the branch?)",
@@ -862,7 +884,11 @@ impl std::fmt::Display for CoverStop {
 
 /// The cover starts at `to`·2^-INSTABILITY_OCTAVES.
 const INSTABILITY_OCTAVES: u32 = 16;
-/// Cells narrower than 2^-INSTABILITY_MIN_CELL_BITS λ2 stop the cover.
+/// A proved cell whose margin allows a next width below
+/// 2^-INSTABILITY_CELL_BITS λ2 stops the cover ([`CoverStop::Widening`]).
+pub const INSTABILITY_CELL_BITS: u32 = 12;
+/// A failed cell retried below 2^-INSTABILITY_MIN_CELL_BITS λ2 stops the
+/// cover ([`CoverStop::TooNarrow`]).
 pub const INSTABILITY_MIN_CELL_BITS: u32 = 20;
 /// Most Taylor models one cover builds (each also costs a certified
 /// spectrum; together a few seconds), proved cells and failed tries alike.
@@ -876,10 +902,11 @@ pub const INSTABILITY_TRIES: usize = 200;
 /// and D(b, λ2) keep opposite signs, so a zero lies in (a, b) for each λ2
 /// (intermediate values).  The model's remainder grows linearly with the
 /// cell's width, so the next width is chosen from the margin min|D(edge)|/E
-/// the last model left (at most doubled, at least an octave's 2^-12); a cell
-/// that fails is retried narrower.  At most [`INSTABILITY_TRIES`] models are
-/// built; what was proved by then is returned with the typed reason
-/// ([`CoverStop`]).
+/// the last model left (at most doubled, at most divided by 32); a cell that
+/// fails is retried narrower.  The cover stops when the width a proved cell
+/// allows falls below 2^-[`INSTABILITY_CELL_BITS`] λ2 or after
+/// [`INSTABILITY_TRIES`] models; what was proved by then is returned with the
+/// typed reason ([`CoverStop`]).
 pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: usize) -> Result<StaticInstability> {
     let from = Rational::from(to >> INSTABILITY_OCTAVES);
     let memo: RefCell<std::collections::HashMap<String, Vec<Float>>> = RefCell::new(Default::default());
@@ -937,6 +964,14 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
             cells += 1;
             l = h;
             width = (cell * factor(margin)).min(l.clone());
+            if width < Rational::from(&l >> INSTABILITY_CELL_BITS) && l < *to {
+                let why = CoverStop::Widening {
+                    at: l.clone(),
+                    width,
+                    to: to.clone(),
+                };
+                return partial(&l, cells, why);
+            }
             continue;
         }
         width = cell * factor(margin.min(1.0));
