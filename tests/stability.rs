@@ -266,6 +266,6 @@ fn free_pinned_under_the_nose_load_is_unstable_and_its_cover_stops_with_a_reason
     let at_one = scan::spectrum_at(&p, &Rational::from(1), 1, 1000).unwrap();
     let l1 = &at_one.negative[0];
     assert!(*l1 > -4.517893522 && *l1 < -4.517893521, "{l1}");
-    let near_end = Rational::from(&proof.to * Rational::from((9, 10)));
+    let near_end = &proof.to * Rational::from((9, 10));
     assert!(!scan::spectrum_at(&p, &near_end, 1, 1000).unwrap().negative.is_empty());
 }

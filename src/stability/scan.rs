@@ -408,10 +408,9 @@ impl Model<'_> {
         let p: Vec<Float> = det.coeffs()[self.rigid.min(det.coeffs().len())..].to_vec();
         let prec = self.prec;
         if kind == CriticalKind::Divergence {
-            let scale = p
-                .iter()
-                .fold(Float::new(prec), |s, c| s + Float::with_val(prec, c.abs_ref()));
-            return Ok((Float::with_val(prec, &p[0] / &scale), Float::new(prec)));
+            // the coefficient of λ1^k itself: smooth in λ2 (a quotient by the
+            // other coefficients would flatten it to ±1 on a small disc)
+            return Ok((p[0].clone(), Float::new(prec)));
         }
         // Newton on P'(u) = 0 from the guess
         let mut u = u_guess.clone();
@@ -457,9 +456,11 @@ fn refine_at(
     step_terms: usize,
     near: Option<&Refined>,
 ) -> Result<Refined> {
-    // Λ only has to hold the meeting point (no proof is drawn here)
+    // Λ only has to hold the meeting point (no proof is drawn here); for
+    // divergence only the coefficient of λ1^k is read, whose sign does not
+    // depend on Λ, and a small disc needs a low λ1-degree
     let top = if e.kind == CriticalKind::Divergence {
-        Float::with_val(64, &e.lambda1_above)
+        Float::with_val(64, 1)
     } else {
         Float::with_val(64, &e.lambda1 * 1.5f64)
     };
