@@ -5,17 +5,20 @@
 //!    eigenvalues λ1 (each enclosure proved, the mode index proved) at grid
 //!    points.  A step is accepted when every tracked eigenvalue moved by less
 //!    than a third of its distance to its neighbours, so the branches are
-//!    matched unambiguously; otherwise the step is halved.  Near a coalescence
-//!    the merging pair moves like √(λ2* − λ2), the steps shrink onto it, and
-//!    the cell where two neighbours disappear together is the flutter bracket;
-//!    the lowest eigenvalue falling to 0 and disappearing is divergence.
+//!    matched unambiguously; otherwise the step is halved (and doubled after
+//!    a step that used under a quarter of that room).  The first step where
+//!    the proved counts change cleanly (one more negative eigenvalue, or one
+//!    more complex pair with one adjacent pair gone) is the cell handed to the
+//!    refinement; when that fails, or the change is not clean, the cell is
+//!    halved to 2^-12 λ2 first: two neighbours disappearing together is
+//!    flutter, the lowest eigenvalue falling below 0 is divergence.
 //! 2. **Refinement.** In the bracket the determinant is formed as a Taylor
 //!    model in λ1 (`certify::determinant_model`: every series tail and
 //!    rounding bounded), and the secant (Illinois) method is run on
 //!    h(λ2) = P(u_e)/P''(u_e), u_e the critical point of P between the merging
 //!    pair: h < 0 while the pair is real, h > 0 past the coalescence, h = 0
 //!    where P = P' = 0.  For divergence h is the constant term of P with the
-//!    rigid-body order divided out.
+//!    rigid-body order divided out, on the unit disc in λ1.
 //! 3. **Convergence.** The refinement is repeated at 1.5 times the precision;
 //!    the two results must agree to the digits asked.
 //!
