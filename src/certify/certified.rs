@@ -94,7 +94,7 @@ pub struct CertifiedMode {
 ///     "the proved enclosure is wider than 20 digits within 4 passes (precision 256 bits)"
 /// );
 /// ```
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum NotCertifiedReason {
     /// The root is proved, but its enclosure stayed wider than `digits`
     /// digits in every pass.
@@ -114,33 +114,40 @@ pub enum NotCertifiedReason {
         /// The order n of the estimate.
         terms: usize,
         /// Why the certified path stopped.
-        stopped: String,
+        stopped: ProofStop,
     },
 }
 
-impl std::fmt::Display for NotCertifiedReason {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+impl NotCertifiedReason {
+    /// The sentence, with the parameters it names kept as [`Parameter`]s
+    /// (a front end names them its own way, [`Message::render`]).
+    pub fn message(&self) -> Message {
         match self {
             NotCertifiedReason::EnclosureTooWide {
                 digits,
                 passes,
                 precision,
-            } => write!(
-                f,
+            } => Message::text(format!(
                 "the proved enclosure is wider than {digits} digits within {passes} passes (precision {precision} bits)"
-            ),
+            )),
             NotCertifiedReason::EstimatedByPlainSeries {
                 converged,
                 terms,
                 stopped,
             } => {
                 let status = if *converged { "converged" } else { "NOT converged" };
-                write!(
-                    f,
-                    "estimated by the plain AMDM series ({status} at n = {terms}); no certificate: {stopped}"
-                )
+                Message::text(format!(
+                    "estimated by the plain AMDM series ({status} at n = {terms}); no certificate: "
+                ))
+                .then_message(stopped.message())
             }
         }
+    }
+}
+
+impl std::fmt::Display for NotCertifiedReason {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.message().fmt(f)
     }
 }
 
@@ -177,8 +184,10 @@ pub struct Certificate {
     pub requested: usize,
     /// The modes, from the lowest, certified or labelled with the reason.
     pub modes: Vec<CertifiedMode>,
-    /// Why modes beyond the certified ones are missing (`None`: all certified).
-    pub stopped: Option<String>,
+    /// Why modes beyond the certified ones are missing, or why the result is
+    /// incomplete (`None`: nothing stopped the proof); always given when
+    /// fewer modes than requested are listed.
+    pub stopped: Option<ProofStop>,
     /// The truncation bound of the pass that proved them.
     pub truncation: TruncationBound,
     /// Passes made (coarse and fine).
@@ -189,6 +198,20 @@ pub struct Certificate {
     /// The negative eigenvalues and the complex pairs of the same proof, and
     /// the count that numbers them with `modes` (docs/method.md §5.7).
     pub spectrum: Option<Spectrum>,
+}
+
+impl Certificate {
+    /// Whether everything listed is certified: every mode asked, each to the
+    /// digits asked, and the rest of the spectrum in the disc (the negative
+    /// range and the count, so the numbering is proved).
+    pub fn complete(&self) -> bool {
+        let real = self.modes.len() >= self.requested && self.modes.iter().all(|m| m.certified);
+        let rest = self
+            .spectrum
+            .as_ref()
+            .is_some_and(|sp| sp.numbering_proved() && sp.negative.iter().all(|n| n.certified));
+        real && rest
+    }
 }
 
 /// The least power of two (as an exact rational, ≥ 1) at or above `x`.
@@ -252,8 +275,8 @@ fn wave_length(beam: &crate::model::Beam, prec: u32) -> Float {
         let h = Rational::from(&piece.end - &piece.start) / POINTS;
         for k in 0..POINTS {
             let at = Rational::from(&piece.start + &Rational::from(&h * k)) + Rational::from(&h / 2u32);
-            let q = Float::with_val(prec, &crate::model::poly_eval(&piece.mass, &at));
-            let p = Float::with_val(prec, &crate::model::poly_eval(&piece.stiffness, &at));
+            let q = Float::with_val(prec, &crate::poly::poly_eval(&piece.mass, &at));
+            let p = Float::with_val(prec, &crate::poly::poly_eval(&piece.stiffness, &at));
             let ratio = Float::with_val(prec, &q / &p).sqrt().sqrt();
             total += ratio * Float::with_val(prec, &h);
         }
@@ -547,7 +570,10 @@ pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
 /// Eq. (17), each at relative width ≤ 10^-digits, with the mode index proved.
 /// What cannot be certified within the limits is not an error: modes proved
 /// only to a wider enclosure have `certified = false` and a reason, and modes
-/// with no proved enclosure are left out, with `stopped` saying why.
+/// with no proved enclosure are left out, with `stopped` saying why.  With
+/// a fixed `lambda1_degree` below the one [`choose_degree`] picks for the
+/// range, an incomplete certificate says so first
+/// ([`ProofStop::FixedDegreeTooLow`]).
 ///
 /// ```
 /// use amdm::boundary::{EndCondition, Problem};
@@ -563,6 +589,29 @@ pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
 /// assert!(c.modes[0].bounds.omega_lo > 3.5160152684 && c.modes[0].bounds.omega_hi < 3.5160152686);
 /// ```
 pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Result<Certificate> {
+    let mut cert = certify_in_passes(problem, lambda2, o)?;
+    // a fixed c below the one the range needs shows only as a large E: say so
+    if let Some(degree) = o.lambda1_degree
+        && !cert.complete()
+    {
+        let t = &cert.truncation;
+        let needed = choose_degree(problem, &t.lambda1_range, t.precision);
+        if degree < needed {
+            cert.stopped = Some(ProofStop::FixedDegreeTooLow {
+                degree,
+                needed,
+                range: t.lambda1_range.clone(),
+                precision: t.precision,
+                cause: cert.stopped.take().map(Box::new),
+            });
+        }
+    }
+    Ok(cert)
+}
+
+/// [`certify`] without the note on a fixed λ1-degree: the coarse and the
+/// fine passes.
+fn certify_in_passes(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Result<Certificate> {
     check_certify_options(o)?;
     let sharp = has_sharp_tip(problem);
     if sharp && problem.right != EndCondition::Free {
@@ -573,11 +622,10 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
                 .then(" free is meaningful there"),
         ));
     }
-    if sharp && *lambda2 != 0 {
-        return Err(AmdmError::invalid(
-            Parameter::Thrust,
-            "the sharp tip (β = 1) is an irregular singular point under thrust (N(1) ≠ 0 while p and q vanish); only λ2 = 0 is supported there",
-        ));
+    if *lambda2 != 0
+        && let Some(reason) = super::tip::sharp_tip_thrust_refusal(problem)
+    {
+        return Err(AmdmError::invalid(Parameter::Thrust, reason));
     }
     let rigid = zero_root_order(problem, lambda2, sharp);
     let target_bits = crate::roots::bits_for_digits(o.digits) + 1;
@@ -586,7 +634,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
     let mut coarse_prec = 96u32;
     let mut coarse_passes = 1;
     let mut coarse = None;
-    let mut why_not = String::new();
+    let mut why_not = None;
     for _ in 0..10 {
         let degree = o
             .lambda1_degree
@@ -601,7 +649,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
         let pass = match run_pass(problem, lambda2, o, set, None) {
             Ok(p) => p,
             Err(why) => {
-                why_not = why.to_string();
+                why_not = Some(ProofStop::Model(why));
                 break;
             }
         };
@@ -609,7 +657,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
             coarse = Some(pass);
             break;
         }
-        why_not = pass.proof.stopped.as_ref().map(ToString::to_string).unwrap_or_default();
+        why_not = pass.proof.stopped.clone();
         coarse_passes += 1;
         if pass.proof.range_exhausted {
             lambda *= 4u32;
@@ -620,7 +668,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
         }
     }
     let Some(coarse) = coarse else {
-        let why = format!("the eigenvalues could not be separated in the first pass: {why_not}");
+        let why = ProofStop::FirstPass(Box::new(why_not.unwrap_or(ProofStop::NoPassCompleted)));
         return Ok(finish(
             None,
             &lambda,
@@ -695,7 +743,7 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
                     sharp,
                     passes,
                     o,
-                    Some(why.to_string()),
+                    Some(ProofStop::Model(why)),
                 ));
             }
         };
@@ -733,7 +781,7 @@ fn finish(
     sharp: bool,
     passes: usize,
     o: &CertifyOptions,
-    failure: Option<String>,
+    failure: Option<ProofStop>,
 ) -> Certificate {
     let target_bits = i64::from(crate::roots::bits_for_digits(o.digits)) + 1;
     let out_prec = target_bits as u32 + 64;
@@ -779,12 +827,7 @@ fn finish(
                 })
                 .collect();
             let stopped = if modes.len() < o.modes {
-                Some(
-                    failure
-                        .clone()
-                        .or(p.proof.stopped.as_ref().map(ToString::to_string))
-                        .unwrap_or_default(),
-                )
+                failure.clone().or(p.proof.stopped.clone())
             } else {
                 failure.clone()
             };
@@ -804,7 +847,7 @@ fn finish(
         }
         None => (
             Vec::new(),
-            Some(failure.unwrap_or_else(|| "no pass completed".into())),
+            Some(failure.unwrap_or(ProofStop::NoPassCompleted)),
             TruncationBound {
                 bound: Rational::new(),
                 scale: Rational::new(),

@@ -27,4 +27,4 @@ pub use proof::{
 };
 pub use stop::ProofStop;
 pub use tail::{geometric_ratio, tail_bounds};
-pub use tip::{NearTip, near_tip, near_tip_states};
+pub use tip::{NearTip, near_tip, near_tip_states, sharp_tip_thrust_refusal};

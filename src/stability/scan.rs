@@ -88,6 +88,8 @@ pub struct ScanSpectrum {
     pub negative: Vec<Float>,
     /// Complex pairs inside the disc of the count (`None`: not proved).
     pub pairs: Option<usize>,
+    /// Why the proof stopped before the modes asked (`None`: it did not).
+    pub stopped: Option<crate::certify::ProofStop>,
 }
 
 /// The certified spectrum at `lambda2` (`count` positive modes, 8 digits),
@@ -117,6 +119,7 @@ pub fn spectrum_at(problem: &Problem, lambda2: &Rational, count: usize, step_ter
             .collect(),
         negative,
         pairs,
+        stopped: c.stopped,
     })
 }
 
@@ -228,11 +231,8 @@ fn first_event_in(
     coarse: bool,
     step_terms: usize,
 ) -> Result<Option<Event>> {
-    if has_sharp_tip(problem) {
-        return Err(AmdmError::invalid(
-            Parameter::Beta,
-            "the sharp tip (β = 1) is certified only without thrust",
-        ));
+    if let Some(reason) = crate::certify::sharp_tip_thrust_refusal(problem) {
+        return Err(AmdmError::invalid(Parameter::Beta, reason));
     }
     let track = modes;
     let count = modes + 1;
@@ -240,10 +240,15 @@ fn first_event_in(
     let mut a = from.clone();
     let mut spec_a = spectrum_at(problem, &a, count, step_terms)?;
     if spec_a.positive.len() < track {
-        return Err(AmdmError::limit_exceeded(
-            Parameter::Modes,
-            format!("only {} eigenvalues were certified at λ2 = {a}", spec_a.positive.len()),
-        ));
+        let found = format!("only {} eigenvalues were certified at λ2 = {a}", spec_a.positive.len());
+        // a proof cut short by the cap on the terms of a step names that cap
+        return Err(match spec_a.stopped.as_ref().filter(|s| s.term_ceiling_reached()) {
+            Some(why) => AmdmError::limit_exceeded(
+                Parameter::MaxTerms,
+                Message::text(found + ": ").then_message(why.message()),
+            ),
+            None => AmdmError::limit_exceeded(Parameter::Modes, found),
+        });
     }
     // a rigid-body root of λ2 = 0 that thrust moves off λ1 = 0: the scan
     // starts just above 0, where it is the lowest eigenvalue
@@ -717,7 +722,7 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32, step_terms
             return Err(not_proved(format!(
                 "the spectrum at λ2 = {:.10} was not certified: {}",
                 Float::with_val(64, l2),
-                cert.stopped.unwrap_or_default()
+                cert.stopped.map(|s| s.to_string()).unwrap_or_default()
             )));
         }
         Ok(cert.modes.iter().map(|m| mid_rational(&m.bounds)).collect::<Vec<_>>())
@@ -847,7 +852,7 @@ pub enum CoverStop {
     },
     /// A step of the cover failed (no negative eigenvalue proved, a model
     /// that could not be built); the reason is the step's own.
-    Step(String),
+    Step(AmdmError),
 }
 
 impl std::fmt::Display for CoverStop {
@@ -881,7 +886,7 @@ impl std::fmt::Display for CoverStop {
                 "the signs of D at the window edges are not proved over any λ2 cell of width 2^-{INSTABILITY_MIN_CELL_BITS} λ2 at λ2 = {:.6e} (is another eigenvalue close to the branch?)",
                 x(at)
             ),
-            CoverStop::Step(why) => f.write_str(why),
+            CoverStop::Step(why) => write!(f, "{why}"),
         }
     }
 }
@@ -935,7 +940,10 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
     let mut width = from.clone();
     let partial = |reached: &Rational, cells: usize, why: CoverStop| {
         if *reached == from {
-            Err(not_proved(why.to_string()))
+            Err(match why {
+                CoverStop::Step(e) => e,
+                other => not_proved(other.to_string()),
+            })
         } else {
             Ok(StaticInstability {
                 from: from.clone(),
@@ -959,7 +967,7 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
         let h = Rational::from(&l + &width).min(to.clone());
         let (proved, margin) = match cell_margin(problem, &l, &h, &negative_at, step_terms) {
             Ok(m) => m,
-            Err(why) => return partial(&l, cells, CoverStop::Step(why.to_string())),
+            Err(why) => return partial(&l, cells, CoverStop::Step(why)),
         };
         let cell = Rational::from(&h - &l);
         // the remainder is first order in the width: aim at a margin of 2
