@@ -744,25 +744,9 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32, step_terms
     // the disc only has to hold the window (no Cauchy estimate is used here),
     // and the smaller Λ the less the λ2 interval widens the model
     let lambda = power_of_two_at_least(&Float::with_val(64, &b));
-    let prec = 160;
-    let ring = TaylorModelRing::new(prec, choose_degree(problem, &lambda, prec), lambda.clone(), c.clone())
-        .with_lambda2_radius(w.clone());
-    let mut stats = ContinuationStats::default();
-    let det = determinant_model(problem, &ring, step_terms, &mut stats).map_err(|why| not_proved(why.to_string()))?;
-    let rem = det
-        .remainder()
-        .to_rational()
-        .ok_or_else(|| not_proved("the model's bound is not finite"))?;
+    let (det, rem) = model_over_cell(problem, &lambda, &c, &w, step_terms)?;
     for edge in [&a, &b] {
-        let u = Rational::from(edge / &lambda);
-        let mut value = Rational::new();
-        for coeff in det.coeffs().iter().rev() {
-            value *= &u;
-            value += coeff
-                .to_rational()
-                .ok_or_else(|| not_proved("a coefficient is not finite"))?;
-        }
-        if value.abs() <= rem {
+        if exact_value(&det, &lambda, edge)?.abs() <= rem {
             return Err(not_proved(format!(
                 "|D| is not proved away from 0 at the window edge λ1 = {:.8} over the bracket",
                 Float::with_val(64, edge)
@@ -770,6 +754,42 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32, step_terms
         }
     }
     Ok(CertifiedBracket { lo, hi, window: (a, b) })
+}
+
+/// One Taylor model of D on |λ1| ≤ Λ valid for every λ2 in [c − w, c + w]
+/// (`TaylorModelRing::with_lambda2_radius`, docs/method.md §6.6 step 3), at
+/// 160 bits, with its remainder E as an exact rational.
+fn model_over_cell(
+    problem: &Problem,
+    lambda: &Rational,
+    c: &Rational,
+    w: &Rational,
+    step_terms: usize,
+) -> Result<(TaylorModel, Rational)> {
+    let prec = 160;
+    let ring = TaylorModelRing::new(prec, choose_degree(problem, lambda, prec), lambda.clone(), c.clone())
+        .with_lambda2_radius(w.clone());
+    let mut stats = ContinuationStats::default();
+    let det = determinant_model(problem, &ring, step_terms, &mut stats).map_err(|why| not_proved(why.to_string()))?;
+    let rem = det
+        .remainder()
+        .to_rational()
+        .ok_or_else(|| not_proved("the model's bound is not finite"))?;
+    Ok((det, rem))
+}
+
+/// The model's polynomial P at λ1 = x (u = x/Λ), exactly (Horner in
+/// rationals on the MPFR coefficients, which are exact dyadics).
+fn exact_value(det: &TaylorModel, lambda: &Rational, x: &Rational) -> Result<Rational> {
+    let u = Rational::from(x / lambda);
+    let mut v = Rational::new();
+    for coeff in det.coeffs().iter().rev() {
+        v *= &u;
+        v += coeff
+            .to_rational()
+            .ok_or_else(|| not_proved("a coefficient is not finite"))?;
+    }
+    Ok(v)
 }
 
 /// A step of a proof about the critical thrust (a bracket, a range of static
@@ -858,29 +878,29 @@ pub enum CoverStop {
 impl std::fmt::Display for CoverStop {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let x = |r: &Rational| Float::with_val(64, r);
+        // what the widening allows at `at`, and what the rest would cost
+        let widening = |at: &Rational, width: &Rational, to: &Rational, limit: &str| {
+            let more = Rational::from(to - at) / width;
+            format!(
+                "the model's widening over a λ2 cell (first order, not cancelled) allows cells of only {:.3e} at λ2 = {:.6e}{limit}: about {:.0} more cells to λ2 = {:.6}",
+                x(width),
+                x(at),
+                x(&more).ceil().to_f64(),
+                x(to)
+            )
+        };
         match self {
-            CoverStop::Budget { at, width, to } => {
-                let more = Rational::from(to - at) / width;
-                write!(
-                    f,
-                    "the cover stopped after {INSTABILITY_TRIES} Taylor models: the model's widening over a λ2 cell (first order, not cancelled) allows cells of only {:.3e} at λ2 = {:.6}, about {:.0} more cells to λ2 = {:.6}",
-                    x(width),
-                    x(at),
-                    x(&more).ceil().to_f64(),
-                    x(to)
-                )
-            }
-            CoverStop::Widening { at, width, to } => {
-                let more = Rational::from(to - at) / width;
-                write!(
-                    f,
-                    "the model's widening over a λ2 cell (first order, not cancelled) allows cells of only {:.3e} at λ2 = {:.6e}, below 2^-{INSTABILITY_CELL_BITS} λ2: about {:.0} more cells to λ2 = {:.6}",
-                    x(width),
-                    x(at),
-                    x(&more).ceil().to_f64(),
-                    x(to)
-                )
-            }
+            CoverStop::Budget { at, width, to } => write!(
+                f,
+                "the cover stopped after {INSTABILITY_TRIES} Taylor models: {}",
+                widening(at, width, to, "")
+            ),
+            CoverStop::Widening { at, width, to } => f.write_str(&widening(
+                at,
+                width,
+                to,
+                &format!(", below 2^-{INSTABILITY_CELL_BITS} λ2"),
+            )),
             CoverStop::TooNarrow { at } => write!(
                 f,
                 "the signs of D at the window edges are not proved over any λ2 cell of width 2^-{INSTABILITY_MIN_CELL_BITS} λ2 at λ2 = {:.6e} (is another eigenvalue close to the branch?)",
@@ -1037,26 +1057,8 @@ fn cell_margin(
     let c = Rational::from(l + h) / 2u32;
     let w = Rational::from(h - l) / 2u32;
     let lambda = power_of_two_at_least(&Float::with_val(64, &Rational::from(-&a)));
-    let prec = 160;
-    let ring =
-        TaylorModelRing::new(prec, choose_degree(problem, &lambda, prec), lambda.clone(), c).with_lambda2_radius(w);
-    let mut stats = ContinuationStats::default();
-    let det = determinant_model(problem, &ring, step_terms, &mut stats).map_err(|why| not_proved(why.to_string()))?;
-    let rem = det
-        .remainder()
-        .to_rational()
-        .ok_or_else(|| not_proved("the model's bound is not finite"))?;
-    let value = |x: &Rational| -> Result<Rational> {
-        let u = Rational::from(x / &lambda);
-        let mut v = Rational::new();
-        for coeff in det.coeffs().iter().rev() {
-            v *= &u;
-            v += coeff
-                .to_rational()
-                .ok_or_else(|| not_proved("a coefficient is not finite"))?;
-        }
-        Ok(v)
-    };
+    let (det, rem) = model_over_cell(problem, &lambda, &c, &w, step_terms)?;
+    let value = |x: &Rational| exact_value(&det, &lambda, x);
     // the window edges: |D| is larger away from the root, so try the disc's
     // edge below and λ1 = 0 above (when it is no root) too
     let zero_ok = zero_root_order(problem, l, false) == 0 && zero_root_order(problem, h, false) == 0;
