@@ -10,6 +10,7 @@
 
 use super::continuation::{ContinuationStats, ModelFailure};
 use super::enclosure::determinant_model;
+use super::local::{LocalRefinement, model_cost, predicted_local_cost, refine_eigenvalue};
 use super::proof::{ProvedRoot, RootProof, Spectrum, number_spectrum, prove_roots, prove_spectrum, spectrum_of};
 use super::stop::ProofStop;
 use crate::boundary::has_sharp_tip;
@@ -175,6 +176,10 @@ pub struct TruncationBound {
     pub rigid_modes: usize,
     /// Whether the beam ends in a sharp tip (Frobenius expansion at η = 1).
     pub sharp_tip: bool,
+    /// The local models on which the eigenvalues were narrowed after this
+    /// pass proved their count and brackets (docs/method.md §5.10); `None`
+    /// when this pass's model itself gave the enclosures.
+    pub local: Option<LocalRefinement>,
 }
 
 /// Result of [`certify`].
@@ -337,7 +342,7 @@ fn run_pass(
 /// The reduced model of a pass for local refinement: P = Σ_{i≥k} a_i u^{i−k}
 /// and E ≥ |D/u^k − P| on the unit disc (remainder plus Σ_{i<k}|a_i|, by the
 /// maximum principle as in [`prove_roots`]), P enclosed at `work` bits.
-struct LocalModel {
+pub(super) struct LocalModel {
     coeffs: Vec<Float>,
     deriv: Vec<Float>,
     enclosure: IntervalPoly,
@@ -346,7 +351,7 @@ struct LocalModel {
 }
 
 impl LocalModel {
-    fn new(det: &TaylorModel, rigid: usize) -> Option<LocalModel> {
+    pub(super) fn new(det: &TaylorModel, rigid: usize) -> Option<LocalModel> {
         if det.coeffs().len() <= rigid || !det.remainder().is_finite() {
             return None;
         }
@@ -418,7 +423,7 @@ impl LocalModel {
 /// model, proved by an earlier pass) with a finer model: Newton finds where P
 /// meets ±E, and two points just outside, inside [lo, hi], where D has proved
 /// opposite signs enclose the eigenvalue (docs/method.md §5.8).
-fn refine_in_bracket(m: &LocalModel, lo: &Rational, hi: &Rational) -> Option<ProvedRoot> {
+pub(super) fn refine_in_bracket(m: &LocalModel, lo: &Rational, hi: &Rational) -> Option<ProvedRoot> {
     let w = m.work;
     let (lo_f, hi_f) = (Float::with_val(w, lo), Float::with_val(w, hi));
     let mid = Float::with_val(w, &lo_f + &hi_f) / 2u32;
@@ -481,6 +486,54 @@ fn refine_locally(det: &TaylorModel, rigid: usize, brackets: &[(Rational, Ration
         bound: m.bound.to_rational().unwrap_or_default(),
         scale,
         next_event: None,
+    }
+}
+
+/// What the local refinement of a pass's eigenvalues needs (docs/method.md
+/// §5.10).
+struct Refiner<'a> {
+    problem: &'a Problem,
+    lambda2: &'a Rational,
+    max_terms: usize,
+    coarse_prec: u32,
+    target_bits: u32,
+}
+
+impl Refiner<'_> {
+    /// One proved root (u of the pass's Λ) narrowed on local models, in u of
+    /// the same Λ; `None` when the refinement did not finish.
+    fn refine_root(&self, r: &ProvedRoot, lambda: &Rational, work: &mut LocalRefinement) -> Option<ProvedRoot> {
+        let lo = Rational::from(&r.lo * lambda);
+        let hi = Rational::from(&r.hi * lambda);
+        let (l, h) = refine_eigenvalue(
+            self.problem,
+            self.lambda2,
+            self.max_terms,
+            (&lo, &hi),
+            self.coarse_prec,
+            self.target_bits,
+            work,
+        )?;
+        Some(ProvedRoot {
+            lo: l / lambda,
+            hi: h / lambda,
+        })
+    }
+
+    /// The pass's proof with its first `modes` roots narrowed, or `None`
+    /// when one of them could not be.
+    fn refine_proof(
+        &self,
+        proof: &RootProof,
+        lambda: &Rational,
+        modes: usize,
+        work: &mut LocalRefinement,
+    ) -> Option<RootProof> {
+        let mut out = proof.clone();
+        for r in out.roots.iter_mut().take(modes) {
+            *r = self.refine_root(r, lambda, work)?;
+        }
+        Some(out)
     }
 }
 
@@ -589,7 +642,35 @@ pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
 /// assert!(c.modes[0].bounds.omega_lo > 3.5160152684 && c.modes[0].bounds.omega_hi < 3.5160152686);
 /// ```
 pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Result<Certificate> {
-    let mut cert = certify_in_passes(problem, lambda2, o)?;
+    certify_by(problem, lambda2, o, false)
+}
+
+/// [`certify`], narrowing the eigenvalues on local models about each one
+/// (docs/method.md §5.10) whatever a global fine pass is predicted to cost;
+/// the global fine passes remain the fallback when the local refinement does
+/// not finish.  The enclosures are proved the same way; only the route and
+/// the cost differ.
+///
+/// ```
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::certify::{certify_on_local_models, CertifyOptions};
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+/// let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Clamped, EndCondition::Free);
+/// let o = CertifyOptions { modes: 1, digits: 30, max_terms: 400, lambda1_degree: None };
+/// let c = certify_on_local_models(&problem, &Rational::new(), &o).unwrap();
+/// assert!(c.modes[0].certified && c.truncation.local.is_some());
+/// assert!(c.modes[0].bounds.omega_lo > 3.5160152684 && c.modes[0].bounds.omega_hi < 3.5160152686);
+/// ```
+pub fn certify_on_local_models(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Result<Certificate> {
+    certify_by(problem, lambda2, o, true)
+}
+
+/// [`certify`] or [`certify_on_local_models`] (`force_local`), with the note
+/// on a fixed λ1-degree.
+fn certify_by(problem: &Problem, lambda2: &Rational, o: &CertifyOptions, force_local: bool) -> Result<Certificate> {
+    let mut cert = certify_in_passes(problem, lambda2, o, force_local)?;
     // a fixed c below the one the range needs shows only as a large E: say so
     if let Some(degree) = o.lambda1_degree
         && !cert.complete()
@@ -611,7 +692,12 @@ pub fn certify(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Res
 
 /// [`certify`] without the note on a fixed λ1-degree: the coarse and the
 /// fine passes.
-fn certify_in_passes(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) -> Result<Certificate> {
+fn certify_in_passes(
+    problem: &Problem,
+    lambda2: &Rational,
+    o: &CertifyOptions,
+    force_local: bool,
+) -> Result<Certificate> {
     check_certify_options(o)?;
     let sharp = has_sharp_tip(problem);
     if sharp && problem.right != EndCondition::Free {
@@ -678,13 +764,13 @@ fn certify_in_passes(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) 
             coarse_passes,
             o,
             Some(why),
+            None,
         ));
     };
-    // a coarse pass that already reached the digits asked is the answer
-    let coarse_roots = &coarse.proof.roots[..o.modes];
-    if coarse_roots.iter().all(|r| narrow_enough(&r.lo, &r.hi, o.digits)) {
-        return Ok(finish(
-            Some(coarse),
+    // the certificate of the coarse pass's model (its roots narrowed or not)
+    let from_coarse = |pass: Pass, local: Option<(&Refiner<'_>, LocalRefinement)>| {
+        finish(
+            Some(pass),
             &lambda,
             coarse_prec,
             rigid,
@@ -692,7 +778,13 @@ fn certify_in_passes(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) 
             coarse_passes,
             o,
             None,
-        ));
+            local,
+        )
+    };
+    // a coarse pass that already reached the digits asked is the answer
+    let coarse_roots = &coarse.proof.roots[..o.modes];
+    if coarse_roots.iter().all(|r| narrow_enough(&r.lo, &r.hi, o.digits)) {
+        return Ok(from_coarse(coarse, None));
     }
     // the widths the coarse pass reached tell the bits the fine pass needs
     let achieved = coarse
@@ -705,8 +797,33 @@ fn certify_in_passes(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) 
         .unwrap_or(0)
         .max(0) as u32;
     let top = Float::with_val(64, &Rational::from(&lambda * &coarse.proof.roots[o.modes - 1].hi));
+    let fine_lambda = power_of_two_at_least(&Float::with_val(64, &top * 2u32));
+    let fine_prec = coarse_prec + target_bits.saturating_sub(achieved) + FINE_MARGIN_BITS;
+    // refine each eigenvalue on local models about it (docs/method.md §5.10);
+    // global fine passes remain the route when that fails or c is fixed
+    let refiner = Refiner {
+        problem,
+        lambda2,
+        max_terms: o.max_terms,
+        coarse_prec,
+        target_bits: target_bits + 1,
+    };
+    // when predicted cheaper than a global fine pass
+    let in_lambda1: Vec<(Rational, Rational)> = coarse_roots
+        .iter()
+        .map(|r| (Rational::from(&r.lo * &lambda), Rational::from(&r.hi * &lambda)))
+        .collect();
+    let global_cost = model_cost(choose_degree(problem, &fine_lambda, fine_prec), fine_prec);
+    if o.lambda1_degree.is_none()
+        && (force_local || predicted_local_cost(problem, &in_lambda1, coarse_prec, target_bits + 1) < global_cost)
+    {
+        let mut work = LocalRefinement::default();
+        if let Some(proof) = refiner.refine_proof(&coarse.proof, &lambda, o.modes, &mut work) {
+            return Ok(from_coarse(Pass { proof, ..coarse }, Some((&refiner, work))));
+        }
+    }
     let coarse_lambda = lambda.clone();
-    lambda = power_of_two_at_least(&Float::with_val(64, &top * 2u32));
+    lambda = fine_lambda;
     // the coarse pass proved the count and a bracket of each eigenvalue; the
     // fine passes only narrow them (in u of the fine Λ)
     let rescale = Rational::from(&coarse_lambda / &lambda);
@@ -715,7 +832,7 @@ fn certify_in_passes(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) 
         .map(|r| (Rational::from(&r.lo * &rescale), Rational::from(&r.hi * &rescale)))
         .collect();
     // fine passes
-    let mut prec = coarse_prec + target_bits.saturating_sub(achieved) + FINE_MARGIN_BITS;
+    let mut prec = fine_prec;
     let mut passes = coarse_passes;
     let mut last: Option<Pass> = None;
     for _ in 0..MAX_PASSES {
@@ -744,6 +861,7 @@ fn certify_in_passes(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) 
                     passes,
                     o,
                     Some(ProofStop::Model(why)),
+                    None,
                 ));
             }
         };
@@ -757,7 +875,7 @@ fn certify_in_passes(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) 
         let complete = pass.proof.roots.len() >= o.modes;
         let narrow = pass.proof.roots.iter().all(|r| narrow_enough(&r.lo, &r.hi, o.digits));
         if complete && narrow {
-            return Ok(finish(Some(pass), &lambda, prec, rigid, sharp, passes, o, None));
+            return Ok(finish(Some(pass), &lambda, prec, rigid, sharp, passes, o, None, None));
         }
         // raise the precision by the deficit (at least by half)
         let deficit = (widest + target_bits as i64 + i64::from(FINE_MARGIN_BITS) - 8).max(0) as u32;
@@ -769,7 +887,7 @@ fn certify_in_passes(problem: &Problem, lambda2: &Rational, o: &CertifyOptions) 
             last = Some(pass);
         }
     }
-    Ok(finish(last, &lambda, prec, rigid, sharp, passes, o, None))
+    Ok(finish(last, &lambda, prec, rigid, sharp, passes, o, None, None))
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -782,19 +900,25 @@ fn finish(
     passes: usize,
     o: &CertifyOptions,
     failure: Option<ProofStop>,
+    local: Option<(&Refiner<'_>, LocalRefinement)>,
 ) -> Certificate {
     let target_bits = i64::from(crate::roots::bits_for_digits(o.digits)) + 1;
     let out_prec = target_bits as u32 + 64;
     let determinant = pass.as_ref().map(|p| p.determinant.clone());
     // the rest of the spectrum from the same model, and the one numbering
     let mut spectrum = pass.as_ref().map(|p| {
-        let sp = prove_spectrum(
-            &p.determinant,
-            rigid,
-            &p.proof,
-            &Rational::from(U_END),
-            target_bits as u32 + 1,
-        );
+        // on the local route the walk only brackets the negative eigenvalues,
+        // which are then narrowed like the positive ones
+        let walk_bits = if local.is_some() { 24 } else { target_bits as u32 + 1 };
+        let mut sp = prove_spectrum(&p.determinant, rigid, &p.proof, &Rational::from(U_END), walk_bits);
+        if let Some((refiner, _)) = &local {
+            let mut work = LocalRefinement::default();
+            for r in sp.negative.iter_mut() {
+                if let Some(narrow) = refiner.refine_root(r, lambda, &mut work) {
+                    *r = narrow;
+                }
+            }
+        }
         spectrum_of(
             &sp,
             &p.determinant,
@@ -842,6 +966,7 @@ fn finish(
                 total_terms: p.stats.total_terms,
                 rigid_modes: rigid,
                 sharp_tip: sharp,
+                local: local.as_ref().map(|(_, w)| w.clone()),
             };
             (modes, stopped, t)
         }
@@ -859,6 +984,7 @@ fn finish(
                 total_terms: 0,
                 rigid_modes: rigid,
                 sharp_tip: sharp,
+                local: None,
             },
         ),
     };

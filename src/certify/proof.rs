@@ -21,7 +21,9 @@
 
 use super::stop::ProofStop;
 use crate::poly::{zpoly_derivative, zpoly_eval};
-use crate::roots::{AdaptiveSign, Dyadic, IsolatingInterval, SturmSequence, isolate_roots_in, refine_root};
+use crate::roots::{
+    AdaptiveSign, Dyadic, IsolatingInterval, SturmSequence, descartes_root_free, isolate_roots_in, refine_root,
+};
 use crate::series::TaylorModel;
 use rug::float::Round;
 use rug::{Float, Integer, Rational};
@@ -209,6 +211,10 @@ fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
     let bands = [Band::new(upper), Band::new(lower)];
     let mut events: Vec<Event> = Vec::new();
     for (b, kind) in bands.iter().zip([1, -1]) {
+        if descartes_root_free(&b.poly, end) {
+            // no band edge in [0, end]: nothing to isolate
+            continue;
+        }
         let sturm = SturmSequence::new(&b.poly);
         if sturm.polynomial().len() != b.poly.len() {
             return done(Vec::new(), Some(ProofStop::BandEdgeTouched), false, Some(zero));
@@ -421,7 +427,11 @@ pub fn prove_spectrum(
     let rho = dyadic_between(&gap_bottom, &Rational::from(&gap_top).min(neg_end.clone()));
     let disc = match rho {
         None => Err(ProofStop::NoSeparatingCircle),
-        Some(rho) => winding_count(&s, &rho).map(|z| (rho, z)),
+        Some(rho) => match super::winding::winding_count(&s.n, &s.ebar, &rho) {
+            Some(z) => Ok(z),
+            None => winding_count(&s, &rho),
+        }
+        .map(|z| (rho, z)),
     };
     let complex_count = match &disc {
         Ok((rho, z)) => {
