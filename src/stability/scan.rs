@@ -5,17 +5,20 @@
 //!    eigenvalues λ1 (each enclosure proved, the mode index proved) at grid
 //!    points.  A step is accepted when every tracked eigenvalue moved by less
 //!    than a third of its distance to its neighbours, so the branches are
-//!    matched unambiguously; otherwise the step is halved.  Near a coalescence
-//!    the merging pair moves like √(λ2* − λ2), the steps shrink onto it, and
-//!    the cell where two neighbours disappear together is the flutter bracket;
-//!    the lowest eigenvalue falling to 0 and disappearing is divergence.
+//!    matched unambiguously; otherwise the step is halved (and doubled after
+//!    a step that used under a quarter of that room).  The first step where
+//!    the proved counts change cleanly (one more negative eigenvalue, or one
+//!    more complex pair with one adjacent pair gone) is the cell handed to the
+//!    refinement; when that fails, or the change is not clean, the cell is
+//!    halved to 2^-12 λ2 first: two neighbours disappearing together is
+//!    flutter, the lowest eigenvalue falling below 0 is divergence.
 //! 2. **Refinement.** In the bracket the determinant is formed as a Taylor
 //!    model in λ1 (`certify::determinant_model`: every series tail and
 //!    rounding bounded), and the secant (Illinois) method is run on
 //!    h(λ2) = P(u_e)/P''(u_e), u_e the critical point of P between the merging
 //!    pair: h < 0 while the pair is real, h > 0 past the coalescence, h = 0
 //!    where P = P' = 0.  For divergence h is the constant term of P with the
-//!    rigid-body order divided out.
+//!    rigid-body order divided out, on the unit disc in λ1.
 //! 3. **Convergence.** The refinement is repeated at 1.5 times the precision;
 //!    the two results must agree to the digits asked.
 //!
@@ -36,7 +39,7 @@ use std::cell::RefCell;
 /// Digits of the scan's spectra (enough to match branches).
 const SCAN_DIGITS: u32 = 8;
 /// The scan's largest step is B / STEPS_PER_RANGE.
-const STEPS_PER_RANGE: u32 = 256;
+const STEPS_PER_RANGE: u32 = 64;
 /// Cells narrower than 2^-CELL_BITS · λ2 end the scan's bisection.
 const CELL_BITS: u32 = 12;
 
@@ -136,6 +139,18 @@ fn spacing(a: &[Float], j: usize) -> Float {
     }
 }
 
+/// The room a branch has to move while it is still matched: the distance
+/// from a[j] to its nearest neighbouring eigenvalue.  λ1 = 0 is no
+/// neighbour here (unlike [`spacing`]): a branch crossing it changes the
+/// proved count of negative eigenvalues, which the scan sees anyway.
+fn match_room(a: &[Float], j: usize) -> Float {
+    if j == 0 && a.len() > 1 {
+        Float::with_val(128, &a[1] - &a[0])
+    } else {
+        spacing(a, j)
+    }
+}
+
 /// True when `b` continues `a` branch by branch on the first `track` modes.
 fn continues(a: &[Float], b: &[Float], track: usize) -> bool {
     if a.len() < track || b.len() < track {
@@ -143,7 +158,7 @@ fn continues(a: &[Float], b: &[Float], track: usize) -> bool {
     }
     (0..track).all(|j| {
         let moved = Float::with_val(128, &b[j] - &a[j]).abs();
-        moved * 3u32 < spacing(a, j)
+        moved * 3u32 < match_room(a, j)
     })
 }
 
@@ -161,24 +176,59 @@ fn first_thrust(max_thrust: &Rational) -> Rational {
 /// eigenvalues and complex pairs, so a branch that moves fast without meeting
 /// another does not count.
 pub fn first_event(problem: &Problem, modes: usize, max_thrust: &Rational, step_terms: usize) -> Result<Option<Event>> {
-    first_event_in(
-        problem,
-        modes,
-        &Rational::new(),
-        max_thrust,
-        STEPS_PER_RANGE,
-        step_terms,
-    )
+    let h_max = Rational::from(max_thrust / STEPS_PER_RANGE);
+    first_event_in(problem, modes, &Rational::new(), max_thrust, &h_max, true, step_terms)
 }
 
-/// [`first_event`] on [from, to] with steps up to (to − from)/steps; the
-/// rigid-body start of λ2 = 0⁺ is looked at only when `from` is 0.
+/// How the scan ends on a change of the counts.
+fn clean_event(
+    spec_a: &ScanSpectrum,
+    spec_b: &ScanSpectrum,
+    track: usize,
+    modes: usize,
+) -> Option<(CriticalKind, usize)> {
+    let (pa, pb) = (&spec_a.positive, &spec_b.positive);
+    let matches = |i: usize, k: usize| {
+        pb.get(i)
+            .zip(pa.get(k))
+            .is_some_and(|(x, y)| Float::with_val(128, x - y).abs() * 3u32 < spacing(pa, k))
+    };
+    let negatives = spec_a.negative.len();
+    match (spec_a.pairs, spec_b.pairs) {
+        (Some(x), Some(y)) if y == x && spec_b.negative.len() == negatives + 1 => {
+            // the lowest positive one went below 0; the others continue
+            (0..track.saturating_sub(1))
+                .all(|i| matches(i, i + 1))
+                .then_some((CriticalKind::Divergence, 0))
+        }
+        (Some(x), Some(y)) if y == x + 1 && spec_b.negative.len() == negatives => {
+            // exactly one adjacent pair (j, j+1) left the real axis
+            let fits: Vec<usize> = (0..modes.saturating_sub(1))
+                .filter(|&j| {
+                    pa.len() > j + 1
+                        && (0..j).all(|i| matches(i, i))
+                        && (j..track.saturating_sub(2)).all(|i| matches(i, i + 2))
+                })
+                .collect();
+            (fits.len() == 1).then(|| (CriticalKind::Flutter, fits[0]))
+        }
+        _ => None,
+    }
+}
+
+/// [`first_event`] on [from, to] with steps up to `h_max`; the rigid-body
+/// start of λ2 = 0⁺ is looked at only when `from` is 0.  With `coarse`, a
+/// step where the proved counts change in one clean way ([`clean_event`]:
+/// one more negative eigenvalue and the rest continuing, or one more complex
+/// pair and exactly one adjacent pair gone) ends the scan at once, however
+/// wide; otherwise the cell is halved down to 2^-CELL_BITS λ2 first.
 fn first_event_in(
     problem: &Problem,
     modes: usize,
     from: &Rational,
     max_thrust: &Rational,
-    steps: u32,
+    h_max: &Rational,
+    coarse: bool,
     step_terms: usize,
 ) -> Result<Option<Event>> {
     if let Some(reason) = crate::certify::sharp_tip_thrust_refusal(problem) {
@@ -227,7 +277,7 @@ fn first_event_in(
         a = start;
         spec_a = spec;
     }
-    let h_max = Rational::from(max_thrust - &a) / steps;
+    let h_max = h_max.clone();
     let mut h = h_max.clone();
     while a < *max_thrust {
         let b = Rational::from(&a + &h).min(max_thrust.clone());
@@ -235,10 +285,59 @@ fn first_event_in(
         evaluations += 1;
         let same_counts = spec_b.negative.len() == spec_a.negative.len() && spec_b.pairs == spec_a.pairs;
         if same_counts && continues(&spec_a.positive, &spec_b.positive, track) {
+            // the next step from the largest move relative to what the
+            // matching allows (a rejected step costs a spectrum): doubled
+            // below a quarter of it, else kept (never shrunk here, so a branch
+            // falling to λ1 = 0 is crossed, not approached); steps stay
+            // h_max·2^-k, so every λ2 is a short dyadic multiple of it
+            let worst = (0..track)
+                .map(|j| {
+                    let moved = Float::with_val(64, &spec_b.positive[j] - &spec_a.positive[j]).abs() * 3u32;
+                    (moved / match_room(&spec_a.positive, j)).to_f64()
+                })
+                .fold(0.0f64, f64::max);
+            if worst < 0.25 {
+                h = Rational::from(&h * 2u32).min(h_max.clone());
+            }
             a = b;
             spec_a = spec_b;
-            h = Rational::from(&h * 2u32).min(h_max.clone());
             continue;
+        }
+        let (pa, pb) = (&spec_a.positive, &spec_b.positive);
+        let negatives = spec_a.negative.len();
+        let event = |kind: CriticalKind, j: usize| {
+            let lambda1 = match kind {
+                CriticalKind::Divergence => Float::with_val(128, 0),
+                CriticalKind::Flutter => Float::with_val(128, &pa[j] + &pa[j + 1]) / 2u32,
+            };
+            let above = match kind {
+                CriticalKind::Divergence => pa.get(1).cloned().unwrap_or_else(|| pa[0].clone() * 2u32),
+                CriticalKind::Flutter => pa
+                    .get(j + 2)
+                    .cloned()
+                    .unwrap_or_else(|| Float::with_val(128, &pa[j + 1] * 2u32)),
+            };
+            let modes = match kind {
+                CriticalKind::Divergence => (negatives + 1, negatives + 1),
+                CriticalKind::Flutter => (negatives + j + 1, negatives + j + 2),
+            };
+            Event {
+                kind,
+                modes,
+                positive_position: j + 1,
+                from_zero_thrust: false,
+                lo: a.clone(),
+                hi: b.clone(),
+                lambda1,
+                lambda1_above: above,
+                evaluations,
+            }
+        };
+        if coarse
+            && !same_counts
+            && let Some((kind, j)) = clean_event(&spec_a, &spec_b, track, modes)
+        {
+            return Ok(Some(event(kind, j)));
         }
         let scale = Rational::from(b.abs_ref()).max(Rational::from(1));
         if Rational::from(&b - &a) > scale >> CELL_BITS {
@@ -246,20 +345,8 @@ fn first_event_in(
             continue;
         }
         // a cell too narrow to split further: classify what changed
-        let (pa, pb) = (&spec_a.positive, &spec_b.positive);
-        let negatives = spec_a.negative.len();
         if spec_b.negative.len() > negatives {
-            return Ok(Some(Event {
-                kind: CriticalKind::Divergence,
-                modes: (negatives + 1, negatives + 1),
-                positive_position: 1,
-                from_zero_thrust: false,
-                lo: a,
-                hi: b,
-                lambda1: Float::with_val(128, 0),
-                lambda1_above: pa.get(1).cloned().unwrap_or_else(|| pa[0].clone() * 2u32),
-                evaluations,
-            }));
+            return Ok(Some(event(CriticalKind::Divergence, 0)));
         }
         let more_pairs = match (spec_a.pairs, spec_b.pairs) {
             (Some(x), Some(y)) => y > x,
@@ -274,22 +361,7 @@ fn first_event_in(
                 })
                 .unwrap_or(0);
             if j + 1 < modes && pa.len() > j + 1 {
-                let pair = Float::with_val(128, &pa[j] + &pa[j + 1]) / 2u32;
-                let above = pa
-                    .get(j + 2)
-                    .cloned()
-                    .unwrap_or_else(|| Float::with_val(128, &pa[j + 1] * 2u32));
-                return Ok(Some(Event {
-                    kind: CriticalKind::Flutter,
-                    modes: (negatives + j + 1, negatives + j + 2),
-                    positive_position: j + 1,
-                    from_zero_thrust: false,
-                    lo: a,
-                    hi: b,
-                    lambda1: pair,
-                    lambda1_above: above,
-                    evaluations,
-                }));
+                return Ok(Some(event(CriticalKind::Flutter, j)));
             }
         }
         // a pair appearing (complex → real), a change above the tracked
@@ -344,10 +416,9 @@ impl Model<'_> {
         let p: Vec<Float> = det.coeffs()[self.rigid.min(det.coeffs().len())..].to_vec();
         let prec = self.prec;
         if kind == CriticalKind::Divergence {
-            let scale = p
-                .iter()
-                .fold(Float::new(prec), |s, c| s + Float::with_val(prec, c.abs_ref()));
-            return Ok((Float::with_val(prec, &p[0] / &scale), Float::new(prec)));
+            // the coefficient of λ1^k itself: smooth in λ2 (a quotient by the
+            // other coefficients would flatten it to ±1 on a small disc)
+            return Ok((p[0].clone(), Float::new(prec)));
         }
         // Newton on P'(u) = 0 from the guess
         let mut u = u_guess.clone();
@@ -382,11 +453,22 @@ pub struct Refined {
 }
 
 /// Refine the event's cell to 2^-bits relative by Illinois on h(λ2) at
-/// working precision `prec`.
-fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32, step_terms: usize) -> Result<Refined> {
-    // Λ only has to hold the meeting point (no proof is drawn here)
+/// working precision `prec`; with `near` (a refinement at another precision
+/// or to fewer bits), its bracket widened by 2^-bits relative is tried first,
+/// and the whole cell only when h does not change sign there.
+fn refine_at(
+    problem: &Problem,
+    e: &Event,
+    bits: u32,
+    prec: u32,
+    step_terms: usize,
+    near: Option<&Refined>,
+) -> Result<Refined> {
+    // Λ only has to hold the meeting point (no proof is drawn here); for
+    // divergence only the coefficient of λ1^k is read, whose sign does not
+    // depend on Λ, and a small disc needs a low λ1-degree
     let top = if e.kind == CriticalKind::Divergence {
-        Float::with_val(64, &e.lambda1_above)
+        Float::with_val(64, 1)
     } else {
         Float::with_val(64, &e.lambda1 * 1.5f64)
     };
@@ -418,6 +500,39 @@ fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32, step_terms: usi
             }
         }
     };
+    if let Some(r) = near {
+        let c = centre_of(r);
+        let slack = Rational::from(c.abs_ref()) >> (bits + 8);
+        let lo = Rational::from(&r.lambda2_lo - &slack).max(e.lo.clone());
+        let hi = Rational::from(&r.lambda2_hi + &slack).min(e.hi.clone());
+        *u.borrow_mut() = Float::with_val(prec, &r.lambda1) / Float::with_val(prec, &lambda);
+        let (sa, _) = h(&lo);
+        let (sb, _) = h(&hi);
+        if let Some(err) = failure.borrow_mut().take() {
+            return Err(err);
+        }
+        if sa != 0 && sb != 0 && sa != sb {
+            // a bracket already within the resolution (plus the slack) is the
+            // result; a wider one (`near` refined to fewer bits) is refined
+            let resolution = Rational::from(c.abs_ref()) >> bits;
+            let (a, b) = if Rational::from(&hi - &lo) <= resolution + slack * 2u32 {
+                (lo, hi)
+            } else {
+                refine_bracket(&h, lo, hi, bits, prec)
+            };
+            if let Some(err) = failure.borrow_mut().take() {
+                return Err(err);
+            }
+            let u = u.into_inner();
+            return Ok(Refined {
+                lambda2_lo: a,
+                lambda2_hi: b,
+                lambda1: Float::with_val(prec, &u * Float::with_val(prec, &lambda)),
+                precision: prec,
+            });
+        }
+        *u.borrow_mut() = Float::with_val(prec, &e.lambda1) / Float::with_val(prec, &lambda);
+    }
     let (sa, _) = h(&e.lo);
     let (sb, _) = h(&e.hi);
     if let Some(err) = failure.borrow_mut().take() {
@@ -451,8 +566,9 @@ fn refine_at(problem: &Problem, e: &Event, bits: u32, prec: u32, step_terms: usi
 pub fn refine(problem: &Problem, e: &Event, digits: u32, step_terms: usize) -> Result<(Refined, Refined, bool)> {
     let bits = crate::roots::bits_for_digits(digits) + 4;
     let prec = bits + 80;
-    let first = refine_at(problem, e, bits, prec, step_terms)?;
-    let second = refine_at(problem, e, bits, prec + prec / 2, step_terms)?;
+    let first = refine_at(problem, e, bits, prec, step_terms, None)?;
+    // the check at 1.5 times the precision starts from the first bracket
+    let second = refine_at(problem, e, bits, prec + prec / 2, step_terms, Some(&first))?;
     let centre = |r: &Refined| Rational::from(&r.lambda2_lo + &r.lambda2_hi) / 2u32;
     let diff = (centre(&first) - centre(&second)).abs();
     let agree = diff <= Rational::from(centre(&second).abs_ref()) >> (bits - 2);
@@ -472,6 +588,18 @@ pub struct CertifiedBracket {
     pub hi: Rational,
     /// The λ1 window (a, b).
     pub window: (Rational, Rational),
+}
+
+/// The half-width of a proved bracket around the refined centre c: c·10^-digits/2
+/// less twice the refinement's resolution c·2^-bits (so brackets around two
+/// refinements of the same root, each within its resolution, nest), and never
+/// below the refinement's own last bracket.
+fn bracket_half_width(c: &Rational, r: &Refined, digits: u32) -> Rational {
+    let ten = Rational::from(rug::Integer::from(rug::Integer::u_pow_u(10, digits)));
+    let bits = crate::roots::bits_for_digits(digits) + 4;
+    let resolution = Rational::from(c.abs_ref()) >> bits;
+    let half = Rational::from(c.abs_ref()) / ten / 2u32 - resolution * 2u32;
+    half.max(Rational::from(&r.lambda2_hi - &r.lambda2_lo))
 }
 
 fn centre_of(r: &Refined) -> Rational {
@@ -508,7 +636,7 @@ pub fn certify_bracket(
             r
         } else {
             let bits = crate::roots::bits_for_digits(digits + extra) + 4;
-            refined = refine_at(problem, e, bits, bits + 80, step_terms)?;
+            refined = refine_at(problem, e, bits, bits + 80, step_terms, Some(r))?;
             &refined
         };
         match bracket_at(problem, e, r, digits + extra, step_terms) {
@@ -554,9 +682,7 @@ fn sign_at_zero(problem: &Problem, lambda2: &Rational, step_terms: usize) -> Res
 /// eigenvalue at some λ2 ∈ (lo, hi).
 fn divergence_bracket(problem: &Problem, r: &Refined, digits: u32, step_terms: usize) -> Result<CertifiedBracket> {
     let c = centre_of(r);
-    let ten = Rational::from(rug::Integer::from(rug::Integer::u_pow_u(10, digits)));
-    let half = Rational::from(c.abs_ref()) / ten / 2u32;
-    let w = half.max(Rational::from(&r.lambda2_hi - &r.lambda2_lo));
+    let w = bracket_half_width(&c, r, digits);
     let (lo, hi) = (Rational::from(&c - &w), Rational::from(&c + &w));
     if lo <= 0 {
         return Err(not_proved(
@@ -581,9 +707,7 @@ fn divergence_bracket(problem: &Problem, r: &Refined, digits: u32, step_terms: u
 
 fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32, step_terms: usize) -> Result<CertifiedBracket> {
     let c = centre_of(r);
-    let ten = Rational::from(rug::Integer::from(rug::Integer::u_pow_u(10, digits)));
-    let half = Rational::from(c.abs_ref()) / ten / 2u32;
-    let w = half.max(Rational::from(&r.lambda2_hi - &r.lambda2_lo));
+    let w = bracket_half_width(&c, r, digits);
     let (lo, hi) = (Rational::from(&c - &w), Rational::from(&c + &w));
     let p = e.positive_position;
     let run = |l2: &Rational, modes: usize, digits: u32| {
@@ -620,25 +744,9 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32, step_terms
     // the disc only has to hold the window (no Cauchy estimate is used here),
     // and the smaller Λ the less the λ2 interval widens the model
     let lambda = power_of_two_at_least(&Float::with_val(64, &b));
-    let prec = 160;
-    let ring = TaylorModelRing::new(prec, choose_degree(problem, &lambda, prec), lambda.clone(), c.clone())
-        .with_lambda2_radius(w.clone());
-    let mut stats = ContinuationStats::default();
-    let det = determinant_model(problem, &ring, step_terms, &mut stats).map_err(|why| not_proved(why.to_string()))?;
-    let rem = det
-        .remainder()
-        .to_rational()
-        .ok_or_else(|| not_proved("the model's bound is not finite"))?;
+    let (det, rem) = model_over_cell(problem, &lambda, &c, &w, step_terms)?;
     for edge in [&a, &b] {
-        let u = Rational::from(edge / &lambda);
-        let mut value = Rational::new();
-        for coeff in det.coeffs().iter().rev() {
-            value *= &u;
-            value += coeff
-                .to_rational()
-                .ok_or_else(|| not_proved("a coefficient is not finite"))?;
-        }
-        if value.abs() <= rem {
+        if exact_value(&det, &lambda, edge)?.abs() <= rem {
             return Err(not_proved(format!(
                 "|D| is not proved away from 0 at the window edge λ1 = {:.8} over the bracket",
                 Float::with_val(64, edge)
@@ -646,6 +754,42 @@ fn bracket_at(problem: &Problem, e: &Event, r: &Refined, digits: u32, step_terms
         }
     }
     Ok(CertifiedBracket { lo, hi, window: (a, b) })
+}
+
+/// One Taylor model of D on |λ1| ≤ Λ valid for every λ2 in [c − w, c + w]
+/// (`TaylorModelRing::with_lambda2_radius`, docs/method.md §6.6 step 3), at
+/// 160 bits, with its remainder E as an exact rational.
+fn model_over_cell(
+    problem: &Problem,
+    lambda: &Rational,
+    c: &Rational,
+    w: &Rational,
+    step_terms: usize,
+) -> Result<(TaylorModel, Rational)> {
+    let prec = 160;
+    let ring = TaylorModelRing::new(prec, choose_degree(problem, lambda, prec), lambda.clone(), c.clone())
+        .with_lambda2_radius(w.clone());
+    let mut stats = ContinuationStats::default();
+    let det = determinant_model(problem, &ring, step_terms, &mut stats).map_err(|why| not_proved(why.to_string()))?;
+    let rem = det
+        .remainder()
+        .to_rational()
+        .ok_or_else(|| not_proved("the model's bound is not finite"))?;
+    Ok((det, rem))
+}
+
+/// The model's polynomial P at λ1 = x (u = x/Λ), exactly (Horner in
+/// rationals on the MPFR coefficients, which are exact dyadics).
+fn exact_value(det: &TaylorModel, lambda: &Rational, x: &Rational) -> Result<Rational> {
+    let u = Rational::from(x / lambda);
+    let mut v = Rational::new();
+    for coeff in det.coeffs().iter().rev() {
+        v *= &u;
+        v += coeff
+            .to_rational()
+            .ok_or_else(|| not_proved("a coefficient is not finite"))?;
+    }
+    Ok(v)
 }
 
 /// A step of a proof about the critical thrust (a bracket, a range of static
@@ -690,30 +834,110 @@ pub struct StaticInstability {
     /// λ2 cells of the cover, each with its own window (a, b), b ≤ 0.
     pub cells: usize,
     /// Why the cover stopped short of the thrust asked (`None`: it did not).
-    pub stopped: Option<AmdmError>,
+    pub stopped: Option<CoverStop>,
 }
 
-/// Cells of the static-instability cover: geometric from `to`·2^-16 up.
+/// Why a cover of static instability ([`prove_static_instability`]) stopped
+/// short of the thrust asked.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CoverStop {
+    /// The cover used its budget of [`INSTABILITY_TRIES`] models; `width`
+    /// is the last cell width the model's widening allowed at λ2 = `at`, so
+    /// about `(thrust asked − at)/width` more cells would be needed.
+    Budget {
+        /// Where the cover stood.
+        at: Rational,
+        /// The last cell width that the edge signs allowed there.
+        width: Rational,
+        /// The thrust asked.
+        to: Rational,
+    },
+    /// The width the last proved cell's margin allows at λ2 = `at` is below
+    /// 2^-[`INSTABILITY_CELL_BITS`] λ2: the model's widening makes the cover
+    /// too costly to go on (about `(to − at)/width` more cells).
+    Widening {
+        /// Where the cover stood.
+        at: Rational,
+        /// The next cell width the margin allowed there.
+        width: Rational,
+        /// The thrust asked.
+        to: Rational,
+    },
+    /// A cell that failed at λ2 = `at` was retried down to
+    /// 2^-[`INSTABILITY_MIN_CELL_BITS`] λ2 without a proof (an eigenvalue
+    /// close to a window edge).
+    TooNarrow {
+        /// Where the cover stood.
+        at: Rational,
+    },
+    /// A step of the cover failed (no negative eigenvalue proved, a model
+    /// that could not be built); the reason is the step's own.
+    Step(AmdmError),
+}
+
+impl std::fmt::Display for CoverStop {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let x = |r: &Rational| Float::with_val(64, r);
+        // what the widening allows at `at`, and what the rest would cost
+        let widening = |at: &Rational, width: &Rational, to: &Rational, limit: &str| {
+            let more = Rational::from(to - at) / width;
+            format!(
+                "the model's widening over a λ2 cell (first order, not cancelled) allows cells of only {:.3e} at λ2 = {:.6e}{limit}: about {:.0} more cells to λ2 = {:.6}",
+                x(width),
+                x(at),
+                x(&more).ceil().to_f64(),
+                x(to)
+            )
+        };
+        match self {
+            CoverStop::Budget { at, width, to } => write!(
+                f,
+                "the cover stopped after {INSTABILITY_TRIES} Taylor models: {}",
+                widening(at, width, to, "")
+            ),
+            CoverStop::Widening { at, width, to } => f.write_str(&widening(
+                at,
+                width,
+                to,
+                &format!(", below 2^-{INSTABILITY_CELL_BITS} λ2"),
+            )),
+            CoverStop::TooNarrow { at } => write!(
+                f,
+                "the signs of D at the window edges are not proved over any λ2 cell of width 2^-{INSTABILITY_MIN_CELL_BITS} λ2 at λ2 = {:.6e} (is another eigenvalue close to the branch?)",
+                x(at)
+            ),
+            CoverStop::Step(why) => write!(f, "{why}"),
+        }
+    }
+}
+
+/// The cover starts at `to`·2^-INSTABILITY_OCTAVES.
 const INSTABILITY_OCTAVES: u32 = 16;
-/// Largest bisection depth of one octave.
-const INSTABILITY_DEPTH: u32 = 12;
-/// Most cells of one cover (each costs a certified spectrum and a model).
-const INSTABILITY_CELLS: usize = 600;
+/// A proved cell whose margin allows a next width below
+/// 2^-INSTABILITY_CELL_BITS λ2 stops the cover ([`CoverStop::Widening`]).
+pub const INSTABILITY_CELL_BITS: u32 = 12;
+/// A failed cell retried below 2^-INSTABILITY_MIN_CELL_BITS λ2 stops the
+/// cover ([`CoverStop::TooNarrow`]).
+pub const INSTABILITY_MIN_CELL_BITS: u32 = 20;
+/// Most Taylor models one cover builds (each also costs a certified
+/// spectrum; together a few seconds), proved cells and failed tries alike.
+pub const INSTABILITY_TRIES: usize = 200;
 
 /// Prove that D(·, λ2) has a zero λ1 < 0 for every λ2 in [to·2^-16, to]: the
-/// range is covered by cells [l, h]; in each, the negative eigenvalues
-/// certified at l and h give a window a < (both) < b < 0, and one Taylor model
-/// valid for every λ2 in the cell (`TaylorModelRing::with_lambda2_radius`,
-/// as in §6.6) shows that D(a, λ2) and D(b, λ2) keep opposite signs, so a
-/// zero lies in (a, b) for each λ2 (intermediate values).  A cell that fails
-/// is halved.
+/// range is covered by consecutive cells [l, h] from below; in each, the
+/// negative eigenvalues certified at l and h give a window a < (both) < b < 0,
+/// and one Taylor model valid for every λ2 in the cell
+/// (`TaylorModelRing::with_lambda2_radius`, as in §6.6) shows that D(a, λ2)
+/// and D(b, λ2) keep opposite signs, so a zero lies in (a, b) for each λ2
+/// (intermediate values).  The model's remainder grows linearly with the
+/// cell's width, so the next width is chosen from the margin min|D(edge)|/E
+/// the last model left (at most doubled, at most divided by 32); a cell that
+/// fails is retried narrower.  The cover stops when the width a proved cell
+/// allows falls below 2^-[`INSTABILITY_CELL_BITS`] λ2 or after
+/// [`INSTABILITY_TRIES`] models; what was proved by then is returned with the
+/// typed reason ([`CoverStop`]).
 pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: usize) -> Result<StaticInstability> {
     let from = Rational::from(to >> INSTABILITY_OCTAVES);
-    let mut cells = 0;
-    // popped lowest first, so what is proved is one interval [from, ·]
-    let mut stack: Vec<(Rational, Rational, u32)> = (0..INSTABILITY_OCTAVES)
-        .map(|k| (Rational::from(to >> (k + 1)), Rational::from(to >> k), 0))
-        .collect();
     let memo: RefCell<std::collections::HashMap<String, Vec<Float>>> = RefCell::new(Default::default());
     // the negative eigenvalues at λ2, most negative first (that one is the
     // branch followed from λ2 = 0⁺)
@@ -731,10 +955,15 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
         memo.borrow_mut().insert(l2.to_string(), sp.negative.clone());
         Ok(sp.negative)
     };
-    let mut reached = from.clone();
-    let partial = |reached: &Rational, cells: usize, why: AmdmError| {
+    let mut cells = 0;
+    let mut l = from.clone();
+    let mut width = from.clone();
+    let partial = |reached: &Rational, cells: usize, why: CoverStop| {
         if *reached == from {
-            Err(why)
+            Err(match why {
+                CoverStop::Step(e) => e,
+                other => not_proved(other.to_string()),
+            })
         } else {
             Ok(StaticInstability {
                 from: from.clone(),
@@ -744,103 +973,43 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
             })
         }
     };
-    while let Some((l, h, depth)) = stack.pop() {
-        if cells >= INSTABILITY_CELLS {
-            return partial(
-                &reached,
-                cells,
-                not_proved(format!("more than {INSTABILITY_CELLS} cells needed")),
-            );
+    let mut tries = 0;
+    while l < *to {
+        if tries >= INSTABILITY_TRIES {
+            let why = CoverStop::Budget {
+                at: l.clone(),
+                width,
+                to: to.clone(),
+            };
+            return partial(&l, cells, why);
         }
-        let (rl, rh) = match (negative_at(&l), negative_at(&h)) {
-            (Ok(x), Ok(y)) => (x, y),
-            (Err(why), _) | (_, Err(why)) => return partial(&reached, cells, why),
+        tries += 1;
+        let h = Rational::from(&l + &width).min(to.clone());
+        let (proved, margin) = match cell_margin(problem, &l, &h, &negative_at, step_terms) {
+            Ok(m) => m,
+            Err(why) => return partial(&l, cells, CoverStop::Step(why)),
         };
-        // the window: a little below the branch at both ends, and above it
-        // halfway to the next negative eigenvalue (or to 0)
-        let lowest = if rl[0] < rh[0] { &rl[0] } else { &rh[0] };
-        let highest = if rl[0] < rh[0] { &rh[0] } else { &rl[0] };
-        let mut top = Float::with_val(128, highest / 2u32);
-        for r in [&rl, &rh] {
-            if let Some(next) = r.get(1) {
-                let m = Float::with_val(128, &r[0] + next) / 2u32;
-                if m < top {
-                    top = m;
-                }
-            }
-        }
-        let separated = top > *highest;
-        // a little below both (a small disc keeps the model's widening small);
-        // the disc's edge −Λ is tried as the lower edge too
-        let a = Float::with_val(128, lowest * 1.25f64)
-            .to_rational()
-            .ok_or_else(|| not_proved("not finite"))?;
-        let b = top.to_rational().ok_or_else(|| not_proved("not finite"))?;
-        let c = Rational::from(&l + &h) / 2u32;
-        let w = Rational::from(&h - &l) / 2u32;
-        let lambda = power_of_two_at_least(&Float::with_val(64, &Rational::from(-&a)));
-        let prec = 160;
-        let ring =
-            TaylorModelRing::new(prec, choose_degree(problem, &lambda, prec), lambda.clone(), c).with_lambda2_radius(w);
-        let mut stats = ContinuationStats::default();
-        let det = match determinant_model(problem, &ring, step_terms, &mut stats) {
-            Ok(d) => d,
-            Err(why) => return partial(&reached, cells, not_proved(why.to_string())),
-        };
-        let rem = det
-            .remainder()
-            .to_rational()
-            .ok_or_else(|| not_proved("the model's bound is not finite"))?;
-        let value = |x: &Rational| -> Result<Rational> {
-            let u = Rational::from(x / &lambda);
-            let mut v = Rational::new();
-            for coeff in det.coeffs().iter().rev() {
-                v *= &u;
-                v += coeff
-                    .to_rational()
-                    .ok_or_else(|| not_proved("a coefficient is not finite"))?;
-            }
-            Ok(v)
-        };
-        // the window edges: |D| is larger away from the root, so try the
-        // disc's edge below and λ1 = 0 above (when it is no root) first
-        let zero_ok = zero_root_order(problem, &l, false) == 0 && zero_root_order(problem, &h, false) == 0;
-        let lows = [Rational::from(-&lambda), a.clone()];
-        let single = rl.len() == 1 && rh.len() == 1;
-        let mut highs = vec![b.clone()];
-        if zero_ok && single {
-            highs.insert(0, Rational::new());
-        }
-        let mut proved = false;
-        'edges: for x in lows.iter().filter(|_| separated) {
-            let vx = value(x)?;
-            if Rational::from(vx.abs_ref()) <= rem {
-                continue;
-            }
-            for y in &highs {
-                let vy = value(y)?;
-                if Rational::from(vy.abs_ref()) > rem && vx.cmp0() != vy.cmp0() {
-                    proved = true;
-                    break 'edges;
-                }
-            }
-        }
+        let cell = Rational::from(&h - &l);
+        // the remainder is first order in the width: aim at a margin of 2
+        let factor = |m: f64| Rational::from_f64(m.clamp(1.0 / 16.0, 4.0) / 2.0).expect("finite");
         if proved {
             cells += 1;
-            reached = h;
+            l = h;
+            width = (cell * factor(margin)).min(l.clone());
+            if width < Rational::from(&l >> INSTABILITY_CELL_BITS) && l < *to {
+                let why = CoverStop::Widening {
+                    at: l.clone(),
+                    width,
+                    to: to.clone(),
+                };
+                return partial(&l, cells, why);
+            }
             continue;
         }
-        if depth >= INSTABILITY_DEPTH {
-            let why = not_proved(format!(
-                "the signs of D at the window edges are not proved over λ2 in [{:.6e}, {:.6e}] (is another eigenvalue close to the branch?)",
-                Float::with_val(64, &l),
-                Float::with_val(64, &h)
-            ));
-            return partial(&reached, cells, why);
+        width = cell * factor(margin.min(1.0));
+        if width < Rational::from(&l >> INSTABILITY_MIN_CELL_BITS) {
+            return partial(&l, cells, CoverStop::TooNarrow { at: l.clone() });
         }
-        let m = Rational::from(&l + &h) / 2u32;
-        stack.push((m.clone(), h, depth + 1));
-        stack.push((l, m, depth + 1));
     }
     Ok(StaticInstability {
         from,
@@ -848,6 +1017,81 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
         cells,
         stopped: None,
     })
+}
+
+/// The proof of one cell [l, h] of [`prove_static_instability`]: whether
+/// some window edges x < y ≤ 0 have opposite signs of D with |D| > E at both
+/// (checked exactly; E the model's remainder over the whole cell), and the
+/// best margin min(|D(x)|, |D(y)|)/E of such edges (0 when no pair has
+/// opposite signs), which steers the next cell's width.
+fn cell_margin(
+    problem: &Problem,
+    l: &Rational,
+    h: &Rational,
+    negative_at: &dyn Fn(&Rational) -> Result<Vec<Float>>,
+    step_terms: usize,
+) -> Result<(bool, f64)> {
+    let (rl, rh) = (negative_at(l)?, negative_at(h)?);
+    // the window: a little below the branch at both ends, and above it
+    // halfway to the next negative eigenvalue (or to 0)
+    let lowest = if rl[0] < rh[0] { &rl[0] } else { &rh[0] };
+    let highest = if rl[0] < rh[0] { &rh[0] } else { &rl[0] };
+    let mut top = Float::with_val(128, highest / 2u32);
+    for r in [&rl, &rh] {
+        if let Some(next) = r.get(1) {
+            let m = Float::with_val(128, &r[0] + next) / 2u32;
+            if m < top {
+                top = m;
+            }
+        }
+    }
+    if top <= *highest {
+        return Ok((false, 0.0));
+    }
+    // a little below both (a small disc keeps the model's widening small);
+    // the disc's edge −Λ is tried as the lower edge too
+    let a = Float::with_val(128, lowest * 1.25f64)
+        .to_rational()
+        .ok_or_else(|| not_proved("not finite"))?;
+    let b = top.to_rational().ok_or_else(|| not_proved("not finite"))?;
+    let c = Rational::from(l + h) / 2u32;
+    let w = Rational::from(h - l) / 2u32;
+    let lambda = power_of_two_at_least(&Float::with_val(64, &Rational::from(-&a)));
+    let (det, rem) = model_over_cell(problem, &lambda, &c, &w, step_terms)?;
+    let value = |x: &Rational| exact_value(&det, &lambda, x);
+    // the window edges: |D| is larger away from the root, so try the disc's
+    // edge below and λ1 = 0 above (when it is no root) too
+    let zero_ok = zero_root_order(problem, l, false) == 0 && zero_root_order(problem, h, false) == 0;
+    let lows = [Rational::from(-&lambda), a];
+    let single = rl.len() == 1 && rh.len() == 1;
+    let mut highs = vec![b];
+    if zero_ok && single {
+        highs.insert(0, Rational::new());
+    }
+    let ratio = |v: &Rational| -> f64 {
+        if rem.is_zero() {
+            f64::INFINITY
+        } else {
+            (Rational::from(v.abs_ref()) / &rem).to_f64()
+        }
+    };
+    let mut best = (false, 0.0f64);
+    for x in &lows {
+        let vx = value(x)?;
+        for y in &highs {
+            let vy = value(y)?;
+            if vx.cmp0() == vy.cmp0() || vx.is_zero() || vy.is_zero() {
+                continue;
+            }
+            // the proof itself is exact: |D| > E at both edges
+            let proved = Rational::from(vx.abs_ref()) > rem && Rational::from(vy.abs_ref()) > rem;
+            let margin = ratio(&vx).min(ratio(&vy));
+            if (proved, margin) > best {
+                best = (proved, margin);
+            }
+        }
+    }
+    Ok(best)
 }
 
 /// The first critical thrust below `max_thrust` among the first `modes`
@@ -888,7 +1132,7 @@ pub fn first_critical_capped(
     let Some(event) = first_event(problem, modes, max_thrust, step_terms)? else {
         return Ok(None);
     };
-    finish_critical(problem, event, max_thrust, digits, step_terms)
+    finish_critical(problem, modes, event, max_thrust, digits, step_terms)
 }
 
 /// The first critical thrust in the cell [lo, hi] of a grid (a sweep's cell
@@ -901,14 +1145,18 @@ pub fn critical_in_cell(
     hi: &Rational,
     digits: u32,
 ) -> Result<Option<ScannedCritical>> {
-    let Some(event) = first_event_in(problem, modes, lo, hi, 8, DEFAULT_MAX_STEP_TERMS)? else {
+    let h_max = Rational::from(hi - lo) / 8u32;
+    let Some(event) = first_event_in(problem, modes, lo, hi, &h_max, true, DEFAULT_MAX_STEP_TERMS)? else {
         return Ok(None);
     };
-    finish_critical(problem, event, hi, digits, DEFAULT_MAX_STEP_TERMS)
+    finish_critical(problem, modes, event, hi, digits, DEFAULT_MAX_STEP_TERMS)
 }
 
+/// Refine, check and bracket the scan's event; a wide cell whose refinement
+/// fails is first narrowed as the scan does (halving to 2^-CELL_BITS λ2).
 fn finish_critical(
     problem: &Problem,
+    modes: usize,
     event: Event,
     max_thrust: &Rational,
     digits: u32,
@@ -933,7 +1181,20 @@ fn finish_critical(
             event,
         }));
     }
-    let (check, refined, converged) = refine(problem, &event, digits, step_terms)?;
+    let (event, (check, refined, converged)) = match refine(problem, &event, digits, step_terms) {
+        Ok(r) => (event, r),
+        Err(first_try) => {
+            let h_max = Rational::from(&event.hi - &event.lo) / 2u32;
+            match first_event_in(problem, modes, &event.lo, &event.hi, &h_max, false, step_terms)? {
+                Some(mut narrow) if !narrow.from_zero_thrust => {
+                    narrow.evaluations += event.evaluations;
+                    let r = refine(problem, &narrow, digits, step_terms)?;
+                    (narrow, r)
+                }
+                _ => return Err(first_try),
+            }
+        }
+    };
     let bracket = certify_bracket(problem, &event, &refined, digits, step_terms);
     Ok(Some(ScannedCritical {
         event,
