@@ -16,6 +16,7 @@
 //! vertices), and |P| > E on the circle gives the count of zeros of D/λ1^k
 //! (Rouché).
 
+use crate::series::{bound_add, bound_mul};
 use rug::float::Round;
 use rug::ops::{AddAssignRound, MulAssignRound};
 use rug::{Assign, Float, Integer, Rational};
@@ -28,14 +29,6 @@ const MAX_DEPTH: u32 = 48;
 const MAX_POINTS: usize = 100_000;
 /// Precision of the bounds.
 const BOUND: u32 = 64;
-
-fn up_mul(a: &Float, b: &Float) -> Float {
-    Float::with_val_round(BOUND, a * b, Round::Up).0
-}
-
-fn up_add(a: &Float, b: &Float) -> Float {
-    Float::with_val_round(BOUND, a + b, Round::Up).0
-}
 
 /// A complex number as two MPFR floats.
 #[derive(Clone)]
@@ -108,8 +101,8 @@ fn absolute_taylor(n: &[Integer], r: &Float) -> Vec<Float> {
         .collect();
     for j in 0..d {
         for k in (j..d - 1).rev() {
-            let t = up_mul(&b[k + 1], r);
-            b[k] = up_add(&b[k], &t);
+            let t = bound_mul(&b[k + 1], r);
+            b[k] = bound_add(&b[k], &t);
         }
     }
     b
@@ -146,9 +139,9 @@ pub(super) fn winding_count(n: &[Integer], ebar: &Integer, rho: &Rational) -> Op
     }
     // ρ̄ = ρ(1 + 2^-32) ≥ |z̃| for every rounded point
     let rho_up = Float::with_val_round(BOUND, rho, Round::Up).0;
-    let rho_bar = up_mul(
+    let rho_bar = bound_mul(
         &rho_up,
-        &up_add(&Float::with_val(BOUND, 1), &(Float::with_val(BOUND, 1) >> 32u32)),
+        &bound_add(&Float::with_val(BOUND, 1), &(Float::with_val(BOUND, 1) >> 32u32)),
     );
     let g = absolute_taylor(n, &rho_bar);
     let ebar_up = Float::with_val_round(BOUND, ebar, Round::Up).0;
@@ -160,17 +153,17 @@ pub(super) fn winding_count(n: &[Integer], ebar: &Integer, rho: &Rational) -> Op
     let extra = (d as f64).log2().ceil() + 40.0;
     let prec = (range.max(0.0) + extra).ceil().max(64.0) as u32;
     let unit = Float::with_val(BOUND, 1) >> prec as i32;
-    let gamma = up_mul(&Float::with_val(BOUND, 16 * d as u64 + 16), &unit);
-    let shift = up_mul(&up_mul(&Float::with_val(BOUND, 2), &unit), &rho_bar);
+    let gamma = bound_mul(&Float::with_val(BOUND, 16 * d as u64 + 16), &unit);
+    let shift = bound_mul(&bound_mul(&Float::with_val(BOUND, 2), &unit), &rho_bar);
     let m = TAYLOR_TERMS.min(d - 1);
     // err_j ≥ |T̂_j − T_j(z_a)|: rounding (γ G_j, which covers the rounding of
     // the coefficients too) and the rounded point ((j+1) G_{j+1} |z̃ − z|)
     let err: Vec<Float> = (0..=m)
         .map(|j| {
-            let next = g
-                .get(j + 1)
-                .map_or(Float::new(BOUND), |x| up_mul(x, &Float::with_val(BOUND, j as u64 + 1)));
-            up_add(&up_mul(&gamma, &g[j]), &up_mul(&next, &shift))
+            let next = g.get(j + 1).map_or(Float::new(BOUND), |x| {
+                bound_mul(x, &Float::with_val(BOUND, j as u64 + 1))
+            });
+            bound_add(&bound_mul(&gamma, &g[j]), &bound_mul(&next, &shift))
         })
         .collect();
     let coeffs: Vec<Float> = n.iter().map(|c| Float::with_val(prec, c)).collect();
@@ -191,7 +184,7 @@ pub(super) fn winding_count(n: &[Integer], ebar: &Integer, rho: &Rational) -> Op
             if size_lo <= 0 {
                 return None;
             }
-            let coef: Vec<Float> = t.iter().zip(&err).map(|(c, e)| up_add(&c.abs_up(), e)).collect();
+            let coef: Vec<Float> = t.iter().zip(&err).map(|(c, e)| bound_add(&c.abs_up(), e)).collect();
             polygon.push(t.into_iter().next().expect("T_0"));
             if polygon.len() > MAX_POINTS {
                 return None;
@@ -204,7 +197,7 @@ pub(super) fn winding_count(n: &[Integer], ebar: &Integer, rho: &Rational) -> Op
                 let mut pw = delta.clone();
                 for (jj, gj) in g.iter().enumerate().skip(1) {
                     let c = if jj <= m { &coef[jj] } else { gj };
-                    moved.add_assign_round(&up_mul(c, &pw), Round::Up);
+                    moved.add_assign_round(&bound_mul(c, &pw), Round::Up);
                     pw.mul_assign_round(&delta, Round::Up);
                 }
                 if moved < size_lo {

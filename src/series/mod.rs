@@ -17,7 +17,7 @@
 
 mod taylor_model;
 
-pub use taylor_model::{PreparedWeight, TaylorModel, TaylorModelRing, bound_abs, bound_of};
+pub use taylor_model::{PreparedWeight, TaylorModel, TaylorModelRing, bound_abs, bound_add, bound_mul, bound_of};
 
 use crate::model::OdeCoefficients;
 use crate::poly::{QPoly, QTerm};

@@ -116,7 +116,7 @@ impl TaylorModel {
     /// assert_eq!(t.sup_bound(), 1.5);
     /// ```
     pub fn sup_bound(&self) -> Float {
-        up_add(&self.norm, &self.rem)
+        bound_add(&self.norm, &self.rem)
     }
 
     /// Add `bound` to the remainder (for a term bounded elsewhere, such as a
@@ -131,7 +131,7 @@ impl TaylorModel {
     /// assert_eq!(*m.remainder(), 0.75);
     /// ```
     pub fn widen(&mut self, bound: &Float) {
-        self.rem = up_add(&self.rem, &bound.as_abs());
+        self.rem = bound_add(&self.rem, &bound.as_abs());
     }
 }
 
@@ -139,11 +139,29 @@ fn up_abs(x: &Float) -> Float {
     Float::with_val_round(BOUND_PREC, &*x.as_abs(), Round::Up).0
 }
 
-fn up_add(a: &Float, b: &Float) -> Float {
+/// An upper bound of a + b at `BOUND_PREC` bits (rounded up).
+///
+/// ```
+/// use amdm::series::bound_add;
+/// use rug::Float;
+/// // 1 + 2^-100 is not a 64-bit float: the bound is the next one above 1
+/// let tiny = Float::with_val(64, -100).exp2();
+/// assert!(bound_add(&Float::with_val(64, 1), &tiny) > 1);
+/// ```
+pub fn bound_add(a: &Float, b: &Float) -> Float {
     Float::with_val_round(BOUND_PREC, a + b, Round::Up).0
 }
 
-fn up_mul(a: &Float, b: &Float) -> Float {
+/// An upper bound of a·b at `BOUND_PREC` bits (rounded up).
+///
+/// ```
+/// use amdm::series::bound_mul;
+/// use rug::Float;
+/// // (1 + 2^-63)² = 1 + 2^-62 + 2^-126 needs more than 64 bits: rounded up
+/// let a = Float::with_val(64, 1) + Float::with_val(64, -63).exp2();
+/// assert!(bound_mul(&a, &a) > Float::with_val(64, 1) + Float::with_val(64, -62).exp2());
+/// ```
+pub fn bound_mul(a: &Float, b: &Float) -> Float {
     Float::with_val_round(BOUND_PREC, a * b, Round::Up).0
 }
 
@@ -275,7 +293,7 @@ impl TaylorModelRing {
             }
             let pw = Float::with_val_round(BOUND_PREC, &size, Round::Up).0;
             let r = Float::with_val_round(BOUND_PREC, &self.lambda2_radius, Round::Up).0;
-            up_mul(&pw, &r)
+            bound_mul(&pw, &r)
         });
         if lambda2 {
             plain *= &self.lambda2;
@@ -378,7 +396,7 @@ impl CoefficientRing for TaylorModelRing {
         let (v, dir) = Float::with_val_round(self.prec, c, Round::Nearest);
         let mut rem = Float::new(BOUND_PREC);
         if dir != std::cmp::Ordering::Equal {
-            rem = up_mul(&up_abs(&v), &rounding_factor(self.prec, 0));
+            rem = bound_mul(&up_abs(&v), &rounding_factor(self.prec, 0));
         }
         self.model(vec![v], rem)
     }
@@ -414,20 +432,20 @@ impl CoefficientRing for TaylorModelRing {
         let babs: Vec<Float> = b.coeffs.iter().map(up_abs).collect();
         let mut suffix = vec![Float::new(BOUND_PREC); babs.len() + 1];
         for j in (0..babs.len()).rev() {
-            suffix[j] = up_add(&suffix[j + 1], &babs[j]);
+            suffix[j] = bound_add(&suffix[j + 1], &babs[j]);
         }
         let mut dropped = Float::new(BOUND_PREC);
         for (i, x) in a.coeffs.iter().enumerate() {
             let from = (self.degree + 1).saturating_sub(i);
             if from < suffix.len() {
-                dropped = up_add(&dropped, &up_mul(&up_abs(x), &suffix[from]));
+                dropped = bound_add(&dropped, &bound_mul(&up_abs(x), &suffix[from]));
             }
         }
-        let mut rem = up_add(&up_mul(&a.norm, &b.rem), &up_mul(&b.norm, &a.rem));
-        rem = up_add(&rem, &up_mul(&a.rem, &b.rem));
-        rem = up_add(&rem, &dropped);
+        let mut rem = bound_add(&bound_mul(&a.norm, &b.rem), &bound_mul(&b.norm, &a.rem));
+        rem = bound_add(&rem, &bound_mul(&a.rem, &b.rem));
+        rem = bound_add(&rem, &dropped);
         let factor = rounding_factor(prec, 2 * keep + 2);
-        rem = up_add(&rem, &up_mul(&up_mul(&a.norm, &b.norm), &factor));
+        rem = bound_add(&rem, &bound_mul(&bound_mul(&a.norm, &b.norm), &factor));
         self.model(out, rem)
     }
 }
