@@ -33,6 +33,9 @@ pub struct ContinuationStats {
     pub max_terms: usize,
     /// Sum of the orders over steps (the work done).
     pub total_terms: usize,
+    /// Steps taken shorter than the step rule's (by a power of 13/16),
+    /// because the rule's step would have passed the order cap.
+    pub shortened_steps: usize,
 }
 
 /// The stiffness part of the majorant at R = 1/base: Σ_{k≥1} |p̃_k/p̃_0| base^k
@@ -302,7 +305,42 @@ impl std::error::Error for ModelFailure {}
 /// (16/13)^8 ≈ 5.3 times the steps of the rule, each of at most the capped
 /// order, and its work stays bounded; past that the step fails with the cap
 /// named.
-const MAX_STEP_SHORTENINGS: u32 = 8;
+pub const MAX_STEP_SHORTENINGS: u32 = 8;
+
+/// The bounds on the steps of one continuation: the order of a step and how
+/// often the step rule may be shortened to stay within it.
+///
+/// ```
+/// use amdm::certify::{DEFAULT_MAX_STEP_TERMS, MAX_STEP_SHORTENINGS, StepLimit};
+/// assert_eq!(StepLimit::for_cap(DEFAULT_MAX_STEP_TERMS).max_shortenings, MAX_STEP_SHORTENINGS);
+/// assert_eq!(StepLimit::for_cap(400).max_shortenings, 0);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StepLimit {
+    /// The cap on the order n of one step.
+    pub max_terms: usize,
+    /// How many times the step rule may be shortened by 13/16 (the factor
+    /// stays on the later steps) when a step would pass `max_terms`.
+    pub max_shortenings: u32,
+}
+
+impl StepLimit {
+    /// The limit of the certified path for the order cap `max_terms`:
+    /// [`MAX_STEP_SHORTENINGS`] shortenings at the default cap or above;
+    /// none below it, where the cap is a request to bound the work of a step
+    /// and is honoured as it stands (a step that would pass it fails).
+    pub fn for_cap(max_terms: usize) -> Self {
+        let max_shortenings = if max_terms >= super::DEFAULT_MAX_STEP_TERMS {
+            MAX_STEP_SHORTENINGS
+        } else {
+            0
+        };
+        StepLimit {
+            max_terms,
+            max_shortenings,
+        }
+    }
+}
 
 /// One step's local series: the order n, each state's coefficients C_0..C_{n−1}
 /// and their tail bounds.
@@ -385,29 +423,43 @@ fn expand_step(
 }
 
 /// Carry `states` (at η = `from`) to η = `to` > `from` by re-expansion.
-/// `lambda2_abs` is |λ2|; `max_terms` caps the order of one step.
+/// `max_terms` caps the order of one step, with the shortenings of
+/// [`StepLimit::for_cap`].
 pub fn continue_states(
     ode: &OdeCoefficients,
     ring: &TaylorModelRing,
-    mut states: Vec<State>,
+    states: Vec<State>,
     from: &Rational,
     to: &Rational,
     max_terms: usize,
     stats: &mut ContinuationStats,
 ) -> Result<Vec<State>, ModelFailure> {
+    continue_states_within(ode, ring, states, [from, to], StepLimit::for_cap(max_terms), stats)
+}
+
+/// [`continue_states`] from η = `from` to η = `to` (`[from, to]`) within
+/// `limit`: a step whose order would pass `limit.max_terms` is retried 13/16
+/// as long, at most `limit.max_shortenings` times over the continuation, and
+/// then fails with [`ModelFailure::TailTooLarge`] naming the cap.
+pub fn continue_states_within(
+    ode: &OdeCoefficients,
+    ring: &TaylorModelRing,
+    mut states: Vec<State>,
+    [from, to]: [&Rational; 2],
+    limit: StepLimit,
+    stats: &mut ContinuationStats,
+) -> Result<Vec<State>, ModelFailure> {
+    let StepLimit {
+        max_terms,
+        max_shortenings,
+    } = limit;
     let lambda2_abs = Rational::from(ring.lambda2.abs_ref()) + &ring.lambda2_radius;
     let lambda1_abs = ring.lambda1_bound();
     let mut center = from.clone();
     let mut order = 24usize;
-    // a step whose order would pass the cap is retried 13/16 as long (its
-    // local series then converges about 0.3 bit per term faster), and the
-    // factor stays on every later step; a ceiling below the default is a
-    // request to bound the work of a step and is honoured as it stands
-    let max_shortenings = if max_terms >= super::DEFAULT_MAX_STEP_TERMS {
-        MAX_STEP_SHORTENINGS
-    } else {
-        0
-    };
+    // a shorter step's local series converges faster (about 0.3 bit per
+    // term for 13/16 of the length), and the factor stays on every later
+    // step, so the steps after the first long one are not tried in vain
     let mut shortenings = 0u32;
     let mut shortening = Rational::from(1);
     while center < *to {
@@ -466,6 +518,9 @@ pub fn continue_states(
         stats.steps += 1;
         stats.max_terms = stats.max_terms.max(n);
         stats.total_terms += n;
+        if shortenings > 0 {
+            stats.shortened_steps += 1;
+        }
         // the next step is similar: start a little below this order
         order = n.saturating_sub(8);
         center += h;

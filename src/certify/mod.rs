@@ -20,7 +20,8 @@ pub use certified::{
     TruncationBound, certify, certify_on_local_models, check_certify_options, choose_degree, power_of_two_at_least,
 };
 pub use continuation::{
-    ContinuationStats, ModelFailure, State, TipSolution, choose_step, continue_states, tip_series, tip_states,
+    ContinuationStats, MAX_STEP_SHORTENINGS, ModelFailure, State, StepLimit, TipSolution, choose_step, continue_states,
+    continue_states_within, tip_series, tip_states,
 };
 pub use enclosure::determinant_model;
 pub use local::LocalRefinement;
