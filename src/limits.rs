@@ -10,15 +10,28 @@
 /// `--max-terms` with `--uncertified`, `convergence --to`, `mode --max-terms`).
 pub const MAX_TERMS: usize = 1000;
 
-/// Largest order of one re-expansion step on the certified path.
-pub const MAX_STEP_TERMS: usize = 1000;
+/// Largest order of one re-expansion step on the certified path (also its
+/// default, `certify::DEFAULT_MAX_STEP_TERMS`): 1000 certified digits of the
+/// rocket need about 1030 terms per step at 3400 bits. A step holds
+/// n·4·(c + 1) coefficients of prec bits, c the λ1-degree: at this cap,
+/// 3400 bits and c = 5 (the local models of 1000 digits) about 15 MB
+/// (`solve --digits 1000` peaks at 15 MB resident).
+pub const MAX_STEP_TERMS: usize = 1400;
 
 /// Largest number of significant digits of the plain AMDM series.
 pub const MAX_DIGITS: u32 = 1000;
 
 /// Largest number of significant digits of a certified result (solve, mode,
-/// sweep, critical).
-pub const MAX_CERTIFIED_DIGITS: u32 = 300;
+/// sweep; critical: [`MAX_CRITICAL_DIGITS`]): `solve --digits 1000` takes about 9 s (three modes) and
+/// `solve --modes 20 --digits 1000` 85 s (CPU seconds on the reference
+/// machine), within 21 MB.
+pub const MAX_CERTIFIED_DIGITS: u32 = 1000;
+
+/// Largest number of significant digits of a critical thrust (`critical
+/// --digits`): its scan proves many spectra at those digits, so `critical
+/// --digits 300` takes 68 s (CPU seconds on the reference machine) and 1000
+/// digits did not finish within the default time limit.
+pub const MAX_CRITICAL_DIGITS: u32 = 300;
 
 /// Largest number of modes of one request (solve, convergence, sweep,
 /// critical) and the highest mode number of `mode --mode`.
@@ -125,8 +138,13 @@ pub fn summary() -> String {
         ("--modes, --mode".to_string(), format!("≤ {MAX_MODES}")),
         (
             "--digits".into(),
-            format!("≤ {MAX_CERTIFIED_DIGITS} certified, ≤ {MAX_DIGITS} with --terms/--uncertified"),
+            if MAX_DIGITS > MAX_CERTIFIED_DIGITS {
+                format!("≤ {MAX_CERTIFIED_DIGITS} certified, ≤ {MAX_DIGITS} with --terms/--uncertified")
+            } else {
+                format!("≤ {MAX_CERTIFIED_DIGITS}, certified or with --terms/--uncertified")
+            },
         ),
+        ("critical --digits".into(), format!("≤ {MAX_CRITICAL_DIGITS}")),
         (
             "--terms, --max-terms".into(),
             format!("≤ {MAX_TERMS} (series order); ≤ {MAX_STEP_TERMS} per certified step"),

@@ -101,6 +101,23 @@ fn uniform_beams_40_digits() {
 }
 
 #[test]
+fn the_rockets_first_mode_to_1000_digits() {
+    // the certified cap: the paper's rocket (cone α = 1/4, free-free) at the
+    // default step cap, against the Bessel closed form at 3420 bits (1000
+    // digits are 3322 bits)
+    let p = problem(Taper::Cone, "3/4", "free", "free", ThrustModel::Eq17);
+    let o = CertifyOptions {
+        modes: 1,
+        digits: amdm::limits::MAX_CERTIFIED_DIGITS,
+        ..CertifyOptions::default()
+    };
+    assert_eq!(o.digits, 1000);
+    let c = certify(&p, &Rational::new(), &o).unwrap();
+    let exact = cone_free_free_omegas(&q("3/4"), 1, 3420);
+    assert_encloses(&c, &exact, 1000, "cone β = 3/4 at 1000 digits");
+}
+
+#[test]
 fn too_small_an_order_is_reported_not_certified() {
     // 16 terms per step cannot reach the tolerance: no enclosure is claimed.
     let p = problem(Taper::Cone, "3/4", "free", "free", ThrustModel::Eq17);

@@ -25,11 +25,15 @@ use rug::ops::AddAssignRound;
 use rug::ops::Pow;
 use rug::{Float, Rational};
 
-/// Default cap on the order of one re-expansion step (300 digits need ≈ 700).
-pub const DEFAULT_MAX_STEP_TERMS: usize = 1000;
-/// Most digits the certified path accepts: 300 digits take about 27 s on
-/// the reference machine (Sturm chains of degree ≈ 115 with 1000-bit
-/// coefficients dominate), and the cost grows like digits³.
+/// Default cap on the order of one re-expansion step, the largest accepted
+/// ([`crate::limits::MAX_STEP_TERMS`]): on the rocket 300 digits need ≈ 340
+/// terms per step and 1000 digits ≈ 1030; a step that would pass it is
+/// shortened ([`StepLimit::for_cap`](crate::certify::StepLimit::for_cap)).
+pub const DEFAULT_MAX_STEP_TERMS: usize = crate::limits::MAX_STEP_TERMS;
+/// Most digits the certified path accepts ([`crate::limits::MAX_CERTIFIED_DIGITS`]):
+/// 1000 digits of the rocket's three lowest modes take about 9 s on the
+/// reference machine, on local models about each eigenvalue (docs/method.md
+/// §5.10).
 pub const MAX_CERTIFIED_DIGITS: u32 = crate::limits::MAX_CERTIFIED_DIGITS;
 /// Passes at rising precision before giving up.
 const MAX_PASSES: usize = 4;
@@ -60,7 +64,7 @@ impl Default for CertifyOptions {
     ///
     /// ```
     /// let o = amdm::certify::CertifyOptions::default();
-    /// assert_eq!((o.modes, o.digits, o.max_terms), (3, 20, 1000));
+    /// assert_eq!((o.modes, o.digits, o.max_terms), (3, 20, 1400));
     /// ```
     fn default() -> Self {
         CertifyOptions {
@@ -593,14 +597,15 @@ fn bounds_of(lambda: &Rational, lo: &Rational, hi: &Rational, prec: u32) -> Root
 pub fn check_certify_options(o: &CertifyOptions) -> Result<()> {
     check_modes_and_digits(o.modes, o.digits)?;
     if o.digits > MAX_CERTIFIED_DIGITS {
-        return Err(AmdmError::limit_exceeded(
-            Parameter::Digits,
-            Message::text(format!(
-                "at most {MAX_CERTIFIED_DIGITS} certified digits (the cost grows like digits³); "
-            ))
-            .name(Parameter::Uncertified)
-            .then(format!(" allows up to {MAX_DIGITS}")),
-        ));
+        let mut why = Message::text(format!("at most {MAX_CERTIFIED_DIGITS} certified digits"));
+        // the plain series is offered only where it reaches further
+        if MAX_DIGITS > MAX_CERTIFIED_DIGITS {
+            why = why
+                .then("; ")
+                .name(Parameter::Uncertified)
+                .then(format!(" allows up to {MAX_DIGITS}"));
+        }
+        return Err(AmdmError::limit_exceeded(Parameter::Digits, why));
     }
     if o.max_terms < 16 || o.max_terms > crate::limits::MAX_STEP_TERMS {
         return Err(AmdmError::invalid(

@@ -2,7 +2,6 @@
 
 use super::error::{Error, Result, flag};
 use super::{ModelArgs, build, echo};
-use amdm::certify;
 use amdm::error::Parameter;
 use amdm::exact::parse_rational;
 use amdm::report::critical::{
@@ -26,7 +25,7 @@ pub(crate) struct CriticalArgs {
     #[arg(long, default_value_t = 3)]
     modes: usize,
     /// Term ceiling: with --route scan the most terms per re-expansion step
-    /// of the certified spectra and determinant models [default: 1000]; with
+    /// of the certified spectra and determinant models [default: 1400]; with
     /// --route discriminant the ceiling of the truncation order n [default: 600].
     #[arg(long)]
     max_terms: Option<usize>,
@@ -73,12 +72,12 @@ pub(crate) fn run(a: &CriticalArgs, thrust_given: bool) -> Result<()> {
             ));
         }
     };
-    if a.digits > certify::MAX_CERTIFIED_DIGITS {
+    if a.digits > amdm::limits::MAX_CRITICAL_DIGITS {
         return Err(Error::too_large(
             "--digits",
             format!(
                 "at most {} digits (the critical thrust is found on the certified spectrum)",
-                certify::MAX_CERTIFIED_DIGITS
+                amdm::limits::MAX_CRITICAL_DIGITS
             ),
         ));
     }

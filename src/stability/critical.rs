@@ -117,7 +117,7 @@ impl Default for CriticalOptions {
     ///
     /// ```
     /// let o = amdm::stability::critical::CriticalOptions::default();
-    /// assert_eq!((o.digits, o.modes, o.max_terms, o.terms_ceiling()), (20, 3, None, 1000));
+    /// assert_eq!((o.digits, o.modes, o.max_terms, o.terms_ceiling()), (20, 3, None, 1400));
     /// assert_eq!(o.max_thrust, 100);
     /// ```
     fn default() -> Self {
@@ -597,12 +597,24 @@ pub fn check_options(o: &CriticalOptions) -> Result<()> {
     if o.max_thrust > 100_000 {
         return Err(AmdmError::limit_exceeded(Parameter::MaxThrust, "at most 100000"));
     }
+    // the scan's ceiling caps one certified re-expansion step, the
+    // discriminant's the order of the plain series
+    let ceiling = o.terms_ceiling();
+    if o.route == CriticalRoute::Scan && ceiling > crate::limits::MAX_STEP_TERMS {
+        return Err(AmdmError::limit_exceeded(
+            Parameter::MaxTerms,
+            format!("at most {} terms per step", crate::limits::MAX_STEP_TERMS),
+        ));
+    }
     truncated::check_options(&SolveOptions {
         modes: o.modes,
         digits: o.digits,
         terms: None,
         lambda1_degree: None,
-        max_terms: o.terms_ceiling(),
+        max_terms: match o.route {
+            CriticalRoute::Scan => ceiling.min(crate::limits::MAX_TERMS),
+            CriticalRoute::Discriminant => ceiling,
+        },
     })?;
     if o.modes < 2 {
         return Err(AmdmError::invalid(

@@ -44,7 +44,7 @@ impl Default for SweepOptions {
     ///
     /// ```
     /// let o = amdm::stability::sweep::SweepOptions::default();
-    /// assert_eq!((o.modes, o.digits, o.steps, o.max_terms), (4, 10, 10, 1000));
+    /// assert_eq!((o.modes, o.digits, o.steps, o.max_terms), (4, 10, 10, 1400));
     /// ```
     fn default() -> Self {
         SweepOptions {
