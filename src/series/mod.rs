@@ -445,6 +445,9 @@ pub fn extend_taylor_models(
     let mut plan = Vec::with_capacity(16);
     for m in from..n {
         recurrence_plan(ode, m, !ring.lambda2_vanishes(), &mut plan);
+        if let Some(lambda2) = ring.fixed_lambda2() {
+            fold_lambda2_terms(&mut plan, lambda2);
+        }
         let weights: Vec<PreparedWeight> = plan
             .iter()
             .map(|t| ring.prepare(&t.weight, t.lambda1, t.lambda2))
@@ -455,6 +458,31 @@ pub fn extend_taylor_models(
             c.push(next);
         }
     }
+}
+
+/// Fold the λ2 terms of a plan into the plain terms of the same index when λ2
+/// is one number: the stiffness term p_k·C_i and the thrust terms
+/// λ2·a2_k·C_i, λ2·a1_k·C_i of Eq. M3 multiply the same C_i, so one exact
+/// weight replaces up to three (the rocket's 14 terms become 8), and the
+/// rounding is that of one weight instead of three.  λ1 terms keep their own
+/// (shifted) place.
+fn fold_lambda2_terms(plan: &mut Vec<PlanTerm>, lambda2: &Rational) {
+    let mut folded: Vec<PlanTerm> = Vec::with_capacity(plan.len());
+    for mut t in plan.drain(..) {
+        if t.lambda2 {
+            t.weight *= lambda2;
+            t.lambda2 = false;
+        }
+        match folded
+            .iter_mut()
+            .find(|f| !f.lambda1 && !t.lambda1 && f.index == t.index)
+        {
+            Some(f) => f.weight += &t.weight,
+            None => folded.push(t),
+        }
+    }
+    folded.retain(|t| !t.weight.is_zero());
+    *plan = folded;
 }
 
 /// One term of Eq. M3 solved for C_m: `weight · λ1^a · λ2^b · C_index`.
@@ -806,6 +834,64 @@ pub fn values_at_one<R: CoefficientRing>(ring: &R, coeffs: &[R::Poly], n: usize)
 mod tests {
     use super::*;
     use crate::model::{Beam, Taper, ThrustModel};
+
+    #[test]
+    fn folded_lambda2_terms_keep_the_exact_series() {
+        // the cone under thrust: stiffness, a2, a1 and mass terms share indices
+        let beam = Beam::preset(Taper::Cone, Rational::from((1, 3))).unwrap();
+        let ode = beam.ode(ThrustModel::Eq17);
+        let l2 = Rational::from((5, 7));
+        let mut plan = Vec::new();
+        recurrence_plan(&ode, 12, true, &mut plan);
+        let before = plan.len();
+        let mut folded = Vec::new();
+        recurrence_plan(&ode, 12, true, &mut folded);
+        fold_lambda2_terms(&mut folded, &l2);
+        assert!(folded.len() < before && folded.iter().all(|t| !t.lambda2));
+        // each index's folded weight is the exact sum of its plain and λ2 terms
+        for f in folded.iter().filter(|f| !f.lambda1) {
+            let mut want = Rational::new();
+            for t in plan.iter().filter(|t| !t.lambda1 && t.index == f.index) {
+                want += if t.lambda2 {
+                    Rational::from(&t.weight * &l2)
+                } else {
+                    t.weight.clone()
+                };
+            }
+            assert_eq!(f.weight, want);
+        }
+        // and the models built with folding enclose the exact series
+        let n = 30;
+        let (one, zero) = (Rational::from(1), Rational::new());
+        let exact = taylor_coefficients(
+            &ode,
+            &Univariate {
+                lambda2: l2.clone(),
+                lambda1_degree: None,
+            },
+            [&zero, &one, &zero, &zero],
+            n,
+        );
+        let scale = Rational::from(64);
+        let ring = TaylorModelRing::new(96, 12, scale.clone(), l2.clone());
+        let mut models = vec![vec![
+            ring.constant(&zero),
+            ring.constant(&one),
+            ring.constant(&zero),
+            ring.constant(&zero),
+        ]];
+        extend_taylor_models(&ode, &ring, &mut models, n);
+        let u = Rational::from((1, 2));
+        for (m, q) in models[0].iter().zip(&exact) {
+            let mut p = Rational::new();
+            for c in m.coeffs().iter().rev() {
+                p = p * &u + c.to_rational().unwrap();
+            }
+            let truth = q.eval(&Rational::from(&scale * &u));
+            let gap = Rational::from(&truth - &p).abs();
+            assert!(gap <= m.remainder().to_rational().unwrap(), "C_m off by {gap}");
+        }
+    }
 
     #[test]
     fn bivariate_specialises_to_univariate() {

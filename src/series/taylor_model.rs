@@ -264,6 +264,22 @@ impl TaylorModelRing {
         TaylorModel { coeffs, rem, norm }
     }
 
+    /// λ2 when it is one number (no radius): a recurrence may then fold each
+    /// λ2 term into the plain term of the same index, since λ2·w·f + v·f =
+    /// (λ2·w + v)·f exactly (`series::extend_taylor_models`).
+    ///
+    /// ```
+    /// use amdm::series::TaylorModelRing;
+    /// use rug::Rational;
+    /// let ring = TaylorModelRing::new(64, 4, Rational::from(8), Rational::from(5));
+    /// assert_eq!(ring.fixed_lambda2(), Some(&Rational::from(5)));
+    /// let cell = ring.with_lambda2_radius(Rational::from((1, 4)));
+    /// assert_eq!(cell.fixed_lambda2(), None);
+    /// ```
+    pub fn fixed_lambda2(&self) -> Option<&Rational> {
+        (self.lambda2_radius == 0).then_some(&self.lambda2)
+    }
+
     /// The weight of one term of [`CoefficientRing::combine`] (`weight · λ2^b ·
     /// Λ^a`, formed exactly, then rounded once to the working precision) with
     /// the upper bounds the remainder needs, so that a recurrence applied to
