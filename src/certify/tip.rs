@@ -16,7 +16,7 @@
 use super::continuation::{ModelFailure, State, TipSolution};
 use crate::boundary::{EndCondition, Problem, has_sharp_tip, plain_series_applies};
 use crate::model::Taper;
-use crate::series::{TaylorModel, TipThrust, tip_thrust};
+use crate::series::{TaylorModel, TipThrust, bound_add, bound_mul, bound_of, tip_thrust};
 use rug::float::Round;
 use rug::{Float, Rational};
 
@@ -111,18 +111,6 @@ pub fn sharp_tip_thrust_refusal(problem: &Problem) -> Option<&'static str> {
     }
 }
 
-fn up(x: &Rational) -> Float {
-    Float::with_val_round(PREC, x, Round::Up).0
-}
-
-fn mul(a: &Float, b: &Float) -> Float {
-    Float::with_val_round(PREC, a * b, Round::Up).0
-}
-
-fn add(a: &Float, b: &Float) -> Float {
-    Float::with_val_round(PREC, a + b, Round::Up).0
-}
-
 fn scale(a: &Float, k: u32) -> Float {
     Float::with_val_round(PREC, a * k, Round::Up).0
 }
@@ -134,7 +122,7 @@ fn shrink(a: &Float, k: u32) -> Float {
 fn pow(a: &Float, k: u32) -> Float {
     let mut r = Float::with_val(PREC, 1);
     for _ in 0..k {
-        r = mul(&r, a);
+        r = bound_mul(&r, a);
     }
     r
 }
@@ -146,10 +134,10 @@ fn derivative_bound(coeffs: &[TaylorModel], tail: &Float, from: usize, d: usize,
     let mut sum = Float::with_val(PREC, 0);
     for (m, c) in coeffs.iter().enumerate().skip(from.max(d)) {
         let falling: u64 = (0..d as u64).map(|i| m as u64 - i).product();
-        let term = mul(&scale_u64(&c.sup_bound(), falling), &pow(x, (m - d) as u32));
-        sum = add(&sum, &term);
+        let term = bound_mul(&scale_u64(&c.sup_bound(), falling), &pow(x, (m - d) as u32));
+        sum = bound_add(&sum, &term);
     }
-    add(&sum, &mul(tail, &pow(x, (n - d) as u32)))
+    bound_add(&sum, &bound_mul(tail, &pow(x, (n - d) as u32)))
 }
 
 fn scale_u64(a: &Float, k: u64) -> Float {
@@ -163,12 +151,12 @@ fn volterra_sum(x: &Float) -> Float {
     for n in 0u32..100_000 {
         let f = u64::from(2 * n + 2) * u64::from(2 * n + 3);
         let ratio = Float::with_val_round(PREC, x / Float::with_val(PREC, f * f), Round::Up).0;
-        term = mul(&term, &ratio);
+        term = bound_mul(&term, &ratio);
         // the ratios fall from here on: the rest is at most term·r/(1−r) ≤ term
         if ratio <= 0.5 && term <= Float::with_val(PREC, &sum >> 70u32) {
-            return add(&sum, &scale(&term, 2));
+            return bound_add(&sum, &scale(&term, 2));
         }
-        sum = add(&sum, &term);
+        sum = bound_add(&sum, &term);
     }
     Float::with_val(PREC, rug::float::Special::Infinity)
 }
@@ -185,32 +173,44 @@ struct Correction {
 /// The bounds of docs/method.md §5.9 for a solution u with |u''| ≤ `u2` and
 /// |u'''| ≤ `u3` at σ = ε (σ-derivatives), |ν| ≤ `nu`, matching at σ = `s`.
 fn correction(a: u32, eps: &Rational, s: &Rational, nu: &Float, u2: &Float, u3: &Float) -> Correction {
-    let eps_up = up(eps);
-    let inv_eps = up(&Rational::from(eps.recip_ref()));
-    let s_up = up(s);
-    let inv_s = up(&Rational::from(s.recip_ref()));
+    let eps_up = bound_of(eps);
+    let inv_eps = bound_of(&Rational::from(eps.recip_ref()));
+    let s_up = bound_of(s);
+    let inv_s = bound_of(&Rational::from(s.recip_ref()));
     // L ≥ ln(1/ε) ≥ |ln σ| on [ε, S] (S ≤ 1)
     let log = Float::with_val_round(PREC, inv_eps.ln_ref(), Round::Up).0;
     // moment data of u at ε: m0 = ε^a u'', m1 = a ε^(a−1) u'' + ε^a u'''
     let ea = pow(&eps_up, a);
-    let c1 = add(&scale(&mul(&pow(&eps_up, a - 1), u2), a), &mul(&ea, u3));
-    let c0 = add(&mul(&ea, u2), &mul(&eps_up, &c1));
+    let c1 = bound_add(&scale(&bound_mul(&pow(&eps_up, a - 1), u2), a), &bound_mul(&ea, u3));
+    let c0 = bound_add(&bound_mul(&ea, u2), &bound_mul(&eps_up, &c1));
     // w0 = c0 σ^-2/6 + c1 σ^-1/2 (cone) or c0 σ^-1/2 − c1 ln σ (wedge), and
     // G = ∫(t−r) r^(a−2)|w0|, G1 = ∫ r^(a−2)|w0|, B ≥ ∫ t^-a G, at S
     let at = |inv: &Float| -> [Float; 4] {
         if a == 4 {
             [
-                add(&shrink(&mul(&c0, &pow(inv, 2)), 6), &shrink(&mul(&c1, inv), 2)),
-                add(&shrink(&mul(&c0, &pow(inv, 3)), 3), &shrink(&mul(&c1, &pow(inv, 2)), 2)),
-                add(&mul(&c0, &pow(inv, 4)), &mul(&c1, &pow(inv, 3))),
-                add(&scale(&mul(&c0, &pow(inv, 5)), 4), &scale(&mul(&c1, &pow(inv, 4)), 3)),
+                bound_add(
+                    &shrink(&bound_mul(&c0, &pow(inv, 2)), 6),
+                    &shrink(&bound_mul(&c1, inv), 2),
+                ),
+                bound_add(
+                    &shrink(&bound_mul(&c0, &pow(inv, 3)), 3),
+                    &shrink(&bound_mul(&c1, &pow(inv, 2)), 2),
+                ),
+                bound_add(&bound_mul(&c0, &pow(inv, 4)), &bound_mul(&c1, &pow(inv, 3))),
+                bound_add(
+                    &scale(&bound_mul(&c0, &pow(inv, 5)), 4),
+                    &scale(&bound_mul(&c1, &pow(inv, 4)), 3),
+                ),
             ]
         } else {
             [
-                add(&shrink(&mul(&c0, inv), 2), &mul(&c1, &log)),
-                add(&shrink(&mul(&c0, &pow(inv, 2)), 2), &mul(&c1, inv)),
-                add(&mul(&c0, &pow(inv, 3)), &mul(&c1, &pow(inv, 2))),
-                add(&scale(&mul(&c0, &pow(inv, 4)), 3), &scale(&mul(&c1, &pow(inv, 3)), 2)),
+                bound_add(&shrink(&bound_mul(&c0, inv), 2), &bound_mul(&c1, &log)),
+                bound_add(&shrink(&bound_mul(&c0, &pow(inv, 2)), 2), &bound_mul(&c1, inv)),
+                bound_add(&bound_mul(&c0, &pow(inv, 3)), &bound_mul(&c1, &pow(inv, 2))),
+                bound_add(
+                    &scale(&bound_mul(&c0, &pow(inv, 4)), 3),
+                    &scale(&bound_mul(&c1, &pow(inv, 3)), 2),
+                ),
             ]
         }
     };
@@ -218,39 +218,51 @@ fn correction(a: u32, eps: &Rational, s: &Rational, nu: &Float, u2: &Float, u3: 
     let w0_e = at(&inv_eps);
     let (g, g1, b) = if a == 4 {
         (
-            add(
-                &shrink(&mul(&c0, &pow(&s_up, 2)), 12),
-                &shrink(&mul(&c1, &pow(&s_up, 3)), 12),
+            bound_add(
+                &shrink(&bound_mul(&c0, &pow(&s_up, 2)), 12),
+                &shrink(&bound_mul(&c1, &pow(&s_up, 3)), 12),
             ),
-            add(&shrink(&mul(&c0, &s_up), 6), &shrink(&mul(&c1, &pow(&s_up, 2)), 4)),
-            add(&shrink(&mul(&c0, &inv_eps), 12), &shrink(&mul(&c1, &log), 12)),
+            bound_add(
+                &shrink(&bound_mul(&c0, &s_up), 6),
+                &shrink(&bound_mul(&c1, &pow(&s_up, 2)), 4),
+            ),
+            bound_add(
+                &shrink(&bound_mul(&c0, &inv_eps), 12),
+                &shrink(&bound_mul(&c1, &log), 12),
+            ),
         )
     } else {
         (
-            add(
-                &shrink(&mul(&c0, &pow(&s_up, 2)), 4),
-                &shrink(&mul(&mul(&c1, &log), &pow(&s_up, 3)), 6),
+            bound_add(
+                &shrink(&bound_mul(&c0, &pow(&s_up, 2)), 4),
+                &shrink(&bound_mul(&bound_mul(&c1, &log), &pow(&s_up, 3)), 6),
             ),
-            add(
-                &shrink(&mul(&c0, &s_up), 2),
-                &shrink(&mul(&mul(&c1, &log), &pow(&s_up, 2)), 2),
+            bound_add(
+                &shrink(&bound_mul(&c0, &s_up), 2),
+                &shrink(&bound_mul(&bound_mul(&c1, &log), &pow(&s_up, 2)), 2),
             ),
-            mul(&log, &add(&shrink(&c0, 4), &shrink(&mul(&c1, &s_up), 6))),
+            bound_mul(&log, &bound_add(&shrink(&c0, 4), &shrink(&bound_mul(&c1, &s_up), 6))),
         )
     };
     // |v(σ)| ≤ K σ on [ε, S], K = |ν| B F(|ν| S²)
-    let k = mul(&mul(nu, &b), &volterra_sum(&mul(nu, &pow(&s_up, 2))));
-    let v0 = mul(&k, &s_up);
-    let m = mul(nu, &add(&g, &shrink(&mul(&k, &pow(&s_up, a + 1)), a * (a + 1))));
-    let m1 = mul(nu, &add(&g1, &shrink(&mul(&k, &pow(&s_up, a)), a)));
-    let v1 = mul(nu, &add(&b, &shrink(&mul(&k, &pow(&s_up, 2)), 2 * a * (a + 1))));
+    let k = bound_mul(&bound_mul(nu, &b), &volterra_sum(&bound_mul(nu, &pow(&s_up, 2))));
+    let v0 = bound_mul(&k, &s_up);
+    let m = bound_mul(
+        nu,
+        &bound_add(&g, &shrink(&bound_mul(&k, &pow(&s_up, a + 1)), a * (a + 1))),
+    );
+    let m1 = bound_mul(nu, &bound_add(&g1, &shrink(&bound_mul(&k, &pow(&s_up, a)), a)));
+    let v1 = bound_mul(
+        nu,
+        &bound_add(&b, &shrink(&bound_mul(&k, &pow(&s_up, 2)), 2 * a * (a + 1))),
+    );
     let inv_sa = pow(&inv_s, a);
-    let v2 = mul(&m, &inv_sa);
-    let v3 = mul(&add(&m1, &scale(&mul(&pow(&s_up, a - 1), &v2), a)), &inv_sa);
+    let v2 = bound_mul(&m, &inv_sa);
+    let v3 = bound_mul(&bound_add(&m1, &scale(&bound_mul(&pow(&s_up, a - 1), &v2), a)), &inv_sa);
     let v = [v0, v1, v2, v3];
     let [e0, e1, ..] = w0_e;
     Correction {
-        at_matching: std::array::from_fn(|i| add(&w0_s[i], &v[i])),
+        at_matching: std::array::from_fn(|i| bound_add(&w0_s[i], &v[i])),
         at_end: [e0, e1],
     }
 }
@@ -272,10 +284,10 @@ pub fn near_tip_states(
     if s > 1 || s <= near.gap {
         return Err(ModelFailure::NearTipNotSeparated);
     }
-    let nu = up(&Rational::from(lambda1_scale * &near.nu_per_lambda1));
-    let inv_s = up(&Rational::from(s.recip_ref()));
+    let nu = bound_of(&Rational::from(lambda1_scale * &near.nu_per_lambda1));
+    let inv_s = bound_of(&Rational::from(s.recip_ref()));
     // x = σ/S: the free end is at x_ε = ε/S
-    let x_end = up(&Rational::from(&near.gap / &s));
+    let x_end = bound_of(&Rational::from(&near.gap / &s));
     let mut accurate = true;
     let mut edges = Vec::with_capacity(2);
     let mut states = Vec::with_capacity(2);
@@ -285,8 +297,8 @@ pub fn near_tip_states(
         mut state,
     } in series
     {
-        let u2 = mul(&derivative_bound(&coeffs, &tails[2], 2, 2, &x_end), &pow(&inv_s, 2));
-        let u3 = mul(&derivative_bound(&coeffs, &tails[3], 3, 3, &x_end), &pow(&inv_s, 3));
+        let u2 = bound_mul(&derivative_bound(&coeffs, &tails[2], 2, 2, &x_end), &pow(&inv_s, 2));
+        let u3 = bound_mul(&derivative_bound(&coeffs, &tails[3], 3, 3, &x_end), &pow(&inv_s, 3));
         let c = correction(near.order, &near.gap, &s, &nu, &u2, &u3);
         for (v, e) in state.iter_mut().zip(&c.at_matching) {
             let size = v.sup_bound();
@@ -296,11 +308,11 @@ pub fn near_tip_states(
             v.widen(e);
         }
         // φ − C_0 − C_1 x and dφ/dx − C_1 at x_ε, plus the w0 part
-        let s_up = up(&s);
-        let value = add(&derivative_bound(&coeffs, &tails[0], 2, 0, &x_end), &c.at_end[0]);
-        let slope = add(
+        let s_up = bound_of(&s);
+        let value = bound_add(&derivative_bound(&coeffs, &tails[0], 2, 0, &x_end), &c.at_end[0]);
+        let slope = bound_add(
             &derivative_bound(&coeffs, &tails[1], 2, 1, &x_end),
-            &mul(&s_up, &c.at_end[1]),
+            &bound_mul(&s_up, &c.at_end[1]),
         );
         edges.push((value, slope));
         states.push(state);
@@ -313,7 +325,7 @@ pub fn near_tip_states(
     let (e12, e22) = &edges[1];
     let low = |e: &Float| Float::with_val_round(PREC, &one - e, Round::Down).0;
     let diag = Float::with_val_round(PREC, low(e11) * low(e22), Round::Down).0;
-    let off = mul(&add(&x_end, e12), e21);
+    let off = bound_mul(&bound_add(&x_end, e12), e21);
     if !(*e11 < 1 && *e22 < 1 && diag > off) {
         return Err(ModelFailure::NearTipNotSeparated);
     }
