@@ -16,10 +16,25 @@
 use rug::Rational;
 use std::fmt;
 
-/// A quantity the library validates, named as in the paper (Eq. numbers refer
-/// to it) or, for a beam's physical data, as in docs/method.md.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Parameter {
+/// The enum and its list [`Parameter::ALL`] from one list of variants, so the
+/// two cannot drift apart.
+macro_rules! parameters {
+    ($($(#[$doc:meta])* $variant:ident,)*) => {
+        /// A quantity the library validates, named as in the paper (Eq. numbers refer
+        /// to it) or, for a beam's physical data, as in docs/method.md.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        pub enum Parameter {
+            $($(#[$doc])* $variant,)*
+        }
+
+        impl Parameter {
+            /// Every parameter, in the order of the declaration.
+            pub const ALL: &'static [Parameter] = &[$(Parameter::$variant,)*];
+        }
+    };
+}
+
+parameters! {
     /// α = b1/b0 = 1 − β, the taper ratio of the paper's Tables 3–4.
     Alpha,
     /// β, the taper parameter of Eq. (11)–(12).
@@ -92,51 +107,6 @@ pub enum Parameter {
     Diameter,
     /// The side of a square reference section.
     Side,
-}
-
-impl Parameter {
-    /// Every parameter, in the order of the declaration.
-    pub const ALL: [Parameter; 36] = {
-        use Parameter::*;
-        [
-            Alpha,
-            Beta,
-            Alphas,
-            Taper,
-            ThrustModel,
-            LoadLaw,
-            ThrustStation,
-            Thrust,
-            ThrustLoad,
-            ThrustNewtons,
-            ThrustFrom,
-            ThrustTo,
-            MaxThrust,
-            Steps,
-            EndCondition,
-            Left,
-            Right,
-            Beam,
-            Modes,
-            Mode,
-            Digits,
-            Terms,
-            MaxTerms,
-            Lambda1Degree,
-            Uncertified,
-            FirstOrder,
-            LastOrder,
-            Tolerance,
-            Samples,
-            Length,
-            YoungsModulus,
-            Density,
-            Area,
-            SecondMoment,
-            Diameter,
-            Side,
-        ]
-    };
 }
 
 impl fmt::Display for Parameter {
