@@ -210,7 +210,8 @@ mod tests {
     fn every_parameter_has_its_own_flag() {
         // an end condition not yet assigned to an end is never printed
         let printed: Vec<Parameter> = Parameter::ALL
-            .into_iter()
+            .iter()
+            .copied()
             .filter(|p| *p != Parameter::EndCondition)
             .collect();
         let flags: std::collections::HashSet<&str> = printed.iter().map(|p| flag(*p)).collect();
