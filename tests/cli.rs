@@ -162,7 +162,7 @@ fn bad_input_gives_one_line_and_exit_code_2() {
         (&["solve", "--beta", "1", "--right", "clamped"], "--right"),
         (&["solve", "--beta", "1", "--terms", "40"], "--beta"),
         (&["determinant", "--beta", "1", "--terms", "40"], "--beta"),
-        (&["solve", "--digits", "301"], "--digits"),
+        (&["solve", "--digits", "1001"], "--digits"),
         (&["solve", "--max-terms", "3"], "--max-terms"),
         (&["solve", "--beta", "-16"], "--beta"),
         (&["solve", "--alpha", "17"], "--alpha"),
