@@ -338,17 +338,9 @@ fn requests_beyond_the_limits_are_refused_up_front_with_the_limit() {
         (vec!["solve", "--max-terms", "1401"], "--max-terms", "1400"),
         (vec!["critical", "--max-terms", "1401"], "--max-terms", "1400"),
         (
-            vec![
-                "sweep",
-                "--thrust-from",
-                "0",
-                "--thrust-to",
-                "1",
-                "--steps",
-                "2",
-                "--max-terms",
-                "1401",
-            ],
+            "sweep --thrust-from 0 --thrust-to 1 --steps 2 --max-terms 1401"
+                .split(' ')
+                .collect(),
             "--max-terms",
             "1400",
         ),

@@ -30,8 +30,17 @@ fn ring() -> TaylorModelRing {
     )
 }
 
-/// The uniform beam carried from η = 0 to 1 from the basis φ^(j)(0) = δ_ij.
-fn continued(limit: StepLimit, stats: &mut ContinuationStats) -> Result<Vec<State>, ModelFailure> {
+/// The uniform beam carried from η = 0 to 1 from the basis φ^(j)(0) = δ_ij,
+/// within `max_terms` per step and `max_shortenings` shortenings.
+fn continued(
+    max_terms: usize,
+    max_shortenings: u32,
+    stats: &mut ContinuationStats,
+) -> Result<Vec<State>, ModelFailure> {
+    let limit = StepLimit {
+        max_terms,
+        max_shortenings,
+    };
     let p = problem(Taper::Uniform, "0", "free", "free", ThrustModel::Eq17);
     let ring = ring();
     let basis: Vec<State> = (0..4)
@@ -108,40 +117,20 @@ fn assert_encloses_exact(states: &[State]) {
 fn a_step_past_the_cap_is_shortened_and_still_encloses_the_exact_solution() {
     // the step rule's one step over [0, 1] needs about 190 terms
     let mut whole = ContinuationStats::default();
-    let states = continued(
-        StepLimit {
-            max_terms: 1400,
-            max_shortenings: 0,
-        },
-        &mut whole,
-    )
-    .unwrap();
+    let states = continued(1400, 0, &mut whole).unwrap();
     assert_eq!((whole.steps, whole.shortened_steps), (1, 0));
     let cap = 120;
     assert!(whole.max_terms > cap, "{whole:?}");
     assert_encloses_exact(&states);
     // within 120 terms the step fails unless it may be shortened
-    let refused = continued(
-        StepLimit {
-            max_terms: cap,
-            max_shortenings: 0,
-        },
-        &mut ContinuationStats::default(),
-    );
+    let refused = continued(cap, 0, &mut ContinuationStats::default());
     assert!(
         matches!(refused, Err(ModelFailure::TailTooLarge { max_terms: 120, .. })),
         "{refused:?}"
     );
     // shortened, every step stays within the cap and the result is as good
     let mut stats = ContinuationStats::default();
-    let states = continued(
-        StepLimit {
-            max_terms: cap,
-            max_shortenings: MAX_STEP_SHORTENINGS,
-        },
-        &mut stats,
-    )
-    .unwrap();
+    let states = continued(cap, MAX_STEP_SHORTENINGS, &mut stats).unwrap();
     assert!(stats.steps > 1 && stats.shortened_steps == stats.steps, "{stats:?}");
     assert!(stats.max_terms <= cap, "{stats:?}");
     assert_encloses_exact(&states);
@@ -151,13 +140,7 @@ fn a_step_past_the_cap_is_shortened_and_still_encloses_the_exact_solution() {
 fn eight_shortenings_too_few_fail_naming_the_cap() {
     // (13/16)^8 ≈ 0.19 of the step still needs more than 60 terms
     let mut stats = ContinuationStats::default();
-    let failed = continued(
-        StepLimit {
-            max_terms: 60,
-            max_shortenings: MAX_STEP_SHORTENINGS,
-        },
-        &mut stats,
-    );
+    let failed = continued(60, MAX_STEP_SHORTENINGS, &mut stats);
     match failed {
         Err(
             why @ ModelFailure::TailTooLarge {
