@@ -14,7 +14,7 @@ mod common;
 use amdm::boundary::{EndCondition, Problem};
 use amdm::certify::{CertifyOptions, certify};
 use amdm::model::{Beam, LoadLaw, Taper, ThrustAt, ThrustModel};
-use amdm::stability::sweep::{ModeKind, SweepOptions, point};
+use amdm::stability::sweep::{ModeKind, SweepOptions, point, sweep};
 use common::engine::q;
 use rug::ops::Pow;
 use rug::{Float, Rational};
@@ -147,6 +147,67 @@ fn free_pinned_under_thrust_has_a_proved_negative_eigenvalue() {
     assert_eq!(m.index, 2);
     assert!(m.bounds.omega_lo <= omega1 && omega1 <= m.bounds.omega_hi);
     assert_eq!(cert.modes.iter().map(|m| m.index).collect::<Vec<_>>(), [2, 3, 4]);
+}
+
+/// A sweep proves each point starting from where its neighbour's proof ended:
+/// the enclosures it prints hold the reference eigenvalues (the independent
+/// determinant changes sign across each), in the numbering of a point proved
+/// on its own.
+#[test]
+fn a_sweep_started_from_neighbours_encloses_the_reference_eigenvalues() {
+    let p = uniform("free", "pinned", ThrustModel::Eq17);
+    let o = SweepOptions {
+        from: q("1"),
+        to: q("3"),
+        steps: 8,
+        modes: 3,
+        digits: 10,
+        max_terms: 1000,
+    };
+    let points = sweep(&p, &o, &|| {}).unwrap();
+    assert_eq!(points.len(), 9);
+    for pt in &points {
+        let l2 = Float::with_val(PREC, &pt.lambda2);
+        let f = |x: &Float| determinant(x, &l2, "pinned", false);
+        let alone = point(&p, &pt.lambda2, &o).unwrap();
+        let kinds =
+            |s: &amdm::stability::sweep::SweepPoint| s.modes.iter().map(|m| (m.index, m.kind)).collect::<Vec<_>>();
+        assert_eq!(kinds(pt), kinds(&alone), "λ2 = {}", pt.lambda2);
+        assert_eq!(pt.modes[0].kind, ModeKind::Negative, "λ2 = {}", pt.lambda2);
+        for m in &pt.modes {
+            assert!(m.converged);
+            match m.kind {
+                ModeKind::Real => {
+                    let b = m.bounds.as_ref().expect("real modes are certified");
+                    assert_ne!(
+                        f(&b.lambda1_lo).cmp0(),
+                        f(&b.lambda1_hi).cmp0(),
+                        "λ2 = {} mode {}",
+                        pt.lambda2,
+                        m.index
+                    );
+                    let width = Float::with_val(PREC, &b.lambda1_hi - &b.lambda1_lo) / &b.lambda1_lo;
+                    assert!(
+                        width < 2e-10,
+                        "λ2 = {} mode {}: relative width {width}",
+                        pt.lambda2,
+                        m.index
+                    );
+                }
+                // a negative eigenvalue is reported by its growth rate g = √(−λ1)
+                ModeKind::Negative => {
+                    let at = |r: f64| -Float::with_val(PREC, &m.growth_rate * r).square();
+                    assert_ne!(
+                        f(&at(1.0 - 1e-9)).cmp0(),
+                        f(&at(1.0 + 1e-9)).cmp0(),
+                        "λ2 = {}",
+                        pt.lambda2
+                    );
+                }
+                ModeKind::ComplexPair => {}
+            }
+        }
+    }
 }
 
 /// Without thrust the problem is self-adjoint: no negative eigenvalue, the

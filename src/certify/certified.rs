@@ -667,10 +667,74 @@ pub fn certify_on_local_models(problem: &Problem, lambda2: &Rational, o: &Certif
     certify_by(problem, lambda2, o, true)
 }
 
+/// Where the first pass of a proof starts: the λ1 range Λ and the working
+/// precision.  [`certify`] starts at a preset range and 96 bits; a sweep
+/// starts each point where its neighbour's proof ended
+/// ([`Certificate::last_pass`]), which at 10 digits under thrust saves the
+/// 96-bit pass that finds the range but not the digits.  Only the cost
+/// depends on it: every pass proves what it reports, and a first pass that
+/// falls short is followed by the usual ones.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FirstPass {
+    /// Λ: the pass models D on |λ1| ≤ Λ (a power of two, at least 1).
+    pub lambda1_range: Rational,
+    /// Working precision in bits.
+    pub precision: u32,
+}
+
+impl Certificate {
+    /// The settings of the pass this certificate's model comes from, as the
+    /// first pass of a proof at a nearby thrust ([`certify_starting_at`]).
+    pub fn last_pass(&self) -> FirstPass {
+        FirstPass {
+            lambda1_range: self.truncation.lambda1_range.clone(),
+            precision: self.truncation.precision,
+        }
+    }
+}
+
+/// [`certify`] with the first pass at `start` instead of the preset range and
+/// 96 bits ([`FirstPass`]); a `start` that is not a power-of-two range of at
+/// least 1 or whose precision lies outside 64..=4096 bits is ignored.
+///
+/// ```
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::certify::{certify, certify_starting_at, CertifyOptions};
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Cone, Rational::from((3, 4))).unwrap();
+/// let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
+/// let o = CertifyOptions { modes: 4, digits: 10, max_terms: 400, lambda1_degree: None };
+/// let here = certify(&problem, &Rational::from(5), &o).unwrap();
+/// let next = certify_starting_at(&problem, &Rational::from((51, 10)), &o, &here.last_pass()).unwrap();
+/// assert!(next.complete());
+/// assert_eq!((here.passes, next.passes), (2, 1)); // one pass where certify takes two
+/// ```
+pub fn certify_starting_at(
+    problem: &Problem,
+    lambda2: &Rational,
+    o: &CertifyOptions,
+    start: &FirstPass,
+) -> Result<Certificate> {
+    let usable = start.lambda1_range >= 1
+        && start.lambda1_range.denom() == &1
+        && start.lambda1_range.numer().is_power_of_two()
+        && (64..=4096).contains(&start.precision);
+    let mut cert = certify_in_passes(problem, lambda2, o, false, usable.then_some(start))?;
+    note_fixed_degree(problem, o, &mut cert);
+    Ok(cert)
+}
+
 /// [`certify`] or [`certify_on_local_models`] (`force_local`), with the note
 /// on a fixed λ1-degree.
 fn certify_by(problem: &Problem, lambda2: &Rational, o: &CertifyOptions, force_local: bool) -> Result<Certificate> {
-    let mut cert = certify_in_passes(problem, lambda2, o, force_local)?;
+    let mut cert = certify_in_passes(problem, lambda2, o, force_local, None)?;
+    note_fixed_degree(problem, o, &mut cert);
+    Ok(cert)
+}
+
+/// The note on a fixed λ1-degree too low for the range.
+fn note_fixed_degree(problem: &Problem, o: &CertifyOptions, cert: &mut Certificate) {
     // a fixed c below the one the range needs shows only as a large E: say so
     if let Some(degree) = o.lambda1_degree
         && !cert.complete()
@@ -687,7 +751,6 @@ fn certify_by(problem: &Problem, lambda2: &Rational, o: &CertifyOptions, force_l
             });
         }
     }
-    Ok(cert)
 }
 
 /// [`certify`] without the note on a fixed λ1-degree: the coarse and the
@@ -697,6 +760,7 @@ fn certify_in_passes(
     lambda2: &Rational,
     o: &CertifyOptions,
     force_local: bool,
+    start: Option<&FirstPass>,
 ) -> Result<Certificate> {
     check_certify_options(o)?;
     let sharp = has_sharp_tip(problem);
@@ -716,8 +780,10 @@ fn certify_in_passes(
     let rigid = zero_root_order(problem, lambda2, sharp);
     let target_bits = crate::roots::bits_for_digits(o.digits) + 1;
     // coarse passes: find Λ with λ_K ≤ Λ/2 and the bits the cancellation costs
-    let mut lambda = first_range(o.modes);
-    let mut coarse_prec = 96u32;
+    let (mut lambda, mut coarse_prec) = match start {
+        Some(s) => (s.lambda1_range.clone(), s.precision),
+        None => (first_range(o.modes), 96u32),
+    };
     let mut coarse_passes = 1;
     let mut coarse = None;
     let mut why_not = None;

@@ -16,8 +16,9 @@ mod tip;
 mod winding;
 
 pub use certified::{
-    Certificate, CertifiedMode, CertifyOptions, DEFAULT_MAX_STEP_TERMS, MAX_CERTIFIED_DIGITS, NotCertifiedReason,
-    TruncationBound, certify, certify_on_local_models, check_certify_options, choose_degree, power_of_two_at_least,
+    Certificate, CertifiedMode, CertifyOptions, DEFAULT_MAX_STEP_TERMS, FirstPass, MAX_CERTIFIED_DIGITS,
+    NotCertifiedReason, TruncationBound, certify, certify_on_local_models, certify_starting_at, check_certify_options,
+    choose_degree, power_of_two_at_least,
 };
 pub use continuation::{
     ContinuationStats, ModelFailure, State, TipSolution, choose_step, continue_states, tip_series, tip_states,

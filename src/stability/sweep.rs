@@ -188,7 +188,22 @@ fn mid(lo: &Float, hi: &Float) -> Float {
 /// certificate; the first `o.modes` numbers are kept (a pair starting there
 /// whole).
 pub fn point(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<SweepPoint> {
-    let cert = frequencies_at(problem, lambda2, o).map_err(|e| {
+    point_from(problem, lambda2, o, None).map(|(p, _)| p)
+}
+
+/// [`point`] with the proof's first pass at `start` (the neighbour's last
+/// pass, [`certify::FirstPass`]); also returns where this proof ended.
+fn point_from(
+    problem: &Problem,
+    lambda2: &Rational,
+    o: &SweepOptions,
+    start: Option<&certify::FirstPass>,
+) -> Result<(SweepPoint, certify::FirstPass)> {
+    let cert = match start {
+        Some(s) => certify::certify_starting_at(problem, lambda2, &certify_options(o), s),
+        None => frequencies_at(problem, lambda2, o),
+    }
+    .map_err(|e| {
         AmdmError::limit_exceeded(
             Parameter::ThrustTo,
             Message::text(format!("at λ2 = {lambda2}: ")).then_error(&e),
@@ -237,12 +252,13 @@ pub fn point(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<
     }
     all.retain(|m| m.index <= o.modes || m.pair.is_some_and(|(i, _)| i <= o.modes));
     all.sort_by_key(|m| m.index);
-    Ok(SweepPoint {
+    let point = SweepPoint {
         lambda2: lambda2.clone(),
         terms: cert.truncation.max_terms,
         lambda1_degree: cert.truncation.lambda1_degree,
         modes: all,
-    })
+    };
+    Ok((point, cert.last_pass()))
 }
 
 /// The sweep over the whole grid, in parallel (rayon) with the `parallel`
@@ -264,17 +280,28 @@ pub fn point(problem: &Problem, lambda2: &Rational, o: &SweepOptions) -> Result<
 pub fn sweep(problem: &Problem, o: &SweepOptions, progress: &(dyn Fn() + Sync)) -> Result<Vec<SweepPoint>> {
     check_options(o)?;
     let g = grid(&o.from, &o.to, o.steps);
+    // consecutive points in runs, each point's proof starting where its
+    // neighbour's ended (certify::FirstPass); two runs per thread keep the
+    // threads busy when some points cost more (past a flutter)
     #[cfg(feature = "parallel")]
-    let points = g.par_iter();
+    let runs = g.par_chunks(g.len().div_ceil(2 * rayon::current_num_threads()).max(1));
     #[cfg(not(feature = "parallel"))]
-    let points = g.iter();
-    points
-        .map(|x| {
-            let r = point(problem, x, o);
-            progress();
-            r
+    let runs = g.chunks(g.len());
+    let runs: Vec<Vec<SweepPoint>> = runs
+        .map(|run| {
+            let mut start = None;
+            run.iter()
+                .map(|x| {
+                    let r = point_from(problem, x, o, start.as_ref());
+                    progress();
+                    let (p, last) = r?;
+                    start = Some(last);
+                    Ok(p)
+                })
+                .collect::<Result<Vec<_>>>()
         })
-        .collect()
+        .collect::<Result<_>>()?;
+    Ok(runs.concat())
 }
 
 /// The first grid cell [λ2_k, λ2_{k+1}] where the spectrum's kinds change: a
