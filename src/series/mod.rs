@@ -421,6 +421,7 @@ pub fn taylor_coefficients_from<R: CoefficientRing>(
 /// to C_0..C_{n−1}: the recurrence is resumable, so an order found too small
 /// costs only the new terms.
 pub fn extend_taylor_coefficients<R: CoefficientRing>(ode: &OdeCoefficients, ring: &R, c: &mut Vec<R::Poly>, n: usize) {
+    let ode = &monic(ode);
     let mut plan = Vec::with_capacity(16);
     for m in c.len().max(4)..n {
         recurrence_plan(ode, m, !ring.lambda2_vanishes(), &mut plan);
@@ -440,6 +441,7 @@ pub fn extend_taylor_models(
     n: usize,
 ) {
     let Some(first) = solutions.first() else { return };
+    let ode = &monic(ode);
     let from = first.len().max(4);
     debug_assert!(solutions.iter().all(|c| c.len() == first.len()));
     let mut plan = Vec::with_capacity(16);
@@ -483,6 +485,24 @@ fn fold_lambda2_terms(plan: &mut Vec<PlanTerm>, lambda2: &Rational) {
     }
     folded.retain(|t| !t.weight.is_zero());
     *plan = folded;
+}
+
+/// The equation divided by p(0), so that the lead of M3 is the integer
+/// (j+4)(j+3)(j+2)(j+1): each weight is then a product of a coefficient and a
+/// small rational, whose reduction takes gcds with small integers only (the
+/// weights are the same rationals; only their cost changes).
+fn monic(ode: &OdeCoefficients) -> std::borrow::Cow<'_, OdeCoefficients> {
+    let p0 = match ode.p.first() {
+        Some(p0) if *p0 != 1 && !p0.is_zero() => p0.clone(),
+        _ => return std::borrow::Cow::Borrowed(ode),
+    };
+    let divide = |c: &[Rational]| c.iter().map(|x| Rational::from(x / &p0)).collect();
+    std::borrow::Cow::Owned(OdeCoefficients {
+        p: divide(&ode.p),
+        a2: divide(&ode.a2),
+        a1: divide(&ode.a1),
+        q: divide(&ode.q),
+    })
 }
 
 /// One term of Eq. M3 solved for C_m: `weight · λ1^a · λ2^b · C_index`.
