@@ -1,20 +1,23 @@
-//! Taylor models in λ1: the coefficient ring of the certified path.
+//! Taylor models: the coefficient ring of the certified path.
 //!
-//! A [`TaylorModel`] stands for an analytic function f(λ1) on a closed
-//! complex disc |λ1 − λ*| ≤ Λ (λ* = 0 for the global models of the whole
-//! range; a centre λ* ≠ 0 for the local models of docs/method.md §5.10).  With
-//! u = (λ1 − λ*)/Λ it holds MPFR coefficients a_0..a_c and a bound `rem` such
-//! that
+//! A [`TaylorModel`] stands for an analytic function f on a closed complex
+//! disc of one variable.  Mostly that variable is λ1, on |λ1 − λ*| ≤ Λ (λ* = 0
+//! for the global models of the whole range; a centre λ* ≠ 0 for the local
+//! models of docs/method.md §5.10), with u = (λ1 − λ*)/Λ; a ring built by
+//! [`TaylorModelRing::in_lambda2`] takes λ2 instead, λ2 = c + w·u at a fixed
+//! λ1 (docs/method.md §6.5).  The model holds MPFR coefficients a_0..a_c and a
+//! bound `rem` such that
 //!
 //! ```text
-//! |f(λ* + Λu) − Σ_k a_k u^k| ≤ rem     for every complex u with |u| ≤ 1.
+//! |f(u) − Σ_k a_k u^k| ≤ rem     for every complex u with |u| ≤ 1.
 //! ```
 //!
 //! Every operation of [`TaylorModelRing`] keeps this true: rounding errors of
 //! the coefficient arithmetic, the terms above u^c that a product or a shift by
-//! λ1 drops, and the remainders of the operands are all added to `rem`, with
-//! the bounds themselves rounded up.  Nothing is estimated; the scaling by Λ
-//! makes the sup-norm of a polynomial on the disc at most Σ|a_k|.
+//! the variable drops, and the remainders of the operands are all added to
+//! `rem`, with the bounds themselves rounded up.  Nothing is estimated; the
+//! scaling by the radius makes the sup-norm of a polynomial on the disc at
+//! most Σ|a_k|.
 
 use super::{CoefficientRing, Term};
 use rug::float::Round;
@@ -24,8 +27,8 @@ use rug::{Assign, Float, Rational};
 /// Precision of the bounds (they only need to be upper bounds).
 const BOUND_PREC: u32 = 64;
 
-/// A polynomial in u = λ1/Λ with MPFR coefficients plus a rigorous remainder
-/// bound valid on |u| ≤ 1.
+/// A polynomial in u (u = (λ1 − λ*)/Λ, or (λ2 − c)/w in a ring in λ2) with
+/// MPFR coefficients plus a rigorous remainder bound valid on |u| ≤ 1.
 ///
 /// The fields are private so that the invariant of the module holds for every
 /// value of the type: the remainder is a non-negative bound, rounded up, that
@@ -80,7 +83,8 @@ impl TaylorModel {
         TaylorModel { coeffs, rem, norm }
     }
 
-    /// The coefficients a_0..a_c of u^k = (λ1/Λ)^k.
+    /// The coefficients a_0..a_c of u^k (u = (λ1 − λ*)/Λ, or (λ2 − c)/w in a
+    /// ring in λ2).
     ///
     /// ```
     /// use amdm::series::{CoefficientRing, TaylorModelRing};
@@ -92,7 +96,7 @@ impl TaylorModel {
         &self.coeffs
     }
 
-    /// The remainder bound: |f(Λu) − Σ a_k u^k| ≤ this for every |u| ≤ 1.
+    /// The remainder bound: |f(u) − Σ a_k u^k| ≤ this for every |u| ≤ 1.
     /// Never negative; rounded up; +∞ where nothing is known.
     ///
     /// ```
@@ -183,8 +187,10 @@ fn rounding_factor(prec: u32, count: usize) -> Float {
     f
 }
 
-/// The ring of [`TaylorModel`]s: λ1 = Λu, λ2 a fixed rational, truncation at
-/// u^`degree`, working precision `prec` bits.
+/// The ring of [`TaylorModel`]s: λ1 = λ* + Λu and λ2 in [λ2 − r, λ2 + r]
+/// (a fixed rational when r = 0), or, built by [`TaylorModelRing::in_lambda2`],
+/// λ1 fixed and λ2 = c + w·u; truncation at u^`degree`, working precision
+/// `prec` bits.
 #[derive(Clone, Debug)]
 pub struct TaylorModelRing {
     /// Working precision of the coefficients, in bits.
@@ -202,6 +208,9 @@ pub struct TaylorModelRing {
     /// The models are valid for every λ2 with |λ2 − lambda2| ≤ this radius
     /// (0: λ2 exactly `lambda2`).
     pub lambda2_radius: Rational,
+    /// The models' variable is λ2 (λ2 = `lambda2` + `lambda2_radius`·u, λ1 =
+    /// `lambda1_centre` exactly, `lambda1_scale` = 0), not λ1.
+    in_lambda2: bool,
 }
 
 impl TaylorModelRing {
@@ -214,7 +223,55 @@ impl TaylorModelRing {
             lambda1_centre: Rational::new(),
             lambda2,
             lambda2_radius: Rational::new(),
+            in_lambda2: false,
         }
+    }
+
+    /// A ring whose variable is λ2: λ1 = `lambda1` exactly and
+    /// λ2 = `centre` + `radius`·u on |u| ≤ 1 (docs/method.md §6.5).  A λ1
+    /// term of the recurrence is then a number (weight·λ1, no shift) and a λ2
+    /// term is weight·centre plus weight·radius·u (a shift by one), so the λ2
+    /// dependence stays in the polynomial instead of the remainder.  The
+    /// fields keep their meaning for the tail bounds: |λ1| ≤ |`lambda1`|
+    /// ([`Self::lambda1_bound`]) and |λ2| ≤ |centre| + radius.
+    ///
+    /// ```
+    /// use amdm::model::OdeCoefficients;
+    /// use amdm::series::{taylor_coefficients, TaylorModelRing};
+    /// use rug::Rational;
+    /// // φ'''' + λ2 φ'' − λ1 φ = 0 with φ(0) = 1, φ''(0) = 1:
+    /// // C_4 = (λ1 C_0 − 2 λ2 C_2)/24 = (λ1 − λ2)/24
+    /// let r = |n: i32| Rational::from(n);
+    /// let ode = OdeCoefficients { p: vec![r(1)], a2: vec![r(1)], a1: vec![], q: vec![r(1)] };
+    /// // λ1 = 6, λ2 = 3 + 3u/4: C_4 = 1/8 − u/32
+    /// let ring = TaylorModelRing::in_lambda2(128, 8, r(6), r(3), Rational::from((3, 4)));
+    /// assert!(ring.variable_is_lambda2() && ring.lambda1_bound() == 6);
+    /// let (one, zero, half) = (r(1), r(0), Rational::from((1, 2)));
+    /// let c = taylor_coefficients(&ode, &ring, [&one, &zero, &half, &zero], 5);
+    /// assert_eq!((c[4].coeffs()[0].to_f64(), c[4].coeffs()[1].to_f64()), (0.125, -0.03125));
+    /// assert!(*c[4].remainder() < 1e-30);
+    /// ```
+    pub fn in_lambda2(prec: u32, degree: usize, lambda1: Rational, centre: Rational, radius: Rational) -> Self {
+        TaylorModelRing {
+            prec,
+            degree,
+            lambda1_scale: Rational::new(),
+            lambda1_centre: lambda1,
+            lambda2: centre,
+            lambda2_radius: radius.abs(),
+            in_lambda2: true,
+        }
+    }
+
+    /// Whether the models' variable is λ2 ([`Self::in_lambda2`]) rather than λ1.
+    ///
+    /// ```
+    /// use amdm::series::TaylorModelRing;
+    /// use rug::Rational;
+    /// assert!(!TaylorModelRing::new(64, 4, Rational::from(1), Rational::new()).variable_is_lambda2());
+    /// ```
+    pub fn variable_is_lambda2(&self) -> bool {
+        self.in_lambda2
     }
 
     /// The same ring on the disc |λ1 − centre| ≤ Λ: λ1 = centre + Λu, so a
@@ -279,6 +336,9 @@ impl TaylorModelRing {
     /// assert_eq!(t.coeffs()[1], 4);
     /// ```
     pub fn prepare(&self, weight: &Rational, lambda1: bool, lambda2: bool) -> PreparedWeight {
+        if self.in_lambda2 {
+            return self.prepare_in_lambda2(weight, lambda1, lambda2);
+        }
         let mut plain = weight.clone();
         if lambda1 {
             plain *= &self.lambda1_scale;
@@ -301,9 +361,38 @@ impl TaylorModelRing {
                 *c *= &self.lambda2;
             }
         }
-        let value = Float::with_val(self.prec, &plain);
+        self.rounded_weight(&plain, usize::from(lambda1), centred, radius_part)
+    }
+
+    /// [`Self::prepare`] in a ring in λ2: λ1 = x is a number, and
+    /// λ2 = c + w·u splits a λ2 term into weight·c (unshifted) and weight·w
+    /// (shifted by one).  No radius term: the λ2 dependence is in the
+    /// polynomial.
+    fn prepare_in_lambda2(&self, weight: &Rational, lambda1: bool, lambda2: bool) -> PreparedWeight {
+        let mut base = weight.clone();
+        if lambda1 {
+            base *= &self.lambda1_centre;
+        }
+        if !lambda2 {
+            return self.rounded_weight(&base, 0, None, None);
+        }
+        let centred = (self.lambda2 != 0).then(|| Rational::from(&base * &self.lambda2));
+        base *= &self.lambda2_radius;
+        self.rounded_weight(&base, 1, centred, None)
+    }
+
+    /// The weight of [`Self::prepare`] from its exact parts, each rounded once
+    /// to the working precision.
+    fn rounded_weight(
+        &self,
+        shifted: &Rational,
+        shift: usize,
+        unshifted: Option<Rational>,
+        radius_part: Option<Float>,
+    ) -> PreparedWeight {
+        let value = Float::with_val(self.prec, shifted);
         let abs_up = up_abs(&value);
-        let centre_part = centred.map(|c| {
+        let centre_part = unshifted.map(|c| {
             let v = Float::with_val(self.prec, &c);
             let a = up_abs(&v);
             (v, a)
@@ -312,7 +401,7 @@ impl TaylorModelRing {
             value,
             abs_up,
             radius_part,
-            shift: usize::from(lambda1),
+            shift,
             centre_part,
         }
     }
@@ -384,8 +473,9 @@ pub struct PreparedWeight {
     abs_up: Float,
     radius_part: Option<Float>,
     shift: usize,
-    /// The unshifted part λ*·weight of a λ1 term on a disc centred at λ* ≠ 0
-    /// (its value and an upper bound of its magnitude).
+    /// The unshifted part of a term whose factor is centre + radius·u: λ*·weight
+    /// of a λ1 term on a disc centred at λ* ≠ 0, or c·weight of a λ2 term in
+    /// a ring in λ2 (its value and an upper bound of its magnitude).
     centre_part: Option<(Float, Float)>,
 }
 
@@ -489,5 +579,68 @@ mod tests {
         let err = Float::with_val(64, &val - &Float::with_val(64, &Rational::from((16, 9))));
         assert!(*err.as_abs() <= *sq.remainder());
         assert!(*sq.remainder() >= 1.0 && *sq.remainder() < 1.0001); // the dropped u² term
+    }
+
+    #[test]
+    fn a_ring_in_lambda2_keeps_the_thrust_in_the_polynomial() {
+        // λ1 = −3, λ2 = 5 + u/2: 2·λ1·λ2·f + λ1·f + λ2·f with f = 1 + u,
+        // exactly (−30 − 3u)(1 + u) + (−3 − 3u) + (5 + u/2)(1 + u)
+        // = −28 − (61/2)u − (5/2)u², of which u² leaves the model (degree 1)
+        let ring = TaylorModelRing::in_lambda2(64, 1, Rational::from(-3), Rational::from(5), Rational::from((1, 2)));
+        let one = ring.constant(&Rational::from(1));
+        let f = ring.combine(&[
+            Term {
+                weight: Rational::from(1),
+                lambda1: false,
+                lambda2: false,
+                poly: &one,
+            },
+            Term {
+                weight: Rational::from(2),
+                lambda1: false,
+                lambda2: true,
+                poly: &one,
+            },
+        ]);
+        // 1 + 2(5 + u/2) − 10 = 1 + u
+        let f = ring.combine(&[
+            Term {
+                weight: Rational::from(1),
+                lambda1: false,
+                lambda2: false,
+                poly: &f,
+            },
+            Term {
+                weight: Rational::from(-10),
+                lambda1: false,
+                lambda2: false,
+                poly: &one,
+            },
+        ]);
+        assert_eq!((f.coeffs()[0].to_f64(), f.coeffs()[1].to_f64()), (1.0, 1.0));
+        let g = ring.combine(&[
+            Term {
+                weight: Rational::from(2),
+                lambda1: true,
+                lambda2: true,
+                poly: &f,
+            },
+            Term {
+                weight: Rational::from(1),
+                lambda1: true,
+                lambda2: false,
+                poly: &f,
+            },
+            Term {
+                weight: Rational::from(1),
+                lambda1: false,
+                lambda2: true,
+                poly: &f,
+            },
+        ]);
+        assert_eq!((g.coeffs()[0].to_f64(), g.coeffs()[1].to_f64()), (-28.0, -30.5));
+        // the dropped (5/2)u² and the a-priori rounding allowance, no radius term
+        assert!(*g.remainder() >= 2.5 && *g.remainder() < 2.5001, "{}", g.remainder());
+        assert_eq!(ring.lambda1_bound(), 3);
     }
 }
