@@ -32,6 +32,7 @@ use crate::certify::{
     CertifyOptions, ContinuationStats, DEFAULT_MAX_STEP_TERMS, choose_degree, determinant_model, power_of_two_at_least,
 };
 use crate::error::{AmdmError, Message, Parameter, Result};
+use crate::roots::descartes_root_free;
 use crate::series::{TaylorModel, TaylorModelRing};
 use rug::{Float, Rational};
 use std::cell::RefCell;
@@ -86,6 +87,9 @@ pub struct ScanSpectrum {
     pub positive: Vec<Float>,
     /// Midpoints of the negative real eigenvalues, most negative first.
     pub negative: Vec<Float>,
+    /// No real eigenvalue in [−negative_range, 0) other than `negative`
+    /// (proved; 0 when the certificate has no spectrum).
+    pub negative_range: Rational,
     /// Complex pairs inside the disc of the count (`None`: not proved).
     pub pairs: Option<usize>,
     /// Why the proof stopped before the modes asked (`None`: it did not).
@@ -103,12 +107,13 @@ pub fn spectrum_at(problem: &Problem, lambda2: &Rational, count: usize, step_ter
     };
     let c = crate::certify::certify(problem, lambda2, &o)?;
     let mid = |lo: &Float, hi: &Float| Float::with_val(128, lo + hi) / 2u32;
-    let (negative, pairs) = match &c.spectrum {
+    let (negative, negative_range, pairs) = match &c.spectrum {
         Some(sp) => (
             sp.negative.iter().map(|n| mid(&n.lambda1_lo, &n.lambda1_hi)).collect(),
+            sp.negative_range.clone(),
             sp.complex_count.filter(|_| sp.count_failure.is_none()).map(|k| k / 2),
         ),
-        None => (Vec::new(), None),
+        None => (Vec::new(), Rational::new(), None),
     };
     Ok(ScanSpectrum {
         positive: c
@@ -118,6 +123,7 @@ pub fn spectrum_at(problem: &Problem, lambda2: &Rational, count: usize, step_ter
             .map(|m| mid(&m.bounds.lambda1_lo, &m.bounds.lambda1_hi))
             .collect(),
         negative,
+        negative_range,
         pairs,
         stopped: c.stopped,
     })
@@ -778,6 +784,78 @@ fn model_over_cell(
     Ok((det, rem))
 }
 
+/// D(x, c + w·t) at the fixed λ1 = x as one Taylor model in t on |t| ≤ 1
+/// (`TaylorModelRing::in_lambda2`, docs/method.md §6.5), of degree `degree`
+/// at `prec` bits, with its remainder E as an exact rational.
+pub fn model_in_lambda2(
+    problem: &Problem,
+    x: &Rational,
+    c: &Rational,
+    w: &Rational,
+    degree: usize,
+    prec: u32,
+    step_terms: usize,
+) -> Result<(TaylorModel, Rational)> {
+    let ring = TaylorModelRing::in_lambda2(prec, degree, x.clone(), c.clone(), w.clone());
+    let mut stats = ContinuationStats::default();
+    let det = determinant_model(problem, &ring, step_terms, &mut stats).map_err(|why| not_proved(why.to_string()))?;
+    let rem = det
+        .remainder()
+        .to_rational()
+        .ok_or_else(|| not_proved("the model's bound is not finite"))?;
+    Ok((det, rem))
+}
+
+/// The sign D keeps on the whole cell, proved from a model Q + [−E, E] in t:
+/// s = sign Q(0) with |Q(0)| > E, and Q − sE has no root on [−1, 1]
+/// (Descartes' rule on the exact dyadic coefficients of Q(t) − sE and
+/// Q(−t) − sE over [0, 1]), so s·D ≥ s·Q − E > 0 for every t ∈ [−1, 1].
+/// 0 when this is not proved.
+fn proved_sign_on_cell(det: &TaylorModel, rem: &Rational) -> Result<i32> {
+    let mut q: Vec<Rational> = det
+        .coeffs()
+        .iter()
+        .map(|c| c.to_rational().ok_or_else(|| not_proved("a coefficient is not finite")))
+        .collect::<Result<_>>()?;
+    let Some(q0) = q.first_mut() else { return Ok(0) };
+    let s = q0.cmp0() as i32;
+    if Rational::from(q0.abs_ref()) <= *rem {
+        return Ok(0);
+    }
+    if s > 0 {
+        *q0 -= rem;
+    } else {
+        *q0 += rem;
+    }
+    // every coefficient is dyadic (MPFR values, a 64-bit bound): one power of
+    // two clears the denominators
+    let mut scale = rug::Integer::from(1);
+    for c in &q {
+        let d = c.denom();
+        if !d.is_power_of_two() {
+            return Err(not_proved("a coefficient is not dyadic"));
+        }
+        if *d > scale {
+            scale = d.clone();
+        }
+    }
+    let ints: Vec<rug::Integer> = q.iter().map(|c| Rational::from(c * &scale).numer().clone()).collect();
+    let mirrored: Vec<rug::Integer> = ints
+        .iter()
+        .enumerate()
+        .map(|(k, c)| {
+            if k % 2 == 1 {
+                Rational::from(-c).numer().clone()
+            } else {
+                c.clone()
+            }
+        })
+        .collect();
+    let unit = crate::roots::Dyadic::power_of_two(0);
+    let free = descartes_root_free(&ints, &unit) && descartes_root_free(&mirrored, &unit);
+    Ok(if free { s } else { 0 })
+}
+
 /// The model's polynomial P at λ1 = x (u = x/Λ), exactly (Horner in
 /// rationals on the MPFR coefficients, which are exact dyadics).
 fn exact_value(det: &TaylorModel, lambda: &Rational, x: &Rational) -> Result<Rational> {
@@ -831,7 +909,7 @@ pub struct StaticInstability {
     /// The proof covers [from, to]; `to` is below the thrust asked when the
     /// cover stopped (`stopped` says why).
     pub to: Rational,
-    /// λ2 cells of the cover, each with its own window (a, b), b ≤ 0.
+    /// λ2 cells of the cover, each with its own window edges x < y ≤ 0.
     pub cells: usize,
     /// Why the cover stopped short of the thrust asked (`None`: it did not).
     pub stopped: Option<CoverStop>,
@@ -841,29 +919,18 @@ pub struct StaticInstability {
 /// short of the thrust asked.
 #[derive(Clone, Debug, PartialEq)]
 pub enum CoverStop {
-    /// The cover used its budget of [`INSTABILITY_TRIES`] models; `width`
-    /// is the last cell width the model's widening allowed at λ2 = `at`, so
-    /// about `(thrust asked − at)/width` more cells would be needed.
+    /// The cover tried [`INSTABILITY_TRIES`] cells (proved and failed alike);
+    /// `width` is the width of the next cell it would have tried at λ2 =
+    /// `at`.
     Budget {
         /// Where the cover stood.
         at: Rational,
-        /// The last cell width that the edge signs allowed there.
+        /// The next cell width.
         width: Rational,
         /// The thrust asked.
         to: Rational,
     },
-    /// The width the last proved cell's margin allows at λ2 = `at` is below
-    /// 2^-[`INSTABILITY_CELL_BITS`] λ2: the model's widening makes the cover
-    /// too costly to go on (about `(to − at)/width` more cells).
-    Widening {
-        /// Where the cover stood.
-        at: Rational,
-        /// The next cell width the margin allowed there.
-        width: Rational,
-        /// The thrust asked.
-        to: Rational,
-    },
-    /// A cell that failed at λ2 = `at` was retried down to
+    /// A cell that failed at λ2 = `at` was halved down to
     /// 2^-[`INSTABILITY_MIN_CELL_BITS`] λ2 without a proof (an eigenvalue
     /// close to a window edge).
     TooNarrow {
@@ -878,29 +945,14 @@ pub enum CoverStop {
 impl std::fmt::Display for CoverStop {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let x = |r: &Rational| Float::with_val(64, r);
-        // what the widening allows at `at`, and what the rest would cost
-        let widening = |at: &Rational, width: &Rational, to: &Rational, limit: &str| {
-            let more = Rational::from(to - at) / width;
-            format!(
-                "the model's widening over a λ2 cell (first order, not cancelled) allows cells of only {:.3e} at λ2 = {:.6e}{limit}: about {:.0} more cells to λ2 = {:.6}",
-                x(width),
-                x(at),
-                x(&more).ceil().to_f64(),
-                x(to)
-            )
-        };
         match self {
             CoverStop::Budget { at, width, to } => write!(
                 f,
-                "the cover stopped after {INSTABILITY_TRIES} Taylor models: {}",
-                widening(at, width, to, "")
+                "the cover stopped after {INSTABILITY_TRIES} cells at λ2 = {:.6e}, its next cell {:.3e} wide, short of λ2 = {:.6}",
+                x(at),
+                x(width),
+                x(to)
             ),
-            CoverStop::Widening { at, width, to } => f.write_str(&widening(
-                at,
-                width,
-                to,
-                &format!(", below 2^-{INSTABILITY_CELL_BITS} λ2"),
-            )),
             CoverStop::TooNarrow { at } => write!(
                 f,
                 "the signs of D at the window edges are not proved over any λ2 cell of width 2^-{INSTABILITY_MIN_CELL_BITS} λ2 at λ2 = {:.6e} (is another eigenvalue close to the branch?)",
@@ -913,47 +965,82 @@ impl std::fmt::Display for CoverStop {
 
 /// The cover starts at `to`·2^-INSTABILITY_OCTAVES.
 const INSTABILITY_OCTAVES: u32 = 16;
-/// A proved cell whose margin allows a next width below
-/// 2^-INSTABILITY_CELL_BITS λ2 stops the cover ([`CoverStop::Widening`]).
-pub const INSTABILITY_CELL_BITS: u32 = 12;
-/// A failed cell retried below 2^-INSTABILITY_MIN_CELL_BITS λ2 stops the
+/// A failed cell halved below 2^-INSTABILITY_MIN_CELL_BITS λ2 stops the
 /// cover ([`CoverStop::TooNarrow`]).
 pub const INSTABILITY_MIN_CELL_BITS: u32 = 20;
-/// Most Taylor models one cover builds (each also costs a certified
-/// spectrum; together a few seconds), proved cells and failed tries alike.
+/// Most cells one cover tries, proved and failed alike (each costs two or
+/// three Taylor models in λ2 and up to one certified spectrum).
 pub const INSTABILITY_TRIES: usize = 200;
+/// First degree in t of the models in λ2.  D(x, c + w t) is entire in λ2,
+/// and the degree a cell needs grows slowly with its width: a model whose
+/// sign is not proved and whose bound is not small beside its polynomial
+/// (E ≥ 2^-64 Σ|q_k|, so the dropped terms dominate) is rebuilt at twice the
+/// degree, which the cover keeps for the cells after it.
+const LAMBDA2_DEGREE: usize = 16;
+/// Highest degree in t of the models in λ2.
+const LAMBDA2_DEGREE_MAX: usize = 128;
+/// Working precision of the models in λ2, in bits.
+const LAMBDA2_PREC: u32 = 128;
+/// A certified spectrum that proves no negative eigenvalue is asked again
+/// with twice the modes (a larger disc), up to this many.
+const SPECTRUM_MODES_MAX: usize = 16;
+/// Windows tried in one cell before it counts as failed.
+const WINDOWS_PER_CELL: usize = 3;
 
 /// Prove that D(·, λ2) has a zero λ1 < 0 for every λ2 in [to·2^-16, to]: the
 /// range is covered by consecutive cells [l, h] from below; in each, the
-/// negative eigenvalues certified at l and h give a window a < (both) < b < 0,
-/// and one Taylor model valid for every λ2 in the cell
-/// (`TaylorModelRing::with_lambda2_radius`, as in §6.6) shows that D(a, λ2)
-/// and D(b, λ2) keep opposite signs, so a zero lies in (a, b) for each λ2
-/// (intermediate values).  The model's remainder grows linearly with the
-/// cell's width, so the next width is chosen from the margin min|D(edge)|/E
-/// the last model left (at most doubled, at most divided by 32); a cell that
-/// fails is retried narrower.  The cover stops when the width a proved cell
-/// allows falls below 2^-[`INSTABILITY_CELL_BITS`] λ2 or after
-/// [`INSTABILITY_TRIES`] models; what was proved by then is returned with the
-/// typed reason ([`CoverStop`]).
+/// negative eigenvalues certified at l and h give window edges x < (both) < y
+/// ≤ 0, and at each edge one Taylor model in λ2 over the whole cell
+/// (`TaylorModelRing::in_lambda2`: D(x, c + w t) = Q(t) + e, |e| ≤ E for
+/// |t| ≤ 1) proves that D(x, ·) and D(y, ·) keep constant, opposite signs on
+/// the cell (Q ∓ E free of roots on [−1, 1], exactly): by the intermediate
+/// value theorem a zero lies in (x, y) for every λ2 of the cell.  The λ2
+/// dependence is in the polynomial, so E does not grow with the cell: the
+/// width is doubled after a proved cell and halved after a failed one (kept
+/// once after a failure).  The cover stops when a failed cell is halved
+/// below 2^-[`INSTABILITY_MIN_CELL_BITS`] λ2 or after [`INSTABILITY_TRIES`]
+/// cells; what was proved by then is returned with the typed reason
+/// ([`CoverStop`]).
 pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: usize) -> Result<StaticInstability> {
     let from = Rational::from(to >> INSTABILITY_OCTAVES);
-    let memo: RefCell<std::collections::HashMap<String, Vec<Float>>> = RefCell::new(Default::default());
-    // the negative eigenvalues at λ2, most negative first (that one is the
-    // branch followed from λ2 = 0⁺)
-    let negative_at = |l2: &Rational| -> Result<Vec<Float>> {
+    let memo: RefCell<std::collections::HashMap<String, NegativeSpectrum>> = RefCell::new(Default::default());
+    // the negative eigenvalues at λ2 and their proved range; a spectrum that
+    // proves none (its negative range cut short) is asked again for more
+    // modes, on a larger disc
+    let negative_at = |l2: &Rational| -> Result<NegativeSpectrum> {
         if let Some(x) = memo.borrow().get(&l2.to_string()) {
             return Ok(x.clone());
         }
-        let sp = spectrum_at(problem, l2, 1, step_terms)?;
+        let mut count = 1;
+        let sp = loop {
+            let t0 = std::time::Instant::now();
+            let sp = spectrum_at(problem, l2, count, step_terms)?;
+            if std::env::var("COVER_DEBUG").is_ok() {
+                eprintln!(
+                    "spectrum {:.6} count {count}: {} neg, range {:.3e} ({:?})",
+                    l2.to_f64(),
+                    sp.negative.len(),
+                    sp.negative_range.to_f64(),
+                    t0.elapsed()
+                );
+            }
+            if !sp.negative.is_empty() || count >= SPECTRUM_MODES_MAX {
+                break sp;
+            }
+            count *= 2;
+        };
         if sp.negative.is_empty() {
             return Err(not_proved(format!(
                 "no negative eigenvalue is proved at λ2 = {:.6e}",
                 Float::with_val(64, l2)
             )));
         }
-        memo.borrow_mut().insert(l2.to_string(), sp.negative.clone());
-        Ok(sp.negative)
+        let found = NegativeSpectrum {
+            eigenvalues: sp.negative,
+            range: Float::with_val(128, &sp.negative_range),
+        };
+        memo.borrow_mut().insert(l2.to_string(), found.clone());
+        Ok(found)
     };
     let mut cells = 0;
     let mut l = from.clone();
@@ -974,6 +1061,8 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
         }
     };
     let mut tries = 0;
+    let mut failed_last = false;
+    let degree = std::cell::Cell::new(LAMBDA2_DEGREE);
     while l < *to {
         if tries >= INSTABILITY_TRIES {
             let why = CoverStop::Budget {
@@ -985,28 +1074,20 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
         }
         tries += 1;
         let h = Rational::from(&l + &width).min(to.clone());
-        let (proved, margin) = match cell_margin(problem, &l, &h, &negative_at, step_terms) {
-            Ok(m) => m,
+        let proved = match prove_cell(problem, [&l, &h], &negative_at, &degree, step_terms) {
+            Ok(p) => p,
             Err(why) => return partial(&l, cells, CoverStop::Step(why)),
         };
         let cell = Rational::from(&h - &l);
-        // the remainder is first order in the width: aim at a margin of 2
-        let factor = |m: f64| Rational::from_f64(m.clamp(1.0 / 16.0, 4.0) / 2.0).expect("finite");
         if proved {
             cells += 1;
             l = h;
-            width = (cell * factor(margin)).min(l.clone());
-            if width < Rational::from(&l >> INSTABILITY_CELL_BITS) && l < *to {
-                let why = CoverStop::Widening {
-                    at: l.clone(),
-                    width,
-                    to: to.clone(),
-                };
-                return partial(&l, cells, why);
-            }
+            width = if failed_last { cell } else { cell * 2u32 };
+            failed_last = false;
             continue;
         }
-        width = cell * factor(margin.min(1.0));
+        failed_last = true;
+        width = cell / 2u32;
         if width < Rational::from(&l >> INSTABILITY_MIN_CELL_BITS) {
             return partial(&l, cells, CoverStop::TooNarrow { at: l.clone() });
         }
@@ -1019,79 +1100,155 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
     })
 }
 
-/// The proof of one cell [l, h] of [`prove_static_instability`]: whether
-/// some window edges x < y ≤ 0 have opposite signs of D with |D| > E at both
-/// (checked exactly; E the model's remainder over the whole cell), and the
-/// best margin min(|D(x)|, |D(y)|)/E of such edges (0 when no pair has
-/// opposite signs), which steers the next cell's width.
-fn cell_margin(
-    problem: &Problem,
-    l: &Rational,
-    h: &Rational,
-    negative_at: &dyn Fn(&Rational) -> Result<Vec<Float>>,
-    step_terms: usize,
-) -> Result<(bool, f64)> {
-    let (rl, rh) = (negative_at(l)?, negative_at(h)?);
-    // the window: a little below the branch at both ends, and above it
-    // halfway to the next negative eigenvalue (or to 0)
-    let lowest = if rl[0] < rh[0] { &rl[0] } else { &rh[0] };
-    let highest = if rl[0] < rh[0] { &rh[0] } else { &rl[0] };
-    let mut top = Float::with_val(128, highest / 2u32);
-    for r in [&rl, &rh] {
-        if let Some(next) = r.get(1) {
-            let m = Float::with_val(128, &r[0] + next) / 2u32;
-            if m < top {
-                top = m;
+/// The negative eigenvalues certified at one thrust (midpoints, most
+/// negative first) and the range [−range, 0) where no other real one lies.
+#[derive(Clone, Debug)]
+struct NegativeSpectrum {
+    eigenvalues: Vec<Float>,
+    range: Float,
+}
+
+impl NegativeSpectrum {
+    /// How many of the eigenvalues lie above λ1 = z.
+    fn above(&self, z: &Float) -> usize {
+        self.eigenvalues.iter().filter(|e| *e > z).count()
+    }
+}
+
+/// A candidate edge of a window: a point of [−R, 0] that is no eigenvalue
+/// at either end of the cell (R the shorter proved range), with the
+/// relative width of the gap it sits in (its distance from the eigenvalues,
+/// as a share of their size).
+struct WindowEdge {
+    at: Float,
+    clearance: f64,
+}
+
+/// The candidate windows (x, y) of a cell, best first: edges between the
+/// eigenvalues certified at l and at h (the midpoints of the gaps of both
+/// lists together, and λ1 = 0 when `zero_edge`) such that (x, y) holds an odd
+/// number of eigenvalues at both ends.  Each is ranked by its worse edge's
+/// clearance, so the window follows whichever negative eigenvalue is best
+/// separated from the others (near the top of the spectrum, not the most
+/// negative one, which under a strong nose load lies among many).
+fn candidate_windows(at_l: &NegativeSpectrum, at_h: &NegativeSpectrum, zero_edge: bool) -> Vec<(Float, Float)> {
+    let range = Float::with_val(
+        128,
+        -if at_l.range < at_h.range {
+            &at_l.range
+        } else {
+            &at_h.range
+        },
+    );
+    let mut points: Vec<Float> = at_l
+        .eigenvalues
+        .iter()
+        .chain(&at_h.eigenvalues)
+        .filter(|e| **e > range)
+        .cloned()
+        .collect();
+    points.sort_by(|a, b| b.partial_cmp(a).expect("finite"));
+    let mut bounds = vec![Float::with_val(128, 0)];
+    bounds.extend(points);
+    bounds.push(range);
+    let mut edges = Vec::with_capacity(bounds.len());
+    if zero_edge {
+        edges.push(WindowEdge {
+            at: Float::with_val(128, 0),
+            clearance: 1.0,
+        });
+    }
+    for pair in bounds.windows(2) {
+        let (top, bottom) = (&pair[0], &pair[1]);
+        let width = Float::with_val(128, top - bottom);
+        if width <= 0 || (zero_edge && *top == 0) {
+            continue;
+        }
+        let size = Float::with_val(128, &*top.as_abs() + &*bottom.as_abs());
+        edges.push(WindowEdge {
+            at: Float::with_val(128, top + bottom) / 2u32,
+            clearance: (width / size).to_f64(),
+        });
+    }
+    let mut windows: Vec<(f64, Float, Float)> = Vec::new();
+    for (i, y) in edges.iter().enumerate() {
+        for x in &edges[i + 1..] {
+            let inside = |sp: &NegativeSpectrum| sp.above(&x.at) - sp.above(&y.at);
+            if x.at < y.at && inside(at_l) % 2 == 1 && inside(at_h) % 2 == 1 {
+                windows.push((x.clearance.min(y.clearance), x.at.clone(), y.at.clone()));
             }
         }
     }
-    if top <= *highest {
-        return Ok((false, 0.0));
-    }
-    // a little below both (a small disc keeps the model's widening small);
-    // the disc's edge −Λ is tried as the lower edge too
-    let a = Float::with_val(128, lowest * 1.25f64)
-        .to_rational()
-        .ok_or_else(|| not_proved("not finite"))?;
-    let b = top.to_rational().ok_or_else(|| not_proved("not finite"))?;
+    windows.sort_by(|a, b| b.0.partial_cmp(&a.0).expect("finite"));
+    windows.into_iter().map(|(_, x, y)| (x, y)).collect()
+}
+
+/// The proof of one cell [l, h] of [`prove_static_instability`]: window
+/// edges x < y ≤ 0 between the eigenvalues certified at l and h
+/// ([`candidate_windows`], at most [`WINDOWS_PER_CELL`] of them), and the
+/// proved signs of D(x, ·) and D(y, ·) on the whole cell (a model in λ2 at
+/// each edge, [`proved_sign_on_cell`]); true when they are opposite.  A
+/// failure only means that this cell is not proved (too wide for the window,
+/// or an eigenvalue crossing an edge inside it).
+fn prove_cell(
+    problem: &Problem,
+    [l, h]: [&Rational; 2],
+    negative_at: &dyn Fn(&Rational) -> Result<NegativeSpectrum>,
+    degree: &std::cell::Cell<usize>,
+    step_terms: usize,
+) -> Result<bool> {
+    let (at_l, at_h) = (negative_at(l)?, negative_at(h)?);
+    let zero_edge = zero_root_order(problem, l, false) == 0 && zero_root_order(problem, h, false) == 0;
     let c = Rational::from(l + h) / 2u32;
     let w = Rational::from(h - l) / 2u32;
-    let lambda = power_of_two_at_least(&Float::with_val(64, &Rational::from(-&a)));
-    let (det, rem) = model_over_cell(problem, &lambda, &c, &w, step_terms)?;
-    let value = |x: &Rational| exact_value(&det, &lambda, x);
-    // the window edges: |D| is larger away from the root, so try the disc's
-    // edge below and λ1 = 0 above (when it is no root) too
-    let zero_ok = zero_root_order(problem, l, false) == 0 && zero_root_order(problem, h, false) == 0;
-    let lows = [Rational::from(-&lambda), a];
-    let single = rl.len() == 1 && rh.len() == 1;
-    let mut highs = vec![b];
-    if zero_ok && single {
-        highs.insert(0, Rational::new());
-    }
-    let ratio = |v: &Rational| -> f64 {
-        if rem.is_zero() {
-            f64::INFINITY
-        } else {
-            (Rational::from(v.abs_ref()) / &rem).to_f64()
+    let mut signs: Vec<(Rational, i32)> = Vec::new();
+    let mut sign = |edge: &Float| -> Result<i32> {
+        let edge = edge.to_rational().ok_or_else(|| not_proved("not finite"))?;
+        if let Some((_, s)) = signs.iter().find(|(e, _)| *e == edge) {
+            return Ok(*s);
         }
+        let s = loop {
+            let d = degree.get();
+            let t0 = std::time::Instant::now();
+            let (det, rem) = model_in_lambda2(problem, &edge, &c, &w, d, LAMBDA2_PREC, step_terms)?;
+            let s = proved_sign_on_cell(&det, &rem)?;
+            if std::env::var("COVER_DEBUG").is_ok() {
+                eprintln!(
+                    "  model [{:.6},{:.6}] x {:.4e} d {d}: sign {s} E {:.2e} Q0 {:.2e} ({:?})",
+                    l.to_f64(),
+                    h.to_f64(),
+                    edge.to_f64(),
+                    rem.to_f64(),
+                    det.coeffs()[0].to_f64(),
+                    t0.elapsed()
+                );
+            }
+            // the last coefficient not below E/2^16: the terms past the degree
+            // may be what E holds
+            let floor = Rational::from(&rem >> 16u32);
+            let mut used = 0;
+            for (k, q) in det.coeffs().iter().enumerate() {
+                if Rational::from(q.to_rational().ok_or_else(|| not_proved("not finite"))?.abs_ref()) >= floor {
+                    used = k;
+                }
+            }
+            if s != 0 || d >= LAMBDA2_DEGREE_MAX || used + 2 < d {
+                // the next cells: the degree this one used, with room to grow
+                degree.set((used + used / 2 + 4).clamp(LAMBDA2_DEGREE, LAMBDA2_DEGREE_MAX));
+                break s;
+            }
+            degree.set(2 * d);
+        };
+        signs.push((edge, s));
+        Ok(s)
     };
-    let mut best = (false, 0.0f64);
-    for x in &lows {
-        let vx = value(x)?;
-        for y in &highs {
-            let vy = value(y)?;
-            if vx.cmp0() == vy.cmp0() || vx.is_zero() || vy.is_zero() {
-                continue;
-            }
-            // the proof itself is exact: |D| > E at both edges
-            let proved = Rational::from(vx.abs_ref()) > rem && Rational::from(vy.abs_ref()) > rem;
-            let margin = ratio(&vx).min(ratio(&vy));
-            if (proved, margin) > best {
-                best = (proved, margin);
-            }
+    for (x, y) in candidate_windows(&at_l, &at_h, zero_edge).iter().take(WINDOWS_PER_CELL) {
+        let sy = sign(y)?;
+        if sy != 0 && sign(x)? == -sy {
+            return Ok(true);
         }
     }
-    Ok(best)
+    Ok(false)
 }
 
 /// The first critical thrust below `max_thrust` among the first `modes`
