@@ -126,7 +126,7 @@ fn sweep_draws_the_stability_map() {
 }
 
 #[test]
-fn critical_free_pinned_under_the_nose_load_proves_a_range_and_says_where_it_stopped() {
+fn critical_free_pinned_under_the_nose_load_proves_the_whole_range_asked() {
     let args = [
         "critical",
         "--taper",
@@ -144,14 +144,16 @@ fn critical_free_pinned_under_the_nose_load_proves_a_range_and_says_where_it_sto
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("unstable for every thrust > 0"), "{out}");
     assert!(
-        out.contains("certified: a negative eigenvalue λ1 < 0 exists for every λ2 in [0.00152587, "),
+        out.contains("certified: a negative eigenvalue λ1 < 0 exists for every λ2 in [0.00152587, 100.000] ("),
         "{out}"
     );
-    assert!(out.contains("not proved above "), "{out}");
-    assert!(out.contains("the cover stopped after 200 Taylor models"), "{out}");
+    assert!(out.contains("each with two Taylor models in λ2 over the cell"), "{out}");
+    assert!(!out.contains("not proved above"), "{out}");
     let (code, out, _) = amdm(&[&args[..], &["--json"]].concat());
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["unstable_for_every_thrust"], true);
     assert_eq!(v["certified_range"][0], "25/16384");
+    assert_eq!(v["certified_range"][1], "100");
+    assert_eq!(v["certified"], true);
 }

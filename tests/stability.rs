@@ -240,33 +240,84 @@ fn the_scan_route_honours_a_too_small_term_ceiling() {
 }
 
 #[test]
-fn free_pinned_under_the_nose_load_is_unstable_and_its_cover_stops_with_a_reason() {
+fn free_pinned_under_the_nose_load_is_proved_unstable_on_the_whole_range() {
     // the rotation about the pin becomes a negative eigenvalue as soon as
     // λ2 > 0; at λ2 = 1 it is λ1 ≈ −4.5178935216 (README, two independent
     // computations in the tests of `solve`)
-    use amdm::stability::scan::{self, CoverStop, INSTABILITY_TRIES};
+    use amdm::stability::scan::{self, INSTABILITY_TRIES};
     let p = problem(Taper::Uniform, "0", "free", "pinned", ThrustModel::Eq17);
     let c = scan::first_critical(&p, 3, &Rational::from(100), 10).unwrap().unwrap();
     assert!(c.event.from_zero_thrust);
     let proof = c.static_instability.expect("a cover").expect("a proved range");
     assert_eq!(proof.from, Rational::from(100) >> 16u32);
-    // the cover is bounded: its models widen first order over a λ2 cell, so
-    // it cannot reach λ2 = 100 and must say so with its typed reason
-    match &proof.stopped {
-        Some(CoverStop::Budget { at, width, to }) => {
-            assert_eq!(*at, proof.to);
-            assert_eq!(*to, 100);
-            assert!(*width > 0 && *width < 1);
-        }
-        other => panic!("the cover should stop on its budget: {other:?}"),
-    }
-    assert!(proof.cells <= INSTABILITY_TRIES);
-    assert!(proof.to > 5 && proof.to < 100, "{}", proof.to);
+    // the models in λ2 do not widen with the cell: the cover reaches the
+    // thrust asked, in cells that double (16 octaves, far below the budget)
+    assert_eq!(proof.to, 100);
+    assert!(proof.stopped.is_none(), "{:?}", proof.stopped);
+    assert!(
+        proof.cells >= 16 && proof.cells < INSTABILITY_TRIES / 4,
+        "{}",
+        proof.cells
+    );
     // inside the proved range, the certified spectrum at a point (another
     // computation) holds the negative eigenvalue
     let at_one = scan::spectrum_at(&p, &Rational::from(1), 1, 1000).unwrap();
     let l1 = &at_one.negative[0];
     assert!(*l1 > -4.517893522 && *l1 < -4.517893521, "{l1}");
-    let near_end = &proof.to * Rational::from((9, 10));
-    assert!(!scan::spectrum_at(&p, &near_end, 1, 1000).unwrap().negative.is_empty());
+    let near_end = scan::spectrum_at(&p, &Rational::from(99), 1, 1000).unwrap();
+    assert!(!near_end.negative.is_empty());
+}
+
+#[test]
+fn the_cone_under_the_nose_load_is_proved_unstable_to_the_thrust_asked() {
+    // the paper's rocket cone (α = 1/4) with free–pinned ends: many negative
+    // eigenvalues under the nose load, the cover follows a well separated one
+    use amdm::stability::scan;
+    let p = problem(Taper::Cone, "3/4", "free", "pinned", ThrustModel::Eq17);
+    let to = Rational::from(5);
+    let proof = scan::prove_static_instability(&p, &to, amdm::certify::DEFAULT_MAX_STEP_TERMS).unwrap();
+    assert_eq!(proof.from, Rational::from(&to >> 16u32));
+    assert_eq!(proof.to, to);
+    assert!(proof.stopped.is_none(), "{:?}", proof.stopped);
+    let at_end = scan::spectrum_at(&p, &to, 1, 1000).unwrap();
+    assert!(!at_end.negative.is_empty());
+}
+
+#[test]
+fn a_model_in_lambda2_agrees_with_models_in_lambda1_at_fixed_thrusts() {
+    // D(x, c + w t) from one model in t, against D(x, c ± w) and D(x, c) from
+    // the models in λ1 of the certified path (another ring, the thrust a
+    // number): the enclosures must meet at t = −1, 0, 1
+    use amdm::certify::{ContinuationStats, determinant_model};
+    use amdm::series::{TaylorModel, TaylorModelRing};
+    let exact = |m: &TaylorModel, u: &Rational| -> (Rational, Rational) {
+        let mut v = Rational::new();
+        for c in m.coeffs().iter().rev() {
+            v *= u;
+            v += c.to_rational().unwrap();
+        }
+        (v, m.remainder().to_rational().unwrap())
+    };
+    for (taper, beta) in [(Taper::Uniform, "0"), (Taper::Cone, "3/4")] {
+        let p = problem(taper, beta, "free", "pinned", ThrustModel::Eq17);
+        let (x, c, w) = (Rational::from(-37), Rational::from(6), Rational::from(2));
+        let (in_t, e_t) = amdm::stability::scan::model_in_lambda2(&p, &x, &c, &w, 32, 160, 1000).unwrap();
+        for t in [-1, 0, 1] {
+            let (qt, _) = exact(&in_t, &Rational::from(t));
+            let lambda2 = Rational::from(&c + &w * Rational::from(t));
+            let ring = TaylorModelRing::new(160, 24, Rational::from(64), lambda2);
+            let mut stats = ContinuationStats::default();
+            let d = determinant_model(&p, &ring, 1000, &mut stats).unwrap();
+            let (q1, e1) = exact(&d, &Rational::from(&x / Rational::from(64)));
+            let gap = Rational::from(&qt - &q1).abs();
+            assert!(
+                gap <= Rational::from(&e_t + &e1),
+                "{taper:?} t = {t}: {} vs {}",
+                qt.to_f64(),
+                q1.to_f64()
+            );
+            // and the value is far above both bounds (a real comparison)
+            assert!(q1.abs() > Rational::from(&e_t + &e1) * Rational::from(1u64 << 40));
+        }
+    }
 }

@@ -294,7 +294,7 @@ fn unstable_statement(c: &ScannedCritical, name: &dyn Fn(Parameter) -> String) -
                 true,
                 Some([p.from.to_string(), p.to.to_string()]),
                 format!(
-                    "certified: a negative eigenvalue λ1 < 0 exists for every λ2 in [{from}, {to}] ({} {}, each with one Taylor model over its λ2 interval: D keeps opposite signs at two negative λ1){}; below {from} the rigid-body root of λ2 = 0 leaves λ1 = 0 downward (the scan's finding, not proved)",
+                    "certified: a negative eigenvalue λ1 < 0 exists for every λ2 in [{from}, {to}] ({} {}, each with two Taylor models in λ2 over the cell, at window edges x < y ≤ 0: D(x, λ2) and D(y, λ2) keep opposite signs for every λ2 of the cell){}; below {from} the rigid-body root of λ2 = 0 leaves λ1 = 0 downward (the scan's finding, not proved)",
                     p.cells,
                     if p.cells == 1 { "cell" } else { "cells" },
                     p.stopped

@@ -321,7 +321,8 @@ impl TaylorModelRing {
         TaylorModel { coeffs, rem, norm }
     }
 
-    /// λ2 when it is one number (no radius): a recurrence may then fold each
+    /// λ2 when it is one number (no radius, and not the variable of a ring in
+    /// λ2, [`Self::in_lambda2`]): a recurrence may then fold each
     /// λ2 term into the plain term of the same index, since λ2·w·f + v·f =
     /// (λ2·w + v)·f exactly (`series::extend_taylor_models`).
     ///
@@ -332,9 +333,12 @@ impl TaylorModelRing {
     /// assert_eq!(ring.fixed_lambda2(), Some(&Rational::from(5)));
     /// let cell = ring.with_lambda2_radius(Rational::from((1, 4)));
     /// assert_eq!(cell.fixed_lambda2(), None);
+    /// let in_lambda2 = TaylorModelRing::in_lambda2(64, 4, Rational::from(-2), Rational::from(5), Rational::new());
+    /// assert_eq!(in_lambda2.fixed_lambda2(), None);
     /// ```
     pub fn fixed_lambda2(&self) -> Option<&Rational> {
-        (self.lambda2_radius == 0).then_some(&self.lambda2)
+        // in a ring in λ2 the thrust is the variable, never one number
+        (self.lambda2_radius == 0 && !self.in_lambda2).then_some(&self.lambda2)
     }
 
     /// The weight of one term of [`CoefficientRing::combine`] (`weight · λ2^b ·

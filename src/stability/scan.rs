@@ -973,9 +973,10 @@ pub const INSTABILITY_MIN_CELL_BITS: u32 = 20;
 pub const INSTABILITY_TRIES: usize = 200;
 /// First degree in t of the models in λ2.  D(x, c + w t) is entire in λ2,
 /// and the degree a cell needs grows slowly with its width: a model whose
-/// sign is not proved and whose bound is not small beside its polynomial
-/// (E ≥ 2^-64 Σ|q_k|, so the dropped terms dominate) is rebuilt at twice the
-/// degree, which the cover keeps for the cells after it.
+/// sign is not proved while its last coefficient is not below E/2^16 (the
+/// terms past the degree may be what E holds) is rebuilt at twice the
+/// degree, and the next models start from 1.5 times the degree the last one
+/// used.
 const LAMBDA2_DEGREE: usize = 16;
 /// Highest degree in t of the models in λ2.
 const LAMBDA2_DEGREE_MAX: usize = 128;
@@ -989,8 +990,9 @@ const WINDOWS_PER_CELL: usize = 3;
 
 /// Prove that D(·, λ2) has a zero λ1 < 0 for every λ2 in [to·2^-16, to]: the
 /// range is covered by consecutive cells [l, h] from below; in each, the
-/// negative eigenvalues certified at l and h give window edges x < (both) < y
-/// ≤ 0, and at each edge one Taylor model in λ2 over the whole cell
+/// negative eigenvalues certified at l and h give window edges x < y ≤ 0
+/// with an odd number of them between at both ends,
+/// and at each edge one Taylor model in λ2 over the whole cell
 /// (`TaylorModelRing::in_lambda2`: D(x, c + w t) = Q(t) + e, |e| ≤ E for
 /// |t| ≤ 1) proves that D(x, ·) and D(y, ·) keep constant, opposite signs on
 /// the cell (Q ∓ E free of roots on [−1, 1], exactly): by the intermediate
@@ -1013,17 +1015,7 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
         }
         let mut count = 1;
         let sp = loop {
-            let t0 = std::time::Instant::now();
             let sp = spectrum_at(problem, l2, count, step_terms)?;
-            if std::env::var("COVER_DEBUG").is_ok() {
-                eprintln!(
-                    "spectrum {:.6} count {count}: {} neg, range {:.3e} ({:?})",
-                    l2.to_f64(),
-                    sp.negative.len(),
-                    sp.negative_range.to_f64(),
-                    t0.elapsed()
-                );
-            }
             if !sp.negative.is_empty() || count >= SPECTRUM_MODES_MAX {
                 break sp;
             }
@@ -1209,20 +1201,8 @@ fn prove_cell(
         }
         let s = loop {
             let d = degree.get();
-            let t0 = std::time::Instant::now();
             let (det, rem) = model_in_lambda2(problem, &edge, &c, &w, d, LAMBDA2_PREC, step_terms)?;
             let s = proved_sign_on_cell(&det, &rem)?;
-            if std::env::var("COVER_DEBUG").is_ok() {
-                eprintln!(
-                    "  model [{:.6},{:.6}] x {:.4e} d {d}: sign {s} E {:.2e} Q0 {:.2e} ({:?})",
-                    l.to_f64(),
-                    h.to_f64(),
-                    edge.to_f64(),
-                    rem.to_f64(),
-                    det.coeffs()[0].to_f64(),
-                    t0.elapsed()
-                );
-            }
             // the last coefficient not below E/2^16: the terms past the degree
             // may be what E holds
             let floor = Rational::from(&rem >> 16u32);
