@@ -1,15 +1,18 @@
 //! Criterion benchmarks: the first critical thrust of the uniform free-free
 //! beam (Beal's flutter) to 20 digits by the default scan route, and the
-//! rocket cone's (α = 1/4) to 12 digits.  The 200-point sweep is timed with
-//! /usr/bin/time instead (README), being too long for repeated sampling.
+//! rocket cone's (α = 1/4) to 12 digits, and the proof that the uniform
+//! free–pinned beam under the nose load has a negative eigenvalue for every
+//! λ2 up to 100.  The 200-point sweep is timed with /usr/bin/time instead
+//! (README), being too long for repeated sampling.
 
 // criterion_group! defines a public function and has no place for its doc
 // comment; nothing else in a benchmark is public.
 #![allow(missing_docs)]
 
 use amdm::boundary::{EndCondition, Problem};
-use amdm::model::{Beam, Taper, ThrustModel};
-use amdm::stability::scan::first_critical;
+use amdm::certify::DEFAULT_MAX_STEP_TERMS;
+use amdm::model::{Beam, LoadLaw, Taper, ThrustModel};
+use amdm::stability::scan::{first_critical, prove_static_instability};
 use criterion::{Criterion, criterion_group, criterion_main};
 use rug::Rational;
 
@@ -29,6 +32,15 @@ fn benches(c: &mut Criterion) {
     g.bench_function("first critical thrust, cone alpha 1/4, 12 digits", |b| {
         b.iter(|| first_critical(&rocket, 3, &Rational::from(100), 12).unwrap().unwrap())
     });
+    let beam = Beam::preset(Taper::Uniform, Rational::new())
+        .unwrap()
+        .with_load(LoadLaw::paper())
+        .unwrap();
+    let pinned = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Pinned);
+    g.bench_function(
+        "static-instability cover, uniform free-pinned, nose load, to 100",
+        |b| b.iter(|| prove_static_instability(&pinned, &Rational::from(100), DEFAULT_MAX_STEP_TERMS).unwrap()),
+    );
     g.finish();
 }
 

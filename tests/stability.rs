@@ -304,11 +304,11 @@ fn a_model_in_lambda2_agrees_with_models_in_lambda1_at_fixed_thrusts() {
         let (in_t, e_t) = amdm::stability::scan::model_in_lambda2(&p, &x, &c, &w, 32, 160, 1000).unwrap();
         for t in [-1, 0, 1] {
             let (qt, _) = exact(&in_t, &Rational::from(t));
-            let lambda2 = Rational::from(&c + &w * Rational::from(t));
+            let lambda2 = &c + &w * Rational::from(t);
             let ring = TaylorModelRing::new(160, 24, Rational::from(64), lambda2);
             let mut stats = ContinuationStats::default();
             let d = determinant_model(&p, &ring, 1000, &mut stats).unwrap();
-            let (q1, e1) = exact(&d, &Rational::from(&x / Rational::from(64)));
+            let (q1, e1) = exact(&d, &(&x / Rational::from(64)));
             let gap = Rational::from(&qt - &q1).abs();
             assert!(
                 gap <= Rational::from(&e_t + &e1),
