@@ -775,8 +775,13 @@ fn model_over_cell(
     let prec = 160;
     let ring = TaylorModelRing::new(prec, choose_degree(problem, lambda, prec), lambda.clone(), c.clone())
         .with_lambda2_radius(w.clone());
+    model_with_bound(problem, &ring, step_terms)
+}
+
+/// D as a model of `ring`, with its remainder E as an exact rational.
+fn model_with_bound(problem: &Problem, ring: &TaylorModelRing, step_terms: usize) -> Result<(TaylorModel, Rational)> {
     let mut stats = ContinuationStats::default();
-    let det = determinant_model(problem, &ring, step_terms, &mut stats).map_err(|why| not_proved(why.to_string()))?;
+    let det = determinant_model(problem, ring, step_terms, &mut stats).map_err(|why| not_proved(why.to_string()))?;
     let rem = det
         .remainder()
         .to_rational()
@@ -787,6 +792,18 @@ fn model_over_cell(
 /// D(x, c + w·t) at the fixed λ1 = x as one Taylor model in t on |t| ≤ 1
 /// (`TaylorModelRing::in_lambda2`, docs/method.md §6.5), of degree `degree`
 /// at `prec` bits, with its remainder E as an exact rational.
+///
+/// ```
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::model::{Beam, LoadLaw, Taper, ThrustModel};
+/// use amdm::stability::scan::model_in_lambda2;
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap().with_load(LoadLaw::paper()).unwrap();
+/// let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Pinned);
+/// // D(−5, λ2) for every λ2 in [1/2, 3/2]: the λ2 dependence is in the polynomial
+/// let (q, e) = model_in_lambda2(&p, &Rational::from(-5), &Rational::from(1), &Rational::from((1, 2)), 24, 160, 1000).unwrap();
+/// assert!(q.coeffs().len() > 8 && e < 1e-30);
+/// ```
 pub fn model_in_lambda2(
     problem: &Problem,
     x: &Rational,
@@ -797,13 +814,7 @@ pub fn model_in_lambda2(
     step_terms: usize,
 ) -> Result<(TaylorModel, Rational)> {
     let ring = TaylorModelRing::in_lambda2(prec, degree, x.clone(), c.clone(), w.clone());
-    let mut stats = ContinuationStats::default();
-    let det = determinant_model(problem, &ring, step_terms, &mut stats).map_err(|why| not_proved(why.to_string()))?;
-    let rem = det
-        .remainder()
-        .to_rational()
-        .ok_or_else(|| not_proved("the model's bound is not finite"))?;
-    Ok((det, rem))
+    model_with_bound(problem, &ring, step_terms)
 }
 
 /// The sign D keeps on the whole cell, proved from a model Q + [−E, E] in t:
