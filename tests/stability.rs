@@ -269,6 +269,32 @@ fn free_pinned_under_the_nose_load_is_proved_unstable_on_the_whole_range() {
 }
 
 #[test]
+fn free_spring_under_the_nose_load_is_proved_unstable_until_its_negative_eigenvalue_ends() {
+    // with a rotational spring kt = 10 at the support the negative eigenvalue
+    // of λ2 = 0⁺ meets the next one near λ2 ≈ 8.63 and the pair leaves the
+    // real axis (flutter above): the cover must stop there, with that reason
+    use amdm::stability::scan::{self, CoverStop};
+    let p = problem(Taper::Uniform, "0", "free", "spring:kt=10", ThrustModel::Eq17);
+    let proof =
+        scan::prove_static_instability(&p, &Rational::from(100), amdm::certify::DEFAULT_MAX_STEP_TERMS).unwrap();
+    let Some(CoverStop::NoNegative { at, above }) = &proof.stopped else {
+        panic!("{:?}", proof.stopped)
+    };
+    assert_eq!(*at, proof.to);
+    assert!(*at > 8 && *at < 9 && above > at, "{at} {above}");
+    assert!(Rational::from(above - at) < Rational::from(at >> 10u32));
+    // the certified spectra on both sides (other computations): a negative
+    // eigenvalue just below, none and a complex pair just above
+    let below = scan::spectrum_at(&p, &Rational::from(at * Rational::from((99, 100))), 1, 1000).unwrap();
+    assert!(!below.negative.is_empty());
+    let past = scan::spectrum_at(&p, &Rational::from(above * Rational::from((101, 100))), 1, 1000).unwrap();
+    assert!(
+        past.negative.is_empty() && past.negative_complete && past.pairs >= Some(1),
+        "{past:?}"
+    );
+}
+
+#[test]
 fn the_cone_under_the_nose_load_is_proved_unstable_to_the_thrust_asked() {
     // the paper's rocket cone (α = 1/4) with free–pinned ends: many negative
     // eigenvalues under the nose load, the cover follows a well separated one

@@ -90,6 +90,9 @@ pub struct ScanSpectrum {
     /// No real eigenvalue in [−negative_range, 0) other than `negative`
     /// (proved; 0 when the certificate has no spectrum).
     pub negative_range: Rational,
+    /// The negative range is the whole one the proof asked for (false: the
+    /// walk along it stopped short, so a larger disc may prove more).
+    pub negative_complete: bool,
     /// Complex pairs inside the disc of the count (`None`: not proved).
     pub pairs: Option<usize>,
     /// Why the proof stopped before the modes asked (`None`: it did not).
@@ -107,13 +110,14 @@ pub fn spectrum_at(problem: &Problem, lambda2: &Rational, count: usize, step_ter
     };
     let c = crate::certify::certify(problem, lambda2, &o)?;
     let mid = |lo: &Float, hi: &Float| Float::with_val(128, lo + hi) / 2u32;
-    let (negative, negative_range, pairs) = match &c.spectrum {
+    let (negative, negative_range, negative_complete, pairs) = match &c.spectrum {
         Some(sp) => (
             sp.negative.iter().map(|n| mid(&n.lambda1_lo, &n.lambda1_hi)).collect(),
             sp.negative_range.clone(),
+            sp.negative_stopped.is_none(),
             sp.complex_count.filter(|_| sp.count_failure.is_none()).map(|k| k / 2),
         ),
-        None => (Vec::new(), Rational::new(), None),
+        None => (Vec::new(), Rational::new(), false, None),
     };
     Ok(ScanSpectrum {
         positive: c
@@ -124,6 +128,7 @@ pub fn spectrum_at(problem: &Problem, lambda2: &Rational, count: usize, step_ter
             .collect(),
         negative,
         negative_range,
+        negative_complete,
         pairs,
         stopped: c.stopped,
     })
@@ -948,8 +953,21 @@ pub enum CoverStop {
         /// Where the cover stood.
         at: Rational,
     },
-    /// A step of the cover failed (no negative eigenvalue proved, a model
-    /// that could not be built); the reason is the step's own.
+    /// The certified spectrum at λ2 = `above` has no negative eigenvalue
+    /// (none in its whole proved negative range), and the cells from `at`
+    /// towards it were halved to 2^-[`INSTABILITY_MIN_CELL_BITS`] λ2 without
+    /// a proof: the negative eigenvalues may end in between (two meeting and
+    /// leaving the real axis, or one crossing λ1 = 0).
+    NoNegative {
+        /// Where the cover stood.
+        at: Rational,
+        /// The nearest thrust above it whose spectrum has no negative
+        /// eigenvalue.
+        above: Rational,
+    },
+    /// A step of the cover failed (no negative eigenvalue proved where the
+    /// cover starts, a model that could not be built); the reason is the
+    /// step's own.
     Step(AmdmError),
 }
 
@@ -967,6 +985,12 @@ impl std::fmt::Display for CoverStop {
             CoverStop::TooNarrow { at } => write!(
                 f,
                 "the signs of D at the window edges are not proved over any λ2 cell of width 2^-{INSTABILITY_MIN_CELL_BITS} λ2 at λ2 = {:.6e} (is another eigenvalue close to the branch?)",
+                x(at)
+            ),
+            CoverStop::NoNegative { at, above } => write!(
+                f,
+                "the certified spectrum at λ2 = {:.6e} has no negative eigenvalue, and no cell from λ2 = {:.6e} towards it is proved down to width 2^-{INSTABILITY_MIN_CELL_BITS} λ2 (the negative eigenvalues may end in between)",
+                x(above),
                 x(at)
             ),
             CoverStop::Step(why) => write!(f, "{why}"),
@@ -993,8 +1017,9 @@ const LAMBDA2_DEGREE: usize = 16;
 const LAMBDA2_DEGREE_MAX: usize = 128;
 /// Working precision of the models in λ2, in bits.
 const LAMBDA2_PREC: u32 = 128;
-/// A certified spectrum that proves no negative eigenvalue is asked again
-/// with twice the modes (a larger disc), up to this many.
+/// A certified spectrum that proves no negative eigenvalue while its negative
+/// range was cut short is asked again with twice the modes (a larger disc),
+/// up to this many.
 const SPECTRUM_MODES_MAX: usize = 16;
 /// Windows tried in one cell before it counts as failed.
 const WINDOWS_PER_CELL: usize = 3;
@@ -1018,8 +1043,8 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
     let from = Rational::from(to >> INSTABILITY_OCTAVES);
     let memo: RefCell<std::collections::HashMap<String, NegativeSpectrum>> = RefCell::new(Default::default());
     // the negative eigenvalues at λ2 and their proved range; a spectrum that
-    // proves none (its negative range cut short) is asked again for more
-    // modes, on a larger disc
+    // proves none while its negative range was cut short is asked again for
+    // more modes, on a larger disc
     let negative_at = |l2: &Rational| -> Result<NegativeSpectrum> {
         if let Some(x) = memo.borrow().get(&l2.to_string()) {
             return Ok(x.clone());
@@ -1027,17 +1052,11 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
         let mut count = 1;
         let sp = loop {
             let sp = spectrum_at(problem, l2, count, step_terms)?;
-            if !sp.negative.is_empty() || count >= SPECTRUM_MODES_MAX {
+            if !sp.negative.is_empty() || sp.negative_complete || count >= SPECTRUM_MODES_MAX {
                 break sp;
             }
             count *= 2;
         };
-        if sp.negative.is_empty() {
-            return Err(not_proved(format!(
-                "no negative eigenvalue is proved at λ2 = {:.6e}",
-                Float::with_val(64, l2)
-            )));
-        }
         let found = NegativeSpectrum {
             eigenvalues: sp.negative,
             range: Float::with_val(128, &sp.negative_range),
@@ -1065,6 +1084,8 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
     };
     let mut tries = 0;
     let mut failed_last = false;
+    // the nearest thrust above l found with no negative eigenvalue
+    let mut empty_above: Option<Rational> = None;
     let degree = std::cell::Cell::new(LAMBDA2_DEGREE);
     while l < *to {
         if tries >= INSTABILITY_TRIES {
@@ -1077,12 +1098,23 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
         }
         tries += 1;
         let h = Rational::from(&l + &width).min(to.clone());
-        let proved = match prove_cell(problem, [&l, &h], &negative_at, &degree, step_terms) {
+        let outcome = match prove_cell(problem, [&l, &h], &negative_at, &degree, step_terms) {
             Ok(p) => p,
             Err(why) => return partial(&l, cells, CoverStop::Step(why)),
         };
         let cell = Rational::from(&h - &l);
-        if proved {
+        match outcome {
+            CellOutcome::NoNegativeAt(0) => {
+                let why = not_proved(format!(
+                    "no negative eigenvalue is proved at λ2 = {:.6e}",
+                    Float::with_val(64, &l)
+                ));
+                return partial(&l, cells, CoverStop::Step(why));
+            }
+            CellOutcome::NoNegativeAt(_) => empty_above = Some(h.clone()),
+            _ => {}
+        }
+        if outcome == CellOutcome::Proved {
             cells += 1;
             l = h;
             width = if failed_last { cell } else { cell * 2u32 };
@@ -1092,7 +1124,11 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
         failed_last = true;
         width = cell / 2u32;
         if width < Rational::from(&l >> INSTABILITY_MIN_CELL_BITS) {
-            return partial(&l, cells, CoverStop::TooNarrow { at: l.clone() });
+            let why = match empty_above.take() {
+                Some(above) => CoverStop::NoNegative { at: l.clone(), above },
+                None => CoverStop::TooNarrow { at: l.clone() },
+            };
+            return partial(&l, cells, why);
         }
     }
     Ok(StaticInstability {
@@ -1190,17 +1226,23 @@ fn candidate_windows(at_l: &NegativeSpectrum, at_h: &NegativeSpectrum, zero_edge
 /// edges x < y ≤ 0 between the eigenvalues certified at l and h
 /// ([`candidate_windows`], at most [`WINDOWS_PER_CELL`] of them), and the
 /// proved signs of D(x, ·) and D(y, ·) on the whole cell (a model in λ2 at
-/// each edge, [`proved_sign_on_cell`]); true when they are opposite.  A
+/// each edge, [`proved_sign_on_cell`]); proved when they are opposite.  A
 /// failure only means that this cell is not proved (too wide for the window,
-/// or an eigenvalue crossing an edge inside it).
+/// or an eigenvalue crossing an edge inside it), as does a spectrum without
+/// a negative eigenvalue at its upper end.
 fn prove_cell(
     problem: &Problem,
     [l, h]: [&Rational; 2],
     negative_at: &dyn Fn(&Rational) -> Result<NegativeSpectrum>,
     degree: &std::cell::Cell<usize>,
     step_terms: usize,
-) -> Result<bool> {
+) -> Result<CellOutcome> {
     let (at_l, at_h) = (negative_at(l)?, negative_at(h)?);
+    for (end, at) in [&at_l, &at_h].into_iter().enumerate() {
+        if at.eigenvalues.is_empty() {
+            return Ok(CellOutcome::NoNegativeAt(end));
+        }
+    }
     let zero_edge = zero_root_order(problem, l, false) == 0 && zero_root_order(problem, h, false) == 0;
     let c = Rational::from(l + h) / 2u32;
     let w = Rational::from(h - l) / 2u32;
@@ -1236,10 +1278,22 @@ fn prove_cell(
     for (x, y) in candidate_windows(&at_l, &at_h, zero_edge).iter().take(WINDOWS_PER_CELL) {
         let sy = sign(y)?;
         if sy != 0 && sign(x)? == -sy {
-            return Ok(true);
+            return Ok(CellOutcome::Proved);
         }
     }
-    Ok(false)
+    Ok(CellOutcome::NotProved)
+}
+
+/// What [`prove_cell`] found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum CellOutcome {
+    /// A negative eigenvalue for every λ2 of the cell.
+    Proved,
+    /// No window proved.
+    NotProved,
+    /// The certified spectrum at the cell's lower (0) or upper (1) end has no
+    /// negative eigenvalue.
+    NoNegativeAt(usize),
 }
 
 /// The first critical thrust below `max_thrust` among the first `modes`
