@@ -285,9 +285,9 @@ fn free_spring_under_the_nose_load_is_proved_unstable_until_its_negative_eigenva
     assert!(Rational::from(above - at) < Rational::from(at >> 10u32));
     // the certified spectra on both sides (other computations): a negative
     // eigenvalue just below, none and a complex pair just above
-    let below = scan::spectrum_at(&p, &Rational::from(at * Rational::from((99, 100))), 1, 1000).unwrap();
+    let below = scan::spectrum_at(&p, &(at * Rational::from((99, 100))), 1, 1000).unwrap();
     assert!(!below.negative.is_empty());
-    let past = scan::spectrum_at(&p, &Rational::from(above * Rational::from((101, 100))), 1, 1000).unwrap();
+    let past = scan::spectrum_at(&p, &(above * Rational::from((101, 100))), 1, 1000).unwrap();
     assert!(
         past.negative.is_empty() && past.negative_complete && past.pairs >= Some(1),
         "{past:?}"
