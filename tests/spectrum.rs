@@ -210,6 +210,24 @@ fn a_sweep_started_from_neighbours_encloses_the_reference_eigenvalues() {
     }
 }
 
+/// Below the first cell of the cover the instability is proved from the
+/// rigid-body root at the origin (two models along rays λ1 = μλ2): the proof
+/// says so, and at thrusts inside that interval the independent determinant
+/// changes sign between λ1 = −10λ2 and 0 (the branch is λ1 ≈ −4.5λ2).
+#[test]
+fn the_onset_of_static_instability_is_proved_from_the_rigid_body_root() {
+    let p = uniform("free", "pinned", ThrustModel::Eq17);
+    let proof = amdm::stability::scan::prove_static_instability(&p, &Rational::from(1), 1000).unwrap();
+    assert!(proof.onset, "{proof:?}");
+    assert!(proof.stopped.is_none() && proof.to == 1 && proof.from > 0);
+    for part in [1u32, 8, 1000] {
+        let l2 = Float::with_val(PREC, &Rational::from(&proof.from / part));
+        let f = |x: &Float| determinant(x, &l2, "pinned", false);
+        let below = Float::with_val(PREC, &l2 * -10i32);
+        assert_ne!(f(&below).cmp0(), f(&Float::with_val(PREC, 0)).cmp0(), "λ2 = {l2}");
+    }
+}
+
 /// Without thrust the problem is self-adjoint: no negative eigenvalue, the
 /// rigid rotation about the pin divided out.
 #[test]

@@ -782,7 +782,10 @@ fn certify_in_passes(
     // coarse passes: find Λ with λ_K ≤ Λ/2 and the bits the cancellation costs
     let (mut lambda, mut coarse_prec) = match start {
         Some(s) => (s.lambda1_range.clone(), s.precision),
-        None => (first_range(o.modes), 96u32),
+        None => (
+            first_range(o.modes),
+            std::env::var("CP").ok().and_then(|v| v.parse().ok()).unwrap_or(96u32),
+        ),
     };
     let mut coarse_passes = 1;
     let mut coarse = None;

@@ -209,8 +209,12 @@ pub struct TaylorModelRing {
     /// (0: λ2 exactly `lambda2`).
     pub lambda2_radius: Rational,
     /// The models' variable is λ2 (λ2 = `lambda2` + `lambda2_radius`·u, λ1 =
-    /// `lambda1_centre` exactly, `lambda1_scale` = 0), not λ1.
+    /// `lambda1_centre` + `lambda1_slope`·`lambda2_radius`·u, `lambda1_scale` =
+    /// |`lambda1_slope`|·`lambda2_radius`), not λ1.
     in_lambda2: bool,
+    /// In a ring in λ2: dλ1/dλ2 along the segment the models follow (0: λ1
+    /// fixed, [`Self::with_lambda1_slope`]).
+    lambda1_slope: Rational,
 }
 
 impl TaylorModelRing {
@@ -224,6 +228,7 @@ impl TaylorModelRing {
             lambda2,
             lambda2_radius: Rational::new(),
             in_lambda2: false,
+            lambda1_slope: Rational::new(),
         }
     }
 
@@ -260,7 +265,37 @@ impl TaylorModelRing {
             lambda2: centre,
             lambda2_radius: radius.abs(),
             in_lambda2: true,
+            lambda1_slope: Rational::new(),
         }
+    }
+
+    /// A ring in λ2 ([`Self::in_lambda2`]) along a segment of the (λ2, λ1)
+    /// plane instead of a line of fixed λ1: λ1 = λ1₀ + `slope`·(λ2 − centre),
+    /// so that with λ2 = centre + w·u a λ1 term is weight·λ1₀ plus
+    /// weight·slope·w·u (a shift by one).  The tail bounds take |λ1| ≤ |λ1₀| +
+    /// |slope|·w.  A ray λ1 = μ λ2 from the origin (centre 0, λ1₀ = 0) is how
+    /// the onset of static instability at λ2 → 0⁺ is proved (docs/method.md
+    /// §6.5).
+    ///
+    /// ```
+    /// use amdm::model::OdeCoefficients;
+    /// use amdm::series::{taylor_coefficients, TaylorModelRing};
+    /// use rug::Rational;
+    /// // φ'''' + λ2 φ'' − λ1 φ = 0, φ(0) = 1, φ''(0) = 1: C_4 = (λ1 − λ2)/24;
+    /// // on the ray λ1 = 3 λ2, λ2 = u/2: C_4 = (3 − 1)(u/2)/24 = u/24
+    /// let r = |n: i32| Rational::from(n);
+    /// let ode = OdeCoefficients { p: vec![r(1)], a2: vec![r(1)], a1: vec![], q: vec![r(1)] };
+    /// let ring = TaylorModelRing::in_lambda2(128, 8, r(0), r(0), Rational::from((1, 2))).with_lambda1_slope(r(3));
+    /// assert_eq!(ring.lambda1_bound(), Rational::from((3, 2)));
+    /// let (one, zero, half) = (r(1), r(0), Rational::from((1, 2)));
+    /// let c = taylor_coefficients(&ode, &ring, [&one, &zero, &half, &zero], 5);
+    /// assert_eq!(c[4].coeffs()[0], 0);
+    /// assert_eq!(c[4].coeffs()[1].to_f64(), 1.0 / 24.0);
+    /// ```
+    pub fn with_lambda1_slope(mut self, slope: Rational) -> Self {
+        self.lambda1_scale = Rational::from(slope.abs_ref()) * &self.lambda2_radius;
+        self.lambda1_slope = slope;
+        self
     }
 
     /// Whether the models' variable is λ2 ([`Self::in_lambda2`]) rather than λ1.
@@ -389,6 +424,12 @@ impl TaylorModelRing {
     /// (shifted by one).  No radius term: the λ2 dependence is in the
     /// polynomial.
     fn prepare_in_lambda2(&self, weight: &Rational, lambda1: bool, lambda2: bool) -> PreparedWeight {
+        if lambda1 && self.lambda1_slope != 0 {
+            // λ1 = λ1₀ + slope·w·u: weight·λ1₀ unshifted, weight·slope·w shifted
+            let centred = (self.lambda1_centre != 0).then(|| Rational::from(weight * &self.lambda1_centre));
+            let shifted = Rational::from(weight * &self.lambda1_slope) * &self.lambda2_radius;
+            return self.rounded_weight(&shifted, 1, centred, None);
+        }
         let mut base = weight.clone();
         if lambda1 {
             base *= &self.lambda1_centre;

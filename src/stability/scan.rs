@@ -929,6 +929,9 @@ pub struct StaticInstability {
     pub cells: usize,
     /// Why the cover stopped short of the thrust asked (`None`: it did not).
     pub stopped: Option<CoverStop>,
+    /// The onset is proved too: a negative eigenvalue exists for every λ2 in
+    /// (0, from] (two models along rays from the origin, docs/method.md §6.5).
+    pub onset: bool,
 }
 
 /// Why a cover of static instability ([`prove_static_instability`]) stopped
@@ -1024,6 +1027,50 @@ const SPECTRUM_MODES_MAX: usize = 16;
 /// Windows tried in one cell before it counts as failed.
 const WINDOWS_PER_CELL: usize = 3;
 
+/// Precision and λ2-degree of the two models of the onset proof (the rays are
+/// short: λ2 ≤ thrust·2^-16, so a low degree leaves a tiny remainder).
+const ONSET_PREC: u32 = 192;
+const ONSET_DEGREE: usize = 12;
+
+/// The onset of static instability (docs/method.md §6.5): a proof that for
+/// every λ2 in (0, w] some eigenvalue λ1 < 0 exists, from the rigid-body root
+/// D(0, 0) = 0 of the unloaded beam.  On a ray λ1 = μλ2 with λ2 = w·u, one
+/// Taylor model in u (`TaylorModelRing::in_lambda2` with
+/// `with_lambda1_slope(μ)`) gives D = Q(u) + e(u), |e| ≤ E on |u| ≤ 1.  As
+/// D vanishes at u = 0, g = D/u = (Q(u) − Q(0))/u + (e(u) − e(0))/u, and the
+/// last quotient is analytic with modulus ≤ 2E on |u| = 1, hence on the disc
+/// (maximum principle).  If g keeps one proved sign on [−1, 1] on the ray
+/// μ = 0 and the opposite one on μ = −K, then for every λ2 = w·u, u ∈ (0, 1],
+/// D(0, λ2) and D(−Kλ2, λ2) have opposite signs, so a real zero lies in
+/// (−Kλ2, 0).  K is taken from the branch λ1 ≈ −κλ2 certified at λ2 = w
+/// (2κ, else 4κ or 3κ/2).  `Ok(false)`: not proved (no rigid-body root at
+/// λ2 = 0, a sharp tip, or signs not separated).
+fn prove_onset(problem: &Problem, w: &Rational, branch: &Float, step_terms: usize) -> Result<bool> {
+    if has_sharp_tip(problem) || zero_root_order(problem, &Rational::new(), false) == 0 || *branch >= 0 {
+        return Ok(false);
+    }
+    let kappa = Float::with_val(64, -branch) / Float::with_val(64, w);
+    for factor in [2.0f64, 4.0, 1.5] {
+        // a short dyadic K keeps the exact weights small
+        let k = Float::with_val(24, &kappa * factor)
+            .to_rational()
+            .ok_or_else(|| not_proved("the branch is not finite"))?;
+        let mut signs = [0i32; 2];
+        for (sign, slope) in signs.iter_mut().zip([Rational::new(), -k]) {
+            let ring =
+                TaylorModelRing::in_lambda2(ONSET_PREC, ONSET_DEGREE, Rational::new(), Rational::new(), w.clone())
+                    .with_lambda1_slope(slope);
+            let (det, rem) = model_with_bound(problem, &ring, step_terms)?;
+            let quotient = TaylorModel::new(det.coeffs().iter().skip(1).cloned().collect(), &Float::with_val(64, 0));
+            *sign = proved_sign_on_cell(&quotient, &Rational::from(&rem * 2u32))?;
+        }
+        if signs[0] != 0 && signs[0] == -signs[1] {
+            return Ok(true);
+        }
+    }
+    Ok(false)
+}
+
 /// Prove that D(·, λ2) has a zero λ1 < 0 for every λ2 in [to·2^-16, to]: the
 /// range is covered by consecutive cells [l, h] from below; in each, the
 /// negative eigenvalues certified at l and h give window edges x < y ≤ 0
@@ -1064,6 +1111,12 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
         memo.borrow_mut().insert(l2.to_string(), found.clone());
         Ok(found)
     };
+    // below the first cell: the onset from the rigid-body root (its branch is
+    // the negative eigenvalue nearest 0)
+    let onset = negative_at(&from)
+        .ok()
+        .and_then(|n| n.eigenvalues.iter().max_by(|a, b| a.total_cmp(b)).cloned())
+        .is_some_and(|branch| prove_onset(problem, &from, &branch, step_terms).unwrap_or(false));
     let mut cells = 0;
     let mut l = from.clone();
     let mut width = from.clone();
@@ -1079,6 +1132,7 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
                 to: reached.clone(),
                 cells,
                 stopped: Some(why),
+                onset,
             })
         }
     };
@@ -1136,6 +1190,7 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
         to: to.clone(),
         cells,
         stopped: None,
+        onset,
     })
 }
 
