@@ -144,16 +144,19 @@ fn critical_free_pinned_under_the_nose_load_proves_the_whole_range_asked() {
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("unstable for every thrust > 0"), "{out}");
     assert!(
-        out.contains("certified: a negative eigenvalue λ1 < 0 exists for every λ2 in [0.00152587, 100.000] ("),
+        out.contains("certified: a negative eigenvalue λ1 < 0 exists for every λ2 in (0, 100.000] ("),
         "{out}"
     );
+    // the onset below the cover's first cell, from the rigid-body root
+    assert!(out.contains("on (0, 0.00152587]: D(0, λ2)/λ2 and D(−Kλ2, λ2)/λ2 keep opposite signs"), "{out}");
     assert!(out.contains("each with two Taylor models in λ2 over the cell"), "{out}");
     assert!(!out.contains("not proved above"), "{out}");
     let (code, out, _) = amdm(&[&args[..], &["--json"]].concat());
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["unstable_for_every_thrust"], true);
-    assert_eq!(v["certified_range"][0], "25/16384");
+    assert_eq!(v["certified_range"][0], "0");
     assert_eq!(v["certified_range"][1], "100");
+    assert_eq!(v["certified_range_open_at_zero"], true);
     assert_eq!(v["certified"], true);
 }

@@ -364,14 +364,15 @@ fn free_pinned_is_unstable_for_every_thrust() {
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("unstable for every thrust > 0"), "{out}");
     assert!(
-        out.contains("certified: a negative eigenvalue λ1 < 0 exists for every λ2 in [0.00152587"),
+        out.contains("certified: a negative eigenvalue λ1 < 0 exists for every λ2 in (0, 100.000]"),
         "{out}"
     );
     let (_, json, _) = amdm(&[&args[..], &["--json"]].concat());
     let v: serde_json::Value = serde_json::from_str(&json).unwrap();
     assert_eq!(v["unstable_for_every_thrust"], true);
     assert_eq!(v["certified"], true);
-    assert_eq!(v["certified_range"][0], "25/16384");
+    assert_eq!(v["certified_range"][0], "0");
+    assert_eq!(v["certified_range_open_at_zero"], true);
     let l1: f64 = v["lambda1_at_first_thrust"].as_str().unwrap().parse().unwrap();
     assert!(l1 < 0.0);
 }
