@@ -148,7 +148,10 @@ fn critical_free_pinned_under_the_nose_load_proves_the_whole_range_asked() {
         "{out}"
     );
     // the onset below the cover's first cell, from the rigid-body root
-    assert!(out.contains("on (0, 0.00152587]: D(0, λ2)/λ2 and D(−Kλ2, λ2)/λ2 keep opposite signs"), "{out}");
+    assert!(
+        out.contains("on (0, 0.00152587]: D(0, λ2)/λ2 and D(−Kλ2, λ2)/λ2 keep opposite signs"),
+        "{out}"
+    );
     assert!(out.contains("each with two Taylor models in λ2 over the cell"), "{out}");
     assert!(!out.contains("not proved above"), "{out}");
     let (code, out, _) = amdm(&[&args[..], &["--json"]].concat());

@@ -449,6 +449,8 @@ pub fn extend_taylor_models(
         recurrence_plan(ode, m, !ring.lambda2_vanishes(), &mut plan);
         if let Some(lambda2) = ring.fixed_lambda2() {
             fold_lambda2_terms(&mut plan, lambda2);
+        } else if let Some(lambda1) = ring.fixed_lambda1() {
+            fold_lambda1_terms(&mut plan, lambda1);
         }
         let weights: Vec<PreparedWeight> = plan
             .iter()
@@ -479,6 +481,26 @@ fn fold_lambda2_terms(plan: &mut Vec<PlanTerm>, lambda2: &Rational) {
             .iter_mut()
             .find(|f| !f.lambda1 && !t.lambda1 && f.index == t.index)
         {
+            Some(f) => f.weight += &t.weight,
+            None => folded.push(t),
+        }
+    }
+    folded.retain(|t| !t.weight.is_zero());
+    *plan = folded;
+}
+
+/// In a ring whose variable is λ2 at a fixed λ1 (the cover of docs/method.md
+/// §6.5): fold each λ1 term, now a number, into the plain term of its index,
+/// and the λ2 terms of one index into one (the a2 and a1 terms of Eq. M3 meet
+/// on the same C_i); the rocket's 14 terms become 10.
+fn fold_lambda1_terms(plan: &mut Vec<PlanTerm>, lambda1: &Rational) {
+    let mut folded: Vec<PlanTerm> = Vec::with_capacity(plan.len());
+    for mut t in plan.drain(..) {
+        if t.lambda1 {
+            t.weight *= lambda1;
+            t.lambda1 = false;
+        }
+        match folded.iter_mut().find(|f| f.lambda2 == t.lambda2 && f.index == t.index) {
             Some(f) => f.weight += &t.weight,
             None => folded.push(t),
         }
@@ -909,6 +931,48 @@ mod tests {
             }
             let truth = q.eval(&Rational::from(&scale * &u));
             let gap = Rational::from(&truth - &p).abs();
+            assert!(gap <= m.remainder().to_rational().unwrap(), "C_m off by {gap}");
+        }
+    }
+
+    #[test]
+    fn folded_lambda1_terms_in_a_ring_in_lambda2_keep_the_exact_series() {
+        let beam = Beam::preset(Taper::Cone, Rational::from((1, 3))).unwrap();
+        let ode = beam.ode(ThrustModel::Eq17);
+        let x = Rational::from((-7, 2));
+        let mut plan = Vec::new();
+        recurrence_plan(&ode, 12, true, &mut plan);
+        let before = plan.len();
+        fold_lambda1_terms(&mut plan, &x);
+        assert!(plan.len() < before && plan.iter().all(|t| !t.lambda1));
+        // D's series at λ1 = x along λ2 = c + w u, against the exact series at u = 1/2
+        let (c, w) = (Rational::from(2), Rational::from((1, 2)));
+        let n = 30;
+        let (one, zero) = (Rational::from(1), Rational::new());
+        let ring = TaylorModelRing::in_lambda2(96, 16, x.clone(), c.clone(), w.clone());
+        let mut models = vec![vec![
+            ring.constant(&zero),
+            ring.constant(&one),
+            ring.constant(&zero),
+            ring.constant(&zero),
+        ]];
+        extend_taylor_models(&ode, &ring, &mut models, n);
+        let u = Rational::from((1, 2));
+        let exact = taylor_coefficients(
+            &ode,
+            &Univariate {
+                lambda2: Rational::from(&c + &Rational::from(&w * &u)),
+                lambda1_degree: None,
+            },
+            [&zero, &one, &zero, &zero],
+            n,
+        );
+        for (m, q) in models[0].iter().zip(&exact) {
+            let mut p = Rational::new();
+            for coeff in m.coeffs().iter().rev() {
+                p = p * &u + coeff.to_rational().unwrap();
+            }
+            let gap = Rational::from(&q.eval(&x) - &p).abs();
             assert!(gap <= m.remainder().to_rational().unwrap(), "C_m off by {gap}");
         }
     }

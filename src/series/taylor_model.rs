@@ -298,6 +298,23 @@ impl TaylorModelRing {
         self
     }
 
+    /// λ1 when it is one number in a ring in λ2 (no slope,
+    /// [`Self::with_lambda1_slope`]): a recurrence may then fold each λ1 term
+    /// into the plain term of the same index, since λ1·w·f + v·f =
+    /// (λ1·w + v)·f exactly (`series::extend_taylor_models`).
+    ///
+    /// ```
+    /// use amdm::series::TaylorModelRing;
+    /// use rug::Rational;
+    /// let r = |n: i32| Rational::from(n);
+    /// assert_eq!(TaylorModelRing::in_lambda2(64, 4, r(-3), r(5), r(1)).fixed_lambda1(), Some(&r(-3)));
+    /// assert_eq!(TaylorModelRing::in_lambda2(64, 4, r(0), r(0), r(1)).with_lambda1_slope(r(2)).fixed_lambda1(), None);
+    /// assert_eq!(TaylorModelRing::new(64, 4, r(8), r(0)).fixed_lambda1(), None);
+    /// ```
+    pub fn fixed_lambda1(&self) -> Option<&Rational> {
+        (self.in_lambda2 && self.lambda1_slope == 0).then_some(&self.lambda1_centre)
+    }
+
     /// Whether the models' variable is λ2 ([`Self::in_lambda2`]) rather than λ1.
     ///
     /// ```
