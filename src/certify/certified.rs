@@ -699,8 +699,8 @@ impl Certificate {
 }
 
 /// [`certify`] with the first pass at `start` instead of the preset range and
-/// 96 bits ([`FirstPass`]); a `start` that is not a power-of-two range of at
-/// least 1 or whose precision lies outside 64..=4096 bits is ignored.
+/// 96 bits ([`FirstPass`]); a `start` whose range is not a power of two in
+/// [1, 2^64] or whose precision lies outside 64..=4096 bits is ignored.
 ///
 /// ```
 /// use amdm::boundary::{EndCondition, Problem};
@@ -723,6 +723,7 @@ pub fn certify_starting_at(
 ) -> Result<Certificate> {
     let usable = start.lambda1_range >= 1
         && start.lambda1_range.denom() == &1
+        && start.lambda1_range.numer().significant_bits() <= 65
         && start.lambda1_range.numer().is_power_of_two()
         && (64..=4096).contains(&start.precision);
     let mut cert = certify_in_passes(problem, lambda2, o, false, usable.then_some(start))?;
