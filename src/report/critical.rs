@@ -287,39 +287,35 @@ fn scan_text(input: &InputEcho, c: &ScannedCritical, d: u32, name: &dyn Fn(Param
 /// range of thrusts (certified, the range, the statement).
 fn unstable_statement(c: &ScannedCritical, name: &dyn Fn(Parameter) -> String) -> (bool, Option<[String; 2]>, String) {
     match c.static_instability.as_ref() {
-        Some(Ok(p)) if p.onset => {
-            let from = decimal(&Float::with_val(64, &p.from), 6, Round::Down);
-            let to = decimal(&Float::with_val(64, &p.to), 6, Round::Down);
-            (
-                true,
-                Some(["0".to_string(), p.to.to_string()]),
-                format!(
-                    "certified: a negative eigenvalue λ1 < 0 exists for every λ2 in (0, {to}] (on (0, {from}]: D(0, λ2)/λ2 and D(−Kλ2, λ2)/λ2 keep opposite signs, two Taylor models along rays λ1 = μλ2 from the rigid-body root at the origin; on [{from}, {to}]: {} {}, each with two Taylor models in λ2 over the cell, at window edges x < y ≤ 0: D(x, λ2) and D(y, λ2) keep opposite signs for every λ2 of the cell){}",
-                    p.cells,
-                    if p.cells == 1 { "cell" } else { "cells" },
-                    p.stopped
-                        .as_ref()
-                        .map(|w| format!("; not proved above {to}: {w}"))
-                        .unwrap_or_default()
-                ),
-            )
-        }
         Some(Ok(p)) => {
             let from = decimal(&Float::with_val(64, &p.from), 6, Round::Down);
             let to = decimal(&Float::with_val(64, &p.to), 6, Round::Down);
-            (
-                true,
-                Some([p.from.to_string(), p.to.to_string()]),
-                format!(
-                    "certified: a negative eigenvalue λ1 < 0 exists for every λ2 in [{from}, {to}] ({} {}, each with two Taylor models in λ2 over the cell, at window edges x < y ≤ 0: D(x, λ2) and D(y, λ2) keep opposite signs for every λ2 of the cell){}; below {from} the rigid-body root of λ2 = 0 leaves λ1 = 0 downward (the scan's finding, not proved)",
-                    p.cells,
-                    if p.cells == 1 { "cell" } else { "cells" },
-                    p.stopped
-                        .as_ref()
-                        .map(|w| format!("; not proved above {to}: {w}"))
-                        .unwrap_or_default()
-                ),
-            )
+            let cells = format!(
+                "{} {}, each with two Taylor models in λ2 over the cell, at window edges x < y ≤ 0: D(x, λ2) and D(y, λ2) keep opposite signs for every λ2 of the cell",
+                p.cells,
+                if p.cells == 1 { "cell" } else { "cells" }
+            );
+            let short = p
+                .stopped
+                .as_ref()
+                .map(|w| format!("; not proved above {to}: {w}"))
+                .unwrap_or_default();
+            let (range, statement) = if p.onset {
+                (
+                    ["0".to_string(), p.to.to_string()],
+                    format!(
+                        "certified: a negative eigenvalue λ1 < 0 exists for every λ2 in (0, {to}] (on (0, {from}]: D(0, λ2)/λ2 and D(−Kλ2, λ2)/λ2 keep opposite signs, two Taylor models along rays λ1 = μλ2 from the rigid-body root at the origin; on [{from}, {to}]: {cells}){short}"
+                    ),
+                )
+            } else {
+                (
+                    [p.from.to_string(), p.to.to_string()],
+                    format!(
+                        "certified: a negative eigenvalue λ1 < 0 exists for every λ2 in [{from}, {to}] ({cells}){short}; below {from} the rigid-body root of λ2 = 0 leaves λ1 = 0 downward (the scan's finding, not proved)"
+                    ),
+                )
+            };
+            (true, Some(range), statement)
         }
         Some(Err(why)) => (
             false,

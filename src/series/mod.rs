@@ -448,9 +448,9 @@ pub fn extend_taylor_models(
     for m in from..n {
         recurrence_plan(ode, m, !ring.lambda2_vanishes(), &mut plan);
         if let Some(lambda2) = ring.fixed_lambda2() {
-            fold_lambda2_terms(&mut plan, lambda2);
+            fold_fixed_terms(&mut plan, None, Some(lambda2));
         } else if let Some(lambda1) = ring.fixed_lambda1() {
-            fold_lambda1_terms(&mut plan, lambda1);
+            fold_fixed_terms(&mut plan, Some(lambda1), None);
         }
         let weights: Vec<PreparedWeight> = plan
             .iter()
@@ -464,43 +464,30 @@ pub fn extend_taylor_models(
     }
 }
 
-/// Fold the λ2 terms of a plan into the plain terms of the same index when λ2
-/// is one number: the stiffness term p_k·C_i and the thrust terms
-/// λ2·a2_k·C_i, λ2·a1_k·C_i of Eq. M3 multiply the same C_i, so one exact
-/// weight replaces up to three (the rocket's 14 terms become 8), and the
-/// rounding is that of one weight instead of three.  λ1 terms keep their own
-/// (shifted) place.
-fn fold_lambda2_terms(plan: &mut Vec<PlanTerm>, lambda2: &Rational) {
+/// Fold the terms of a plan whose parameter is one number into the plain
+/// terms of the same index, and merge the terms of one kind and one index.
+/// With λ2 fixed (`lambda2`): the stiffness term p_k·C_i and the thrust
+/// terms λ2·a2_k·C_i, λ2·a1_k·C_i of Eq. M3 multiply the same C_i, so one
+/// exact weight replaces up to three (the rocket's 14 terms become 8), rounded
+/// once instead of three times; λ1 terms keep their own (shifted) place.  With
+/// λ1 fixed in a ring whose variable is λ2 (`lambda1`, the cover of
+/// docs/method.md §6.5): each λ1 term, now a number, joins the plain term of
+/// its index, and the λ2 terms of one index become one (14 → 10).
+fn fold_fixed_terms(plan: &mut Vec<PlanTerm>, lambda1: Option<&Rational>, lambda2: Option<&Rational>) {
     let mut folded: Vec<PlanTerm> = Vec::with_capacity(plan.len());
     for mut t in plan.drain(..) {
-        if t.lambda2 {
-            t.weight *= lambda2;
+        if let (true, Some(l1)) = (t.lambda1, lambda1) {
+            t.weight *= l1;
+            t.lambda1 = false;
+        }
+        if let (true, Some(l2)) = (t.lambda2, lambda2) {
+            t.weight *= l2;
             t.lambda2 = false;
         }
         match folded
             .iter_mut()
-            .find(|f| !f.lambda1 && !t.lambda1 && f.index == t.index)
+            .find(|f| (f.lambda1, f.lambda2, f.index) == (t.lambda1, t.lambda2, t.index))
         {
-            Some(f) => f.weight += &t.weight,
-            None => folded.push(t),
-        }
-    }
-    folded.retain(|t| !t.weight.is_zero());
-    *plan = folded;
-}
-
-/// In a ring whose variable is λ2 at a fixed λ1 (the cover of docs/method.md
-/// §6.5): fold each λ1 term, now a number, into the plain term of its index,
-/// and the λ2 terms of one index into one (the a2 and a1 terms of Eq. M3 meet
-/// on the same C_i); the rocket's 14 terms become 10.
-fn fold_lambda1_terms(plan: &mut Vec<PlanTerm>, lambda1: &Rational) {
-    let mut folded: Vec<PlanTerm> = Vec::with_capacity(plan.len());
-    for mut t in plan.drain(..) {
-        if t.lambda1 {
-            t.weight *= lambda1;
-            t.lambda1 = false;
-        }
-        match folded.iter_mut().find(|f| f.lambda2 == t.lambda2 && f.index == t.index) {
             Some(f) => f.weight += &t.weight,
             None => folded.push(t),
         }
@@ -877,6 +864,31 @@ mod tests {
     use super::*;
     use crate::model::{Beam, Taper, ThrustModel};
 
+    /// The models of the solution C = (0, 1, 0, 0) to order n in `ring`.
+    fn models_of_the_slope_solution(ode: &OdeCoefficients, ring: &TaylorModelRing, n: usize) -> Vec<TaylorModel> {
+        let (one, zero) = (Rational::from(1), Rational::new());
+        let mut models = vec![vec![
+            ring.constant(&zero),
+            ring.constant(&one),
+            ring.constant(&zero),
+            ring.constant(&zero),
+        ]];
+        extend_taylor_models(ode, ring, &mut models, n);
+        models.pop().unwrap()
+    }
+
+    /// Each model at u encloses `exact(m)`.
+    fn assert_encloses(models: &[TaylorModel], u: &Rational, exact: impl Fn(usize) -> Rational) {
+        for (m, model) in models.iter().enumerate() {
+            let mut p = Rational::new();
+            for c in model.coeffs().iter().rev() {
+                p = p * u + c.to_rational().unwrap();
+            }
+            let gap = Rational::from(&exact(m) - &p).abs();
+            assert!(gap <= model.remainder().to_rational().unwrap(), "C_{m} off by {gap}");
+        }
+    }
+
     #[test]
     fn folded_lambda2_terms_keep_the_exact_series() {
         // the cone under thrust: stiffness, a2, a1 and mass terms share indices
@@ -888,7 +900,7 @@ mod tests {
         let before = plan.len();
         let mut folded = Vec::new();
         recurrence_plan(&ode, 12, true, &mut folded);
-        fold_lambda2_terms(&mut folded, &l2);
+        fold_fixed_terms(&mut folded, None, Some(&l2));
         assert!(folded.len() < before && folded.iter().all(|t| !t.lambda2));
         // each index's folded weight is the exact sum of its plain and λ2 terms
         for f in folded.iter().filter(|f| !f.lambda1) {
@@ -916,23 +928,9 @@ mod tests {
         );
         let scale = Rational::from(64);
         let ring = TaylorModelRing::new(96, 12, scale.clone(), l2.clone());
-        let mut models = vec![vec![
-            ring.constant(&zero),
-            ring.constant(&one),
-            ring.constant(&zero),
-            ring.constant(&zero),
-        ]];
-        extend_taylor_models(&ode, &ring, &mut models, n);
+        let models = models_of_the_slope_solution(&ode, &ring, n);
         let u = Rational::from((1, 2));
-        for (m, q) in models[0].iter().zip(&exact) {
-            let mut p = Rational::new();
-            for c in m.coeffs().iter().rev() {
-                p = p * &u + c.to_rational().unwrap();
-            }
-            let truth = q.eval(&Rational::from(&scale * &u));
-            let gap = Rational::from(&truth - &p).abs();
-            assert!(gap <= m.remainder().to_rational().unwrap(), "C_m off by {gap}");
-        }
+        assert_encloses(&models, &u, |m| exact[m].eval(&Rational::from(&scale * &u)));
     }
 
     #[test]
@@ -943,20 +941,14 @@ mod tests {
         let mut plan = Vec::new();
         recurrence_plan(&ode, 12, true, &mut plan);
         let before = plan.len();
-        fold_lambda1_terms(&mut plan, &x);
+        fold_fixed_terms(&mut plan, Some(&x), None);
         assert!(plan.len() < before && plan.iter().all(|t| !t.lambda1));
         // D's series at λ1 = x along λ2 = c + w u, against the exact series at u = 1/2
         let (c, w) = (Rational::from(2), Rational::from((1, 2)));
         let n = 30;
         let (one, zero) = (Rational::from(1), Rational::new());
         let ring = TaylorModelRing::in_lambda2(96, 16, x.clone(), c.clone(), w.clone());
-        let mut models = vec![vec![
-            ring.constant(&zero),
-            ring.constant(&one),
-            ring.constant(&zero),
-            ring.constant(&zero),
-        ]];
-        extend_taylor_models(&ode, &ring, &mut models, n);
+        let models = models_of_the_slope_solution(&ode, &ring, n);
         let u = Rational::from((1, 2));
         let exact = taylor_coefficients(
             &ode,
@@ -967,14 +959,7 @@ mod tests {
             [&zero, &one, &zero, &zero],
             n,
         );
-        for (m, q) in models[0].iter().zip(&exact) {
-            let mut p = Rational::new();
-            for coeff in m.coeffs().iter().rev() {
-                p = p * &u + coeff.to_rational().unwrap();
-            }
-            let gap = Rational::from(&q.eval(&x) - &p).abs();
-            assert!(gap <= m.remainder().to_rational().unwrap(), "C_m off by {gap}");
-        }
+        assert_encloses(&models, &u, |m| exact[m].eval(&x));
     }
 
     #[test]
