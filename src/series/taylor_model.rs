@@ -275,7 +275,7 @@ impl TaylorModelRing {
     /// weight·slope·w·u (a shift by one).  The tail bounds take |λ1| ≤ |λ1₀| +
     /// |slope|·w.  A ray λ1 = μ λ2 from the origin (centre 0, λ1₀ = 0) is how
     /// the onset of static instability at λ2 → 0⁺ is proved (docs/method.md
-    /// §6.5).
+    /// §6.5).  A ring in λ1 is returned unchanged.
     ///
     /// ```
     /// use amdm::model::OdeCoefficients;
@@ -293,6 +293,10 @@ impl TaylorModelRing {
     /// assert_eq!(c[4].coeffs()[1].to_f64(), 1.0 / 24.0);
     /// ```
     pub fn with_lambda1_slope(mut self, slope: Rational) -> Self {
+        // a ring in λ1 has no segment to follow: unchanged
+        if !self.in_lambda2 {
+            return self;
+        }
         self.lambda1_scale = Rational::from(slope.abs_ref()) * &self.lambda2_radius;
         self.lambda1_slope = slope;
         self
