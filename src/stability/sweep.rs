@@ -286,7 +286,7 @@ pub fn sweep(problem: &Problem, o: &SweepOptions, progress: &(dyn Fn() + Sync)) 
     #[cfg(feature = "parallel")]
     let runs = g.par_chunks(g.len().div_ceil(2 * rayon::current_num_threads()).max(1));
     #[cfg(not(feature = "parallel"))]
-    let runs = g.chunks(g.len());
+    let runs = g.chunks(g.len().max(1));
     let runs: Vec<Vec<SweepPoint>> = runs
         .map(|run| {
             let mut start = None;
