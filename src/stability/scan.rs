@@ -97,18 +97,37 @@ pub struct ScanSpectrum {
     pub pairs: Option<usize>,
     /// Why the proof stopped before the modes asked (`None`: it did not).
     pub stopped: Option<crate::certify::ProofStop>,
+    /// Where the proof ended: the first pass of a spectrum at a nearby thrust
+    /// ([`spectrum_from`]).
+    pub last_pass: crate::certify::FirstPass,
 }
 
 /// The certified spectrum at `lambda2` (`count` positive modes, 8 digits),
 /// with at most `step_terms` terms per re-expansion step.
 pub fn spectrum_at(problem: &Problem, lambda2: &Rational, count: usize, step_terms: usize) -> Result<ScanSpectrum> {
+    spectrum_from(problem, lambda2, count, step_terms, None)
+}
+
+/// [`spectrum_at`] with the proof's first pass at `start`, where the proof
+/// of a nearby thrust ended (`certify::certify_starting_at`; only the cost
+/// depends on it).
+pub fn spectrum_from(
+    problem: &Problem,
+    lambda2: &Rational,
+    count: usize,
+    step_terms: usize,
+    start: Option<&crate::certify::FirstPass>,
+) -> Result<ScanSpectrum> {
     let o = CertifyOptions {
         modes: count,
         digits: SCAN_DIGITS,
         max_terms: step_terms,
         lambda1_degree: None,
     };
-    let c = crate::certify::certify(problem, lambda2, &o)?;
+    let c = match start {
+        Some(s) => crate::certify::certify_starting_at(problem, lambda2, &o, s)?,
+        None => crate::certify::certify(problem, lambda2, &o)?,
+    };
     let mid = |lo: &Float, hi: &Float| Float::with_val(128, lo + hi) / 2u32;
     let (negative, negative_range, negative_complete, pairs) = match &c.spectrum {
         Some(sp) => (
@@ -130,6 +149,7 @@ pub fn spectrum_at(problem: &Problem, lambda2: &Rational, count: usize, step_ter
         negative_range,
         negative_complete,
         pairs,
+        last_pass: c.last_pass(),
         stopped: c.stopped,
     })
 }
@@ -1089,6 +1109,9 @@ fn prove_onset(problem: &Problem, w: &Rational, branch: &Float, step_terms: usiz
 pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: usize) -> Result<StaticInstability> {
     let from = Rational::from(to >> INSTABILITY_OCTAVES);
     let memo: RefCell<std::collections::HashMap<String, NegativeSpectrum>> = RefCell::new(Default::default());
+    // where the last spectrum of each size ended: the next one starts there
+    let last_pass: RefCell<std::collections::HashMap<usize, crate::certify::FirstPass>> =
+        RefCell::new(Default::default());
     // the negative eigenvalues at λ2 and their proved range; a spectrum that
     // proves none while its negative range was cut short is asked again for
     // more modes, on a larger disc
@@ -1098,7 +1121,9 @@ pub fn prove_static_instability(problem: &Problem, to: &Rational, step_terms: us
         }
         let mut count = 1;
         let sp = loop {
-            let sp = spectrum_at(problem, l2, count, step_terms)?;
+            let start = last_pass.borrow().get(&count).cloned();
+            let sp = spectrum_from(problem, l2, count, step_terms, start.as_ref())?;
+            last_pass.borrow_mut().insert(count, sp.last_pass.clone());
             if !sp.negative.is_empty() || sp.negative_complete || count >= SPECTRUM_MODES_MAX {
                 break sp;
             }
