@@ -417,7 +417,7 @@ impl TaylorModelRing {
         }
         let mut plain = weight.clone();
         if lambda1 {
-            plain *= &self.lambda1_scale;
+            times_exactly(&mut plain, &self.lambda1_scale);
         }
         // λ1 = λ* + Λu: the part λ*·weight multiplies f itself (no shift)
         let mut centred = (lambda1 && self.lambda1_centre != 0).then(|| Rational::from(weight * &self.lambda1_centre));
@@ -548,6 +548,21 @@ impl TaylorModelRing {
     }
 }
 
+/// x·s exactly; a shift when s is a power of two (the radii Λ of the
+/// certified path are), which skips the gcds of a general product (the
+/// result is the same rational).
+fn times_exactly(x: &mut Rational, s: &Rational) {
+    let (n, d) = (s.numer(), s.denom());
+    if *n > 0 && n.is_power_of_two() && d.is_power_of_two() {
+        let k = n.significant_bits() as i64 - d.significant_bits() as i64;
+        if let Ok(k) = i32::try_from(k) {
+            *x <<= k;
+            return;
+        }
+    }
+    *x *= s;
+}
+
 /// A weight prepared by [`TaylorModelRing::prepare`].
 #[derive(Clone, Debug)]
 pub struct PreparedWeight {
@@ -635,6 +650,17 @@ pub fn bound_abs(x: &Float) -> Float {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_power_of_two_scale_is_a_shift_with_the_same_product() {
+        let x = Rational::from((-35, 12));
+        for s in [(32, 1), (1, 128), (3, 4), (-8, 1), (1, 1)] {
+            let s = Rational::from(s);
+            let mut shifted = x.clone();
+            times_exactly(&mut shifted, &s);
+            assert_eq!(shifted, Rational::from(&x * &s), "{s}");
+        }
+    }
 
     #[test]
     fn models_enclose_exact_arithmetic() {
