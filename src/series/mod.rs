@@ -447,7 +447,8 @@ pub fn extend_taylor_models(
     let mut plan = Vec::with_capacity(16);
     for m in from..n {
         recurrence_plan(ode, m, !ring.lambda2_vanishes(), &mut plan);
-        if let Some(lambda2) = ring.fixed_lambda2() {
+        // at λ2 = 0 the plan has no thrust terms and nothing shares an index
+        if let Some(lambda2) = ring.fixed_lambda2().filter(|l| **l != 0) {
             fold_fixed_terms(&mut plan, None, Some(lambda2));
         } else if let Some(lambda1) = ring.fixed_lambda1() {
             fold_fixed_terms(&mut plan, Some(lambda1), None);
