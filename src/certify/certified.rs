@@ -699,8 +699,9 @@ impl Certificate {
 }
 
 /// [`certify`] with the first pass at `start` instead of the preset range and
-/// 96 bits ([`FirstPass`]); a `start` whose range is not a power of two in
-/// [1, 2^64] or whose precision lies outside 64..=4096 bits is ignored.
+/// 96 bits ([`FirstPass`]); `None`, or a `start` whose range is not a power of
+/// two in [1, 2^64] or whose precision lies outside 64..=4096 bits, is
+/// [`certify`] itself.
 ///
 /// ```
 /// use amdm::boundary::{EndCondition, Problem};
@@ -711,7 +712,7 @@ impl Certificate {
 /// let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
 /// let o = CertifyOptions { modes: 4, digits: 10, max_terms: 400, lambda1_degree: None };
 /// let here = certify(&problem, &Rational::from(5), &o).unwrap();
-/// let next = certify_starting_at(&problem, &Rational::from((51, 10)), &o, &here.last_pass()).unwrap();
+/// let next = certify_starting_at(&problem, &Rational::from((51, 10)), &o, Some(&here.last_pass())).unwrap();
 /// assert!(next.complete());
 /// assert_eq!((here.passes, next.passes), (2, 1)); // one pass where certify takes two
 /// ```
@@ -719,14 +720,16 @@ pub fn certify_starting_at(
     problem: &Problem,
     lambda2: &Rational,
     o: &CertifyOptions,
-    start: &FirstPass,
+    start: Option<&FirstPass>,
 ) -> Result<Certificate> {
-    let usable = start.lambda1_range >= 1
-        && start.lambda1_range.denom() == &1
-        && start.lambda1_range.numer().significant_bits() <= 65
-        && start.lambda1_range.numer().is_power_of_two()
-        && (64..=4096).contains(&start.precision);
-    let mut cert = certify_in_passes(problem, lambda2, o, false, usable.then_some(start))?;
+    let usable = |s: &&FirstPass| {
+        s.lambda1_range >= 1
+            && s.lambda1_range.denom() == &1
+            && s.lambda1_range.numer().significant_bits() <= 65
+            && s.lambda1_range.numer().is_power_of_two()
+            && (64..=4096).contains(&s.precision)
+    };
+    let mut cert = certify_in_passes(problem, lambda2, o, false, start.filter(usable))?;
     note_fixed_degree(problem, o, &mut cert);
     Ok(cert)
 }
@@ -788,10 +791,7 @@ fn certify_in_passes(
     // coarse passes: find Λ with λ_K ≤ Λ/2 and the bits the cancellation costs
     let (mut lambda, mut coarse_prec) = match start {
         Some(s) => (s.lambda1_range.clone(), s.precision),
-        None => (
-            first_range(o.modes),
-            std::env::var("CP").ok().and_then(|v| v.parse().ok()).unwrap_or(96u32),
-        ),
+        None => (first_range(o.modes), 96u32),
     };
     let mut coarse_passes = 1;
     let mut coarse = None;

@@ -124,10 +124,7 @@ pub fn spectrum_from(
         max_terms: step_terms,
         lambda1_degree: None,
     };
-    let c = match start {
-        Some(s) => crate::certify::certify_starting_at(problem, lambda2, &o, s)?,
-        None => crate::certify::certify(problem, lambda2, &o)?,
-    };
+    let c = crate::certify::certify_starting_at(problem, lambda2, &o, start)?;
     let mid = |lo: &Float, hi: &Float| Float::with_val(128, lo + hi) / 2u32;
     let (negative, negative_range, negative_complete, pairs) = match &c.spectrum {
         Some(sp) => (

@@ -199,11 +199,7 @@ fn point_from(
     o: &SweepOptions,
     start: Option<&certify::FirstPass>,
 ) -> Result<(SweepPoint, certify::FirstPass)> {
-    let cert = match start {
-        Some(s) => certify::certify_starting_at(problem, lambda2, &certify_options(o), s),
-        None => frequencies_at(problem, lambda2, o),
-    }
-    .map_err(|e| {
+    let cert = certify::certify_starting_at(problem, lambda2, &certify_options(o), start).map_err(|e| {
         AmdmError::limit_exceeded(
             Parameter::ThrustTo,
             Message::text(format!("at λ2 = {lambda2}: ")).then_error(&e),
