@@ -710,7 +710,7 @@ impl Certificate {
 /// use rug::Rational;
 /// let beam = Beam::preset(Taper::Cone, Rational::from((3, 4))).unwrap();
 /// let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
-/// let o = CertifyOptions { modes: 4, digits: 10, max_terms: 400, lambda1_degree: None };
+/// let o = CertifyOptions { modes: 4, digits: 20, max_terms: 400, lambda1_degree: None };
 /// let here = certify(&problem, &Rational::from(5), &o).unwrap();
 /// let next = certify_starting_at(&problem, &Rational::from((51, 10)), &o, Some(&here.last_pass())).unwrap();
 /// assert!(next.complete());

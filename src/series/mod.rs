@@ -15,6 +15,7 @@
 //! O(n) polynomial operations.  Each C_m is a polynomial in λ1 (for a fixed
 //! rational λ2, [`Univariate`]) or in λ1 and λ2 ([`Bivariate`]).
 
+mod fixed_point;
 mod taylor_model;
 
 pub use taylor_model::{PreparedWeight, TaylorModel, TaylorModelRing, bound_abs, bound_add, bound_mul, bound_of};

@@ -19,6 +19,7 @@
 //! scaling by the radius makes the sup-norm of a polynomial on the disc at
 //! most Σ|a_k|.
 
+use super::fixed_point::{self, Block, Scalar};
 use super::{CoefficientRing, Term};
 use rug::float::Round;
 use rug::ops::{AddAssignRound, AssignRound};
@@ -49,8 +50,13 @@ const BOUND_PREC: u32 = 64;
 /// ```
 #[derive(Clone, Debug)]
 pub struct TaylorModel {
-    /// a_0..a_c, the coefficients of u^k.
-    coeffs: Vec<Float>,
+    /// a_0..a_c, the coefficients of u^k (formed from `fixed` when first
+    /// read, for a model the fixed-point kernel built).
+    coeffs: std::sync::OnceLock<Vec<Float>>,
+    /// The same coefficients in fixed point, for a model built by the
+    /// fixed-point kernel (`series::fixed_point`): the next combination reads
+    /// them without conversion.
+    fixed: Option<Block>,
     /// Upper bound of |f − Σ a_k u^k| on the unit disc.
     rem: Float,
     /// Upper bound of Σ|a_k|.
@@ -80,7 +86,12 @@ impl TaylorModel {
             Float::with_val_round(BOUND_PREC, remainder, Round::Up).0
         };
         let norm = abs_sum_up(&coeffs);
-        TaylorModel { coeffs, rem, norm }
+        TaylorModel {
+            coeffs: coeffs.into(),
+            fixed: None,
+            rem,
+            norm,
+        }
     }
 
     /// The coefficients a_0..a_c of u^k (u = (λ1 − λ*)/Λ, or (λ2 − c)/w in a
@@ -93,7 +104,21 @@ impl TaylorModel {
     /// assert_eq!(ring.constant(&Rational::from(5)).coeffs()[0], 5);
     /// ```
     pub fn coeffs(&self) -> &[Float] {
-        &self.coeffs
+        self.coeffs
+            .get_or_init(|| self.fixed.as_ref().map(Block::to_floats).unwrap_or_default())
+    }
+
+    /// The coefficients as a block of `limbs` limbs, and a bound of Σ_k of
+    /// what the conversion changed (0 for a model the kernel built at that
+    /// width).
+    fn block(&self, limbs: usize) -> Option<(std::borrow::Cow<'_, Block>, Float)> {
+        match &self.fixed {
+            Some(b) if b.limbs() == limbs => Some((std::borrow::Cow::Borrowed(b), Float::new(BOUND_PREC))),
+            _ => {
+                let (b, e) = Block::from_floats(self.coeffs(), limbs)?;
+                Some((std::borrow::Cow::Owned(b), e))
+            }
+        }
     }
 
     /// The remainder bound: |f(u) − Σ a_k u^k| ≤ this for every |u| ≤ 1.
@@ -374,7 +399,12 @@ impl TaylorModelRing {
 
     fn model(&self, coeffs: Vec<Float>, rem: Float) -> TaylorModel {
         let norm = abs_sum_up(&coeffs);
-        TaylorModel { coeffs, rem, norm }
+        TaylorModel {
+            coeffs: coeffs.into(),
+            fixed: None,
+            rem,
+            norm,
+        }
     }
 
     /// λ2 when it is one number (no radius, and not the variable of a ring in
@@ -472,19 +502,35 @@ impl TaylorModelRing {
         unshifted: Option<Rational>,
         radius_part: Option<Float>,
     ) -> PreparedWeight {
-        let value = Float::with_val(self.prec, shifted);
-        let abs_up = up_abs(&value);
-        let centre_part = unshifted.map(|c| {
-            let v = Float::with_val(self.prec, &c);
+        // rounded to nearest: |x − value| ≤ 2^-prec·|value|, 0 when exact
+        let round = |x: &Rational| {
+            let (v, dir) = Float::with_val_round(self.prec, x, Round::Nearest);
             let a = up_abs(&v);
-            (v, a)
+            let mut err = Float::new(BOUND_PREC);
+            if dir != std::cmp::Ordering::Equal {
+                err.assign(&a);
+                err >>= self.prec as i32;
+            }
+            (v, a, err)
+        };
+        let (value, abs_up, value_err) = round(shifted);
+        let centre = unshifted.map(|c| round(&c));
+        let fixed = fixed_point::limbs_for(self.prec).and_then(|limbs| {
+            let shifted = (Scalar::from_float(&value, limbs)?, value_err);
+            let centre = match &centre {
+                Some((v, _, e)) => Some((Scalar::from_float(v, limbs)?, e.clone())),
+                None => None,
+            };
+            Some((shifted, centre))
         });
+        let centre_part = centre.map(|(v, a, _)| (v, a));
         PreparedWeight {
             value,
             abs_up,
             radius_part,
             shift,
             centre_part,
+            fixed,
         }
     }
 
@@ -493,18 +539,27 @@ impl TaylorModelRing {
     /// rounding of weights, products and sums, and the terms shifted past u^c.
     pub fn combine_prepared(&self, weights: &[PreparedWeight], polys: &[&TaylorModel]) -> TaylorModel {
         debug_assert_eq!(weights.len(), polys.len());
+        if let Some(m) = self.combine_fixed(weights, polys) {
+            return m;
+        }
+        self.combine_mpfr(weights, polys)
+    }
+
+    /// [`Self::combine_prepared`] in MPFR: every product and every sum
+    /// rounded once, at any precision.
+    fn combine_mpfr(&self, weights: &[PreparedWeight], polys: &[&TaylorModel]) -> TaylorModel {
         let prec = self.prec;
         let len = weights
             .iter()
             .zip(polys)
-            .map(|(w, f)| f.coeffs.len() + w.shift)
+            .map(|(w, f)| f.coeffs().len() + w.shift)
             .max()
             .unwrap_or(0);
         let mut out: Vec<Float> = (0..len).map(|_| Float::new(prec)).collect();
         let mut tmp = Float::new(prec);
         let mut parts = weights.len();
         for (w, f) in weights.iter().zip(polys) {
-            for (o, x) in out[w.shift..].iter_mut().zip(&f.coeffs) {
+            for (o, x) in out[w.shift..].iter_mut().zip(f.coeffs()) {
                 // a product and a sum, each rounded once (covered by the factor below);
                 // MPFR's fused multiply-add forms the exact product first and is slower
                 tmp.assign(&w.value * x);
@@ -512,7 +567,7 @@ impl TaylorModelRing {
             }
             if let Some((v, _)) = &w.centre_part {
                 parts += 1;
-                for (o, x) in out.iter_mut().zip(&f.coeffs) {
+                for (o, x) in out.iter_mut().zip(f.coeffs()) {
                     tmp.assign(v * x);
                     *o += &tmp;
                 }
@@ -548,6 +603,68 @@ impl TaylorModelRing {
     }
 }
 
+impl TaylorModelRing {
+    /// [`Self::combine_prepared`] by the fixed-point kernel, when the
+    /// precision fits it (`None` otherwise, or when an exponent leaves its
+    /// range).  The remainder is Σ_i (|w_i|·(rem_i + c_i) + e_i·(Σ|a_ik| + c_i)),
+    /// plus the radius terms, the kernel's truncations and the dropped terms;
+    /// c_i bounds a conversion of f_i to fixed point and e_i the weight's
+    /// rounding (from the exact rational) and alignment.
+    fn combine_fixed(&self, weights: &[PreparedWeight], polys: &[&TaylorModel]) -> Option<TaylorModel> {
+        let limbs = fixed_point::limbs_for(self.prec)?;
+        let blocks: Vec<(std::borrow::Cow<'_, Block>, Float)> =
+            polys.iter().map(|f| f.block(limbs)).collect::<Option<_>>()?;
+        // (scalar, its rounding, shift, operand, |value| rounded up), the
+        // centre parts as terms of their own
+        let mut terms: Vec<(&Scalar, &Float, usize, usize, &Float)> = Vec::with_capacity(2 * weights.len());
+        for (i, w) in weights.iter().enumerate() {
+            let ((shifted, err), centre) = w.fixed.as_ref()?;
+            terms.push((shifted, err, w.shift, i, &w.abs_up));
+            if let (Some((c, err)), Some((_, a))) = (centre, &w.centre_part) {
+                terms.push((c, err, 0, i, a));
+            }
+        }
+        let kernel_terms: Vec<(&Scalar, usize, &Block)> = terms
+            .iter()
+            .map(|&(s, _, shift, i, _)| (s, shift, &*blocks[i].0))
+            .collect();
+        let out = fixed_point::combine(limbs, &kernel_terms, self.degree + 1)?;
+        let mut rem = out.rounding.clone();
+        let mut scratch = Float::new(BOUND_PREC);
+        for (t, &(_, rounding, _, i, abs_up)) in terms.iter().enumerate() {
+            let (f, conv) = (polys[i], &blocks[i].1);
+            // w·(f − p') + (w − w')·p' for the exact weight w, the operand's
+            // block p' and the weight w' multiplied: |w − value| ≤ `rounding`,
+            // and the alignment truncates value toward zero, so it takes off
+            // at most |value|
+            let exact = bound_add(abs_up, rounding);
+            let aligned = if out.weight_errors[t] < *abs_up {
+                &out.weight_errors[t]
+            } else {
+                abs_up
+            };
+            let err = bound_add(rounding, aligned);
+            scratch.assign_round(&f.rem + conv, Round::Up);
+            rem.add_assign_round(&bound_mul(&exact, &scratch), Round::Up);
+            scratch.assign_round(&f.norm + conv, Round::Up);
+            rem.add_assign_round(&bound_mul(&err, &scratch), Round::Up);
+        }
+        for (w, (f, (_, conv))) in weights.iter().zip(polys.iter().zip(&blocks)) {
+            if let Some(r) = &w.radius_part {
+                rem.add_assign_round(&bound_mul(r, &bound_add(&f.sup_bound(), conv)), Round::Up);
+            }
+        }
+        rem.add_assign_round(&out.dropped, Round::Up);
+        let norm = out.block.abs_sum_up();
+        Some(TaylorModel {
+            coeffs: std::sync::OnceLock::new(),
+            fixed: Some(out.block),
+            rem,
+            norm,
+        })
+    }
+}
+
 /// x·s exactly; a shift when s is a power of two (the radii Λ of the
 /// certified path are), which skips the gcds of a general product (the
 /// result is the same rational).
@@ -563,6 +680,10 @@ fn times_exactly(x: &mut Rational, s: &Rational) {
     *x *= s;
 }
 
+/// A weight in fixed point and the bound of its rounding, for the shifted
+/// part and the centre part.
+type FixedWeight = ((Scalar, Float), Option<(Scalar, Float)>);
+
 /// A weight prepared by [`TaylorModelRing::prepare`].
 #[derive(Clone, Debug)]
 pub struct PreparedWeight {
@@ -574,6 +695,10 @@ pub struct PreparedWeight {
     /// of a λ1 term on a disc centred at λ* ≠ 0, or c·weight of a λ2 term in
     /// a ring in λ2 (its value and an upper bound of its magnitude).
     centre_part: Option<(Float, Float)>,
+    /// `value` and the centre part's value in fixed point, each with a bound
+    /// of its rounding from the exact weight, when the working precision fits
+    /// the fixed-point kernel.
+    fixed: Option<FixedWeight>,
 }
 
 impl CoefficientRing for TaylorModelRing {
@@ -603,11 +728,13 @@ impl CoefficientRing for TaylorModelRing {
 
     fn mul(&self, a: &TaylorModel, b: &TaylorModel) -> TaylorModel {
         let prec = self.prec;
-        let keep = (a.coeffs.len() + b.coeffs.len()).saturating_sub(1).min(self.degree + 1);
+        let keep = (a.coeffs().len() + b.coeffs().len())
+            .saturating_sub(1)
+            .min(self.degree + 1);
         let mut out: Vec<Float> = (0..keep).map(|_| Float::new(prec)).collect();
         let mut tmp = Float::new(prec);
-        for (i, x) in a.coeffs.iter().enumerate() {
-            for (j, y) in b.coeffs.iter().enumerate() {
+        for (i, x) in a.coeffs().iter().enumerate() {
+            for (j, y) in b.coeffs().iter().enumerate() {
                 if i + j >= keep {
                     break;
                 }
@@ -616,13 +743,13 @@ impl CoefficientRing for TaylorModelRing {
             }
         }
         // dropped part: Σ_{i+j>c} |a_i||b_j|, from suffix sums of |b|
-        let babs: Vec<Float> = b.coeffs.iter().map(up_abs).collect();
+        let babs: Vec<Float> = b.coeffs().iter().map(up_abs).collect();
         let mut suffix = vec![Float::new(BOUND_PREC); babs.len() + 1];
         for j in (0..babs.len()).rev() {
             suffix[j] = bound_add(&suffix[j + 1], &babs[j]);
         }
         let mut dropped = Float::new(BOUND_PREC);
-        for (i, x) in a.coeffs.iter().enumerate() {
+        for (i, x) in a.coeffs().iter().enumerate() {
             let from = (self.degree + 1).saturating_sub(i);
             if from < suffix.len() {
                 dropped = bound_add(&dropped, &bound_mul(&up_abs(x), &suffix[from]));
@@ -660,6 +787,74 @@ mod tests {
             times_exactly(&mut shifted, &s);
             assert_eq!(shifted, Rational::from(&x * &s), "{s}");
         }
+    }
+
+    #[test]
+    fn a_term_far_below_the_others_adds_no_more_than_its_size() {
+        // f = 1 + u/2 (exact), g = 2^-300·(1 + u) + [−2^-200, 2^-200]: the
+        // kernel's alignment shifts the weight of g out entirely, and the
+        // remainder may take at most |w|·sup|g| for it, not the alignment's
+        // 2^-128 on g's own scale
+        let ring = TaylorModelRing::new(128, 4, Rational::from(1), Rational::new());
+        let tiny = |k: i32| Float::with_val(128, 1) >> k;
+        let f = TaylorModel::new(
+            vec![Float::with_val(128, 1), Float::with_val(128, 0.5)],
+            &Float::new(64),
+        );
+        let g = TaylorModel::new(vec![tiny(300), tiny(300)], &tiny(200));
+        let w = [
+            ring.prepare(&Rational::from(3), false, false),
+            ring.prepare(&Rational::from((1, 7)), false, false),
+        ];
+        let h = ring.combine_prepared(&w, &[&f, &g]);
+        assert!(h.fixed.is_some(), "128 bits take the fixed-point kernel");
+        assert_eq!(h.coeffs()[0], 3);
+        assert_eq!(h.coeffs()[1], 1.5);
+        // |w_g|·sup|g| ≈ 2^-200/7, and the rest is rounding far below
+        assert!(
+            *h.remainder() > tiny(203) && *h.remainder() < tiny(202),
+            "{}",
+            h.remainder()
+        );
+    }
+
+    #[test]
+    fn the_kernel_and_mpfr_enclose_the_same_sum() {
+        // the same combination at 128 bits (kernel) and 576 bits (MPFR):
+        // each encloses the other's polynomial within the two remainders
+        let fl = |x: f64| Float::with_val(128, x);
+        let f = TaylorModel::new(vec![fl(1.25), fl(-3e-5), fl(7.0)], &Float::with_val(64, 1e-30));
+        let g = TaylorModel::new(vec![fl(-0.5), fl(2.0)], &Float::with_val(64, 1e-25));
+        let both = |prec: u32| {
+            let ring = TaylorModelRing::new(prec, 2, Rational::from(4), Rational::new());
+            let w = [
+                ring.prepare(&Rational::from((1, 3)), true, false),
+                ring.prepare(&Rational::from((-2, 9)), false, false),
+            ];
+            let h = ring.combine_prepared(&w, &[&f, &g]);
+            (h.fixed.is_some(), h)
+        };
+        let ((k, a), (m, b)) = (both(128), both(576));
+        assert!(k && !m);
+        assert_eq!((a.coeffs().len(), b.coeffs().len()), (3, 3));
+        let gap = a
+            .coeffs()
+            .iter()
+            .zip(b.coeffs())
+            .fold(Float::with_val(600, 0), |s, (x, y)| {
+                s + Float::with_val(600, x - y).abs()
+            });
+        assert!(gap <= Float::with_val(64, a.remainder() + b.remainder()));
+        // and the kernel's bound is no wider than MPFR's at 128 bits
+        let ring = TaylorModelRing::new(128, 2, Rational::from(4), Rational::new());
+        let w = [
+            ring.prepare(&Rational::from((1, 3)), true, false),
+            ring.prepare(&Rational::from((-2, 9)), false, false),
+        ];
+        let mpfr = ring.combine_mpfr(&w, &[&f, &g]);
+        // (to the rounding of the bounds themselves, 2^-60 of them)
+        let slack = Float::with_val(64, mpfr.remainder() * (1 + Float::with_val(64, -60).exp2()));
+        assert!(*a.remainder() <= slack, "{} > {}", a.remainder(), mpfr.remainder());
     }
 
     #[test]
