@@ -631,9 +631,9 @@ fn cone_one_googolth_short_of_sharp_is_solved() {
 
 /// From the command line, β = 1 − 10^-30: three certified modes at once
 /// (the sharp cone's 17.4164576741972735…, 35.0269759566952659…,
-/// 57.3796409776707552… to the digits continuity allows); under thrust,
-/// where 1/β is an irregular singular point, a one-line error and exit 2,
-/// never an empty table with exit 0.
+/// 57.3796409776707552… to the digits continuity allows); under the nose
+/// load, where 1/β is an irregular singular point, a one-line error and exit
+/// 2, never an empty table with exit 0.
 #[test]
 fn near_sharp_cone_from_the_command_line() {
     let beta = format!("0.{}", "9".repeat(30));
@@ -868,8 +868,7 @@ fn sharp_tip_shape_under_base_thrust_is_the_tip_series() {
 
 /// Where the tip does not stay regular under thrust the request is refused
 /// with the reason, one line, exit 2: the paper's nose load (N(1) = 3M ≠ 0),
-/// an end force, an engine inside the body (more than one piece), and a
-/// near-sharp tip closer than 2^-64 under any load.
+/// an end force, an engine inside the body (more than one piece).
 #[test]
 fn sharp_tip_under_other_loads_is_refused_with_the_reason() {
     for (extra, needle) in [
@@ -888,15 +887,6 @@ fn sharp_tip_under_other_loads_is_refused_with_the_reason() {
             assert!(err.contains(needle) && err.lines().count() == 1, "{args:?}: {err}");
         }
     }
-    // 10^-30 short of the tip, 1/β is irregular under base thrust too
-    // (N(1/β) = −(1 − β)³/β ≠ 0): refused, saying so
-    let beta = format!("0.{}", "9".repeat(30));
-    let (code, out, err) = common::cli::amdm(&["solve", "--beta", &beta, "--thrust", "1"]);
-    assert_eq!(code, 2, "{out}");
-    assert!(
-        err.contains("irregular singular point for every load") && err.lines().count() == 1,
-        "{err}"
-    );
     // the default load is solved, from the command line too
     let (code, out, err) = common::cli::amdm(&["solve", "--beta", "1", "--thrust", "1", "--modes", "1"]);
     assert_eq!(code, 0, "{err}");
@@ -904,6 +894,111 @@ fn sharp_tip_under_other_loads_is_refused_with_the_reason() {
         out.contains("16.96312367176389") && out.contains("certified: Ω ∈"),
         "{out}"
     );
+}
+
+// ---------------------------------------------------------------------------
+// Near-sharp tips under base thrust, 1 − β < 2^-64 (docs/method.md §5.9).
+// The reference is exact scaling: with ξ = βη the cone (wedge) of taper β is
+// the sharp one cut at ξ = β, and Eq. (17) becomes
+// (p φ_ξξ)_ξξ + (λ2/β³)(Ñ φ_ξ)_ξ = (λ1/β⁴) q φ with Ñ = 3∫_ξ^β q, the sharp
+// tip's N less the mass of the cut-off tip.  So Ω(β, λ2) = β² Ω(1, λ2/β³) up
+// to the effect of that tip (its mass is ε³ of the cone's, ε² of the
+// wedge's; the free-end correction of §5.9 is O(ε²)): the reference is the
+// tip series above at λ2/β³, and it must hold to o(ε), here ε^(3/2).
+
+/// 1 − 2^-k.
+fn one_minus_two_to(k: u32) -> Rational {
+    1 - Rational::from((1, rug::Integer::from(1) << k))
+}
+
+/// β = 1 − 2^-70 and 1 − 10^-30 under thrust at the base, λ2 = 1, 5 and −2,
+/// cone and wedge, free–free and clamped–free: three certified modes, each
+/// within ε^(3/2)·Ω of β² Ω(1, λ2/β³), and the β = 1 result (an O(ε) change
+/// away, above the digits asked) outside the enclosure.
+#[test]
+fn near_sharp_tip_under_base_thrust_scales_from_the_sharp_tip() {
+    for (taper, a, clamped, lambda2, beta, digits) in [
+        (Taper::Cone, 4, false, 1, one_minus_two_to(70), 30),
+        (Taper::Cone, 4, false, 5, one_minus_two_to(70), 30),
+        (Taper::Cone, 4, true, 1, one_minus_two_to(70), 30),
+        (Taper::Cone, 4, false, 1, one_minus_ten_to(30), 36),
+        (Taper::Wedge, 3, false, 1, one_minus_two_to(70), 24),
+        (Taper::Wedge, 3, true, -2, one_minus_ten_to(30), 36),
+    ] {
+        let left = if clamped {
+            EndCondition::Clamped
+        } else {
+            EndCondition::Free
+        };
+        let what = format!("{taper:?} clamped = {clamped}, λ2 = {lambda2}, β = {beta}");
+        let problem = base_thrust_problem(taper, beta.clone(), left);
+        let c = certify(&problem, &Rational::from(lambda2), &opts(3, digits)).unwrap();
+        assert_eq!(c.modes.len(), 3, "{what}: {:?}", c.stopped);
+        let beta_sq = Rational::from(beta.square_ref());
+        let eps = Float::with_val(PREC, Rational::from(beta.recip_ref()) - 1u32);
+        let scaled = Float::with_val(PREC, Rational::from(lambda2) / Rational::from(beta.clone().pow(3)));
+        let reference = sharp_tip_omegas(a, clamped, &scaled, 3);
+        let sharp = sharp_tip_omegas(a, clamped, &Float::with_val(PREC, lambda2), 3);
+        let tolerance = Float::with_val(PREC, eps.sqrt_ref()) * &eps;
+        for ((m, omega), at_one) in c.modes.iter().zip(&reference).zip(&sharp) {
+            assert!(m.certified, "{what}: {:?}", m.reason);
+            let omega = Float::with_val(PREC, omega * &beta_sq);
+            let slack = Float::with_val(PREC, &omega * &tolerance);
+            let (lo, hi) = (&m.bounds.omega_lo, &m.bounds.omega_hi);
+            assert!(
+                Float::with_val(PREC, lo - &slack) <= omega && omega <= Float::with_val(PREC, hi + &slack),
+                "{what} mode {}: [{lo}, {hi}] vs β² Ω(1, λ2/β³) = {omega}",
+                m.index
+            );
+            assert!(
+                !(*lo <= *at_one && *at_one <= *hi),
+                "{what} mode {}: the sharp tip's Ω = {at_one} should lie outside [{lo}, {hi}]",
+                m.index
+            );
+        }
+    }
+}
+
+/// Closer than 2^-64 to the tip under another load than base thrust the
+/// request is refused with the reason, one line, exit 2: the nose load (N
+/// does not vanish at the free end; 1/β is an irregular singular point), and
+/// Eq. (18) (no N′φ′) with the thrust at the base.
+#[test]
+fn near_sharp_tip_under_other_loads_is_refused_with_the_reason() {
+    let beta = one_minus_two_to(70).to_string();
+    for extra in [
+        &["--thrust-at", "nose"][..],
+        &["--model", "paper-eq18", "--thrust-at", "base"][..],
+    ] {
+        let mut args = vec!["solve", "--beta", &beta, "--thrust", "1"];
+        args.extend(extra);
+        let (code, out, err) = common::cli::amdm(&args);
+        assert_eq!(code, 2, "{args:?}: {out}");
+        assert!(
+            err.contains("η = 1/β") && err.contains("irregular singular point") && err.lines().count() == 1,
+            "{args:?}: {err}"
+        );
+    }
+}
+
+/// `solve --beta 0.<70 nines> --thrust 1` (base thrust, 10^-70 short of the
+/// tip): three certified modes, exit 0, at β² Ω(1, λ2/β³) to the digits
+/// printed.
+#[test]
+fn near_sharp_cone_under_base_thrust_from_the_command_line() {
+    let text = format!("0.{}", "9".repeat(70));
+    let (code, out, err) = common::cli::amdm(&["solve", "--beta", &text, "--thrust", "1", "--modes", "3"]);
+    assert_eq!(code, 0, "{err}");
+    let beta = one_minus_ten_to(70);
+    let scaled = Float::with_val(PREC, Rational::from(beta.clone().pow(3)).recip());
+    let reference = sharp_tip_omegas(4, false, &scaled, 3);
+    let rows: Vec<&str> = out.lines().filter(|l| l.contains("certified: Ω ∈")).collect();
+    assert_eq!(rows.len(), 3, "{out}");
+    for (row, omega) in rows.iter().zip(&reference) {
+        let omega = Float::with_val(PREC, omega * &Rational::from(beta.square_ref()));
+        let value = Float::with_val(PREC, Float::parse(row.split_whitespace().nth(1).unwrap()).unwrap());
+        assert!(Float::with_val(PREC, &value - &omega).abs() < 1e-16, "{row} vs {omega}");
+    }
 }
 
 /// `--alpha`/`--beta` take up to 1500 bits within 2^-64 of the sharp tip:

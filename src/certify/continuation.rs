@@ -249,10 +249,11 @@ pub enum ModelFailure {
     /// A sharp tip under a thrust it cannot be solved for
     /// ([`super::sharp_tip_thrust_refusal`] gives the reason).
     SharpTipUnderThrust(&'static str),
-    /// A near-sharp tip under thrust, its singular point 1/β closer than
-    /// 2^-64 past the free end (`gap` = 1/β − 1): re-expansion cannot reach
-    /// η = 1 and the point is irregular under every load (N(1/β) ≠ 0, also
-    /// with the thrust at the base, where N vanishes at η = 1 instead).
+    /// A near-sharp tip under a thrust other than at the base (Eq. 17), its
+    /// singular point 1/β closer than 2^-64 past the free end (`gap` =
+    /// 1/β − 1): re-expansion cannot reach η = 1 and the point is irregular
+    /// (N(1/β) ≠ 0), while N does not vanish at the free end like the mass
+    /// ahead of the section.
     NearTipUnderThrust {
         /// 1/β − 1.
         gap: Rational,
@@ -286,7 +287,7 @@ impl std::fmt::Display for ModelFailure {
             }
             ModelFailure::NearTipUnderThrust { gap } => write!(
                 f,
-                "under thrust the point η = 1/β, {} past the free end, is an irregular singular point for every load (N(1/β) ≠ 0 where p and q vanish; with the thrust at the base N(1/β) = −3∫_1^(1/β) q; the solutions behave like exp(c/σ) (cone) or exp(c/√σ) (wedge) there): re-expansion cannot reach η = 1 closer than 2^-64 to it (β = 1 itself is solved under base thrust)",
+                "under this load the point η = 1/β, {} past the free end, is an irregular singular point (N(1/β) ≠ 0 where p and q vanish; the solutions behave like exp(c/σ) (cone) or exp(c/√σ) (wedge) there): re-expansion cannot reach η = 1 closer than 2^-64 to it, and it is solved only where N vanishes at the free end like the mass ahead of the section under Eq. (17) (thrust at the base)",
                 Float::with_val(32, gap).to_string_radix(10, Some(3))
             ),
             ModelFailure::NearTipNotSeparated => {

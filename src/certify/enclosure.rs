@@ -100,22 +100,32 @@ pub fn determinant_model(
     // a near-sharp tip: match at η = 1/2 with the free-end solutions built
     // from the Frobenius solutions about η_s = 1/β (docs/method.md §5.9),
     // unless their correction costs accuracy and re-expansion to η = 1 can
-    // still reach the end (ε ≥ 2^-64)
+    // still reach the end (ε ≥ 2^-64); under thrust only there, and only with
+    // N of the base thrust's form about η_s
     let far = Rational::from((1, Integer::from(1) << 64u32));
+    let thrust = ring.lambda2 != 0 || ring.lambda2_radius != 0;
     if let Some(near) = near_tip(problem)
-        && (ring.lambda2 != 0 || ring.lambda2_radius != 0)
-        && near.gap < far
+        && (!thrust || near.gap < far)
     {
-        return Err(ModelFailure::NearTipUnderThrust { gap: near.gap });
-    }
-    if let Some(near) = near_tip(problem)
-        && ring.lambda2 == 0
-        && ring.lambda2_radius == 0
-    {
+        if thrust && near.base_thrust.is_none() {
+            return Err(ModelFailure::NearTipUnderThrust { gap: near.gap });
+        }
         let matching = Rational::from((1, 2));
         let mut tip_stats = ContinuationStats::default();
-        let z = tip_series(&problem.ode, ring, &near.tip, &matching, max_terms, &mut tip_stats)
-            .and_then(|series| near_tip_states(&near, series, ring.prec, &ring.lambda1_bound(), &matching));
+        let lambda2_abs = Rational::from(ring.lambda2.abs_ref()) + &ring.lambda2_radius;
+        let ode = match &near.base_thrust {
+            Some(base) if thrust => &base.shifted_ode,
+            _ => &problem.ode,
+        };
+        let z = tip_series(ode, ring, &near.tip, &matching, max_terms, &mut tip_stats).and_then(|series| {
+            near_tip_states(
+                &near,
+                series,
+                ring.prec,
+                [&ring.lambda1_bound(), &lambda2_abs],
+                &matching,
+            )
+        });
         let unreachable = near.gap < far;
         match z {
             Ok((z, accurate)) if accurate || unreachable => {

@@ -12,10 +12,15 @@
 //! w0 (the ν = 0 solution σ^-1, σ^-2 or log σ carrying the same moment,
 //! closed form) plus v, bounded by the Volterra series of the integral
 //! equation for v.  Every bound is rounded outward in MPFR.
+//!
+//! Under thrust at the base, N = n0 + c σ^(a−1) about η_s with N(ε) = 0:
+//! u are the bounded solutions of the equation with N − n0 (the sharp tip's
+//! thrust series), and v also carries the thrust term and the forcing
+//! λ2 n0 u'' that the constant n0 leaves.
 
 use super::continuation::{ModelFailure, State, TipSolution};
 use crate::boundary::{EndCondition, Problem, has_sharp_tip, plain_series_applies};
-use crate::model::Taper;
+use crate::model::{OdeCoefficients, Taper};
 use crate::series::{TaylorModel, TipThrust, bound_add, bound_mul, bound_of, tip_thrust};
 use rug::float::Round;
 use rug::{Float, Rational};
@@ -34,11 +39,83 @@ pub struct NearTip {
     pub nu_per_lambda1: Rational,
     /// ε = η_s − 1, the distance of the free end from the singular point.
     pub gap: Rational,
+    /// N about η_s when it has the form of thrust at the base (`None`: the
+    /// tip is not solved under thrust).
+    pub base_thrust: Option<NearTipBaseThrust>,
+}
+
+/// The axial force about η_s of a near-sharp tip under thrust at the base:
+/// N = n0 + c σ^(a−1) exactly (σ = η_s − η), with N' = (a−1) c σ^(a−2)
+/// (Eq. 17) and N(ε) = 0 at the free end, so n0 = −c ε^(a−1)
+/// (docs/method.md §5.9).
+#[derive(Clone, Debug)]
+pub struct NearTipBaseThrust {
+    /// The model with N − n0 in place of N: its tip η_s is the sharp tip of
+    /// §5.5 under base thrust, whose bounded solutions are power series.
+    pub shifted_ode: OdeCoefficients,
+    /// |c/P|: |N| ≤ |c| σ^(a−1) and |N'| ≤ (a−1)|c| σ^(a−2) on σ ≥ ε.
+    pub axial_slope: Rational,
+    /// |n0/P| = |N(η_s)/P|.
+    pub axial_at_tip: Rational,
+}
+
+/// Whether `c` is `value` σ^k and nothing else (trailing zeros allowed).
+fn is_monomial(c: &[Rational], k: usize, value: &Rational) -> bool {
+    c.iter()
+        .enumerate()
+        .all(|(i, x)| if i == k { x == value } else { x.is_zero() })
+        && (c.len() > k || value.is_zero())
+}
+
+/// [`NearTipBaseThrust`] from the exact model about η_s (`local`, in
+/// σ = η_s − η), or `None` when N is not of that form (a nose load or an end
+/// force, N(ε) ≠ 0; Eq. (18), without N'φ').
+fn base_thrust(
+    ode: &OdeCoefficients,
+    local: &OdeCoefficients,
+    a: u32,
+    p: &Rational,
+    gap: &Rational,
+) -> Option<NearTipBaseThrust> {
+    let k = a as usize - 1;
+    let c = local.a2.get(k)?.clone();
+    let n0 = local.a2.first()?.clone();
+    let only = local
+        .a2
+        .iter()
+        .enumerate()
+        .all(|(i, x)| i == 0 || i == k || x.is_zero());
+    let end = Rational::from(&c * &rug::ops::Pow::pow(gap.clone(), k as u32)) + &n0;
+    if c.is_zero() || !only || !end.is_zero() || !is_monomial(&local.a1, k - 1, &Rational::from(&c * k as u32)) {
+        return None;
+    }
+    let mut shifted_ode = ode.clone();
+    shifted_ode.a2[0] -= &n0;
+    Some(NearTipBaseThrust {
+        shifted_ode,
+        axial_slope: Rational::from(&c / p).abs(),
+        axial_at_tip: Rational::from(&n0 / p).abs(),
+    })
 }
 
 /// The near-sharp tip of `problem`, when it has one: a cone or wedge preset
 /// with 1/β − 1 ≤ 1/64, a free right end, one piece and no stations, whose
-/// coefficients about η_s = 1/β are the monomials P σ^a and Q σ^(a−2).
+/// coefficients about η_s = 1/β are the monomials P σ^a and Q σ^(a−2); with
+/// N read from the same exact model ([`NearTip::base_thrust`]).
+///
+/// ```
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::certify::near_tip;
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use rug::Rational;
+/// let beta = Rational::from((999_999, 1_000_000));
+/// let beam = Beam::preset(Taper::Cone, beta).unwrap();
+/// let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
+/// let near = near_tip(&problem).unwrap();
+/// assert_eq!(near.gap, Rational::from((1, 999_999)));
+/// // thrust at the base: N = β²(σ³ − ε³) vanishes at the free end σ = ε
+/// assert!(near.base_thrust.is_some());
+/// ```
 pub fn near_tip(problem: &Problem) -> Option<NearTip> {
     let beam = &problem.beam;
     let order = match beam.taper()? {
@@ -67,11 +144,13 @@ pub fn near_tip(problem: &Problem) -> Option<NearTip> {
     if gap > Rational::from((1, 64)) {
         return None;
     }
+    let base_thrust = base_thrust(&problem.ode, &local, order, &p, &gap);
     Some(NearTip {
         tip,
         order,
         nu_per_lambda1: (q / p).abs(),
         gap,
+        base_thrust,
     })
 }
 
@@ -170,9 +249,26 @@ struct Correction {
     at_end: [Float; 2],
 }
 
-/// The bounds of docs/method.md §5.9 for a solution u with |u''| ≤ `u2` and
-/// |u'''| ≤ `u3` at σ = ε (σ-derivatives), |ν| ≤ `nu`, matching at σ = `s`.
-fn correction(a: u32, eps: &Rational, s: &Rational, nu: &Float, u2: &Float, u3: &Float) -> Correction {
+/// The moment data of u at the free end and the closed-form part w0 of its
+/// correction (docs/method.md §5.9).
+struct MomentData {
+    /// |c0| and |c1|: σ^a w0'' = c0 + c1 σ.
+    c0: Float,
+    c1: Float,
+    /// L ≥ ln(1/ε).
+    log: Float,
+    /// |w0^(k)| at S and at ε, k = 0..3.
+    w0_s: [Float; 4],
+    w0_e: [Float; 4],
+    /// G(S) = ∫(S−r) r^(a−2)|w0|, G1(S) = ∫ r^(a−2)|w0|, B ≥ ∫_ε^S t^-a G.
+    g: Float,
+    g1: Float,
+    b: Float,
+}
+
+/// [`MomentData`] of a solution u with |u''| ≤ `u2` and |u'''| ≤ `u3` at
+/// σ = ε (σ-derivatives), matching at σ = `s`.
+fn moment_data(a: u32, eps: &Rational, s: &Rational, u2: &Float, u3: &Float) -> MomentData {
     let eps_up = bound_of(eps);
     let inv_eps = bound_of(&Rational::from(eps.recip_ref()));
     let s_up = bound_of(s);
@@ -244,6 +340,26 @@ fn correction(a: u32, eps: &Rational, s: &Rational, nu: &Float, u2: &Float, u3: 
             bound_mul(&log, &bound_add(&shrink(&c0, 4), &shrink(&bound_mul(&c1, &s_up), 6))),
         )
     };
+    MomentData {
+        c0,
+        c1,
+        log,
+        w0_s,
+        w0_e,
+        g,
+        g1,
+        b,
+    }
+}
+
+/// The bounds of docs/method.md §5.9 for a solution u with |u''| ≤ `u2` and
+/// |u'''| ≤ `u3` at σ = ε (σ-derivatives), |ν| ≤ `nu`, matching at σ = `s`.
+fn correction(a: u32, eps: &Rational, s: &Rational, nu: &Float, u2: &Float, u3: &Float) -> Correction {
+    let MomentData {
+        w0_s, w0_e, g, g1, b, ..
+    } = moment_data(a, eps, s, u2, u3);
+    let s_up = bound_of(s);
+    let inv_s = bound_of(&Rational::from(s.recip_ref()));
     // |v(σ)| ≤ K σ on [ε, S], K = |ν| B F(|ν| S²)
     let k = bound_mul(&bound_mul(nu, &b), &volterra_sum(&bound_mul(nu, &pow(&s_up, 2))));
     let v0 = bound_mul(&k, &s_up);
@@ -267,16 +383,156 @@ fn correction(a: u32, eps: &Rational, s: &Rational, nu: &Float, u2: &Float, u3: 
     }
 }
 
+/// Σ_{j≥1} t_j with t_1 = 1, t_0 = 0 and
+/// t_j = x t_{j−1}/((j−1)j) + y t_{j−2}/((j−1)j)², rounded up: V(S)/S for
+/// the majorant V = Σ b_j s^j of the Volterra series under thrust
+/// (docs/method.md §5.9; x = 2mS, y = |ν|S²; at x = 0 it is
+/// [`volterra_sum`]'s F(y)).
+fn thrust_volterra_sum(x: &Float, y: &Float) -> Float {
+    let up = |a: &Float, d: u64| Float::with_val_round(PREC, a / Float::with_val(PREC, d), Round::Up).0;
+    let (mut before, mut last) = (Float::with_val(PREC, 0), Float::with_val(PREC, 1));
+    let mut sum = Float::with_val(PREC, 1);
+    for j in 2u64..50_000 {
+        let d = (j - 1) * j;
+        let next = bound_add(&up(&bound_mul(x, &last), d), &up(&up(&bound_mul(y, &before), d), d));
+        sum = bound_add(&sum, &next);
+        before = last;
+        last = next;
+        // every later t_j ≤ r max(t_{j−1}, t_{j−2}) with r = the ratio at
+        // j + 1 (the ratios fall), so two steps gain a factor r ≤ 1/2 and
+        // the rest is at most 2r/(1 − r) max(t_j, t_{j−1}) ≤ 2 max(…)
+        let e = if before > last { before.clone() } else { last.clone() };
+        let d = j * (j + 1);
+        let r = bound_add(&up(x, d), &up(&up(y, d), d));
+        if r <= 0.5 && e <= Float::with_val(PREC, &sum >> 70u32) {
+            return bound_add(&sum, &scale(&e, 2));
+        }
+    }
+    Float::with_val(PREC, rug::float::Special::Infinity)
+}
+
+/// The thrust part of docs/method.md §5.9: |μ N| ≤ `axial` σ^(a−1) and
+/// |μ N'| ≤ (a−1) `axial` σ^(a−2) on [ε, S] (μ = λ2/P), and the forcing
+/// f = κ u'' (κ = λ2 n0/P) through its moment M_f = κ(u − u(ε) − (σ−ε)u'(ε)):
+/// `forcing` = [∫_ε^S t^-a |M_f|, sup |M_f|, sup |M_f'|].
+struct ThrustTerms {
+    axial: Float,
+    forcing: [Float; 3],
+}
+
+/// [`correction`] under thrust at the base: v also carries μ (N(w0 + v)')'
+/// and the forcing (docs/method.md §5.9).
+fn thrust_correction(
+    a: u32,
+    eps: &Rational,
+    s: &Rational,
+    nu: &Float,
+    (u2, u3): (&Float, &Float),
+    thrust: &ThrustTerms,
+) -> Correction {
+    let MomentData {
+        c0,
+        c1,
+        log,
+        w0_s,
+        w0_e,
+        g,
+        g1,
+        b,
+    } = moment_data(a, eps, s, u2, u3);
+    let ThrustTerms {
+        axial: m,
+        forcing: [f_b, f_m, f_m1],
+    } = thrust;
+    let s_up = bound_of(s);
+    let inv_s = bound_of(&Rational::from(s.recip_ref()));
+    let inv_eps = bound_of(&Rational::from(eps.recip_ref()));
+    // |N w0'| ≤ |c|(|c0|/d0 + |c1| σ/d1): N kills the pole of w0'
+    let (d0, d1) = if a == 4 { (3, 2) } else { (2, 1) };
+    // ∫_ε^S t^(1−a) ≤ i1, ∫_ε^S t^(2−a) ≤ i2
+    let (i1, i2) = if a == 4 {
+        (shrink(&pow(&inv_eps, 2), 2), inv_eps.clone())
+    } else {
+        (inv_eps.clone(), log.clone())
+    };
+    // the moment of h = T w0 + (forcing) at S: |ν| G + H + sup|M_f|, with
+    // H = m ∫|N w0'| ≤ m(|c0| t/d0 + |c1| t²/(2 d1))
+    let h_s = bound_mul(
+        m,
+        &bound_add(
+            &shrink(&bound_mul(&c0, &s_up), d0),
+            &shrink(&bound_mul(&c1, &pow(&s_up, 2)), 2 * d1),
+        ),
+    );
+    let moment_h = bound_add(&bound_add(&bound_mul(nu, &g), &h_s), f_m);
+    // |h(σ)| ≤ B̂ σ, B̂ ≥ ∫_ε^S t^-a |M_h|
+    let b_hat = bound_add(
+        &bound_add(
+            &bound_mul(nu, &b),
+            &bound_mul(
+                m,
+                &bound_add(&shrink(&bound_mul(&c0, &i1), d0), &shrink(&bound_mul(&c1, &i2), 2 * d1)),
+            ),
+        ),
+        f_b,
+    );
+    // |v(σ)| ≤ K σ, K = B̂ V(S)/S
+    let k = bound_mul(
+        &b_hat,
+        &thrust_volterra_sum(&scale(&bound_mul(m, &s_up), 2), &bound_mul(nu, &pow(&s_up, 2))),
+    );
+    let v0 = bound_mul(&k, &s_up);
+    let two_mk = scale(&bound_mul(m, &k), 2);
+    let mv = bound_add(
+        &bound_add(
+            &moment_h,
+            &shrink(&bound_mul(&bound_mul(nu, &k), &pow(&s_up, a + 1)), a * (a + 1)),
+        ),
+        &bound_mul(&two_mk, &pow(&s_up, a)),
+    );
+    let v1 = bound_add(
+        &bound_add(
+            &b_hat,
+            &shrink(&bound_mul(&bound_mul(nu, &k), &pow(&s_up, 2)), 2 * a * (a + 1)),
+        ),
+        &bound_mul(&two_mk, &s_up),
+    );
+    // M_v' = ν∫r^(a−2)(w0 + v) + μ N (w0 + v)' + ∫f
+    let nw_s = bound_mul(m, &bound_add(&shrink(&c0, d0), &shrink(&bound_mul(&c1, &s_up), d1)));
+    let mv1 = bound_add(
+        &bound_add(&bound_add(&bound_mul(nu, &g1), &nw_s), f_m1),
+        &bound_add(
+            &shrink(&bound_mul(&bound_mul(nu, &k), &pow(&s_up, a)), a),
+            &bound_mul(&bound_mul(m, &pow(&s_up, a - 1)), &v1),
+        ),
+    );
+    let inv_sa = pow(&inv_s, a);
+    let v2 = bound_mul(&mv, &inv_sa);
+    let v3 = bound_mul(
+        &bound_add(&mv1, &scale(&bound_mul(&pow(&s_up, a - 1), &v2), a)),
+        &inv_sa,
+    );
+    let v = [v0, v1, v2, v3];
+    let [e0, e1, ..] = w0_e;
+    Correction {
+        at_matching: std::array::from_fn(|i| bound_add(&w0_s[i], &v[i])),
+        at_end: [e0, e1],
+    }
+}
+
 /// The two solutions free at η = 1 of a near-sharp beam, at η = `matching`
 /// (as [`super::continuation::tip_states`] gives the bounded ones of the sharp
 /// tip): the bounded solutions about η_s, each widened by its correction.
 /// Also returns whether every widening is below 2^-prec of the state's size
 /// (else the correction costs accuracy and re-expansion to η = 1 is better).
+/// Under a thrust |λ2| ≤ `lambda2_abs` ≠ 0 the tip must have
+/// [`NearTip::base_thrust`] and `series` must be the bounded solutions of its
+/// `shifted_ode`.
 pub fn near_tip_states(
     near: &NearTip,
     series: [TipSolution; 2],
     ring_prec: u32,
-    lambda1_scale: &Rational,
+    [lambda1_scale, lambda2_abs]: [&Rational; 2],
     matching: &Rational,
 ) -> Result<([State; 2], bool), ModelFailure> {
     let s = Rational::from(&near.tip - matching);
@@ -286,6 +542,18 @@ pub fn near_tip_states(
     }
     let nu = bound_of(&Rational::from(lambda1_scale * &near.nu_per_lambda1));
     let inv_s = bound_of(&Rational::from(s.recip_ref()));
+    let thrust = match &near.base_thrust {
+        _ if lambda2_abs.is_zero() => None,
+        Some(base) => Some((
+            bound_of(&Rational::from(lambda2_abs * &base.axial_slope)),
+            bound_of(&Rational::from(lambda2_abs * &base.axial_at_tip)),
+        )),
+        None => return Err(ModelFailure::NearTipUnderThrust { gap: near.gap.clone() }),
+    };
+    let one = Float::with_val(PREC, 1);
+    let inv_eps = bound_of(&Rational::from(near.gap.recip_ref()));
+    // L ≥ ln(1/ε)
+    let log = Float::with_val_round(PREC, inv_eps.ln_ref(), Round::Up).0;
     // x = σ/S: the free end is at x_ε = ε/S
     let x_end = bound_of(&Rational::from(&near.gap / &s));
     let mut accurate = true;
@@ -299,7 +567,41 @@ pub fn near_tip_states(
     {
         let u2 = bound_mul(&derivative_bound(&coeffs, &tails[2], 2, 2, &x_end), &pow(&inv_s, 2));
         let u3 = bound_mul(&derivative_bound(&coeffs, &tails[3], 3, 3, &x_end), &pow(&inv_s, 3));
-        let c = correction(near.order, &near.gap, &s, &nu, &u2, &u3);
+        let c = match &thrust {
+            None => correction(near.order, &near.gap, &s, &nu, &u2, &u3),
+            Some((axial, kappa)) => {
+                // M_f = κ Σ_{m≥2} C_m (x^m − x_ε^m − m x_ε^(m−1)(x − x_ε)), each
+                // bracket in [0, x^m] for x ≥ x_ε: |M_f| ≤ |κ| Σ |C_m| x^m,
+                // and t^-a x^m integrates to ≤ S^-2/ε, S^-3 L, S^-3 (cone,
+                // m = 2, 3, ≥ 4) or S^-2 L, S^-2 (wedge, m = 2, ≥ 3)
+                let sum_from = |m: usize| derivative_bound(&coeffs, &tails[0], m, 0, &one);
+                let c2 = coeffs
+                    .get(2)
+                    .map_or_else(|| Float::with_val(PREC, 0), TaylorModel::sup_bound);
+                let inv_s2 = pow(&inv_s, 2);
+                let integral = if near.order == 4 {
+                    let c3 = coeffs
+                        .get(3)
+                        .map_or_else(|| Float::with_val(PREC, 0), TaylorModel::sup_bound);
+                    bound_add(
+                        &bound_mul(&bound_mul(&c2, &inv_s2), &inv_eps),
+                        &bound_mul(&pow(&inv_s, 3), &bound_add(&bound_mul(&c3, &log), &sum_from(4))),
+                    )
+                } else {
+                    bound_mul(&inv_s2, &bound_add(&bound_mul(&c2, &log), &sum_from(3)))
+                };
+                let shear = bound_mul(&derivative_bound(&coeffs, &tails[1], 2, 1, &one), &inv_s);
+                let terms = ThrustTerms {
+                    axial: axial.clone(),
+                    forcing: [
+                        bound_mul(kappa, &integral),
+                        bound_mul(kappa, &sum_from(2)),
+                        bound_mul(kappa, &shear),
+                    ],
+                };
+                thrust_correction(near.order, &near.gap, &s, &nu, (&u2, &u3), &terms)
+            }
+        };
         for (v, e) in state.iter_mut().zip(&c.at_matching) {
             let size = v.sup_bound();
             if !e.is_finite() || *e > Float::with_val(PREC, &size >> ring_prec as i32) {
@@ -320,7 +622,6 @@ pub fn near_tip_states(
     // Z1, Z2 are independent (so D vanishes only at eigenvalues) when the
     // matrix of (Z, dZ/dx) at x_ε, within (e11, x_ε + e12; e21, 1 ± e22) of
     // (1, x_ε; 0, 1), stays nonsingular.
-    let one = Float::with_val(PREC, 1);
     let (e11, e21) = &edges[0];
     let (e12, e22) = &edges[1];
     let low = |e: &Float| Float::with_val_round(PREC, &one - e, Round::Down).0;
