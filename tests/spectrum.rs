@@ -936,7 +936,7 @@ fn near_sharp_tip_under_base_thrust_scales_from_the_sharp_tip() {
         assert_eq!(c.modes.len(), 3, "{what}: {:?}", c.stopped);
         let beta_sq = Rational::from(beta.square_ref());
         let eps = Float::with_val(PREC, Rational::from(beta.recip_ref()) - 1u32);
-        let scaled = Float::with_val(PREC, Rational::from(lambda2) / Rational::from(beta.clone().pow(3)));
+        let scaled = Float::with_val(PREC, Rational::from(lambda2) / beta.clone().pow(3));
         let reference = sharp_tip_omegas(a, clamped, &scaled, 3);
         let sharp = sharp_tip_omegas(a, clamped, &Float::with_val(PREC, lambda2), 3);
         let tolerance = Float::with_val(PREC, eps.sqrt_ref()) * &eps;
@@ -990,7 +990,7 @@ fn near_sharp_cone_under_base_thrust_from_the_command_line() {
     let (code, out, err) = common::cli::amdm(&["solve", "--beta", &text, "--thrust", "1", "--modes", "3"]);
     assert_eq!(code, 0, "{err}");
     let beta = one_minus_ten_to(70);
-    let scaled = Float::with_val(PREC, Rational::from(beta.clone().pow(3)).recip());
+    let scaled = Float::with_val(PREC, Rational::from(1) / beta.clone().pow(3));
     let reference = sharp_tip_omegas(4, false, &scaled, 3);
     let rows: Vec<&str> = out.lines().filter(|l| l.contains("certified: Ω ∈")).collect();
     assert_eq!(rows.len(), 3, "{out}");
