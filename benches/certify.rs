@@ -1,6 +1,6 @@
 //! Criterion benchmarks of the certified path (the speeds quoted in the README):
 //! 30 certified digits for the first 3 modes at α = 0.05, the complete cone,
-//! and how the default rocket's cost grows with the digits asked (10, 20, 30, 100;
+//! the cone 2^-70 short of sharp under base thrust, and how the default rocket's cost grows with the digits asked (10, 20, 30, 100;
 //! benches/scaling.sh measures the whole process up to 300 digits and 24 modes).
 //!
 //! Run with `cargo bench --bench certify`; the figures quoted in the README
@@ -31,7 +31,11 @@ fn options(modes: usize, digits: u32) -> CertifyOptions {
 }
 
 fn run(p: &Problem, o: &CertifyOptions) {
-    let c = certify(p, &Rational::new(), o).unwrap();
+    run_at(p, &Rational::new(), o);
+}
+
+fn run_at(p: &Problem, lambda2: &Rational, o: &CertifyOptions) {
+    let c = certify(p, lambda2, o).unwrap();
     assert!(c.modes.iter().all(|m| m.certified));
 }
 
@@ -49,6 +53,14 @@ fn benches(c: &mut Criterion) {
     let cantilever = cone(Rational::from(1), EndCondition::Clamped);
     g.bench_function("complete cone clamped-free, 4 modes, 30 digits", |b| {
         b.iter(|| run(&cantilever, &options(4, 30)))
+    });
+    // 2^-70 short of the sharp tip under thrust at the base (docs/method.md §5.9)
+    let near_sharp = cone(
+        1 - Rational::from((1, rug::Integer::from(1) << 70u32)),
+        EndCondition::Free,
+    );
+    g.bench_function("cone 2^-70 short of sharp, base thrust 1, 3 modes, 30 digits", |b| {
+        b.iter(|| run_at(&near_sharp, &Rational::from(1), &options(3, 30)))
     });
     let rocket = cone(Rational::from((3, 4)), EndCondition::Free);
     for digits in [10, 20, 30, 100] {
