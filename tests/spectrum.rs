@@ -806,13 +806,14 @@ fn sharp_tip_under_base_thrust_matches_its_frobenius_series() {
 /// Continuity at the tip under base thrust: β = 1 − 2^-40 (re-expanded up to
 /// the free end) against β = 1 (the tip series): Ω1 moves by 2ε to 3 digits
 /// of the factor (ε = 1/β − 1; the first-order change is that of the equation
-/// itself, 2.08 ε here, as it is 2ε at λ2 = 0, docs/method.md §5.9).
+/// itself, 2.08 ε here, as it is 2ε at λ2 = 0, docs/method.md §5.9), and it is
+/// the exact scaling β² Ω(1, λ2/β³) of the tests below to within ε^(3/2) Ω.
 #[test]
 fn near_sharp_cone_under_base_thrust_joins_the_sharp_tip() {
     let beta: Rational = 1 - Rational::from((1, rug::Integer::from(1) << 40u32));
     let eps = Float::with_val(PREC, Rational::from(beta.recip_ref()) - 1u32);
     let near = certify(
-        &base_thrust_problem(Taper::Cone, beta, EndCondition::Free),
+        &base_thrust_problem(Taper::Cone, beta.clone(), EndCondition::Free),
         &Rational::from(1),
         &opts(1, 16),
     )
@@ -822,6 +823,17 @@ fn near_sharp_cone_under_base_thrust_joins_the_sharp_tip() {
     let mid = Float::with_val(PREC, &near.modes[0].bounds.omega_lo + &near.modes[0].bounds.omega_hi) / 2u32;
     let factor = Float::with_val(PREC, 1 - Float::with_val(PREC, &mid / &sharp[0])) / &eps;
     assert!(factor > 1.5 && factor < 2.5, "(1 − Ω(β)/Ω(1))/ε = {factor}");
+    let scaled = Float::with_val(PREC, Rational::from(1) / beta.clone().pow(3));
+    let reference = Float::with_val(
+        PREC,
+        &sharp_tip_omegas(4, false, &scaled, 1)[0] * &Rational::from(beta.square_ref()),
+    );
+    let slack = Float::with_val(PREC, &reference * Float::with_val(PREC, eps.sqrt_ref())) * &eps;
+    let (lo, hi) = (&near.modes[0].bounds.omega_lo, &near.modes[0].bounds.omega_hi);
+    assert!(
+        Float::with_val(PREC, lo - &slack) <= reference && reference <= Float::with_val(PREC, hi + &slack),
+        "[{lo}, {hi}] vs β² Ω(1, λ2/β³) = {reference}"
+    );
 }
 
 /// The mode shape of the sharp cone under base thrust (`mode --beta 1

@@ -645,4 +645,47 @@ mod tests {
         let f = volterra_sum(&Float::with_val(PREC, 36));
         assert!(f > 2.09 && f < 2.1, "{f}");
     }
+
+    fn near_cone(load: Option<crate::model::LoadLaw>, model: crate::model::ThrustModel) -> NearTip {
+        let beta = Rational::from(1) - Rational::from((1, rug::Integer::from(1) << 70u32));
+        let mut beam = crate::model::Beam::preset(Taper::Cone, beta).unwrap();
+        if let Some(load) = load {
+            beam = beam.with_load(load).unwrap();
+        }
+        near_tip(&Problem::new(beam, model, EndCondition::Free, EndCondition::Free)).unwrap()
+    }
+
+    #[test]
+    fn base_thrust_is_read_from_the_model_about_the_singular_point() {
+        use crate::model::{LoadLaw, ThrustAt, ThrustModel};
+        let near = near_cone(None, ThrustModel::Eq17);
+        let base = near.base_thrust.expect("thrust at the base");
+        // p = β⁴σ⁴, N = β²(σ³ − ε³): |c/P| = β^-2, |n0/P| = ε³/β²
+        let beta = Rational::from(near.tip.recip_ref());
+        let beta2 = Rational::from(beta.square_ref());
+        assert_eq!(base.axial_slope, Rational::from(beta2.recip_ref()));
+        let gap3 = Rational::from(&near.gap * &near.gap) * &near.gap;
+        assert_eq!(base.axial_at_tip, gap3 / &beta2);
+        let shifted = base.shifted_ode.recentred(&near.tip, &Rational::from(-1));
+        assert!(shifted.a2.iter().take(3).all(|c| c.is_zero()));
+        // the nose load (N(1) ≠ 0) and Eq. (18) (no N'φ') are not of that form
+        let nose = near_cone(Some(LoadLaw::InertiaRelief(ThrustAt::Nose)), ThrustModel::Eq17);
+        assert!(nose.base_thrust.is_none());
+        assert!(near_cone(None, ThrustModel::PaperEq18).base_thrust.is_none());
+    }
+
+    #[test]
+    fn thrust_volterra_sum_is_the_volterra_sum_without_thrust() {
+        let y = Float::with_val(PREC, 36);
+        let (f, g) = (volterra_sum(&y), thrust_volterra_sum(&Float::with_val(PREC, 0), &y));
+        let gap = Float::with_val(PREC, &f - &g).abs();
+        assert!(gap < Float::with_val(PREC, &f >> 60u32), "{f} vs {g}");
+    }
+
+    #[test]
+    fn thrust_volterra_sum_of_the_thrust_part_is_a_bessel_series() {
+        // y = 0: t_j = x^(j−1)/((j−1)! j!), Σ = I_1(2√x)/√x = 2.3948330992734… at x = 2
+        let f = thrust_volterra_sum(&Float::with_val(PREC, 2), &Float::with_val(PREC, 0));
+        assert!(f > 2.394_833_099_273 && f < 2.394_833_099_274, "{f}");
+    }
 }
