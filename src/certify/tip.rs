@@ -430,16 +430,8 @@ fn thrust_correction(
     (u2, u3): (&Float, &Float),
     thrust: &ThrustTerms,
 ) -> Correction {
-    let MomentData {
-        c0,
-        c1,
-        log,
-        w0_s,
-        w0_e,
-        g,
-        g1,
-        b,
-    } = moment_data(a, eps, s, u2, u3);
+    let data = moment_data(a, eps, s, u2, u3);
+    let (c0, c1, log) = (&data.c0, &data.c1, &data.log);
     let ThrustTerms {
         axial: m,
         forcing: [f_b, f_m, f_m1],
@@ -460,18 +452,18 @@ fn thrust_correction(
     let h_s = bound_mul(
         m,
         &bound_add(
-            &shrink(&bound_mul(&c0, &s_up), d0),
-            &shrink(&bound_mul(&c1, &pow(&s_up, 2)), 2 * d1),
+            &shrink(&bound_mul(c0, &s_up), d0),
+            &shrink(&bound_mul(c1, &pow(&s_up, 2)), 2 * d1),
         ),
     );
-    let moment_h = bound_add(&bound_add(&bound_mul(nu, &g), &h_s), f_m);
+    let moment_h = bound_add(&bound_add(&bound_mul(nu, &data.g), &h_s), f_m);
     // |h(σ)| ≤ B̂ σ, B̂ ≥ ∫_ε^S t^-a |M_h|
     let b_hat = bound_add(
         &bound_add(
-            &bound_mul(nu, &b),
+            &bound_mul(nu, &data.b),
             &bound_mul(
                 m,
-                &bound_add(&shrink(&bound_mul(&c0, &i1), d0), &shrink(&bound_mul(&c1, &i2), 2 * d1)),
+                &bound_add(&shrink(&bound_mul(c0, &i1), d0), &shrink(&bound_mul(c1, &i2), 2 * d1)),
             ),
         ),
         f_b,
@@ -498,9 +490,9 @@ fn thrust_correction(
         &bound_mul(&two_mk, &s_up),
     );
     // M_v' = ν∫r^(a−2)(w0 + v) + μ N (w0 + v)' + ∫f
-    let nw_s = bound_mul(m, &bound_add(&shrink(&c0, d0), &shrink(&bound_mul(&c1, &s_up), d1)));
+    let nw_s = bound_mul(m, &bound_add(&shrink(c0, d0), &shrink(&bound_mul(c1, &s_up), d1)));
     let mv1 = bound_add(
-        &bound_add(&bound_add(&bound_mul(nu, &g1), &nw_s), f_m1),
+        &bound_add(&bound_add(&bound_mul(nu, &data.g1), &nw_s), f_m1),
         &bound_add(
             &shrink(&bound_mul(&bound_mul(nu, &k), &pow(&s_up, a)), a),
             &bound_mul(&bound_mul(m, &pow(&s_up, a - 1)), &v1),
@@ -513,9 +505,9 @@ fn thrust_correction(
         &inv_sa,
     );
     let v = [v0, v1, v2, v3];
-    let [e0, e1, ..] = w0_e;
+    let [e0, e1, ..] = data.w0_e;
     Correction {
-        at_matching: std::array::from_fn(|i| bound_add(&w0_s[i], &v[i])),
+        at_matching: std::array::from_fn(|i| bound_add(&data.w0_s[i], &v[i])),
         at_end: [e0, e1],
     }
 }
