@@ -972,14 +972,17 @@ fn near_sharp_tip_under_base_thrust_scales_from_the_sharp_tip() {
 }
 
 /// Closer than 2^-64 to the tip under another load than base thrust the
-/// request is refused with the reason, one line, exit 2: the nose load (N
-/// does not vanish at the free end; 1/β is an irregular singular point), and
-/// Eq. (18) (no N′φ′) with the thrust at the base.
+/// request is refused with the reason, one line, exit 2: the nose load, an
+/// end force and an engine inside the body (N does not vanish at the free
+/// end like the mass ahead; 1/β is an irregular singular point), and Eq. (18)
+/// (no N′φ′) with the thrust at the base.
 #[test]
 fn near_sharp_tip_under_other_loads_is_refused_with_the_reason() {
     let beta = one_minus_two_to(70).to_string();
     for extra in [
         &["--thrust-at", "nose"][..],
+        &["--load", "follower"][..],
+        &["--thrust-at", "1/2"][..],
         &["--model", "paper-eq18", "--thrust-at", "base"][..],
     ] {
         let mut args = vec!["solve", "--beta", &beta, "--thrust", "1"];

@@ -98,6 +98,30 @@ fn base_thrust(
     })
 }
 
+/// The order a (4 cone, 3 wedge) and β of a cone or wedge preset with
+/// 1/2 < β < 1 and a free right end, whatever its load and stations.
+fn near_sharp_preset(problem: &Problem) -> Option<(u32, &Rational)> {
+    let beam = &problem.beam;
+    let order = match beam.taper()? {
+        Taper::Cone => 4u32,
+        Taper::Wedge => 3,
+        Taper::Uniform => return None,
+    };
+    let beta = beam.beta();
+    if *beta <= Rational::from((1, 2)) || *beta >= 1 || problem.right != EndCondition::Free {
+        return None;
+    }
+    Some((order, beta))
+}
+
+/// ε = 1/β − 1 of a cone or wedge preset with 1/2 < β < 1 and a free right
+/// end, whatever its load and stations (under thrust such a tip closer than
+/// 2^-64 is solved only through [`NearTip::base_thrust`]).
+pub(super) fn near_sharp_gap(problem: &Problem) -> Option<Rational> {
+    let (_, beta) = near_sharp_preset(problem)?;
+    Some(Rational::from(beta.recip_ref()) - 1u32)
+}
+
 /// The near-sharp tip of `problem`, when it has one: a cone or wedge preset
 /// with 1/β − 1 ≤ 1/64, a free right end, one piece and no stations, whose
 /// coefficients about η_s = 1/β are the monomials P σ^a and Q σ^(a−2); with
@@ -117,16 +141,7 @@ fn base_thrust(
 /// assert!(near.base_thrust.is_some());
 /// ```
 pub fn near_tip(problem: &Problem) -> Option<NearTip> {
-    let beam = &problem.beam;
-    let order = match beam.taper()? {
-        Taper::Cone => 4u32,
-        Taper::Wedge => 3,
-        Taper::Uniform => return None,
-    };
-    let beta = beam.beta();
-    if *beta <= Rational::from((1, 2)) || *beta >= 1 || problem.right != EndCondition::Free {
-        return None;
-    }
+    let (order, beta) = near_sharp_preset(problem)?;
     if !plain_series_applies(problem) {
         return None;
     }
