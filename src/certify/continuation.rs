@@ -287,7 +287,7 @@ impl std::fmt::Display for ModelFailure {
             }
             ModelFailure::NearTipUnderThrust { gap } => write!(
                 f,
-                "under this load the point η = 1/β, {} past the free end, is an irregular singular point (N(1/β) ≠ 0 where p and q vanish; the solutions behave like exp(c/σ) (cone) or exp(c/√σ) (wedge) there): re-expansion cannot reach η = 1 closer than 2^-64 to it, and it is solved only where N vanishes at the free end like the mass ahead of the section under Eq. (17) (thrust at the base)",
+                "under this load the point η = 1/β, {} past the free end, is an irregular singular point (N(1/β) ≠ 0 where p and q vanish; the solutions behave like exp(c/σ) (cone) or exp(c/√σ) (wedge) there): re-expansion cannot reach η = 1 closer than 2^-64 to it, and it is solved only with the thrust at the base under Eq. (17) (one piece; N vanishes at the free end like the mass ahead of the section)",
                 Float::with_val(32, gap).to_string_radix(10, Some(3))
             ),
             ModelFailure::NearTipNotSeparated => {
