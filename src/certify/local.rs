@@ -19,6 +19,9 @@ use rug::{Float, Integer, Rational};
 /// Most local steps for one eigenvalue before the refinement gives up (the
 /// caller then falls back on global fine passes).
 const MAX_LOCAL_STEPS: usize = 10;
+/// The most one local model's precision exceeds the one before it (a
+/// choice of cost: see [`next_precision`]).
+const LOCAL_REACH: f64 = 4.0;
 /// Bits the last local step aims below the width asked, so that the proved
 /// bracket is well inside it (and inside the enclosures of global passes).
 pub(super) const LOCAL_MARGIN_BITS: u32 = 32;
@@ -76,16 +79,19 @@ fn local_degree(problem: &Problem, c: &Rational, r: &Rational, bits: u32) -> usi
 }
 
 /// The precision of the next local model, from `prec` bits towards `need`:
-/// at most double (the width a model proves shrinks like 2^-prec, so a model
-/// far beyond twice the bits of the bracket it starts from would be wasted),
-/// and, when `need` is more than one doubling away, need/2^k with k the fewest
-/// halvings that bring it within one, so the last model lands on `need`
-/// instead of overshooting it by a step at almost the same cost.
+/// the fewest models that reach `need` with each at most `LOCAL_REACH` times
+/// the precision of the one before, spaced geometrically, so the last lands
+/// on `need` instead of overshooting it by a step at almost the same cost.
+/// A model narrows its bracket to about its own precision less a loss that
+/// does not depend on where the bracket started, so larger jumps cost only
+/// the λ1-degree the narrower start asks for ([`local_degree`]).
 fn next_precision(need: u32, prec: u32) -> u32 {
-    let mut next = need;
-    while next > 2 * prec {
-        next = next.div_ceil(2);
+    let (need_f, prec_f) = (f64::from(need), f64::from(prec.max(1)));
+    if need_f <= prec_f * LOCAL_REACH {
+        return need.max(prec + 16);
     }
+    let models = ((need_f / prec_f).ln() / LOCAL_REACH.ln()).ceil();
+    let next = (prec_f * (need_f / prec_f).powf(1.0 / models)).ceil() as u32;
     next.max(prec + 16)
 }
 
@@ -133,7 +139,9 @@ pub(super) fn refine_eigenvalue(
         }
         // the width shrinks like 2^-prec: predict the bits still needed
         // (an estimate; the signs below decide), at most doubling the precision
-        let need = (f64::from(prec) + f64::from(aim) - width_bits).ceil().max(0.0) as u32 + 8;
+        // (the loss of bits grows slowly with the precision: 1/32 more)
+        let need = (f64::from(prec) + f64::from(aim) - width_bits).ceil().max(0.0) as u32;
+        let need = need + 8 + need / 32;
         let next = next_precision(need, prec);
         let degree = local_degree(problem, &centre, &radius, next);
         let ring =
@@ -202,7 +210,8 @@ pub(super) fn predicted_local_cost(
             if width >= aim {
                 break;
             }
-            let need = (aim + loss).ceil() as u32 + 8;
+            let need = (aim + loss).ceil() as u32;
+            let need = need + 8 + need / 32;
             let next = next_precision(need, prec);
             let radius =
                 Rational::from(&size * 2u32) * Float::with_val(64, -width).exp2().to_rational().unwrap_or_default();

@@ -81,38 +81,40 @@ fn drops_bits(src: &[u64], s: i64) -> bool {
     src.iter().take(full).any(|&w| w != 0) || (rest > 0 && src.get(full).is_some_and(|w| w & ((1u64 << rest) - 1) != 0))
 }
 
-/// acc ± a·b in two's complement over acc's limbs.
-fn mul_acc(acc: &mut [u64], a: &[u64], b: &[u64], subtract: bool) {
-    let mut prod = [0u64; 2 * MAX_LIMBS];
-    let n = a.len() + b.len();
-    for (i, &x) in a.iter().enumerate() {
+/// acc += a·b (`subtract`: acc −= a·b) in two's complement over A limbs,
+/// row by row, with L and A known at compile time so the loops unroll.
+#[inline(always)]
+fn mul_acc<const L: usize, const A: usize>(acc: &mut [u64; A], a: &[u64; L], b: &[u64; L], subtract: bool) {
+    for i in 0..L {
+        let x = u128::from(a[i]);
         if x == 0 {
             continue;
         }
-        let mut carry = 0u128;
-        for (j, &y) in b.iter().enumerate() {
-            let t = u128::from(x) * u128::from(y) + u128::from(prod[i + j]) + carry;
-            prod[i + j] = t as u64;
-            carry = t >> 64;
+        let mut carry = 0u64;
+        for j in 0..L {
+            let p = x * u128::from(b[j]) + u128::from(carry);
+            let (lo, hi) = (p as u64, (p >> 64) as u64);
+            if subtract {
+                let (d, o) = acc[i + j].overflowing_sub(lo);
+                acc[i + j] = d;
+                carry = hi + u64::from(o);
+            } else {
+                let (d, o) = acc[i + j].overflowing_add(lo);
+                acc[i + j] = d;
+                carry = hi + u64::from(o);
+            }
         }
-        prod[i + b.len()] = carry as u64;
-    }
-    let mut carry = 0u64;
-    if subtract {
-        for (k, w) in acc.iter_mut().enumerate() {
-            let p = if k < n { prod[k] } else { 0 };
-            let (d1, b1) = w.overflowing_sub(p);
-            let (d2, b2) = d1.overflowing_sub(carry);
-            *w = d2;
-            carry = u64::from(b1 | b2);
-        }
-    } else {
-        for (k, w) in acc.iter_mut().enumerate() {
-            let p = if k < n { prod[k] } else { 0 };
-            let (s1, c1) = w.overflowing_add(p);
-            let (s2, c2) = s1.overflowing_add(carry);
-            *w = s2;
-            carry = u64::from(c1 | c2);
+        // ripple the carry (borrow) up; it stops within the room of A limbs
+        let mut k = i + L;
+        while carry != 0 && k < A {
+            let (d, o) = if subtract {
+                acc[k].overflowing_sub(carry)
+            } else {
+                acc[k].overflowing_add(carry)
+            };
+            acc[k] = d;
+            carry = u64::from(o);
+            k += 1;
         }
     }
 }
@@ -266,7 +268,24 @@ impl Block {
 /// limbs, keeping the coefficients of u^0..u^(keep−1) (module notes).
 /// `None` when an exponent leaves the range the bounds can express.
 pub fn combine(limbs: usize, terms: &[(&Scalar, usize, &Block)], keep: usize) -> Option<Combined> {
-    let acc_limbs = 2 * limbs + 1;
+    // A = 2L + 1: the product of two L-limb magnitudes and 64 bits of room
+    // for the sum of the terms
+    match limbs {
+        1 => combine_in::<1, 3>(terms, keep),
+        2 => combine_in::<2, 5>(terms, keep),
+        3 => combine_in::<3, 7>(terms, keep),
+        4 => combine_in::<4, 9>(terms, keep),
+        5 => combine_in::<5, 11>(terms, keep),
+        6 => combine_in::<6, 13>(terms, keep),
+        7 => combine_in::<7, 15>(terms, keep),
+        8 => combine_in::<8, 17>(terms, keep),
+        _ => None,
+    }
+}
+
+/// [`combine`] at L limbs with accumulators of A = 2L + 1 limbs.
+fn combine_in<const L: usize, const A: usize>(terms: &[(&Scalar, usize, &Block)], keep: usize) -> Option<Combined> {
+    let limbs = L;
     // the unit of each product and the largest
     let unit = |w: &Scalar, f: &Block| w.exp + f.exp;
     let live = |w: &Scalar, f: &Block| !w.zero && f.mag.iter().any(|&x| x != 0);
@@ -292,34 +311,30 @@ pub fn combine(limbs: usize, terms: &[(&Scalar, usize, &Block)], keep: usize) ->
             weight_errors,
         });
     };
-    let mut acc = vec![0u64; len * acc_limbs];
+    let mut acc = vec![[0u64; A]; len];
     for (t, &(w, shift, f)) in terms.iter().enumerate() {
         if !live(w, f) {
             continue;
         }
         // align the weight to the largest product: W' = W·2^-d (d ≥ 0)
         let d = acc_exp - unit(w, f);
-        let mut aligned = [0u64; MAX_LIMBS];
-        shift_into(&w.mag[..limbs], d, &mut aligned[..limbs]);
-        if drops_bits(&w.mag[..limbs], d) {
+        let mut aligned = [0u64; L];
+        shift_into(&w.mag[..L], d, &mut aligned);
+        if drops_bits(&w.mag[..L], d) {
             weight_errors[t] = power_of_two(w.exp + d)?;
         }
-        if aligned[..limbs].iter().all(|&x| x == 0) {
+        if aligned.iter().all(|&x| x == 0) {
             continue;
         }
-        for (k, m) in f.mag.chunks(limbs).enumerate() {
-            if m.iter().all(|&x| x == 0) {
-                continue;
-            }
-            let subtract = w.neg != f.neg[k];
-            let a = &mut acc[(k + shift) * acc_limbs..(k + shift + 1) * acc_limbs];
-            mul_acc(a, &aligned[..limbs], m, subtract);
+        for ((m, &negative), a) in f.mag.chunks_exact(L).zip(&f.neg).zip(&mut acc[shift..]) {
+            let m: &[u64; L] = m.try_into().ok()?;
+            mul_acc(a, &aligned, m, w.neg != negative);
         }
     }
     // signs and magnitudes
     let mut neg = vec![false; len];
-    for (k, a) in acc.chunks_mut(acc_limbs).enumerate() {
-        if a[acc_limbs - 1] >> 63 == 1 {
+    for (k, a) in acc.iter_mut().enumerate() {
+        if a[A - 1] >> 63 == 1 {
             neg[k] = true;
             let mut carry = 1u64;
             for w in a.iter_mut() {
@@ -330,12 +345,12 @@ pub fn combine(limbs: usize, terms: &[(&Scalar, usize, &Block)], keep: usize) ->
         }
     }
     let kept = len.min(keep);
-    let top = acc.chunks(acc_limbs).take(kept).map(bit_length).max().unwrap_or(0);
+    let top = acc.iter().take(kept).map(|a| bit_length(a)).max().unwrap_or(0);
     // the largest kept coefficient's top bit at 64·limbs − 1
     let s = if top == 0 { 0 } else { top as i64 - 64 * limbs as i64 };
     let mut mag = vec![0u64; kept * limbs];
     let mut lost = false;
-    for (k, a) in acc.chunks(acc_limbs).take(kept).enumerate() {
+    for (k, a) in acc.iter().take(kept).enumerate() {
         lost |= drops_bits(a, s);
         shift_into(a, s, &mut mag[k * limbs..(k + 1) * limbs]);
     }
@@ -348,7 +363,7 @@ pub fn combine(limbs: usize, terms: &[(&Scalar, usize, &Block)], keep: usize) ->
         Float::new(64)
     };
     let mut dropped = Float::new(64);
-    for a in acc.chunks(acc_limbs).skip(kept) {
+    for a in acc.iter().skip(kept) {
         use rug::ops::AddAssignRound;
         dropped.add_assign_round(&bound_of_limbs(a, acc_exp)?, Round::Up);
     }
