@@ -127,14 +127,22 @@ fn power_of_two(e: i64) -> Option<Float> {
     f.is_finite().then_some(f).filter(|f| !f.is_zero())
 }
 
-/// An upper bound of m·2^e for a magnitude m (limbs, least significant first).
+/// An upper bound of m·2^e for a magnitude m (limbs, least significant
+/// first): its top 64 bits, plus one unit when a bit below them is set.
 fn bound_of_limbs(m: &[u64], e: i64) -> Option<Float> {
-    let i = Integer::from_digits(m, Order::Lsf);
-    let mut f = Float::with_val_round(64, &i, Round::Up).0;
-    if f.is_zero() {
-        return Some(f);
+    let bits = bit_length(m) as i64;
+    if bits == 0 {
+        return Some(Float::new(64));
     }
-    f <<= i32::try_from(e).ok()?;
+    let s = (bits - 64).max(0);
+    let mut top = [0u64; 1];
+    shift_into(m, s, &mut top);
+    let mut f = Float::with_val(64, top[0]);
+    if drops_bits(m, s) {
+        // 2^64 when top is all ones: exact in 64 bits
+        f += 1u32;
+    }
+    f <<= i32::try_from(e + s).ok()?;
     f.is_finite().then_some(f)
 }
 
@@ -174,9 +182,9 @@ pub struct Combined {
     pub rounding: Float,
     /// Σ |a_k| over the coefficients at u^keep and above (dropped).
     pub dropped: Float,
-    /// Per term, an upper bound of |w_i − W_i'| for the aligned weight W_i'
-    /// actually multiplied (0 when the alignment was exact).
-    pub weight_errors: Vec<Float>,
+    /// Per term, e with |w_i − W_i'| < 2^e for the aligned weight W_i'
+    /// actually multiplied (`None` when the alignment was exact).
+    pub weight_errors: Vec<Option<i64>>,
 }
 
 impl Block {
@@ -295,7 +303,7 @@ fn combine_in<const L: usize, const A: usize>(terms: &[(&Scalar, usize, &Block)]
         .map(|(w, _, f)| unit(w, f))
         .max();
     let len = terms.iter().map(|(_, s, f)| s + f.len()).max().unwrap_or(0);
-    let mut weight_errors = vec![Float::new(64); terms.len()];
+    let mut weight_errors = vec![None; terms.len()];
     let Some(acc_exp) = acc_exp else {
         let block = Block {
             exp: 0,
@@ -321,7 +329,7 @@ fn combine_in<const L: usize, const A: usize>(terms: &[(&Scalar, usize, &Block)]
         let mut aligned = [0u64; L];
         shift_into(&w.mag[..L], d, &mut aligned);
         if drops_bits(&w.mag[..L], d) {
-            weight_errors[t] = power_of_two(w.exp + d)?;
+            weight_errors[t] = Some(w.exp + d);
         }
         if aligned.iter().all(|&x| x == 0) {
             continue;
@@ -424,8 +432,8 @@ mod tests {
             let norm_f: Rational = f.iter().map(|x| x.clone().abs()).sum();
             let norm_g: Rational = g.iter().map(|x| x.clone().abs()).sum();
             let allowed = c.rounding.to_rational().unwrap()
-                + c.weight_errors[0].to_rational().unwrap() * &norm_f
-                + c.weight_errors[1].to_rational().unwrap() * &norm_g
+                + c.weight_errors[0].map_or(Rational::new(), |e| Rational::from(1) << e as i32) * &norm_f
+                + c.weight_errors[1].map_or(Rational::new(), |e| Rational::from(1) << e as i32) * &norm_g
                 + ef.to_rational().unwrap()
                 + eg.to_rational().unwrap();
             assert!(err <= allowed, "limbs {limbs}: {err} > {allowed}");

@@ -629,25 +629,28 @@ impl TaylorModelRing {
             .map(|&(s, _, shift, i, _)| (s, shift, &*blocks[i].0))
             .collect();
         let out = fixed_point::combine(limbs, &kernel_terms, self.degree + 1)?;
-        let mut rem = out.rounding.clone();
-        let mut scratch = Float::new(BOUND_PREC);
-        for (t, &(_, rounding, _, i, abs_up)) in terms.iter().enumerate() {
+        let mut rem = out.rounding;
+        // scratch bounds, reused (no allocation per term)
+        let (mut weight, mut operand) = (Float::new(BOUND_PREC), Float::new(BOUND_PREC));
+        for (&(_, rounding, _, i, abs_up), aligned) in terms.iter().zip(&out.weight_errors) {
             let (f, conv) = (polys[i], &blocks[i].1);
             // w·(f − p') + (w − w')·p' for the exact weight w, the operand's
             // block p' and the weight w' multiplied: |w − value| ≤ `rounding`,
             // and the alignment truncates value toward zero, so it takes off
-            // at most |value|
-            let exact = bound_add(abs_up, rounding);
-            let aligned = if out.weight_errors[t] < *abs_up {
-                &out.weight_errors[t]
-            } else {
-                abs_up
-            };
-            let err = bound_add(rounding, aligned);
-            scratch.assign_round(&f.rem + conv, Round::Up);
-            rem.add_assign_round(&bound_mul(&exact, &scratch), Round::Up);
-            scratch.assign_round(&f.norm + conv, Round::Up);
-            rem.add_assign_round(&bound_mul(&err, &scratch), Round::Up);
+            // less than 2^e and at most |value|
+            weight.assign_round(abs_up + rounding, Round::Up);
+            operand.assign_round(&f.rem + conv, Round::Up);
+            rem.add_assign_round(&weight * &operand, Round::Up);
+            weight.assign(rounding);
+            if let Some(e) = aligned {
+                let mut cut = Float::with_val(BOUND_PREC, 1);
+                cut <<= i32::try_from(*e).ok()?;
+                weight.add_assign_round(if cut < *abs_up { &cut } else { abs_up }, Round::Up);
+            }
+            if !weight.is_zero() {
+                operand.assign_round(&f.norm + conv, Round::Up);
+                rem.add_assign_round(&weight * &operand, Round::Up);
+            }
         }
         for (w, (f, (_, conv))) in weights.iter().zip(polys.iter().zip(&blocks)) {
             if let Some(r) = &w.radius_part {
