@@ -58,7 +58,7 @@
 //! let options = CertifyOptions { modes: 1, digits: 18, ..CertifyOptions::default() };
 //! let cert = certify(&problem, &Rational::new(), &options)?;
 //! let mode = &cert.modes[0];
-//! let closed_form = Float::with_val(128, Float::parse("22.373285448061323922957425918")?);
+//! let closed_form = Float::with_val(200, Float::parse("22.373285448061323922957425918038292610659188404")?);
 //! assert!(mode.certified);
 //! assert!(mode.bounds.omega_lo <= closed_form && closed_form <= mode.bounds.omega_hi);
 //! # Ok::<(), Box<dyn std::error::Error>>(())

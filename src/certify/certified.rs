@@ -856,9 +856,16 @@ fn certify_in_passes(
             local,
         )
     };
-    // a coarse pass that already reached the digits asked is the answer
+    // a coarse pass is the answer when it is as narrow as the fine pass
+    // would make it (FINE_MARGIN_BITS below the digits asked): a coarse pass
+    // that only just reaches the digits may be wider than the fine pass's
+    // enclosure it would replace
     let coarse_roots = &coarse.proof.roots[..o.modes];
-    if coarse_roots.iter().all(|r| narrow_enough(&r.lo, &r.hi, o.digits)) {
+    let as_fine = i64::from(target_bits + FINE_MARGIN_BITS);
+    if coarse_roots
+        .iter()
+        .all(|r| narrow_enough(&r.lo, &r.hi, o.digits) && -width_bits(&r.lo, &r.hi) >= as_fine)
+    {
         return Ok(from_coarse(coarse, None));
     }
     // the widths the coarse pass reached tell the bits the fine pass needs

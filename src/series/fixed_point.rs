@@ -18,9 +18,11 @@ use rug::float::Round;
 use rug::integer::Order;
 use rug::{Float, Integer};
 
-/// The widest block: 8 limbs (512 bits).  Wider products are cheaper through
-/// GMP's subquadratic multiplication, which MPFR uses.
-pub const MAX_LIMBS: usize = 8;
+/// The widest block: 16 limbs (1024 bits).  Wider products are cheaper in
+/// MPFR, whose multiplication is GMP's (measured: 300 and 500 digits, whose
+/// last local models have 18 and more limbs, were slower through the kernel;
+/// near-sharp re-expansions at 526–803 bits were 1.5–2.3× faster).
+pub const MAX_LIMBS: usize = 16;
 
 /// The coefficients of one polynomial in fixed point: a_k = ±m_k·2^exp.
 #[derive(Clone, Debug)]
@@ -287,6 +289,14 @@ pub fn combine(limbs: usize, terms: &[(&Scalar, usize, &Block)], keep: usize) ->
         6 => combine_in::<6, 13>(terms, keep),
         7 => combine_in::<7, 15>(terms, keep),
         8 => combine_in::<8, 17>(terms, keep),
+        9 => combine_in::<9, 19>(terms, keep),
+        10 => combine_in::<10, 21>(terms, keep),
+        11 => combine_in::<11, 23>(terms, keep),
+        12 => combine_in::<12, 25>(terms, keep),
+        13 => combine_in::<13, 27>(terms, keep),
+        14 => combine_in::<14, 29>(terms, keep),
+        15 => combine_in::<15, 31>(terms, keep),
+        16 => combine_in::<16, 33>(terms, keep),
         _ => None,
     }
 }
@@ -380,7 +390,8 @@ fn combine_in<const L: usize, const A: usize>(terms: &[(&Scalar, usize, &Block)]
     for (k, n) in neg.iter_mut().enumerate() {
         *n &= mag[k * limbs..(k + 1) * limbs].iter().any(|&x| x != 0);
     }
-    power_of_two(exp)?;
+    // the unit must stay within MPFR's exponents (`Block::to_floats`)
+    i32::try_from(exp).ok()?;
     Some(Combined {
         block: Block { exp, limbs, mag, neg },
         rounding,

@@ -823,7 +823,7 @@ mod tests {
 
     #[test]
     fn the_kernel_and_mpfr_enclose_the_same_sum() {
-        // the same combination at 128 bits (kernel) and 576 bits (MPFR):
+        // the same combination at 128 bits (kernel) and 1088 bits (MPFR):
         // each encloses the other's polynomial within the two remainders
         let fl = |x: f64| Float::with_val(128, x);
         let f = TaylorModel::new(vec![fl(1.25), fl(-3e-5), fl(7.0)], &Float::with_val(64, 1e-30));
@@ -837,7 +837,7 @@ mod tests {
             let h = ring.combine_prepared(&w, &[&f, &g]);
             (h.fixed.is_some(), h)
         };
-        let ((k, a), (m, b)) = (both(128), both(576));
+        let ((k, a), (m, b)) = (both(128), both(1088));
         assert!(k && !m);
         assert_eq!((a.coeffs().len(), b.coeffs().len()), (3, 3));
         let gap = a
