@@ -95,6 +95,13 @@ fn next_precision(need: u32, prec: u32) -> u32 {
     next.max(prec + 16)
 }
 
+/// The precision predicted to reach a width, `bits`, with 8 bits and 1/32
+/// more: the loss of bits grows slowly with the precision, and a model that
+/// falls a few bits short costs a whole model more.
+fn with_margin(bits: u32) -> u32 {
+    bits + 8 + bits / 32
+}
+
 /// Whether [lo, hi] (λ1 units, not containing 0) has relative width at most
 /// 2^-bits, exactly.
 fn narrow_to(lo: &Rational, hi: &Rational, bits: u32) -> bool {
@@ -138,10 +145,8 @@ pub(super) fn refine_eigenvalue(
             return None;
         }
         // the width shrinks like 2^-prec: predict the bits still needed
-        // (an estimate; the signs below decide), at most doubling the precision
-        // (the loss of bits grows slowly with the precision: 1/32 more)
-        let need = (f64::from(prec) + f64::from(aim) - width_bits).ceil().max(0.0) as u32;
-        let need = need + 8 + need / 32;
+        // (an estimate; the signs below decide)
+        let need = with_margin((f64::from(prec) + f64::from(aim) - width_bits).ceil().max(0.0) as u32);
         let next = next_precision(need, prec);
         let degree = local_degree(problem, &centre, &radius, next);
         let ring =
@@ -210,8 +215,7 @@ pub(super) fn predicted_local_cost(
             if width >= aim {
                 break;
             }
-            let need = (aim + loss).ceil() as u32;
-            let need = need + 8 + need / 32;
+            let need = with_margin((aim + loss).ceil() as u32);
             let next = next_precision(need, prec);
             let radius =
                 Rational::from(&size * 2u32) * Float::with_val(64, -width).exp2().to_rational().unwrap_or_default();
