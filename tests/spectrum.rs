@@ -993,6 +993,11 @@ fn near_sharp_tip_under_other_loads_is_refused_with_the_reason() {
             err.contains("η = 1/β") && err.contains("irregular singular point") && err.lines().count() == 1,
             "{args:?}: {err}"
         );
+        // refused up front, naming the load's flag, not as modes not found
+        assert!(
+            err.starts_with("amdm: error: --thrust: under this load"),
+            "{args:?}: {err}"
+        );
     }
 }
 

@@ -786,6 +786,13 @@ fn certify_in_passes(
     {
         return Err(AmdmError::invalid(Parameter::Thrust, reason));
     }
+    // refused up front, like the sharp tip, not as a pass that found nothing
+    if *lambda2 != 0
+        && let Some(gap) = super::tip::near_tip_unsolvable_under_thrust(problem)
+    {
+        let why = super::continuation::ModelFailure::NearTipUnderThrust { gap };
+        return Err(AmdmError::invalid(Parameter::Thrust, why.to_string()));
+    }
     let rigid = zero_root_order(problem, lambda2, sharp);
     let target_bits = crate::roots::bits_for_digits(o.digits) + 1;
     // coarse passes: find Λ with λ_K ≤ Λ/2 and the bits the cancellation costs

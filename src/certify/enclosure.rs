@@ -11,7 +11,7 @@
 //!   matched with the two solutions bounded at the tip, D = det[Y1 Y2 Z1 Z2].
 
 use super::continuation::{ContinuationStats, ModelFailure, State, continue_states, tip_series, tip_states};
-use super::tip::{near_sharp_gap, near_tip, near_tip_states, sharp_tip_thrust_refusal};
+use super::tip::{near_tip, near_tip_states, near_tip_unsolvable_under_thrust, sharp_tip_thrust_refusal};
 use crate::boundary::{
     End, EndCondition, Jump, Problem, apply_jump, beam_jumps, end_determinant, has_sharp_tip, initial_basis,
     stiffness_slope,
@@ -104,11 +104,7 @@ pub fn determinant_model(
     // N of the base thrust's form about η_s
     let far = Rational::from((1, Integer::from(1) << 64u32));
     let thrust = ring.lambda2 != 0 || ring.lambda2_radius != 0;
-    if thrust
-        && let Some(gap) = near_sharp_gap(problem)
-        && gap < far
-        && near_tip(problem).is_none_or(|near| near.base_thrust.is_none())
-    {
+    if thrust && let Some(gap) = near_tip_unsolvable_under_thrust(problem) {
         return Err(ModelFailure::NearTipUnderThrust { gap });
     }
     if let Some(near) = near_tip(problem)

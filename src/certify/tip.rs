@@ -117,9 +117,19 @@ fn near_sharp_preset(problem: &Problem) -> Option<(u32, &Rational)> {
 /// ε = 1/β − 1 of a cone or wedge preset with 1/2 < β < 1 and a free right
 /// end, whatever its load and stations (under thrust such a tip closer than
 /// 2^-64 is solved only through [`NearTip::base_thrust`]).
-pub(super) fn near_sharp_gap(problem: &Problem) -> Option<Rational> {
+fn near_sharp_gap(problem: &Problem) -> Option<Rational> {
     let (_, beta) = near_sharp_preset(problem)?;
     Some(Rational::from(beta.recip_ref()) - 1u32)
+}
+
+/// ε = 1/β − 1 of a near-sharp tip that no thrust λ2 ≠ 0 can be solved
+/// for: closer than 2^-64 to its singular point (re-expansion cannot reach
+/// the free end) and without the base thrust's N about it (docs/method.md
+/// §5.9).
+pub(super) fn near_tip_unsolvable_under_thrust(problem: &Problem) -> Option<Rational> {
+    let far = Rational::from((1, rug::Integer::from(1) << 64u32));
+    let gap = near_sharp_gap(problem)?;
+    (gap < far && near_tip(problem).is_none_or(|near| near.base_thrust.is_none())).then_some(gap)
 }
 
 /// The near-sharp tip of `problem`, when it has one: a cone or wedge preset
