@@ -3,8 +3,9 @@
 //! Given an exact polynomial P and a bound E with |D − P| ≤ E on the unit disc
 //! of u = λ1/Λ, the real zeros of D on [0, u_end] lie in the set |P| ≤ E,
 //! whose boundary points are the real roots of P − E and P + E.  Both are
-//! isolated by Sturm sequences, so the set is known exactly as a union of
-//! intervals ("components"). Then:
+//! isolated by Descartes' rule on halvings (a Sturm sequence where that does
+//! not decide), so the set is known exactly as a union of intervals
+//! ("components"). Then:
 //!
 //! - **existence**: on a component that P crosses (from +E to −E or back), D
 //!   changes sign, so it has a zero there;
@@ -22,7 +23,8 @@
 use super::stop::ProofStop;
 use crate::poly::{zpoly_derivative, zpoly_eval};
 use crate::roots::{
-    AdaptiveSign, Dyadic, IsolatingInterval, SturmSequence, descartes_root_free, isolate_roots_in, refine_root,
+    AdaptiveSign, Dyadic, IsolatingInterval, SturmSequence, descartes_root_free, isolate_by_descartes,
+    isolate_roots_in, refine_root,
 };
 use crate::series::TaylorModel;
 use rug::float::Round;
@@ -215,14 +217,22 @@ fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
             // no band edge in [0, end]: nothing to isolate
             continue;
         }
-        let sturm = SturmSequence::new(&b.poly);
-        if sturm.polynomial().len() != b.poly.len() {
-            return done(Vec::new(), Some(ProofStop::BandEdgeTouched), false, Some(zero));
-        }
         if b.sign(end) == 0 {
             return done(Vec::new(), Some(ProofStop::BandEdgeAtEnd), false, Some(zero));
         }
-        for iso in isolate_roots_in(&sturm, &Dyadic::zero(), end) {
+        // Descartes' rule on halvings isolates the band edges, each a simple
+        // root; where it does not decide (a multiple root), the Sturm chain
+        let isolated = match isolate_by_descartes(&b.poly, end) {
+            Some(roots) => roots,
+            None => {
+                let sturm = SturmSequence::new(&b.poly);
+                if sturm.polynomial().len() != b.poly.len() {
+                    return done(Vec::new(), Some(ProofStop::BandEdgeTouched), false, Some(zero));
+                }
+                isolate_roots_in(&sturm, &Dyadic::zero(), end)
+            }
+        };
+        for iso in isolated {
             events.push(Event {
                 kind,
                 lo: iso.lo,

@@ -5,7 +5,7 @@
 //! means no root.  Cheaper than a Sturm chain when the interval is far from
 //! the roots (the negative half-line of a frequency determinant).
 
-use super::Dyadic;
+use super::{Dyadic, IsolatingInterval};
 use rug::Integer;
 
 /// Levels of halving tried before giving up.
@@ -89,11 +89,19 @@ pub fn descartes_root_free(p: &[Integer], e: &Dyadic) -> bool {
     if e.mantissa <= 0 || p[0] == 0 {
         return false;
     }
-    // q(x) = 2^{k d} p(m x / 2^k) for e = m 2^-k, or p(m 2^k x) for k ≥ 0
+    let q = on_unit(&p[..=d], e);
+    let at_end: Integer = q.iter().sum();
+    at_end != 0 && free_on_unit(&q, 0)
+}
+
+/// q(x) = 2^{k d} p(m x / 2^k) for e = m 2^-k, or p(m 2^k x) for k ≥ 0: the
+/// roots of p in [0, e] are those of q in [0, 1] (a positive factor apart).
+fn on_unit(p: &[Integer], e: &Dyadic) -> Vec<Integer> {
+    let d = p.len() - 1;
     let m = &e.mantissa;
     let mut q = Vec::with_capacity(d + 1);
     let mut mpow = Integer::from(1);
-    for (i, c) in p[..=d].iter().enumerate() {
+    for (i, c) in p.iter().enumerate() {
         let mut t = Integer::from(c * &mpow);
         if e.exponent < 0 {
             t <<= (-e.exponent) as u32 * (d - i) as u32;
@@ -103,6 +111,169 @@ pub fn descartes_root_free(p: &[Integer], e: &Dyadic) -> bool {
         q.push(t);
         mpow *= m;
     }
-    let at_end: Integer = q.iter().sum();
-    at_end != 0 && free_on_unit(&q, 0)
+    q
+}
+
+/// Levels of halving before [`isolate_by_descartes`] gives up (a root of
+/// multiplicity above one, or two roots closer than 2^-48 of the range).
+const MAX_ISOLATION_DEPTH: u32 = 48;
+
+/// q → 2^d q(x/2) divided by the power of two its coefficients share: the
+/// left half of the interval of q, on [0, 1] again.
+fn left_half(q: &[Integer]) -> Vec<Integer> {
+    let d = q.len() - 1;
+    let mut l: Vec<Integer> = q
+        .iter()
+        .enumerate()
+        .map(|(i, c)| Integer::from(c << (d - i) as u32))
+        .collect();
+    let shared = l
+        .iter()
+        .filter(|c| **c != 0)
+        .filter_map(|c| c.find_one(0))
+        .min()
+        .unwrap_or(0);
+    if shared > 0 {
+        for c in &mut l {
+            *c >>= shared;
+        }
+    }
+    l
+}
+
+/// Every root of `p` in (0, e] (e > 0 dyadic, p(0) ≠ 0 and p(e) ≠ 0 checked
+/// by the caller), each in an isolating interval, in increasing order, by
+/// Descartes' rule on halvings of the range: an interval whose transform
+/// (1 + x)^d q(1/(1 + x)) has no sign variation holds no root, one with a
+/// single variation holds exactly one, and it is simple.  `None` when the
+/// rule does not decide within [`MAX_ISOLATION_DEPTH`] halvings or a
+/// halving point is a root: a Sturm sequence then decides.  Much cheaper than
+/// a Sturm chain at high degree (the chain's subresultants grow to degree ×
+/// the coefficients' bits).
+///
+/// ```
+/// use amdm::roots::{Dyadic, isolate_by_descartes};
+/// use amdm::rug::Integer;
+/// // (4x − 1)(4x − 3)(x + 1) = 16x³ − 13x + 3: roots 1/4 and 3/4 in (0, 1]
+/// let p = [Integer::from(3), Integer::from(-13), Integer::new(), Integer::from(16)];
+/// let roots = isolate_by_descartes(&p, &Dyadic::power_of_two(0)).unwrap();
+/// assert_eq!(roots.len(), 2);
+/// let (lo, hi) = (roots[0].lo.to_rational(), roots[0].hi.to_rational());
+/// assert!(lo < 0.25 && 0.25 < hi && hi <= roots[1].lo.to_rational());
+/// ```
+pub fn isolate_by_descartes(p: &[Integer], e: &Dyadic) -> Option<Vec<IsolatingInterval>> {
+    let d = p.iter().rposition(|c| *c != 0)?;
+    if d == 0 {
+        return Some(Vec::new());
+    }
+    if e.mantissa <= 0 || p[0] == 0 {
+        return None;
+    }
+    // depth-first, left half first: (q on [0, 1] of the node, depth k, index c)
+    // for the node [c/2^k, (c+1)/2^k] of [0, 1]
+    let mut out = Vec::new();
+    let mut stack = vec![(on_unit(&p[..=d], e), 0u32, Integer::new())];
+    while let Some((q, k, c)) = stack.pop() {
+        let mut r: Vec<Integer> = q.iter().rev().cloned().collect();
+        shift_by_one(&mut r);
+        match variations(&r) {
+            0 => continue,
+            1 => {
+                // x ∈ (c/2^k, (c+1)/2^k) → u = e·x
+                let at = |j: &Integer| Dyadic {
+                    mantissa: Integer::from(j * &e.mantissa),
+                    exponent: e.exponent - k as i32,
+                };
+                out.push(IsolatingInterval {
+                    lo: at(&c),
+                    hi: at(&Integer::from(&c + 1u32)),
+                });
+                continue;
+            }
+            _ => {}
+        }
+        if k >= MAX_ISOLATION_DEPTH {
+            return None;
+        }
+        let left = left_half(&q);
+        // q at the halving point is the sum of the left half's coefficients
+        if left.iter().sum::<Integer>() == 0 {
+            return None;
+        }
+        let mut right = left.clone();
+        shift_by_one(&mut right);
+        let c2 = Integer::from(&c << 1u32);
+        stack.push((right, k + 1, Integer::from(&c2 + 1u32)));
+        stack.push((left, k + 1, c2));
+    }
+    Some(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::roots::{SturmSequence, isolate_roots_in};
+    use rug::Rational;
+
+    /// Π (d_i x − n_i) · (x² + x + 1)^2: the roots n_i/d_i and two double
+    /// complex pairs, which Descartes' rule must see past.
+    fn with_roots(roots: &[(i64, i64)]) -> Vec<Integer> {
+        let mut p = vec![Integer::from(1)];
+        let mut times = |f: &[Integer]| {
+            let mut out = vec![Integer::new(); p.len() + f.len() - 1];
+            for (i, a) in p.iter().enumerate() {
+                for (j, b) in f.iter().enumerate() {
+                    out[i + j] += Integer::from(a * b);
+                }
+            }
+            p = out;
+        };
+        for &(n, d) in roots {
+            times(&[Integer::from(-n), Integer::from(d)]);
+        }
+        let pair = [Integer::from(1), Integer::from(1), Integer::from(1)];
+        times(&pair);
+        times(&pair);
+        p
+    }
+
+    #[test]
+    fn descartes_isolates_the_roots_sturm_isolates() {
+        let roots = [
+            (1, 7),
+            (2, 13),
+            (1, 5),
+            (3, 7),
+            (5, 11),
+            (17, 20),
+            (99, 100),
+            (1001, 1000),
+        ];
+        let p = with_roots(&roots);
+        let end = Dyadic::power_of_two(0);
+        let d = isolate_by_descartes(&p, &end).expect("simple roots are isolated");
+        let s = isolate_roots_in(&SturmSequence::new(&p), &Dyadic::zero(), &end);
+        // the seven roots in (0, 1], one per interval, in order; 1001/1000 is outside
+        assert_eq!((d.len(), s.len()), (7, 7));
+        let mut inside: Vec<Rational> = roots
+            .iter()
+            .map(|&(n, d)| Rational::from((n, d)))
+            .filter(|r| *r <= 1)
+            .collect();
+        inside.sort();
+        for (iso, r) in d.iter().zip(&inside) {
+            assert!(iso.lo.to_rational() < *r && *r < iso.hi.to_rational(), "{r}");
+        }
+        assert!(d.windows(2).all(|w| w[0].hi.to_rational() <= w[1].lo.to_rational()));
+    }
+
+    #[test]
+    fn a_double_root_is_left_to_sturm() {
+        // (3x − 1)² (x² + x + 1)²: Descartes' rule never sees one variation
+        let p = with_roots(&[(1, 3), (1, 3)]);
+        assert!(isolate_by_descartes(&p, &Dyadic::power_of_two(0)).is_none());
+        // a root at a halving point is left to Sturm too
+        let p = with_roots(&[(1, 2), (1, 3)]);
+        assert!(isolate_by_descartes(&p, &Dyadic::power_of_two(0)).is_none());
+    }
 }

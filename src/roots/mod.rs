@@ -11,7 +11,7 @@ mod descartes;
 mod interval;
 mod sturm;
 
-pub use descartes::descartes_root_free;
+pub use descartes::{descartes_root_free, isolate_by_descartes};
 pub use interval::IntervalPoly;
 pub use sturm::{SturmSequence, square_free_part};
 
