@@ -213,17 +213,16 @@ fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
     let bands = [Band::new(upper), Band::new(lower)];
     let mut events: Vec<Event> = Vec::new();
     for (b, kind) in bands.iter().zip([1, -1]) {
-        if descartes_root_free(&b.poly, end) {
-            // no band edge in [0, end]: nothing to isolate
-            continue;
-        }
         if b.sign(end) == 0 {
             return done(Vec::new(), Some(ProofStop::BandEdgeAtEnd), false, Some(zero));
         }
         // Descartes' rule on halvings isolates the band edges, each a simple
-        // root; where it does not decide (a multiple root), the Sturm chain
+        // root (none at all, as a rule, on the negative half-line); where it
+        // does not decide (a multiple root), the range may still be proved
+        // free, and otherwise the Sturm chain isolates them
         let isolated = match isolate_by_descartes(&b.poly, end) {
             Some(roots) => roots,
+            None if descartes_root_free(&b.poly, end) => continue,
             None => {
                 let sturm = SturmSequence::new(&b.poly);
                 if sturm.polynomial().len() != b.poly.len() {

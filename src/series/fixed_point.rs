@@ -121,8 +121,9 @@ fn mul_acc<const L: usize, const A: usize>(acc: &mut [u64; A], a: &[u64; L], b: 
     }
 }
 
-/// 2^e as a 64-bit float, `None` outside MPFR's exponent range.
-fn power_of_two(e: i64) -> Option<Float> {
+/// 2^e as a 64-bit float, `None` outside MPFR's exponent range (never a
+/// 0 or an ∞ standing for it).
+pub fn power_of_two(e: i64) -> Option<Float> {
     let e = i32::try_from(e).ok()?;
     let mut f = Float::with_val(64, 1);
     f <<= e;
@@ -214,8 +215,11 @@ impl Block {
                 top = Some(top.map_or(i64::from(e), |t| t.max(i64::from(e))));
             }
         }
+        let exp = top.map_or(0, |t| t - 64 * limbs as i64);
+        // the unit must stay within MPFR's exponents (`Block::to_floats`)
+        power_of_two(exp)?;
         let mut block = Block {
-            exp: top.map_or(0, |t| t - 64 * limbs as i64),
+            exp,
             limbs,
             mag: vec![0; coeffs.len() * limbs],
             neg: coeffs.iter().map(Float::is_sign_negative).collect(),
@@ -391,7 +395,7 @@ fn combine_in<const L: usize, const A: usize>(terms: &[(&Scalar, usize, &Block)]
         *n &= mag[k * limbs..(k + 1) * limbs].iter().any(|&x| x != 0);
     }
     // the unit must stay within MPFR's exponents (`Block::to_floats`)
-    i32::try_from(exp).ok()?;
+    power_of_two(exp)?;
     Some(Combined {
         block: Block { exp, limbs, mag, neg },
         rounding,

@@ -643,8 +643,7 @@ impl TaylorModelRing {
             rem.add_assign_round(&weight * &operand, Round::Up);
             weight.assign(rounding);
             if let Some(e) = aligned {
-                let mut cut = Float::with_val(BOUND_PREC, 1);
-                cut <<= i32::try_from(*e).ok()?;
+                let cut = fixed_point::power_of_two(*e)?;
                 weight.add_assign_round(if cut < *abs_up { &cut } else { abs_up }, Round::Up);
             }
             if !weight.is_zero() {
