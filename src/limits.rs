@@ -35,7 +35,7 @@ pub const MAX_CRITICAL_DIGITS: u32 = 300;
 
 /// Largest number of modes of one request (solve, convergence, sweep,
 /// critical) and the highest mode number of `mode --mode`.
-pub const MAX_MODES: usize = 20;
+pub const MAX_MODES: usize = 24;
 
 /// Largest |λ2| of any thrust (`--thrust`, the sweep's ends, `critical
 /// --max-thrust`): the order the series needs grows with |λ2| (`solve

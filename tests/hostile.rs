@@ -312,7 +312,7 @@ fn requests_beyond_the_limits_are_refused_up_front_with_the_limit() {
         (vec!["solve", "--beta", "1e-10000"], "--beta", "128 bits"),
         (vec!["solve", "--thrust", "1e1200"], "--thrust", "128 bits"),
         (vec!["solve", "--thrust", "-10000"], "--thrust", "1000"),
-        (vec!["solve", "--modes", "50"], "--modes", "20"),
+        (vec!["solve", "--modes", "50"], "--modes", "24"),
         (vec!["solve", "--terms", "2000"], "--terms", "1000"),
         (
             vec!["solve", "--uncertified", "--digits", "1000", "--max-terms", "2000"],
@@ -325,7 +325,7 @@ fn requests_beyond_the_limits_are_refused_up_front_with_the_limit() {
             "--to",
             "--time-limit",
         ),
-        (vec!["mode", "--mode", "50", "--samples", "100000"], "--mode", "20"),
+        (vec!["mode", "--mode", "50", "--samples", "100000"], "--mode", "24"),
         (
             vec!["sweep", "--thrust-from", "0", "--thrust-to", "10", "--steps", "10000"],
             "--steps",

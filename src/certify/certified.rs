@@ -40,8 +40,21 @@ const MAX_PASSES: usize = 4;
 /// Bits a fine pass carries beyond the deficit the pass before measured: the
 /// rounding of the long re-expansion steps (docs/method.md §5.2) and of the
 /// determinant eats a few, and the enclosures must come out narrower than the
-/// digits asked, not just as narrow.
-const FINE_MARGIN_BITS: u32 = 28;
+/// digits asked, not just as narrow.  44, not the 28 of
+/// [`ANSWER_MARGIN_BITS`]: with 28, the fine passes that replaced local
+/// models (a first range and a cost model that chose them) gave 30-digit
+/// enclosures up to 8 times wider than the recorded ones, not inside them.
+const FINE_MARGIN_BITS: u32 = 44;
+
+/// A pass is the answer, with no fine pass after it, when every root is
+/// this many bits narrower than the digits asked: as narrow as a fine pass
+/// of old would make it.  A pass that only just reaches the digits may be
+/// wider than the enclosure a fine pass would give.
+const ANSWER_MARGIN_BITS: u32 = 28;
+
+/// The λ1-degree of a local model, for the route's predictions (the local
+/// models measured had c = 3 to 9).
+const LOCAL_DEGREE: usize = 4;
 /// The proofs cover u = λ1/Λ ∈ [0, 7/8] (Cauchy's estimate degrades near 1).
 const U_END: (u32, u32) = (7, 8);
 
@@ -234,14 +247,84 @@ pub fn power_of_two_at_least(x: &Float) -> Rational {
     r
 }
 
-/// A first λ1 range: 1.5 times the K-th free-free eigenvalue of the
-/// uniform beam, ((K + 1/2)π)^4, which bounds tapered free-free and
-/// clamped-free beams' λ_K from above in practice (checked, not assumed: the
-/// coarse pass widens Λ when fewer roots are found).
-fn first_range(modes: usize) -> Rational {
-    let pi = Float::with_val(64, rug::float::Constant::Pi);
-    let x = Float::with_val(64, (modes as f64 + 0.5) * &pi).pow(4u32);
-    power_of_two_at_least(&Float::with_val(64, &x * 1.5f64))
+/// A first λ1 range Λ, a power of two, from the WKB count of the K-th
+/// eigenvalue: λ_K = Ω_K² ≈ k⁴ (+ |λ2| k² for the axial load, either sign)
+/// with k = (K + δ)π/L, L the wave length of [`wave_length_of`].  δ = 1/2 is
+/// the free–free and clamped–clamped count of the uniform beam (the highest
+/// of the end conditions); a tip of small section shifts the phase, δ → 2 at
+/// the sharp tip, here δ = 1/2 + (3/2)(1 − √(1 − β))³.  The margin 5/4 + 1/K
+/// covers the count's O(1/K) error at low K.  Measured on the cone and the
+/// wedge, β = 1/2, 3/4, 9/10, 99/100 and 1, free–free and clamped–free,
+/// K = 1…8: Λ was at least 1.2 times the 8λ_K/7 needed.  An estimate,
+/// checked and not assumed: a pass that finds fewer than K roots in
+/// (0, 7Λ/8] widens Λ.
+fn first_range(problem: &Problem, lambda2: &Rational, modes: usize) -> Rational {
+    let prec = 64;
+    let pi = Float::with_val(prec, rug::float::Constant::Pi);
+    let beta = Float::with_val(prec, problem.beam.beta()).clamp(&0, &1);
+    let tip = Float::with_val(prec, 1 - Float::with_val(prec, 1 - &beta).sqrt());
+    let delta = Float::with_val(prec, tip.pow(3u32) * 1.5f64) + 0.5f64;
+    let k = Float::with_val(prec, (delta + modes as f64) * &pi) / wave_length_of(problem, prec);
+    let k2 = Float::with_val(prec, k.square_ref());
+    let load = Float::with_val(prec, &k2 * &Float::with_val(prec, lambda2).abs());
+    let estimate = Float::with_val(prec, k2.square_ref()) + load;
+    let margin = 1.25 + 1.0 / modes.max(1) as f64;
+    power_of_two_at_least(&Float::with_val(prec, &estimate * margin))
+}
+
+/// The precision of the first coarse pass on |λ1| ≤ Λ, predicted.  The two
+/// solutions that D combines grow like e^x on the disc, x = L Λ^{1/4}
+/// ([`wave_length_of`]), so D loses about 2 log2(e) x bits to cancellation.
+/// - To separate the first K eigenvalues it needs [`bits_short`]'s 48 + 8K
+///   bits above that (measured on the cone, 3 to 40 modes: the precision the
+///   passes climbed to lay 2–4 % below the prediction).  From 160 bits on,
+///   that is the precision.
+/// - Below, where a 96-bit pass separates them, the pass can as well be the
+///   answer, with `target_bits` + [`FINE_MARGIN_BITS`] + 8 bits above the
+///   cancellation (as narrow as a fine pass makes it: 16 bits less gave
+///   30-digit enclosures outside the recorded ones).  That one pass is
+///   taken when its model is predicted
+///   ([`model_cost`]) to cost no more than one local model per eigenvalue at
+///   that precision, the least the 96-bit pass would hand on: it then saves
+///   the coarse pass (the default 3 modes, 20 digits: one model instead of
+///   two).  Otherwise 96 bits, as before the prediction.
+///
+/// A prediction, not a bound: a pass that falls short costs one more pass
+/// (with the precision its bound shows lacking, or the fine pass), never a
+/// wrong result.
+fn first_precision(problem: &Problem, lambda: &Rational, modes: usize, target_bits: u32) -> u32 {
+    let prec = 64;
+    let x = Float::with_val(prec, lambda).sqrt().sqrt() * wave_length_of(problem, prec);
+    let cancellation = x.to_f64() * 2.0 * std::f64::consts::LOG2_E;
+    if !cancellation.is_finite() {
+        return 96;
+    }
+    let separate = (cancellation + 48.0 + 8.0 * modes as f64).ceil() as u32;
+    if separate >= 160 {
+        return separate;
+    }
+    let answer = (cancellation + f64::from(target_bits + FINE_MARGIN_BITS + 8)).ceil() as u32;
+    let one_model = model_cost(choose_degree(problem, lambda, answer), answer);
+    if one_model <= modes as f64 * model_cost(LOCAL_DEGREE, answer) {
+        answer.max(96)
+    } else {
+        96
+    }
+}
+
+/// L = ∫₀¹ (q/p)^{1/4} dη, the length in units of the local wave length that
+/// sets how fast the solutions grow in λ1: in closed form for the tapers
+/// (2(1 − √(1 − β))/β, 1 at β = 0), by [`wave_length`] for a general beam.
+fn wave_length_of(problem: &Problem, prec: u32) -> Float {
+    let beta = Float::with_val(prec, problem.beam.beta());
+    if problem.beam.taper().is_none() {
+        wave_length(&problem.beam, prec)
+    } else if beta == 0 {
+        Float::with_val(prec, 1)
+    } else {
+        let one_minus = Float::with_val(prec, 1 - &beta).sqrt();
+        Float::with_val(prec, 2 * (1 - one_minus)) / &beta
+    }
 }
 
 /// λ1-degree c for `bits` of accuracy on |λ1| ≤ Λ: the solutions are entire in
@@ -250,15 +333,7 @@ fn first_range(modes: usize) -> Rational {
 /// models bound what c leaves out, and a too-small c only widens E.
 pub fn choose_degree(problem: &Problem, lambda: &Rational, bits: u32) -> usize {
     let prec = 64;
-    let beta = Float::with_val(prec, problem.beam.beta());
-    let length = if problem.beam.taper().is_none() {
-        wave_length(&problem.beam, prec)
-    } else if beta == 0 {
-        Float::with_val(prec, 1)
-    } else {
-        let one_minus = Float::with_val(prec, 1 - &beta).sqrt();
-        Float::with_val(prec, 2 * (1 - one_minus)) / &beta
-    };
+    let length = wave_length_of(problem, prec);
     let x = Float::with_val(prec, Float::with_val(prec, lambda).sqrt().sqrt() * length) * 1.5f64;
     let log2x = x.log2();
     let target = -f64::from(bits + 16);
@@ -673,10 +748,10 @@ pub fn certify_on_local_models(problem: &Problem, lambda2: &Rational, o: &Certif
 }
 
 /// Where the first pass of a proof starts: the λ1 range Λ and the working
-/// precision.  [`certify`] starts at a preset range and 96 bits; a sweep
-/// starts each point where its neighbour's proof ended
-/// ([`Certificate::last_pass`]), which at 10 digits under thrust saves the
-/// 96-bit pass that finds the range but not the digits.  Only the cost
+/// precision.  [`certify`] starts at a range and a precision predicted from
+/// the beam (`first_range`, `first_precision`); a sweep starts each point
+/// where its neighbour's proof ended ([`Certificate::last_pass`]), which
+/// saves the passes a prediction may fall short by.  Only the cost
 /// depends on it: every pass proves what it reports, and a first pass that
 /// falls short is followed by the usual ones.
 #[derive(Clone, Debug, PartialEq)]
@@ -698,8 +773,8 @@ impl Certificate {
     }
 }
 
-/// [`certify`] with the first pass at `start` instead of the preset range and
-/// 96 bits ([`FirstPass`]); `None`, or a `start` whose range is not a power of
+/// [`certify`] with the first pass at `start` instead of the predicted range
+/// and precision ([`FirstPass`]); `None`, or a `start` whose range is not a power of
 /// two in [1, 2^64] or whose precision lies outside 64..=4096 bits, is
 /// [`certify`] itself.
 ///
@@ -714,7 +789,9 @@ impl Certificate {
 /// let here = certify(&problem, &Rational::from(5), &o).unwrap();
 /// let next = certify_starting_at(&problem, &Rational::from((51, 10)), &o, Some(&here.last_pass())).unwrap();
 /// assert!(next.complete());
-/// assert_eq!((here.passes, next.passes), (2, 1)); // one pass where certify takes two
+/// // the neighbour's pass is the answer at once
+/// assert_eq!(next.passes, 1);
+/// assert!(next.passes <= here.passes);
 /// ```
 pub fn certify_starting_at(
     problem: &Problem,
@@ -798,7 +875,11 @@ fn certify_in_passes(
     // coarse passes: find Λ with λ_K ≤ Λ/2 and the bits the cancellation costs
     let (mut lambda, mut coarse_prec) = match start {
         Some(s) => (s.lambda1_range.clone(), s.precision),
-        None => (first_range(o.modes), 96u32),
+        None => {
+            let lambda = first_range(problem, lambda2, o.modes);
+            let prec = first_precision(problem, &lambda, o.modes, target_bits);
+            (lambda, prec)
+        }
     };
     let mut coarse_passes = 1;
     let mut coarse = None;
@@ -863,12 +944,10 @@ fn certify_in_passes(
             local,
         )
     };
-    // a coarse pass is the answer when it is as narrow as the fine pass
-    // would make it (FINE_MARGIN_BITS below the digits asked): a coarse pass
-    // that only just reaches the digits may be wider than the fine pass's
-    // enclosure it would replace
+    // a coarse pass is the answer when it is as narrow as a fine pass would
+    // make it (ANSWER_MARGIN_BITS below the digits asked)
     let coarse_roots = &coarse.proof.roots[..o.modes];
-    let as_fine = i64::from(target_bits + FINE_MARGIN_BITS);
+    let as_fine = i64::from(target_bits + ANSWER_MARGIN_BITS);
     if coarse_roots
         .iter()
         .all(|r| narrow_enough(&r.lo, &r.hi, o.digits) && -width_bits(&r.lo, &r.hi) >= as_fine)
@@ -1094,5 +1173,65 @@ fn finish(
         passes,
         determinant,
         spectrum,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Beam, Taper, ThrustModel};
+
+    fn free_free(taper: Taper, beta: (u32, u32)) -> Problem {
+        let beam = Beam::preset(taper, Rational::from(beta)).unwrap();
+        Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free)
+    }
+
+    /// The first range holds λ_K in its proved part (0, 7Λ/8], against
+    /// independent values: the uniform beam's cos β cosh β = 1 (λ = β⁴) and
+    /// the sharp cone's Ω from Naguleswaran as the paper prints them
+    /// (data/paper_tables.csv), where the wave-length count alone falls 3×
+    /// short at K = 1.
+    #[test]
+    fn the_first_range_holds_the_kth_eigenvalue() {
+        let uniform = [
+            4.730040744862704,
+            7.853204624095838,
+            10.995607838001671,
+            14.137165491257464,
+        ];
+        let sharp = [17.4164f64, 35.0270, 57.3796, 84.6028];
+        let cases = [
+            (free_free(Taper::Uniform, (0, 1)), uniform.map(|b: f64| b.powi(4))),
+            (free_free(Taper::Cone, (1, 1)), sharp.map(|w| w * w)),
+        ];
+        for (problem, lambdas) in cases {
+            for (k, lambda_k) in lambdas.iter().enumerate() {
+                let range = first_range(&problem, &Rational::new(), k + 1);
+                let proved = range.to_f64() * 7.0 / 8.0;
+                assert!(proved > *lambda_k, "K = {}: 7Λ/8 = {proved} ≤ λ_K = {lambda_k}", k + 1);
+                // and not wastefully wide: within 2^5 of λ_K
+                assert!(proved < 32.0 * lambda_k, "K = {}: Λ = {range}", k + 1);
+            }
+        }
+        // an axial load raises the range with the count |λ2| k²
+        let p = free_free(Taper::Uniform, (0, 1));
+        assert!(first_range(&p, &Rational::from(1000), 3) > first_range(&p, &Rational::new(), 3));
+    }
+
+    /// The precision of the first pass: 96 bits where a 96-bit pass
+    /// separates the eigenvalues and one pass would cost more than the
+    /// local models after it (300 digits); the one-pass precision, above
+    /// the digits asked, for the default; the separation's for many modes.
+    #[test]
+    fn the_first_precision_follows_the_route() {
+        let p = free_free(Taper::Cone, (3, 4));
+        let target = |digits| crate::roots::bits_for_digits(digits) + 1;
+        let range = first_range(&p, &Rational::new(), 3);
+        let default = first_precision(&p, &range, 3, target(20));
+        assert!(default > target(20) + ANSWER_MARGIN_BITS, "{default}");
+        assert_eq!(first_precision(&p, &range, 3, target(300)), 96);
+        let range20 = first_range(&p, &Rational::new(), 20);
+        let many = first_precision(&p, &range20, 20, target(20));
+        assert!((300..600).contains(&many), "{many}");
     }
 }

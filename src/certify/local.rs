@@ -182,13 +182,19 @@ pub(super) fn refine_eigenvalue(
     narrow_to(&lo, &hi, target_bits).then_some((lo, hi))
 }
 
-/// Relative cost of one model of the determinant: (c + 9)·prec^2.5 — its
-/// coefficient slots plus a per-model overhead of about eight slots (the
-/// exact step data and bounds), times the cost of one order at `prec` bits
-/// (the orders per step grow about like prec, an MPFR product like prec^1.5).
-/// An estimate for choosing a route, never for a bound.
+/// Relative cost of one model of the determinant, in units of about 0.1 ms
+/// on the reference machine: 76·(1 + (p/122)^1.22) for what every model
+/// pays whatever c (the exact step data, the tails, the bounds: about 15 ms
+/// at 120 bits) plus c·(1 + (p/143)^2.61) for its coefficient slots.
+/// Fitted to 23 models of the cone, c = 4…148 at 96–2400 bits, each within a
+/// factor 1.21 of its measured time; the older (c + 9)·p^2.5 made a model of
+/// c = 4 cost a tenth of one of c = 40 at the same precision, where it costs
+/// two thirds, and sent 20 to 100 digits to local models that took up to
+/// twice the global fine pass.  An estimate for choosing a route, never for
+/// a bound.
 pub(super) fn model_cost(degree: usize, prec: u32) -> f64 {
-    (degree as f64 + 9.0) * f64::from(prec).powf(2.5)
+    let p = f64::from(prec);
+    76.0 * (1.0 + (p / 122.0).powf(1.22)) + degree as f64 * (1.0 + (p / 143.0).powf(2.61))
 }
 
 /// The predicted cost ([`model_cost`] units) of narrowing the brackets

@@ -23,8 +23,7 @@
 use super::stop::ProofStop;
 use crate::poly::{zpoly_derivative, zpoly_eval};
 use crate::roots::{
-    AdaptiveSign, Dyadic, IsolatingInterval, SturmSequence, descartes_root_free, isolate_by_descartes,
-    isolate_roots_in, refine_root,
+    AdaptiveSign, Dyadic, IsolatingInterval, SturmSequence, descartes_root_free, isolate_by_descartes, isolate_roots_in,
 };
 use crate::series::TaylorModel;
 use rug::float::Round;
@@ -165,19 +164,14 @@ impl Band {
         self.signs.sign_at(x)
     }
 
-    /// Halve the bracket, keeping the root.
-    fn bisect(&self, e: &mut Event) {
-        let sa = self.sign(&e.lo);
-        let mut m = e.lo.midpoint(&e.hi);
-        if self.sign(&m) == 0 {
-            // m is the root itself: shrink around it by a tiny margin
-            m = m.midpoint(&e.hi);
-        }
-        if self.sign(&m) == sa {
-            e.lo = m;
-        } else {
-            e.hi = m;
-        }
+    /// Narrow the bracket to about `bits` relative bits, keeping the root
+    /// (Newton's points, proved by signs: [`AdaptiveSign::refine_bracket`]).
+    fn narrow(&self, e: &mut Event, bits: u32) {
+        let iso = IsolatingInterval {
+            lo: e.lo.clone(),
+            hi: e.hi.clone(),
+        };
+        (e.lo, e.hi) = self.signs.refine_bracket(&iso, bits);
     }
 }
 
@@ -239,16 +233,20 @@ fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
             });
         }
     }
-    // make the brackets pairwise disjoint (roots of P − E and P + E differ)
+    // make the brackets pairwise disjoint (roots of P − E and P + E differ,
+    // by about 2E/|P'|, so the bits asked double until they part)
+    let mut bits = vec![0u32; events.len()];
     loop {
-        events.sort_by_key(|a| a.lo.to_rational());
+        let mut order: Vec<usize> = (0..events.len()).collect();
+        order.sort_by_key(|&i| events[i].lo.to_rational());
+        events = order.iter().map(|&i| events[i].clone()).collect();
+        bits = order.iter().map(|&i| bits[i]).collect();
         let overlap = (0..events.len().saturating_sub(1)).find(|&i| lt(&events[i + 1].lo, &events[i].hi));
         let Some(i) = overlap else { break };
         for j in [i, i + 1] {
             let band = &bands[usize::from(events[j].kind < 0)];
-            let mut e = events[j].clone();
-            band.bisect(&mut e);
-            events[j] = e;
+            bits[j] = (2 * bits[j]).max(8);
+            band.narrow(&mut events[j], bits[j]);
         }
     }
     let mut sign = p0.cmp0() as i32;
@@ -285,12 +283,9 @@ fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
         // refine both edges, then check the component's theorems exactly
         let refine = |e: &Event| {
             let band = &bands[usize::from(e.kind < 0)];
-            let iso = IsolatingInterval {
-                lo: e.lo.clone(),
-                hi: e.hi.clone(),
-            };
-            let r = refine_root(&band.poly, &iso, rel_bits + 4);
-            (r.lo.to_rational().expect("finite"), r.hi.to_rational().expect("finite"))
+            let mut e = e.clone();
+            band.narrow(&mut e, rel_bits + 4);
+            (e.lo.to_rational(), e.hi.to_rational())
         };
         let (l, _) = refine(enter);
         let (_, r) = refine(exit);

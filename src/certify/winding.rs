@@ -29,6 +29,9 @@ const MAX_DEPTH: u32 = 48;
 const MAX_POINTS: usize = 100_000;
 /// Precision of the bounds.
 const BOUND: u32 = 64;
+/// Bits of cancellation from G_0 down to |P| on the circle the first try
+/// allows (measured: 7 to 39 bits for 3 to 20 modes of the cone).
+const FIRST_CANCELLATION: f64 = 64.0;
 
 /// A complex number as two MPFR floats.
 #[derive(Clone)]
@@ -148,13 +151,30 @@ pub(super) fn winding_count(n: &[Integer], ebar: &Integer, rho: &Rational) -> Op
     if ebar_up <= 0 {
         return None;
     }
-    // precision: the cancellation from G_0 = Σ|n_k|ρ̄^k down to E, and 40 bits more
+    // precision: the vertices need the cancellation from G_0 = Σ|n_k|ρ̄^k
+    // down to |P| on the circle, which is far less than down to E (for 20
+    // modes about 40 bits against 320); so a low precision is tried first,
+    // and the cancellation down to E, which always suffices, only when a
+    // vertex is not resolved there
     let range = Float::with_val(BOUND, &g[0] / &ebar_up).log2().to_f64();
     let extra = (d as f64).log2().ceil() + 40.0;
-    let prec = (range.max(0.0) + extra).ceil().max(64.0) as u32;
+    let full = (range.max(0.0) + extra).ceil().max(64.0) as u32;
+    let first = (extra + FIRST_CANCELLATION).ceil() as u32;
+    if first < full
+        && let Some(count) = count_at(n, &g, &ebar_up, rho, &rho_bar, first)
+    {
+        return Some(count);
+    }
+    count_at(n, &g, &ebar_up, rho, &rho_bar, full)
+}
+
+/// The count of [`winding_count`] with every vertex computed at `prec` bits,
+/// or `None` when a vertex or an arc is not resolved at that precision.
+fn count_at(n: &[Integer], g: &[Float], ebar_up: &Float, rho: &Rational, rho_bar: &Float, prec: u32) -> Option<usize> {
+    let d = n.len();
     let unit = Float::with_val(BOUND, 1) >> prec as i32;
     let gamma = bound_mul(&Float::with_val(BOUND, 16 * d as u64 + 16), &unit);
-    let shift = bound_mul(&bound_mul(&Float::with_val(BOUND, 2), &unit), &rho_bar);
+    let shift = bound_mul(&bound_mul(&Float::with_val(BOUND, 2), &unit), rho_bar);
     let m = TAYLOR_TERMS.min(d - 1);
     // err_j ≥ |T̂_j − T_j(z_a)|: rounding (γ G_j, which covers the rounding of
     // the coefficients too) and the rounded point ((j+1) G_{j+1} |z̃ − z|)
@@ -178,7 +198,7 @@ pub(super) fn winding_count(n: &[Integer], ebar: &Integer, rho: &Rational) -> Op
                 let s = t[0].abs_down();
                 let mut s = Float::with_val_round(BOUND, &s - &err[0], Round::Down).0;
                 s.sub_assign_round_down(&err[0]);
-                s.sub_assign_round_down(&ebar_up);
+                s.sub_assign_round_down(ebar_up);
                 s
             };
             if size_lo <= 0 {
@@ -271,6 +291,31 @@ mod tests {
         assert_eq!(winding_count(&p, &e, &Rational::from((1, 2))), Some(4));
         assert_eq!(winding_count(&p, &e, &Rational::from((1, 8))), Some(3));
         assert_eq!(winding_count(&p, &e, &Rational::from((1, 16))), Some(0));
+    }
+
+    /// 2^40 (10u − 9)^40: on |u| = 1, |P(1)| = 2^40 against G_0 = 2^40·19^40
+    /// ≈ 2^210, more cancellation than the first precision allows; the full
+    /// precision counts the 40 zeros at 9/10.
+    #[test]
+    fn a_circle_near_many_zeros_is_counted_at_the_full_precision() {
+        let mut p = vec![Integer::from(1) << 40u32];
+        for _ in 0..40 {
+            let mut out = vec![Integer::new(); p.len() + 1];
+            for (i, a) in p.iter().enumerate() {
+                out[i] -= Integer::from(a * 9u32);
+                out[i + 1] += Integer::from(a * 10u32);
+            }
+            p = out;
+        }
+        let e = Integer::from(1);
+        let rho = Rational::from(1);
+        let rho_bar = Float::with_val(BOUND, 1) + (Float::with_val(BOUND, 1) >> 32u32);
+        let g = absolute_taylor(&p, &rho_bar);
+        let first = ((p.len() as f64).log2().ceil() + 40.0 + FIRST_CANCELLATION).ceil() as u32;
+        let e_up = Float::with_val(BOUND, &e);
+        assert_eq!(count_at(&p, &g, &e_up, &rho, &rho_bar, first), None);
+        assert_eq!(winding_count(&p, &e, &rho), Some(40));
+        assert_eq!(winding_count(&p, &e, &Rational::from((4, 5))), Some(0));
     }
 
     #[test]

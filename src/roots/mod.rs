@@ -191,6 +191,8 @@ pub struct AdaptiveSign {
     coeff_bits: u32,
     /// Enclosures at rising precision, built on first use.
     ladder: std::cell::RefCell<Vec<IntervalPoly>>,
+    /// The derivative's coefficients, for Newton's steps, built on first use.
+    derivative: std::cell::OnceCell<Vec<Integer>>,
 }
 
 /// The first precision of the ladder of [`AdaptiveSign`].
@@ -204,6 +206,7 @@ impl AdaptiveSign {
             poly,
             coeff_bits,
             ladder: std::cell::RefCell::new(Vec::new()),
+            derivative: std::cell::OnceCell::new(),
         }
     }
 
@@ -346,72 +349,12 @@ pub struct RootEnclosure {
 /// ```
 pub fn refine_root(p: &[Integer], iso: &IsolatingInterval, rel_bits: u32) -> RootEnclosure {
     let signs = AdaptiveSign::new(p.to_vec());
-    let deriv: Vec<Integer> = p
-        .iter()
-        .enumerate()
-        .skip(1)
-        .map(|(k, c)| Integer::from(c * k as u32))
-        .collect();
-    let mut a = iso.lo.clone();
-    let mut b = iso.hi.clone();
-    let sa = signs.sign_at(&a);
-    debug_assert!(sa != 0);
-    let point = |d: &Dyadic| RootEnclosure {
-        lo: d.to_float(64),
-        hi: d.to_float(64),
-    };
-    let goal = rel_bits + 32;
-    loop {
-        let (ar, br) = (a.to_rational(), b.to_rational());
-        let width = Rational::from(&br - &ar);
-        let scale = if ar > 0 { ar.clone() } else { Rational::from(1) };
-        // bits of the bracket relative to its scale
-        let known = relative_bits(&width, &scale);
-        if known >= i64::from(goal) {
-            break;
-        }
-        if known >= 4 {
-            let work = ((2 * known + 64) as u32).min(goal + 64);
-            let mid = a.midpoint(&b).to_float(work);
-            if let Some(x) = newton_step(p, &deriv, &mid, work) {
-                let half_bits = (2 * known - 8).clamp(known + 1, i64::from(goal)) as i32;
-                let delta = Float::with_val(work, rational_to_float(&scale, work) >> (half_bits + 1));
-                let l = dyadic_of_float(&Float::with_val_round(work, &x - &delta, Round::Down).0);
-                let r = dyadic_of_float(&Float::with_val_round(work, &x + &delta, Round::Up).0);
-                let (lr, rr) = (l.to_rational(), r.to_rational());
-                if ar < lr && lr < rr && rr < br {
-                    let sl = signs.sign_at(&l);
-                    if sl == 0 {
-                        return point(&l);
-                    }
-                    if sl != sa {
-                        b = l;
-                    } else {
-                        let sr = signs.sign_at(&r);
-                        if sr == 0 {
-                            return point(&r);
-                        }
-                        a = l;
-                        if sr != sa {
-                            b = r;
-                            continue;
-                        }
-                        a = r;
-                    }
-                }
-            }
-        }
-        // bisection
-        let m = a.midpoint(&b);
-        let sm = signs.sign_at(&m);
-        if sm == 0 {
-            return point(&m);
-        }
-        if sm == sa {
-            a = m;
-        } else {
-            b = m;
-        }
+    let (a, b) = signs.refine_bracket(iso, rel_bits);
+    if a == b {
+        return RootEnclosure {
+            lo: a.to_float(64),
+            hi: a.to_float(64),
+        };
     }
     // exact endpoints: the precision holds both mantissas
     let prec = 64
@@ -420,6 +363,93 @@ pub fn refine_root(p: &[Integer], iso: &IsolatingInterval, rel_bits: u32) -> Roo
     RootEnclosure {
         lo: a.to_float(prec),
         hi: b.to_float(prec),
+    }
+}
+
+impl AdaptiveSign {
+    /// The bracket `(lo, hi)` of one root of the polynomial (nonzero sign at
+    /// `lo`, the other sign at `hi`) narrowed as [`refine_root`] narrows it,
+    /// every sign through this evaluator's ladder.  Returns the narrowed
+    /// dyadic ends, or one point twice when a point tried is the root itself.
+    ///
+    /// ```
+    /// use amdm::roots::{AdaptiveSign, Dyadic, IsolatingInterval};
+    /// use rug::{Integer, Rational};
+    /// // x² − 2 on (1, 2]: √2 to 100 bits and more
+    /// let p = AdaptiveSign::new(vec![Integer::from(-2), Integer::new(), Integer::from(1)]);
+    /// let iso = IsolatingInterval { lo: Dyadic::power_of_two(0), hi: Dyadic::power_of_two(1) };
+    /// let (a, b) = p.refine_bracket(&iso, 100);
+    /// let (a, b) = (a.to_rational(), b.to_rational());
+    /// assert!(Rational::from(&a * &a) < 2 && Rational::from(&b * &b) > 2);
+    /// assert!(Rational::from(&b - &a) < Rational::from((1, 1u128 << 100)));
+    /// ```
+    pub fn refine_bracket(&self, iso: &IsolatingInterval, rel_bits: u32) -> (Dyadic, Dyadic) {
+        let p = &self.poly;
+        let deriv = self.derivative.get_or_init(|| {
+            p.iter()
+                .enumerate()
+                .skip(1)
+                .map(|(k, c)| Integer::from(c * k as u32))
+                .collect()
+        });
+        let mut a = iso.lo.clone();
+        let mut b = iso.hi.clone();
+        let sa = self.sign_at(&a);
+        debug_assert!(sa != 0);
+        let goal = rel_bits + 32;
+        loop {
+            let (ar, br) = (a.to_rational(), b.to_rational());
+            let width = Rational::from(&br - &ar);
+            let scale = if ar > 0 { ar.clone() } else { Rational::from(1) };
+            // bits of the bracket relative to its scale
+            let known = relative_bits(&width, &scale);
+            if known >= i64::from(goal) {
+                break;
+            }
+            if known >= 4 {
+                let work = ((2 * known + 64) as u32).min(goal + 64);
+                let mid = a.midpoint(&b).to_float(work);
+                if let Some(x) = newton_step(p, deriv, &mid, work) {
+                    let half_bits = (2 * known - 8).clamp(known + 1, i64::from(goal)) as i32;
+                    let delta = Float::with_val(work, rational_to_float(&scale, work) >> (half_bits + 1));
+                    let l = dyadic_of_float(&Float::with_val_round(work, &x - &delta, Round::Down).0);
+                    let r = dyadic_of_float(&Float::with_val_round(work, &x + &delta, Round::Up).0);
+                    let (lr, rr) = (l.to_rational(), r.to_rational());
+                    if ar < lr && lr < rr && rr < br {
+                        let sl = self.sign_at(&l);
+                        if sl == 0 {
+                            return (l.clone(), l);
+                        }
+                        if sl != sa {
+                            b = l;
+                        } else {
+                            let sr = self.sign_at(&r);
+                            if sr == 0 {
+                                return (r.clone(), r);
+                            }
+                            a = l;
+                            if sr != sa {
+                                b = r;
+                                continue;
+                            }
+                            a = r;
+                        }
+                    }
+                }
+            }
+            // bisection
+            let m = a.midpoint(&b);
+            let sm = self.sign_at(&m);
+            if sm == 0 {
+                return (m.clone(), m);
+            }
+            if sm == sa {
+                a = m;
+            } else {
+                b = m;
+            }
+        }
+        (a, b)
     }
 }
 
