@@ -113,6 +113,17 @@ fn eval_with_derivative(coeffs: &[Float], z: &Complex) -> (Complex, Complex) {
     (p, dp)
 }
 
+/// Σ|c_k| |z|^k at 64 bits (`abs_coeffs` holds the |c_k|), rounded up.
+fn absolute_value(abs_coeffs: &[Float], z: &Complex) -> Float {
+    use rug::float::Round;
+    let r = Float::with_val_round(64, z.abs(), Round::Up).0;
+    let mut acc = Float::new(64);
+    for c in abs_coeffs.iter().rev() {
+        acc.mul_add_round(&r, c, Round::Up);
+    }
+    acc
+}
+
 /// Initial guesses on the Newton-polygon circles.
 fn initial_guesses(coeffs: &[Float], prec: u32) -> Vec<Complex> {
     let d = coeffs.len() - 1;
@@ -187,6 +198,12 @@ pub fn all_roots(p: &[Integer], prec: u32) -> Vec<Complex> {
     let d = z.len();
     let mut done = vec![false; d];
     let tol_bits = prec.saturating_sub(12) as i32;
+    // |p(z)| at the rounding level of Σ|c_k||z|^k: z is a root of a
+    // polynomial within that of p, and Aberth's step cannot shrink further
+    // (a double root converges only linearly, to half the bits, and the
+    // relative-step test alone then ran all 2000 rounds: 1 s for d = 38)
+    let abs_coeffs: Vec<Float> = coeffs.iter().map(|c| Float::with_val(64, c.abs_ref())).collect();
+    let level_bits = prec.saturating_sub(8 + 2 * (usize::BITS - d.leading_zeros())) as i32;
     for _ in 0..2000 {
         if done.iter().all(|&x| x) {
             break;
@@ -196,7 +213,7 @@ pub fn all_roots(p: &[Integer], prec: u32) -> Vec<Complex> {
                 continue;
             }
             let (pz, dpz) = eval_with_derivative(&coeffs, &z[i]);
-            if pz.re.is_zero() && pz.im.is_zero() {
+            if pz.re.is_zero() && pz.im.is_zero() || pz.abs() <= absolute_value(&abs_coeffs, &z[i]) >> level_bits {
                 done[i] = true;
                 continue;
             }
