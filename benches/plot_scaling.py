@@ -3,7 +3,8 @@
 seconds of `amdm solve` against digits (3 modes) and against modes (20
 digits), one line per binary.  Standard library only.
 
-Usage: benches/plot_scaling.py benches/data/scaling.csv docs/performance.svg
+Usage: benches/plot_scaling.py benches/data/scaling.csv docs/performance.svg [BINARY ...]
+(only the binaries named, when any are)
 """
 import csv
 import math
@@ -42,10 +43,12 @@ def panel(x0, title, xlabel, curves, xticks, yticks):
 
 
 def main():
-    src, dst = sys.argv[1], sys.argv[2]
+    src, dst, only = sys.argv[1], sys.argv[2], set(sys.argv[3:])
     digits, modes = {}, {}
     with open(src) as f:
         for row in csv.DictReader(f):
+            if only and row["binary"] not in only:
+                continue
             d, m, s = int(row["digits"]), int(row["modes"]), float(row["seconds"])
             if m == 3:
                 digits.setdefault(row["binary"], []).append((d, s))

@@ -1,7 +1,7 @@
 #!/bin/sh
 # Whole-process CPU time (user, /usr/bin/time) of `amdm solve` on the paper's
 # rocket (cone α = 1/4, free-free) against digits (3 modes) and modes (6, 12,
-# 20 at 20 digits; 20 is the command line's cap): the median of
+# 24 at 20 digits; 24 is the command line's cap): the median of
 # REPS runs per point, as CSV on stdout (binary, digits, modes, seconds).
 # Usage: benches/scaling.sh [BINARY] [REPS]
 bin=${1:-target/release/amdm}
@@ -15,6 +15,6 @@ point() {
 for d in 10 20 50 100 200 300; do
   echo "$(basename "$bin"),$d,3,$(point "$d" 3)"
 done
-for m in 6 12 20; do
+for m in 6 12 24; do
   echo "$(basename "$bin"),20,$m,$(point 20 "$m")"
 done

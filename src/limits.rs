@@ -23,8 +23,8 @@ pub const MAX_DIGITS: u32 = 1000;
 
 /// Largest number of significant digits of a certified result (solve, mode,
 /// sweep; critical: [`MAX_CRITICAL_DIGITS`]): `solve --digits 1000` takes about 9 s (three modes) and
-/// `solve --modes 20 --digits 1000` 85 s (CPU seconds on the reference
-/// machine), within 21 MB.
+/// `solve --modes 24 --digits 1000` 116 s (CPU seconds on the reference
+/// machine), within 18 MB.
 pub const MAX_CERTIFIED_DIGITS: u32 = 1000;
 
 /// Largest number of significant digits of a critical thrust (`critical
@@ -34,8 +34,15 @@ pub const MAX_CERTIFIED_DIGITS: u32 = 1000;
 pub const MAX_CRITICAL_DIGITS: u32 = 300;
 
 /// Largest number of modes of one request (solve, convergence, sweep,
-/// critical) and the highest mode number of `mode --mode`.
+/// critical): `solve --modes 24` takes 0.8 s and `solve --modes 24 --digits
+/// 1000` 116 s (CPU seconds on the reference machine), within 18 MB.
 pub const MAX_MODES: usize = 24;
+
+/// The highest mode number of `mode --mode`: the shape comes from the plain
+/// series, which for the rocket finds 22 positive roots at most (`mode --mode
+/// 24` stopped there even with `--max-terms 1000`); `mode --mode 20` takes
+/// 4.7 s within 34 MB.
+pub const MAX_MODE_NUMBER: usize = 20;
 
 /// Largest |λ2| of any thrust (`--thrust`, the sweep's ends, `critical
 /// --max-thrust`): the order the series needs grows with |λ2| (`solve
@@ -135,7 +142,8 @@ pub const MAX_FILE_NAME_BYTES: usize = 255;
 pub fn summary() -> String {
     let (wn, wd) = MIN_CRITICAL_WINDOW;
     let rows = [
-        ("--modes, --mode".to_string(), format!("≤ {MAX_MODES}")),
+        ("--modes".to_string(), format!("≤ {MAX_MODES}")),
+        ("--mode".to_string(), format!("≤ {MAX_MODE_NUMBER}")),
         (
             "--digits".into(),
             if MAX_DIGITS > MAX_CERTIFIED_DIGITS {

@@ -325,7 +325,7 @@ fn requests_beyond_the_limits_are_refused_up_front_with_the_limit() {
             "--to",
             "--time-limit",
         ),
-        (vec!["mode", "--mode", "50", "--samples", "100000"], "--mode", "24"),
+        (vec!["mode", "--mode", "50", "--samples", "100000"], "--mode", "20"),
         (
             vec!["sweep", "--thrust-from", "0", "--thrust-to", "10", "--steps", "10000"],
             "--steps",
@@ -345,6 +345,7 @@ fn requests_beyond_the_limits_are_refused_up_front_with_the_limit() {
             "1400",
         ),
         (vec!["critical", "--max-thrust", "1e-10000"], "--max-thrust", "128 bits"),
+        (vec!["critical", "--modes", "24"], "--modes", "at most 23 modes"),
         (vec!["critical", "--max-thrust", "1/1000"], "--max-thrust", "1/100"),
         (vec!["solve", "--left", &stiff], "--left", "128 bits"),
     ];
@@ -368,14 +369,13 @@ fn help_lists_the_limits() {
     let (code, out, _) = amdm(&["--help"]);
     assert_eq!(code, 0);
     assert!(out.contains("Limits"), "{out}");
-    for needle in [
-        "--modes, --mode",
-        "≤ 20",
-        "|λ2| ≤ 1000",
-        "128 bits",
-        "--time-limit",
-        "default 300 s",
-    ] {
+    let row = |flag: &str, limit: &str| {
+        out.lines()
+            .any(|l| l.split_whitespace().next() == Some(flag) && l.contains(limit))
+    };
+    assert!(row("--modes", "≤ 24"), "{out}");
+    assert!(row("--mode", "≤ 20"), "{out}");
+    for needle in ["|λ2| ≤ 1000", "128 bits", "--time-limit", "default 300 s"] {
         assert!(out.contains(needle), "{needle} missing from --help");
     }
     let (_, out, _) = amdm(&["sweep", "--help"]);

@@ -141,10 +141,10 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
     if a.mode == 0 {
         return Err(Error::invalid("--mode", "modes are numbered from 1"));
     }
-    if a.mode > amdm::limits::MAX_MODES {
+    if a.mode > amdm::limits::MAX_MODE_NUMBER {
         return Err(Error::too_large(
             "--mode",
-            format!("at most mode {}", amdm::limits::MAX_MODES),
+            format!("at most mode {}", amdm::limits::MAX_MODE_NUMBER),
         ));
     }
     if !shape_is_piecewise(&b.problem) {

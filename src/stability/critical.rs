@@ -622,6 +622,18 @@ pub fn check_options(o: &CriticalOptions) -> Result<()> {
             "a coalescence needs at least 2 modes",
         ));
     }
+    // both routes follow one mode above the last asked, so that a pair
+    // meeting there is seen; refused here, not as a request for one more
+    // mode than was given
+    if o.modes >= crate::limits::MAX_MODES {
+        return Err(AmdmError::limit_exceeded(
+            Parameter::Modes,
+            format!(
+                "at most {} modes (the search follows one mode above the last)",
+                crate::limits::MAX_MODES - 1
+            ),
+        ));
+    }
     Ok(())
 }
 
