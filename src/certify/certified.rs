@@ -288,9 +288,8 @@ fn first_range(problem: &Problem, lambda2: &Rational, modes: usize) -> Rational 
 ///   that precision, the least the 96-bit pass would hand on: it then saves
 ///   the coarse pass (the default 3 modes, 20 digits: one model instead of
 ///   two).  Otherwise, or when the 96-bit pass is itself predicted to be
-///   the answer (the digits' bits + 28 above 3/4 of the cancellation, the
-///   loss its widths showed: few digits), 96 bits, as before the
-///   prediction.
+///   the answer (the digits' bits + 28 above the cancellation: few
+///   digits), 96 bits, as before the prediction.
 ///
 /// A prediction, not a bound: a pass that falls short costs one more pass
 /// (with the precision its bound shows lacking, or the fine pass), never a
@@ -306,10 +305,11 @@ fn first_precision(problem: &Problem, lambda: &Rational, modes: usize, target_bi
     if separate >= 160 {
         return separate;
     }
-    // a 96-bit pass predicted to be the answer already (few digits); the
-    // loss its widths show is below the disc's cancellation (41 bits of
-    // 43.5 predicted for the default range, at most 40 of 52 for 4 modes)
-    if 0.75 * cancellation + f64::from(target_bits + ANSWER_MARGIN_BITS) <= 96.0 {
+    // a 96-bit pass predicted to be the answer already (few digits): the
+    // loss its widths show is about the cancellation (41 bits of 43.5
+    // predicted for the default range; with 3/4 of it, 10 digits took a
+    // 96-bit pass that fell short and a fine pass)
+    if cancellation + f64::from(target_bits + ANSWER_MARGIN_BITS) <= 96.0 {
         return 96;
     }
     let answer = (cancellation + f64::from(target_bits + FINE_MARGIN_BITS + 8)).ceil() as u32;
