@@ -1,7 +1,8 @@
 //! Criterion benchmarks of the certified path (the speeds quoted in the README):
 //! 30 certified digits for the first 3 modes at α = 0.05, the complete cone,
-//! the cone 2^-70 short of sharp under base thrust, and how the default rocket's cost grows with the digits asked (10, 20, 30, 100;
-//! benches/scaling.sh measures the whole process up to 300 digits and 24 modes).
+//! the cone 2^-70 short of sharp under base thrust, how the default rocket's
+//! cost grows with the digits asked (10, 20, 30, 100, 300), and 24 modes, the
+//! command line's cap (benches/scaling.sh measures the whole process).
 //!
 //! Run with `cargo bench --bench certify`; the figures quoted in the README
 //! came from here.
@@ -63,11 +64,15 @@ fn benches(c: &mut Criterion) {
         b.iter(|| run_at(&near_sharp, &Rational::from(1), &options(3, 30)))
     });
     let rocket = cone(Rational::from((3, 4)), EndCondition::Free);
-    for digits in [10, 20, 30, 100] {
+    for digits in [10, 20, 30, 100, 300] {
         g.bench_function(format!("alpha 1/4, 3 modes, {digits} digits"), |b| {
             b.iter(|| run(&rocket, &options(3, digits)))
         });
     }
+    // the command line's cap of modes
+    g.bench_function("alpha 1/4, 24 modes, 20 digits", |b| {
+        b.iter(|| run(&rocket, &options(24, 20)))
+    });
     g.finish();
 }
 
