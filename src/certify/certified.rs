@@ -780,6 +780,51 @@ impl Certificate {
             precision: self.truncation.precision,
         }
     }
+
+    /// [`Certificate::last_pass`] with the precision lowered by the bits the
+    /// pass had to spare at `digits` digits: the narrowest of its certified
+    /// enclosures against the width a pass needs to be the answer (the
+    /// digits' bits + `ANSWER_MARGIN_BITS`), less 8 bits of slack.  Along a
+    /// sweep the next thrust loses about as many bits, so its one pass stays
+    /// the answer at less cost.  The last pass itself when the enclosures
+    /// came from local models (their widths say nothing of the pass's
+    /// precision) or when a mode is not certified.
+    ///
+    /// ```
+    /// use amdm::boundary::{EndCondition, Problem};
+    /// use amdm::certify::{certify, CertifyOptions};
+    /// use amdm::model::{Beam, Taper, ThrustModel};
+    /// use rug::Rational;
+    /// let beam = Beam::preset(Taper::Cone, Rational::from((3, 4))).unwrap();
+    /// let problem = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
+    /// let o = CertifyOptions { modes: 4, digits: 10, max_terms: 400, lambda1_degree: None };
+    /// let c = certify(&problem, &Rational::from(5), &o).unwrap();
+    /// let (last, lean) = (c.last_pass(), c.lean_pass(10));
+    /// assert_eq!(lean.lambda1_range, last.lambda1_range);
+    /// assert!(lean.precision < last.precision);
+    /// ```
+    pub fn lean_pass(&self, digits: u32) -> FirstPass {
+        let last = self.last_pass();
+        if self.truncation.local.is_some() || self.modes.is_empty() || !self.modes.iter().all(|m| m.certified) {
+            return last;
+        }
+        let narrowest = self
+            .modes
+            .iter()
+            .map(|m| {
+                let lo = m.bounds.lambda1_lo.to_rational().unwrap_or_default();
+                let hi = m.bounds.lambda1_hi.to_rational().unwrap_or_default();
+                -width_bits(&lo, &hi)
+            })
+            .min()
+            .unwrap_or(0);
+        let needed = i64::from(crate::roots::bits_for_digits(digits) + 1 + ANSWER_MARGIN_BITS);
+        let spare = (narrowest - needed - 8).clamp(0, i64::from(last.precision.saturating_sub(96)));
+        FirstPass {
+            precision: last.precision - spare as u32,
+            ..last
+        }
+    }
 }
 
 /// [`certify`] with the first pass at `start` instead of the predicted range

@@ -254,7 +254,7 @@ fn point_from(
         lambda1_degree: cert.truncation.lambda1_degree,
         modes: all,
     };
-    Ok((point, cert.last_pass()))
+    Ok((point, cert.lean_pass(o.digits)))
 }
 
 /// The sweep over the whole grid, in parallel (rayon) with the `parallel`
