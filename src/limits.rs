@@ -46,7 +46,8 @@ pub const MAX_MODE_NUMBER: usize = 20;
 
 /// Largest |λ2| of any thrust (`--thrust`, the sweep's ends, `critical
 /// --max-thrust`): the order the series needs grows with |λ2| (`solve
-/// --thrust 1000` takes 20 s, `--thrust -10000` took 141 s).
+/// --thrust 1000` takes 0.5 s, 6 s before Aberth stopped at the rounding
+/// level, and `--thrust -10000` took 141 s).
 pub const MAX_THRUST: u32 = 1000;
 
 /// Smallest positive end of the critical-thrust search window.

@@ -245,7 +245,7 @@ fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
         let Some(i) = overlap else { break };
         for j in [i, i + 1] {
             let band = &bands[usize::from(events[j].kind < 0)];
-            bits[j] = (2 * bits[j]).max(8);
+            bits[j] = bits[j].saturating_mul(2).max(8);
             band.narrow(&mut events[j], bits[j]);
         }
     }

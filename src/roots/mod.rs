@@ -394,9 +394,13 @@ impl AdaptiveSign {
         });
         let mut a = iso.lo.clone();
         let mut b = iso.hi.clone();
+        if a == b {
+            // a bracket narrowed to the root itself before
+            return (a, b);
+        }
         let sa = self.sign_at(&a);
         debug_assert!(sa != 0);
-        let goal = rel_bits + 32;
+        let goal = rel_bits.saturating_add(32);
         loop {
             let (ar, br) = (a.to_rational(), b.to_rational());
             let width = Rational::from(&br - &ar);
