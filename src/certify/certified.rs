@@ -247,6 +247,12 @@ pub fn power_of_two_at_least(x: &Float) -> Rational {
     r
 }
 
+/// The relative bits of λ1 a pass aims at for `digits` digits of Ω: those
+/// of the digits and one more.
+fn target_bits_for(digits: u32) -> u32 {
+    crate::roots::bits_for_digits(digits) + 1
+}
+
 /// A first λ1 range Λ, a power of two, from the WKB count of the K-th
 /// eigenvalue: λ_K = Ω_K² ≈ k⁴ (+ |λ2| k² for the axial load, either sign)
 /// with k = (K + δ)π/L, L the wave length of [`wave_length_of`].  δ = 1/2 is
@@ -818,7 +824,7 @@ impl Certificate {
             })
             .min()
             .unwrap_or(0);
-        let needed = i64::from(crate::roots::bits_for_digits(digits) + 1 + ANSWER_MARGIN_BITS);
+        let needed = i64::from(target_bits_for(digits) + ANSWER_MARGIN_BITS);
         let spare = (narrowest - needed - 8).clamp(0, i64::from(last.precision.saturating_sub(96)));
         FirstPass {
             precision: last.precision - spare as u32,
@@ -925,7 +931,7 @@ fn certify_in_passes(
         return Err(AmdmError::invalid(Parameter::Thrust, why.to_string()));
     }
     let rigid = zero_root_order(problem, lambda2, sharp);
-    let target_bits = crate::roots::bits_for_digits(o.digits) + 1;
+    let target_bits = target_bits_for(o.digits);
     // coarse passes: find Λ with λ_K ≤ Λ/2 and the bits the cancellation costs
     let (mut lambda, mut coarse_prec) = match start {
         Some(s) => (s.lambda1_range.clone(), s.precision),
@@ -1124,7 +1130,7 @@ fn finish(
     failure: Option<ProofStop>,
     local: Option<(&Refiner<'_>, LocalRefinement)>,
 ) -> Certificate {
-    let target_bits = i64::from(crate::roots::bits_for_digits(o.digits)) + 1;
+    let target_bits = i64::from(target_bits_for(o.digits));
     let out_prec = target_bits as u32 + 64;
     let determinant = pass.as_ref().map(|p| p.determinant.clone());
     // the rest of the spectrum from the same model, and the one numbering
@@ -1279,13 +1285,12 @@ mod tests {
     #[test]
     fn the_first_precision_follows_the_route() {
         let p = free_free(Taper::Cone, (3, 4));
-        let target = |digits| crate::roots::bits_for_digits(digits) + 1;
         let range = first_range(&p, &Rational::new(), 3);
-        let default = first_precision(&p, &range, 3, target(20));
-        assert!(default > target(20) + ANSWER_MARGIN_BITS, "{default}");
-        assert_eq!(first_precision(&p, &range, 3, target(300)), 96);
+        let default = first_precision(&p, &range, 3, target_bits_for(20));
+        assert!(default > target_bits_for(20) + ANSWER_MARGIN_BITS, "{default}");
+        assert_eq!(first_precision(&p, &range, 3, target_bits_for(300)), 96);
         let range20 = first_range(&p, &Rational::new(), 20);
-        let many = first_precision(&p, &range20, 20, target(20));
+        let many = first_precision(&p, &range20, 20, target_bits_for(20));
         assert!((300..600).contains(&many), "{many}");
     }
 }

@@ -147,6 +147,8 @@ struct Event {
     kind: i32,
     lo: Dyadic,
     hi: Dyadic,
+    /// The relative bits the bracket was last narrowed to (0: as isolated).
+    bits: u32,
 }
 
 struct Band {
@@ -172,6 +174,7 @@ impl Band {
             hi: e.hi.clone(),
         };
         (e.lo, e.hi) = self.signs.refine_bracket(&iso, bits);
+        e.bits = bits;
     }
 }
 
@@ -230,23 +233,20 @@ fn walk(s: &Scaled, wanted: usize, end: &Dyadic, rel_bits: u32) -> Walk {
                 kind,
                 lo: iso.lo,
                 hi: iso.hi,
+                bits: 0,
             });
         }
     }
     // make the brackets pairwise disjoint (roots of P − E and P + E differ,
     // by about 2E/|P'|, so the bits asked double until they part)
-    let mut bits = vec![0u32; events.len()];
     loop {
-        let mut order: Vec<usize> = (0..events.len()).collect();
-        order.sort_by_key(|&i| events[i].lo.to_rational());
-        events = order.iter().map(|&i| events[i].clone()).collect();
-        bits = order.iter().map(|&i| bits[i]).collect();
+        events.sort_by_key(|a| a.lo.to_rational());
         let overlap = (0..events.len().saturating_sub(1)).find(|&i| lt(&events[i + 1].lo, &events[i].hi));
         let Some(i) = overlap else { break };
         for j in [i, i + 1] {
             let band = &bands[usize::from(events[j].kind < 0)];
-            bits[j] = bits[j].saturating_mul(2).max(8);
-            band.narrow(&mut events[j], bits[j]);
+            let bits = events[j].bits.saturating_mul(2).max(8);
+            band.narrow(&mut events[j], bits);
         }
     }
     let mut sign = p0.cmp0() as i32;
