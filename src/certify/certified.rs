@@ -409,7 +409,7 @@ fn run_pass(
     lambda2: &Rational,
     o: &CertifyOptions,
     set: PassSettings<'_>,
-    brackets: Option<&[(Rational, Rational)]>,
+    brackets: Option<&Bracketed>,
 ) -> std::result::Result<Pass, ModelFailure> {
     let PassSettings {
         lambda,
@@ -547,16 +547,30 @@ pub(super) fn refine_in_bracket(m: &LocalModel, lo: &Rational, hi: &Rational) ->
     None
 }
 
+/// What an earlier pass proved about the first eigenvalues, in u of the pass
+/// that narrows them: the i-th is the only eigenvalue in `brackets[i]`, and no
+/// eigenvalue lies in (`brackets.last().1`, `gap_top`).
+struct Bracketed {
+    brackets: Vec<(Rational, Rational)>,
+    /// The top of the proved root-free gap above the last bracket: what the
+    /// spectrum's circle is placed below (docs/method.md §5.7).
+    gap_top: Rational,
+}
+
 /// The pass's proof by local refinement: the i-th eigenvalue is the only one in
-/// `brackets[i]` (u of this pass), each narrowed by [`refine_in_bracket`].
-fn refine_locally(det: &TaylorModel, rigid: usize, brackets: &[(Rational, Rational)]) -> RootProof {
+/// `brackets[i]` (u of this pass), each narrowed by [`refine_in_bracket`]; the
+/// gap above them is the earlier pass's, as a property of D (not of this
+/// model), so `next_event` is its top, never `None` (which would claim the gap
+/// up to the end of this pass's range).
+fn refine_locally(det: &TaylorModel, rigid: usize, bracketed: &Bracketed) -> RootProof {
+    let brackets = &bracketed.brackets;
     let fail = |why: ProofStop| RootProof {
         roots: Vec::new(),
         stopped: Some(why),
         range_exhausted: false,
         bound: Rational::new(),
         scale: Rational::new(),
-        next_event: None,
+        next_event: Some(Rational::new()),
     };
     let Some(m) = LocalModel::new(det, rigid) else {
         return fail(ProofStop::DegenerateModel);
@@ -573,13 +587,19 @@ fn refine_locally(det: &TaylorModel, rigid: usize, brackets: &[(Rational, Ration
         }
     }
     let stopped = (roots.len() < brackets.len()).then_some(ProofStop::BracketNotKept);
+    // the gap holds above the last bracket only when every bracket is kept
+    let next_event = if stopped.is_none() {
+        Some(bracketed.gap_top.clone())
+    } else {
+        Some(roots.last().map_or_else(Rational::new, |r| r.hi.clone()))
+    };
     RootProof {
         roots,
         stopped,
         range_exhausted: false,
         bound: m.bound.to_rational().unwrap_or_default(),
         scale,
-        next_event: None,
+        next_event,
     }
 }
 
@@ -1055,10 +1075,23 @@ fn certify_in_passes(
     // the coarse pass proved the count and a bracket of each eigenvalue; the
     // fine passes only narrow them (in u of the fine Λ)
     let rescale = Rational::from(&coarse_lambda / &lambda);
-    let mut brackets: Vec<(Rational, Rational)> = coarse_roots
-        .iter()
-        .map(|r| (Rational::from(&r.lo * &rescale), Rational::from(&r.hi * &rescale)))
-        .collect();
+    // the coarse walk's gap above its last root (or the next root it found
+    // beyond the modes asked, or the end of its range) bounds the circle of
+    // the fine pass's count
+    let coarse_gap_top = coarse
+        .proof
+        .roots
+        .get(o.modes)
+        .map(|r| r.lo.clone())
+        .or_else(|| coarse.proof.next_event.clone())
+        .unwrap_or_else(|| Rational::from(U_END));
+    let mut bracketed = Bracketed {
+        brackets: coarse_roots
+            .iter()
+            .map(|r| (Rational::from(&r.lo * &rescale), Rational::from(&r.hi * &rescale)))
+            .collect(),
+        gap_top: Rational::from(&coarse_gap_top * &rescale),
+    };
     // fine passes
     let mut prec = fine_prec;
     let mut passes = coarse_passes;
@@ -1075,7 +1108,7 @@ fn certify_in_passes(
             rigid,
             rel_bits: target_bits + 1,
         };
-        let pass = run_pass(problem, lambda2, o, set, Some(&brackets));
+        let pass = run_pass(problem, lambda2, o, set, Some(&bracketed));
         let pass = match pass {
             Ok(p) => p,
             Err(why) => {
@@ -1108,7 +1141,7 @@ fn certify_in_passes(
         // raise the precision by the deficit (at least by half)
         let deficit = (widest + target_bits as i64 + i64::from(FINE_MARGIN_BITS) - 8).max(0) as u32;
         prec += deficit.max(prec / 2);
-        for (b, r) in brackets.iter_mut().zip(&pass.proof.roots) {
+        for (b, r) in bracketed.brackets.iter_mut().zip(&pass.proof.roots) {
             *b = (r.lo.clone(), r.hi.clone());
         }
         if complete || last.is_none() {
