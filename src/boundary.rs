@@ -310,6 +310,13 @@ pub struct Jump {
 /// assert_eq!(j.entries[3][0].lambda1, Rational::from(2)); // φ‴ jumps by λ1 m φ / p
 /// ```
 pub fn station_jump(station: &crate::model::Station, before: &SideValues, after: &SideValues) -> Option<Jump> {
+    // a sharp tip (p = 0 at η = 1, presets only) has no section beyond it: its
+    // condition is boundedness at the regular singular point (docs/method.md
+    // §5.5), not a jump, and p⁺ = 0 has no inverse (an end force there gives
+    // N ≠ 0 outside, which is refused under thrust and immaterial at λ2 = 0)
+    if after.p == 0 {
+        return None;
+    }
     let same = before.p == after.p && before.dp == after.dp;
     let axial = Rational::from(&before.n + &station.follower) - &after.n;
     if same && axial == 0 && station.mass == 0 && station.rotary_inertia == 0 && !station.has_spring() {

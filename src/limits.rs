@@ -71,6 +71,19 @@ pub const MAX_TAPER_BITS: u32 = 1500;
 /// is only compared, never enters the series.
 pub const MAX_TOLERANCE_BITS: u32 = 4096;
 
+/// Largest dynamic range of a general beam: the ratio of the largest to the
+/// smallest stiffness, and of mass per length, along the beam, and of a point
+/// mass or rotary inertia to the beam's own mass.  The determinant cancels
+/// over bits that grow with it: a point mass of 10^12 beam masses takes 5 s
+/// and 113 MB (3 modes, 20 digits), 10^15 took 982 MB and found no
+/// eigenvalue, 10^38 asked GMP for more than 4 GB.
+pub const MAX_DYNAMIC_RANGE: u64 = 1_000_000_000_000;
+
+/// Largest ratio of mass per length to stiffness, either way, at any
+/// segment's end (in the reference units): the eigenvalues scale like its
+/// inverse, and the proof's λ1 range stays within 2^-64…2^64.
+pub const MAX_MASS_STIFFNESS_RATIO: u64 = 1_000_000_000_000_000_000;
+
 /// Longest text of one numeric input.
 pub const MAX_INPUT_CHARS: usize = 1000;
 
@@ -185,6 +198,13 @@ pub fn summary() -> String {
                 "≤ {} KiB, ≤ {MAX_VEHICLE_SEGMENTS} segments, ≤ {MAX_VEHICLE_ATTACHMENTS} attachments, degree ≤ {}",
                 MAX_VEHICLE_FILE_BYTES / 1024,
                 MAX_VEHICLE_COEFFICIENTS - 1
+            ),
+        ),
+        (
+            "--beam dynamic range".into(),
+            format!(
+                "EI, ρA ratios along the beam and point mass, inertia over the beam's mass ≤ {:.0e}; ρA/EI ≤ {:.0e} either way",
+                MAX_DYNAMIC_RANGE as f64, MAX_MASS_STIFFNESS_RATIO as f64
             ),
         ),
         (

@@ -668,8 +668,103 @@ impl Beam {
             pieces,
             stations,
         };
+        if !preset {
+            beam.check_dynamic_range()?;
+        }
         beam.form_axial_force()?;
         Ok(beam)
+    }
+
+    /// Refuse a beam whose values span more than the limits allow
+    /// ([`crate::limits::MAX_DYNAMIC_RANGE`], [`crate::limits::MAX_MASS_STIFFNESS_RATIO`]):
+    /// a point mass or rotary inertia of 10^15 beam masses, or a stiffness
+    /// ratio of 10^15 along the beam, makes the determinant cancel over
+    /// thousands of bits (the model's precision and memory grow with the
+    /// range: 982 MB and no result at 10^15, beyond 4 GB at 10^38), so it is
+    /// refused before any work, naming the value.  The ratios are taken at the
+    /// segments' ends (p and q are proved positive on each segment).
+    fn check_dynamic_range(&self) -> Result<()> {
+        use crate::limits::{MAX_DYNAMIC_RANGE, MAX_MASS_STIFFNESS_RATIO};
+        let range = Rational::from(MAX_DYNAMIC_RANGE);
+        let scale = Rational::from(MAX_MASS_STIFFNESS_RATIO);
+        let too_large = |what: String, ratio: &Rational, limit: &Rational, of: &str| {
+            AmdmError::description_too_large(
+                what,
+                format!(
+                    "{of} is {:.3e}; the limit is 1e{} (the proof's working precision and memory grow with the beam's dynamic range)",
+                    rug::Float::with_val(64, ratio),
+                    limit.numer().to_string().len() - 1
+                ),
+            )
+        };
+        // the values of p and q at every segment's ends
+        let mut p_values = Vec::new();
+        let mut q_values = Vec::new();
+        for (i, seg) in self.segments.iter().enumerate() {
+            for at in [&seg.start, &seg.end] {
+                let p = poly_eval(&seg.stiffness, &Rational::from(at - &seg.start));
+                let q = Rational::from(
+                    &poly_eval(&seg.mass, &Rational::from(at - &seg.start))
+                        + &poly_eval(&seg.added_mass, &Rational::from(at - &seg.start)),
+                );
+                if p > 0 && q > 0 {
+                    let ratio = Rational::from(&q / &p);
+                    let inverse = Rational::from(&p / &q);
+                    if ratio > scale || inverse > scale {
+                        return Err(too_large(
+                            format!("segment {}", i + 1),
+                            &ratio.max(inverse),
+                            &scale,
+                            &format!(
+                                "the ratio of mass per length to stiffness at η = {at} (in the reference units, either way)"
+                            ),
+                        ));
+                    }
+                }
+                p_values.push((i, p));
+                q_values.push((i, q));
+            }
+        }
+        for (values, name) in [(&p_values, "stiffness"), (&q_values, "mass per length")] {
+            let positive = || values.iter().filter(|(_, v)| *v > 0);
+            let (Some(lo), Some(hi)) = (
+                positive().min_by(|a, b| a.1.cmp(&b.1)),
+                positive().max_by(|a, b| a.1.cmp(&b.1)),
+            ) else {
+                continue;
+            };
+            let ratio = Rational::from(&hi.1 / &lo.1);
+            if ratio > range {
+                return Err(too_large(
+                    format!("segment {}", hi.0.max(lo.0) + 1),
+                    &ratio,
+                    &range,
+                    &format!("the ratio of the largest to the smallest {name} along the beam"),
+                ));
+            }
+        }
+        let mut distributed = Rational::new();
+        for p in &self.pieces {
+            let big_q = antiderivative(&p.mass);
+            distributed += poly_eval(&big_q, &p.end) - poly_eval(&big_q, &p.start);
+        }
+        for a in &self.attachments {
+            for (name, v) in [("mass", &a.mass), ("rotary inertia", &a.rotary_inertia)] {
+                let ratio = Rational::from(v / &distributed);
+                if ratio > range {
+                    return Err(too_large(
+                        format!("attachment at η = {}", a.at),
+                        &ratio,
+                        &range,
+                        &format!(
+                            "its {name} over the beam's own mass{}",
+                            if name == "mass" { "" } else { " times l²" }
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
     }
 
     /// N on every piece and the follower parts of its jumps, from the load law.

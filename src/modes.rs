@@ -96,8 +96,10 @@ pub fn solved_modes(sol: &Solution) -> Vec<SolvedMode> {
 /// the mode shapes and the dimensional tables take; `converged` is `certified`
 /// there, and `terms` the largest order of one re-expansion step.
 pub fn certified_modes(cert: &Certificate) -> Vec<SolvedMode> {
+    // the numbers asked for, as the certificate's table lists them
     cert.modes
         .iter()
+        .filter(|m| m.index <= cert.requested)
         .map(|m| SolvedMode {
             index: m.index,
             bounds: m.bounds.clone(),

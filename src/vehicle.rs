@@ -1067,9 +1067,13 @@ fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Result<VehicleFi
         preset,
         beam: Beam::preset(Taper::Uniform, Rational::new())?,
     };
-    file.beam = file
-        .beam_with(load.unwrap_or_default())
-        .map_err(|e| AmdmError::description("segment", strip_argument(&e)))?;
+    file.beam = file.beam_with(load.unwrap_or_default()).map_err(|e| match e {
+        // a beam beyond a limit names where (an attachment, a segment)
+        AmdmError::Description {
+            limit_exceeded: true, ..
+        } => e,
+        other => AmdmError::description("segment", strip_argument(&other)),
+    })?;
     Ok(file)
 }
 

@@ -223,16 +223,40 @@ pub struct Certificate {
 }
 
 impl Certificate {
-    /// Whether everything listed is certified: every mode asked, each to the
-    /// digits asked, and the rest of the spectrum in the disc (the negative
-    /// range and the count, so the numbering is proved).
+    /// Whether every number 1..=`requested` of the one numbering
+    /// (docs/method.md §5.7) belongs to a real eigenvalue, positive or
+    /// negative, whose enclosure is certified to the digits asked.  A number
+    /// held by a complex pair is not (the pair is counted by proof, its value
+    /// is an estimate), nor is a number no listed eigenvalue holds.
+    pub fn modes_certified(&self) -> bool {
+        let mut held = vec![false; self.requested];
+        let mut hold = |index: usize, certified: bool| {
+            if certified && (1..=self.requested).contains(&index) {
+                held[index - 1] = true;
+            }
+        };
+        for m in &self.modes {
+            hold(m.index, m.certified);
+        }
+        if let Some(sp) = &self.spectrum {
+            for n in &sp.negative {
+                hold(n.index, n.certified);
+            }
+        }
+        held.iter().all(|h| *h)
+    }
+
+    /// Whether the rest of the spectrum in the disc is proved: no other
+    /// negative eigenvalue in the range, and the count of complex pairs, so
+    /// that the numbering of every listed eigenvalue is proved.
+    pub fn spectrum_certified(&self) -> bool {
+        self.spectrum.as_ref().is_some_and(Spectrum::numbering_proved)
+    }
+
+    /// Whether everything asked is certified: [`Certificate::modes_certified`]
+    /// and [`Certificate::spectrum_certified`].
     pub fn complete(&self) -> bool {
-        let real = self.modes.len() >= self.requested && self.modes.iter().all(|m| m.certified);
-        let rest = self
-            .spectrum
-            .as_ref()
-            .is_some_and(|sp| sp.numbering_proved() && sp.negative.iter().all(|n| n.certified));
-        real && rest
+        self.modes_certified() && self.spectrum_certified()
     }
 }
 
@@ -270,12 +294,38 @@ fn first_range(problem: &Problem, lambda2: &Rational, modes: usize) -> Rational 
     let beta = Float::with_val(prec, problem.beam.beta()).clamp(&0, &1);
     let tip = Float::with_val(prec, 1 - Float::with_val(prec, 1 - &beta).sqrt());
     let delta = Float::with_val(prec, tip.pow(3u32) * 1.5f64) + 0.5f64;
-    let k = Float::with_val(prec, (delta + modes as f64) * &pi) / wave_length_of(problem, prec);
+    let k = Float::with_val(prec, Float::with_val(prec, &delta + modes as f64) * &pi) / wave_length_of(problem, prec);
     let k2 = Float::with_val(prec, k.square_ref());
     let load = Float::with_val(prec, &k2 * &Float::with_val(prec, lambda2).abs());
     let estimate = Float::with_val(prec, k2.square_ref()) + load;
     let margin = 1.25 + 1.0 / modes.max(1) as f64;
-    power_of_two_at_least(&Float::with_val(prec, &estimate * margin))
+    let range = Float::with_val(prec, &estimate * margin);
+    // below 1 only where the distributed mass alone says so: a heavy point
+    // mass lengthens L but pins only its station, and the eigenvalues of the
+    // rest of the beam stay where the distributed part puts them
+    let floor = match problem.beam.taper() {
+        None => {
+            let k = Float::with_val(prec, (delta + modes as f64) * &pi) / distributed_wave_length(&problem.beam, prec);
+            Float::with_val(prec, k.square_ref())
+                .square()
+                .min(&Float::with_val(prec, 1))
+        }
+        Some(_) => Float::with_val(prec, 1),
+    };
+    power_of_two_around(&range.max(&floor))
+}
+
+/// The least power of two at or above `x`, below 1 too (down to 2^-64):
+/// where the mass per length dwarfs the stiffness (q/p = 10^9 puts the first
+/// eigenvalues near 10^-7), a range of 1 would hold hundreds of eigenvalues
+/// and a model of their degree; the problem is the same one scaled.
+fn power_of_two_around(x: &Float) -> Rational {
+    let mut r = power_of_two_at_least(x);
+    let floor = Rational::from((1, rug::Integer::from(1) << 64u32));
+    while r > floor && Float::with_val(64, &r) / 2u32 >= *x {
+        r /= 2u32;
+    }
+    r
 }
 
 /// The precision of the first coarse pass on |λ1| ≤ Λ, predicted.  The two
@@ -368,6 +418,16 @@ pub fn choose_degree(problem: &Problem, lambda: &Rational, bits: u32) -> usize {
 /// plus (Σ m + Σ J)^{1/4} for the point masses: an estimate for
 /// [`choose_degree`], not a bound.
 fn wave_length(beam: &crate::model::Beam, prec: u32) -> Float {
+    let lumped: Rational = beam
+        .stations()
+        .iter()
+        .map(|s| Rational::from(&s.mass + &s.rotary_inertia))
+        .sum();
+    distributed_wave_length(beam, prec) + Float::with_val(prec, &lumped).sqrt().sqrt()
+}
+
+/// L = ∫₀¹ (q/p)^{1/4} dη of [`wave_length`] without the point masses.
+fn distributed_wave_length(beam: &crate::model::Beam, prec: u32) -> Float {
     const POINTS: u32 = 32;
     let mut total = Float::with_val(prec, 0);
     for piece in beam.pieces() {
@@ -380,12 +440,7 @@ fn wave_length(beam: &crate::model::Beam, prec: u32) -> Float {
             total += ratio * Float::with_val(prec, &h);
         }
     }
-    let lumped: Rational = beam
-        .stations()
-        .iter()
-        .map(|s| Rational::from(&s.mass + &s.rotary_inertia))
-        .sum();
-    total + Float::with_val(prec, &lumped).sqrt().sqrt()
+    total
 }
 
 struct Pass {

@@ -468,8 +468,7 @@ fn solve(a: &SolveArgs) -> Result<i32> {
         }
         out!("{}", beam::dimensional_table(&b, &solved, a.digits));
     }
-    let all = cert.modes.len() == a.modes && cert.modes.iter().all(|m| m.certified);
-    Ok(if a.require_certified && !all {
+    Ok(if a.require_certified && !cert.complete() {
         EXIT_NOT_CERTIFIED
     } else {
         0

@@ -157,29 +157,88 @@ impl std::fmt::Display for ShapeError {
 
 impl std::error::Error for ShapeError {}
 
-/// Mode `index` of a certificate, refused (with why the proof stopped) when
-/// it is not certified.
+/// Mode `index` of a certificate (a certified positive mode, or a certified
+/// negative real eigenvalue, shaped at its λ1 < 0), refused with the reason
+/// otherwise: one of a complex pair (its shape is complex and its value an
+/// estimate), an enclosure wider than the digits asked, or a number the
+/// proof did not reach (with why it stopped).
 pub(super) fn certified_mode(cert: &Certificate, index: usize) -> Result<SolvedMode> {
-    certified_modes(cert)
-        .into_iter()
-        .find(|m| m.index == index && m.converged)
-        .ok_or_else(|| {
-            AmdmError::limit_exceeded(
+    if let Some(sp) = &cert.spectrum {
+        if let Some(p) = sp.pairs.iter().find(|p| p.index == index || p.index + 1 == index) {
+            return Err(AmdmError::invalid(
                 Parameter::Mode,
-                Message::text(format!("mode {index} is not certified: ")).then_message(
-                    cert.stopped
-                        .as_ref()
-                        .map_or_else(|| Message::text("its enclosure is too wide"), |s| s.message()),
+                format!(
+                    "mode {index} is one of the complex pair {}–{} (flutter), proved by the count of the argument principle: its shape is complex and its value an estimate, so no shape is exported",
+                    p.index,
+                    p.index + 1
                 ),
-            )
-        })
+            ));
+        }
+        if let Some(n) = sp.negative.iter().find(|n| n.index == index && n.certified) {
+            return Ok(negative_mode(n, cert.truncation.max_terms));
+        }
+    }
+    if let Some(m) = certified_modes(cert).into_iter().find(|m| m.index == index) {
+        if m.converged {
+            return Ok(m);
+        }
+    }
+    let listed = cert.modes.iter().any(|m| m.index == index)
+        || cert
+            .spectrum
+            .as_ref()
+            .is_some_and(|sp| sp.negative.iter().any(|n| n.index == index));
+    let why = match (&cert.stopped, listed) {
+        (Some(s), _) => s.message(),
+        (None, true) => Message::text("its enclosure is wider than the digits asked"),
+        (None, false) => Message::text("the proof did not reach it"),
+    };
+    Err(AmdmError::limit_exceeded(
+        Parameter::Mode,
+        Message::text(format!("mode {index} is not certified: ")).then_message(why),
+    ))
 }
 
 /// Whether the shape of `problem` is piecewise (several pieces, point masses,
 /// springs or a dead end load, or a sharp tip): the single series about
 /// η = 0 does not apply.
 pub fn shape_is_piecewise(problem: &Problem) -> bool {
-    has_sharp_tip(problem) || !plain_series_applies(problem)
+    has_sharp_tip(problem) || !plain_series_applies(problem) || !single_series_converges_briskly(problem)
+}
+
+/// The smallest distance from η = 0 to a singular point of Eq. (17) (a zero
+/// of p, complex ones included) that the single series about η = 0 is taken
+/// at: it converges at η = 1 like (1/ρ)^m, so ρ ≤ 21/20 (the wedge of α = 2,
+/// p = (1 + η)³, has ρ = 1 and no convergence at all) would take orders far
+/// beyond any cap, and the piecewise route, which re-expands, takes it.
+const MIN_SINGLE_SERIES_RADIUS: (u32, u32) = (21, 20);
+
+/// Whether every zero of the one piece's p lies farther than
+/// [`MIN_SINGLE_SERIES_RADIUS`] from η = 0.  A routing estimate (MPFR roots of
+/// p by Aberth's method): both routes are certified, only their cost differs.
+fn single_series_converges_briskly(problem: &Problem) -> bool {
+    let Some(piece) = problem.beam.pieces().first() else {
+        return true;
+    };
+    let mut den = rug::Integer::from(1);
+    for c in &piece.stiffness {
+        den.lcm_mut(c.denom());
+    }
+    let mut ints: Vec<rug::Integer> = piece
+        .stiffness
+        .iter()
+        .map(|c| Rational::from(c * &den).numer().clone())
+        .collect();
+    while ints.last().is_some_and(|c| c.is_zero()) {
+        ints.pop();
+    }
+    if ints.len() < 2 {
+        return true;
+    }
+    let radius = rug::Float::with_val(64, Rational::from(MIN_SINGLE_SERIES_RADIUS));
+    crate::roots::complex::all_roots(&ints, 64)
+        .iter()
+        .all(|z| z.abs() > radius)
 }
 
 /// The shape of mode `request.mode` at its certified eigenvalue (docs/method.md
@@ -242,26 +301,7 @@ pub fn certified_shape(
     )?;
     // a negative real eigenvalue is shaped like the others (at the exact λ1
     // inside its enclosure); a complex pair is refused (docs/modes.md)
-    let mut negative = None;
-    if let Some(sp) = &cert.spectrum {
-        if sp.pairs.iter().any(|p| p.index == index || p.index + 1 == index) {
-            return Err(ShapeError::Other(AmdmError::invalid(
-                Parameter::Mode,
-                format!(
-                    "mode {index} is one of a complex pair (flutter): its shape is complex and its enclosure not certified, so no shape is exported"
-                ),
-            )));
-        }
-        negative = sp
-            .negative
-            .iter()
-            .find(|n| n.index == index && n.certified)
-            .map(|n| negative_mode(n, cert.truncation.max_terms));
-    }
-    let solved = match negative {
-        Some(n) => n,
-        None => certified_mode(&cert, index)?,
-    };
+    let solved = certified_mode(&cert, index)?;
     let shape = ModeShape::at(
         problem,
         lambda2,

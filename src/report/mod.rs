@@ -171,6 +171,38 @@ fn omega_text(b: &RootBounds, digits: u32) -> String {
     decimal(&m, digits.max(integer_digits(&m)), Round::Nearest)
 }
 
+/// Printed intervals of consecutive eigenvalues: the extra significant digits
+/// each needs beyond `digits` so that its outward-rounded Ω and λ1 intervals
+/// (at `digits + pad` digits and more) stay apart from its neighbours'.
+/// Each printed interval is said to hold exactly one eigenvalue; the proved
+/// enclosures are disjoint, but two eigenvalues closer than the digits asked
+/// (a near-double pair, as a stiff interior spring makes) would print as the
+/// same interval at `digits` (docs/method.md §5.7).  `None` where even the
+/// enclosures' own precision does not part them: that mode is printed with
+/// its neighbour as one interval holding two eigenvalues.
+fn separating_extra(bounds: &[&RootBounds], digits: u32, pad: u32) -> Vec<Option<u32>> {
+    let apart = |a: &RootBounds, b: &RootBounds, d: u32| -> bool {
+        let up = |x: &Float| crate::exact::decimal_value(&decimal(x, d, Round::Up));
+        let down = |x: &Float| crate::exact::decimal_value(&decimal(x, d, Round::Down));
+        let lt = |x: Option<Rational>, y: Option<Rational>| matches!((x, y), (Some(x), Some(y)) if x < y);
+        lt(up(&a.omega_hi), down(&b.omega_lo)) && lt(up(&a.lambda1_hi), down(&b.lambda1_lo))
+    };
+    let mut extra = vec![Some(0u32); bounds.len()];
+    for i in 1..bounds.len() {
+        let (a, b) = (bounds[i - 1], bounds[i]);
+        // more digits than the enclosures carry cannot part them
+        let most = (a.omega_hi.prec().min(b.omega_lo.prec()) * 3 / 10).max(digits + pad);
+        let e = (0..=most - digits - pad).find(|&e| apart(a, b, digits + pad + e));
+        for k in [i - 1, i] {
+            extra[k] = match (extra[k], e) {
+                (Some(x), Some(y)) => Some(x.max(y)),
+                _ => None,
+            };
+        }
+    }
+    extra
+}
+
 /// The number of decimal digits of the integer part of |x| (0 below 1).
 fn integer_digits(x: &Float) -> u32 {
     let (_, _, exp) = x.to_sign_string_exp(10, Some(1));
@@ -419,8 +451,19 @@ pub fn certificate_reason(cert: &Certificate, name: &dyn Fn(Parameter) -> String
     if let Some(why) = &cert.stopped {
         return Some(why.message().render(name));
     }
-    if let Some(m) = cert.modes.iter().find(|m| !m.certified) {
+    if let Some(m) = cert.modes.iter().find(|m| !m.certified && m.index <= cert.requested) {
         return m.reason.as_ref().map(|r| r.message().render(name));
+    }
+    if let Some(p) = cert
+        .spectrum
+        .as_ref()
+        .and_then(|sp| sp.pairs.iter().find(|p| p.index <= cert.requested))
+    {
+        return Some(format!(
+            "modes {}–{} are a complex pair (flutter): counted by proof, its value estimated, not enclosed",
+            p.index,
+            p.index + 1
+        ));
     }
     match &cert.spectrum {
         None => Some("no pass completed".into()),
@@ -469,6 +512,18 @@ impl Entry<'_> {
     }
 }
 
+/// [`separating_extra`] of the positive modes, by mode number (`None` for a
+/// number that is not a listed positive mode, or one not parted).
+fn positive_extra_digits(cert: &Certificate, digits: u32) -> std::collections::BTreeMap<usize, Option<u32>> {
+    let listed: Vec<_> = cert.modes.iter().filter(|m| m.index <= cert.requested).collect();
+    let bounds: Vec<&RootBounds> = listed.iter().map(|m| &m.bounds).collect();
+    listed
+        .iter()
+        .map(|m| m.index)
+        .zip(separating_extra(&bounds, digits, 2))
+        .collect()
+}
+
 fn entries(cert: &Certificate) -> Vec<Entry<'_>> {
     let mut out: Vec<Entry<'_>> = cert.modes.iter().map(Entry::Positive).collect();
     if let Some(sp) = &cert.spectrum {
@@ -503,15 +558,29 @@ pub fn certificate_json(
 ) -> Value {
     let t = &cert.truncation;
     let d5 = digits + 5;
+    let extra = positive_extra_digits(cert, digits);
     let modes: Vec<Value> = entries(cert)
         .iter()
         .map(|e| match e {
             Entry::Positive(m) => {
-                let mut v = bounds_json(&m.bounds, digits);
+                let e = extra.get(&m.index).copied().flatten();
+                // the extra digits that part it from a neighbour, and two more
+                // for the midpoint
+                let shown = match e {
+                    Some(e) if e > 0 => digits + e + 2,
+                    _ => digits,
+                };
+                let mut v = bounds_json(&m.bounds, shown);
                 let obj = v.as_object_mut().expect("object");
                 obj.insert("index".into(), json!(m.index));
                 obj.insert("kind".into(), json!("real"));
                 obj.insert("certified".into(), json!(m.certified));
+                if e.is_none() {
+                    obj.insert(
+                        "note".into(),
+                        json!("the printed interval overlaps a neighbour's: each of the two proved-distinct eigenvalues has its own exact enclosure, closer than the output's precision"),
+                    );
+                }
                 if let Some(r) = &m.reason {
                     obj.insert("reason".into(), json!(r.message().render(name)));
                 }
@@ -562,6 +631,8 @@ pub fn certificate_json(
         "method": "certified",
         "enclosure_of": enclosure_statement(&input.model),
         "certified": all,
+        "modes_certified": cert.modes_certified(),
+        "spectrum_certified": cert.spectrum_certified(),
         "reason": if all { None } else { certificate_reason(cert, name) },
         "truncation_bound": if t.steps == 0 && !t.sharp_tip { Value::Null } else { json!({
             "statement": "|D(λ1)/λ1^k − P(λ1)| ≤ bound for every complex λ1 with |λ1| ≤ lambda1_range, P the exact polynomial whose band |P| ≤ bound is isolated by Sturm sequences; all series tails, λ1-truncations and roundings included",
@@ -636,14 +707,24 @@ pub fn certificate_table(
     }
     let w = digits as usize + 2;
     out.push_str(&format!("{:>5}  {:<w$}  status\n", "mode", "Ω = √λ1"));
+    let extra = positive_extra_digits(cert, digits);
     for e in entries(cert) {
         let row = match e {
             Entry::Positive(m) => {
+                let (d, merged) = match extra.get(&m.index) {
+                    Some(Some(e)) => (digits + e, false),
+                    _ => (digits, true),
+                };
                 let status = if m.certified {
                     format!(
-                        "certified: Ω ∈ [{}, {}]",
-                        decimal(&m.bounds.omega_lo, digits + 2, Round::Down),
-                        decimal(&m.bounds.omega_hi, digits + 2, Round::Up)
+                        "certified: Ω ∈ [{}, {}]{}",
+                        decimal(&m.bounds.omega_lo, d + 2, Round::Down),
+                        decimal(&m.bounds.omega_hi, d + 2, Round::Up),
+                        if merged {
+                            "; this printed interval overlaps a neighbour's: each of the two proved-distinct eigenvalues has its own exact enclosure, closer than the output's precision"
+                        } else {
+                            ""
+                        }
                     )
                 } else {
                     format!(
@@ -651,7 +732,10 @@ pub fn certificate_table(
                         m.reason.as_ref().map(|r| r.message().render(name)).unwrap_or_default()
                     )
                 };
-                format!("{:>5}  {:<w$}  {}", m.index, omega_text(&m.bounds, digits), status)
+                // a value parted from its neighbour's only by the extra digits
+                // shows them too
+                let shown = if d > digits { d + 2 } else { d };
+                format!("{:>5}  {:<w$}  {}", m.index, omega_text(&m.bounds, shown), status)
             }
             Entry::Negative(n) => {
                 let g = midpoint(&n.growth_lo, &n.growth_hi);

@@ -912,6 +912,33 @@ fn not_proved(why: impl Into<String>) -> AmdmError {
     }
 }
 
+/// The scan's event whose refinement failed (`why`): the value is the scan
+/// cell's, not converged, and nothing is certified; the reason is the
+/// bracket's (a valid beam whose refinement does not close is reported, not an
+/// error).
+fn unrefined(problem: &Problem, event: Event, why: AmdmError) -> ScannedCritical {
+    let cell = Refined {
+        lambda2_lo: event.lo.clone(),
+        lambda2_hi: event.hi.clone(),
+        lambda1: event.lambda1.clone(),
+        precision: event.lambda1.prec(),
+    };
+    ScannedCritical {
+        refined: cell.clone(),
+        check: cell,
+        converged: false,
+        load_factor: super::critical::load_factor(problem),
+        bracket: Err(AmdmError::ProofNotReached {
+            quantity: None,
+            reason: why
+                .message()
+                .then("; the value printed is the midpoint of the scan's cell, an estimate"),
+        }),
+        static_instability: None,
+        event,
+    }
+}
+
 /// The first critical thrust by the scan route.
 #[derive(Clone, Debug)]
 pub struct ScannedCritical {
@@ -1467,10 +1494,12 @@ fn finish_critical(
             match first_event_in(problem, modes, &event.lo, &event.hi, &h_max, false, step_terms)? {
                 Some(mut narrow) if !narrow.from_zero_thrust => {
                     narrow.evaluations += event.evaluations;
-                    let r = refine(problem, &narrow, digits, step_terms)?;
-                    (narrow, r)
+                    match refine(problem, &narrow, digits, step_terms) {
+                        Ok(r) => (narrow, r),
+                        Err(why) => return Ok(Some(unrefined(problem, narrow, why))),
+                    }
                 }
-                _ => return Err(first_try),
+                _ => return Ok(Some(unrefined(problem, event, first_try))),
             }
         }
     };
