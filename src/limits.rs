@@ -84,6 +84,12 @@ pub const MAX_DYNAMIC_RANGE: u64 = 1_000_000_000_000;
 /// inverse, and the proof's λ1 range stays within 2^-64…2^64.
 pub const MAX_MASS_STIFFNESS_RATIO: u64 = 1_000_000_000_000_000_000;
 
+/// Most bytes the Taylor models of one re-expansion step may hold (1 GiB): a
+/// step whose order would pass it stops with the reason
+/// (`certify::ModelFailure::MemoryLimit`), so no accepted request grows
+/// past about twice this.  The default holds about 10 kB per order.
+pub const MAX_MODEL_BYTES: usize = 1 << 30;
+
 /// Longest text of one numeric input.
 pub const MAX_INPUT_CHARS: usize = 1000;
 

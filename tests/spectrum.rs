@@ -1049,3 +1049,244 @@ fn taper_parameters_take_long_decimals_near_the_sharp_tip() {
         );
     }
 }
+
+// ------------------------------------------- the third adversarial round
+//
+// Each test below is a reproducer of a statement that was not true, or of a
+// request that hung or crashed; the references are computed here.
+
+/// A nondimensional vehicle file in a scratch directory: `body` after the
+/// header.
+fn vehicle(dir: &tempfile::TempDir, name: &str, body: &str) -> String {
+    let path = dir.path().join(name);
+    std::fs::write(&path, format!("version = 1\nunits = \"nondimensional\"\n{body}")).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+const UNIFORM_SEGMENT: &str = "[[segment]]\nshape = \"uniform\"\nfrom = 0\nto = 1\nei = 1\nrho_a = 1\n";
+
+/// An exact decimal as printed, at `PREC` bits (the bounds are short).
+fn dec(v: &serde_json::Value) -> Float {
+    Float::with_val(PREC, Float::parse(v.as_str().unwrap()).unwrap())
+}
+
+/// Springs of 10^30 at η = 1/2 cut the free–free beam into two clamped–free
+/// halves of length 1/2: Ω = 4x² with cos x cosh x = −1, twice, the two split by
+/// about 10^-28.  Each printed interval is said to hold exactly one eigenvalue,
+/// so the two of a pair must not print as the same interval (they did, at 20
+/// digits), and each must lie at the cantilever's value.
+#[test]
+fn near_double_eigenvalues_print_as_distinct_intervals() {
+    use common::closed_form::{UniformEnds, uniform_omegas};
+    let dir = common::cli::scratch("near-double");
+    let body = format!("{UNIFORM_SEGMENT}[[attachment]]\nat = \"1/2\"\nkt = \"1e30\"\nkr = \"1e30\"\n");
+    let file = vehicle(&dir, "stiff.toml", &body);
+    let v = common::cli::json(&["solve", "--beam", &file, "--modes", "6", "--digits", "20", "--json"]);
+    let modes = v["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 6);
+    let halves = uniform_omegas(UniformEnds::ClampedFree, 3, PREC);
+    for (i, m) in modes.iter().enumerate() {
+        assert_eq!(m["certified"], true, "{m}");
+        let reference = Float::with_val(PREC, &halves[i / 2] * 4u32);
+        for key in ["omega_lower", "omega_upper"] {
+            let d = Float::with_val(PREC, &dec(&m[key]) - &reference).abs() / &reference;
+            assert!(d < 1e-20, "mode {}: {key} {} vs the halves' {reference}", i + 1, m[key]);
+        }
+    }
+    for pair in modes.windows(2) {
+        for (hi, lo) in [("omega_upper", "omega_lower"), ("lambda1_upper", "lambda1_lower")] {
+            assert!(
+                dec(&pair[0][hi]) < dec(&pair[1][lo]),
+                "{} and {} overlap",
+                pair[0],
+                pair[1]
+            );
+        }
+    }
+    let (code, text, err) = common::cli::amdm(&["solve", "--beam", &file, "--modes", "6", "--digits", "20"]);
+    assert_eq!(code, 0, "{err}");
+    let intervals: Vec<&str> = text.lines().filter_map(|l| l.split("certified: Ω ∈ ").nth(1)).collect();
+    assert_eq!(intervals.len(), 6, "{text}");
+    for w in intervals.windows(2) {
+        assert_ne!(w[0], w[1], "{text}");
+    }
+}
+
+/// A complex pair among the numbers asked leaves them without a certified
+/// value: `certified` is false (it was true), `modes_certified` false,
+/// `spectrum_certified` true (the count is proved), and
+/// `--require-certified` exits 3.
+#[test]
+fn a_complex_pair_among_the_modes_asked_is_not_certified() {
+    let (code, out, err) = common::cli::amdm(&[
+        "solve",
+        "--thrust",
+        "10",
+        "--thrust-at",
+        "nose",
+        "--modes",
+        "5",
+        "--json",
+        "--require-certified",
+    ]);
+    assert_eq!(code, 3, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["certified"], false, "{v}");
+    assert_eq!(v["modes_certified"], false);
+    assert_eq!(v["spectrum_certified"], true);
+    assert!(
+        v["reason"].as_str().unwrap().contains("complex pair"),
+        "{}",
+        v["reason"]
+    );
+    let pair = v["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["kind"] == "complex-pair")
+        .unwrap();
+    assert_eq!(pair["indices"], serde_json::json!([2, 3]));
+    // the default, all real and proved: every flag true
+    let v = common::cli::json(&["solve", "--json"]);
+    for key in ["certified", "modes_certified", "spectrum_certified"] {
+        assert_eq!(v[key], true, "{key}: {v}");
+    }
+}
+
+/// A self-adjoint beam (λ2 = 0, pinned ends) has real eigenvalues only, by
+/// theorem.  With added mass 10^6 the count's circle was placed far above the
+/// refined eigenvalues (the fine pass claimed no band event below the end of
+/// its range), enclosed uncounted real ones, and reported "2 complex pair(s)
+/// proved"; an odd difference came out as "internal: an odd number of non-real
+/// eigenvalues".  Closed form: Ω_n = n²π²/√(1 + 10^6); q/p = 10^9 is solved
+/// too (its eigenvalues near 10^-7 once needed a model on |λ1| ≤ 1).
+#[test]
+fn a_heavy_self_adjoint_beam_has_no_complex_pair_and_its_closed_form() {
+    let dir = common::cli::scratch("heavy");
+    for added in ["1e6", "1e9"] {
+        let body =
+            format!("[ends]\nleft = \"pinned\"\nright = \"pinned\"\n{UNIFORM_SEGMENT}added_mass = \"{added}\"\n");
+        let file = vehicle(&dir, &format!("added{added}.toml"), &body);
+        let v = common::cli::json(&["solve", "--beam", &file, "--json"]);
+        assert_eq!(
+            v["spectrum"]["complex_eigenvalues_in_disc"], 0,
+            "{added}: {}",
+            v["spectrum"]
+        );
+        assert_eq!(v["certified"], true, "{added}: {}", v["reason"]);
+        let q = Float::with_val(PREC, 1 + Float::with_val(PREC, Float::parse(added).unwrap()));
+        let pi2 = Float::with_val(PREC, Float::with_val(PREC, rug::float::Constant::Pi).square_ref());
+        for (n, m) in v["modes"].as_array().unwrap().iter().enumerate() {
+            let k = (n + 1) as u32;
+            let exact = Float::with_val(PREC, &pi2 * (k * k)) / q.clone().sqrt();
+            assert!(
+                dec(&m["omega_lower"]) <= exact && exact <= dec(&m["omega_upper"]),
+                "{added} mode {k}: {m} vs {exact}"
+            );
+        }
+    }
+}
+
+/// The dimensional table of an SI file lists the numbers asked, as the mode
+/// list does (it listed modes beyond them when a complex pair took two), and
+/// `mode` on half of a proved pair says so (it said "its enclosure is too
+/// wide").  Beck's column with a tip mass under a follower force of 30 N
+/// flutters in its first two modes.
+#[test]
+fn a_complex_pair_is_named_in_the_dimensional_table_and_by_mode() {
+    let dir = common::cli::scratch("beck-si");
+    let path = dir.path().join("beck.toml");
+    std::fs::write(
+        &path,
+        "version = 1\nunits = \"si\"\n[ends]\nleft = \"clamped\"\nright = \"free\"\n[load]\nlaw = \"follower\"\nat = \"nose\"\nnewtons = 30\n[[segment]]\nshape = \"uniform\"\nfrom = 0\nto = 1\nei = 1\nrho_a = 1\n[[attachment]]\nat = 1\nmass = \"1/2\"\n",
+    )
+    .unwrap();
+    let file = path.to_str().unwrap();
+    let v = common::cli::json(&["solve", "--beam", file, "--modes", "3", "--json"]);
+    let hz: Vec<u64> = v["dimensional"]["modes"]
+        .as_array()
+        .unwrap_or_else(|| panic!("{}", v["dimensional"]))
+        .iter()
+        .map(|m| m["index"].as_u64().unwrap())
+        .collect();
+    assert_eq!(hz, vec![3], "{}", v["dimensional"]);
+    let (code, text, _) = common::cli::amdm(&["solve", "--beam", file, "--modes", "3"]);
+    assert_eq!(code, 0);
+    let rows: Vec<&str> = text.lines().skip_while(|l| !l.starts_with("mode  ω")).skip(1).collect();
+    assert_eq!(rows.len(), 1, "{text}");
+    assert!(rows[0].trim_start().starts_with("3 "), "{text}");
+    let err = common::cli::refused(&["mode", "--beam", file, "--mode", "1"], "--mode");
+    assert!(err.contains("complex pair 1–2"), "{err}");
+}
+
+/// A point mass of 10^38 beam masses asked GMP for 4 GB and aborted; 10^15
+/// took 982 MB and then blamed `--modes`.  Refused up front, naming the
+/// attachment and the limit.  A mass of 10^8 is solved, and under it the
+/// lowest eigenvalue is that of the half beams pinned at η = 1/2 as
+/// the mass grows: bounded by the free–free beam's own first two (Rayleigh:
+/// adding mass lowers every eigenvalue).
+#[test]
+fn a_dynamic_range_beyond_the_limit_is_refused_up_front() {
+    use common::closed_form::{UniformEnds, uniform_omegas};
+    let dir = common::cli::scratch("range");
+    for (field, value) in [("mass", "1e38"), ("mass", "1e15"), ("rotary_inertia", "1e38")] {
+        let body = format!("{UNIFORM_SEGMENT}[[attachment]]\nat = \"1/2\"\n{field} = \"{value}\"\n");
+        let file = vehicle(&dir, "big.toml", &body);
+        let err = common::cli::refused(&["solve", "--beam", &file], "attachment at η = 1/2");
+        assert!(err.contains("the limit is 1e12"), "{err}");
+    }
+    let stepped = "[[segment]]\nshape = \"uniform\"\nfrom = 0\nto = \"1/2\"\nei = 1\nrho_a = 1\n[[segment]]\nshape = \"uniform\"\nfrom = \"1/2\"\nto = 1\nei = \"1e13\"\nrho_a = 1\n";
+    let file = vehicle(&dir, "stepped.toml", stepped);
+    let err = common::cli::refused(&["solve", "--beam", &file], "segment 2");
+    assert!(err.contains("stiffness"), "{err}");
+    let body = format!("{UNIFORM_SEGMENT}[[attachment]]\nat = \"1/2\"\nmass = \"1e8\"\n");
+    let file = vehicle(&dir, "heavy.toml", &body);
+    let v = common::cli::json(&["solve", "--beam", &file, "--json", "--modes", "1"]);
+    assert_eq!(v["certified"], true, "{}", v["reason"]);
+    let free = uniform_omegas(UniformEnds::FreeFree, 1, PREC);
+    assert!(dec(&v["modes"][0]["omega_upper"]) < free[0], "{v}");
+}
+
+/// The single series about η = 0 of a beam whose p vanishes at distance 1
+/// (the wedge of α = 2: p = (1 + η)³) does not converge at η = 1: `mode` ran to
+/// the time limit and blamed `--mode`, where `solve` certifies the beam at
+/// once.  `mode` takes the piecewise route there; its Ω is `solve`'s.
+#[test]
+fn mode_of_a_beam_whose_single_series_cannot_reach_the_end() {
+    let (code, out, err) = common::cli::amdm(&[
+        "mode",
+        "--taper",
+        "wedge",
+        "--alpha",
+        "2",
+        "--mode",
+        "1",
+        "--export",
+        "json",
+        "--time-limit",
+        "60",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let shape: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let solved = common::cli::json(&["solve", "--taper", "wedge", "--alpha", "2", "--modes", "1", "--json"]);
+    let (m, s) = (&solved["modes"][0], &shape["mode"]);
+    // two proved enclosures of one eigenvalue meet
+    assert!(
+        dec(&m["omega_lower"]) <= dec(&s["omega_upper"]) && dec(&s["omega_lower"]) <= dec(&m["omega_upper"]),
+        "{s} vs {m}"
+    );
+}
+
+/// A sharp tip with an end-force law and no thrust divided by p = 0 at the
+/// tip (exit 101); at λ2 = 0 the load is immaterial, so the result is the one
+/// of the default law.
+#[test]
+fn a_sharp_tip_with_an_end_force_law_and_no_thrust_is_solved() {
+    let reference = common::cli::json(&["solve", "--alpha", "0", "--json"]);
+    for law in ["dead", "follower"] {
+        let v = common::cli::json(&["solve", "--alpha", "0", "--load", law, "--json"]);
+        assert_eq!(v["modes"], reference["modes"], "--load {law}");
+        let (code, _, err) = common::cli::amdm(&["mode", "--alpha", "0", "--load", law, "--mode", "1"]);
+        assert_eq!(code, 0, "--load {law}: {err}");
+    }
+}

@@ -37,10 +37,18 @@ fn continued(
     max_shortenings: u32,
     stats: &mut ContinuationStats,
 ) -> Result<Vec<State>, ModelFailure> {
-    let limit = StepLimit {
-        max_terms,
-        max_shortenings,
-    };
+    continued_within(
+        StepLimit {
+            max_terms,
+            max_shortenings,
+            max_bytes: amdm::limits::MAX_MODEL_BYTES,
+        },
+        stats,
+    )
+}
+
+/// [`continued`] within any [`StepLimit`].
+fn continued_within(limit: StepLimit, stats: &mut ContinuationStats) -> Result<Vec<State>, ModelFailure> {
     let p = problem(Taper::Uniform, "0", "free", "free", ThrustModel::Eq17);
     let ring = ring();
     let basis: Vec<State> = (0..4)
@@ -154,4 +162,35 @@ fn eight_shortenings_too_few_fail_naming_the_cap() {
         other => panic!("{other:?}"),
     }
     assert_eq!(stats.steps, 0, "{stats:?}");
+}
+
+/// The memory limit of a step: with room for 40 orders (4 solutions of
+/// c + 2 = 66 numbers of 128 bits, 48 bytes each: 12 672 bytes an order) a step
+/// that needs more stops with the limit named, and no shortening is tried
+/// against it; with room for 2000 orders the same continuation finishes.
+#[test]
+fn a_step_past_the_memory_limit_stops_with_the_limit_named() {
+    let per_order = 4 * 66 * 48;
+    let mut stats = ContinuationStats::default();
+    let tight = StepLimit {
+        max_terms: 1400,
+        max_shortenings: 0,
+        max_bytes: 40 * per_order,
+    };
+    match continued_within(tight, &mut stats) {
+        Err(ModelFailure::MemoryLimit {
+            terms,
+            degree,
+            precision,
+            ..
+        }) => {
+            assert_eq!((terms, degree, precision), (40, 64, PREC));
+        }
+        other => panic!("expected the memory limit, got {other:?}"),
+    }
+    let roomy = StepLimit {
+        max_bytes: 2000 * per_order,
+        ..tight
+    };
+    assert!(continued_within(roomy, &mut stats).is_ok());
 }

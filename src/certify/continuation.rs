@@ -261,6 +261,39 @@ pub enum ModelFailure {
     /// The two free-end solutions built from the near-sharp tip's Frobenius
     /// solutions could not be proved independent.
     NearTipNotSeparated,
+    /// A step at `at` would hold more Taylor models than
+    /// [`crate::limits::MAX_MODEL_BYTES`] allows: `terms` orders of the
+    /// solutions, each of `degree` + 1 coefficients at `precision` bits.
+    MemoryLimit {
+        /// The station η of the step.
+        at: Rational,
+        /// The most orders that fit.
+        terms: usize,
+        /// The λ1-degree c of the models.
+        degree: usize,
+        /// The working precision (bits).
+        precision: u32,
+    },
+}
+
+/// The most orders of one step whose Taylor models fit in `max_bytes`: each
+/// of `solutions` series holds one model per order, c + 2 MPFR numbers (the
+/// coefficients and the remainder) of `prec` bits in whole limbs, each with
+/// its header of 32 bytes.
+///
+/// ```
+/// use amdm::certify::memory_terms;
+/// use amdm::limits::MAX_MODEL_BYTES;
+/// // the default's models (c = 42, 164 bits, 4 solutions): 10 kB an order
+/// assert!(memory_terms(164, 42, 4, MAX_MODEL_BYTES) > 100_000);
+/// // c = 1000 at 16 301 bits (a point mass of 10^15 beam masses): 8 MB an
+/// // order, so 1 GiB holds about 130 orders
+/// assert!(memory_terms(16_301, 1000, 4, MAX_MODEL_BYTES) < 200);
+/// ```
+pub fn memory_terms(prec: u32, degree: usize, solutions: usize, max_bytes: usize) -> usize {
+    let number = (prec as usize).div_ceil(64) * 8 + 32;
+    let per_order = solutions.max(1) * (degree + 2) * number;
+    max_bytes / per_order
 }
 
 impl std::fmt::Display for ModelFailure {
@@ -294,6 +327,16 @@ impl std::fmt::Display for ModelFailure {
                 f.write_str("the free-end solutions of the near-sharp tip could not be proved independent")
             }
             ModelFailure::SharpTipUnderThrust(reason) => f.write_str(reason),
+            ModelFailure::MemoryLimit {
+                at,
+                terms,
+                degree,
+                precision,
+            } => write!(
+                f,
+                "the step at η = {at} needs more than {terms} terms, whose Taylor models (λ1-degree {degree}, {precision} bits) would pass the memory limit of {} MiB: the beam's dynamic range, the modes or the digits asked are too large together",
+                crate::limits::MAX_MODEL_BYTES >> 20
+            ),
         }
     }
 }
@@ -323,6 +366,9 @@ pub struct StepLimit {
     /// How many times the step rule may be shortened by 13/16 (the factor
     /// stays on the later steps) when a step would pass `max_terms`.
     pub max_shortenings: u32,
+    /// The most bytes one step's Taylor models may hold ([`memory_terms`];
+    /// [`crate::limits::MAX_MODEL_BYTES`] on the certified path).
+    pub max_bytes: usize,
 }
 
 impl StepLimit {
@@ -339,6 +385,7 @@ impl StepLimit {
         StepLimit {
             max_terms,
             max_shortenings,
+            max_bytes: crate::limits::MAX_MODEL_BYTES,
         }
     }
 }
@@ -453,7 +500,11 @@ pub fn continue_states_within(
     let StepLimit {
         max_terms,
         max_shortenings,
+        max_bytes,
     } = limit;
+    // a step never holds more models than the memory limit allows
+    let memory = memory_terms(ring.prec, ring.degree, states.len(), max_bytes);
+    let max_terms = max_terms.min(memory);
     let lambda2_abs = Rational::from(ring.lambda2.abs_ref()) + &ring.lambda2_radius;
     let lambda1_abs = ring.lambda1_bound();
     let mut center = from.clone();
@@ -496,6 +547,14 @@ pub fn continue_states_within(
                     shortening *= Rational::from((13, 16));
                     h = step_length(&shortening)?;
                     order = 24;
+                }
+                None if max_terms == memory => {
+                    return Err(ModelFailure::MemoryLimit {
+                        at: center.clone(),
+                        terms: memory,
+                        degree: ring.degree,
+                        precision: ring.prec,
+                    });
                 }
                 None => {
                     return Err(ModelFailure::TailTooLarge {

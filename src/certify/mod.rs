@@ -22,7 +22,7 @@ pub use certified::{
 };
 pub use continuation::{
     ContinuationStats, MAX_STEP_SHORTENINGS, ModelFailure, State, StepLimit, TipSolution, choose_step, continue_states,
-    continue_states_within, tip_series, tip_states,
+    continue_states_within, memory_terms, tip_series, tip_states,
 };
 pub use enclosure::determinant_model;
 pub use local::LocalRefinement;

@@ -429,8 +429,16 @@ pub fn prove_spectrum(
     let gap_top = positive.next_event.clone().unwrap_or_else(|| u_end.clone());
     let gap_bottom = positive.roots.last().map(|r| r.hi.clone()).unwrap_or_default();
     let rho = dyadic_between(&gap_bottom, &Rational::from(&gap_top).min(neg_end.clone()));
+    // a real eigenvalue is counted inside the disc by its enclosure: one the
+    // circle crosses could lie on either side (the positive ones lie below it)
+    let crossed = |rho: &Rational| {
+        negative
+            .iter()
+            .any(|r| r.lo <= Rational::from(-rho) && Rational::from(-rho) <= r.hi)
+    };
     let disc = match rho {
         None => Err(ProofStop::NoSeparatingCircle),
+        Some(rho) if crossed(&rho) => Err(ProofStop::CircleThroughEnclosure { radius: rho }),
         Some(rho) => match super::winding::winding_count(&s.n, &s.ebar, &rho) {
             Some(z) => Ok(z),
             None => winding_count(&s, &rho),
@@ -1024,6 +1032,29 @@ mod tests {
                 .to_string()
                 .starts_with("no circle separates")
         );
+        assert_eq!(sp.complex_count, None);
+    }
+
+    #[test]
+    fn a_circle_through_a_negative_enclosure_proves_no_count() {
+        // P = (1 − 2u)(1 + u/r), r = 311/500: the circle falls at |u| = 5/8, in
+        // the band of the negative root −r (E = 1/64 makes it wide), so
+        // whether that root is inside the disc is not known from its enclosure
+        let r = q(311, 500);
+        let a = Rational::from(r.recip_ref());
+        let coeffs = [q(1, 1), Rational::from(&a - 2u32), Rational::from(&a * -2)];
+        let det = model(&coeffs, &q(1, 64));
+        let end = q(3, 4);
+        let positive = prove_roots(&det, 0, 1, &end, 20);
+        assert!(contains(&positive.roots[0], &q(1, 2)));
+        let sp = prove_spectrum(&det, 0, &positive, &end, 20);
+        assert_eq!(sp.negative.len(), 1);
+        assert!(
+            sp.negative[0].lo <= q(-5, 8) && q(-5, 8) <= sp.negative[0].hi,
+            "{:?}",
+            sp.negative[0]
+        );
+        assert_eq!(sp.disc, Err(ProofStop::CircleThroughEnclosure { radius: q(5, 8) }));
         assert_eq!(sp.complex_count, None);
     }
 }

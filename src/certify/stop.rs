@@ -67,6 +67,12 @@ pub enum ProofStop {
     /// No circle lies in the gap above the proved modes and inside the
     /// negative range proved.
     NoSeparatingCircle,
+    /// The circle |u| = `radius` passes through a negative eigenvalue's
+    /// enclosure, so whether that eigenvalue lies inside the disc is not known.
+    CircleThroughEnclosure {
+        /// The radius of the circle, in u.
+        radius: Rational,
+    },
     /// The cover of the circle needed too many points: a zero of P lies near it.
     CircleTooManyPoints,
     /// |P| > E could not be proved on the circle |u| = `radius`.
@@ -206,6 +212,10 @@ impl ProofStop {
             EndNotDyadic => String::from("u_end must be dyadic"),
             NoSeparatingCircle => String::from(
                 "no circle separates the proved modes from the rest (the negative range proved is shorter than the positive one)",
+            ),
+            CircleThroughEnclosure { radius } => format!(
+                "the circle |λ1| = {} Λ passes through a negative eigenvalue's enclosure",
+                approx(radius)
             ),
             CircleTooManyPoints => String::from("the circle needs too many points (a zero of P lies near it)"),
             CircleNotAboveBound { radius } => format!(

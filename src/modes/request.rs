@@ -178,10 +178,11 @@ pub(super) fn certified_mode(cert: &Certificate, index: usize) -> Result<SolvedM
             return Ok(negative_mode(n, cert.truncation.max_terms));
         }
     }
-    if let Some(m) = certified_modes(cert).into_iter().find(|m| m.index == index) {
-        if m.converged {
-            return Ok(m);
-        }
+    if let Some(m) = certified_modes(cert)
+        .into_iter()
+        .find(|m| m.index == index && m.converged)
+    {
+        return Ok(m);
     }
     let listed = cert.modes.iter().any(|m| m.index == index)
         || cert
