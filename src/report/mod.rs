@@ -203,6 +203,10 @@ fn separating_extra(bounds: &[&RootBounds], digits: u32, pad: u32) -> Vec<Option
     extra
 }
 
+/// What a mode whose printed interval [`separating_extra`] could not part
+/// from a neighbour's says.
+const OVERLAP_NOTE: &str = "the printed interval overlaps a neighbour's: each of the two proved-distinct eigenvalues has its own exact enclosure, closer than the output's precision";
+
 /// The number of decimal digits of the integer part of |x| (0 below 1).
 fn integer_digits(x: &Float) -> u32 {
     let (_, _, exp) = x.to_sign_string_exp(10, Some(1));
@@ -576,10 +580,7 @@ pub fn certificate_json(
                 obj.insert("kind".into(), json!("real"));
                 obj.insert("certified".into(), json!(m.certified));
                 if e.is_none() {
-                    obj.insert(
-                        "note".into(),
-                        json!("the printed interval overlaps a neighbour's: each of the two proved-distinct eigenvalues has its own exact enclosure, closer than the output's precision"),
-                    );
+                    obj.insert("note".into(), json!(OVERLAP_NOTE));
                 }
                 if let Some(r) = &m.reason {
                     obj.insert("reason".into(), json!(r.message().render(name)));
@@ -721,9 +722,9 @@ pub fn certificate_table(
                         decimal(&m.bounds.omega_lo, d + 2, Round::Down),
                         decimal(&m.bounds.omega_hi, d + 2, Round::Up),
                         if merged {
-                            "; this printed interval overlaps a neighbour's: each of the two proved-distinct eigenvalues has its own exact enclosure, closer than the output's precision"
+                            format!("; {OVERLAP_NOTE}")
                         } else {
-                            ""
+                            String::new()
                         }
                     )
                 } else {
