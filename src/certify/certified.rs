@@ -11,7 +11,10 @@
 use super::continuation::{ContinuationStats, ModelFailure};
 use super::enclosure::determinant_model;
 use super::local::{LocalRefinement, model_cost, predicted_local_cost, refine_eigenvalue};
-use super::proof::{ProvedRoot, RootProof, Spectrum, number_spectrum, prove_roots, prove_spectrum, spectrum_of};
+use super::proof::{
+    ProvedRoot, RootProof, Spectrum, number_spectrum, prove_roots, prove_spectrum, real_by_theorem,
+    spectrum_by_theorem, spectrum_of,
+};
 use super::stop::ProofStop;
 use crate::boundary::has_sharp_tip;
 use crate::boundary::{EndCondition, Problem, zero_root_order};
@@ -1006,6 +1009,7 @@ fn certify_in_passes(
         return Err(AmdmError::invalid(Parameter::Thrust, why.to_string()));
     }
     let rigid = zero_root_order(problem, lambda2, sharp);
+    let kind = (sharp, real_by_theorem(problem, lambda2));
     let target_bits = target_bits_for(o.digits);
     // coarse passes: find Λ with λ_K ≤ Λ/2 and the bits the cancellation costs
     let (mut lambda, mut coarse_prec) = match start {
@@ -1058,7 +1062,7 @@ fn certify_in_passes(
             &lambda,
             coarse_prec,
             rigid,
-            sharp,
+            kind,
             coarse_passes,
             o,
             Some(why),
@@ -1072,7 +1076,7 @@ fn certify_in_passes(
             &lambda,
             coarse_prec,
             rigid,
-            sharp,
+            kind,
             coarse_passes,
             o,
             None,
@@ -1173,7 +1177,7 @@ fn certify_in_passes(
                     &lambda,
                     prec,
                     rigid,
-                    sharp,
+                    kind,
                     passes,
                     o,
                     Some(ProofStop::Model(why)),
@@ -1191,7 +1195,7 @@ fn certify_in_passes(
         let complete = pass.proof.roots.len() >= o.modes;
         let narrow = pass.proof.roots.iter().all(|r| narrow_enough(&r.lo, &r.hi, o.digits));
         if complete && narrow {
-            return Ok(finish(Some(pass), &lambda, prec, rigid, sharp, passes, o, None, None));
+            return Ok(finish(Some(pass), &lambda, prec, rigid, kind, passes, o, None, None));
         }
         // raise the precision by the deficit (at least by half)
         let deficit = (widest + target_bits as i64 + i64::from(FINE_MARGIN_BITS) - 8).max(0) as u32;
@@ -1203,7 +1207,7 @@ fn certify_in_passes(
             last = Some(pass);
         }
     }
-    Ok(finish(last, &lambda, prec, rigid, sharp, passes, o, None, None))
+    Ok(finish(last, &lambda, prec, rigid, kind, passes, o, None, None))
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -1212,7 +1216,7 @@ fn finish(
     lambda: &Rational,
     prec: u32,
     rigid: usize,
-    sharp: bool,
+    (sharp, theorem): (bool, bool),
     passes: usize,
     o: &CertifyOptions,
     failure: Option<ProofStop>,
@@ -1221,8 +1225,10 @@ fn finish(
     let target_bits = i64::from(target_bits_for(o.digits));
     let out_prec = target_bits as u32 + 64;
     let determinant = pass.as_ref().map(|p| p.determinant.clone());
-    // the rest of the spectrum from the same model, and the one numbering
-    let mut spectrum = pass.as_ref().map(|p| {
+    // the rest of the spectrum: by theorem where the problem is self-adjoint,
+    // else from the same model; then the one numbering
+    let by_theorem = theorem.then(|| spectrum_by_theorem(&Rational::from(lambda * &Rational::from(U_END))));
+    let mut spectrum = pass.as_ref().filter(|_| !theorem).map(|p| {
         // on the local route the walk only brackets the negative eigenvalues,
         // which are then narrowed like the positive ones
         let walk_bits = if local.is_some() { 24 } else { target_bits as u32 + 1 };
@@ -1244,6 +1250,9 @@ fn finish(
             out_prec,
         )
     });
+    if pass.is_some() && by_theorem.is_some() {
+        spectrum = by_theorem;
+    }
     let (mut modes, stopped, truncation) = match pass {
         Some(p) => {
             let modes: Vec<CertifiedMode> = p

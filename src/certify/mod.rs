@@ -28,7 +28,7 @@ pub use enclosure::determinant_model;
 pub use local::LocalRefinement;
 pub use proof::{
     ComplexPair, NegativeEigenvalue, ProvedRoot, RootProof, Spectrum, SpectrumProof, number_spectrum, prove_roots,
-    prove_spectrum, spectrum_of,
+    prove_spectrum, real_by_theorem, spectrum_by_theorem, spectrum_of,
 };
 pub use stop::ProofStop;
 pub use tail::{geometric_ratio, tail_bounds};

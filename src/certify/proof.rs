@@ -688,6 +688,60 @@ pub struct Spectrum {
     pub complex_count: Option<usize>,
     /// Why the count (or the placement of the pairs) is not proved.
     pub count_failure: Option<ProofStop>,
+    /// Every eigenvalue is real and ≥ 0 by theorem ([`real_by_theorem`]):
+    /// the range and the disc above are those of the proof, where the theorem
+    /// needs no walk and no count.
+    pub real_by_theorem: bool,
+}
+
+/// Whether every eigenvalue of `problem` at `lambda2` is real and ≥ 0 by
+/// theorem (docs/method.md §5.7): with no thrust (λ2 = 0) Eq. (17) is
+/// (p φ″)″ = λ1 q φ, and with p > 0 (no sharp tip), q > 0, point masses,
+/// rotary inertias and springs ≥ 0 and the end conditions free, clamped,
+/// pinned, sliding or springs of stiffness ≥ 0, the operator is symmetric in
+/// the mass inner product ∫ q φ ψ + Σ m φψ + Σ J φ′ψ′ and its energy
+/// ∫ p φ″² + Σ k_t φ² + Σ k_r φ′² is ≥ 0: each eigenvalue is the ratio of the
+/// two for a real eigenfunction.  p and q are proved positive when the beam
+/// is built (`model::positive_on`; a preset with β < 1 has p > 0 on [0, 1]).
+///
+/// ```
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::certify::real_by_theorem;
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Cone, Rational::from((3, 4))).unwrap();
+/// let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
+/// assert!(real_by_theorem(&p, &Rational::new()));
+/// assert!(!real_by_theorem(&p, &Rational::from(1))); // thrust: not self-adjoint
+/// ```
+pub fn real_by_theorem(problem: &crate::boundary::Problem, lambda2: &Rational) -> bool {
+    use crate::boundary::EndCondition;
+    let ends_symmetric = [&problem.left, &problem.right].iter().all(|e| match e {
+        EndCondition::Spring { kt, kr } => kt.cmp0().is_ge() && kr.cmp0().is_ge(),
+        _ => true,
+    });
+    let stations_nonnegative = problem
+        .beam
+        .stations()
+        .iter()
+        .all(|s| s.mass >= 0 && s.rotary_inertia >= 0 && s.kt >= 0 && s.kr >= 0);
+    *lambda2 == 0 && !crate::boundary::has_sharp_tip(problem) && ends_symmetric && stations_nonnegative
+}
+
+/// The spectrum where [`real_by_theorem`] holds, stated on the proof's
+/// range: no negative eigenvalue in [−range, 0) and no non-real one in the
+/// disc |λ1| < range (both hold on the whole plane).
+pub fn spectrum_by_theorem(range: &Rational) -> Spectrum {
+    Spectrum {
+        negative: Vec::new(),
+        negative_range: range.clone(),
+        negative_stopped: None,
+        pairs: Vec::new(),
+        disc_radius: Some(range.clone()),
+        complex_count: Some(0),
+        count_failure: None,
+        real_by_theorem: true,
+    }
 }
 
 impl Spectrum {
@@ -821,6 +875,7 @@ pub fn spectrum_of(
         disc_radius: sp.disc.as_ref().ok().map(|(rho, _)| Rational::from(lambda * rho)),
         complex_count: sp.complex_count,
         count_failure,
+        real_by_theorem: false,
     }
 }
 

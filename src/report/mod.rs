@@ -203,6 +203,10 @@ fn separating_extra(bounds: &[&RootBounds], digits: u32, pad: u32) -> Vec<Option
     extra
 }
 
+/// The spectrum line where every eigenvalue is real and ≥ 0 by theorem
+/// (`certify::real_by_theorem`, docs/method.md §5.7).
+const REAL_BY_THEOREM_LINE: &str = "spectrum: every eigenvalue is real and ≥ 0, none negative and none complex (theorem: no thrust, so the problem is self-adjoint with positive mass and non-negative springs; docs/method.md §5.7)\n";
+
 /// What a mode whose printed interval [`separating_extra`] could not part
 /// from a neighbour's says.
 const OVERLAP_NOTE: &str = "the printed interval overlaps a neighbour's: each of the two proved-distinct eigenvalues has its own exact enclosure, closer than the output's precision";
@@ -621,6 +625,7 @@ pub fn certificate_json(
             "complex_pairs_in_disc": sp.complex_count.map(|c| c / 2),
             "disc_radius": sp.disc_radius.as_ref().map(short),
             "numbering_proved": sp.numbering_proved(),
+            "real_by_theorem": sp.real_by_theorem,
             "reason": sp.count_failure.as_ref().or(sp.negative_stopped.as_ref()).map(ToString::to_string),
         })
     });
@@ -800,7 +805,11 @@ pub fn certificate_table(
             (Some(why), _, _) => format!("complex pairs not counted: {why}"),
             _ => "complex pairs not counted".to_string(),
         };
-        out.push_str(&format!("spectrum: {neg}; {pairs}\n"));
+        if sp.real_by_theorem {
+            out.push_str(REAL_BY_THEOREM_LINE);
+        } else {
+            out.push_str(&format!("spectrum: {neg}; {pairs}\n"));
+        }
     }
     if let Some(why) = &cert.stopped
         && cert.modes.iter().filter(|m| m.certified).count() < cert.requested
