@@ -269,6 +269,58 @@ fn output_problems_are_found_before_the_work() {
     );
 }
 
+// ---------------------------------------------------------------- issue 21, items 10–16
+
+/// Run the binary under `sh` with `redirect` applied to it (`1<>/dev/null`),
+/// in `dir`; returns (exit code, stderr).
+fn amdm_redirected(dir: &Path, redirect: &str, args: &[&str]) -> (i32, String) {
+    let out = Command::new("sh")
+        .arg("-c")
+        .arg(format!("exec \"$0\" \"$@\" {redirect}"))
+        .arg(env!("CARGO_BIN_EXE_amdm"))
+        .args(args)
+        .current_dir(dir)
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn stdout_on_dev_null_opened_read_write_is_written_not_refused() {
+    // a shell's `1<>/dev/null` and Python's subprocess.DEVNULL open it
+    // read-write, as the Rust runtime does for a closed descriptor
+    let dir = tempfile::tempdir().unwrap();
+    let (code, err) = amdm_redirected(dir.path(), "1<>/dev/null", &["solve", "--modes", "1", "--digits", "5"]);
+    assert_eq!((code, err.as_str()), (0, ""));
+    let plot = dir.path().join("map.svg");
+    let sweep = [
+        "sweep",
+        "--taper",
+        "uniform",
+        "--thrust-from",
+        "0",
+        "--thrust-to",
+        "1",
+        "--steps",
+        "1",
+        "--modes",
+        "2",
+        "--plot",
+        plot.to_str().unwrap(),
+    ];
+    let (code, err) = amdm_redirected(dir.path(), "1<>/dev/null", &sweep);
+    assert_eq!((code, err.as_str()), (0, ""));
+    assert!(std::fs::read_to_string(&plot).unwrap().starts_with("<svg"));
+    // a closed standard output is still an error (exit 1, one line)
+    let (code, err) = amdm_redirected(dir.path(), ">&-", &["solve", "--modes", "1", "--digits", "5"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("standard output") && err.lines().count() == 1, "{err}");
+}
+
 // ---------------------------------------------------------------- panics
 
 #[test]

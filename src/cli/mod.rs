@@ -603,25 +603,51 @@ fn stdout_failed(e: &std::io::Error) -> ! {
     std::process::exit(EXIT_OUTPUT_FAILED);
 }
 
+/// Whether descriptor 1 was closed when the process was started, recorded
+/// before anything else runs.
+///
+/// The Rust runtime opens `/dev/null` read-write on every standard
+/// descriptor that is closed before `main`, so by then a closed standard
+/// output cannot be told from one that the caller pointed at `/dev/null`
+/// read-write (a shell's `1<>/dev/null`, Python's `subprocess.DEVNULL`),
+/// which is a valid place to send the output. On Linux a constructor in
+/// `.init_array` runs before the runtime's start-up code and records what
+/// descriptor 1 was. Elsewhere nothing is recorded: a standard output closed
+/// at start then writes to `/dev/null` like the runtime arranged, which
+/// loses the result silently but never refuses a valid `/dev/null`.
+mod stdout_at_start {
+    use std::sync::atomic::{AtomicBool, Ordering};
+
+    static CLOSED: AtomicBool = AtomicBool::new(false);
+
+    #[cfg(target_os = "linux")]
+    extern "C" fn record() {
+        // SAFETY: fcntl(F_GETFD) only queries the descriptor; nothing else
+        // of the process is touched before the runtime's own start-up.
+        if unsafe { libc::fcntl(1, libc::F_GETFD) } == -1 {
+            CLOSED.store(true, Ordering::Relaxed);
+        }
+    }
+
+    #[cfg(target_os = "linux")]
+    #[used]
+    #[unsafe(link_section = ".init_array")]
+    static RECORD: extern "C" fn() = record;
+
+    /// Descriptor 1 was closed when the process started.
+    pub(super) fn closed() -> bool {
+        CLOSED.load(Ordering::Relaxed)
+    }
+}
+
 /// Descriptors 0–2 that are closed at start are opened on /dev/null, so that
 /// no output file is ever opened as descriptor 1 and receives what is meant
-/// for standard output; a closed standard output is remembered and reported
-/// at the first write. The Rust runtime already does the opening, read-write
-/// (a shell's `>/dev/null` opens write-only), which is how a standard output
-/// closed at start is recognised.
+/// for standard output; a standard output closed at start
+/// ([`stdout_at_start`]) is remembered and reported at the first write. The
+/// Rust runtime normally does the opening already.
 fn guard_standard_descriptors() {
-    // SAFETY: fstat and fcntl only query descriptor 1 and the path's inode.
-    unsafe {
-        let mut out: libc::stat = std::mem::zeroed();
-        let mut null: libc::stat = std::mem::zeroed();
-        if libc::fstat(1, &mut out) == 0
-            && libc::stat(c"/dev/null".as_ptr(), &mut null) == 0
-            && out.st_mode & libc::S_IFMT == libc::S_IFCHR
-            && out.st_rdev == null.st_rdev
-            && libc::fcntl(1, libc::F_GETFL) & libc::O_ACCMODE == libc::O_RDWR
-        {
-            STDOUT_CLOSED.store(true, std::sync::atomic::Ordering::Relaxed);
-        }
+    if stdout_at_start::closed() {
+        STDOUT_CLOSED.store(true, std::sync::atomic::Ordering::Relaxed);
     }
     for fd in 0..3 {
         // SAFETY: fcntl(F_GETFD) only queries the descriptor.
