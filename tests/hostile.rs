@@ -173,6 +173,7 @@ fn an_interrupted_reproduce_leaves_the_old_set_and_no_temporaries() {
     let out = root.path().join("reproduce");
     std::fs::create_dir(&out).unwrap();
     std::fs::write(out.join("index.md"), "the old set").unwrap();
+    std::fs::write(out.join("amdm-manifest.txt"), "index.md\n").unwrap();
     let mut child = Command::new(env!("CARGO_BIN_EXE_amdm"))
         .args(["reproduce", "--output", out.to_str().unwrap()])
         .stdout(Stdio::null())
@@ -184,11 +185,18 @@ fn an_interrupted_reproduce_leaves_the_old_set_and_no_temporaries() {
     unsafe { libc::kill(child.id() as i32, libc::SIGINT) };
     let status = child.wait().unwrap();
     assert_eq!(status.code(), Some(130), "{status:?}");
-    let names: Vec<_> = std::fs::read_dir(&out)
+    let mut names: Vec<_> = std::fs::read_dir(&out)
         .unwrap()
         .map(|e| e.unwrap().file_name())
         .collect();
-    assert_eq!(names, vec![std::ffi::OsString::from("index.md")]);
+    names.sort();
+    assert_eq!(
+        names,
+        vec![
+            std::ffi::OsString::from("amdm-manifest.txt"),
+            std::ffi::OsString::from("index.md")
+        ]
+    );
     assert_eq!(std::fs::read_to_string(out.join("index.md")).unwrap(), "the old set");
     let left: Vec<_> = std::fs::read_dir(root.path())
         .unwrap()
@@ -319,6 +327,92 @@ fn stdout_on_dev_null_opened_read_write_is_written_not_refused() {
     let (code, err) = amdm_redirected(dir.path(), ">&-", &["solve", "--modes", "1", "--digits", "5"]);
     assert_eq!(code, 1, "{err}");
     assert!(err.contains("standard output") && err.lines().count() == 1, "{err}");
+}
+
+#[test]
+fn reproduce_with_stdout_on_dev_null_writes_its_manifest_and_keeps_users_files() {
+    let root = tempfile::tempdir().unwrap();
+    let out = root.path().join("rep");
+    let (code, err) = amdm_redirected(
+        root.path(),
+        "1<>/dev/null",
+        &["reproduce", "--output", out.to_str().unwrap()],
+    );
+    assert_eq!((code, err.as_str()), (0, ""));
+    let manifest = std::fs::read_to_string(out.join("amdm-manifest.txt")).unwrap();
+    let listed: Vec<&str> = manifest.lines().filter(|l| !l.starts_with('#')).collect();
+    assert!(
+        listed.contains(&"table1.md") && listed.contains(&"index.md"),
+        "{manifest}"
+    );
+    let mut written: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n != "amdm-manifest.txt")
+        .collect();
+    written.sort();
+    assert_eq!(listed, written);
+    // a user's own table beside the set: the directory is not replaced
+    std::fs::write(out.join("table9.md"), "mine").unwrap();
+    let err = refused(&["reproduce", "--output", out.to_str().unwrap()], "--output");
+    assert!(err.contains("table9.md"), "{err}");
+    assert_eq!(std::fs::read_to_string(out.join("table9.md")).unwrap(), "mine");
+}
+
+#[test]
+fn reproduce_never_replaces_a_directory_it_did_not_write() {
+    // names like its own, but no manifest: the user's files
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("table1.md"), "my table").unwrap();
+    std::fs::write(dir.path().join("figure1.svg"), "my figure").unwrap();
+    let err = refused(&["reproduce", "--output", dir.path().to_str().unwrap()], "--output");
+    assert!(err.contains("amdm-manifest.txt"), "{err}");
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join("table1.md")).unwrap(),
+        "my table"
+    );
+    // a manifest that does not list a file
+    std::fs::write(dir.path().join("amdm-manifest.txt"), "# amdm\ntable1.md\n").unwrap();
+    let err = refused(&["reproduce", "--output", dir.path().to_str().unwrap()], "--output");
+    assert!(err.contains("figure1.svg"), "{err}");
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join("figure1.svg")).unwrap(),
+        "my figure"
+    );
+}
+
+#[test]
+fn outputs_that_name_a_directory_are_refused_before_the_work() {
+    let root = tempfile::tempdir().unwrap();
+    let started = std::time::Instant::now();
+    let rep1 = root.path().join("rep1");
+    for tail in ["/.", "/..", "/./."] {
+        let path = format!("{}{tail}", rep1.display());
+        let err = refused(&["reproduce", "--output", &path], "--output");
+        assert!(err.contains("'.' or '..'"), "{err}");
+    }
+    // a parent that is a file
+    let file = root.path().join("plain");
+    std::fs::write(&file, "x").unwrap();
+    refused(
+        &["reproduce", "--output", file.join("rep").to_str().unwrap()],
+        "--output",
+    );
+    for name in ["new/.", "x.csv/", "sub/.."] {
+        let path = format!("{}/{name}", root.path().display());
+        let mut args: Vec<&str> = MODE_CSV.to_vec();
+        args.push(&path);
+        args.extend(["--export", "csv"]);
+        refused(&args, "--output");
+    }
+    // all refused at once (a reproduce run takes many seconds)
+    assert!(started.elapsed() < std::time::Duration::from_secs(20));
+    let mut left: Vec<String> = std::fs::read_dir(root.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    left.sort();
+    assert_eq!(left, vec!["plain".to_string()]);
 }
 
 // ---------------------------------------------------------------- panics

@@ -12,9 +12,14 @@ const DOCS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/reproduce");
 fn reproduce_writes_every_table_and_figure_and_matches_the_committed_docs() {
     let scratch_dir = scratch("reproduce");
     let dir = scratch_dir.path();
-    // an earlier set is replaced as a whole
+    // an earlier set (its manifest lists its files) is replaced as a whole
     std::fs::write(dir.join("table1.md"), "an earlier set").unwrap();
     std::fs::write(dir.join("figure9.svg"), "a file the new set does not have").unwrap();
+    std::fs::write(
+        dir.join("amdm-manifest.txt"),
+        "# an earlier set\ntable1.md\nfigure9.svg\n",
+    )
+    .unwrap();
     let (code, _, err) = amdm(&["reproduce", "--output", dir.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
 
@@ -37,6 +42,13 @@ fn reproduce_writes_every_table_and_figure_and_matches_the_committed_docs() {
         std::fs::read_to_string(Path::new(DOCS).join("index.md")).unwrap()
     );
     assert!(index.contains("Where amdm and the paper differ"));
+    // the committed copy carries the manifest, so that `amdm reproduce
+    // --output docs/reproduce` may replace it
+    assert_eq!(
+        std::fs::read_to_string(dir.join("amdm-manifest.txt")).unwrap(),
+        std::fs::read_to_string(Path::new(DOCS).join("amdm-manifest.txt")).unwrap(),
+        "docs/reproduce/amdm-manifest.txt is stale"
+    );
 
     for f in ["figure3", "figure4", "figure5", "figure6", "table4_curves"] {
         let svg = std::fs::read_to_string(dir.join(format!("{f}.svg"))).unwrap();

@@ -3,21 +3,23 @@
 
 use super::error::Result;
 use amdm::report::files::replace_directory;
-use amdm::reproduce::{is_output_name, reproduce};
+use amdm::reproduce::reproduce;
 use clap::Args;
 use std::path::PathBuf;
 
 #[derive(Args)]
 pub(super) struct ReproduceArgs {
     /// Directory for the tables (Markdown, CSV), figures (SVG, PNG) and
-    /// index.md; it is replaced as a whole when the new set is complete.
+    /// index.md; it is replaced as a whole when the new set is complete, and
+    /// only if it is new, empty or holds nothing but a set amdm wrote (the
+    /// names its amdm-manifest.txt lists).
     #[arg(long, default_value = "reproduce")]
     output: PathBuf,
 }
 
 pub(super) fn run(a: &ReproduceArgs) -> Result<()> {
     let output = |e: amdm::error::AmdmError| super::error::for_flag(e, "--output");
-    let staging = replace_directory(&a.output, &is_output_name).map_err(output)?;
+    let staging = replace_directory(&a.output).map_err(output)?;
     let set = reproduce()?;
     set.write_into(staging.path()).map_err(output)?;
     staging.commit().map_err(output)?;

@@ -108,6 +108,26 @@ fn describe(e: &std::io::Error) -> String {
     }
 }
 
+/// Whether `path` as written ends in `.` or `..` (`rep1/.`, `x/..`), which
+/// `Path` drops from its file name (`rep1/.` has the file name `rep1`) but a
+/// rename to it refuses, after the work.
+fn ends_in_dot(path: &Path) -> bool {
+    use std::os::unix::ffi::OsStrExt;
+    let b = path.as_os_str().as_bytes();
+    b == b"." || b == b".." || b.ends_with(b"/.") || b.ends_with(b"/..")
+}
+
+/// `path` without trailing slashes (`out/` is the directory `out`; `/`
+/// stays).
+fn without_trailing_slashes(path: &Path) -> PathBuf {
+    use std::os::unix::ffi::OsStrExt;
+    let mut b = path.as_os_str().as_bytes();
+    while b.len() > 1 && b.ends_with(b"/") {
+        b = &b[..b.len() - 1];
+    }
+    PathBuf::from(std::ffi::OsStr::from_bytes(b))
+}
+
 /// The directory a path's file lives in (`.` for a bare name).
 fn parent_of(path: &Path) -> PathBuf {
     match path.parent() {
@@ -136,6 +156,13 @@ impl OutputFile {
     /// its directory exists and takes new files (probed with a temporary
     /// file that is removed again).
     pub fn check(path: &Path) -> Result<OutputFile> {
+        use std::os::unix::ffi::OsStrExt;
+        if ends_in_dot(path) || path.as_os_str().as_bytes().ends_with(b"/") {
+            return Err(refused(
+                path,
+                "it ends in '/', '.' or '..', which names a directory; give the file's own name",
+            ));
+        }
         let Some(name) = path.file_name() else {
             return Err(refused(path, "it does not name a file"));
         };
@@ -272,28 +299,53 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 /// A directory of results that replaces `dir` as a whole: the files are
 /// written into a temporary sibling directory, which is then exchanged with
 /// `dir` in one step, so `dir` holds either the old set or the new one.
+/// The new set holds a [`MANIFEST`] naming its files.
 #[derive(Debug)]
 pub struct DirectoryOutput {
     dir: PathBuf,
     staging: tempfile::TempDir,
 }
 
+/// The file in a directory written by [`replace_directory`] that lists the
+/// files of the set, one name a line (lines starting with `#` are comments):
+/// a later run replaces the directory only if it holds nothing else.
+pub const MANIFEST: &str = "amdm-manifest.txt";
+
+/// The longest manifest read (bytes); a longer one is not amdm's.
+const MAX_MANIFEST_BYTES: u64 = 1 << 16;
+
+/// The names a manifest lists.
+fn manifest_names(text: &str) -> std::collections::HashSet<&str> {
+    text.lines().filter(|l| !l.is_empty() && !l.starts_with('#')).collect()
+}
+
 /// Check `dir` before any work and open a staging directory beside it.
 ///
-/// An existing `dir` is replaced only when every entry in it is a regular
-/// file whose name `ours` accepts (an earlier set of the same results);
-/// anything else is refused, so a user's own files are never deleted.
+/// `dir` may be missing or empty; an existing one is replaced only when it
+/// holds a [`MANIFEST`] and every other entry in it is a regular file that
+/// the manifest names (an earlier set written here); anything else is
+/// refused, so a user's own files are never deleted. A path ending in `.` or
+/// `..` is refused (trailing slashes are dropped).
 ///
 /// ```
-/// use amdm::report::files::replace_directory;
+/// use amdm::report::files::{MANIFEST, replace_directory};
 /// let root = tempfile::tempdir().unwrap();
 /// let dir = root.path().join("out");
-/// let staging = replace_directory(&dir, &|n| n == "index.md").unwrap();
+/// let staging = replace_directory(&dir).unwrap();
 /// std::fs::write(staging.path().join("index.md"), "new").unwrap();
 /// staging.commit().unwrap();
 /// assert_eq!(std::fs::read_to_string(dir.join("index.md")).unwrap(), "new");
+/// assert!(std::fs::read_to_string(dir.join(MANIFEST)).unwrap().contains("\nindex.md\n"));
+/// // the set amdm wrote is replaced; a file of the user's is not
+/// replace_directory(&dir).unwrap();
+/// std::fs::write(dir.join("table1.md"), "mine").unwrap();
+/// assert!(replace_directory(&dir).is_err());
 /// ```
-pub fn replace_directory(dir: &Path, ours: &dyn Fn(&str) -> bool) -> Result<DirectoryOutput> {
+pub fn replace_directory(dir: &Path) -> Result<DirectoryOutput> {
+    if ends_in_dot(dir) {
+        return Err(refused(dir, "it ends in '.' or '..'; give the directory's own name"));
+    }
+    let dir = &without_trailing_slashes(dir);
     if dir.file_name().is_none() {
         return Err(refused(dir, "it does not name a directory"));
     }
@@ -306,21 +358,7 @@ pub fn replace_directory(dir: &Path, ours: &dyn Fn(&str) -> bool) -> Result<Dire
         }
         Ok(meta) => {
             permissions = meta.permissions();
-            let entries = std::fs::read_dir(dir).map_err(|e| refused(dir, describe(&e)))?;
-            for entry in entries {
-                let entry = entry.map_err(|e| refused(dir, describe(&e)))?;
-                let name = entry.file_name();
-                let regular = entry.file_type().is_ok_and(|t| t.is_file());
-                if !regular || !name.to_str().is_some_and(ours) {
-                    return Err(refused(
-                        dir,
-                        format!(
-                            "it holds '{}', which amdm did not write; give a new or empty directory",
-                            name.to_string_lossy()
-                        ),
-                    ));
-                }
-            }
+            check_earlier_set(dir)?;
         }
     }
     let parent = parent_of(dir);
@@ -342,14 +380,67 @@ pub fn replace_directory(dir: &Path, ours: &dyn Fn(&str) -> bool) -> Result<Dire
     })
 }
 
+/// An existing `dir` is empty, or an earlier set: its [`MANIFEST`] names
+/// every other entry, each a regular file.
+fn check_earlier_set(dir: &Path) -> Result<()> {
+    let mut entries = Vec::new();
+    for entry in std::fs::read_dir(dir).map_err(|e| refused(dir, describe(&e)))? {
+        let entry = entry.map_err(|e| refused(dir, describe(&e)))?;
+        let regular = entry.file_type().is_ok_and(|t| t.is_file());
+        entries.push((entry.file_name(), regular));
+    }
+    if entries.is_empty() {
+        return Ok(());
+    }
+    entries.sort();
+    let manifest = entries
+        .iter()
+        .any(|(n, regular)| *regular && n == MANIFEST)
+        .then(|| {
+            let path = dir.join(MANIFEST);
+            std::fs::metadata(&path)
+                .ok()
+                .filter(|m| m.len() <= MAX_MANIFEST_BYTES)
+                .and_then(|_| std::fs::read_to_string(&path).ok())
+        })
+        .flatten();
+    let Some(manifest) = manifest else {
+        let (first, _) = &entries[0];
+        return Err(refused(
+            dir,
+            format!(
+                "it holds '{}' and no {MANIFEST} of an earlier set; amdm replaces only a directory it wrote: give a new or empty directory",
+                first.to_string_lossy()
+            ),
+        ));
+    };
+    let names = manifest_names(&manifest);
+    for (name, regular) in &entries {
+        if name == MANIFEST {
+            continue;
+        }
+        if !regular || !name.to_str().is_some_and(|n| names.contains(n)) {
+            return Err(refused(
+                dir,
+                format!(
+                    "it holds '{}', which amdm did not write (its {MANIFEST} does not list it); give a new or empty directory",
+                    name.to_string_lossy()
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 impl DirectoryOutput {
     /// The staging directory to write the new files into.
     pub fn path(&self) -> &Path {
         self.staging.path()
     }
 
-    /// Sync the new files and put the staging directory in place of the
-    /// target; the old set, if any, is removed after the exchange.
+    /// Write the [`MANIFEST`] of the new files, sync them and put the
+    /// staging directory in place of the target; the old set, if any, is
+    /// removed after the exchange.
     pub fn commit(self) -> Result<()> {
         let staging = self.staging.keep();
         let result = Self::put_in_place(&staging, &self.dir);
@@ -360,6 +451,22 @@ impl DirectoryOutput {
     fn put_in_place(staging: &Path, dir: &Path) -> Result<()> {
         let staging = staging.to_path_buf();
         let fail = |e: &std::io::Error| failed(dir, e);
+        let mut names: Vec<String> = Vec::new();
+        for entry in std::fs::read_dir(&staging).map_err(|e| fail(&e))? {
+            let name = entry.map_err(|e| fail(&e))?.file_name();
+            if name != MANIFEST {
+                names.push(name.to_string_lossy().into_owned());
+            }
+        }
+        names.sort();
+        let mut manifest = String::from(
+            "# The files amdm wrote here; a later run replaces this directory only if it holds nothing else.\n",
+        );
+        for n in &names {
+            manifest.push_str(n);
+            manifest.push('\n');
+        }
+        std::fs::write(staging.join(MANIFEST), manifest).map_err(|e| fail(&e))?;
         for entry in std::fs::read_dir(&staging).map_err(|e| fail(&e))? {
             let entry = entry.map_err(|e| fail(&e))?;
             File::open(entry.path())

@@ -244,16 +244,3 @@ impl Reproduction {
         write_atomic(&dir.join("index.md"), self.index().as_bytes())
     }
 }
-
-/// Whether `name` is a file [`Reproduction::write_into`] writes (an earlier
-/// set of results may be replaced; anything else is the user's).
-///
-/// ```
-/// use amdm::reproduce::is_output_name;
-/// assert!(is_output_name("table1.md") && is_output_name("figure3.png") && is_output_name("index.md"));
-/// assert!(!is_output_name("notes.txt"));
-/// ```
-pub fn is_output_name(name: &str) -> bool {
-    let known_stem = name.starts_with("table") || name.starts_with("figure") || name == "index.md";
-    known_stem && [".md", ".csv", ".svg", ".png"].iter().any(|e| name.ends_with(e))
-}
