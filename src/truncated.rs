@@ -61,6 +61,10 @@ fn choose_lambda1_degree(full: &crate::poly::QPoly, lambda: &Float, digits: u32,
 
 /// The plain series about η = 0 reaches η = 1 only when the section does not
 /// vanish there: a sharp tip (β = 1) is singular and needs [`crate::certify`].
+/// A flaring preset (β < 0) has its section's zero at η = 1/β < 0, so the
+/// series converges only for |η| < 1/|β|: at β ≤ −1 (α ≥ 2) it does not
+/// reach η = 1 (at β = −15 it "converged" to a wrong Ω1 = 3918.7 where the
+/// certified one is 251.3).
 pub fn check_series_reaches_end(problem: &Problem) -> Result<()> {
     // the two ways of asking for the plain series instead of the certified path
     let plain = |before: &str, after: &str| {
@@ -76,6 +80,18 @@ pub fn check_series_reaches_end(problem: &Problem) -> Result<()> {
             plain(
                 "the plain AMDM series about η = 0 cannot be evaluated at a sharp tip (β = 1, section zero at η = 1); use `amdm solve` without ",
                 " (certified, Frobenius expansion at the tip)",
+            ),
+        ));
+    }
+    if problem.beam.taper().is_some() && *problem.beam.beta() <= -1 {
+        return Err(AmdmError::invalid(
+            Parameter::Beta,
+            plain(
+                &format!(
+                    "the plain AMDM series about η = 0 converges only for |η| < 1/|β| = {}, short of the tip η = 1 (a flare with β ≤ −1, α ≥ 2); use `amdm solve` without ",
+                    Rational::from(1) / Rational::from(problem.beam.beta().abs_ref())
+                ),
+                " (certified, re-expanded along the beam)",
             ),
         ));
     }

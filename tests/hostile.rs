@@ -382,6 +382,49 @@ fn reproduce_never_replaces_a_directory_it_did_not_write() {
 }
 
 #[test]
+fn errors_name_the_argument_the_user_gave() {
+    // the library's β, when the taper was given as α
+    let err = refused(&["solve", "--taper", "uniform", "--alpha", "0.5"], "--alpha");
+    assert!(!err.contains("--beta"), "{err}");
+    let err = refused(&["critical", "--alpha", "0", "--load", "dead"], "--alpha");
+    assert!(!err.contains("--beta"), "{err}");
+    // the library's beam, on a preset with a dead end load
+    for command in [
+        &["solve", "--load", "dead", "--terms", "20"][..],
+        &["determinant", "--load", "dead", "--terms", "20"],
+    ] {
+        let err = refused(command, "--load");
+        assert!(!err.contains("--beam"), "{err}");
+    }
+    // a flare the plain series about η = 0 cannot reach: the taper, not
+    // --mode or --modes, and no "converged" values far from the certified ones
+    for command in [
+        &["mode", "--alpha", "2", "--mode", "1"][..],
+        &["solve", "--alpha", "16", "--uncertified"],
+    ] {
+        let err = refused(command, "--alpha");
+        assert!(err.contains("1/|β|"), "{err}");
+    }
+}
+
+#[test]
+fn a_fifo_nobody_reads_is_refused_before_the_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("shape.csv");
+    let c = std::ffi::CString::new(fifo.to_str().unwrap()).unwrap();
+    // SAFETY: a NUL-terminated path.
+    assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0);
+    let start = std::time::Instant::now();
+    let mut args: Vec<&str> = MODE_CSV.to_vec();
+    args.push(fifo.to_str().unwrap());
+    args.extend(["--export", "csv"]);
+    let err = refused(&args, "--output");
+    assert!(err.contains("nobody reads the FIFO"), "{err}");
+    assert!(start.elapsed() < std::time::Duration::from_secs(20));
+    assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo());
+}
+
+#[test]
 fn outputs_that_name_a_directory_are_refused_before_the_work() {
     let root = tempfile::tempdir().unwrap();
     let started = std::time::Instant::now();

@@ -36,7 +36,10 @@ impl Loaded {
 fn in_file(path: &str, e: AmdmError) -> Error {
     match (&e, e.parameter()) {
         (AmdmError::Description { location, message, .. }, _) => Error::invalid(format!("{path}: {location}"), message),
-        (_, Some(p)) => Error::invalid(format!("{path}: {}", super::error::flag(p)), super::error::message(&e)),
+        (_, Some(p)) => Error::invalid(
+            format!("{path}: {}", super::error::given_flag(p)),
+            super::error::message(&e),
+        ),
         _ => e.into(),
     }
 }

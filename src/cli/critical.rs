@@ -1,6 +1,6 @@
 //! `amdm critical`: the first critical thrust (flutter or divergence).
 
-use super::error::{Error, Result, flag};
+use super::error::{Error, Result, flag_name};
 use super::{ModelArgs, build, echo};
 use amdm::error::Parameter;
 use amdm::exact::parse_rational;
@@ -94,6 +94,8 @@ pub(crate) fn run(a: &CriticalArgs, thrust_given: bool) -> Result<()> {
         return Err(Error::invalid("--plot", "a plot is drawn only for a map (--alphas)"));
     }
     let b = build(&a.model)?;
+    // the thrust of an error is one of the search's
+    super::name_given(&a.model, "--max-thrust");
     if route == CriticalRoute::Discriminant {
         super::check_not_sharp(&a.model, &b, "--route discriminant")?;
     }
@@ -176,9 +178,4 @@ fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<(
         out!("{}", critical_map_table(&entries, max_thrust, a.digits));
     }
     Ok(())
-}
-
-/// The flag of a parameter, for the reasons a proof was not reached.
-fn flag_name(p: Parameter) -> String {
-    flag(p).to_string()
 }

@@ -49,10 +49,46 @@ pub(super) fn flag(p: Parameter) -> &'static str {
     }
 }
 
-/// The flag of `p` as an owned string: the namer the library's messages
-/// and reports are rendered with.
+/// The arguments a run gave for the parameters whose flag depends on how
+/// the beam was asked for: the library knows only that β, the beam or the
+/// thrust is at fault, and an error should name what the user typed.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Given {
+    /// For [`Parameter::Beta`]: `--alpha` when the taper was given as α.
+    pub(super) beta: &'static str,
+    /// For [`Parameter::Beam`]: `--beam`, or on a preset the load or taper
+    /// argument that made the beam what it is (a dead end load, a sharp tip).
+    pub(super) beam: &'static str,
+    /// For [`Parameter::Thrust`]: the thrust flag given (`--thrust-pl2`, the
+    /// sweep's `--thrust-to`, ...).
+    pub(super) thrust: &'static str,
+}
+
+static GIVEN: std::sync::Mutex<Option<Given>> = std::sync::Mutex::new(None);
+
+/// Name the parameters of later errors by what this run gave.
+pub(super) fn set_given(given: Given) {
+    if let Ok(mut g) = GIVEN.lock() {
+        *g = Some(given);
+    }
+}
+
+/// The flag to print for `p` in this run: [`flag`], except where [`Given`]
+/// says the user gave the parameter by another argument.
+pub(super) fn given_flag(p: Parameter) -> &'static str {
+    let given = GIVEN.lock().ok().and_then(|g| *g);
+    match (p, given) {
+        (Parameter::Beta, Some(g)) => g.beta,
+        (Parameter::Beam, Some(g)) => g.beam,
+        (Parameter::Thrust, Some(g)) => g.thrust,
+        _ => flag(p),
+    }
+}
+
+/// The flag of `p` as an owned string ([`given_flag`]): the namer the
+/// library's messages and reports are rendered with.
 pub(super) fn flag_name(p: Parameter) -> String {
-    flag(p).to_string()
+    given_flag(p).to_string()
 }
 
 /// The one line printed after `amdm: error: ` for a library error.

@@ -250,6 +250,7 @@ fn parse_taper(text: &str, parameter: Parameter, alpha: bool) -> Result<Rational
 
 /// [`build`] with the dimensional flags of `solve` (for `--thrust-newtons` on a preset).
 fn build_with(m: &ModelArgs, dims: Option<&amdm::units::PhysicalBeam>) -> Result<Built> {
+    name_given(m, thrust_flag(m));
     if let Some(path) = &m.beam {
         return beam::build(m, path, dims);
     }
@@ -326,6 +327,23 @@ fn load_law(m: &ModelArgs, model: ThrustModel) -> Result<LoadLaw> {
             format!("unknown load '{other}' (inertia-relief, follower, dead)"),
         )),
     }
+}
+
+/// Name the library's β, beam and thrust in later errors by the arguments
+/// `m` gave ([`error::Given`]); `thrust` names the thrust.
+fn name_given(m: &ModelArgs, thrust: &'static str) {
+    let beta = first_given(&[(m.alpha.is_some(), "--alpha")], "--beta");
+    let beam = first_given(
+        &[
+            (m.beam.is_some(), "--beam"),
+            (m.load.is_some(), "--load"),
+            (m.thrust_at.is_some(), "--thrust-at"),
+            (m.alpha.is_some(), "--alpha"),
+            (m.beta.is_some(), "--beta"),
+        ],
+        "--taper",
+    );
+    error::set_given(error::Given { beta, beam, thrust });
 }
 
 /// The name of the first flag given among `flags`, or `default`.

@@ -13,7 +13,10 @@
 //!   atomically; the directory is synced after the rename;
 //! - a character device or FIFO (`/dev/null`, `/dev/stdout`, a named pipe) is
 //!   written directly, never replaced; a write error such as "no space left
-//!   on device" or "broken pipe" is reported;
+//!   on device" or "broken pipe" is reported; a FIFO is opened when checked
+//!   (without blocking, waiting up to [`FIFO_READER_WAIT`] for a reader) and
+//!   held open until the write, so a FIFO that nobody reads is refused
+//!   before the work instead of blocking amdm after it;
 //! - a symbolic link at the path is refused unless it leads to a character
 //!   device or FIFO (so `/dev/stdout` works): replacing the link would lose
 //!   it, and following it to a regular file would let whoever planted it
@@ -75,6 +78,48 @@ enum Target {
     Special,
 }
 
+/// How long [`OutputFile::check`] waits for a process to open a FIFO for
+/// reading (a reader started beside amdm may come a moment later).
+pub const FIFO_READER_WAIT: std::time::Duration = std::time::Duration::from_secs(2);
+
+/// Open the FIFO at `path` for writing without blocking: `O_NONBLOCK` makes
+/// the open fail with `ENXIO` while nobody has it open for reading, which is
+/// retried for [`FIFO_READER_WAIT`]; the descriptor returned blocks again.
+fn open_fifo(path: &Path) -> Result<File> {
+    use std::os::unix::fs::OpenOptionsExt;
+    use std::os::unix::io::AsRawFd;
+    let deadline = std::time::Instant::now() + FIFO_READER_WAIT;
+    loop {
+        match OpenOptions::new().write(true).custom_flags(libc::O_NONBLOCK).open(path) {
+            Ok(f) => {
+                let fd = f.as_raw_fd();
+                // SAFETY: fcntl on a descriptor this function owns.
+                let ok = unsafe {
+                    let flags = libc::fcntl(fd, libc::F_GETFL);
+                    flags != -1 && libc::fcntl(fd, libc::F_SETFL, flags & !libc::O_NONBLOCK) != -1
+                };
+                if !ok {
+                    return Err(refused(path, describe(&std::io::Error::last_os_error())));
+                }
+                return Ok(f);
+            }
+            Err(e) if e.raw_os_error() == Some(libc::ENXIO) => {
+                if std::time::Instant::now() >= deadline {
+                    return Err(refused(
+                        path,
+                        format!(
+                            "nobody reads the FIFO (no process opened it for reading within {} s); start its reader first",
+                            FIFO_READER_WAIT.as_secs()
+                        ),
+                    ));
+                }
+                std::thread::sleep(std::time::Duration::from_millis(20));
+            }
+            Err(e) => return Err(refused(path, describe(&e))),
+        }
+    }
+}
+
 /// An output path that has passed every check that can be made before the
 /// work is done.
 ///
@@ -89,6 +134,8 @@ enum Target {
 pub struct OutputFile {
     path: PathBuf,
     target: Target,
+    /// A FIFO, opened with its reader there when checked.
+    fifo: Option<std::sync::Arc<File>>,
 }
 
 fn refused(path: &Path, message: impl Into<String>) -> AmdmError {
@@ -197,15 +244,18 @@ impl OutputFile {
             Ok(meta) if is_special(&meta) => Target::Special,
             Ok(_) => return Err(refused(path, "it is a block device or a socket")),
         };
-        let out = OutputFile {
+        let mut out = OutputFile {
             path: path.to_path_buf(),
             target,
+            fifo: None,
         };
         match out.target {
             Target::Special => {
-                // a FIFO would block until a reader comes: only a device is
-                // opened now, to check the permission
-                if std::fs::metadata(path).is_ok_and(|m| m.file_type().is_char_device()) {
+                // a device is opened now to check the permission; a FIFO is
+                // opened once its reader is there, and kept open
+                if std::fs::metadata(path).is_ok_and(|m| m.file_type().is_fifo()) {
+                    out.fifo = Some(std::sync::Arc::new(open_fifo(path)?));
+                } else {
                     OpenOptions::new()
                         .write(true)
                         .open(path)
@@ -232,6 +282,14 @@ impl OutputFile {
     /// documentation for how each kind of target is written).
     pub fn write(&self, bytes: &[u8]) -> Result<()> {
         let path = &self.path;
+        if let Some(fifo) = &self.fifo {
+            // opened by the check, its reader there then
+            let mut f: &File = fifo;
+            return f
+                .write_all(bytes)
+                .and_then(|()| f.flush())
+                .map_err(|e| failed(path, &e));
+        }
         match &self.target {
             Target::Special => {
                 let mut f = OpenOptions::new()
