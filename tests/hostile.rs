@@ -424,6 +424,42 @@ fn a_fifo_nobody_reads_is_refused_before_the_work() {
     assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo());
 }
 
+/// A nondimensional vehicle file: a uniform beam with `extra` appended.
+fn vehicle_file(dir: &Path, extra: &str) -> std::path::PathBuf {
+    let path = dir.join("v.toml");
+    std::fs::write(
+        &path,
+        format!(
+            "version = 1\nunits = \"nondimensional\"\n{extra}\n[[segment]]\nshape = \"uniform\"\nfrom = 0\nto = 1\nei = 1\nrho_a = 1\n"
+        ),
+    )
+    .unwrap();
+    path
+}
+
+#[test]
+fn thrust_flags_that_would_be_ignored_are_refused() {
+    // sweep and critical search over the thrust themselves
+    let grid = ["--thrust-from", "0", "--thrust-to", "1", "--steps", "1"];
+    for flag in ["--thrust-pl2", "--thrust-newtons"] {
+        let sweep = [&["sweep", flag, "3"][..], &grid].concat();
+        refused(&sweep, flag);
+        refused(&["critical", flag, "3"], flag);
+    }
+    // a thrust flag of any value clashes with a file that sets a thrust
+    let dir = tempfile::tempdir().unwrap();
+    let file = vehicle_file(dir.path(), "[load]\nlambda2 = 2\n");
+    for (flag, value) in [
+        ("--thrust", "0"),
+        ("--thrust", "0.0"),
+        ("--thrust", "1"),
+        ("--thrust-pl2", "0"),
+    ] {
+        let err = refused(&["solve", "--beam", file.to_str().unwrap(), flag, value], flag);
+        assert!(err.contains("in one place only"), "{err}");
+    }
+}
+
 #[test]
 fn outputs_that_name_a_directory_are_refused_before_the_work() {
     let root = tempfile::tempdir().unwrap();

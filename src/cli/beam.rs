@@ -72,7 +72,8 @@ pub(super) fn build(m: &ModelArgs, path: &Path, dims: Option<&PhysicalBeam>) -> 
             return Err(clash("--thrust-at", "load.law/load.at"));
         }
     }
-    let cli_thrust = m.thrust != "0" || m.thrust_pl2.is_some() || m.thrust_newtons.is_some();
+    // a thrust flag of any value, 0 too, clashes with the file's magnitude
+    let cli_thrust = m.thrust.is_some() || m.thrust_pl2.is_some() || m.thrust_newtons.is_some();
     if file.thrust.is_some() && cli_thrust {
         let flag = super::thrust_flag(m);
         return Err(clash(
@@ -106,7 +107,7 @@ pub(super) fn build(m: &ModelArgs, path: &Path, dims: Option<&PhysicalBeam>) -> 
     };
     let lambda2 = match &thrust {
         Some(t) => file.lambda2_of(t, &beam).map_err(|e| in_file(&shown, e))?,
-        None => parse_rational(&m.thrust, Parameter::Thrust)?,
+        None => parse_rational(m.thrust.as_deref().unwrap_or("0"), Parameter::Thrust)?,
     };
     let source = if file.thrust.is_some() {
         "load (the file's thrust)"

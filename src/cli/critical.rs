@@ -46,13 +46,8 @@ pub(crate) struct CriticalArgs {
     json: bool,
 }
 
-pub(crate) fn run(a: &CriticalArgs, thrust_given: bool) -> Result<()> {
-    if thrust_given {
-        return Err(Error::invalid(
-            "--thrust",
-            "critical searches λ2 itself; give --max-thrust instead",
-        ));
-    }
+pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
+    super::refuse_thrust_flags(&a.model, "critical searches λ2 itself; give --max-thrust instead")?;
     let max_thrust = parse_rational(&a.max_thrust, Parameter::MaxThrust)?;
     super::check_thrust(&max_thrust, "--max-thrust")?;
     let (min_n, min_d) = amdm::limits::MIN_CRITICAL_WINDOW;

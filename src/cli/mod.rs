@@ -84,9 +84,10 @@ struct ModelArgs {
     /// The paper's taper parameter β (Eq. 11–12), in [0, 1]; 1 is the sharp tip.
     #[arg(long, allow_hyphen_values = true)]
     beta: Option<String>,
-    /// Nondimensional thrust λ2 (Eq. 16), any rational; negative allowed.
-    #[arg(long, default_value = "0", allow_hyphen_values = true)]
-    thrust: String,
+    /// Nondimensional thrust λ2 (Eq. 16), any rational; negative allowed
+    /// [default: 0].
+    #[arg(long, allow_hyphen_values = true)]
+    thrust: Option<String>,
     /// End condition at η = 0: free (default), clamped, pinned, sliding,
     /// spring:kt=A,kr=B.
     #[arg(long)]
@@ -279,7 +280,7 @@ fn build_with(m: &ModelArgs, dims: Option<&amdm::units::PhysicalBeam>) -> Result
     let beam = Beam::preset(taper, beta)?.with_load(load_law(m, model)?)?;
     let lambda2 = match beam::thrust_flags(m, &beam, dims)? {
         Some(l) => l,
-        None => parse_rational(&m.thrust, Parameter::Thrust)?,
+        None => parse_rational(m.thrust.as_deref().unwrap_or("0"), Parameter::Thrust)?,
     };
     check_thrust(&lambda2, thrust_flag(m))?;
     let left = end_condition(m.left.as_deref(), Parameter::Left)?;
@@ -349,6 +350,20 @@ fn name_given(m: &ModelArgs, thrust: &'static str) {
 /// The name of the first flag given among `flags`, or `default`.
 fn first_given(flags: &[(bool, &'static str)], default: &'static str) -> &'static str {
     flags.iter().find(|(given, _)| *given).map_or(default, |(_, name)| name)
+}
+
+/// The thrust flags given: `sweep` and `critical` search over the thrust
+/// themselves and refuse each of them (the first one given is named).
+fn refuse_thrust_flags(m: &ModelArgs, why: &str) -> Result<()> {
+    let given = [
+        (m.thrust.is_some(), "--thrust"),
+        (m.thrust_pl2.is_some(), "--thrust-pl2"),
+        (m.thrust_newtons.is_some(), "--thrust-newtons"),
+    ];
+    match given.iter().find(|(g, _)| *g) {
+        Some((_, flag)) => Err(Error::invalid(*flag, why.to_string())),
+        None => Ok(()),
+    }
 }
 
 /// The flag a thrust was given by (`--thrust` also when none was).
@@ -808,7 +823,6 @@ pub fn run() -> i32 {
         Ok(c) => c,
         Err(e) => return clap_exit(&e),
     };
-    let thrust_given = given(&matches, "thrust");
     handle_interrupts();
     TIME_LIMIT.store(cli.time_limit, std::sync::atomic::Ordering::Relaxed);
     start_watchdog(cli.time_limit);
@@ -820,8 +834,8 @@ pub fn run() -> i32 {
         Some(Command::Solve(a)) => solve(a),
         Some(Command::Convergence(a)) => convergence(a).map(|()| 0),
         Some(Command::Determinant(a)) => determinant(a).map(|()| 0),
-        Some(Command::Sweep(a)) => sweep::run(a, thrust_given).map(|()| 0),
-        Some(Command::Critical(a)) => critical::run(a, thrust_given).map(|()| 0),
+        Some(Command::Sweep(a)) => sweep::run(a).map(|()| 0),
+        Some(Command::Critical(a)) => critical::run(a).map(|()| 0),
         Some(Command::Mode(a)) => mode::run(a, given(&matches, "digits")).map(|()| 0),
         Some(Command::Reproduce(a)) => reproduce::run(a).map(|()| 0),
         None => {

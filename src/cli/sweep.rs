@@ -1,6 +1,6 @@
 //! `amdm sweep`: frequency–thrust curves on an exact rational grid.
 
-use super::error::{Error, Result};
+use super::error::Result;
 use super::{ModelArgs, build, echo};
 use amdm::certify;
 use amdm::error::Parameter;
@@ -46,14 +46,14 @@ pub(crate) struct SweepArgs {
     csv: bool,
 }
 
-pub(crate) fn run(a: &SweepArgs, thrust_given: bool) -> Result<()> {
-    if thrust_given {
-        return Err(Error::invalid(
-            "--thrust",
-            "sweep takes --thrust-from and --thrust-to instead",
-        ));
-    }
+pub(crate) fn run(a: &SweepArgs) -> Result<()> {
+    super::refuse_thrust_flags(
+        &a.model,
+        "sweep searches over the thrust itself: give --thrust-from and --thrust-to (λ2) instead",
+    )?;
     let b = build(&a.model)?;
+    // the thrust of an error is one of the grid's
+    super::name_given(&a.model, "--thrust-to");
     let o = SweepOptions {
         from: parse_rational(&a.thrust_from, Parameter::ThrustFrom)?,
         to: parse_rational(&a.thrust_to, Parameter::ThrustTo)?,
