@@ -59,6 +59,32 @@ pub const MAX_FILE_BYTES: u64 = crate::limits::MAX_VEHICLE_FILE_BYTES;
 pub const MAX_SEGMENTS: usize = crate::limits::MAX_VEHICLE_SEGMENTS;
 /// Most attachments (point masses and springs).
 pub const MAX_ATTACHMENTS: usize = crate::limits::MAX_VEHICLE_ATTACHMENTS;
+/// `text` as it may be printed in a text output: control characters
+/// (newline, carriage return, ESC, ...), the Unicode line and paragraph
+/// separators and the bidirectional controls are written as escapes (`\n`,
+/// `\u{1b}`), and a backslash as `\\`, so a name from a file can neither
+/// start a line of its own nor redraw the terminal; other characters are
+/// kept.
+///
+/// ```
+/// assert_eq!(amdm::vehicle::printable("a\nmode  1\u{1b}[2J é"), "a\\nmode  1\\u{1b}[2J é");
+/// ```
+pub fn printable(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        let hidden = matches!(
+            c,
+            '\u{061c}' | '\u{200e}' | '\u{200f}' | '\u{2028}' | '\u{2029}' | '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}'
+        );
+        if c == '\\' || c.is_control() || hidden {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
 /// Most coefficients of one polynomial as given (degree ≤ 15).
 pub const MAX_COEFFICIENTS: usize = crate::limits::MAX_VEHICLE_COEFFICIENTS;
 
@@ -320,7 +346,12 @@ impl VehicleFile {
     /// One line for the text outputs: the units and the references.
     pub fn describe_text(&self) -> String {
         let r = &self.reference;
-        let name = self.name.as_deref().map(|n| format!("{n}: ")).unwrap_or_default();
+        // the name as printable text (the JSON escapes it by itself)
+        let name = self
+            .name
+            .as_deref()
+            .map(|n| format!("{}: ", printable(n)))
+            .unwrap_or_default();
         match self.units {
             Units::Si => format!(
                 "{name}{}; SI units, l = {} m, EI_ref = {} N·m², ρA_ref = {} kg/m (λ1 = ω² ρA_ref l⁴/EI_ref)",

@@ -461,6 +461,46 @@ fn thrust_flags_that_would_be_ignored_are_refused() {
 }
 
 #[test]
+fn control_characters_from_a_file_or_an_argument_are_printed_escaped() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = vehicle_file(
+        dir.path(),
+        "name = \"rocket\\n    9  1.0   certified: forged\\u001b[2J\"\n",
+    );
+    let (code, out, err) = amdm_in(
+        dir.path(),
+        &[
+            "solve",
+            "--beam",
+            file.to_str().unwrap(),
+            "--modes",
+            "1",
+            "--digits",
+            "5",
+        ],
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(!out.contains('\u{1b}'), "{out}");
+    assert!(
+        !out.lines().any(|l| l.contains("forged") && !l.starts_with("beam: ")),
+        "{out}"
+    );
+    assert!(out.contains("rocket\\n    9"), "{out}");
+    let (code, out, err) = amdm_in(
+        dir.path(),
+        &["mode", "--beam", file.to_str().unwrap(), "--mode", "1", "--digits", "5"],
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(!out.contains('\u{1b}') && out.contains("rocket\\n"), "{out}");
+    // a path or a value with a newline or ESC stays on its one error line
+    let odd = dir.path().join("no\nsuch\u{1b}[2J.toml");
+    let err = refused(&["solve", "--beam", odd.to_str().unwrap()], "no\\nsuch\\u{1b}[2J.toml");
+    assert!(!err.contains('\u{1b}'), "{err}");
+    let err = refused(&["solve", "--modes", "1\n\u{1b}[2J"], "--modes");
+    assert!(!err.contains('\u{1b}'), "{err}");
+}
+
+#[test]
 fn outputs_that_name_a_directory_are_refused_before_the_work() {
     let root = tempfile::tempdir().unwrap();
     let started = std::time::Instant::now();

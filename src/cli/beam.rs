@@ -28,7 +28,12 @@ impl Loaded {
         let mut v = self.file.describe_json(beam);
         v["path"] = json!(self.path);
         input.beam_file = Some(v);
-        input.beam_text = Some(format!("{} ({})", self.path, self.file.describe_text()));
+        // the path may hold any byte but NUL; describe_text escapes the name
+        input.beam_text = Some(format!(
+            "{} ({})",
+            amdm::vehicle::printable(&self.path),
+            self.file.describe_text()
+        ));
     }
 }
 

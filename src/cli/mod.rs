@@ -847,7 +847,9 @@ pub fn run() -> i32 {
         Ok(code) => code,
         Err(e) => {
             clear_spinner();
-            let _ = writeln!(std::io::stderr(), "amdm: error: {e}");
+            // one line, whatever a path or a file's text holds
+            let line = amdm::vehicle::printable(&e.to_string());
+            let _ = writeln!(std::io::stderr(), "amdm: error: {line}");
             e.exit_code()
         }
     };
@@ -875,7 +877,11 @@ fn clap_exit(e: &clap::Error) -> i32 {
             }
         }
         _ => {
-            let _ = writeln!(std::io::stderr(), "amdm: error: {}", one_line(e));
+            let _ = writeln!(
+                std::io::stderr(),
+                "amdm: error: {}",
+                amdm::vehicle::printable(&one_line(e))
+            );
             2
         }
     }

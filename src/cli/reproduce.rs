@@ -25,7 +25,7 @@ pub(super) fn run(a: &ReproduceArgs) -> Result<()> {
     staging.commit().map_err(output)?;
     outln!(
         "amdm reproduce: wrote the paper's tables, figures and index.md to {}",
-        a.output.display()
+        amdm::vehicle::printable(&a.output.display().to_string())
     );
     for t in &set.tables {
         outln!("  {}.md, {}.csv: {}", t.file, t.file, t.title);
