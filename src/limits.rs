@@ -87,6 +87,40 @@ pub const MAX_BIVARIATE_TERMS: usize = 120;
 /// Largest number of grid points of a mode shape (`--samples`).
 pub const MAX_SAMPLES: usize = 100_000;
 
+/// Largest product of the grid points and the digits of a mode shape
+/// (`mode --samples` × `--digits`): every sample holds φ̄, φ̄′ and φ̄″ to
+/// the digits, so time, memory and the export's size grow with the product
+/// (at 10⁸, `--samples 100000 --digits 1000 --export json` took 142 s and
+/// 631 MB and wrote 94 MB). At this limit `mode --taper uniform --mode 1
+/// --terms 100 --digits 1000 --samples 10000 --export json` takes 10.4 s
+/// within 91 MB and writes 30 MB, and `--digits 100 --samples 100000`
+/// 7.1 s within 139 MB, writing 34 MB.
+pub const MAX_SAMPLE_DIGITS: u64 = 10_000_000;
+
+/// `mode --samples` × `--digits` ≤ [`MAX_SAMPLE_DIGITS`].
+///
+/// ```
+/// assert!(amdm::limits::check_sample_digits(10_000, 1000).is_ok());
+/// assert!(amdm::limits::check_sample_digits(100_000, 1000).is_err());
+/// ```
+pub fn check_sample_digits(samples: usize, digits: u32) -> crate::error::Result<()> {
+    use crate::error::{AmdmError, Message, Parameter};
+    let product = samples as u64 * u64::from(digits);
+    if product > MAX_SAMPLE_DIGITS {
+        return Err(AmdmError::limit_exceeded(
+            Parameter::Samples,
+            Message::default()
+                .name(Parameter::Samples)
+                .then(" × ")
+                .name(Parameter::Digits)
+                .then(format!(
+                    " = {samples} × {digits} = {product} is above the limit of {MAX_SAMPLE_DIGITS} (every sample holds the shape to the digits)"
+                )),
+        ));
+    }
+    Ok(())
+}
+
 /// Largest number of steps of a sweep.
 pub const MAX_SWEEP_STEPS: usize = 200;
 
@@ -178,7 +212,10 @@ pub fn summary() -> String {
         ),
         ("sweep --steps".into(), format!("≤ {MAX_SWEEP_STEPS}")),
         ("critical --alphas".into(), format!("≤ {MAX_ALPHAS} values")),
-        ("mode --samples".into(), format!("≤ {MAX_SAMPLES}")),
+        (
+            "mode --samples".into(),
+            format!("≤ {MAX_SAMPLES}; --samples × --digits ≤ {MAX_SAMPLE_DIGITS}"),
+        ),
         (
             "--beam FILE".into(),
             format!(

@@ -534,6 +534,33 @@ fn outputs_that_name_a_directory_are_refused_before_the_work() {
     assert_eq!(left, vec!["plain".to_string()]);
 }
 
+#[test]
+fn samples_times_digits_is_bounded_up_front() {
+    let started = std::time::Instant::now();
+    let err = refused(
+        &[
+            "mode",
+            "--taper",
+            "uniform",
+            "--mode",
+            "1",
+            "--terms",
+            "100",
+            "--samples",
+            "100000",
+            "--digits",
+            "1000",
+            "--export",
+            "json",
+        ],
+        "--samples",
+    );
+    assert!(err.contains("--digits") && err.contains("10000000"), "{err}");
+    assert!(started.elapsed() < std::time::Duration::from_secs(10));
+    let (_, out, _) = amdm(&["--help"]);
+    assert!(out.contains("--samples × --digits ≤ 10000000"), "{out}");
+}
+
 // ---------------------------------------------------------------- panics
 
 #[test]
