@@ -799,21 +799,191 @@ fn argument_vector() -> impl Strategy<Value = Vec<String>> {
     })
 }
 
+/// A small exact rational as a TOML string: mostly positive, sometimes zero,
+/// negative or huge (values a file gets wrong).
+fn rational() -> impl Strategy<Value = String> {
+    prop_oneof![
+        6 => (1u32..50, 1u32..20).prop_map(|(n, d)| format!("\"{n}/{d}\"")),
+        1 => Just("0".to_string()),
+        1 => (1u32..9).prop_map(|n| format!("\"-{n}/3\"")),
+        1 => Just("\"1e30\"".to_string()),
+    ]
+}
+
+/// One `[[segment]]` from `from` to `to`.
+fn segment(from: String, to: String) -> impl Strategy<Value = String> {
+    let shape = prop::sample::select(&["uniform", "cone", "wedge", "polynomial"][..]);
+    (shape, rational(), rational(), rational(), (1u32..9), any::<bool>()).prop_map(
+        move |(shape, ei, rho_a, added, ratio, extra)| {
+            let mut s = format!("[[segment]]\nshape = \"{shape}\"\nfrom = {from}\nto = {to}\n");
+            match shape {
+                "polynomial" => s.push_str(&format!("ei = [{ei}, \"1/2\"]\nrho_a = [{rho_a}, \"-1/4\"]\n")),
+                "cone" | "wedge" => s.push_str(&format!("ei = {ei}\nrho_a = {rho_a}\nratio = \"{ratio}/4\"\n")),
+                _ => s.push_str(&format!("ei = {ei}\nrho_a = {rho_a}\n")),
+            }
+            if extra {
+                s.push_str(&format!("added_mass = {added}\n"));
+            }
+            s
+        },
+    )
+}
+
+/// A nondimensional vehicle file: one to three segments over [0, 1], up to
+/// three attachments, random ends and load; most are valid, some not.
+fn vehicle_toml() -> impl Strategy<Value = String> {
+    let ends = prop::sample::select(&["", "free", "clamped", "pinned", "sliding", "spring:kt=2,kr=0"][..]);
+    let cut = (1u32..8).prop_map(|k| format!("\"{k}/8\""));
+    let segments = (cut.clone(), cut, 1usize..4).prop_flat_map(|(a, b, n)| {
+        let (a, b) = if a <= b { (a, b) } else { (b, a) };
+        let points: Vec<String> = match n {
+            1 => vec!["0".into(), "1".into()],
+            2 => vec!["0".into(), a, "1".into()],
+            _ => vec!["0".into(), a, b, "1".into()],
+        };
+        let strategies: Vec<_> = points.windows(2).map(|w| segment(w[0].clone(), w[1].clone())).collect();
+        strategies
+    });
+    let attachment = (
+        (0u32..=8).prop_map(|k| format!("\"{k}/8\"")),
+        prop::sample::select(&["mass", "rotary_inertia", "kt", "kr"][..]),
+        rational(),
+    )
+        .prop_map(|(at, what, v)| format!("[[attachment]]\nname = \"a\"\nat = {at}\n{what} = {v}\n"));
+    let load = prop_oneof![
+        Just(String::new()),
+        (
+            prop::sample::select(&["inertia-relief", "follower", "dead"][..]),
+            prop::sample::select(&["base", "nose", "\"1/2\""][..]),
+            (0u32..6),
+        )
+            .prop_map(|(law, at, l2)| {
+                let at = if at.starts_with('"') {
+                    at.to_string()
+                } else {
+                    format!("\"{at}\"")
+                };
+                format!("[load]\nlaw = \"{law}\"\nat = {at}\nlambda2 = {l2}\n")
+            }),
+    ];
+    (
+        ends.clone(),
+        ends,
+        load,
+        segments,
+        prop::collection::vec(attachment, 0..4),
+    )
+        .prop_map(|(left, right, load, segments, attachments)| {
+            let mut s = String::from("version = 1\nunits = \"nondimensional\"\nname = \"generated\"\n");
+            if !left.is_empty() || !right.is_empty() {
+                s.push_str("[ends]\n");
+                for (end, v) in [("left", left), ("right", right)] {
+                    if !v.is_empty() {
+                        s.push_str(&format!("{end} = \"{v}\"\n"));
+                    }
+                }
+            }
+            s.push_str(&load);
+            s.extend(segments);
+            s.extend(attachments);
+            s
+        })
+}
+
+/// A command on a generated file: small requests, so that most finish
+/// within the one-second time limit.
+fn vehicle_command() -> impl Strategy<Value = Vec<String>> {
+    let commands: &[&[&str]] = &[
+        &["solve", "--modes", "2", "--digits", "6"],
+        &[
+            "solve",
+            "--modes",
+            "1",
+            "--digits",
+            "6",
+            "--json",
+            "--require-certified",
+        ],
+        &["solve", "--thrust", "1", "--modes", "2", "--digits", "6"],
+        &["mode", "--mode", "1", "--digits", "6", "--samples", "5"],
+        &[
+            "mode",
+            "--mode",
+            "2",
+            "--digits",
+            "6",
+            "--export",
+            "csv",
+            "--samples",
+            "3",
+        ],
+        &[
+            "sweep",
+            "--thrust-from",
+            "0",
+            "--thrust-to",
+            "2",
+            "--steps",
+            "1",
+            "--modes",
+            "2",
+            "--digits",
+            "5",
+        ],
+        &["critical", "--max-thrust", "5", "--modes", "2", "--digits", "5"],
+        &["convergence", "--from", "10", "--to", "12", "--modes", "1"],
+        &["determinant", "--terms", "10"],
+        &["solve", "--left", "clamped", "--modes", "1", "--digits", "6"],
+        &[
+            "solve",
+            "--load",
+            "follower",
+            "--thrust-at",
+            "nose",
+            "--thrust",
+            "1",
+            "--modes",
+            "1",
+        ],
+    ];
+    prop::sample::select(commands).prop_map(|c| c.iter().map(|s| s.to_string()).collect())
+}
+
+/// The rule every run obeys: exit 0, 2 or 3, no panic, one line on an error.
+fn check_run(dir: &Path, args: &[String]) -> Result<(), TestCaseError> {
+    let mut all = vec!["--time-limit".to_string(), "1".to_string()];
+    all.extend(args.iter().cloned());
+    let refs: Vec<&str> = all.iter().map(String::as_str).collect();
+    let (code, _, err) = amdm_in(dir, &refs);
+    prop_assert!(matches!(code, 0 | 2 | 3), "{args:?}: exit {code}: {err}");
+    prop_assert!(!err.contains("panicked"), "{args:?}: {err}");
+    if code == 2 {
+        prop_assert_eq!(err.lines().count(), 1, "{:?}: {}", args, err);
+    }
+    Ok(())
+}
+
 proptest! {
-    // Each case runs the binary with a one-second time limit, so the whole
-    // property takes well under a minute even when every case computes.
-    #![proptest_config(ProptestConfig { cases: 24, failure_persistence: None, max_shrink_iters: 32, ..ProptestConfig::default() })]
+    // Each case runs the binary with a one-second time limit; the two
+    // properties (run side by side by the test harness) take well under a
+    // minute together in a release build.
+    #![proptest_config(ProptestConfig { cases: 120, failure_persistence: None, max_shrink_iters: 32, ..ProptestConfig::default() })]
     #[test]
     fn no_argument_vector_panics_or_exits_otherwise_than_0_2_3(args in argument_vector()) {
         let dir = tempfile::tempdir().unwrap();
-        let mut all = vec!["--time-limit".to_string(), "1".to_string()];
-        all.extend(args.iter().cloned());
-        let refs: Vec<&str> = all.iter().map(String::as_str).collect();
-        let (code, _, err) = amdm_in(dir.path(), &refs);
-        prop_assert!(matches!(code, 0 | 2 | 3), "{args:?}: exit {code}: {err}");
-        prop_assert!(!err.contains("panicked"), "{args:?}: {err}");
-        if code == 2 {
-            prop_assert_eq!(err.lines().count(), 1, "{:?}: {}", args, err);
-        }
+        check_run(dir.path(), &args)?;
+    }
+
+    #[test]
+    fn no_generated_vehicle_file_panics_or_exits_otherwise_than_0_2_3(
+        file in vehicle_toml(),
+        command in vehicle_command(),
+    ) {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("v.toml"), &file).unwrap();
+        let mut args = command;
+        args.extend(["--beam".to_string(), "v.toml".to_string()]);
+        let result = check_run(dir.path(), &args);
+        prop_assert!(result.is_ok(), "{:?}\n{}", result, file);
     }
 }
