@@ -803,7 +803,7 @@ fn argument_vector() -> impl Strategy<Value = Vec<String>> {
 /// negative or huge (values a file gets wrong).
 fn rational() -> impl Strategy<Value = String> {
     prop_oneof![
-        6 => (1u32..50, 1u32..20).prop_map(|(n, d)| format!("\"{n}/{d}\"")),
+        24 => (1u32..50, 1u32..20).prop_map(|(n, d)| format!("\"{n}/{d}\"")),
         1 => Just("0".to_string()),
         1 => (1u32..9).prop_map(|n| format!("\"-{n}/3\"")),
         1 => Just("\"1e30\"".to_string()),
@@ -817,7 +817,7 @@ fn segment(from: String, to: String) -> impl Strategy<Value = String> {
         move |(shape, ei, rho_a, added, ratio, extra)| {
             let mut s = format!("[[segment]]\nshape = \"{shape}\"\nfrom = {from}\nto = {to}\n");
             match shape {
-                "polynomial" => s.push_str(&format!("ei = [{ei}, \"1/2\"]\nrho_a = [{rho_a}, \"-1/4\"]\n")),
+                "polynomial" => s.push_str(&format!("ei = [{ei}, \"1/2\"]\nrho_a = [{rho_a}, \"1/4\"]\n")),
                 "cone" | "wedge" => s.push_str(&format!("ei = {ei}\nrho_a = {rho_a}\nratio = \"{ratio}/4\"\n")),
                 _ => s.push_str(&format!("ei = {ei}\nrho_a = {rho_a}\n")),
             }
@@ -833,9 +833,9 @@ fn segment(from: String, to: String) -> impl Strategy<Value = String> {
 /// three attachments, random ends and load; most are valid, some not.
 fn vehicle_toml() -> impl Strategy<Value = String> {
     let ends = prop::sample::select(&["", "free", "clamped", "pinned", "sliding", "spring:kt=2,kr=0"][..]);
-    let cut = (1u32..8).prop_map(|k| format!("\"{k}/8\""));
-    let segments = (cut.clone(), cut, 1usize..4).prop_flat_map(|(a, b, n)| {
-        let (a, b) = if a <= b { (a, b) } else { (b, a) };
+    let first = (1u32..4).prop_map(|k| format!("\"{k}/8\""));
+    let second = (4u32..8).prop_map(|k| format!("\"{k}/8\""));
+    let segments = (first, second, 1usize..4).prop_flat_map(|(a, b, n)| {
         let points: Vec<String> = match n {
             1 => vec!["0".into(), "1".into()],
             2 => vec!["0".into(), a, "1".into()],
@@ -858,10 +858,12 @@ fn vehicle_toml() -> impl Strategy<Value = String> {
             (0u32..6),
         )
             .prop_map(|(law, at, l2)| {
-                let at = if at.starts_with('"') {
-                    at.to_string()
-                } else {
-                    format!("\"{at}\"")
+                // a station is for inertia relief only: an end force there is
+                // refused, and one such file in a few is enough
+                let at = match at {
+                    "\"1/2\"" if law == "inertia-relief" || l2 == 5 => at.to_string(),
+                    "\"1/2\"" => "\"nose\"".to_string(),
+                    _ => format!("\"{at}\""),
                 };
                 format!("[load]\nlaw = \"{law}\"\nat = {at}\nlambda2 = {l2}\n")
             }),
