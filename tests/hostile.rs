@@ -397,14 +397,23 @@ fn errors_name_the_argument_the_user_gave() {
         assert!(!err.contains("--beam"), "{err}");
     }
     // a flare the plain series about η = 0 cannot reach: the taper, not
-    // --mode or --modes, and no "converged" values far from the certified ones
-    for command in [
-        &["mode", "--alpha", "2", "--mode", "1"][..],
+    // --modes, and no "converged" values far from the certified ones
+    let flares: [&[&str]; 2] = [
         &["solve", "--alpha", "16", "--uncertified"],
-    ] {
+        &["convergence", "--alpha", "2", "--from", "10", "--to", "12"],
+    ];
+    for command in flares {
         let err = refused(command, "--alpha");
         assert!(err.contains("1/|β|"), "{err}");
     }
+    // and its mode shape, which blamed --mode ('only 0 positive roots'), is
+    // the piecewise one at the certified Ω1 of `solve --alpha 2`
+    let (code, out, err) = amdm(&["mode", "--alpha", "2", "--mode", "1"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("Ω = 34.1586675073236") && out.contains("(certified)"),
+        "{out}"
+    );
 }
 
 #[test]

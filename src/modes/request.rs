@@ -176,10 +176,12 @@ pub(super) fn certified_mode(cert: &Certificate, index: usize) -> Result<SolvedM
 }
 
 /// Whether the shape of `problem` is piecewise (several pieces, point masses,
-/// springs or a dead end load, or a sharp tip): the single series about
-/// η = 0 does not apply.
+/// springs or a dead end load, a sharp tip, or a flare with β ≤ −1, where
+/// the series about η = 0 converges only for |η| < 1/|β|): the single series
+/// about η = 0 does not apply.
 pub fn shape_is_piecewise(problem: &Problem) -> bool {
-    has_sharp_tip(problem) || !plain_series_applies(problem)
+    let far_flare = problem.beam.taper().is_some() && *problem.beam.beta() <= -1;
+    has_sharp_tip(problem) || !plain_series_applies(problem) || far_flare
 }
 
 /// The shape of mode `request.mode` at its certified eigenvalue (docs/method.md
