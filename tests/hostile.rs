@@ -173,6 +173,7 @@ fn an_interrupted_reproduce_leaves_the_old_set_and_no_temporaries() {
     let out = root.path().join("reproduce");
     std::fs::create_dir(&out).unwrap();
     std::fs::write(out.join("index.md"), "the old set").unwrap();
+    std::fs::write(out.join("amdm-manifest.txt"), "index.md\n").unwrap();
     let mut child = Command::new(env!("CARGO_BIN_EXE_amdm"))
         .args(["reproduce", "--output", out.to_str().unwrap()])
         .stdout(Stdio::null())
@@ -184,11 +185,18 @@ fn an_interrupted_reproduce_leaves_the_old_set_and_no_temporaries() {
     unsafe { libc::kill(child.id() as i32, libc::SIGINT) };
     let status = child.wait().unwrap();
     assert_eq!(status.code(), Some(130), "{status:?}");
-    let names: Vec<_> = std::fs::read_dir(&out)
+    let mut names: Vec<_> = std::fs::read_dir(&out)
         .unwrap()
         .map(|e| e.unwrap().file_name())
         .collect();
-    assert_eq!(names, vec![std::ffi::OsString::from("index.md")]);
+    names.sort();
+    assert_eq!(
+        names,
+        vec![
+            std::ffi::OsString::from("amdm-manifest.txt"),
+            std::ffi::OsString::from("index.md")
+        ]
+    );
     assert_eq!(std::fs::read_to_string(out.join("index.md")).unwrap(), "the old set");
     let left: Vec<_> = std::fs::read_dir(root.path())
         .unwrap()
@@ -267,6 +275,299 @@ fn output_problems_are_found_before_the_work() {
         ],
         "directory",
     );
+}
+
+// ---------------------------------------------------------------- issue 21, items 10–16
+
+/// Run the binary under `sh` with `redirect` applied to it (`1<>/dev/null`),
+/// in `dir`; returns (exit code, stderr).
+fn amdm_redirected(dir: &Path, redirect: &str, args: &[&str]) -> (i32, String) {
+    let out = Command::new("sh")
+        .arg("-c")
+        .arg(format!("exec \"$0\" \"$@\" {redirect}"))
+        .arg(env!("CARGO_BIN_EXE_amdm"))
+        .args(args)
+        .current_dir(dir)
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn stdout_on_dev_null_opened_read_write_is_written_not_refused() {
+    // a shell's `1<>/dev/null` and Python's subprocess.DEVNULL open it
+    // read-write, as the Rust runtime does for a closed descriptor
+    let dir = tempfile::tempdir().unwrap();
+    let (code, err) = amdm_redirected(dir.path(), "1<>/dev/null", &["solve", "--modes", "1", "--digits", "5"]);
+    assert_eq!((code, err.as_str()), (0, ""));
+    let plot = dir.path().join("map.svg");
+    let sweep = [
+        "sweep",
+        "--taper",
+        "uniform",
+        "--thrust-from",
+        "0",
+        "--thrust-to",
+        "1",
+        "--steps",
+        "1",
+        "--modes",
+        "2",
+        "--plot",
+        plot.to_str().unwrap(),
+    ];
+    let (code, err) = amdm_redirected(dir.path(), "1<>/dev/null", &sweep);
+    assert_eq!((code, err.as_str()), (0, ""));
+    assert!(std::fs::read_to_string(&plot).unwrap().starts_with("<svg"));
+    // a closed standard output is still an error (exit 1, one line)
+    let (code, err) = amdm_redirected(dir.path(), ">&-", &["solve", "--modes", "1", "--digits", "5"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("standard output") && err.lines().count() == 1, "{err}");
+}
+
+#[test]
+fn reproduce_with_stdout_on_dev_null_writes_its_manifest_and_keeps_users_files() {
+    let root = tempfile::tempdir().unwrap();
+    let out = root.path().join("rep");
+    let (code, err) = amdm_redirected(
+        root.path(),
+        "1<>/dev/null",
+        &["reproduce", "--output", out.to_str().unwrap()],
+    );
+    assert_eq!((code, err.as_str()), (0, ""));
+    let manifest = std::fs::read_to_string(out.join("amdm-manifest.txt")).unwrap();
+    let listed: Vec<&str> = manifest.lines().filter(|l| !l.starts_with('#')).collect();
+    assert!(
+        listed.contains(&"table1.md") && listed.contains(&"index.md"),
+        "{manifest}"
+    );
+    let mut written: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n != "amdm-manifest.txt")
+        .collect();
+    written.sort();
+    assert_eq!(listed, written);
+    // a user's own table beside the set: the directory is not replaced
+    std::fs::write(out.join("table9.md"), "mine").unwrap();
+    let err = refused(&["reproduce", "--output", out.to_str().unwrap()], "--output");
+    assert!(err.contains("table9.md"), "{err}");
+    assert_eq!(std::fs::read_to_string(out.join("table9.md")).unwrap(), "mine");
+}
+
+#[test]
+fn reproduce_never_replaces_a_directory_it_did_not_write() {
+    // names like its own, but no manifest: the user's files
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("table1.md"), "my table").unwrap();
+    std::fs::write(dir.path().join("figure1.svg"), "my figure").unwrap();
+    let err = refused(&["reproduce", "--output", dir.path().to_str().unwrap()], "--output");
+    assert!(err.contains("amdm-manifest.txt"), "{err}");
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join("table1.md")).unwrap(),
+        "my table"
+    );
+    // a manifest that does not list a file
+    std::fs::write(dir.path().join("amdm-manifest.txt"), "# amdm\ntable1.md\n").unwrap();
+    let err = refused(&["reproduce", "--output", dir.path().to_str().unwrap()], "--output");
+    assert!(err.contains("figure1.svg"), "{err}");
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join("figure1.svg")).unwrap(),
+        "my figure"
+    );
+}
+
+#[test]
+fn errors_name_the_argument_the_user_gave() {
+    // the library's β, when the taper was given as α
+    let err = refused(&["solve", "--taper", "uniform", "--alpha", "0.5"], "--alpha");
+    assert!(!err.contains("--beta"), "{err}");
+    let err = refused(&["critical", "--alpha", "0", "--load", "dead"], "--alpha");
+    assert!(!err.contains("--beta"), "{err}");
+    // the library's beam, on a preset with a dead end load
+    for command in [
+        &["solve", "--load", "dead", "--terms", "20"][..],
+        &["determinant", "--load", "dead", "--terms", "20"],
+    ] {
+        let err = refused(command, "--load");
+        assert!(!err.contains("--beam"), "{err}");
+    }
+    // a flare the plain series about η = 0 cannot reach: the taper, not
+    // --modes, and no "converged" values far from the certified ones
+    let flares: [&[&str]; 2] = [
+        &["solve", "--alpha", "16", "--uncertified"],
+        &["convergence", "--alpha", "2", "--from", "10", "--to", "12"],
+    ];
+    for command in flares {
+        let err = refused(command, "--alpha");
+        assert!(err.contains("1/|β|"), "{err}");
+    }
+    // and its mode shape, which blamed --mode ('only 0 positive roots'), is
+    // the piecewise one at the certified Ω1 of `solve --alpha 2`
+    let (code, out, err) = amdm(&["mode", "--alpha", "2", "--mode", "1"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("Ω = 34.1586675073236") && out.contains("(certified)"),
+        "{out}"
+    );
+}
+
+#[test]
+fn a_fifo_nobody_reads_is_refused_before_the_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("shape.csv");
+    let c = std::ffi::CString::new(fifo.to_str().unwrap()).unwrap();
+    // SAFETY: a NUL-terminated path.
+    assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0);
+    let start = std::time::Instant::now();
+    let mut args: Vec<&str> = MODE_CSV.to_vec();
+    args.push(fifo.to_str().unwrap());
+    args.extend(["--export", "csv"]);
+    let err = refused(&args, "--output");
+    assert!(err.contains("nobody reads the FIFO"), "{err}");
+    assert!(start.elapsed() < std::time::Duration::from_secs(20));
+    assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo());
+}
+
+/// A nondimensional vehicle file: a uniform beam with `extra` appended.
+fn vehicle_file(dir: &Path, extra: &str) -> std::path::PathBuf {
+    let path = dir.join("v.toml");
+    std::fs::write(
+        &path,
+        format!(
+            "version = 1\nunits = \"nondimensional\"\n{extra}\n[[segment]]\nshape = \"uniform\"\nfrom = 0\nto = 1\nei = 1\nrho_a = 1\n"
+        ),
+    )
+    .unwrap();
+    path
+}
+
+#[test]
+fn thrust_flags_that_would_be_ignored_are_refused() {
+    // sweep and critical search over the thrust themselves
+    let grid = ["--thrust-from", "0", "--thrust-to", "1", "--steps", "1"];
+    for flag in ["--thrust-pl2", "--thrust-newtons"] {
+        let sweep = [&["sweep", flag, "3"][..], &grid].concat();
+        refused(&sweep, flag);
+        refused(&["critical", flag, "3"], flag);
+    }
+    // a thrust flag of any value clashes with a file that sets a thrust
+    let dir = tempfile::tempdir().unwrap();
+    let file = vehicle_file(dir.path(), "[load]\nlambda2 = 2\n");
+    for (flag, value) in [
+        ("--thrust", "0"),
+        ("--thrust", "0.0"),
+        ("--thrust", "1"),
+        ("--thrust-pl2", "0"),
+    ] {
+        let err = refused(&["solve", "--beam", file.to_str().unwrap(), flag, value], flag);
+        assert!(err.contains("in one place only"), "{err}");
+    }
+}
+
+#[test]
+fn control_characters_from_a_file_or_an_argument_are_printed_escaped() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = vehicle_file(
+        dir.path(),
+        "name = \"rocket\\n    9  1.0   certified: forged\\u001b[2J\"\n",
+    );
+    let (code, out, err) = amdm_in(
+        dir.path(),
+        &[
+            "solve",
+            "--beam",
+            file.to_str().unwrap(),
+            "--modes",
+            "1",
+            "--digits",
+            "5",
+        ],
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(!out.contains('\u{1b}'), "{out}");
+    assert!(
+        !out.lines().any(|l| l.contains("forged") && !l.starts_with("beam: ")),
+        "{out}"
+    );
+    assert!(out.contains("rocket\\n    9"), "{out}");
+    let (code, out, err) = amdm_in(
+        dir.path(),
+        &["mode", "--beam", file.to_str().unwrap(), "--mode", "1", "--digits", "5"],
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(!out.contains('\u{1b}') && out.contains("rocket\\n"), "{out}");
+    // a path or a value with a newline or ESC stays on its one error line
+    let odd = dir.path().join("no\nsuch\u{1b}[2J.toml");
+    let err = refused(&["solve", "--beam", odd.to_str().unwrap()], "no\\nsuch\\u{1b}[2J.toml");
+    assert!(!err.contains('\u{1b}'), "{err}");
+    let err = refused(&["solve", "--modes", "1\n\u{1b}[2J"], "--modes");
+    assert!(!err.contains('\u{1b}'), "{err}");
+}
+
+#[test]
+fn outputs_that_name_a_directory_are_refused_before_the_work() {
+    let root = tempfile::tempdir().unwrap();
+    let started = std::time::Instant::now();
+    let rep1 = root.path().join("rep1");
+    for tail in ["/.", "/..", "/./."] {
+        let path = format!("{}{tail}", rep1.display());
+        let err = refused(&["reproduce", "--output", &path], "--output");
+        assert!(err.contains("'.' or '..'"), "{err}");
+    }
+    // a parent that is a file
+    let file = root.path().join("plain");
+    std::fs::write(&file, "x").unwrap();
+    refused(
+        &["reproduce", "--output", file.join("rep").to_str().unwrap()],
+        "--output",
+    );
+    for name in ["new/.", "x.csv/", "sub/.."] {
+        let path = format!("{}/{name}", root.path().display());
+        let mut args: Vec<&str> = MODE_CSV.to_vec();
+        args.push(&path);
+        args.extend(["--export", "csv"]);
+        refused(&args, "--output");
+    }
+    // all refused at once (a reproduce run takes many seconds)
+    assert!(started.elapsed() < std::time::Duration::from_secs(20));
+    let mut left: Vec<String> = std::fs::read_dir(root.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    left.sort();
+    assert_eq!(left, vec!["plain".to_string()]);
+}
+
+#[test]
+fn samples_times_digits_is_bounded_up_front() {
+    let started = std::time::Instant::now();
+    let err = refused(
+        &[
+            "mode",
+            "--taper",
+            "uniform",
+            "--mode",
+            "1",
+            "--terms",
+            "100",
+            "--samples",
+            "100000",
+            "--digits",
+            "1000",
+            "--export",
+            "json",
+        ],
+        "--samples",
+    );
+    assert!(err.contains("--digits") && err.contains("10000000"), "{err}");
+    assert!(started.elapsed() < std::time::Duration::from_secs(10));
+    let (_, out, _) = amdm(&["--help"]);
+    assert!(out.contains("--samples × --digits ≤ 10000000"), "{out}");
 }
 
 // ---------------------------------------------------------------- panics
@@ -507,21 +808,193 @@ fn argument_vector() -> impl Strategy<Value = Vec<String>> {
     })
 }
 
+/// A small exact rational as a TOML string: mostly positive, sometimes zero,
+/// negative or huge (values a file gets wrong).
+fn rational() -> impl Strategy<Value = String> {
+    prop_oneof![
+        24 => (1u32..50, 1u32..20).prop_map(|(n, d)| format!("\"{n}/{d}\"")),
+        1 => Just("0".to_string()),
+        1 => (1u32..9).prop_map(|n| format!("\"-{n}/3\"")),
+        1 => Just("\"1e30\"".to_string()),
+    ]
+}
+
+/// One `[[segment]]` from `from` to `to`.
+fn segment(from: String, to: String) -> impl Strategy<Value = String> {
+    let shape = prop::sample::select(&["uniform", "cone", "wedge", "polynomial"][..]);
+    (shape, rational(), rational(), rational(), (1u32..9), any::<bool>()).prop_map(
+        move |(shape, ei, rho_a, added, ratio, extra)| {
+            let mut s = format!("[[segment]]\nshape = \"{shape}\"\nfrom = {from}\nto = {to}\n");
+            match shape {
+                "polynomial" => s.push_str(&format!("ei = [{ei}, \"1/2\"]\nrho_a = [{rho_a}, \"1/4\"]\n")),
+                "cone" | "wedge" => s.push_str(&format!("ei = {ei}\nrho_a = {rho_a}\nratio = \"{ratio}/4\"\n")),
+                _ => s.push_str(&format!("ei = {ei}\nrho_a = {rho_a}\n")),
+            }
+            if extra {
+                s.push_str(&format!("added_mass = {added}\n"));
+            }
+            s
+        },
+    )
+}
+
+/// A nondimensional vehicle file: one to three segments over [0, 1], up to
+/// three attachments, random ends and load; most are valid, some not.
+fn vehicle_toml() -> impl Strategy<Value = String> {
+    let ends = prop::sample::select(&["", "free", "clamped", "pinned", "sliding", "spring:kt=2,kr=0"][..]);
+    let first = (1u32..4).prop_map(|k| format!("\"{k}/8\""));
+    let second = (4u32..8).prop_map(|k| format!("\"{k}/8\""));
+    let segments = (first, second, 1usize..4).prop_flat_map(|(a, b, n)| {
+        let points: Vec<String> = match n {
+            1 => vec!["0".into(), "1".into()],
+            2 => vec!["0".into(), a, "1".into()],
+            _ => vec!["0".into(), a, b, "1".into()],
+        };
+        let strategies: Vec<_> = points.windows(2).map(|w| segment(w[0].clone(), w[1].clone())).collect();
+        strategies
+    });
+    let attachment = (
+        (0u32..=8).prop_map(|k| format!("\"{k}/8\"")),
+        prop::sample::select(&["mass", "rotary_inertia", "kt", "kr"][..]),
+        rational(),
+    )
+        .prop_map(|(at, what, v)| format!("[[attachment]]\nname = \"a\"\nat = {at}\n{what} = {v}\n"));
+    let load = prop_oneof![
+        Just(String::new()),
+        (
+            prop::sample::select(&["inertia-relief", "follower", "dead"][..]),
+            prop::sample::select(&["base", "nose", "\"1/2\""][..]),
+            (0u32..6),
+        )
+            .prop_map(|(law, at, l2)| {
+                // a station is for inertia relief only: an end force there is
+                // refused, and one such file in a few is enough
+                let at = match at {
+                    "\"1/2\"" if law == "inertia-relief" || l2 == 5 => at.to_string(),
+                    "\"1/2\"" => "\"nose\"".to_string(),
+                    _ => format!("\"{at}\""),
+                };
+                format!("[load]\nlaw = \"{law}\"\nat = {at}\nlambda2 = {l2}\n")
+            }),
+    ];
+    (
+        ends.clone(),
+        ends,
+        load,
+        segments,
+        prop::collection::vec(attachment, 0..4),
+    )
+        .prop_map(|(left, right, load, segments, attachments)| {
+            let mut s = String::from("version = 1\nunits = \"nondimensional\"\nname = \"generated\"\n");
+            if !left.is_empty() || !right.is_empty() {
+                s.push_str("[ends]\n");
+                for (end, v) in [("left", left), ("right", right)] {
+                    if !v.is_empty() {
+                        s.push_str(&format!("{end} = \"{v}\"\n"));
+                    }
+                }
+            }
+            s.push_str(&load);
+            s.extend(segments);
+            s.extend(attachments);
+            s
+        })
+}
+
+/// A command on a generated file: small requests, so that most finish
+/// within the one-second time limit.
+fn vehicle_command() -> impl Strategy<Value = Vec<String>> {
+    let commands: &[&[&str]] = &[
+        &["solve", "--modes", "2", "--digits", "6"],
+        &[
+            "solve",
+            "--modes",
+            "1",
+            "--digits",
+            "6",
+            "--json",
+            "--require-certified",
+        ],
+        &["solve", "--thrust", "1", "--modes", "2", "--digits", "6"],
+        &["mode", "--mode", "1", "--digits", "6", "--samples", "5"],
+        &[
+            "mode",
+            "--mode",
+            "2",
+            "--digits",
+            "6",
+            "--export",
+            "csv",
+            "--samples",
+            "3",
+        ],
+        &[
+            "sweep",
+            "--thrust-from",
+            "0",
+            "--thrust-to",
+            "2",
+            "--steps",
+            "1",
+            "--modes",
+            "2",
+            "--digits",
+            "5",
+        ],
+        &["critical", "--max-thrust", "5", "--modes", "2", "--digits", "5"],
+        &["convergence", "--from", "10", "--to", "12", "--modes", "1"],
+        &["determinant", "--terms", "10"],
+        &["solve", "--left", "clamped", "--modes", "1", "--digits", "6"],
+        &[
+            "solve",
+            "--load",
+            "follower",
+            "--thrust-at",
+            "nose",
+            "--thrust",
+            "1",
+            "--modes",
+            "1",
+        ],
+    ];
+    prop::sample::select(commands).prop_map(|c| c.iter().map(|s| s.to_string()).collect())
+}
+
+/// The rule every run obeys: exit 0, 2 or 3, no panic, one line on an error.
+fn check_run(dir: &Path, args: &[String]) -> Result<(), TestCaseError> {
+    let mut all = vec!["--time-limit".to_string(), "1".to_string()];
+    all.extend(args.iter().cloned());
+    let refs: Vec<&str> = all.iter().map(String::as_str).collect();
+    let (code, _, err) = amdm_in(dir, &refs);
+    prop_assert!(matches!(code, 0 | 2 | 3), "{args:?}: exit {code}: {err}");
+    prop_assert!(!err.contains("panicked"), "{args:?}: {err}");
+    if code == 2 {
+        prop_assert_eq!(err.lines().count(), 1, "{:?}: {}", args, err);
+    }
+    Ok(())
+}
+
 proptest! {
-    // Each case runs the binary with a one-second time limit, so the whole
-    // property takes well under a minute even when every case computes.
-    #![proptest_config(ProptestConfig { cases: 24, failure_persistence: None, max_shrink_iters: 32, ..ProptestConfig::default() })]
+    // Each case runs the binary with a one-second time limit; the two
+    // properties (run side by side by the test harness) take well under a
+    // minute together in a release build.
+    #![proptest_config(ProptestConfig { cases: 120, failure_persistence: None, max_shrink_iters: 32, ..ProptestConfig::default() })]
     #[test]
     fn no_argument_vector_panics_or_exits_otherwise_than_0_2_3(args in argument_vector()) {
         let dir = tempfile::tempdir().unwrap();
-        let mut all = vec!["--time-limit".to_string(), "1".to_string()];
-        all.extend(args.iter().cloned());
-        let refs: Vec<&str> = all.iter().map(String::as_str).collect();
-        let (code, _, err) = amdm_in(dir.path(), &refs);
-        prop_assert!(matches!(code, 0 | 2 | 3), "{args:?}: exit {code}: {err}");
-        prop_assert!(!err.contains("panicked"), "{args:?}: {err}");
-        if code == 2 {
-            prop_assert_eq!(err.lines().count(), 1, "{:?}: {}", args, err);
-        }
+        check_run(dir.path(), &args)?;
+    }
+
+    #[test]
+    fn no_generated_vehicle_file_panics_or_exits_otherwise_than_0_2_3(
+        file in vehicle_toml(),
+        command in vehicle_command(),
+    ) {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("v.toml"), &file).unwrap();
+        let mut args = command;
+        args.extend(["--beam".to_string(), "v.toml".to_string()]);
+        let result = check_run(dir.path(), &args);
+        prop_assert!(result.is_ok(), "{:?}\n{}", result, file);
     }
 }

@@ -28,7 +28,12 @@ impl Loaded {
         let mut v = self.file.describe_json(beam);
         v["path"] = json!(self.path);
         input.beam_file = Some(v);
-        input.beam_text = Some(format!("{} ({})", self.path, self.file.describe_text()));
+        // the path may hold any byte but NUL; describe_text escapes the name
+        input.beam_text = Some(format!(
+            "{} ({})",
+            amdm::vehicle::printable(&self.path),
+            self.file.describe_text()
+        ));
     }
 }
 
@@ -36,7 +41,10 @@ impl Loaded {
 fn in_file(path: &str, e: AmdmError) -> Error {
     match (&e, e.parameter()) {
         (AmdmError::Description { location, message, .. }, _) => Error::invalid(format!("{path}: {location}"), message),
-        (_, Some(p)) => Error::invalid(format!("{path}: {}", super::error::flag(p)), super::error::message(&e)),
+        (_, Some(p)) => Error::invalid(
+            format!("{path}: {}", super::error::given_flag(p)),
+            super::error::message(&e),
+        ),
         _ => e.into(),
     }
 }
@@ -69,7 +77,8 @@ pub(super) fn build(m: &ModelArgs, path: &Path, dims: Option<&PhysicalBeam>) -> 
             return Err(clash("--thrust-at", "load.law/load.at"));
         }
     }
-    let cli_thrust = m.thrust != "0" || m.thrust_pl2.is_some() || m.thrust_newtons.is_some();
+    // a thrust flag of any value, 0 too, clashes with the file's magnitude
+    let cli_thrust = m.thrust.is_some() || m.thrust_pl2.is_some() || m.thrust_newtons.is_some();
     if file.thrust.is_some() && cli_thrust {
         let flag = super::thrust_flag(m);
         return Err(clash(
@@ -103,7 +112,7 @@ pub(super) fn build(m: &ModelArgs, path: &Path, dims: Option<&PhysicalBeam>) -> 
     };
     let lambda2 = match &thrust {
         Some(t) => file.lambda2_of(t, &beam).map_err(|e| in_file(&shown, e))?,
-        None => parse_rational(&m.thrust, Parameter::Thrust)?,
+        None => parse_rational(m.thrust.as_deref().unwrap_or("0"), Parameter::Thrust)?,
     };
     let source = if file.thrust.is_some() {
         "load (the file's thrust)"

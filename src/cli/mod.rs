@@ -84,9 +84,10 @@ struct ModelArgs {
     /// The paper's taper parameter β (Eq. 11–12), in [0, 1]; 1 is the sharp tip.
     #[arg(long, allow_hyphen_values = true)]
     beta: Option<String>,
-    /// Nondimensional thrust λ2 (Eq. 16), any rational; negative allowed.
-    #[arg(long, default_value = "0", allow_hyphen_values = true)]
-    thrust: String,
+    /// Nondimensional thrust λ2 (Eq. 16), any rational; negative allowed
+    /// [default: 0].
+    #[arg(long, allow_hyphen_values = true)]
+    thrust: Option<String>,
     /// End condition at η = 0: free (default), clamped, pinned, sliding,
     /// spring:kt=A,kr=B.
     #[arg(long)]
@@ -250,6 +251,7 @@ fn parse_taper(text: &str, parameter: Parameter, alpha: bool) -> Result<Rational
 
 /// [`build`] with the dimensional flags of `solve` (for `--thrust-newtons` on a preset).
 fn build_with(m: &ModelArgs, dims: Option<&amdm::units::PhysicalBeam>) -> Result<Built> {
+    name_given(m, thrust_flag(m));
     if let Some(path) = &m.beam {
         return beam::build(m, path, dims);
     }
@@ -278,7 +280,7 @@ fn build_with(m: &ModelArgs, dims: Option<&amdm::units::PhysicalBeam>) -> Result
     let beam = Beam::preset(taper, beta)?.with_load(load_law(m, model)?)?;
     let lambda2 = match beam::thrust_flags(m, &beam, dims)? {
         Some(l) => l,
-        None => parse_rational(&m.thrust, Parameter::Thrust)?,
+        None => parse_rational(m.thrust.as_deref().unwrap_or("0"), Parameter::Thrust)?,
     };
     check_thrust(&lambda2, thrust_flag(m))?;
     let left = end_condition(m.left.as_deref(), Parameter::Left)?;
@@ -328,9 +330,40 @@ fn load_law(m: &ModelArgs, model: ThrustModel) -> Result<LoadLaw> {
     }
 }
 
+/// Name the library's β, beam and thrust in later errors by the arguments
+/// `m` gave ([`error::Given`]); `thrust` names the thrust.
+fn name_given(m: &ModelArgs, thrust: &'static str) {
+    let beta = first_given(&[(m.alpha.is_some(), "--alpha")], "--beta");
+    let beam = first_given(
+        &[
+            (m.beam.is_some(), "--beam"),
+            (m.load.is_some(), "--load"),
+            (m.thrust_at.is_some(), "--thrust-at"),
+            (m.alpha.is_some(), "--alpha"),
+            (m.beta.is_some(), "--beta"),
+        ],
+        "--taper",
+    );
+    error::set_given(error::Given { beta, beam, thrust });
+}
+
 /// The name of the first flag given among `flags`, or `default`.
 fn first_given(flags: &[(bool, &'static str)], default: &'static str) -> &'static str {
     flags.iter().find(|(given, _)| *given).map_or(default, |(_, name)| name)
+}
+
+/// The thrust flags given: `sweep` and `critical` search over the thrust
+/// themselves and refuse each of them (the first one given is named).
+fn refuse_thrust_flags(m: &ModelArgs, why: &str) -> Result<()> {
+    let given = [
+        (m.thrust.is_some(), "--thrust"),
+        (m.thrust_pl2.is_some(), "--thrust-pl2"),
+        (m.thrust_newtons.is_some(), "--thrust-newtons"),
+    ];
+    match given.iter().find(|(g, _)| *g) {
+        Some((_, flag)) => Err(Error::invalid(*flag, why.to_string())),
+        None => Ok(()),
+    }
 }
 
 /// The flag a thrust was given by (`--thrust` also when none was).
@@ -602,25 +635,51 @@ fn stdout_failed(e: &std::io::Error) -> ! {
     std::process::exit(EXIT_OUTPUT_FAILED);
 }
 
+/// Whether descriptor 1 was closed when the process was started, recorded
+/// before anything else runs.
+///
+/// The Rust runtime opens `/dev/null` read-write on every standard
+/// descriptor that is closed before `main`, so by then a closed standard
+/// output cannot be told from one that the caller pointed at `/dev/null`
+/// read-write (a shell's `1<>/dev/null`, Python's `subprocess.DEVNULL`),
+/// which is a valid place to send the output. On Linux a constructor in
+/// `.init_array` runs before the runtime's start-up code and records what
+/// descriptor 1 was. Elsewhere nothing is recorded: a standard output closed
+/// at start then writes to `/dev/null` like the runtime arranged, which
+/// loses the result silently but never refuses a valid `/dev/null`.
+mod stdout_at_start {
+    use std::sync::atomic::{AtomicBool, Ordering};
+
+    static CLOSED: AtomicBool = AtomicBool::new(false);
+
+    #[cfg(target_os = "linux")]
+    extern "C" fn record() {
+        // SAFETY: fcntl(F_GETFD) only queries the descriptor; nothing else
+        // of the process is touched before the runtime's own start-up.
+        if unsafe { libc::fcntl(1, libc::F_GETFD) } == -1 {
+            CLOSED.store(true, Ordering::Relaxed);
+        }
+    }
+
+    #[cfg(target_os = "linux")]
+    #[used]
+    #[unsafe(link_section = ".init_array")]
+    static RECORD: extern "C" fn() = record;
+
+    /// Descriptor 1 was closed when the process started.
+    pub(super) fn closed() -> bool {
+        CLOSED.load(Ordering::Relaxed)
+    }
+}
+
 /// Descriptors 0–2 that are closed at start are opened on /dev/null, so that
 /// no output file is ever opened as descriptor 1 and receives what is meant
-/// for standard output; a closed standard output is remembered and reported
-/// at the first write. The Rust runtime already does the opening, read-write
-/// (a shell's `>/dev/null` opens write-only), which is how a standard output
-/// closed at start is recognised.
+/// for standard output; a standard output closed at start
+/// ([`stdout_at_start`]) is remembered and reported at the first write. The
+/// Rust runtime normally does the opening already.
 fn guard_standard_descriptors() {
-    // SAFETY: fstat and fcntl only query descriptor 1 and the path's inode.
-    unsafe {
-        let mut out: libc::stat = std::mem::zeroed();
-        let mut null: libc::stat = std::mem::zeroed();
-        if libc::fstat(1, &mut out) == 0
-            && libc::stat(c"/dev/null".as_ptr(), &mut null) == 0
-            && out.st_mode & libc::S_IFMT == libc::S_IFCHR
-            && out.st_rdev == null.st_rdev
-            && libc::fcntl(1, libc::F_GETFL) & libc::O_ACCMODE == libc::O_RDWR
-        {
-            STDOUT_CLOSED.store(true, std::sync::atomic::Ordering::Relaxed);
-        }
+    if stdout_at_start::closed() {
+        STDOUT_CLOSED.store(true, std::sync::atomic::Ordering::Relaxed);
     }
     for fd in 0..3 {
         // SAFETY: fcntl(F_GETFD) only queries the descriptor.
@@ -763,7 +822,6 @@ pub fn run() -> i32 {
         Ok(c) => c,
         Err(e) => return clap_exit(&e),
     };
-    let thrust_given = given(&matches, "thrust");
     handle_interrupts();
     TIME_LIMIT.store(cli.time_limit, std::sync::atomic::Ordering::Relaxed);
     start_watchdog(cli.time_limit);
@@ -775,8 +833,8 @@ pub fn run() -> i32 {
         Some(Command::Solve(a)) => solve(a),
         Some(Command::Convergence(a)) => convergence(a).map(|()| 0),
         Some(Command::Determinant(a)) => determinant(a).map(|()| 0),
-        Some(Command::Sweep(a)) => sweep::run(a, thrust_given).map(|()| 0),
-        Some(Command::Critical(a)) => critical::run(a, thrust_given).map(|()| 0),
+        Some(Command::Sweep(a)) => sweep::run(a).map(|()| 0),
+        Some(Command::Critical(a)) => critical::run(a).map(|()| 0),
         Some(Command::Mode(a)) => mode::run(a, given(&matches, "digits")).map(|()| 0),
         Some(Command::Reproduce(a)) => reproduce::run(a).map(|()| 0),
         None => {
@@ -788,7 +846,9 @@ pub fn run() -> i32 {
         Ok(code) => code,
         Err(e) => {
             clear_spinner();
-            let _ = writeln!(std::io::stderr(), "amdm: error: {e}");
+            // one line, whatever a path or a file's text holds
+            let line = amdm::vehicle::printable(&e.to_string());
+            let _ = writeln!(std::io::stderr(), "amdm: error: {line}");
             e.exit_code()
         }
     };
@@ -816,7 +876,11 @@ fn clap_exit(e: &clap::Error) -> i32 {
             }
         }
         _ => {
-            let _ = writeln!(std::io::stderr(), "amdm: error: {}", one_line(e));
+            let _ = writeln!(
+                std::io::stderr(),
+                "amdm: error: {}",
+                amdm::vehicle::printable(&one_line(e))
+            );
             2
         }
     }

@@ -201,8 +201,10 @@ pub(super) fn certified_mode(cert: &Certificate, index: usize) -> Result<SolvedM
 }
 
 /// Whether the shape of `problem` is piecewise (several pieces, point masses,
-/// springs or a dead end load, or a sharp tip): the single series about
-/// η = 0 does not apply.
+/// springs or a dead end load, a sharp tip, or a zero of p within 21/20 of
+/// η = 0, as the flare with β ≤ −1 has, where the series about η = 0
+/// converges only for |η| < 1/|β|): the single series about η = 0 does not
+/// apply.
 pub fn shape_is_piecewise(problem: &Problem) -> bool {
     has_sharp_tip(problem) || !plain_series_applies(problem) || !single_series_converges_briskly(problem)
 }

@@ -13,7 +13,10 @@
 //!   atomically; the directory is synced after the rename;
 //! - a character device or FIFO (`/dev/null`, `/dev/stdout`, a named pipe) is
 //!   written directly, never replaced; a write error such as "no space left
-//!   on device" or "broken pipe" is reported;
+//!   on device" or "broken pipe" is reported; a FIFO is opened when checked
+//!   (without blocking, waiting up to [`FIFO_READER_WAIT`] for a reader) and
+//!   held open until the write, so a FIFO that nobody reads is refused
+//!   before the work instead of blocking amdm after it;
 //! - a symbolic link at the path is refused unless it leads to a character
 //!   device or FIFO (so `/dev/stdout` works): replacing the link would lose
 //!   it, and following it to a regular file would let whoever planted it
@@ -75,6 +78,48 @@ enum Target {
     Special,
 }
 
+/// How long [`OutputFile::check`] waits for a process to open a FIFO for
+/// reading (a reader started beside amdm may come a moment later).
+pub const FIFO_READER_WAIT: std::time::Duration = std::time::Duration::from_secs(2);
+
+/// Open the FIFO at `path` for writing without blocking: `O_NONBLOCK` makes
+/// the open fail with `ENXIO` while nobody has it open for reading, which is
+/// retried for [`FIFO_READER_WAIT`]; the descriptor returned blocks again.
+fn open_fifo(path: &Path) -> Result<File> {
+    use std::os::unix::fs::OpenOptionsExt;
+    use std::os::unix::io::AsRawFd;
+    let deadline = std::time::Instant::now() + FIFO_READER_WAIT;
+    loop {
+        match OpenOptions::new().write(true).custom_flags(libc::O_NONBLOCK).open(path) {
+            Ok(f) => {
+                let fd = f.as_raw_fd();
+                // SAFETY: fcntl on a descriptor this function owns.
+                let ok = unsafe {
+                    let flags = libc::fcntl(fd, libc::F_GETFL);
+                    flags != -1 && libc::fcntl(fd, libc::F_SETFL, flags & !libc::O_NONBLOCK) != -1
+                };
+                if !ok {
+                    return Err(refused(path, describe(&std::io::Error::last_os_error())));
+                }
+                return Ok(f);
+            }
+            Err(e) if e.raw_os_error() == Some(libc::ENXIO) => {
+                if std::time::Instant::now() >= deadline {
+                    return Err(refused(
+                        path,
+                        format!(
+                            "nobody reads the FIFO (no process opened it for reading within {} s); start its reader first",
+                            FIFO_READER_WAIT.as_secs()
+                        ),
+                    ));
+                }
+                std::thread::sleep(std::time::Duration::from_millis(20));
+            }
+            Err(e) => return Err(refused(path, describe(&e))),
+        }
+    }
+}
+
 /// An output path that has passed every check that can be made before the
 /// work is done.
 ///
@@ -89,6 +134,8 @@ enum Target {
 pub struct OutputFile {
     path: PathBuf,
     target: Target,
+    /// A FIFO, opened with its reader there when checked.
+    fifo: Option<std::sync::Arc<File>>,
 }
 
 fn refused(path: &Path, message: impl Into<String>) -> AmdmError {
@@ -106,6 +153,26 @@ fn describe(e: &std::io::Error) -> String {
         Some(i) => s[..i].to_string(),
         None => s,
     }
+}
+
+/// Whether `path` as written ends in `.` or `..` (`rep1/.`, `x/..`), which
+/// `Path` drops from its file name (`rep1/.` has the file name `rep1`) but a
+/// rename to it refuses, after the work.
+fn ends_in_dot(path: &Path) -> bool {
+    use std::os::unix::ffi::OsStrExt;
+    let b = path.as_os_str().as_bytes();
+    b == b"." || b == b".." || b.ends_with(b"/.") || b.ends_with(b"/..")
+}
+
+/// `path` without trailing slashes (`out/` is the directory `out`; `/`
+/// stays).
+fn without_trailing_slashes(path: &Path) -> PathBuf {
+    use std::os::unix::ffi::OsStrExt;
+    let mut b = path.as_os_str().as_bytes();
+    while b.len() > 1 && b.ends_with(b"/") {
+        b = &b[..b.len() - 1];
+    }
+    PathBuf::from(std::ffi::OsStr::from_bytes(b))
 }
 
 /// The directory a path's file lives in (`.` for a bare name).
@@ -136,6 +203,13 @@ impl OutputFile {
     /// its directory exists and takes new files (probed with a temporary
     /// file that is removed again).
     pub fn check(path: &Path) -> Result<OutputFile> {
+        use std::os::unix::ffi::OsStrExt;
+        if ends_in_dot(path) || path.as_os_str().as_bytes().ends_with(b"/") {
+            return Err(refused(
+                path,
+                "it ends in '/', '.' or '..', which names a directory; give the file's own name",
+            ));
+        }
         let Some(name) = path.file_name() else {
             return Err(refused(path, "it does not name a file"));
         };
@@ -170,15 +244,18 @@ impl OutputFile {
             Ok(meta) if is_special(&meta) => Target::Special,
             Ok(_) => return Err(refused(path, "it is a block device or a socket")),
         };
-        let out = OutputFile {
+        let mut out = OutputFile {
             path: path.to_path_buf(),
             target,
+            fifo: None,
         };
         match out.target {
             Target::Special => {
-                // a FIFO would block until a reader comes: only a device is
-                // opened now, to check the permission
-                if std::fs::metadata(path).is_ok_and(|m| m.file_type().is_char_device()) {
+                // a device is opened now to check the permission; a FIFO is
+                // opened once its reader is there, and kept open
+                if std::fs::metadata(path).is_ok_and(|m| m.file_type().is_fifo()) {
+                    out.fifo = Some(std::sync::Arc::new(open_fifo(path)?));
+                } else {
                     OpenOptions::new()
                         .write(true)
                         .open(path)
@@ -205,6 +282,14 @@ impl OutputFile {
     /// documentation for how each kind of target is written).
     pub fn write(&self, bytes: &[u8]) -> Result<()> {
         let path = &self.path;
+        if let Some(fifo) = &self.fifo {
+            // opened by the check, its reader there then
+            let mut f: &File = fifo;
+            return f
+                .write_all(bytes)
+                .and_then(|()| f.flush())
+                .map_err(|e| failed(path, &e));
+        }
         match &self.target {
             Target::Special => {
                 let mut f = OpenOptions::new()
@@ -272,28 +357,53 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 /// A directory of results that replaces `dir` as a whole: the files are
 /// written into a temporary sibling directory, which is then exchanged with
 /// `dir` in one step, so `dir` holds either the old set or the new one.
+/// The new set holds a [`MANIFEST`] naming its files.
 #[derive(Debug)]
 pub struct DirectoryOutput {
     dir: PathBuf,
     staging: tempfile::TempDir,
 }
 
+/// The file in a directory written by [`replace_directory`] that lists the
+/// files of the set, one name a line (lines starting with `#` are comments):
+/// a later run replaces the directory only if it holds nothing else.
+pub const MANIFEST: &str = "amdm-manifest.txt";
+
+/// The longest manifest read (bytes); a longer one is not amdm's.
+const MAX_MANIFEST_BYTES: u64 = 1 << 16;
+
+/// The names a manifest lists.
+fn manifest_names(text: &str) -> std::collections::HashSet<&str> {
+    text.lines().filter(|l| !l.is_empty() && !l.starts_with('#')).collect()
+}
+
 /// Check `dir` before any work and open a staging directory beside it.
 ///
-/// An existing `dir` is replaced only when every entry in it is a regular
-/// file whose name `ours` accepts (an earlier set of the same results);
-/// anything else is refused, so a user's own files are never deleted.
+/// `dir` may be missing or empty; an existing one is replaced only when it
+/// holds a [`MANIFEST`] and every other entry in it is a regular file that
+/// the manifest names (an earlier set written here); anything else is
+/// refused, so a user's own files are never deleted. A path ending in `.` or
+/// `..` is refused (trailing slashes are dropped).
 ///
 /// ```
-/// use amdm::report::files::replace_directory;
+/// use amdm::report::files::{MANIFEST, replace_directory};
 /// let root = tempfile::tempdir().unwrap();
 /// let dir = root.path().join("out");
-/// let staging = replace_directory(&dir, &|n| n == "index.md").unwrap();
+/// let staging = replace_directory(&dir).unwrap();
 /// std::fs::write(staging.path().join("index.md"), "new").unwrap();
 /// staging.commit().unwrap();
 /// assert_eq!(std::fs::read_to_string(dir.join("index.md")).unwrap(), "new");
+/// assert!(std::fs::read_to_string(dir.join(MANIFEST)).unwrap().contains("\nindex.md\n"));
+/// // the set amdm wrote is replaced; a file of the user's is not
+/// replace_directory(&dir).unwrap();
+/// std::fs::write(dir.join("table1.md"), "mine").unwrap();
+/// assert!(replace_directory(&dir).is_err());
 /// ```
-pub fn replace_directory(dir: &Path, ours: &dyn Fn(&str) -> bool) -> Result<DirectoryOutput> {
+pub fn replace_directory(dir: &Path) -> Result<DirectoryOutput> {
+    if ends_in_dot(dir) {
+        return Err(refused(dir, "it ends in '.' or '..'; give the directory's own name"));
+    }
+    let dir = &without_trailing_slashes(dir);
     if dir.file_name().is_none() {
         return Err(refused(dir, "it does not name a directory"));
     }
@@ -306,21 +416,7 @@ pub fn replace_directory(dir: &Path, ours: &dyn Fn(&str) -> bool) -> Result<Dire
         }
         Ok(meta) => {
             permissions = meta.permissions();
-            let entries = std::fs::read_dir(dir).map_err(|e| refused(dir, describe(&e)))?;
-            for entry in entries {
-                let entry = entry.map_err(|e| refused(dir, describe(&e)))?;
-                let name = entry.file_name();
-                let regular = entry.file_type().is_ok_and(|t| t.is_file());
-                if !regular || !name.to_str().is_some_and(ours) {
-                    return Err(refused(
-                        dir,
-                        format!(
-                            "it holds '{}', which amdm did not write; give a new or empty directory",
-                            name.to_string_lossy()
-                        ),
-                    ));
-                }
-            }
+            check_earlier_set(dir)?;
         }
     }
     let parent = parent_of(dir);
@@ -342,14 +438,67 @@ pub fn replace_directory(dir: &Path, ours: &dyn Fn(&str) -> bool) -> Result<Dire
     })
 }
 
+/// An existing `dir` is empty, or an earlier set: its [`MANIFEST`] names
+/// every other entry, each a regular file.
+fn check_earlier_set(dir: &Path) -> Result<()> {
+    let mut entries = Vec::new();
+    for entry in std::fs::read_dir(dir).map_err(|e| refused(dir, describe(&e)))? {
+        let entry = entry.map_err(|e| refused(dir, describe(&e)))?;
+        let regular = entry.file_type().is_ok_and(|t| t.is_file());
+        entries.push((entry.file_name(), regular));
+    }
+    if entries.is_empty() {
+        return Ok(());
+    }
+    entries.sort();
+    let manifest = entries
+        .iter()
+        .any(|(n, regular)| *regular && n == MANIFEST)
+        .then(|| {
+            let path = dir.join(MANIFEST);
+            std::fs::metadata(&path)
+                .ok()
+                .filter(|m| m.len() <= MAX_MANIFEST_BYTES)
+                .and_then(|_| std::fs::read_to_string(&path).ok())
+        })
+        .flatten();
+    let Some(manifest) = manifest else {
+        let (first, _) = &entries[0];
+        return Err(refused(
+            dir,
+            format!(
+                "it holds '{}' and no {MANIFEST} of an earlier set; amdm replaces only a directory it wrote: give a new or empty directory",
+                first.to_string_lossy()
+            ),
+        ));
+    };
+    let names = manifest_names(&manifest);
+    for (name, regular) in &entries {
+        if name == MANIFEST {
+            continue;
+        }
+        if !regular || !name.to_str().is_some_and(|n| names.contains(n)) {
+            return Err(refused(
+                dir,
+                format!(
+                    "it holds '{}', which amdm did not write (its {MANIFEST} does not list it); give a new or empty directory",
+                    name.to_string_lossy()
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 impl DirectoryOutput {
     /// The staging directory to write the new files into.
     pub fn path(&self) -> &Path {
         self.staging.path()
     }
 
-    /// Sync the new files and put the staging directory in place of the
-    /// target; the old set, if any, is removed after the exchange.
+    /// Write the [`MANIFEST`] of the new files, sync them and put the
+    /// staging directory in place of the target; the old set, if any, is
+    /// removed after the exchange.
     pub fn commit(self) -> Result<()> {
         let staging = self.staging.keep();
         let result = Self::put_in_place(&staging, &self.dir);
@@ -360,6 +509,22 @@ impl DirectoryOutput {
     fn put_in_place(staging: &Path, dir: &Path) -> Result<()> {
         let staging = staging.to_path_buf();
         let fail = |e: &std::io::Error| failed(dir, e);
+        let mut names: Vec<String> = Vec::new();
+        for entry in std::fs::read_dir(&staging).map_err(|e| fail(&e))? {
+            let name = entry.map_err(|e| fail(&e))?.file_name();
+            if name != MANIFEST {
+                names.push(name.to_string_lossy().into_owned());
+            }
+        }
+        names.sort();
+        let mut manifest = String::from(
+            "# The files amdm wrote here; a later run replaces this directory only if it holds nothing else.\n",
+        );
+        for n in &names {
+            manifest.push_str(n);
+            manifest.push('\n');
+        }
+        std::fs::write(staging.join(MANIFEST), manifest).map_err(|e| fail(&e))?;
         for entry in std::fs::read_dir(&staging).map_err(|e| fail(&e))? {
             let entry = entry.map_err(|e| fail(&e))?;
             File::open(entry.path())
