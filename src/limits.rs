@@ -22,7 +22,7 @@ pub const MAX_STEP_TERMS: usize = 1400;
 pub const MAX_DIGITS: u32 = 1000;
 
 /// Largest number of significant digits of a certified result (solve, mode,
-/// sweep; critical: [`MAX_CRITICAL_DIGITS`]): `solve --digits 1000` takes about 9 s (three modes) and
+/// sweep; critical: [`MAX_CRITICAL_DIGITS`]; a mode shape: [`MAX_MODE_DIGITS`]): `solve --digits 1000` takes about 9 s (three modes) and
 /// `solve --modes 24 --digits 1000` 116 s (CPU seconds on the reference
 /// machine), within 18 MB.
 pub const MAX_CERTIFIED_DIGITS: u32 = 1000;
@@ -116,14 +116,30 @@ pub const MAX_SAMPLES: usize = 100_000;
 /// 7.1 s within 139 MB, writing 34 MB.
 pub const MAX_SAMPLE_DIGITS: u64 = 10_000_000;
 
-/// `mode --samples` × `--digits` ≤ [`MAX_SAMPLE_DIGITS`].
+/// Largest number of significant digits of a mode shape (`mode --digits`):
+/// the shape's series are exact rationals at a λ1 of the digits' bits, so
+/// memory grows with the digits times the orders: at 300 digits the sharp
+/// tip's shape takes 82 s within 483 MB and `mode --taper uniform --mode 1
+/// --terms 1000` 42 s within 1.32 GB; at 1000 digits the sharp tip passed
+/// 0.9 GB and was still running after 120 s, `--terms 1000` more.
+pub const MAX_MODE_DIGITS: u32 = 300;
+
+/// `mode --samples` × `--digits` ≤ [`MAX_SAMPLE_DIGITS`], and `--digits` ≤
+/// [`MAX_MODE_DIGITS`].
 ///
 /// ```
-/// assert!(amdm::limits::check_sample_digits(10_000, 1000).is_ok());
-/// assert!(amdm::limits::check_sample_digits(100_000, 1000).is_err());
+/// assert!(amdm::limits::check_sample_digits(10_000, 300).is_ok());
+/// assert!(amdm::limits::check_sample_digits(100_000, 300).is_err());
+/// assert!(amdm::limits::check_sample_digits(2, 1000).is_err());
 /// ```
 pub fn check_sample_digits(samples: usize, digits: u32) -> crate::error::Result<()> {
     use crate::error::{AmdmError, Message, Parameter};
+    if digits > MAX_MODE_DIGITS {
+        return Err(AmdmError::limit_exceeded(
+            Parameter::Digits,
+            format!("a mode shape takes at most {MAX_MODE_DIGITS} digits (its exact series grow with the digits)"),
+        ));
+    }
     let product = samples as u64 * u64::from(digits);
     if product > MAX_SAMPLE_DIGITS {
         return Err(AmdmError::limit_exceeded(
@@ -233,7 +249,7 @@ pub fn summary() -> String {
         ("critical --alphas".into(), format!("≤ {MAX_ALPHAS} values")),
         (
             "mode --samples".into(),
-            format!("≤ {MAX_SAMPLES}; --samples × --digits ≤ {MAX_SAMPLE_DIGITS}"),
+            format!("≤ {MAX_SAMPLES}; --samples × --digits ≤ {MAX_SAMPLE_DIGITS}; mode --digits ≤ {MAX_MODE_DIGITS}"),
         ),
         (
             "--beam FILE".into(),

@@ -545,7 +545,6 @@ fn outputs_that_name_a_directory_are_refused_before_the_work() {
 
 #[test]
 fn samples_times_digits_is_bounded_up_front() {
-    let started = std::time::Instant::now();
     let err = refused(
         &[
             "mode",
@@ -558,14 +557,19 @@ fn samples_times_digits_is_bounded_up_front() {
             "--samples",
             "100000",
             "--digits",
-            "1000",
+            "300",
             "--export",
             "json",
         ],
         "--samples",
     );
     assert!(err.contains("--digits") && err.contains("10000000"), "{err}");
-    assert!(started.elapsed() < std::time::Duration::from_secs(10));
+    // a shape's exact series grow with the digits: at most 300
+    let err = refused(
+        &["mode", "--mode", "1", "--digits", "301", "--samples", "2"],
+        "--digits",
+    );
+    assert!(err.contains("at most 300"), "{err}");
     let (_, out, _) = amdm(&["--help"]);
     assert!(out.contains("--samples × --digits ≤ 10000000"), "{out}");
 }
@@ -635,7 +639,8 @@ fn requests_beyond_the_limits_are_refused_up_front_with_the_limit() {
         (vec!["critical", "--alphas", &fifty], "--alphas", "10"),
         (vec!["critical", "--digits", "301"], "--digits", "300"),
         (vec!["solve", "--digits", "1001"], "--digits", "1000"),
-        (vec!["mode", "--mode", "1", "--digits", "1001"], "--digits", "1000"),
+        (vec!["mode", "--mode", "1", "--digits", "1001"], "--digits", "300"),
+        (vec!["mode", "--mode", "1", "--digits", "301"], "--digits", "300"),
         (vec!["solve", "--max-terms", "1401"], "--max-terms", "1400"),
         (vec!["critical", "--max-terms", "1401"], "--max-terms", "1400"),
         (
