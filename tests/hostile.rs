@@ -277,7 +277,7 @@ fn output_problems_are_found_before_the_work() {
     );
 }
 
-// ---------------------------------------------------------------- issue 21, items 10–16
+// ---------------------------------------------------------------- the third hostile round
 
 /// Run the binary under `sh` with `redirect` applied to it (`1<>/dev/null`),
 /// in `dir`; returns (exit code, stderr).
