@@ -72,11 +72,30 @@ pub fn zpoly_degree(v: &[Integer]) -> Option<usize> {
 /// Pseudo-remainder: `r` with `lc(b)^(deg a − deg b + 1) · a = q · b + r`,
 /// `deg r < deg b` (exactly that power, as the subresultant recurrence needs).
 /// `b` must be non-zero and `deg a ≥ deg b`.
+///
+/// ```
+/// use amdm::poly::zpoly_pseudo_rem;
+/// use rug::Integer;
+/// let z = |v: &[i32]| v.iter().map(|&c| Integer::from(c)).collect::<Vec<_>>();
+/// // 2²·(x² + 1) = (2x)(2x) + 4: the remainder is 4
+/// assert_eq!(zpoly_pseudo_rem(&z(&[1, 0, 1]), &z(&[0, 2])), z(&[4]));
+/// ```
+///
+/// # Panics
+///
+/// When `b` is zero or not normalised (a zero leading coefficient), or
+/// `deg a < deg b` (`a` zero included): the power of lc(b) would be negative,
+/// and in release the count would wrap and the loop not end.
 pub fn zpoly_pseudo_rem(a: &[Integer], b: &[Integer]) -> Vec<Integer> {
+    assert!(
+        b.last().is_some_and(|c| !c.is_zero()),
+        "zpoly_pseudo_rem: b must be normalised and non-zero"
+    );
     let db = b.len() - 1;
     let lb = &b[db];
     let mut r: Vec<Integer> = a.to_vec();
     zvec_normalise(&mut r);
+    assert!(r.len() > db, "zpoly_pseudo_rem: deg a ≥ deg b is required");
     let mut e = (r.len() - 1 - db + 1) as u32;
     let mut t = Integer::new();
     while r.len() > db {
@@ -740,6 +759,20 @@ mod tests {
 
     fn q(a: i64, b: i64) -> Rational {
         Rational::from((a, b))
+    }
+
+    #[test]
+    #[should_panic(expected = "deg a ≥ deg b")]
+    fn pseudo_remainder_refuses_a_lower_degree_dividend() {
+        let z = |v: &[i32]| v.iter().map(|&c| Integer::from(c)).collect::<Vec<_>>();
+        zpoly_pseudo_rem(&z(&[1, 1]), &z(&[1, 0, 1]));
+    }
+
+    #[test]
+    #[should_panic(expected = "normalised and non-zero")]
+    fn pseudo_remainder_refuses_a_zero_divisor() {
+        let z = |v: &[i32]| v.iter().map(|&c| Integer::from(c)).collect::<Vec<_>>();
+        zpoly_pseudo_rem(&z(&[1, 1]), &z(&[1, 0]));
     }
 
     #[test]
