@@ -1290,3 +1290,30 @@ fn a_sharp_tip_with_an_end_force_law_and_no_thrust_is_solved() {
         assert_eq!(code, 0, "--load {law}: {err}");
     }
 }
+
+/// A valid beam (two segments, a spring and three point masses at η = 1/2,
+/// free–free) whose flutter the scan finds but whose refinement finds no sign
+/// change of h in the scan's cell: `critical` exited 2 with that sentence as
+/// an error; it is a result not certified, with the reason, and its value the
+/// cell's midpoint to few digits.
+#[test]
+fn a_critical_thrust_whose_refinement_does_not_close_is_reported_not_certified() {
+    let dir = common::cli::scratch("unrefined");
+    let body = "[[segment]]\nfrom = 0\nto = \"1/3\"\nei = [1, \"1/4\"]\nrho_a = \"1/3\"\n\
+                [[segment]]\nshape = \"uniform\"\nfrom = \"1/3\"\nto = 1\nei = \"3/2\"\nrho_a = \"1\"\n\
+                [[attachment]]\nat = \"3/4\"\nkt = \"1\"\nkr = \"10\"\n\
+                [[attachment]]\nat = \"1/2\"\nmass = \"2\"\n\
+                [[attachment]]\nat = \"1/2\"\nmass = \"1/10\"\n\
+                [[attachment]]\nat = \"1/2\"\nmass = \"1\"\n";
+    let file = vehicle(&dir, "unrefined.toml", body);
+    let v = common::cli::json(&["critical", "--beam", &file, "--json"]);
+    assert_eq!(v["certified"], false, "{v}");
+    assert_eq!(v["converged"], false, "{v}");
+    let why = v["certificate"].as_str().unwrap();
+    assert!(why.starts_with("not certified") && why.contains("midpoint"), "{why}");
+    // the value is the cell's midpoint, printed short
+    assert!(v["lambda2"].as_str().unwrap().len() <= 6, "{}", v["lambda2"]);
+    let (code, text, err) = common::cli::amdm(&["critical", "--beam", &file]);
+    assert_eq!(code, 0, "{err}");
+    assert!(text.contains("NOT REFINED"), "{text}");
+}

@@ -234,7 +234,19 @@ fn scan_values(c: &ScannedCritical, d: u32) -> (Values, Float) {
     (Values::new(mid, l1, &c.load_factor), other)
 }
 
+/// The digits a scan's value is printed to: those asked, or 4 for an event
+/// whose refinement did not close (its value is the scan cell's midpoint, an
+/// estimate that more digits would dress as a result).
+fn shown_digits(c: &ScannedCritical, d: u32) -> u32 {
+    if c.refined.precision == 0 && !c.event.from_zero_thrust {
+        d.min(4)
+    } else {
+        d
+    }
+}
+
 fn scan_json(input: &InputEcho, c: &ScannedCritical, d: u32, name: &dyn Fn(Parameter) -> String) -> Value {
+    let d = shown_digits(c, d);
     let (v, other) = scan_values(c, d);
     let (certified, bracket, statement) = scan_statement(c, d, name);
     json!({
@@ -259,9 +271,21 @@ fn scan_json(input: &InputEcho, c: &ScannedCritical, d: u32, name: &dyn Fn(Param
 }
 
 fn scan_text(input: &InputEcho, c: &ScannedCritical, d: u32, name: &dyn Fn(Parameter) -> String) -> String {
+    let d = shown_digits(c, d);
     let (v, other) = scan_values(c, d);
     let (_, _, statement) = scan_statement(c, d, name);
     let mut s = common_text(input, c.event.kind, c.event.modes, &v, &c.load_factor, d);
+    if c.refined.precision == 0 && !c.event.from_zero_thrust {
+        s.push_str(&format!(
+            "found between λ2 = {} and {} by following the certified spectrum ({} points); NOT REFINED: the value is the midpoint of that cell\n",
+            decimal(&Float::with_val(64, &c.event.lo), 8, Round::Down),
+            decimal(&Float::with_val(64, &c.event.hi), 8, Round::Up),
+            c.event.evaluations,
+        ));
+        s.push_str(&statement);
+        s.push('\n');
+        return s;
+    }
     s.push_str(&format!(
         "found between λ2 = {} and {} by following the certified spectrum ({} points); refined on the true determinant at {} and {} bits: {}\n",
         decimal(&Float::with_val(64, &c.event.lo), 8, Round::Down),

@@ -917,11 +917,12 @@ fn not_proved(why: impl Into<String>) -> AmdmError {
 /// bracket's (a valid beam whose refinement does not close is reported, not an
 /// error).
 fn unrefined(problem: &Problem, event: Event, why: AmdmError) -> ScannedCritical {
+    // precision 0: not refined (the report prints the cell's midpoint as such)
     let cell = Refined {
         lambda2_lo: event.lo.clone(),
         lambda2_hi: event.hi.clone(),
         lambda1: event.lambda1.clone(),
-        precision: event.lambda1.prec(),
+        precision: 0,
     };
     ScannedCritical {
         refined: cell.clone(),
