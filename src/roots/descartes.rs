@@ -146,7 +146,7 @@ fn left_half(q: &[Integer]) -> Vec<Integer> {
 /// Descartes' rule on halvings of the range: an interval whose transform
 /// (1 + x)^d q(1/(1 + x)) has no sign variation holds no root, one with a
 /// single variation holds exactly one, and it is simple.  `None` when the
-/// rule does not decide within [`MAX_ISOLATION_DEPTH`] halvings or a
+/// rule does not decide within `MAX_ISOLATION_DEPTH` (48) halvings or a
 /// halving point is a root: a Sturm sequence then decides.  Much cheaper than
 /// a Sturm chain at high degree (the chain's subresultants grow to degree ×
 /// the coefficients' bits).
