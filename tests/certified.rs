@@ -157,9 +157,11 @@ fn too_small_an_order_is_reported_not_certified() {
 }
 
 #[test]
-fn certified_under_thrust_agrees_with_the_plain_series() {
-    // λ2 = 1, α = 1/4: an independent computation (the plain series about
-    // η = 0, converged in n) must lie inside the certified enclosures.
+fn certified_under_thrust_is_consistent_with_the_plain_series() {
+    // λ2 = 1, α = 1/4: a consistency check, not an independent reference:
+    // the plain series about η = 0, converged in n, must lie inside the
+    // certified enclosures; it shares the model (Eq. 17), the recurrence and
+    // the end rows, so an error in those passes both.
     let p = problem(Taper::Cone, "3/4", "free", "free", ThrustModel::Eq17);
     let o = CertifyOptions {
         modes: 3,

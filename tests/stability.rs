@@ -1,4 +1,9 @@
-//! Critical thrust and sweep against the literature and against each other.
+//! Critical thrust and sweep against the literature (Beal, to 0.5 %) and
+//! against each other. The comparisons of one route with another (the
+//! discriminant and the root count, the scan and the discriminant, sweep and
+//! solve) are consistency checks: they share the model, the recurrence and
+//! the end rows, so they cannot see an error in those (tests/spectrum.rs and
+//! tests/common hold the references computed outside the engine).
 
 mod common;
 
@@ -27,7 +32,7 @@ fn mid(lo: &Rational, hi: &Rational) -> Float {
 }
 
 #[test]
-fn beal_flutter_of_the_uniform_free_free_beam_two_routes() {
+fn beal_flutter_of_the_uniform_free_free_beam_and_the_consistency_of_two_routes() {
     let p = uniform(ThrustModel::Eq17);
     let c = first_critical(&p, &opts(12))
         .unwrap()
@@ -39,7 +44,7 @@ fn beal_flutter_of_the_uniform_free_free_beam_two_routes() {
     let load = mid(&c.last.lambda2_lo, &c.last.lambda2_hi) * 3u32;
     let rel = Float::with_val(64, &load - 109.9f64).abs() / 109.9f64;
     assert!(rel < 0.005, "3 λ2 = {load}, {rel} from Beal's 109.9");
-    // second route: bisection on the Sturm count of real roots below λ1 = 5000
+    // consistency: bisection on the Sturm count of real roots below λ1 = 5000
     // (modes 1 and 2 meet at λ1 ≈ 532; mode 3 is near 9000), same n and c.
     let lo = &c.last.lambda2_lo - Rational::from((1, 100));
     let hi = &c.last.lambda2_hi + Rational::from((1, 100));
@@ -144,7 +149,7 @@ fn sweep_agrees_with_solve_real_below_complex_above() {
 }
 
 #[test]
-fn scan_route_agrees_with_the_discriminant_route_for_beal() {
+fn scan_and_discriminant_routes_are_consistent_for_beal() {
     use amdm::stability::scan;
     let p = uniform(ThrustModel::Eq17);
     let s = scan::first_critical(&p, 3, &Rational::from(100), 20).unwrap().unwrap();
@@ -242,8 +247,8 @@ fn the_scan_route_honours_a_too_small_term_ceiling() {
 #[test]
 fn free_pinned_under_the_nose_load_is_proved_unstable_on_the_whole_range() {
     // the rotation about the pin becomes a negative eigenvalue as soon as
-    // λ2 > 0; at λ2 = 1 it is λ1 ≈ −4.5178935216 (README, two independent
-    // computations in the tests of `solve`)
+    // λ2 > 0; at λ2 = 1 it is λ1 ≈ −4.5178935216 (README; tests/spectrum.rs
+    // checks it against its own series of the equation)
     use amdm::stability::scan::{self, INSTABILITY_TRIES};
     let p = problem(Taper::Uniform, "0", "free", "pinned", ThrustModel::Eq17);
     let c = scan::first_critical(&p, 3, &Rational::from(100), 10).unwrap().unwrap();

@@ -1,6 +1,9 @@
 //! The vehicle file (`--beam`): exact parsing, every error path (line and
 //! field named, exit 2), the shipped files of data/vehicles/ against
-//! independent closed forms computed here.
+//! closed forms computed here, independently of the engine (the paper rocket
+//! against the Bessel closed form, the stepped beam against transfer
+//! matrices, ...), and the paper-rocket file against `amdm solve` as a
+//! consistency check.
 
 use amdm::model::LoadLaw;
 use amdm::vehicle::{Format, Thrust, Units, VehicleFile};
@@ -378,8 +381,29 @@ fn flags_that_clash_with_the_file_are_refused() {
 // ---------------------------------------------------------------------------
 // the shipped files
 
+/// data/vehicles/paper-rocket.toml: its certified enclosures hold the Bessel
+/// closed form of the cone β = 3/4 (tests/common/closed_form.rs), the
+/// reference from outside the engine. That the file prints what `amdm solve`
+/// prints is a consistency check only: the file is lowered to the same
+/// preset, so the two runs share every line of the model.
 #[test]
-fn paper_rocket_is_amdm_solve() {
+fn paper_rocket_file_holds_the_bessel_closed_form_and_is_consistent_with_solve() {
+    let v = json(&["solve", "--json", "--beam", "data/vehicles/paper-rocket.toml"]);
+    all_certified(&v, 3);
+    let exact = common::closed_form::cone_free_free_omegas(&Rational::from((3, 4)), 3, 256);
+    for (i, e) in exact.iter().enumerate() {
+        let bound = |key: &str| {
+            let text = v["modes"][i][key].as_str().unwrap();
+            rug::Float::with_val(256, rug::Float::parse(text).unwrap())
+        };
+        let (lo, hi) = (bound("omega_lower"), bound("omega_upper"));
+        assert!(lo <= *e && *e <= hi, "mode {}: Bessel {e} outside [{lo}, {hi}]", i + 1);
+        assert!(
+            rug::Float::with_val(256, &hi - &lo) < 1e-18,
+            "mode {}: [{lo}, {hi}]",
+            i + 1
+        );
+    }
     let a = amdm(&["solve"]);
     let b = amdm(&["solve", "--beam", "data/vehicles/paper-rocket.toml"]);
     let strip = |o: &(i32, String, String)| -> Vec<String> {
