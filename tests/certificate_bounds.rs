@@ -6,10 +6,11 @@
 //!
 //! - the tail bound of a series ([`amdm::certify::tail_bounds`]) is above the
 //!   exact tail Σ_{m≥n} m^(d)|C_m| and not far above it;
-//! - a re-expansion whose remainder is mostly the series tail (a working
-//!   precision one bit above a limb, so the kernel rounds at 128 bits while
-//!   the tail is cut at 2^-65): the enclosure holds the exact values, and the
-//!   error it covers is a sizeable part of it, so without the tail it misses;
+//! - a re-expansion whose remainder is mostly the series tail (the solution
+//!   with φ(0) = 1 on |λ1| ≤ 2^-8, whose coefficients fall from the start, so
+//!   the roundings stay far below the tolerance 2^-prec at which the tail is
+//!   cut): the enclosure holds the exact values, and the true error takes up
+//!   most of it, so without the tail it misses;
 //! - a certificate's E bounds |D/u^k − P| at real and complex points of the
 //!   disc |u| ≤ 1 (u = λ1/Λ), D the uniform beam's determinant from the
 //!   exact series.
@@ -192,19 +193,20 @@ fn tail_bounds_hold_the_exact_tails_of_the_uniform_series_and_are_tight() {
 // ---------------------------------------------------------------------------
 // a re-expansion whose remainder is mostly the tail
 
+/// Λ = 2^-SCALE_BITS.
 const SCALE_BITS: u32 = 8;
 
-/// The uniform beam from φ^(j)(0) = δ_ij carried to η = 1 through the
-/// stations `through` (each continuation over a piece is one step here) at
-/// 65 bits on |λ1| ≤ 2^8: the kernel works in two limbs (128 bits), so its
-/// roundings are near 2^-120, while the series is cut once its tail bound is
-/// below 2^-65 of the data.
-fn tail_dominated_states(through: &[Rational]) -> (Vec<State>, ContinuationStats) {
+/// The uniform beam's solution with φ(0) = 1 and φ', φ'', φ''' zero at 0,
+/// carried to η = 1 through the stations `through` (each piece is one step
+/// here) at `prec` bits on |λ1| ≤ 2^-8. Its coefficients C_4k = λ1^k/(4k)!
+/// fall from the start, so the kernel's roundings (relative to them, about
+/// 2^-prec·Λ/24) stay far below the tolerance 2^-prec at which the series is
+/// cut; at these precisions the cut falls at n = 24 with the tail of φ''' just
+/// below it, so the tail is the largest part of the remainder.
+fn tail_dominated_state(through: &[Rational], prec: u32) -> (State, ContinuationStats) {
     let p = problem(Taper::Uniform, "0", "free", "free", ThrustModel::Eq17);
-    let ring = TaylorModelRing::new(65, 64, Rational::from(1u32 << SCALE_BITS), Rational::new());
-    let mut states: Vec<State> = (0..4)
-        .map(|i| std::array::from_fn(|k| ring.constant(&Rational::from((k == i) as u32))))
-        .collect();
+    let ring = TaylorModelRing::new(prec, 64, Rational::from((1, 1u32 << SCALE_BITS)), Rational::new());
+    let mut states: Vec<State> = vec![std::array::from_fn(|k| ring.constant(&Rational::from((k == 0) as u32)))];
     let limit = StepLimit {
         max_terms: 1400,
         max_shortenings: 0,
@@ -215,25 +217,27 @@ fn tail_dominated_states(through: &[Rational]) -> (Vec<State>, ContinuationStats
         states = continue_states_within(&p.ode, &ring, states, [&from, to], limit, &mut stats).unwrap();
         from = to.clone();
     }
-    (states, stats)
+    (states.pop().unwrap(), stats)
 }
 
-/// One step over [0, 1], and two of length 1/2 (where the tail of φ^(d) is
-/// T_d/h^d, so 8 T_3 for the third derivative): every φ_i^(d)(1) encloses
-/// the exact series at real points of the disc, and the true error takes up
-/// a sizeable part of the remainder, which only the series tail can account
-/// for.
+/// One step over [0, 1] at 112 bits, and two of length 1/2 at 134 bits
+/// (where the tail of φ^(d) is T_d/h^d, 8 T_3 for the third derivative):
+/// each φ^(d)(1) encloses the exact series at real points of the disc, and
+/// the true error takes up most of the remainder. Without the tails the
+/// remainders are the roundings alone, and the enclosure of φ'''(1) misses
+/// the exact value (by 93 and 247 times the remainder left, measured with
+/// the widening deleted; docs/testing.md).
 #[test]
 fn an_enclosure_whose_remainder_is_the_series_tail_holds_the_exact_values() {
-    for through in [vec![Rational::from(1)], vec![Rational::from((1, 2)), Rational::from(1)]] {
-        let (states, stats) = tail_dominated_states(&through);
-        assert_eq!(stats.steps, through.len(), "{stats:?}");
-        let largest_share = largest_share_of_remainder(&states);
-        // the error covered is the tail's: the kernel's roundings (near
-        // 2^-120) could not account for a part this large of a remainder
-        // near 2^-70
+    for (through, prec) in [
+        (vec![Rational::from(1)], 112),
+        (vec![Rational::from((1, 2)), Rational::from(1)], 134),
+    ] {
+        let (state, stats) = tail_dominated_state(&through, prec);
+        assert_eq!((stats.steps, stats.max_terms), (through.len(), 24), "{stats:?}");
+        let largest_share = largest_share_of_remainder(&state);
         assert!(
-            largest_share > 1e-6,
+            largest_share > 0.5,
             "{} steps: the true error is only {largest_share} of the remainder: the tail does not dominate",
             through.len()
         );
@@ -245,34 +249,32 @@ fn an_enclosure_whose_remainder_is_the_series_tail_holds_the_exact_values() {
 }
 
 /// Asserts |P(u) − exact| ≤ remainder + the series' rest for every entry
-/// φ_i^(d)(1) of `states` at real u, and returns the largest
-/// (|P(u) − exact| − rest)/remainder.
-fn largest_share_of_remainder(states: &[State]) -> f64 {
-    let scale = Rational::from(1u32 << SCALE_BITS);
+/// φ^(d)(1) of `state` (φ(0) = 1, the other initial values 0) at real u,
+/// and returns the largest (|P(u) − exact| − rest)/remainder.
+fn largest_share_of_remainder(state: &State) -> f64 {
+    let scale = Rational::from((1, 1u32 << SCALE_BITS));
     let mut largest_share = 0f64;
-    for (i, state) in states.iter().enumerate() {
-        for (d, model) in state.iter().enumerate() {
-            let e = float_q(model.remainder());
-            let mut worst = Rational::new();
-            for u in [(1, 1), (-1, 1), (1, 2), (-1, 3), (7, 8)] {
-                let u = Gauss::real(Rational::from(u));
-                let (want, rest) = series(&u.scale(&scale), i as i32 - d as i32, 120, &scale);
-                let off = polynomial_at(model.coeffs(), &u).sub(&want);
-                let off = Rational::from(off.re.abs_ref());
-                assert!(
-                    off <= Rational::from(&e + &rest),
-                    "φ_{i}^({d})(1) at u = {:?}: |P − exact| = {} above the remainder {}",
-                    u.re,
-                    off.to_f64(),
-                    model.remainder()
-                );
-                let net = off - rest;
-                if net > worst {
-                    worst = net;
-                }
+    for (d, model) in state.iter().enumerate() {
+        let e = float_q(model.remainder());
+        let mut worst = Rational::new();
+        for u in [(1, 1), (-1, 1), (1, 2), (-1, 3), (7, 8)] {
+            let u = Gauss::real(Rational::from(u));
+            let (want, rest) = series(&u.scale(&scale), -(d as i32), 60, &scale);
+            let off = polynomial_at(model.coeffs(), &u).sub(&want);
+            let off = Rational::from(off.re.abs_ref());
+            assert!(
+                off <= Rational::from(&e + &rest),
+                "φ^({d})(1) at u = {:?}: |P − exact| = {} above the remainder {}",
+                u.re,
+                off.to_f64(),
+                model.remainder()
+            );
+            let net = off - rest;
+            if net > worst {
+                worst = net;
             }
-            largest_share = largest_share.max(Rational::from(&worst / &e).to_f64());
         }
+        largest_share = largest_share.max(Rational::from(&worst / &e).to_f64());
     }
     largest_share
 }
