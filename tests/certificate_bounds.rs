@@ -190,6 +190,43 @@ fn tail_bounds_hold_the_exact_tails_of_the_uniform_series_and_are_tight() {
     eprintln!("largest (bound / exact tail) / allowed: {worst}");
 }
 
+/// The worst case the bound is built for: coefficients exactly on the
+/// majorant, |C_m| = R^m (K = 1), so that the tail Σ_{m≥n} m(m−1)…(m−d+1) R^m
+/// grows with the factor m^(d) as well as falls with R. The bound
+/// n^d R^n/(1 − R(1 + 1/n)^d) must hold it; dropping the factor (1 + 1/n)^d,
+/// which the uniform series above does not need (its coefficients fall far
+/// faster than R^m), leaves it below for d ≥ 1.
+#[test]
+fn tail_bounds_hold_a_tail_exactly_on_the_geometric_majorant() {
+    for (r, n) in [((1u32, 2u32), 24usize), ((7, 8), 24), ((7, 8), 100), ((1, 4), 8)] {
+        let r = Rational::from(r);
+        let rho = vec![Rational::new(), r.clone()];
+        assert_eq!(geometric_ratio(&rho, n), Some(r.clone()), "R = {r} is on the grid");
+        let window = vec![
+            Float::with_val_round(
+                64,
+                &Rational::from(r.clone().pow((n - 1) as u32)),
+                rug::float::Round::Up,
+            )
+            .0,
+        ];
+        let t = tail_bounds(&window, &r, n);
+        for (d, td) in t.iter().enumerate() {
+            // Σ_{m≥n} m^(d) R^m to 4000 terms, a hair below the tail (the
+            // rest is below 2^-300 of it; for d = 0, R = 1/2 the bound is the
+            // tail exactly, 2^-23)
+            let falling = |m: usize| (0..d).map(|i| (m - i) as u64).product::<u64>();
+            let term = |m: usize| Rational::from(r.clone().pow(m as u32)) * falling(m);
+            let partial = (n..n + 4000).map(term).fold(Rational::new(), |a, x| a + x);
+            assert!(
+                float_q(td) >= partial,
+                "R = {r}, n = {n}, d = {d}: bound {td} below the tail {}",
+                partial.to_f64()
+            );
+        }
+    }
+}
+
 // ---------------------------------------------------------------------------
 // a re-expansion whose remainder is mostly the tail
 
