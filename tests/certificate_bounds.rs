@@ -202,21 +202,14 @@ fn tail_bounds_hold_a_tail_exactly_on_the_geometric_majorant() {
         let r = Rational::from(r);
         let rho = vec![Rational::new(), r.clone()];
         assert_eq!(geometric_ratio(&rho, n), Some(r.clone()), "R = {r} is on the grid");
-        let window = vec![
-            Float::with_val_round(
-                64,
-                &Rational::from(r.clone().pow((n - 1) as u32)),
-                rug::float::Round::Up,
-            )
-            .0,
-        ];
+        let window = vec![Float::with_val_round(64, &r.clone().pow((n - 1) as u32), rug::float::Round::Up).0];
         let t = tail_bounds(&window, &r, n);
         for (d, td) in t.iter().enumerate() {
             // Σ_{m≥n} m^(d) R^m to 4000 terms, a hair below the tail (the
             // rest is below 2^-300 of it; for d = 0, R = 1/2 the bound is the
             // tail exactly, 2^-23)
             let falling = |m: usize| (0..d).map(|i| (m - i) as u64).product::<u64>();
-            let term = |m: usize| Rational::from(r.clone().pow(m as u32)) * falling(m);
+            let term = |m: usize| r.clone().pow(m as u32) * falling(m);
             let partial = (n..n + 4000).map(term).fold(Rational::new(), |a, x| a + x);
             assert!(
                 float_q(td) >= partial,
