@@ -240,6 +240,7 @@ fn tail_dominated_state(through: &[Rational], prec: u32) -> (State, Continuation
     let limit = StepLimit {
         max_terms: 1400,
         max_shortenings: 0,
+        max_bytes: amdm::limits::MAX_MODEL_BYTES,
     };
     let mut stats = ContinuationStats::default();
     let mut from = Rational::new();
