@@ -282,19 +282,15 @@ fn output_problems_are_found_before_the_work() {
 /// Run the binary under `sh` with `redirect` applied to it (`1<>/dev/null`),
 /// in `dir`; returns (exit code, stderr).
 fn amdm_redirected(dir: &Path, redirect: &str, args: &[&str]) -> (i32, String) {
-    let out = Command::new("sh")
-        .arg("-c")
-        .arg(format!("exec \"$0\" \"$@\" {redirect}"))
-        .arg(env!("CARGO_BIN_EXE_amdm"))
-        .args(args)
-        .current_dir(dir)
-        .stdin(Stdio::null())
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    let (code, _, err) = common::cli::run(
+        Command::new("sh")
+            .arg("-c")
+            .arg(format!("exec \"$0\" \"$@\" {redirect}"))
+            .arg(env!("CARGO_BIN_EXE_amdm"))
+            .args(args)
+            .current_dir(dir),
+    );
+    (code, err)
 }
 
 #[test]

@@ -12,12 +12,13 @@ pub fn amdm(args: &[&str]) -> (i32, String, String) {
 
 /// [`amdm`] run in the directory `dir`.
 pub fn amdm_in(dir: &Path, args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_amdm"))
-        .args(args)
-        .current_dir(dir)
-        .stdin(Stdio::null())
-        .output()
-        .unwrap();
+    run(Command::new(env!("CARGO_BIN_EXE_amdm")).args(args).current_dir(dir))
+}
+
+/// Run `command` with stdin closed; returns (exit code, stdout, stderr), the
+/// code −1 when a signal ended the process.
+pub fn run(command: &mut Command) -> (i32, String, String) {
+    let out = command.stdin(Stdio::null()).output().unwrap();
     (
         out.status.code().unwrap_or(-1),
         String::from_utf8_lossy(&out.stdout).into_owned(),
