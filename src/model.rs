@@ -702,11 +702,9 @@ impl Beam {
         let mut q_values = Vec::new();
         for (i, seg) in self.segments.iter().enumerate() {
             for at in [&seg.start, &seg.end] {
-                let p = poly_eval(&seg.stiffness, &Rational::from(at - &seg.start));
-                let q = Rational::from(
-                    &poly_eval(&seg.mass, &Rational::from(at - &seg.start))
-                        + &poly_eval(&seg.added_mass, &Rational::from(at - &seg.start)),
-                );
+                let s = Rational::from(at - &seg.start);
+                let p = poly_eval(&seg.stiffness, &s);
+                let q = Rational::from(&poly_eval(&seg.mass, &s) + &poly_eval(&seg.added_mass, &s));
                 if p > 0 && q > 0 {
                     let ratio = Rational::from(&q / &p);
                     let inverse = Rational::from(&p / &q);
@@ -743,11 +741,7 @@ impl Beam {
                 ));
             }
         }
-        let mut distributed = Rational::new();
-        for p in &self.pieces {
-            let big_q = antiderivative(&p.mass);
-            distributed += poly_eval(&big_q, &p.end) - poly_eval(&big_q, &p.start);
-        }
+        let distributed = self.distributed_mass();
         for a in &self.attachments {
             for (name, v) in [("mass", &a.mass), ("rotary inertia", &a.rotary_inertia)] {
                 let ratio = Rational::from(v / &distributed);
@@ -877,7 +871,13 @@ impl Beam {
 
     /// M̄ = ∫₀¹ q + Σ m: the whole mass over ρA_ref l.
     pub fn total_mass(&self) -> Rational {
-        let mut m: Rational = self.stations.iter().map(|s| s.mass.clone()).sum();
+        let point: Rational = self.stations.iter().map(|s| s.mass.clone()).sum();
+        point + self.distributed_mass()
+    }
+
+    /// ∫₀¹ q dη: the beam's own mass with its added mass, point masses left out.
+    fn distributed_mass(&self) -> Rational {
+        let mut m = Rational::new();
         for p in &self.pieces {
             let big_q = antiderivative(&p.mass);
             m += poly_eval(&big_q, &p.end) - poly_eval(&big_q, &p.start);

@@ -59,6 +59,9 @@ pub const MAX_FILE_BYTES: u64 = crate::limits::MAX_VEHICLE_FILE_BYTES;
 pub const MAX_SEGMENTS: usize = crate::limits::MAX_VEHICLE_SEGMENTS;
 /// Most attachments (point masses and springs).
 pub const MAX_ATTACHMENTS: usize = crate::limits::MAX_VEHICLE_ATTACHMENTS;
+/// Most coefficients of one polynomial as given (degree ≤ 15).
+pub const MAX_COEFFICIENTS: usize = crate::limits::MAX_VEHICLE_COEFFICIENTS;
+
 /// `text` as it may be printed in a text output: control characters
 /// (newline, carriage return, ESC, ...), the Unicode line and paragraph
 /// separators and the bidirectional controls are written as escapes (`\n`,
@@ -84,9 +87,6 @@ pub fn printable(text: &str) -> String {
     }
     out
 }
-
-/// Most coefficients of one polynomial as given (degree ≤ 15).
-pub const MAX_COEFFICIENTS: usize = crate::limits::MAX_VEHICLE_COEFFICIENTS;
 
 /// The syntax of a vehicle file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -297,7 +297,8 @@ fn first_range(problem: &Problem, lambda2: &Rational, modes: usize) -> Rational 
     let beta = Float::with_val(prec, problem.beam.beta()).clamp(&0, &1);
     let tip = Float::with_val(prec, 1 - Float::with_val(prec, 1 - &beta).sqrt());
     let delta = Float::with_val(prec, tip.pow(3u32) * 1.5f64) + 0.5f64;
-    let k = Float::with_val(prec, Float::with_val(prec, &delta + modes as f64) * &pi) / wave_length_of(problem, prec);
+    let phase = Float::with_val(prec, Float::with_val(prec, delta + modes as f64) * &pi);
+    let k = Float::with_val(prec, &phase / wave_length_of(problem, prec));
     let k2 = Float::with_val(prec, k.square_ref());
     let load = Float::with_val(prec, &k2 * &Float::with_val(prec, lambda2).abs());
     let estimate = Float::with_val(prec, k2.square_ref()) + load;
@@ -308,7 +309,7 @@ fn first_range(problem: &Problem, lambda2: &Rational, modes: usize) -> Rational 
     // rest of the beam stay where the distributed part puts them
     let floor = match problem.beam.taper() {
         None => {
-            let k = Float::with_val(prec, (delta + modes as f64) * &pi) / distributed_wave_length(&problem.beam, prec);
+            let k = Float::with_val(prec, &phase / distributed_wave_length(&problem.beam, prec));
             Float::with_val(prec, k.square_ref())
                 .square()
                 .min(&Float::with_val(prec, 1))
@@ -1227,8 +1228,10 @@ fn finish(
     let determinant = pass.as_ref().map(|p| p.determinant.clone());
     // the rest of the spectrum: by theorem where the problem is self-adjoint,
     // else from the same model; then the one numbering
-    let by_theorem = theorem.then(|| spectrum_by_theorem(&Rational::from(lambda * &Rational::from(U_END))));
-    let mut spectrum = pass.as_ref().filter(|_| !theorem).map(|p| {
+    let mut spectrum = pass.as_ref().map(|p| {
+        if theorem {
+            return spectrum_by_theorem(&Rational::from(lambda * &Rational::from(U_END)));
+        }
         // on the local route the walk only brackets the negative eigenvalues,
         // which are then narrowed like the positive ones
         let walk_bits = if local.is_some() { 24 } else { target_bits as u32 + 1 };
@@ -1250,9 +1253,6 @@ fn finish(
             out_prec,
         )
     });
-    if pass.is_some() && by_theorem.is_some() {
-        spectrum = by_theorem;
-    }
     let (mut modes, stopped, truncation) = match pass {
         Some(p) => {
             let modes: Vec<CertifiedMode> = p

@@ -223,23 +223,13 @@ fn single_series_converges_briskly(problem: &Problem) -> bool {
     let Some(piece) = problem.beam.pieces().first() else {
         return true;
     };
-    let mut den = rug::Integer::from(1);
-    for c in &piece.stiffness {
-        den.lcm_mut(c.denom());
-    }
-    let mut ints: Vec<rug::Integer> = piece
-        .stiffness
-        .iter()
-        .map(|c| Rational::from(c * &den).numer().clone())
-        .collect();
-    while ints.last().is_some_and(|c| c.is_zero()) {
-        ints.pop();
-    }
-    if ints.len() < 2 {
+    // p over one common denominator: its zeros are those of the numerators
+    let p = crate::poly::QPoly::from_rationals(&piece.stiffness);
+    if p.numerators().len() < 2 {
         return true;
     }
     let radius = rug::Float::with_val(64, Rational::from(MIN_SINGLE_SERIES_RADIUS));
-    crate::roots::complex::all_roots(&ints, 64)
+    crate::roots::complex::all_roots(p.numerators(), 64)
         .iter()
         .all(|z| z.abs() > radius)
 }

@@ -238,11 +238,7 @@ fn scan_values(c: &ScannedCritical, d: u32) -> (Values, Float) {
 /// whose refinement did not close (its value is the scan cell's midpoint, an
 /// estimate that more digits would dress as a result).
 fn shown_digits(c: &ScannedCritical, d: u32) -> u32 {
-    if c.refined.precision == 0 && !c.event.from_zero_thrust {
-        d.min(4)
-    } else {
-        d
-    }
+    if c.is_refined() { d } else { d.min(4) }
 }
 
 fn scan_json(input: &InputEcho, c: &ScannedCritical, d: u32, name: &dyn Fn(Parameter) -> String) -> Value {
@@ -275,7 +271,7 @@ fn scan_text(input: &InputEcho, c: &ScannedCritical, d: u32, name: &dyn Fn(Param
     let (v, other) = scan_values(c, d);
     let (_, _, statement) = scan_statement(c, d, name);
     let mut s = common_text(input, c.event.kind, c.event.modes, &v, &c.load_factor, d);
-    if c.refined.precision == 0 && !c.event.from_zero_thrust {
+    if !c.is_refined() {
         s.push_str(&format!(
             "found between λ2 = {} and {} by following the certified spectrum ({} points); NOT REFINED: the value is the midpoint of that cell\n",
             decimal(&Float::with_val(64, &c.event.lo), 8, Round::Down),

@@ -520,6 +520,13 @@ impl Entry<'_> {
     }
 }
 
+/// The digits of a value whose interval needed `extra` digits to part from a
+/// neighbour's ([`separating_extra`]): those, and two more, so that the
+/// values differ too.
+fn parted_value_digits(digits: u32, extra: u32) -> u32 {
+    if extra > 0 { digits + extra + 2 } else { digits }
+}
+
 /// [`separating_extra`] of the positive modes, by mode number (`None` for a
 /// number that is not a listed positive mode, or one not parted).
 fn positive_extra_digits(cert: &Certificate, digits: u32) -> std::collections::BTreeMap<usize, Option<u32>> {
@@ -572,13 +579,7 @@ pub fn certificate_json(
         .map(|e| match e {
             Entry::Positive(m) => {
                 let e = extra.get(&m.index).copied().flatten();
-                // the extra digits that part it from a neighbour, and two more
-                // for the midpoint
-                let shown = match e {
-                    Some(e) if e > 0 => digits + e + 2,
-                    _ => digits,
-                };
-                let mut v = bounds_json(&m.bounds, shown);
+                let mut v = bounds_json(&m.bounds, parted_value_digits(digits, e.unwrap_or(0)));
                 let obj = v.as_object_mut().expect("object");
                 obj.insert("index".into(), json!(m.index));
                 obj.insert("kind".into(), json!("real"));
@@ -738,9 +739,7 @@ pub fn certificate_table(
                         m.reason.as_ref().map(|r| r.message().render(name)).unwrap_or_default()
                     )
                 };
-                // a value parted from its neighbour's only by the extra digits
-                // shows them too
-                let shown = if d > digits { d + 2 } else { d };
+                let shown = parted_value_digits(digits, d - digits);
                 format!("{:>5}  {:<w$}  {}", m.index, omega_text(&m.bounds, shown), status)
             }
             Entry::Negative(n) => {

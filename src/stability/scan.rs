@@ -961,6 +961,16 @@ pub struct ScannedCritical {
     pub static_instability: Option<Result<StaticInstability>>,
 }
 
+impl ScannedCritical {
+    /// Whether the value is a refinement's: false for an event whose
+    /// refinement did not close (its `refined` is the scan's cell, precision
+    /// 0; a divergence from λ2 = 0⁺ has nothing to refine and counts as
+    /// refined).
+    pub fn is_refined(&self) -> bool {
+        self.refined.precision != 0 || self.event.from_zero_thrust
+    }
+}
+
 /// A proof that the beam is statically unstable on a whole thrust range: for
 /// every λ2 in [from, to] some eigenvalue λ1 < 0 exists.
 #[derive(Clone, Debug)]
