@@ -111,8 +111,8 @@ pub const MAX_SAMPLES: usize = 100_000;
 /// the digits, so time, memory and the export's size grow with the product
 /// (at 10⁸, `--samples 100000 --digits 1000 --export json` took 142 s and
 /// 631 MB and wrote 94 MB). At this limit `mode --taper uniform --mode 1
-/// --terms 100 --digits 1000 --samples 10000 --export json` takes 10.4 s
-/// within 91 MB and writes 30 MB, and `--digits 100 --samples 100000`
+/// --terms 100 --digits 300 --samples 33333 --export json` takes 3.7 s
+/// within 101 MB and writes 31 MB, and `--digits 100 --samples 100000`
 /// 7.1 s within 139 MB, writing 34 MB.
 pub const MAX_SAMPLE_DIGITS: u64 = 10_000_000;
 
@@ -128,11 +128,11 @@ pub const MAX_MODE_DIGITS: u32 = 300;
 /// [`MAX_MODE_DIGITS`].
 ///
 /// ```
-/// assert!(amdm::limits::check_sample_digits(10_000, 300).is_ok());
-/// assert!(amdm::limits::check_sample_digits(100_000, 300).is_err());
-/// assert!(amdm::limits::check_sample_digits(2, 1000).is_err());
+/// assert!(amdm::limits::check_shape_request(10_000, 300).is_ok());
+/// assert!(amdm::limits::check_shape_request(100_000, 300).is_err());
+/// assert!(amdm::limits::check_shape_request(2, 1000).is_err());
 /// ```
-pub fn check_sample_digits(samples: usize, digits: u32) -> crate::error::Result<()> {
+pub fn check_shape_request(samples: usize, digits: u32) -> crate::error::Result<()> {
     use crate::error::{AmdmError, Message, Parameter};
     if digits > MAX_MODE_DIGITS {
         return Err(AmdmError::limit_exceeded(

@@ -130,7 +130,7 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
     let export = export_of(a)?;
     let samples = a.samples.unwrap_or(if export == Export::Summary { 11 } else { 101 });
     check_samples(samples)?;
-    amdm::limits::check_sample_digits(samples, a.digits)?;
+    amdm::limits::check_shape_request(samples, a.digits)?;
     if export == Export::Image(ImageFormat::Png) && a.output.is_none() {
         return Err(Error::invalid("--output", "a PNG export needs --output PATH"));
     }
