@@ -64,6 +64,8 @@ parameters! {
     MaxThrust,
     /// The number of sweep steps.
     Steps,
+    /// The states of a flight whose stability margins are asked.
+    Margins,
     /// An end condition not yet assigned to an end ([`crate::boundary::EndCondition`]).
     EndCondition,
     /// The end condition at η = 0.
@@ -136,6 +138,7 @@ impl fmt::Display for Parameter {
             ThrustTo => "last λ2 of the sweep",
             MaxThrust => "critical-thrust window B",
             Steps => "sweep steps",
+            Margins => "states with margins",
             EndCondition => "end condition",
             Left => "end condition at η = 0",
             Right => "end condition at η = 1",

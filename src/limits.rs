@@ -164,6 +164,10 @@ pub fn check_shape_request(samples: usize, digits: u32) -> crate::error::Result<
 /// Largest number of steps of a sweep.
 pub const MAX_SWEEP_STEPS: usize = 200;
 
+/// Most states of a flight whose margins are asked (`flight --margins`):
+/// each is a critical-thrust search of seconds.
+pub const MAX_MARGIN_STATES: usize = 51;
+
 /// Largest number of α values of `critical --alphas`.
 pub const MAX_ALPHAS: usize = 10;
 
@@ -258,6 +262,7 @@ pub fn summary() -> String {
         ),
         ("sweep --steps".into(), format!("≤ {MAX_SWEEP_STEPS}")),
         ("critical --alphas".into(), format!("≤ {MAX_ALPHAS} values")),
+        ("flight --margins".into(), format!("≤ {MAX_MARGIN_STATES} states")),
         (
             "mode --samples".into(),
             format!("≤ {MAX_SAMPLES}; --samples × --digits ≤ {MAX_SAMPLE_DIGITS}; mode --digits ≤ {MAX_MODE_DIGITS}"),

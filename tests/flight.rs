@@ -462,3 +462,163 @@ fn modal_data_of_a_state_are_those_of_its_plain_file() {
     assert_eq!(code, 2);
     assert!(err.contains("--modal") && err.contains("at most 101 states"), "{err}");
 }
+
+/// A uniform free–free SI beam (l = 2 m, EI = 8 N·m², ρA = 1 kg/m) flown at
+/// 10 N and then 20 N, thrust at the base. By hand (as for `critical --beam`
+/// in tests/cli_stability.rs): P = 3 λ2 EI/l² = 6 λ2 N, and Beal's flutter
+/// λ2* = 36.5630639862459… (the independent shooting,
+/// tests/common/references.rs) gives P_crit = 6 λ2* at both states (the beam
+/// is the same) and the margins 6 λ2*/10 and 6 λ2*/20.
+const FLOWN: &str = "version = 1\nunits = \"si\"\n[ends]\nleft = \"free\"\nright = \"free\"\n[load]\nlaw = \"inertia-relief\"\nat = \"base\"\n[[segment]]\nshape = \"uniform\"\nfrom = 0\nto = 2\nei = 8\nrho_a = 1\n[[flight]]\nt = 0\nthrust = 10\n[[flight]]\nt = 5\nthrust = 20\n";
+
+#[test]
+fn flight_margins_hold_beals_flutter_at_every_state() {
+    let dir = scratch("flight-margins");
+    let path = dir.path().join("flown.toml");
+    std::fs::write(&path, FLOWN).unwrap();
+    let file = path.to_str().unwrap();
+    let v = json(&[
+        "flight",
+        "--beam",
+        file,
+        "--modes",
+        "2",
+        "--digits",
+        "8",
+        "--margins",
+        "--json",
+    ]);
+    let reference = common::references::beal_flutter();
+    let prec = reference.0.prec();
+    let num = |s: &Value| Float::with_val(prec, Float::parse(s.as_str().unwrap_or_else(|| panic!("{s}"))).unwrap());
+    let states = v["states"].as_array().unwrap();
+    assert_eq!(states.len(), 2);
+    for (s, thrust) in states.iter().zip([10u32, 20]) {
+        let m = &s["margin"];
+        assert_eq!(m["status"], "flutter-proved", "{m}");
+        assert_eq!(m["bracket_proved"], true);
+        // 6 λ2* (N) and 6 λ2*/P, rounded at the reference's precision inward
+        // of nothing: the reference's own bounds times exact integers
+        let p = (
+            num(&m["critical_thrust_newtons_lower"]),
+            num(&m["critical_thrust_newtons_upper"]),
+        );
+        assert!(
+            p.0 <= Float::with_val(prec, &reference.0 * 6u32) && Float::with_val(prec, &reference.1 * 6u32) <= p.1,
+            "{m}"
+        );
+        let r = (num(&m["margin_lower"]), num(&m["margin_upper"]));
+        let (lo, hi) = (
+            Float::with_val(prec, &reference.0 * 6u32) / thrust,
+            Float::with_val(prec, &reference.1 * 6u32) / thrust,
+        );
+        assert!(r.0 <= lo && hi <= r.1, "{thrust} N: [{}, {}] vs [{lo}, {hi}]", r.0, r.1);
+        assert!(Float::with_val(64, &r.1 - &r.0) < 1e-6, "narrow: {m}");
+    }
+    // a search that stops below λ2* finds nothing: P_crit > 6·30 = 180 N, the
+    // margin above 18 and 9, the status says only a lower bound
+    let v = json(&[
+        "flight",
+        "--beam",
+        file,
+        "--modes",
+        "2",
+        "--digits",
+        "8",
+        "--margins",
+        "--max-thrust",
+        "30",
+        "--json",
+    ]);
+    for (s, bound) in v["states"].as_array().unwrap().iter().zip(["18", "9"]) {
+        let m = &s["margin"];
+        assert_eq!(m["status"], "none-below-limit", "{m}");
+        assert_eq!(m["margin"], Value::Null);
+        assert_eq!(
+            m["critical_thrust_newtons_lower"]
+                .as_str()
+                .unwrap()
+                .parse::<f64>()
+                .unwrap(),
+            180.0
+        );
+        assert_eq!(
+            m["margin_lower"].as_str().unwrap().parse::<f64>().unwrap(),
+            bound.parse::<f64>().unwrap()
+        );
+    }
+    // the text's column and the CSV's columns
+    let (code, out, err) = amdm(&["flight", "--beam", file, "--modes", "2", "--digits", "8", "--margins"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("margins: the first critical thrust of each state's beam"),
+        "{out}"
+    );
+    assert!(
+        out.contains("P_crit = 219.37838 N ∈ [219.378383, 219.378384] N, P_crit/P = 21.937838"),
+        "{out}"
+    );
+    let (code, out, err) = amdm(&[
+        "flight",
+        "--beam",
+        file,
+        "--modes",
+        "2",
+        "--digits",
+        "8",
+        "--margins",
+        "--csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let header = out.lines().next().unwrap();
+    assert!(
+        header.ends_with(",p_crit_N,p_crit_lower_N,p_crit_upper_N,margin,margin_lower,margin_upper,margin_status"),
+        "{header}"
+    );
+    assert_eq!(
+        out.lines().filter(|l| l.ends_with(",flutter-proved")).count(),
+        4,
+        "{out}"
+    );
+    // without --margins nothing of it
+    let v = json(&["flight", "--beam", file, "--modes", "2", "--digits", "8", "--json"]);
+    assert!(v["states"][0].get("margin").is_none());
+}
+
+#[test]
+fn flight_margins_refuse_too_many_states_before_any_work() {
+    let dir = scratch("flight-margins-limit");
+    let path = dir.path().join("flown.toml");
+    std::fs::write(&path, FLOWN).unwrap();
+    let file = path.to_str().unwrap();
+    let steps = (amdm::limits::MAX_MARGIN_STATES).to_string();
+    let err = refused_in(
+        dir.path(),
+        &[
+            "flight",
+            "--beam",
+            file,
+            "--between",
+            "0",
+            "5",
+            "--steps",
+            &steps,
+            "--margins",
+        ],
+        "--margins",
+    );
+    assert!(
+        err.contains(&format!("at most {}", amdm::limits::MAX_MARGIN_STATES)),
+        "{err}"
+    );
+    refused_in(
+        dir.path(),
+        &["flight", "--beam", file, "--margins", "--max-thrust", "-1"],
+        "--max-thrust",
+    );
+    refused_in(
+        dir.path(),
+        &["flight", "--beam", file, "--max-thrust", "30"],
+        "--margins",
+    );
+}

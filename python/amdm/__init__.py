@@ -530,6 +530,21 @@ class Flight(_Result):
                     out.append((Fraction(st["t"]), Fraction(m["frequency_hz_lower"]), Fraction(m["frequency_hz_upper"])))
         return out
 
+    def margins(self) -> List[Tuple[Fraction, Optional[Fraction], Optional[Fraction], str]]:
+        """(t in s, P_crit/P lower, P_crit/P upper, status) at every state of
+        a flight asked with ``margins=True`` (the JSON's outward-rounded
+        decimals; ``None`` where there is no such bound: no critical thrust
+        below the limit has only a lower bound, an unstable state none)."""
+        out = []
+        for st in self.states:
+            m = st.get("margin")
+            if m is None:
+                continue
+            lo = None if m["margin_lower"] is None else Fraction(m["margin_lower"])
+            hi = None if m["margin_upper"] is None else Fraction(m["margin_upper"])
+            out.append((Fraction(st["t"]), lo, hi, m["status"]))
+        return out
+
     def to_pandas(self):
         """One row per state and mode: ``t``, ``name``, ``thrust_n``,
         ``mass_kg`` and the mode's fields (pandas is needed for this call
@@ -802,6 +817,8 @@ def flight(
     *,
     between: Optional[Tuple[Number, Number, int]] = None,
     max_terms: Optional[int] = None,
+    margins: bool = False,
+    max_thrust: Number = "100",
     time_limit: Optional[float] = None,
     cancel: Optional[CancelToken] = None,
 ) -> Flight:
@@ -809,6 +826,10 @@ def flight(
     :func:`solve` certifies a beam (``amdm flight --json``): the file's
     states, or with ``between=(t0, t1, steps)`` the grid t0 + k (t1 − t0)/steps
     with the fills and the thrust linear in t between the file's states.
+    With ``margins=True`` each state also carries ``margin`` (``amdm flight
+    --margins``): the first critical thrust of its beam searched in
+    0 < λ2 ≤ ``max_thrust``, in N, and P_crit/P with bounds (see
+    :meth:`Flight.margins`).
 
     >>> bar = Vehicle.from_toml('''version = 1
     ... units = "si"
@@ -842,6 +863,8 @@ def flight(
         _count(digits, "digits"),
         between=grid,
         max_terms=None if max_terms is None else _count(max_terms, "max_terms"),
+        margins=bool(margins),
+        max_thrust=_exact(max_thrust, "max_thrust"),
         time_limit=_seconds(time_limit),
         cancel=cancel,
     )

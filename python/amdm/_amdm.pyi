@@ -124,6 +124,8 @@ def flight(
     digits: int = 10,
     between: Optional[Tuple[str, str, int]] = None,
     max_terms: Optional[int] = None,
+    margins: bool = False,
+    max_thrust: str = "100",
     time_limit: Optional[float] = None,
     cancel: Optional[CancelToken] = None,
 ) -> str: ...

@@ -4,7 +4,7 @@
 //! dyadic rationals, given as `"p/q"` text for `fractions.Fraction`.
 
 use crate::engine::{self, CancelToken, Stop};
-use crate::errors::{argument, input, to_py};
+use crate::errors::{argument, input, to_py, to_py_as};
 use crate::inputs::{Built, ModelArgs, Vehicle};
 use amdm::certify::{self, CertifyOptions};
 use amdm::error::{AmdmError, Parameter};
@@ -13,7 +13,8 @@ use amdm::modes::{self, ShapeError, ShapeRequest, certified_shape};
 use amdm::report;
 use amdm::rug::Float;
 use amdm::stability::critical::{Critical, CriticalOptions, CriticalRoute, critical_thrust};
-use amdm::stability::flight::{close_approaches, flight_points};
+use amdm::stability::flight::{check_margin_states, close_approaches, flight_criticals, flight_points};
+use amdm::stability::margin::state_margin;
 use amdm::stability::sweep::{SweepOptions, sweep as sweep_grid};
 use amdm::vehicle::ProblemOverrides;
 use amdm::vehicle::flight::FlightState;
@@ -397,7 +398,8 @@ pub fn modal(
 /// certified (the file's states, or with `between` = (t0, t1, steps) the
 /// grid t0 + k (t1 − t0)/steps, the fills and the thrust linear in t).
 #[pyfunction]
-#[pyo3(signature = (vehicle, modes=4, digits=10, between=None, max_terms=None, time_limit=None, cancel=None))]
+#[pyo3(signature = (vehicle, modes=4, digits=10, between=None, max_terms=None, margins=false,
+    max_thrust="100".to_string(), time_limit=None, cancel=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn flight(
     py: Python<'_>,
@@ -406,6 +408,8 @@ pub fn flight(
     digits: u32,
     between: Option<(String, String, usize)>,
     max_terms: Option<usize>,
+    margins: bool,
+    max_thrust: String,
     time_limit: Option<f64>,
     cancel: Option<PyRef<'_, CancelToken>>,
 ) -> PyResult<String> {
@@ -419,15 +423,12 @@ pub fn flight(
     }
     let states: Vec<FlightState> = match &between {
         Some((t0, t1, k)) => {
-            if *k == 0 || *k > amdm::limits::MAX_SWEEP_STEPS {
-                return Err(input(
-                    "between",
-                    format!("the steps must lie in 1..={}", amdm::limits::MAX_SWEEP_STEPS),
-                ));
-            }
             let t0 = parse_rational(t0, Parameter::Beam).map_err(|_| input("between", "t0 is not an exact number"))?;
             let t1 = parse_rational(t1, Parameter::Beam).map_err(|_| input("between", "t1 is not an exact number"))?;
-            file.flight_between(&t0, &t1, *k).map_err(e)?
+            file.flight_between(&t0, &t1, *k).map_err(|err| match err.parameter() {
+                Some(Parameter::Steps) => to_py_as(&err, "between"),
+                _ => e(err),
+            })?
         }
         None => file.flight().to_vec(),
     };
@@ -444,6 +445,19 @@ pub fn flight(
         ..CertifyOptions::default()
     })
     .map_err(e)?;
+    let critical_options = if margins {
+        check_margin_states(states.len()).map_err(e)?;
+        let o = CriticalOptions {
+            digits,
+            max_thrust: parse_rational(&max_thrust, Parameter::MaxThrust).map_err(e)?,
+            max_terms: Some(options.max_terms),
+            ..CriticalOptions::default()
+        };
+        amdm::stability::critical::check_options(&o).map_err(e)?;
+        Some(o)
+    } else {
+        None
+    };
     // every state's own vehicle and problem, before any work
     let mut files = Vec::with_capacity(states.len());
     let mut problems = Vec::with_capacity(states.len());
@@ -454,13 +468,10 @@ pub fn flight(
     }
     let path = vehicle.path.clone();
     let name = file.name.clone();
-    let interpolated = match &between {
-        Some((t0, t1, k)) => format!(
-            "{} times from t = {t0} s to {t1} s, the fills and the thrust linear in t between the file's states",
-            k + 1
-        ),
-        None => format!("the file's {} states", states.len()),
-    };
+    let interpolated = report::flight::states_description(
+        between.as_ref().map(|(t0, t1, k)| (t0.as_str(), t1.as_str(), *k)),
+        states.len(),
+    );
     let stop = Stop::new(cancel.as_deref(), time_limit)?;
     engine::run(py, stop, move || {
         let points = flight_points(&problems, &options, &|| {});
@@ -471,19 +482,17 @@ pub fn flight(
             rows.push(report::flight::flight_row(s, v, lambda2, &p, digits));
             clean.push(p);
         }
+        if let Some(o) = &critical_options {
+            let found = flight_criticals(&problems, o, &|| {})?;
+            for ((row, c), (v, (problem, lambda2))) in rows.iter_mut().zip(found).zip(files.iter().zip(&problems)) {
+                row.margin = state_margin(c?.as_ref(), v, &problem.beam, lambda2, &o.max_thrust);
+            }
+        }
         let same_parts = |k: usize| states[k].dropped == states[k + 1].dropped;
         let approaches = close_approaches(&clean, &same_parts);
         let (problem, lambda2) = &problems[0];
         let first = report::InputEcho::new(problem, None, lambda2, problem.model);
-        let heading = serde_json::json!({
-            "beam_file": path.as_deref().map(amdm::vehicle::printable),
-            "name": name,
-            "states": interpolated,
-            "modes": modes,
-            "load": first.load,
-            "ends": [first.left, first.right],
-            "model": first.model,
-        });
+        let heading = report::flight::flight_heading(path.as_deref(), name.as_deref(), &interpolated, modes, &first);
         Ok(report::flight::flight_json(heading, &rows, &approaches, digits).to_string())
     })
 }

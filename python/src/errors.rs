@@ -33,6 +33,7 @@ pub(crate) fn argument(p: Parameter) -> String {
         ThrustTo => "thrust_to",
         MaxThrust => "max_thrust",
         Steps => "steps",
+        Margins => "margins",
         EndCondition | Left => "left",
         Right => "right",
         Beam => "beam",
@@ -77,6 +78,14 @@ pub(crate) fn to_py(e: &AmdmError) -> PyErr {
     };
     let message = e.message().render(&argument);
     EngineError::new_err((kind(e), parameter, message))
+}
+
+/// `e` as [`to_py`] makes it, but naming the Python argument `parameter`
+/// (an engine parameter that is part of one argument, as the steps of
+/// `flight`'s `between`).
+pub(crate) fn to_py_as(e: &AmdmError, parameter: &str) -> PyErr {
+    let message = format!("{}: {}", argument(e.parameter().unwrap_or(Parameter::Beam)), e.message().render(&argument));
+    EngineError::new_err((kind(e), Some(parameter.to_string()), message))
 }
 
 /// A bad argument the engine never sees (a word of the Python API).

@@ -175,6 +175,36 @@ def test_the_flight_profile_equals_the_clis():
     assert [s["t"] for s in g.states] == ["0", "60", "120", "120"]
 
 
+def test_flight_margins_hold_beals_flutter():
+    # a uniform free–free SI beam (l = 2 m, EI = 8 N·m², ρA = 1 kg/m) flown at
+    # 10 N: P = 3 λ2 EI/l² = 6 λ2 N, and Beal's flutter λ2* (the bracket of the
+    # independent shooting in tests/common/references.rs) gives P_crit/P = 0.6 λ2*
+    text = """version = 1
+units = "si"
+[load]
+law = "inertia-relief"
+at = "base"
+[[segment]]
+shape = "uniform"
+from = 0
+to = 2
+ei = 8
+rho_a = 1
+[[flight]]
+t = 0
+thrust = 10
+"""
+    f = amdm.flight(amdm.Vehicle.from_toml(text), modes=2, digits=8, margins=True)
+    ((t, lo, hi, status),) = f.margins()
+    assert (t, status) == (0, "flutter-proved")
+    assert lo <= Fraction("36.56306398624594377908") * Fraction(3, 5)
+    assert Fraction("36.56306398624594377940") * Fraction(3, 5) <= hi
+    assert hi - lo < Fraction(1, 10**6)
+    g = amdm.flight(amdm.Vehicle.from_toml(text), modes=2, digits=8, margins=True, max_thrust=30)
+    assert g.margins() == [(0, Fraction(18), None, "none-below-limit")]
+    assert amdm.flight(amdm.Vehicle.from_toml(text), modes=2, digits=8).margins() == []
+
+
 def test_the_docstring_examples_hold():
     import doctest
 

@@ -24,6 +24,7 @@ pub(super) fn flag(p: Parameter) -> &'static str {
         ThrustTo => "--thrust-to",
         MaxThrust => "--max-thrust",
         Steps => "--steps",
+        Margins => "--margins",
         // an end condition is always parsed for one end here (`for_parameter`)
         EndCondition | Left => "--left",
         Right => "--right",

@@ -8,9 +8,13 @@ use amdm::error::Parameter;
 use amdm::exact::parse_rational;
 use amdm::model::NamedStation;
 use amdm::modes::{MAX_MODAL_DIGITS, ModalRequest, ModalSet, modal_data_of_beams};
-use amdm::report::flight::{FlightRow, flight_csv, flight_figure, flight_json, flight_row, flight_table};
+use amdm::report::flight::{
+    FlightRow, flight_csv, flight_figure, flight_heading, flight_json, flight_row, flight_table, states_description,
+};
 use amdm::report::modal::{flight_modal_csv, modal_json, modal_table};
-use amdm::stability::flight::{close_approaches, flight_points};
+use amdm::stability::critical::{CriticalOptions, check_options};
+use amdm::stability::flight::{check_margin_states, close_approaches, flight_criticals, flight_points};
+use amdm::stability::margin::{StateMargin, state_margin};
 use amdm::stability::sweep::SweepOptions;
 use amdm::vehicle::Reference;
 use amdm::vehicle::flight::FlightState;
@@ -56,6 +60,15 @@ pub(crate) struct FlightArgs {
     /// station on a dropped part is left out of the states after the drop).
     #[arg(long, requires = "modal")]
     stations: Option<String>,
+    /// Also the stability margin of every state: the first critical thrust
+    /// of the state's beam, as `amdm critical` finds it, in N, and P_crit/P
+    /// to the state's thrust (a column, CSV columns, a second plot panel).
+    #[arg(long)]
+    margins: bool,
+    /// With --margins: search the critical thrust in 0 < λ2 ≤ B (as
+    /// `critical --max-thrust`).
+    #[arg(long, requires = "margins", default_value = "100", allow_hyphen_values = true)]
+    max_thrust: String,
 }
 
 pub(crate) fn run(a: &FlightArgs) -> Result<()> {
@@ -91,17 +104,28 @@ pub(crate) fn run(a: &FlightArgs) -> Result<()> {
     }
     let states: Vec<FlightState> = match (&a.between, a.steps) {
         (Some(t), Some(k)) => {
-            if k == 0 || k > amdm::limits::MAX_SWEEP_STEPS {
-                return Err(Error::invalid(
-                    "--steps",
-                    format!("must lie in 1..={}", amdm::limits::MAX_SWEEP_STEPS),
-                ));
-            }
             let t0 = parse_rational(&t[0], Parameter::Beam).map_err(|e| super::error::for_flag(e, "--between"))?;
             let t1 = parse_rational(&t[1], Parameter::Beam).map_err(|e| super::error::for_flag(e, "--between"))?;
-            file.flight_between(&t0, &t1, k).map_err(|e| beam::in_file(&shown, e))?
+            file.flight_between(&t0, &t1, k).map_err(|e| match e.parameter() {
+                Some(Parameter::Steps) => Error::from(e),
+                _ => beam::in_file(&shown, e),
+            })?
         }
         _ => file.flight().to_vec(),
+    };
+    let critical_options = if a.margins {
+        check_margin_states(states.len())?;
+        let max_thrust = parse_rational(&a.max_thrust, Parameter::MaxThrust)?;
+        let o = CriticalOptions {
+            digits: a.digits,
+            max_thrust,
+            max_terms: Some(a.max_terms),
+            ..CriticalOptions::default()
+        };
+        check_options(&o)?;
+        Some(o)
+    } else {
+        None
     };
     if a.modal && states.len() > MAX_MODAL_STATES {
         return Err(Error::too_large(
@@ -163,6 +187,12 @@ pub(crate) fn run(a: &FlightArgs) -> Result<()> {
         rows.push(flight_row(s, v, &b.lambda2, &p, a.digits));
         clean.push(p);
     }
+    if let Some(o) = &critical_options {
+        let margins = margins_of_states(&problems, &built, o, &shown, &states)?;
+        for (row, m) in rows.iter_mut().zip(margins) {
+            row.margin = m;
+        }
+    }
     let modal = if a.modal {
         Some(modal_of_states(a, &states, &built)?)
     } else {
@@ -179,26 +209,19 @@ pub(crate) fn run(a: &FlightArgs) -> Result<()> {
         let title = format!("{name}: bending frequencies through the flight");
         out.write(&flight_figure(&rows, &approaches, &title).to_bytes(format)?)?;
     }
-    let interpolated = match (&a.between, a.steps) {
-        (Some(t), Some(k)) => format!(
-            "{} times from t = {} s to {} s, the fills and the thrust linear in t between the file's states",
-            k + 1,
-            t[0],
-            t[1]
-        ),
-        _ => format!("the file's {} states", states.len()),
+    let between = match (&a.between, a.steps) {
+        (Some(t), Some(k)) => Some((t[0].as_str(), t[1].as_str(), k)),
+        _ => None,
     };
+    let interpolated = states_description(between, states.len());
     if a.json {
-        let first = echo(&built[0]);
-        let heading = serde_json::json!({
-            "beam_file": amdm::vehicle::printable(&shown),
-            "name": file.name,
-            "states": interpolated,
-            "modes": a.modes,
-            "load": first.load,
-            "ends": [first.left, first.right],
-            "model": first.model,
-        });
+        let heading = flight_heading(
+            Some(&shown),
+            file.name.as_deref(),
+            &interpolated,
+            a.modes,
+            &echo(&built[0]),
+        );
         let mut v = flight_json(heading, &rows, &approaches, a.digits);
         if let Some(m) = &modal {
             v["modal"] = serde_json::Value::Array(
@@ -243,6 +266,45 @@ pub(crate) fn run(a: &FlightArgs) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// Every state's margin (`flight --margins`): the first critical thrust of
+/// its beam and P_crit/P; a search that does not finish names its state.
+fn margins_of_states(
+    problems: &[(amdm::boundary::Problem, rug::Rational)],
+    built: &[super::Built],
+    o: &CriticalOptions,
+    shown: &str,
+    states: &[FlightState],
+) -> Result<Vec<Option<StateMargin>>> {
+    let bar = if std::io::stderr().is_terminal() {
+        let pb = ProgressBar::new(problems.len() as u64);
+        if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} margins, {eta} left") {
+            pb.set_style(style);
+        }
+        pb
+    } else {
+        ProgressBar::hidden()
+    };
+    let found = flight_criticals(problems, o, &|| bar.inc(1))?;
+    bar.finish_and_clear();
+    found
+        .into_iter()
+        .zip(built.iter().zip(states))
+        .map(|(c, (b, s))| {
+            let c = c.map_err(|e| {
+                Error::too_large(
+                    format!("{shown}: {}", s.label()),
+                    format!(
+                        "the critical-thrust search did not finish: {}",
+                        e.message().render(&super::error::flag_name)
+                    ),
+                )
+            })?;
+            let v = b.vehicle_file().expect("a state has its vehicle");
+            Ok(state_margin(c.as_ref(), v, &b.problem.beam, &b.lambda2, &o.max_thrust))
+        })
+        .collect()
 }
 
 /// Most states of `flight --modal`.

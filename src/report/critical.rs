@@ -13,7 +13,7 @@ use rug::{Float, Rational};
 use serde_json::{Value, json};
 
 /// The working precision of the printed critical values at `digits` digits.
-fn precision(digits: u32) -> u32 {
+pub(super) fn precision(digits: u32) -> u32 {
     precision_for(digits) + 16
 }
 
@@ -523,7 +523,7 @@ pub fn margin_text(m: &ThrustMargin, digits: u32) -> String {
 
 /// The midpoint to `digits` digits and the bounds to `digits + 1`, rounded
 /// outward.
-fn shown_bounds(lo: &Rational, hi: &Rational, digits: u32, prec: u32) -> (String, String, String) {
+pub(super) fn shown_bounds(lo: &Rational, hi: &Rational, digits: u32, prec: u32) -> (String, String, String) {
     (
         decimal(&centre(lo, hi, prec), digits, Round::Nearest),
         decimal(&Float::with_val_round(prec, lo, Round::Down).0, digits + 1, Round::Down),

@@ -6,10 +6,12 @@
 //! √(EI_ref/(ρA_ref l⁴)) of that state's references, over 2π (Eq. 16; the
 //! rounding of [`crate::units::frequencies_for_scale`] is outward).
 
-use super::decimal;
 use super::plot::{Figure, Legend, Panel, Series, Style};
+use super::{InputEcho, decimal};
 use crate::roots::precision_for;
+use crate::stability::critical::CriticalKind;
 use crate::stability::flight::CloseApproach;
+use crate::stability::margin::StateMargin;
 use crate::stability::sweep::{ModeKind, SweepPoint};
 use crate::units::frequencies_for_scale;
 use crate::vehicle::VehicleFile;
@@ -65,6 +67,9 @@ pub struct FlightRow {
     pub lambda2: Rational,
     /// The modes, in the one numbering.
     pub modes: Vec<FlightMode>,
+    /// The first critical thrust of the state's beam and its margin to the
+    /// state's thrust (`flight --margins`; `None` when not asked).
+    pub margin: Option<StateMargin>,
 }
 
 /// A state's row: its vehicle (the state's own file), λ2 and its certified
@@ -111,6 +116,7 @@ pub fn flight_row(
         mass_kg: vehicle.total_mass_dimensional(),
         lambda2: lambda2.clone(),
         modes,
+        margin: None,
     }
 }
 
@@ -154,8 +160,17 @@ fn mode_texts(m: &FlightMode, digits: u32) -> [String; 4] {
 }
 
 /// The CSV of a flight: [`FLIGHT_COLUMNS`], one line per (state, mode).
+///
+/// Rows that carry margins (`flight --margins`) add [`MARGIN_COLUMNS`], the
+/// state's margin repeated on each of its modes' lines.
 pub fn flight_csv(rows: &[FlightRow], digits: u32) -> String {
-    let mut s = format!("{}\n", FLIGHT_COLUMNS.join(","));
+    let margins = rows.iter().any(|r| r.margin.is_some());
+    let mut s = FLIGHT_COLUMNS.join(",");
+    if margins {
+        s.push(',');
+        s.push_str(&MARGIN_COLUMNS.join(","));
+    }
+    s.push('\n');
     for r in rows {
         let head = [
             short(&r.state.t, 12),
@@ -164,12 +179,158 @@ pub fn flight_csv(rows: &[FlightRow], digits: u32) -> String {
             short(&acceleration(r), 10),
         ]
         .join(",");
+        let tail = match (&r.margin, margins) {
+            (Some(m), _) => {
+                let ([p, plo, phi], [q, qlo, qhi]) = margin_values(m, digits);
+                format!(",{p},{plo},{phi},{q},{qlo},{qhi},{}", margin_status(m))
+            }
+            (None, true) => ",,,,,,,".to_string(),
+            (None, false) => String::new(),
+        };
         for m in &r.modes {
             let [f, lo, hi, g] = mode_texts(m, digits);
-            s.push_str(&format!("{head},{},{f},{lo},{hi},{},{g}\n", m.index, kind_word(m.kind)));
+            s.push_str(&format!(
+                "{head},{},{f},{lo},{hi},{},{g}{tail}\n",
+                m.index,
+                kind_word(m.kind)
+            ));
         }
     }
     s
+}
+
+/// The CSV columns [`flight_csv`] adds when the rows carry margins
+/// (`flight --margins`): P_crit in N and P_crit/P, each with its bounds
+/// rounded outward, and a status word ([`margin_status`]).
+pub const MARGIN_COLUMNS: [&str; 7] = [
+    "p_crit_N",
+    "p_crit_lower_N",
+    "p_crit_upper_N",
+    "margin",
+    "margin_lower",
+    "margin_upper",
+    "margin_status",
+];
+
+/// The status word of a state's margin: `flutter` or `divergence` with
+/// `-proved` (the critical thrust lies in its certified bracket) or
+/// `-estimated` (the refinement's bracket), `unstable-for-every-thrust`, or
+/// `none-below-limit` (P_crit above the search's limit: only a lower bound).
+pub fn margin_status(m: &StateMargin) -> String {
+    match m {
+        StateMargin::Critical { kind, margin } => {
+            format!("{}-{}", kind.name(), if margin.proved { "proved" } else { "estimated" })
+        }
+        StateMargin::UnstableFromZero => "unstable-for-every-thrust".into(),
+        StateMargin::NoneBelow { .. } => "none-below-limit".into(),
+    }
+}
+
+/// P_crit (N) and P_crit/P as [value, lower, upper] texts (empty where there
+/// is no such number; a limit gives the lower bound alone).
+fn margin_values(m: &StateMargin, digits: u32) -> ([String; 3], [String; 3]) {
+    let prec = super::critical::precision(digits);
+    let triple = |lo: &Rational, hi: &Rational| {
+        let (mid, lo, hi) = super::critical::shown_bounds(lo, hi, digits, prec);
+        [mid, lo, hi]
+    };
+    let below = |x: &Rational| decimal(&Float::with_val_round(prec, x, Round::Down).0, digits + 1, Round::Down);
+    let none = || [String::new(), String::new(), String::new()];
+    match m {
+        StateMargin::Critical { margin, .. } => (
+            triple(&margin.critical_lo, &margin.critical_hi),
+            margin.margin.as_ref().map(|(a, b)| triple(a, b)).unwrap_or_else(none),
+        ),
+        StateMargin::UnstableFromZero => (none(), none()),
+        StateMargin::NoneBelow {
+            limit_newtons,
+            margin_above,
+        } => (
+            [String::new(), below(limit_newtons), String::new()],
+            [
+                String::new(),
+                margin_above.as_ref().map(below).unwrap_or_default(),
+                String::new(),
+            ],
+        ),
+    }
+}
+
+/// A state's margin as one sentence of the table.
+fn margin_sentence(m: &StateMargin, digits: u32) -> String {
+    let ([p, plo, phi], [r, rlo, rhi]) = margin_values(m, digits);
+    match m {
+        StateMargin::Critical { kind, margin } => {
+            let ratio = if r.is_empty() {
+                "no margin: the state gives no thrust".to_string()
+            } else {
+                format!("P_crit/P = {r} ∈ [{rlo}, {rhi}]")
+            };
+            let basis = if margin.proved {
+                "bracket proved"
+            } else {
+                "estimated: no proved bracket"
+            };
+            format!(
+                "P_crit = {p} N ∈ [{plo}, {phi}] N, {ratio} ({}; {basis}; that it is the first is the scan's finding)",
+                kind.name()
+            )
+        }
+        StateMargin::UnstableFromZero => {
+            "unstable for every thrust > 0 (divergence from λ2 = 0⁺): no margin".to_string()
+        }
+        StateMargin::NoneBelow { .. } => {
+            let ratio = if rlo.is_empty() {
+                String::new()
+            } else {
+                format!(", P_crit/P > {rlo}")
+            };
+            format!("none below the search's limit: P_crit > {plo} N{ratio} (the scan's finding)")
+        }
+    }
+}
+
+/// The margins block of the table: one line per state that carries one.
+fn margins_block(rows: &[FlightRow], digits: u32) -> String {
+    let mut s = String::new();
+    for r in rows {
+        if let Some(m) = &r.margin {
+            if s.is_empty() {
+                s.push_str(
+                    "margins: the first critical thrust of each state's beam (flutter or divergence, as amdm critical finds it) against the state's thrust P\n",
+                );
+            }
+            s.push_str(&format!(
+                "{:>9}  {:<16}  {}\n",
+                short(&r.state.t, 8),
+                state_words(&r.state),
+                margin_sentence(m, digits)
+            ));
+        }
+    }
+    s
+}
+
+/// The JSON object of a state's margin.
+fn margin_object(m: &StateMargin, digits: u32) -> Value {
+    let ([p, plo, phi], [r, rlo, rhi]) = margin_values(m, digits + 4);
+    let some = |t: String| (!t.is_empty()).then_some(t);
+    let (kind, proved) = match m {
+        StateMargin::Critical { kind, margin } => (Some(*kind), margin.proved),
+        _ => (None::<CriticalKind>, false),
+    };
+    json!({
+        "status": margin_status(m),
+        "kind": kind,
+        "bracket_proved": proved,
+        "first": "the scan's finding, not proved",
+        "critical_thrust_newtons": some(p),
+        "critical_thrust_newtons_lower": some(plo),
+        "critical_thrust_newtons_upper": some(phi),
+        "margin": some(r),
+        "margin_lower": some(rlo),
+        "margin_upper": some(rhi),
+    })
 }
 
 /// The status words of one mode, as `solve` reports a mode of its kind.
@@ -233,6 +394,7 @@ pub fn flight_table(heading: &str, rows: &[FlightRow], approaches: &[CloseApproa
             s.push_str(&format!("{head}  {mode:>4}  {f:<w$}  {}\n", status(m, digits)));
         }
     }
+    s.push_str(&margins_block(rows, digits));
     for r in rows.iter().filter(|r| !r.state.drops_here.is_empty()) {
         s.push_str(&format!(
             "staging: at t = {} s{} drops {}\n",
@@ -259,6 +421,45 @@ pub fn flight_table(heading: &str, rows: &[FlightRow], approaches: &[CloseApproa
         ));
     }
     s
+}
+
+/// What a flight's states are, in words: the file's own, or the grid
+/// `between` = (t0, t1, K) of `flight --between`.
+///
+/// ```
+/// use amdm::report::flight::states_description;
+/// assert_eq!(states_description(None, 5), "the file's 5 states");
+/// assert!(states_description(Some(("0", "10", 4)), 5).starts_with("5 times from t = 0 s to 10 s"));
+/// ```
+pub fn states_description(between: Option<(&str, &str, usize)>, count: usize) -> String {
+    match between {
+        Some((t0, t1, k)) => format!(
+            "{} times from t = {t0} s to {t1} s, the fills and the thrust linear in t between the file's states",
+            k + 1
+        ),
+        None => format!("the file's {count} states"),
+    }
+}
+
+/// The `input` object of [`flight_json`]: the file (as shown), the
+/// vehicle's name, the states ([`states_description`]), the modes asked and
+/// the first state's load, ends and model.
+pub fn flight_heading(
+    beam_file: Option<&str>,
+    name: Option<&str>,
+    states: &str,
+    modes: usize,
+    first: &InputEcho,
+) -> Value {
+    json!({
+        "beam_file": beam_file.map(crate::vehicle::printable),
+        "name": name,
+        "states": states,
+        "modes": modes,
+        "load": first.load,
+        "ends": [first.left, first.right],
+        "model": first.model,
+    })
 }
 
 /// The JSON of a flight: per state its time, thrust, mass, acceleration,
@@ -293,7 +494,13 @@ pub fn flight_json(heading: Value, rows: &[FlightRow], approaches: &[CloseApproa
                     "converged": m.converged,
                 })
             }).collect::<Vec<_>>(),
-        })).collect::<Vec<_>>(),
+        })).zip(rows).map(|(mut o, r)| {
+            // only a flight asked for its margins carries them
+            if let Some(m) = &r.margin {
+                o["margin"] = margin_object(m, digits);
+            }
+            o
+        }).collect::<Vec<_>>(),
         "close_approaches": approaches.iter().map(|a| json!({
             "modes": [a.mode, a.mode + 1],
             "t": rows[a.at].state.t.to_string(),
@@ -363,16 +570,72 @@ pub fn flight_figure(rows: &[FlightRow], approaches: &[CloseApproach], title: &s
             colour: 6,
         });
     }
+    let mut panels = vec![Panel {
+        title: String::new(),
+        x_label: "time t [s]".into(),
+        y_label: "frequency f [Hz] (certified at each state)".into(),
+        series,
+        legend: Legend::UpperLeft,
+        ..Panel::default()
+    }];
+    if rows.iter().any(|r| r.margin.is_some()) {
+        panels.push(margin_panel(rows));
+    }
+    let width = 1000 + 600 * (panels.len() as u32 - 1);
     Figure {
         title: title.to_string(),
-        panels: vec![Panel {
-            title: String::new(),
-            x_label: "time t [s]".into(),
-            y_label: "frequency f [Hz] (certified at each state)".into(),
-            series,
-            legend: Legend::UpperLeft,
-            ..Panel::default()
-        }],
-        size: (1000, 640),
+        panels,
+        size: (width, 640),
+    }
+}
+
+/// The margin P_crit/P against t (`flight --margins`), on a logarithmic
+/// axis: the bracket's midpoint where there is a critical thrust, the lower
+/// bound B/λ2 as a marker where none lies below the search's limit.
+fn margin_panel(rows: &[FlightRow]) -> Panel {
+    let mut found = Vec::new();
+    let mut above = Vec::new();
+    for r in rows {
+        let t = r.state.t.to_f64();
+        match &r.margin {
+            Some(StateMargin::Critical { margin, .. }) => {
+                if let Some((lo, hi)) = &margin.margin {
+                    found.push((t, (Rational::from(lo + hi) / 2u32).to_f64()));
+                }
+            }
+            Some(StateMargin::NoneBelow {
+                margin_above: Some(b), ..
+            }) => above.push((t, b.to_f64())),
+            _ => {}
+        }
+    }
+    let mut series = vec![Series {
+        label: "P_crit/P (first critical thrust over the state's thrust)".into(),
+        points: found,
+        style: Style::Line,
+        colour: 0,
+    }];
+    if !above.is_empty() {
+        series.push(Series {
+            label: "none below the search's limit: P_crit/P above this".into(),
+            points: above,
+            style: Style::Markers,
+            colour: 6,
+        });
+    }
+    series.push(Series {
+        label: "P_crit/P = 1".into(),
+        points: rows.iter().map(|r| (r.state.t.to_f64(), 1.0)).collect(),
+        style: Style::Dashed,
+        colour: 3,
+    });
+    Panel {
+        title: "stability margin".into(),
+        x_label: "time t [s]".into(),
+        y_label: "P_crit / P".into(),
+        series,
+        log_y: true,
+        legend: Legend::UpperLeft,
+        ..Panel::default()
     }
 }

@@ -3,9 +3,10 @@
 //! feature, and the places where two neighbouring modes come closest between
 //! states (a crossing or a veering: docs/vehicle-file.md, "Flight states").
 
+use super::critical::{Critical, CriticalOptions, check_options, critical_thrust};
 use super::sweep::{ModeKind, SweepOptions, SweepPoint, point_from};
 use crate::boundary::Problem;
-use crate::error::Result;
+use crate::error::{AmdmError, Parameter, Result};
 #[cfg(feature = "parallel")]
 use rayon::prelude::*;
 use rug::{Float, Rational};
@@ -42,6 +43,59 @@ pub fn flight_points(
     #[cfg(not(feature = "parallel"))]
     let runs: Vec<Vec<Result<SweepPoint>>> = problems.chunks(problems.len().max(1)).map(run).collect();
     runs.into_iter().flatten().collect()
+}
+
+/// The first critical thrust of every state's beam (`problems[k]`; its own
+/// thrust is not used), searched as [`critical_thrust`] searches it with `o`,
+/// states in parallel with the `parallel` feature; `progress` is called once
+/// per finished state. One result per state, in order: the margins of
+/// `amdm flight --margins` ([`super::margin::state_margin`]).
+///
+/// # Errors
+/// More than [`crate::limits::MAX_MARGIN_STATES`] states (refused before
+/// any work, [`Parameter::Margins`]) or options [`check_options`] refuses;
+/// then per state those of [`critical_thrust`].
+pub fn flight_criticals(
+    problems: &[(Problem, Rational)],
+    o: &CriticalOptions,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<Result<Option<Critical>>>> {
+    check_margin_states(problems.len())?;
+    check_options(o)?;
+    let one = |(p, _): &(Problem, Rational)| {
+        let r = critical_thrust(p, o);
+        progress();
+        r
+    };
+    #[cfg(feature = "parallel")]
+    let out = problems.par_iter().map(one).collect();
+    #[cfg(not(feature = "parallel"))]
+    let out = problems.iter().map(one).collect();
+    Ok(out)
+}
+
+/// Refuses more than [`crate::limits::MAX_MARGIN_STATES`] states with
+/// margins, so a caller can refuse before any work.
+///
+/// ```
+/// use amdm::stability::flight::check_margin_states;
+/// assert!(check_margin_states(5).is_ok());
+/// assert!(check_margin_states(amdm::limits::MAX_MARGIN_STATES + 1).is_err());
+/// ```
+///
+/// # Errors
+/// [`AmdmError::LimitExceeded`] for [`Parameter::Margins`].
+pub fn check_margin_states(count: usize) -> Result<()> {
+    if count > crate::limits::MAX_MARGIN_STATES {
+        return Err(AmdmError::limit_exceeded(
+            Parameter::Margins,
+            format!(
+                "at most {} states with margins (each a critical-thrust search, seconds each), not {count}",
+                crate::limits::MAX_MARGIN_STATES
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// Two neighbouring modes that come closest at a state between others.

@@ -14,7 +14,7 @@ use super::document::{FlightDoc, Lit, Scalar};
 use super::lower::{Reader, fail, number, word};
 use super::tank::{Parts, SettledEnd};
 use super::{Reference, Thrust, Units, VehicleFile};
-use crate::error::{AmdmError, Result};
+use crate::error::{AmdmError, Parameter, Result};
 use crate::model::{LoadLaw, NamedStation, ThrustAt};
 use crate::poly::{compose_affine, poly_axpby, poly_eval, poly_scale};
 use rug::Rational;
@@ -549,7 +549,8 @@ impl VehicleFile {
     /// around it, the parts of the earlier one.
     ///
     /// # Errors
-    /// K = 0 or t1 ≤ t0, a time outside the profile, two states around a
+    /// K = 0 or above [`crate::limits::MAX_SWEEP_STEPS`] (typed,
+    /// [`Parameter::Steps`]); t1 ≤ t0, a time outside the profile, two states around a
     /// time that give their thrusts in different forms, or one that drops a
     /// tank the other holds over a time interval (give the staging as two
     /// states at one time).
@@ -558,11 +559,17 @@ impl VehicleFile {
         let (Some(first), Some(last)) = (states.first(), states.last()) else {
             return Err(AmdmError::description("flight", "the file has no [[flight]] states"));
         };
-        if steps == 0 || t1 <= t0 {
-            return Err(AmdmError::description(
-                "flight",
-                "interpolation needs t0 < t1 and at least one step",
+        if steps > crate::limits::MAX_SWEEP_STEPS {
+            return Err(AmdmError::limit_exceeded(
+                Parameter::Steps,
+                format!("at most {} steps", crate::limits::MAX_SWEEP_STEPS),
             ));
+        }
+        if steps == 0 {
+            return Err(AmdmError::invalid(Parameter::Steps, "must be at least 1"));
+        }
+        if t1 <= t0 {
+            return Err(AmdmError::description("flight", "interpolation needs t0 < t1"));
         }
         if *t0 < first.t || *t1 > last.t {
             return Err(AmdmError::description(
