@@ -240,3 +240,65 @@ fn critical_of_an_si_file_gives_the_thrust_in_newtons_and_the_margin() {
         "{out}"
     );
 }
+
+/// Past Beal's flutter (λ2* ≈ 36.563) the uniform beam's modes 1–2 are a
+/// complex pair whose enclosure (docs/method.md §5.12, checked against an
+/// independent series root in tests/flutter_pairs.rs) the sweep's CSV
+/// carries: omega_lower/upper the pair's Re Ω bounds, growth_rate_lower/upper
+/// each member's growth rate with its sign, the same decimals as the JSON's,
+/// and around the point's estimates; a real mode has no growth bounds.
+#[test]
+fn the_sweeps_csv_carries_each_enclosed_pairs_bounds() {
+    let args = [
+        "sweep",
+        "--taper",
+        "uniform",
+        "--thrust-from",
+        "38",
+        "--thrust-to",
+        "40",
+        "--steps",
+        "1",
+        "--modes",
+        "3",
+        "--digits",
+        "8",
+    ];
+    let (code, out, err) = amdm(&[&args[..], &["--csv"]].concat());
+    assert_eq!(code, 0, "{err}");
+    let mut lines = out.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "lambda2_exact,lambda2,mode,kind,omega_re,growth_rate,omega_lower,omega_upper,growth_rate_lower,growth_rate_upper"
+    );
+    let rows: Vec<Vec<String>> = lines.map(|l| l.split(',').map(str::to_string).collect()).collect();
+    let v = common::cli::json(&[&args[..], &["--json"]].concat());
+    let mut pairs = 0;
+    for (row, m) in rows.iter().zip(
+        v["points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|p| p["modes"].as_array().unwrap()),
+    ) {
+        let f = |i: usize| row[i].parse::<f64>().unwrap();
+        match row[3].as_str() {
+            "complex-pair" => {
+                pairs += 1;
+                assert_eq!(m["status"], "certified: enclosed by proof", "{m}");
+                assert_eq!(row[6], m["omega_re_lower"].as_str().unwrap());
+                assert_eq!(row[7], m["omega_re_upper"].as_str().unwrap());
+                assert_eq!(row[8], m["growth_rate_lower"].as_str().unwrap());
+                assert_eq!(row[9], m["growth_rate_upper"].as_str().unwrap());
+                // the estimates are printed to 8 digits: within half a unit of the 8th
+                let near = |x: f64, lo: f64, hi: f64| lo - 5e-8 * x.abs() <= x && x <= hi + 5e-8 * x.abs();
+                assert!(near(f(4), f(6), f(7)) && f(6) < f(7), "{row:?}");
+                assert!(near(f(5), f(8), f(9)) && f(8) < f(9), "{row:?}");
+            }
+            "real" => assert!(row[8].is_empty() && row[9].is_empty() && f(6) < f(7), "{row:?}"),
+            other => panic!("{other}: {row:?}"),
+        }
+    }
+    // two points, one pair of two members each
+    assert_eq!(pairs, 4, "{out}");
+}

@@ -622,3 +622,92 @@ fn flight_margins_refuse_too_many_states_before_any_work() {
         "--margins",
     );
 }
+
+/// Past Beal's flutter (P = 240 N, λ2 = 40 > λ2* ≈ 36.563) modes 1–2 of the
+/// beam of [`FLOWN`] are a complex pair. `solve` encloses Re Ω and |Im Ω|
+/// (docs/method.md §5.12; checked against an independent series root in
+/// tests/flutter_pairs.rs); the flight reports them in SI by hand's scale
+/// √(EI/(ρA l⁴)) = √(8/16) = 1/√2 per second: Re f = Re Ω/(2π√2) and the
+/// growth rate |Im Ω|/√2 in 1/s, each bound holding the scaled solve bound.
+#[test]
+fn a_flight_states_complex_pair_is_reported_with_its_enclosure_in_si() {
+    let dir = scratch("flight-pair");
+    let path = dir.path().join("flown.toml");
+    std::fs::write(&path, FLOWN.replace("thrust = 20", "thrust = 240")).unwrap();
+    let solo = dir.path().join("solo.toml");
+    std::fs::write(
+        &solo,
+        "version = 1\nunits = \"si\"\n[load]\nlaw = \"inertia-relief\"\nat = \"base\"\nnewtons = 240\n[[segment]]\nshape = \"uniform\"\nfrom = 0\nto = 2\nei = 8\nrho_a = 1\n",
+    )
+    .unwrap();
+    let s = json(&[
+        "solve",
+        "--beam",
+        solo.to_str().unwrap(),
+        "--modes",
+        "3",
+        "--digits",
+        "8",
+        "--json",
+    ]);
+    let pair = &s["modes"][0];
+    assert_eq!(pair["kind"], "complex-pair", "{pair}");
+    let prec = 128;
+    let num = |v: &Value| Float::with_val(prec, Float::parse(v.as_str().unwrap_or_else(|| panic!("{v}"))).unwrap());
+    let root2 = Float::with_val(prec, 2).sqrt();
+    let two_pi_root2 = Float::with_val(prec, rug::float::Constant::Pi) * 2u32 * &root2;
+    let v = json(&[
+        "flight",
+        "--beam",
+        path.to_str().unwrap(),
+        "--modes",
+        "3",
+        "--digits",
+        "8",
+        "--json",
+    ]);
+    let modes = v["states"][1]["modes"].as_array().unwrap();
+    for (m, sign) in modes[..2].iter().zip([1i32, -1]) {
+        assert_eq!(m["kind"], "complex-pair", "{m}");
+        assert_eq!(m["enclosed_by_proof"], true, "{m}");
+        let (f_lo, f_hi) = (num(&m["frequency_hz_lower"]), num(&m["frequency_hz_upper"]));
+        let (re_lo, re_hi) = (num(&pair["omega_re_lower"]), num(&pair["omega_re_upper"]));
+        // the flight's bounds are rounded outward from the same enclosure, so
+        // they hold the solve's interval scaled, up to the solve's rounding:
+        // the two overlap and both are narrow
+        let (a, b) = (
+            Float::with_val(prec, &re_lo / &two_pi_root2),
+            Float::with_val(prec, &re_hi / &two_pi_root2),
+        );
+        assert!(f_lo <= b && a <= f_hi, "Re f [{f_lo}, {f_hi}] vs [{a}, {b}]");
+        assert!(Float::with_val(prec, &f_hi - &f_lo) < 1e-8, "{m}");
+        let (g_lo, g_hi) = (num(&m["growth_rate_per_s_lower"]), num(&m["growth_rate_per_s_upper"]));
+        let (ga, gb) = (
+            Float::with_val(prec, &num(&pair["growth_rate_lower"]) / &root2) * sign,
+            Float::with_val(prec, &num(&pair["growth_rate_upper"]) / &root2) * sign,
+        );
+        let (ga, gb) = if sign < 0 { (gb, ga) } else { (ga, gb) };
+        assert!(g_lo <= gb && ga <= g_hi, "growth [{g_lo}, {g_hi}] vs [{ga}, {gb}]");
+        assert!(g_lo < g_hi && Float::with_val(prec, &g_hi - &g_lo) < 1e-8, "{m}");
+    }
+    // the CSV carries the same bounds
+    let (code, out, err) = amdm(&[
+        "flight",
+        "--beam",
+        path.to_str().unwrap(),
+        "--modes",
+        "3",
+        "--digits",
+        "8",
+        "--csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let row: Vec<&str> = out
+        .lines()
+        .find(|l| l.starts_with("5,240,"))
+        .unwrap()
+        .split(',')
+        .collect();
+    assert_eq!(row[6], modes[0]["frequency_hz_lower"].as_str().unwrap());
+    assert_eq!(row[10], modes[0]["growth_rate_per_s_lower"].as_str().unwrap());
+}

@@ -21,7 +21,7 @@ use rug::{Float, Rational};
 use serde_json::{Value, json};
 
 /// The CSV columns of [`flight_csv`].
-pub const FLIGHT_COLUMNS: [&str; 10] = [
+pub const FLIGHT_COLUMNS: [&str; 12] = [
     "t_s",
     "thrust_N",
     "mass_kg",
@@ -32,6 +32,8 @@ pub const FLIGHT_COLUMNS: [&str; 10] = [
     "f_upper_Hz",
     "kind",
     "growth_rate_per_s",
+    "growth_rate_lower_per_s",
+    "growth_rate_upper_per_s",
 ];
 
 /// One mode at one state, in SI units.
@@ -45,11 +47,17 @@ pub struct FlightMode {
     pub pair: Option<(usize, usize)>,
     /// f = ω/2π in Hz (Re f of a complex pair; 0 for a negative λ1).
     pub hertz: Float,
-    /// The proved enclosure of f (real modes), rounded outward.
+    /// The proved enclosure of f (real modes) or of Re f (an enclosed complex
+    /// pair, docs/method.md §5.12), rounded outward.
     pub hertz_bounds: Option<(Float, Float)>,
     /// Growth rate in 1/s: √(−λ1)·√(EI_ref/(ρA_ref l⁴)) of a negative λ1,
     /// ±|Im ω| of a complex pair, 0 for a real mode.
     pub growth_per_s: Float,
+    /// The proved enclosure of the growth rate of an enclosed complex pair's
+    /// member (with its sign), in 1/s, rounded outward.
+    pub growth_bounds: Option<(Float, Float)>,
+    /// An enclosed pair: whether its enclosure reaches the digits asked.
+    pub pair_certified: Option<bool>,
     /// Certified (real, negative) or counted by proof (a pair).
     pub converged: bool,
 }
@@ -89,16 +97,31 @@ pub fn flight_row(
         .modes
         .iter()
         .map(|m| {
-            let (hertz, hertz_bounds) = match &m.bounds {
-                Some(b) => {
+            let estimate = || Float::with_val(prec, &m.omega_re * &root_k) / &two_pi;
+            let (hertz, hertz_bounds) = match (&m.bounds, &m.pair_enclosure) {
+                (Some(b), _) => {
                     let f = frequencies_for_scale(&k, &b.omega_lo, &b.omega_hi, prec);
                     (
                         super::midpoint(&f.hertz_lo, &f.hertz_hi),
                         Some((f.hertz_lo, f.hertz_hi)),
                     )
                 }
-                None => (Float::with_val(prec, &m.omega_re * &root_k) / &two_pi, None),
+                (None, Some(e)) => {
+                    let f = frequencies_for_scale(&k, &e.omega_re_lo, &e.omega_re_hi, prec);
+                    (estimate(), Some((f.hertz_lo, f.hertz_hi)))
+                }
+                (None, None) => (estimate(), None),
             };
+            // the growth rate |Im Ω| √(EI_ref/(ρA_ref l⁴)) in 1/s: scaled as
+            // Ω is (the same outward rounding), the decaying member negated
+            let growth_bounds = m.pair_enclosure.as_ref().map(|e| {
+                let g = frequencies_for_scale(&k, &e.growth_lo, &e.growth_hi, prec);
+                if m.growth_rate.is_sign_negative() {
+                    (Float::with_val(prec, -&g.omega_hi), Float::with_val(prec, -&g.omega_lo))
+                } else {
+                    (g.omega_lo, g.omega_hi)
+                }
+            });
             FlightMode {
                 index: m.index,
                 kind: m.kind,
@@ -106,6 +129,8 @@ pub fn flight_row(
                 hertz,
                 hertz_bounds,
                 growth_per_s: Float::with_val(prec, &m.growth_rate * &root_k),
+                growth_bounds,
+                pair_certified: m.pair_enclosure.as_ref().map(|e| e.certified),
                 converged: m.converged,
             }
         })
@@ -146,7 +171,17 @@ fn kind_word(kind: ModeKind) -> &'static str {
     }
 }
 
-/// f, its bounds (real modes) and the growth rate as text.
+/// The growth-rate bounds of an enclosed pair's member as text (empty
+/// otherwise).
+fn growth_texts(m: &FlightMode, digits: u32) -> [String; 2] {
+    match &m.growth_bounds {
+        Some((lo, hi)) => [decimal(lo, digits + 3, Round::Down), decimal(hi, digits + 3, Round::Up)],
+        None => Default::default(),
+    }
+}
+
+/// f, its bounds (real modes; Re f of an enclosed pair) and the growth rate
+/// as text.
 fn mode_texts(m: &FlightMode, digits: u32) -> [String; 4] {
     let (lo, hi) = match &m.hertz_bounds {
         Some((lo, hi)) => (decimal(lo, digits + 3, Round::Down), decimal(hi, digits + 3, Round::Up)),
@@ -189,8 +224,9 @@ pub fn flight_csv(rows: &[FlightRow], digits: u32) -> String {
         };
         for m in &r.modes {
             let [f, lo, hi, g] = mode_texts(m, digits);
+            let [g_lo, g_hi] = growth_texts(m, digits);
             s.push_str(&format!(
-                "{head},{},{f},{lo},{hi},{},{g}{tail}\n",
+                "{head},{},{f},{lo},{hi},{},{g},{g_lo},{g_hi}{tail}\n",
                 m.index,
                 kind_word(m.kind)
             ));
@@ -343,6 +379,17 @@ fn status(m: &FlightMode, digits: u32) -> String {
             "{}: λ1 < 0, statically unstable (divergence), growth rate {g} 1/s",
             if c { "certified" } else { "not certified" }
         ),
+        (ModeKind::ComplexPair, _) if m.pair_certified.is_some() => {
+            let [g_lo, g_hi] = growth_texts(m, digits);
+            format!(
+                "complex pair (flutter): Re f ∈ [{lo}, {hi}], growth rate ∈ [{g_lo}, {g_hi}] 1/s ({})",
+                if m.pair_certified == Some(true) {
+                    "certified: enclosed by proof"
+                } else {
+                    "enclosed by proof, wider than the digits asked"
+                }
+            )
+        }
         (ModeKind::ComplexPair, c) => format!(
             "complex pair (flutter), growth rate {g} 1/s: {}",
             if c {
@@ -470,7 +517,7 @@ pub fn flight_json(heading: Value, rows: &[FlightRow], approaches: &[CloseApproa
         "input": heading,
         "digits": digits,
         "units": {"t": "s", "thrust": "N", "mass": "kg", "acceleration": "m/s^2", "frequency": "Hz", "growth_rate": "1/s"},
-        "note": "each state's beam is certified as solve certifies it; modes are numbered by Re λ1 at each state (proved); real and negative modes: certified enclosures; complex pairs: counted by proof, values estimated",
+        "note": "each state's beam is certified as solve certifies it; modes are numbered by Re λ1 at each state (proved); real and negative modes: certified enclosures; complex pairs: counted by proof and, where enclosed_by_proof, Re f and the growth rate enclosed by proof (docs/method.md §5.12; frequency_hz_lower/upper are then Re f's), else estimated",
         "states": rows.iter().map(|r| json!({
             "t": r.state.t.to_string(),
             "name": r.state.name,
@@ -491,6 +538,9 @@ pub fn flight_json(heading: Value, rows: &[FlightRow], approaches: &[CloseApproa
                     "frequency_hz_lower": m.hertz_bounds.as_ref().map(|_| lo),
                     "frequency_hz_upper": m.hertz_bounds.as_ref().map(|_| hi),
                     "growth_rate_per_s": g,
+                    "growth_rate_per_s_lower": m.growth_bounds.as_ref().map(|_| growth_texts(m, digits)[0].clone()),
+                    "growth_rate_per_s_upper": m.growth_bounds.as_ref().map(|_| growth_texts(m, digits)[1].clone()),
+                    "enclosed_by_proof": m.pair_certified.is_some(),
                     "converged": m.converged,
                 })
             }).collect::<Vec<_>>(),

@@ -11,7 +11,7 @@ use serde_json::{Value, json};
 
 /// The columns of [`stability_map_rows`] (the CSV header and the JSON's
 /// `columns`).
-pub const SWEEP_COLUMNS: [&str; 8] = [
+pub const SWEEP_COLUMNS: [&str; 10] = [
     "lambda2_exact",
     "lambda2",
     "mode",
@@ -20,18 +20,22 @@ pub const SWEEP_COLUMNS: [&str; 8] = [
     "growth_rate",
     "omega_lower",
     "omega_upper",
+    "growth_rate_lower",
+    "growth_rate_upper",
 ];
 
 /// The data a stability-map plot needs, one row per (grid point, mode), in
 /// the order of [`SWEEP_COLUMNS`]: λ2 (exact and decimal), the mode index, its
-/// kind, Re Ω (solid line), the growth rate (dashed line) and the proved Ω
-/// bounds of a real mode (rounded outward; empty otherwise).
+/// kind, Re Ω (solid line), the growth rate (dashed line), the proved Ω
+/// bounds of a real mode or the proved Re Ω bounds of an enclosed complex
+/// pair's member, and that member's proved growth-rate bounds (all rounded
+/// outward; empty where nothing is proved).
 ///
 /// ```
 /// use amdm::report::sweep::stability_map_rows;
 /// assert!(stability_map_rows(&[], 10).is_empty());
 /// ```
-pub fn stability_map_rows(points: &[SweepPoint], digits: u32) -> Vec<[String; 8]> {
+pub fn stability_map_rows(points: &[SweepPoint], digits: u32) -> Vec<[String; 10]> {
     let mut rows = Vec::new();
     for p in points {
         let l2 = decimal(
@@ -40,12 +44,15 @@ pub fn stability_map_rows(points: &[SweepPoint], digits: u32) -> Vec<[String; 8]
             Round::Nearest,
         );
         for m in &p.modes {
-            let (lo, hi) = match &m.bounds {
-                Some(b) => (
+            let [lo, hi, g_lo, g_hi] = match (&m.bounds, pair_bounds(m, digits)) {
+                (Some(b), _) => [
                     decimal(&b.omega_lo, digits + 3, Round::Down),
                     decimal(&b.omega_hi, digits + 3, Round::Up),
-                ),
-                None => (String::new(), String::new()),
+                    String::new(),
+                    String::new(),
+                ],
+                (None, Some(p)) => p,
+                (None, None) => Default::default(),
             };
             rows.push([
                 p.lambda2.to_string(),
@@ -61,10 +68,34 @@ pub fn stability_map_rows(points: &[SweepPoint], digits: u32) -> Vec<[String; 8]
                 decimal(&m.growth_rate, digits, Round::Nearest),
                 lo,
                 hi,
+                g_lo,
+                g_hi,
             ]);
         }
     }
     rows
+}
+
+/// The proved Re Ω and growth-rate bounds of an enclosed complex pair's
+/// member (docs/method.md §5.12) to `digits + 3` digits, rounded outward:
+/// the growth rate with this member's sign (−|Im Ω| for the decaying one).
+fn pair_bounds(m: &crate::stability::sweep::SweepMode, digits: u32) -> Option<[String; 4]> {
+    let e = m.pair_enclosure.as_ref()?;
+    let d = digits + 3;
+    let (g_lo, g_hi) = if m.growth_rate.is_sign_negative() {
+        (
+            Float::with_val(e.growth_hi.prec(), -&e.growth_hi),
+            Float::with_val(e.growth_lo.prec(), -&e.growth_lo),
+        )
+    } else {
+        (e.growth_lo.clone(), e.growth_hi.clone())
+    };
+    Some([
+        decimal(&e.omega_re_lo, d, Round::Down),
+        decimal(&e.omega_re_hi, d, Round::Up),
+        decimal(&g_lo, d, Round::Down),
+        decimal(&g_hi, d, Round::Up),
+    ])
 }
 
 /// The CSV of a sweep: the header of [`SWEEP_COLUMNS`], then one line per row
@@ -88,7 +119,7 @@ pub fn sweep_json(input: &InputEcho, o: &SweepOptions, points: &[SweepPoint]) ->
         "grid": {"from": o.from.to_string(), "to": o.to.to_string(), "steps": o.steps},
         "digits": o.digits,
         "columns": SWEEP_COLUMNS,
-        "note": "modes are numbered as in solve (by Re λ1, negative real eigenvalues first, a complex pair taking two numbers); real and negative modes: certified enclosures from the proof of each point; complex pairs: counted by proof (argument principle), located by estimate (roots of the same Taylor model, MPFR Aberth–Ehrlich) and, where status says so, enclosed by proof (Rouché on a small disc, docs/method.md §5.12: omega_re_lower/upper, growth_rate_lower/upper); the CSV columns omega_lower/upper stay those of the real modes",
+        "note": "modes are numbered as in solve (by Re λ1, negative real eigenvalues first, a complex pair taking two numbers); real and negative modes: certified enclosures from the proof of each point; complex pairs: counted by proof (argument principle), located by estimate (roots of the same Taylor model, MPFR Aberth–Ehrlich) and, where status says so, enclosed by proof (Rouché on a small disc, docs/method.md §5.12: omega_re_lower/upper, growth_rate_lower/upper); in the CSV, omega_lower/upper are a real mode's Ω bounds or an enclosed pair member's Re Ω bounds, growth_rate_lower/upper that member's growth-rate bounds",
         "points": points.iter().map(|p| json!({
             "lambda2": p.lambda2.to_string(),
             "terms": p.terms,
@@ -113,19 +144,13 @@ pub fn sweep_json(input: &InputEcho, o: &SweepOptions, points: &[SweepPoint]) ->
                         (true, false, None) => "estimated",
                     },
                 });
-                if let (Some(e), Some(obj)) = (&m.pair_enclosure, v.as_object_mut()) {
-                    // this member's growth rate carries its sign: −|Im Ω| for the decaying one
-                    let d = o.digits + 3;
-                    let decaying = m.growth_rate.is_sign_negative();
-                    let (g_lo, g_hi) = if decaying {
-                        (Float::with_val(e.growth_hi.prec(), -&e.growth_hi), Float::with_val(e.growth_lo.prec(), -&e.growth_lo))
-                    } else {
-                        (e.growth_lo.clone(), e.growth_hi.clone())
-                    };
-                    obj.insert("omega_re_lower".into(), json!(decimal(&e.omega_re_lo, d, Round::Down)));
-                    obj.insert("omega_re_upper".into(), json!(decimal(&e.omega_re_hi, d, Round::Up)));
-                    obj.insert("growth_rate_lower".into(), json!(decimal(&g_lo, d, Round::Down)));
-                    obj.insert("growth_rate_upper".into(), json!(decimal(&g_hi, d, Round::Up)));
+                if let (Some(e), Some([re_lo, re_hi, g_lo, g_hi]), Some(obj)) =
+                    (&m.pair_enclosure, pair_bounds(m, o.digits), v.as_object_mut())
+                {
+                    obj.insert("omega_re_lower".into(), json!(re_lo));
+                    obj.insert("omega_re_upper".into(), json!(re_hi));
+                    obj.insert("growth_rate_lower".into(), json!(g_lo));
+                    obj.insert("growth_rate_upper".into(), json!(g_hi));
                     obj.insert("enclosure_digits".into(), json!(e.digits));
                 }
                 v
