@@ -77,7 +77,7 @@ impl Enclosure {
 
     /// The enclosure of a Taylor model's values on its disc: a_0 ∓ (Σ_{k≥1}
     /// |a_k| + remainder), since |u| ≤ 1.
-    fn of_model(m: &TaylorModel, prec: u32) -> Self {
+    pub(super) fn of_model(m: &TaylorModel, prec: u32) -> Self {
         let a0 = m.coeffs().first().cloned().unwrap_or_else(|| Float::new(prec));
         let mut spread = m.remainder().clone();
         for a in m.coeffs().iter().skip(1) {
@@ -118,7 +118,7 @@ impl Enclosure {
     }
 
     /// self / other, or `None` unless other's sign is proved.
-    fn div(&self, other: &Enclosure) -> Option<Self> {
+    pub(super) fn div(&self, other: &Enclosure) -> Option<Self> {
         if !other.excludes_zero() {
             return None;
         }
@@ -286,6 +286,9 @@ pub enum EigenfunctionStop {
     },
     /// A station outside [0, 1].
     StationOutsideBeam(Rational),
+    /// The exported pieces whose distance is asked for do not run from
+    /// η = 0 to η = 1 one after another (docs/method.md §5.11.1).
+    PiecesDoNotCoverBeam,
     /// The left eigenfunction of the paper's Eq. (18) form, whose thrust term
     /// N φ″ is not formally self-adjoint: its adjoint is not formed.
     AdjointNotFormed,
@@ -313,6 +316,9 @@ impl std::fmt::Display for EigenfunctionStop {
                     f,
                     "the left eigenfunction is formed for Eq. (17) only, not the paper's Eq. (18)"
                 )
+            }
+            EigenfunctionStop::PiecesDoNotCoverBeam => {
+                write!(f, "the exported pieces do not run from η = 0 to η = 1 one after another")
             }
             EigenfunctionStop::StationOutsideBeam(at) => {
                 write!(
@@ -360,7 +366,7 @@ fn term(poly: &TaylorModel) -> Term<'_, TaylorModel> {
     }
 }
 
-fn sum(ring: &TaylorModelRing, a: &TaylorModel, b: &TaylorModel) -> TaylorModel {
+pub(super) fn sum(ring: &TaylorModelRing, a: &TaylorModel, b: &TaylorModel) -> TaylorModel {
     ring.combine(&[term(a), term(b)])
 }
 
@@ -518,16 +524,60 @@ impl Integrals {
 
 /// A station's states of both basis solutions, with the side and the piece
 /// whose p and N hold there.
-struct Recorded {
-    at: Rational,
+pub(super) struct Recorded {
+    pub(super) at: Rational,
     side: Side,
     piece: usize,
-    states: Vec<State>,
+    pub(super) states: Vec<State>,
+}
+
+/// One re-expansion step of the two basis solutions as the continuation took
+/// it ([`StepSeries`], owned): kept for the exported shape's distance
+/// (docs/method.md §5.11.1).
+pub(super) struct StoredStep {
+    /// η at the start of the step.
+    pub(super) centre: Rational,
+    /// The step's signed length.
+    pub(super) h: Rational,
+    /// C_0..C_{n−1} of Y_0 and Y_1 in the step's variable t.
+    pub(super) coeffs: [Vec<TaylorModel>; 2],
+    /// T_0..T_3 of Y_0 and Y_1 (t-derivatives, every |t| ≤ 1 and λ1 of the disc).
+    pub(super) tails: [[Float; 4]; 2],
+}
+
+impl StoredStep {
+    fn of(step: &StepSeries<'_>) -> Self {
+        StoredStep {
+            centre: step.centre.clone(),
+            h: step.h.clone(),
+            coeffs: [step.coeffs[0].clone(), step.coeffs[1].clone()],
+            tails: [step.tails[0].clone(), step.tails[1].clone()],
+        }
+    }
+}
+
+/// What the continuation along the beam does at each step besides carrying
+/// the states: integrate (the modal data) or keep the steps (the distance of
+/// an exported shape, which needs no integrals).
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(super) enum Along {
+    Integrate,
+    KeepSteps,
+}
+
+/// The continuation's results: the states at η = 1, the recorded stations,
+/// the integrals (zero unless integrated) and the kept steps (empty unless
+/// kept).
+pub(super) struct Continued {
+    pub(super) end: Vec<State>,
+    pub(super) recorded: Vec<Recorded>,
+    integrals: Integrals,
+    pub(super) steps: Vec<StoredStep>,
 }
 
 /// The disc of the models: centre the midpoint of [lo, hi], radius a power of
 /// two at least half its width (and > 0).
-fn disc(lo: &Rational, hi: &Rational, prec: u32) -> (Rational, Rational) {
+pub(super) fn disc(lo: &Rational, hi: &Rational, prec: u32) -> (Rational, Rational) {
     let centre = Rational::from(lo + hi) / 2u32;
     let half = Rational::from(hi - lo) / 2u32;
     let floor = Rational::from(centre.abs_ref()) >> prec;
@@ -549,13 +599,14 @@ fn disc(lo: &Rational, hi: &Rational, prec: u32) -> (Rational, Rational) {
 /// The continuation of both basis solutions over the beam, recording the
 /// states at the requested stations and at every station with a mass or a
 /// rotary inertia, and integrating along the way.
-fn continue_recording(
+pub(super) fn continue_recording(
     problem: &Problem,
     ring: &TaylorModelRing,
     stations: &[Rational],
     max_terms: usize,
     adjoint: bool,
-) -> Result<(Vec<State>, Vec<Recorded>, Integrals), ModelFailure> {
+    along: Along,
+) -> Result<Continued, ModelFailure> {
     let fact = [1u32, 1, 2, 6];
     let basis: Vec<State> = initial_basis(&problem.beam, &problem.left)
         .iter()
@@ -585,6 +636,7 @@ fn continue_recording(
     let mut stats = ContinuationStats::default();
     let mut integrals = Integrals::new(ring, adjoint);
     let mut recorded = Vec::new();
+    let mut steps = Vec::new();
     let wanted = |eta: &Rational| stations.iter().any(|s| s == eta);
     let carries_mass = |i: usize| {
         let s = &model_stations[i];
@@ -617,7 +669,10 @@ fn continue_recording(
         inner.dedup();
         let mut from = start.clone();
         for to in inner.into_iter().chain(std::iter::once(&piece.end)) {
-            let mut observe = |step: StepSeries<'_>| integrals.add_step(ring, &piece.mass, &step);
+            let mut observe = |step: StepSeries<'_>| match along {
+                Along::Integrate => integrals.add_step(ring, &piece.mass, &step),
+                Along::KeepSteps => steps.push(StoredStep::of(&step)),
+            };
             states = continue_states_observed(ode, ring, states, [&from, to], limit, &mut stats, &mut observe)?;
             let at_end = *to == piece.end;
             if !at_end || wanted(to) || carries_mass(i + 1) {
@@ -638,11 +693,16 @@ fn continue_recording(
         }
         states = across(states, i + 1);
     }
-    Ok((states, recorded, integrals))
+    Ok(Continued {
+        end: states,
+        recorded,
+        integrals,
+        steps,
+    })
 }
 
 /// v = (F_r1, −F_r0) from a row r of the far end's matrix F proved nonzero.
-fn null_vector(problem: &Problem, ring: &TaylorModelRing, end: &[State]) -> Option<[TaylorModel; 2]> {
+pub(super) fn null_vector(problem: &Problem, ring: &TaylorModelRing, end: &[State]) -> Option<[TaylorModel; 2]> {
     let one = Rational::from(1);
     let rows = problem.right.rows(End::Right, &stiffness_slope(&problem.beam, &one));
     let prec = ring.prec;
@@ -693,7 +753,7 @@ fn null_vector(problem: &Problem, ring: &TaylorModelRing, end: &[State]) -> Opti
 }
 
 /// w = v_0 Y_0 + v_1 Y_1 at one station.
-fn combine_state(ring: &TaylorModelRing, v: &[TaylorModel; 2], states: &[State]) -> [TaylorModel; 4] {
+pub(super) fn combine_state(ring: &TaylorModelRing, v: &[TaylorModel; 2], states: &[State]) -> [TaylorModel; 4] {
     std::array::from_fn(|d| sum(ring, &ring.mul(&v[0], &states[0][d]), &ring.mul(&v[1], &states[1][d])))
 }
 
@@ -762,8 +822,20 @@ pub fn enclose_eigenfunction(
     }
     let (centre, radius) = disc(lambda1[0], lambda1[1], prec);
     let ring = TaylorModelRing::new(prec, 1, radius, lambda2.clone()).with_lambda1_centre(centre);
-    let (end, recorded, integrals) = continue_recording(problem, &ring, &stations, request.max_terms, request.left)
-        .map_err(EigenfunctionStop::Model)?;
+    let Continued {
+        end,
+        recorded,
+        integrals,
+        ..
+    } = continue_recording(
+        problem,
+        &ring,
+        &stations,
+        request.max_terms,
+        request.left,
+        Along::Integrate,
+    )
+    .map_err(EigenfunctionStop::Model)?;
     let v = null_vector(problem, &ring, &end[..2]).ok_or(EigenfunctionStop::EndRowsNotProvedNonzero)?;
     let enclose = |v: &[TaylorModel; 2], offset: usize| -> Vec<[Enclosure; 4]> {
         recorded

@@ -9,6 +9,7 @@ mod cancel;
 mod certified;
 mod continuation;
 mod degree;
+mod distance;
 mod eigenfunction;
 mod enclosure;
 mod local;
@@ -29,6 +30,7 @@ pub use continuation::{
     ContinuationStats, MAX_STEP_SHORTENINGS, ModelFailure, State, StepLimit, StepSeries, TipSolution, choose_step,
     continue_states, continue_states_observed, continue_states_within, memory_terms, tip_series, tip_states,
 };
+pub use distance::{DistanceParts, DistanceRequest, ExportedPiece, PieceDistance, exported_shape_distance};
 pub use eigenfunction::{
     EigenfunctionEnclosure, EigenfunctionRequest, EigenfunctionStop, Enclosure, LeftEigenfunction, Normalisation, Side,
     StationEnclosure, enclose_eigenfunction,
