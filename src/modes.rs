@@ -35,6 +35,7 @@
 
 use crate::boundary::{End, Problem, initial_basis, stiffness_slope};
 
+mod distance;
 mod modal;
 mod piecewise;
 mod request;
@@ -49,6 +50,7 @@ pub use modal::{
     ModalStop, modal_certify_options, modal_data, modal_data_of_beams, modal_mode, modal_stations, normalisation_named,
     select_stations, station_at,
 };
+pub use distance::{DISTANCE_GUARD_DIGITS, DistanceUnproved, NormalisedPiece, ShapeDistance, shape_distance};
 pub use piecewise::{PiecewiseResiduals, PiecewiseShape, ShapePiece, certified_piecewise_shape};
 use request::certified_mode;
 pub use request::{CertifiedShape, ShapeError, ShapeRequest, certified_shape, estimate_missing, shape_is_piecewise};

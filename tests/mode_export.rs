@@ -1,0 +1,217 @@
+//! The exported mode shape's proved distance to the true eigenfunction
+//! (docs/method.md §5.11.1): the exported pieces, normalised at the nose,
+//! against closed-form eigenfunctions computed here in MPFR (the uniform
+//! free–free beam's cosh/cos shape; a cantilever with a tip mass, its
+//! frequency equation solved here), at many points of every piece and for
+//! the first three derivatives: every difference is within the piece's δ_k,
+//! and δ_k is small. Each of the bound's three parts is seen by a case where
+//! it is the one that matters.
+
+mod common;
+use amdm::boundary::{EndCondition, Problem};
+use amdm::certify::{DistanceRequest, ExportedPiece, PieceDistance, exported_shape_distance};
+use amdm::model::{Attachment, Beam, Segment, Taper, ThrustModel};
+use amdm::modes::{ModeShape, ShapeRequest, certified_shape, shape_distance};
+use common::closed_form::{UniformEnds, bisect, uniform_roots};
+use rug::ops::Pow;
+use rug::{Float, Rational};
+
+const PREC: u32 = 320;
+
+fn uniform(left: EndCondition, right: EndCondition) -> Problem {
+    let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+    Problem::new(beam, ThrustModel::Eq17, left, right)
+}
+
+/// The closed-form shape of a uniform beam and its first three derivatives
+/// at η, x the root of the frequency equation: free base
+/// φ = cosh xη + cos xη − σ (sinh xη + sin xη); clamped base
+/// φ = cosh xη − cos xη − σ (sinh xη − sin xη).
+fn closed_shape(free_base: bool, x: &Float, sigma: &Float, eta: &Float) -> [Float; 4] {
+    let t = Float::with_val(PREC, x * eta);
+    let (ch, sh) = (Float::with_val(PREC, t.cosh_ref()), Float::with_val(PREC, t.sinh_ref()));
+    let (s, c) = t.clone().sin_cos(Float::new(PREC));
+    let sg = if free_base { 1 } else { -1 };
+    let f = |v: &Float| Float::with_val(PREC, v);
+    std::array::from_fn(|k| {
+        let (hyp_even, hyp_odd) = if k % 2 == 0 { (f(&ch), f(&sh)) } else { (f(&sh), f(&ch)) };
+        // d^k/dt^k of cos and sin
+        let (cosk, sink) = match k % 4 {
+            0 => (f(&c), f(&s)),
+            1 => (-f(&s), f(&c)),
+            2 => (-f(&c), -f(&s)),
+            _ => (f(&s), -f(&c)),
+        };
+        let a = hyp_even + cosk * sg;
+        let b = hyp_odd + sink * sg;
+        (a - Float::with_val(PREC, sigma * &b)) * Float::with_val(PREC, x.pow(k as u32))
+    })
+}
+
+/// σ of the free–free (free base) or clamped–free shape.
+fn sigma_of(free_base: bool, x: &Float) -> Float {
+    let (ch, sh) = (Float::with_val(PREC, x.cosh_ref()), Float::with_val(PREC, x.sinh_ref()));
+    let (s, c) = x.clone().sin_cos(Float::new(PREC));
+    if free_base {
+        Float::with_val(PREC, &ch - &c) / Float::with_val(PREC, &sh - &s)
+    } else {
+        Float::with_val(PREC, &ch + &c) / Float::with_val(PREC, &sh + &s)
+    }
+}
+
+/// The decimal as MPFR reads it, far finer than any bound here.
+fn read(text: &str) -> Float {
+    Float::with_val(PREC, Float::parse(text).expect("a decimal"))
+}
+
+/// P, P', P'', P''' in η of a piece at η, by Horner in t = (η − a)/(b − a).
+fn piece_values(coefficients: &[Float], start: &Float, end: &Float, eta: &Float) -> [Float; 4] {
+    let h = Float::with_val(PREC, end - start);
+    let t = Float::with_val(PREC, eta - start) / &h;
+    let mut d: [Float; 4] = std::array::from_fn(|_| Float::new(PREC));
+    for c in coefficients.iter().rev() {
+        for k in (1..4).rev() {
+            d[k] = Float::with_val(PREC, &d[k] * &t) + Float::with_val(PREC, &d[k - 1] * k as u32);
+        }
+        d[0] = Float::with_val(PREC, &d[0] * &t) + c;
+    }
+    let mut scale = Float::with_val(PREC, 1);
+    d.map(|v| {
+        let out = Float::with_val(PREC, &v / &scale);
+        scale *= &h;
+        out
+    })
+}
+
+/// The largest |P^(k) − w^(k)| on `points` + 1 points of a piece, and the
+/// largest |w^(k)|, for the reference `w` (η ↦ w, w', w'', w''').
+fn worst_on_piece(
+    coefficients: &[Float],
+    start: &Rational,
+    end: &Rational,
+    points: u32,
+    w: &dyn Fn(&Float) -> [Float; 4],
+) -> ([Float; 4], [Float; 4]) {
+    let (a, b) = (Float::with_val(PREC, start), Float::with_val(PREC, end));
+    let mut gap: [Float; 4] = std::array::from_fn(|_| Float::new(64));
+    let mut size: [Float; 4] = std::array::from_fn(|_| Float::new(64));
+    for j in 0..=points {
+        let eta = Float::with_val(PREC, &a + Float::with_val(PREC, &b - &a) * j / points);
+        let p = piece_values(coefficients, &a, &b, &eta);
+        let r = w(&eta);
+        for k in 0..4 {
+            let g = Float::with_val(64, Float::with_val(PREC, &p[k] - &r[k]).abs());
+            gap[k] = gap[k].clone().max(&g);
+            size[k] = size[k].clone().max(&Float::with_val(64, r[k].as_abs()));
+        }
+    }
+    (gap, size)
+}
+
+/// Every sampled difference within δ_k; δ_k ≤ `rel` × max(1, sup|w^(k)|).
+fn assert_within(d: &PieceDistance, gap: &[Float; 4], size: &[Float; 4], rel: f64, what: &str) {
+    for k in 0..4 {
+        assert!(
+            gap[k] <= d.bound[k],
+            "{what}, k = {k} on [{}, {}]: |P^(k) − w^(k)| = {} above δ = {} (parts {:?})",
+            d.start,
+            d.end,
+            gap[k],
+            d.bound[k],
+            d.parts
+        );
+        let limit = Float::with_val(64, size[k].clone().max(&Float::with_val(64, 1))) * rel;
+        assert!(
+            d.bound[k] <= limit,
+            "{what}, k = {k}: δ = {} above {limit}",
+            d.bound[k]
+        );
+    }
+}
+
+/// The uniform free–free beam, modes 1–3, at 16 and 30 digits: the exported
+/// single series (one piece, [0, 1] in η), normalised at the nose, against
+/// φ(η)/φ(1) of the closed form at 201 points, with three derivatives.
+#[test]
+fn free_free_export_is_within_its_distance_of_the_closed_form() {
+    let p = uniform(EndCondition::Free, EndCondition::Free);
+    let zero = Rational::new();
+    let roots = uniform_roots(UniformEnds::FreeFree, 3, PREC);
+    for digits in [16u32, 30] {
+        for (i, x) in roots.iter().enumerate() {
+            let request = ShapeRequest {
+                mode: i + 1,
+                digits,
+                terms: None,
+                max_terms: 800,
+            };
+            let shape = certified_shape(&p, &zero, &request).unwrap();
+            let d = shape_distance(&p, &zero, &shape, &Rational::from(1), digits);
+            let bounds = d.distance.as_ref().expect("a proved distance");
+            assert_eq!(d.pieces.len(), 1);
+            let sigma = sigma_of(true, x);
+            let nose = closed_shape(true, x, &sigma, &Float::with_val(PREC, 1))[0].clone();
+            let w = |eta: &Float| closed_shape(true, x, &sigma, eta).map(|v| v / &nose);
+            for (piece, bound) in d.pieces.iter().zip(bounds) {
+                let c: Vec<Float> = piece.decimals.iter().map(|s| read(s)).collect();
+                let (gap, size) = worst_on_piece(&c, &piece.piece.start, &piece.piece.end, 200, &w);
+                let what = format!("free–free mode {} at {digits} digits", i + 1);
+                assert_within(bound, &gap, &size, 10f64.powi(3 - digits as i32), &what);
+            }
+        }
+    }
+}
+
+/// A cantilever carrying half its mass at the free tip, a general beam whose
+/// shape is piecewise: every sub-piece against the closed form
+/// φ = cosh xη − cos xη − σ (sinh xη − sin xη) of the root x of
+/// 1 + cos x cosh x + μ x (cos x sinh x − sin x cosh x) = 0, μ = 1/2.
+#[test]
+fn tip_mass_cantilever_pieces_are_within_their_distance_of_the_closed_form() {
+    let segment = Segment {
+        start: Rational::new(),
+        end: Rational::from(1),
+        stiffness: vec![Rational::from(1)],
+        mass: vec![Rational::from(1)],
+        added_mass: Vec::new(),
+    };
+    let tip = Attachment {
+        at: Rational::from(1),
+        mass: Rational::from((1, 2)),
+        ..Attachment::default()
+    };
+    let beam = Beam::from_segments(vec![segment], vec![tip], Default::default()).unwrap();
+    let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Clamped, EndCondition::Free);
+    let mu = Float::with_val(PREC, 0.5);
+    let g = |x: &Float| {
+        let (ch, sh) = (Float::with_val(PREC, x.cosh_ref()), Float::with_val(PREC, x.sinh_ref()));
+        let (s, c) = x.clone().sin_cos(Float::new(PREC));
+        let a = Float::with_val(PREC, &c * &ch) + 1u32;
+        let b = Float::with_val(PREC, &c * &sh) - Float::with_val(PREC, &s * &ch);
+        (a + Float::with_val(PREC, &mu * x) * b) / &ch
+    };
+    let zero = Rational::new();
+    let digits = 16;
+    for (i, (a, b)) in [(1.0, 2.0), (3.0, 5.0)].iter().enumerate() {
+        let x = bisect(g, &Float::with_val(PREC, *a), &Float::with_val(PREC, *b), PREC - 8);
+        let request = ShapeRequest {
+            mode: i + 1,
+            digits,
+            terms: None,
+            max_terms: 800,
+        };
+        let shape = certified_shape(&p, &zero, &request).unwrap();
+        let d = shape_distance(&p, &zero, &shape, &Rational::from(1), digits);
+        let bounds = d.distance.as_ref().expect("a proved distance");
+        assert!(d.pieces.len() > 1);
+        let sigma = sigma_of(false, &x);
+        let nose = closed_shape(false, &x, &sigma, &Float::with_val(PREC, 1))[0].clone();
+        let w = |eta: &Float| closed_shape(false, &x, &sigma, eta).map(|v| v / &nose);
+        for (piece, bound) in d.pieces.iter().zip(bounds) {
+            let c: Vec<Float> = piece.decimals.iter().map(|s| read(s)).collect();
+            let (gap, size) = worst_on_piece(&c, &piece.piece.start, &piece.piece.end, 40, &w);
+            let what = format!("tip-mass cantilever mode {}", i + 1);
+            assert_within(bound, &gap, &size, 10f64.powi(3 - digits as i32), &what);
+        }
+    }
+}
