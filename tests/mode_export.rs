@@ -11,7 +11,8 @@ mod common;
 use amdm::boundary::{EndCondition, Problem};
 use amdm::certify::{DistanceRequest, ExportedPiece, PieceDistance, exported_shape_distance};
 use amdm::model::{Attachment, Beam, Segment, Taper, ThrustModel};
-use amdm::modes::{ModeShape, ShapeRequest, certified_shape, shape_distance};
+use amdm::modes::{CertifiedShape, ModeShape, ShapeRequest, SolvedMode, certified_shape, shape_distance};
+use amdm::roots::RootBounds;
 use common::closed_form::{UniformEnds, bisect, uniform_roots};
 use rug::ops::Pow;
 use rug::{Float, Rational};
@@ -102,7 +103,7 @@ fn worst_on_piece(
         for k in 0..4 {
             let g = Float::with_val(64, Float::with_val(PREC, &p[k] - &r[k]).abs());
             gap[k] = gap[k].clone().max(&g);
-            size[k] = size[k].clone().max(&Float::with_val(64, r[k].as_abs()));
+            size[k] = size[k].clone().max(&Float::with_val(64, &*r[k].as_abs()));
         }
     }
     (gap, size)
@@ -156,7 +157,8 @@ fn free_free_export_is_within_its_distance_of_the_closed_form() {
                 let c: Vec<Float> = piece.decimals.iter().map(|s| read(s)).collect();
                 let (gap, size) = worst_on_piece(&c, &piece.piece.start, &piece.piece.end, 200, &w);
                 let what = format!("free–free mode {} at {digits} digits", i + 1);
-                assert_within(bound, &gap, &size, 10f64.powi(3 - digits as i32), &what);
+                eprintln!("{what}: gap {gap:?} size {size:?} bound {:?} parts {:?}", bound.bound, bound.parts);
+            assert_within(bound, &gap, &size, 10f64.powi(3 - digits as i32), &what);
             }
         }
     }
@@ -203,7 +205,7 @@ fn tip_mass_cantilever_pieces_are_within_their_distance_of_the_closed_form() {
         let shape = certified_shape(&p, &zero, &request).unwrap();
         let d = shape_distance(&p, &zero, &shape, &Rational::from(1), digits);
         let bounds = d.distance.as_ref().expect("a proved distance");
-        assert!(d.pieces.len() > 1);
+        assert!(matches!(shape, amdm::modes::CertifiedShape::Piecewise { .. }));
         let sigma = sigma_of(false, &x);
         let nose = closed_shape(false, &x, &sigma, &Float::with_val(PREC, 1))[0].clone();
         let w = |eta: &Float| closed_shape(false, &x, &sigma, eta).map(|v| v / &nose);
@@ -211,7 +213,134 @@ fn tip_mass_cantilever_pieces_are_within_their_distance_of_the_closed_form() {
             let c: Vec<Float> = piece.decimals.iter().map(|s| read(s)).collect();
             let (gap, size) = worst_on_piece(&c, &piece.piece.start, &piece.piece.end, 40, &w);
             let what = format!("tip-mass cantilever mode {}", i + 1);
+            eprintln!("{what}: gap {gap:?} size {size:?} bound {:?} parts {:?}", bound.bound, bound.parts);
             assert_within(bound, &gap, &size, 10f64.powi(3 - digits as i32), &what);
         }
     }
+}
+
+/// λ1 = x⁴ of the closed form as an exact rational (a 320-bit dyadic).
+fn lambda_of(x: &Float) -> Rational {
+    Float::with_val(PREC, x.pow(4u32)).to_rational().unwrap()
+}
+
+/// w^(m) of the nose-normalised free–free shape, any m: the derivatives
+/// repeat with period 4 times x⁴.
+fn derivative(x: &Float, sigma: &Float, nose: &Float, eta: &Float, m: usize) -> Float {
+    let base = closed_shape(true, x, sigma, eta)[m % 4].clone() / nose;
+    base * Float::with_val(PREC, x.pow(4 * (m / 4) as u32))
+}
+
+/// The spread part (λ1 over its enclosure, the null vector and the
+/// normaliser taken over it) is what matters when the enclosure is wide: an
+/// enclosure [λ* − 2ε, λ* + ε/128] of the free–free λ*, the shape exported
+/// at its midpoint as `amdm mode` does. The true shape at λ* is then about
+/// ε |∂w/∂λ1| away, and the series part sees only the exported series'
+/// truncation.
+#[test]
+fn a_wide_enclosure_is_covered_by_the_spread_part() {
+    let p = uniform(EndCondition::Free, EndCondition::Free);
+    let zero = Rational::new();
+    let x = uniform_roots(UniformEnds::FreeFree, 1, PREC).remove(0);
+    let lambda = lambda_of(&x);
+    let eps = Rational::from((11, 1u64 << 18));
+    let lo = Rational::from(&lambda - Rational::from(&eps * 2u32));
+    let hi = Rational::from(&lambda + Rational::from(&eps / 128u32));
+    let mid = Rational::from(&lo + &hi) / 2u32;
+    let shape = ModeShape::at(&p, &zero, &mid, 1, 160, 256).unwrap();
+    // the bounds are dyadic and 400 bits hold them exactly
+    let exact = |r: &Rational| {
+        let f = Float::with_val(400, r);
+        assert_eq!(f.to_rational().as_ref(), Some(r));
+        f
+    };
+    let solved = SolvedMode {
+        index: 1,
+        bounds: RootBounds::from_lambda1(exact(&lo), exact(&hi)),
+        terms: 160,
+        converged: true,
+        status: "certified".into(),
+    };
+    let shape = CertifiedShape::Series { solved, shape };
+    let d = shape_distance(&p, &zero, &shape, &Rational::from(1), 30);
+    let bound = &d.distance.as_ref().expect("a proved distance")[0];
+    let sigma = sigma_of(true, &x);
+    let nose = closed_shape(true, &x, &sigma, &Float::with_val(PREC, 1))[0].clone();
+    let w = |eta: &Float| closed_shape(true, &x, &sigma, eta).map(|v| v / &nose);
+    let piece = &d.pieces[0];
+    let c: Vec<Float> = piece.decimals.iter().map(|s| read(s)).collect();
+    let (gap, size) = worst_on_piece(&c, &piece.piece.start, &piece.piece.end, 200, &w);
+    // δ within 10^-4 of the scale: ε ≈ 4·10^-5 and ∂w/∂λ1 = O(1/λ1)
+    assert_within(bound, &gap, &size, 1e-4, "free–free mode 1, wide enclosure");
+    for k in 0..4 {
+        let without = Float::with_val(64, &bound.parts.series[k] + &bound.parts.tail[k]);
+        assert!(
+            gap[k] > without,
+            "k = {k}: the gap {} is within the series and tail parts {without} alone",
+            gap[k]
+        );
+    }
+}
+
+/// The tail part is what matters on a coarse truncation: 32 pieces, each
+/// the degree-7 Taylor polynomial of the closed form about its start, and
+/// the true series kept to 8 terms on each step (the rest folded into the
+/// tail). The exported and kept coefficients then agree, and the distance,
+/// (x/32)^8/8! or so, is the tail's.
+#[test]
+fn a_coarse_truncation_is_covered_by_the_tail_part() {
+    let p = uniform(EndCondition::Free, EndCondition::Free);
+    let zero = Rational::new();
+    let x = uniform_roots(UniformEnds::FreeFree, 1, PREC).remove(0);
+    let lambda = lambda_of(&x);
+    let tiny = Rational::from(1) >> 200u32;
+    let (lo, hi) = (Rational::from(&lambda - &tiny), Rational::from(&lambda + &tiny));
+    let sigma = sigma_of(true, &x);
+    let nose = closed_shape(true, &x, &sigma, &Float::with_val(PREC, 1))[0].clone();
+    let count = 32u32;
+    let pieces: Vec<ExportedPiece> = (0..count)
+        .map(|j| {
+            let (a, b) = (Rational::from((j, count)), Rational::from((j + 1, count)));
+            let at = Float::with_val(PREC, &a);
+            let h = Float::with_val(PREC, Rational::from((1, count)));
+            let mut scale = Float::with_val(PREC, 1);
+            let coefficients = (0..8)
+                .map(|m| {
+                    if m > 0 {
+                        scale = Float::with_val(PREC, &scale * &h) / m as u32;
+                    }
+                    let c = Float::with_val(PREC, derivative(&x, &sigma, &nose, &at, m) * &scale);
+                    c.to_rational().unwrap()
+                })
+                .collect();
+            ExportedPiece {
+                start: a,
+                end: b,
+                coefficients,
+            }
+        })
+        .collect();
+    let request = DistanceRequest {
+        normalised_at: Rational::from(1),
+        precision: 256,
+        max_terms: amdm::certify::DEFAULT_MAX_STEP_TERMS,
+        kept_terms: Some(8),
+    };
+    let d = exported_shape_distance(&p, &zero, [&lo, &hi], &pieces, &request).unwrap();
+    let w = |eta: &Float| closed_shape(true, &x, &sigma, eta).map(|v| v / &nose);
+    let mut tail_needed = 0;
+    for (piece, bound) in pieces.iter().zip(&d) {
+        let c: Vec<Float> = piece.coefficients.iter().map(|r| Float::with_val(PREC, r)).collect();
+        let (gap, size) = worst_on_piece(&c, &piece.start, &piece.end, 40, &w);
+        for k in 0..4 {
+            assert!(gap[k] <= bound.bound[k], "k = {k}: {} above δ = {}", gap[k], bound.bound[k]);
+        }
+        // the value to (x/32)^8/8! or so, with room
+        assert!(bound.bound[0] <= 1e-9 * size[0].to_f64().max(1.0), "δ0 = {}", bound.bound[0]);
+        let without = Float::with_val(64, &bound.parts.series[0] + &bound.parts.spread[0]);
+        if gap[0] > without {
+            tail_needed += 1;
+        }
+    }
+    assert_eq!(tail_needed, count, "the tail part is needed on every piece");
 }

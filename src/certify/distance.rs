@@ -81,6 +81,11 @@ pub struct DistanceRequest {
     pub precision: u32,
     /// Cap on the order of one re-expansion step.
     pub max_terms: usize,
+    /// At most this many leading terms of the true series are compared term
+    /// by term on each step; the terms past it are folded into the tail
+    /// (Σ_{m ≥ kept} m^(k) sup|C_m| added to T_k): a coarser, cheaper bound.
+    /// `None` compares all of them.
+    pub kept_terms: Option<usize>,
 }
 
 /// The proved distance between the exported `pieces` (which must run from
@@ -100,7 +105,7 @@ pub struct DistanceRequest {
 /// // a crude shape: the constant 1 (the mode's w runs from 1 at η = 0 through
 /// // about −0.61 at η = 1/2 back to 1 at the nose)
 /// let piece = ExportedPiece { start: Rational::new(), end: Rational::from(1), coefficients: vec![Rational::from(1)] };
-/// let request = DistanceRequest { normalised_at: Rational::from(1), precision: 96, max_terms: 400 };
+/// let request = DistanceRequest { normalised_at: Rational::from(1), precision: 96, max_terms: 400, kept_terms: None };
 /// let d = exported_shape_distance(&p, &Rational::new(), [&lo, &hi], &[piece], &request).unwrap();
 /// assert!(d[0].bound[0] > 1.6 && d[0].bound[0] < 1.7);
 /// ```
@@ -154,6 +159,14 @@ pub fn exported_shape_distance(
             .position(|p| p.start <= step.centre && end <= p.end)
             .expect("the steps stop at every piece's boundary");
         let exported = exported_on_step(&pieces[i], step);
+        let folded;
+        let step = match request.kept_terms {
+            Some(kept) => {
+                folded = fold_terms(step, kept);
+                &folded
+            }
+            None => step,
+        };
         let truth = true_coefficients(&ring, &v, step, &norm, prec);
         let scale = step_scales(&step.h);
         let parts = DistanceParts {
@@ -186,6 +199,27 @@ fn smallest_magnitude(e: &Enclosure) -> Option<Float> {
         Some(Float::with_val(e.hi.prec(), -&e.hi))
     } else {
         None
+    }
+}
+
+/// The step with at most `kept` terms of each series, the rest folded into
+/// its tails: |Σ_{m≥kept} C_m^(k)-th derivative| ≤ Σ_{m≥kept} m^(k) sup|C_m|
+/// at |s| ≤ 1.
+fn fold_terms(step: &StoredStep, kept: usize) -> StoredStep {
+    let n = step.coeffs[0].len().min(step.coeffs[1].len());
+    let kept = kept.min(n);
+    let tails: [[Float; 4]; 2] = std::array::from_fn(|a| {
+        std::array::from_fn(|d| {
+            step.coeffs[a][kept..].iter().enumerate().fold(step.tails[a][d].clone(), |acc, (j, c)| {
+                bound_add(&acc, &bound_mul(&falling_factorial(kept + j, d), &c.sup_bound()))
+            })
+        })
+    });
+    StoredStep {
+        centre: step.centre.clone(),
+        h: step.h.clone(),
+        coeffs: std::array::from_fn(|a| step.coeffs[a][..kept].to_vec()),
+        tails,
     }
 }
 

@@ -190,6 +190,7 @@ pub fn shape_distance(
                 normalised_at: normalised_at.clone(),
                 precision: crate::roots::precision_for(digits) + 64,
                 max_terms: DEFAULT_MAX_STEP_TERMS,
+                kept_terms: None,
             };
             exported_shape_distance(problem, lambda2, [&lambda1[0], &lambda1[1]], &exact, &request)
                 .map_err(DistanceUnproved::Proof)
