@@ -8,7 +8,8 @@ use amdm::certify::{self, Normalisation};
 use amdm::error::{AmdmError, Parameter};
 use amdm::model::NamedStation;
 use amdm::modes::{ModalRequest, modal_certify_options, modal_mode};
-use amdm::modes::{ShapeError, ShapeRequest, certified_shape, check_samples, shape_is_piecewise};
+use amdm::modes::{ShapeError, ShapeRequest, certified_shape, check_samples, shape_distance, shape_is_piecewise};
+use amdm::report::mode_pieces::distance_json;
 use amdm::report::files::OutputFile;
 use amdm::report::modal::mode_csv_si;
 use amdm::report::mode::{
@@ -185,7 +186,7 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
             certified_shape_summary(&b.problem, &input, &shape, &grid, a.digits, dims.as_ref()).into_bytes()
         }
         Export::Json => {
-            let v = certified_shape_json(
+            let mut v = certified_shape_json(
                 &b.problem,
                 &input,
                 &shape,
@@ -194,6 +195,11 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
                 a.digits,
                 dims.as_ref(),
             );
+            // the shape normalised at the nose, as `amdm modal`, with its
+            // proved distance to the true eigenfunction (docs/method.md §5.11.1)
+            let nose = rug::Rational::from(1);
+            let distance = shape_distance(&b.problem, &b.lambda2, &shape, &nose, a.digits);
+            v["true_distance"] = distance_json(&distance);
             format!("{v}\n").into_bytes()
         }
         Export::Csv => match si_reference(&b) {

@@ -4,7 +4,7 @@
 use super::mode::{SIGN_CONVENTION, mode_object, number, shape_figure};
 use super::plot::Figure;
 use super::{InputEcho, decimal, midpoint};
-use crate::modes::{PiecewiseResiduals, PiecewiseShape, Sample, SolvedMode};
+use crate::modes::{PiecewiseResiduals, PiecewiseShape, Sample, ShapeDistance, SolvedMode};
 use rug::Float;
 use rug::float::Round;
 use serde_json::{Value, json};
@@ -132,4 +132,78 @@ pub fn piecewise_figure(input: &InputEcho, solved: &SolvedMode, shape: &Piecewis
         shape.index,
         samples,
     )
+}
+
+/// What the `true_distance` block of `mode --export json` is, in one sentence.
+const TRUE_DISTANCE: &str = "the shape above divided exactly by its value at the normalising station, rounded to coefficient_digits significant digits; on each piece, with t = (η − start)/(end − start), delta[k] is a proved bound of sup over the piece of |P^(k)(η) − w^(k)(η)| (η-derivatives, k = 0..3) for P the polynomial with exactly these decimal coefficients and w the true eigenfunction with w = 1 there (docs/method.md §5.11.1); delta_parts: the exported series against the true one's enclosed coefficients, λ1 over its certified enclosure (with the null vector and the normaliser), the true series' tail (their largest values over the piece's steps)";
+
+/// The `true_distance` block of `mode --export json`: the shape normalised
+/// at the nose with the proved distance δ_k of each piece to the true
+/// eigenfunction so normalised, or `distance_proved: false` and the reason
+/// (docs/method.md §5.11.1).
+///
+/// ```no_run
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use amdm::modes::{ShapeRequest, certified_shape, shape_distance};
+/// use amdm::report::mode_pieces::distance_json;
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+/// let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
+/// let r = ShapeRequest { mode: 1, digits: 12, terms: None, max_terms: 600 };
+/// let s = certified_shape(&p, &Rational::new(), &r).unwrap();
+/// let v = distance_json(&shape_distance(&p, &Rational::new(), &s, &Rational::from(1), 12));
+/// assert_eq!(v["distance_proved"], true);
+/// ```
+pub fn distance_json(d: &ShapeDistance) -> Value {
+    let up = |x: &Float| number(x, 3, Round::Up);
+    let four = |x: &[Float; 4]| x.iter().map(up).collect::<Vec<_>>();
+    let normalisation = if d.normalised_at == 1 {
+        "nose: w(1) = 1, as amdm modal's default".to_string()
+    } else {
+        format!("w = 1 at η = {}", d.normalised_at)
+    };
+    let enclosure = |r: &rug::Rational, round: Round| number(&Float::with_val_round(64, r, round).0, 17, round);
+    let mut v = json!({
+        "normalisation": normalisation,
+        "exported_normalisation": "the pieces or coefficients above keep Eq. (40)'s normalisation, ∫₀¹ φ̄² dη = 1, and its sign convention",
+        "lambda1_enclosure": [enclosure(&d.lambda1[0], Round::Down), enclosure(&d.lambda1[1], Round::Up)],
+        "coefficient_digits": d.digits,
+        "variable": "t = (eta - start)/(end - start) on each piece",
+    });
+    let bounds = d.distance.as_ref().ok();
+    let pieces: Vec<Value> = d
+        .pieces
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let mut piece = json!({
+                "start": p.piece.start.to_string(),
+                "end": p.piece.end.to_string(),
+                "coefficients": p.decimals,
+            });
+            if let Some(b) = bounds.and_then(|b| b.get(i)) {
+                piece["delta"] = json!(four(&b.bound));
+                piece["delta_parts"] = json!({
+                    "series": four(&b.parts.series),
+                    "spread": four(&b.parts.spread),
+                    "tail": four(&b.parts.tail),
+                });
+            }
+            piece
+        })
+        .collect();
+    v["pieces"] = json!(pieces);
+    match &d.distance {
+        Ok(_) => {
+            v["distance_proved"] = json!(true);
+            v["meaning"] = json!(TRUE_DISTANCE);
+        }
+        Err(why) => {
+            v["distance_proved"] = json!(false);
+            v["reason"] = json!(format!("not proved: {why}"));
+            v["meaning"] = json!("the shape above divided by its value at the normalising station; no distance to the true eigenfunction is proved (see reason)");
+        }
+    }
+    v
 }
