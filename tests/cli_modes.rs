@@ -237,3 +237,48 @@ fn exported_coefficients_carry_their_own_bounds() {
     assert!(ode <= before.clone() * 2u32, "{ode} vs {before}");
     assert!(v["coefficient_digits"].as_u64().unwrap() >= 30);
 }
+
+/// `mode --export json` carries the shape normalised at the nose with a
+/// proved distance on each piece (docs/method.md §5.11.1): the uniform
+/// free–free mode 1 against its closed form cosh/cos, value and slope, in
+/// f64 at 101 points (its rounding, about 1e-13 here, is added to δ); a
+/// near-sharp tip says `distance_proved: false` with the reason and no δ.
+#[test]
+fn mode_json_carries_a_proved_distance_to_the_true_shape() {
+    let v = json(&[
+        "mode", "--taper", "uniform", "--left", "free", "--right", "free", "--mode", "1", "--export", "json",
+        "--digits", "12",
+    ]);
+    let d = &v["true_distance"];
+    assert_eq!(d["distance_proved"], true, "{d}");
+    assert!(d["normalisation"].as_str().unwrap().starts_with("nose"));
+    let numbers = |x: &serde_json::Value| -> Vec<f64> {
+        x.as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s.as_str().unwrap().parse().unwrap())
+            .collect()
+    };
+    let piece = &d["pieces"][0];
+    let c = numbers(&piece["coefficients"]);
+    let delta = numbers(&piece["delta"]);
+    // cos x cosh x = 1
+    let x: f64 = 4.730_040_744_862_704;
+    let sigma = (x.cosh() - x.cos()) / (x.sinh() - x.sin());
+    let w = |e: f64| (x * e).cosh() + (x * e).cos() - sigma * ((x * e).sinh() + (x * e).sin());
+    let dw = |e: f64| x * ((x * e).sinh() - (x * e).sin() - sigma * ((x * e).cosh() + (x * e).cos()));
+    let nose = w(1.0);
+    for j in 0..=100 {
+        let e = f64::from(j) / 100.0;
+        let p = c.iter().rev().fold(0.0, |acc, a| acc * e + a);
+        let dp = c.iter().enumerate().skip(1).rev().fold(0.0, |acc, (m, a)| acc * e + m as f64 * a);
+        assert!((p - w(e) / nose).abs() <= delta[0] + 1e-12, "η = {e}: {p} against {}", w(e) / nose);
+        assert!((dp - dw(e) / nose).abs() <= delta[1] + 1e-11, "η = {e}: {dp} against {}", dw(e) / nose);
+    }
+    assert!(delta.iter().all(|d| *d < 1e-8), "{delta:?}");
+    let v = json(&["mode", "--taper", "cone", "--beta", "0.99", "--mode", "1", "--export", "json", "--digits", "10"]);
+    let d = &v["true_distance"];
+    assert_eq!(d["distance_proved"], false);
+    assert!(d["reason"].as_str().unwrap().contains("tip"), "{d}");
+    assert!(d["pieces"].as_array().unwrap().iter().all(|p| p.get("delta").is_none()));
+}
