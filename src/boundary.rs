@@ -18,7 +18,7 @@
 
 use crate::error::{AmdmError, Parameter, Result};
 use crate::exact::parse_rational;
-use crate::model::{Beam, LoadLaw, OdeCoefficients, Order, ThrustModel};
+use crate::model::{Beam, LoadLaw, OdeCoefficients, Order, SprungKind, ThrustModel};
 use crate::poly::QPoly;
 use crate::poly::{poly_derivative, poly_eval};
 use crate::series::{CoefficientRing, Term, Univariate, determinant_2x2, taylor_coefficients, values_at_one};
@@ -493,7 +493,17 @@ pub fn beam_adjoint_jumps(beam: &Beam) -> Vec<Option<Jump>> {
 }
 
 fn jumps_of(beam: &Beam, adjoint: bool) -> Vec<Option<Jump>> {
-    let pieces = beam.pieces().len();
+    jumps_with(beam, adjoint, true)
+}
+
+/// The jumps at every station; with `sprung`, each station's own jump takes
+/// in the diagonal part of its sprung attachments' forces (docs/method.md
+/// §7.6): a sprung mass's spring pulls the beam by −k φ, as a spring to
+/// ground would (its k z part is the attachment's own column), and a
+/// pivoting body adds its mass m (its m c θ part is its column) and k_r φ′
+/// to the moment.  Without, the station alone: the rigid modes at λ1 = 0
+/// (z = φ, θ = φ′) leave every attachment force zero.
+fn jumps_with(beam: &Beam, adjoint: bool, sprung: bool) -> Vec<Option<Jump>> {
     if beam.motion().order() == Order::Second {
         return second_order_jumps(beam);
     }
@@ -501,11 +511,136 @@ fn jumps_of(beam: &Beam, adjoint: bool) -> Vec<Option<Jump>> {
         .iter()
         .enumerate()
         .map(|(i, st)| {
-            let after = (i < pieces).then(|| SideValues::of_piece(beam, i, &st.at));
-            let before = (i > 0).then(|| SideValues::of_piece(beam, i - 1, &st.at));
-            let before = before.unwrap_or_else(|| SideValues::outside(after.as_ref().expect("one piece at least")));
-            let after = after.unwrap_or_else(|| SideValues::outside(&before));
+            let (before, after) = side_values(beam, i);
+            if sprung && beam.sprung().iter().any(|s| s.at == st.at) {
+                let mut coupled = st.clone();
+                for s in beam.sprung().iter().filter(|s| s.at == st.at) {
+                    match &s.kind {
+                        SprungKind::Translational { k } => coupled.kt += k,
+                        SprungKind::Pivoting { kr, .. } => {
+                            coupled.kr += kr;
+                            coupled.mass += &s.mass;
+                        }
+                    }
+                }
+                return jump_matrix(&coupled, &before, &after, adjoint);
+            }
             jump_matrix(st, &before, &after, adjoint)
+        })
+        .collect()
+}
+
+/// p, p′ and N on both sides of station `i` (outside the beam at the ends).
+fn side_values(beam: &Beam, i: usize) -> (SideValues, SideValues) {
+    let pieces = beam.pieces().len();
+    let at = &beam.stations()[i].at;
+    let after = (i < pieces).then(|| SideValues::of_piece(beam, i, at));
+    let before = (i > 0).then(|| SideValues::of_piece(beam, i - 1, at));
+    let before = before.unwrap_or_else(|| SideValues::outside(after.as_ref().expect("one piece at least")));
+    let after = after.unwrap_or_else(|| SideValues::outside(&before));
+    (before, after)
+}
+
+/// One sprung attachment's border of the frequency determinant
+/// (docs/method.md §7.6): its column is the solution v started at its
+/// station with the state its unit unknown (z or θ) produces there, zero
+/// before; its row is `own`·x − coupling·(φ, φ′) at the station = 0.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SprungBorder {
+    /// The index of its station in [`Beam::stations`].
+    pub station: usize,
+    /// The state (φ, φ′, φ″, φ‴) of v just past the station (larger η):
+    /// φ = φ′ = 0, p⁺φ″ = \[M\], p⁺φ‴ + p′⁺φ″ = \[S\] of the unit unknown.
+    pub start: [LinearInLambda; 4],
+    /// The coefficients of φ and φ′ at the station in its row, negated:
+    /// (k, 0) for a sprung mass, (λ1 m c, k_r) for a pivoting body.
+    pub coupling: [LinearInLambda; 2],
+    /// Its own coefficient: k − λ1 m, or k_r − λ1 J_p.
+    pub own: LinearInLambda,
+}
+
+/// The borders of every sprung attachment of `beam`, in the order given
+/// (docs/method.md §7.6).  With z the mass's lateral coordinate, the spring
+/// pushes the beam by k(z − φ), and m z̈ = k(φ − z) reads
+/// (k − λ1 m) z − k φ = 0; with θ the body's angle, its cg moves by
+/// φ + c θ, the beam takes [S] = λ1 m (φ + c θ), [M] = k_r (φ′ − θ), and the
+/// body's moment equation about the pivot reads
+/// (k_r − λ1 J_p) θ − k_r φ′ − λ1 m c φ = 0, J_p = J_cg + m c².
+///
+/// ```
+/// use amdm::boundary::sprung_borders;
+/// use amdm::model::{Beam, SprungAttachment, SprungKind, Taper};
+/// use rug::Rational;
+/// let r = |a: i32| Rational::from(a);
+/// let slosh = SprungAttachment { at: Rational::from((1, 2)), mass: r(2), kind: SprungKind::Translational { k: r(30) } };
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap().with_sprung(vec![slosh]).unwrap();
+/// let b = &sprung_borders(&beam)[0];
+/// assert_eq!(b.station, 1);
+/// assert_eq!((b.own.constant.clone(), b.own.lambda1.clone()), (r(30), r(-2)));
+/// assert_eq!(b.start[3].constant, r(30)); // φ‴ = k z / p
+/// ```
+pub fn sprung_borders(beam: &Beam) -> Vec<SprungBorder> {
+    let z = LinearInLambda::default;
+    let c = LinearInLambda::constant;
+    beam.sprung()
+        .iter()
+        .map(|s| {
+            let station = beam
+                .stations()
+                .iter()
+                .position(|st| st.at == s.at)
+                .expect("a sprung attachment's station is a cut");
+            let (_, after) = side_values(beam, station);
+            // [M] and [S] of the unit unknown, each c + c₁ λ1
+            let (moment, shear, coupling, own) = match &s.kind {
+                SprungKind::Translational { k } => (
+                    z(),
+                    c(k.clone()),
+                    [c(k.clone()), z()],
+                    LinearInLambda {
+                        constant: k.clone(),
+                        lambda1: -s.mass.clone(),
+                        lambda2: Rational::new(),
+                    },
+                ),
+                SprungKind::Pivoting { kr, cg_offset, .. } => {
+                    let mc = Rational::from(&s.mass * cg_offset);
+                    let lam = |x: Rational| LinearInLambda {
+                        lambda1: x,
+                        ..LinearInLambda::default()
+                    };
+                    (
+                        c(-kr.clone()),
+                        lam(mc.clone()),
+                        [lam(mc), c(kr.clone())],
+                        LinearInLambda {
+                            constant: kr.clone(),
+                            lambda1: -s.pivot_inertia(),
+                            lambda2: Rational::new(),
+                        },
+                    )
+                }
+            };
+            // p⁺ > 0: a sharp tip is refused before (Beam::with_sprung's callers)
+            let inv = Rational::from(after.p.recip_ref());
+            let scale = |e: &LinearInLambda, w: &Rational| LinearInLambda {
+                constant: Rational::from(&e.constant * w),
+                lambda1: Rational::from(&e.lambda1 * w),
+                lambda2: Rational::new(),
+            };
+            let phi2 = scale(&moment, &inv);
+            let dp_phi2 = scale(&phi2, &after.dp);
+            let phi3 = LinearInLambda {
+                constant: Rational::from(&shear.constant - &dp_phi2.constant) * &inv,
+                lambda1: Rational::from(&shear.lambda1 - &dp_phi2.lambda1) * &inv,
+                lambda2: Rational::new(),
+            };
+            SprungBorder {
+                station,
+                start: [z(), z(), phi2, phi3],
+                coupling,
+                own,
+            }
         })
         .collect()
 }
@@ -659,7 +794,9 @@ pub fn rigid_mode_count(problem: &Problem, lambda2: &Rational, sharp_tip: bool) 
             [eta.clone(), Rational::from(1), z(), z()]
         }
     };
-    let jumps = beam_jumps(beam);
+    // the bare stations: at λ1 = 0 the rigid motion with z = φ, θ = φ′
+    // leaves every sprung attachment's force zero (docs/method.md §7.6)
+    let jumps = jumps_with(beam, false, false);
     let last = jumps.len() - 1;
     for (i, (st, jump)) in beam.stations().iter().zip(&jumps).enumerate() {
         let j = jump_at_zero(jump, lambda2);
@@ -896,6 +1033,62 @@ pub fn end_determinant<R: CoefficientRing>(ring: &R, rows: &[[Rational; 4]; 2], 
         })
         .collect();
     determinant_2x2(ring, &f[0][0], &f[0][1], &f[1][0], &f[1][1])
+}
+
+/// The determinant of a square matrix over any coefficient ring, `None`
+/// entries exact zeros, by Laplace expansion column after column over the
+/// subsets of rows (2^n minors, no division: the bordered determinant of
+/// docs/method.md §7.6 stays an exact polynomial, or entire function, in λ1).
+///
+/// ```
+/// use amdm::boundary::square_determinant;
+/// use amdm::series::AtLambda;
+/// use rug::Rational;
+/// let r = |x: i32| Some(Rational::from(x));
+/// let ring = AtLambda { lambda1: Rational::new(), lambda2: Rational::new() };
+/// let m = vec![vec![r(2), r(1), None], vec![r(1), r(3), r(1)], vec![None, r(1), r(4)]];
+/// assert_eq!(square_determinant(&ring, &m), Rational::from(2 * (12 - 1) - 4));
+/// ```
+pub fn square_determinant<R: CoefficientRing>(ring: &R, matrix: &[Vec<Option<R::Poly>>]) -> R::Poly {
+    let n = matrix.len();
+    // minors[mask]: the determinant of rows `mask` (in order) × the first
+    // popcount(mask) columns
+    let mut minors: Vec<Option<R::Poly>> = vec![None; 1 << n];
+    minors[0] = Some(ring.constant(&Rational::from(1)));
+    for k in 0..n {
+        let mut next: Vec<Option<R::Poly>> = vec![None; 1 << n];
+        for mask in 0..(1usize << n) {
+            if mask.count_ones() as usize != k + 1 {
+                continue;
+            }
+            let mut products = Vec::new();
+            for r in (0..n).filter(|r| mask & (1 << r) != 0) {
+                let (Some(a), Some(minor)) = (&matrix[r][k], &minors[mask & !(1 << r)]) else {
+                    continue;
+                };
+                // r is the i-th row of the mask; it sits in the last column k
+                let i = (mask & ((1 << r) - 1)).count_ones() as usize;
+                let sign = if (i + k) % 2 == 0 { 1 } else { -1 };
+                products.push((sign, ring.mul(a, minor)));
+            }
+            if !products.is_empty() {
+                let terms: Vec<Term<'_, R::Poly>> = products
+                    .iter()
+                    .map(|(sign, poly)| Term {
+                        weight: Rational::from(*sign),
+                        lambda1: false,
+                        lambda2: false,
+                        poly,
+                    })
+                    .collect();
+                next[mask] = Some(ring.combine(&terms));
+            }
+        }
+        minors = next;
+    }
+    minors[(1 << n) - 1]
+        .take()
+        .unwrap_or_else(|| ring.constant(&Rational::new()))
 }
 
 /// row · state: the one condition of a second-order end applied to the one

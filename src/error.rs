@@ -346,6 +346,12 @@ pub enum AmdmError {
         /// Why.
         message: String,
     },
+    /// The beam has sprung attachments (docs/method.md §7.6) and the path
+    /// asked for (`what`) does not carry their own unknowns yet.
+    NotForSprung {
+        /// The path refused: `mode shapes`, `the plain series`, ...
+        what: &'static str,
+    },
     /// The caller's cancel flag stopped the request
     /// ([`crate::certify::Cancellation`]); nothing of it is reported.
     Cancelled,
@@ -468,6 +474,9 @@ impl AmdmError {
             | AmdmError::OutputRefused { message, .. }
             | AmdmError::OutputFailed { message, .. } => Message::text(message.clone()),
             AmdmError::ProofNotReached { reason, .. } => reason.clone(),
+            AmdmError::NotForSprung { what } => Message::text(format!(
+                "{what} are not derived for sprung attachments yet (amdm solve certifies their eigenvalues without thrust)"
+            )),
             AmdmError::Cancelled => Message::text("the request was cancelled by its caller"),
             AmdmError::DeadlinePassed { allowed } => {
                 Message::text(format!("the request did not finish within {} s", allowed.as_secs_f64()))
@@ -484,6 +493,7 @@ impl AmdmError {
                 Message::text(quantity.map(|q| format!("{q}: ")).unwrap_or_default())
             }
             AmdmError::Drawing { .. } => Message::text("figure: "),
+            AmdmError::NotForSprung { .. } => Message::text("sprung attachment: "),
             AmdmError::PaperData { .. } => Message::text("data: "),
             AmdmError::OutputRefused { path, .. } | AmdmError::OutputFailed { path, .. } => {
                 Message::text(format!("cannot write '{path}': "))

@@ -203,6 +203,11 @@ pub const MAX_VEHICLE_SEGMENTS: usize = 64;
 /// Most attachments (point masses and springs) of a vehicle file.
 pub const MAX_VEHICLE_ATTACHMENTS: usize = 64;
 
+/// Most sprung attachments on one beam ([`crate::model::Beam::with_sprung`]):
+/// the bordered determinant of docs/method.md §7.6 has 2 + s rows and is
+/// expanded over the subsets of its rows, 2^(2+s) minors.
+pub const MAX_SPRUNG_ATTACHMENTS: usize = 8;
+
 /// Most coefficients of one polynomial in a vehicle file (degree ≤ 15).
 pub const MAX_VEHICLE_COEFFICIENTS: usize = 16;
 

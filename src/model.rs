@@ -401,6 +401,117 @@ pub struct Attachment {
     pub kr: Rational,
 }
 
+/// How a sprung attachment is held at its station (docs/method.md §7.6).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum SprungKind {
+    /// A mass on a lateral spring k (E I_ref / l³) between it and the
+    /// station: the mass has its own lateral coordinate z, and the spring
+    /// pushes the beam with k (z − φ).
+    Translational {
+        /// The spring k between the mass and the station.
+        k: Rational,
+    },
+    /// A rigid body pinned at the station (its pivot moves with φ there) and
+    /// held by a rotational spring k_r (E I_ref / l) between its angle θ and
+    /// the beam's slope φ′: the engine on its gimbal and actuator.
+    Pivoting {
+        /// The rotational spring k_r between θ and φ′.
+        kr: Rational,
+        /// c: the centre of mass's offset from the pivot along the axis (l),
+        /// negative towards η = 0 (aft).
+        cg_offset: Rational,
+        /// J_cg: the body's moment of inertia about its centre of mass
+        /// (ρA_ref l³).
+        inertia_cg: Rational,
+    },
+}
+
+/// An attachment with its own degree of freedom: a sprung mass or a body on
+/// a rotational spring at station η ∈ [0, 1] (docs/method.md §7.6).  Its
+/// unknown (z or θ) joins the beam's two basis amplitudes in a bordered
+/// determinant, so the frequency determinant stays entire and its zeros are
+/// exactly the coupled system's eigenvalues, the attachment's own included.
+///
+/// ```
+/// use amdm::model::{Beam, SprungAttachment, SprungKind, Taper};
+/// use rug::Rational;
+/// let slosh = SprungAttachment {
+///     at: Rational::from((1, 2)),
+///     mass: Rational::from((1, 10)),
+///     kind: SprungKind::Translational { k: Rational::from(20) },
+/// };
+/// assert_eq!(slosh.own_lambda1(), Rational::from(200)); // k/m
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap().with_sprung(vec![slosh]).unwrap();
+/// assert_eq!(beam.sprung().len(), 1);
+/// assert_eq!(beam.pieces().len(), 2); // the station η = 1/2 is a cut
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SprungAttachment {
+    /// η of the station (of the pivot, for a pivoting body).
+    pub at: Rational,
+    /// The attachment's mass m (ρA_ref l), > 0.
+    pub mass: Rational,
+    /// How it is held.
+    pub kind: SprungKind,
+}
+
+impl SprungAttachment {
+    /// The attachment's own eigenvalue on a clamped station, the pole of the
+    /// eliminated jump: k/m, or k_r/J_p with J_p = J_cg + m c² the inertia
+    /// about the pivot.
+    pub fn own_lambda1(&self) -> Rational {
+        match &self.kind {
+            SprungKind::Translational { k } => Rational::from(k / &self.mass),
+            SprungKind::Pivoting { kr, .. } => Rational::from(kr / &self.pivot_inertia()),
+        }
+    }
+
+    /// J_p = J_cg + m c², the inertia about the pivot (0 for a sprung mass).
+    pub fn pivot_inertia(&self) -> Rational {
+        match &self.kind {
+            SprungKind::Translational { .. } => Rational::new(),
+            SprungKind::Pivoting {
+                cg_offset, inertia_cg, ..
+            } => Rational::from(cg_offset.square_ref()) * &self.mass + inertia_cg,
+        }
+    }
+
+    /// Check the attachment's data: η ∈ [0, 1], m > 0, the spring > 0,
+    /// J_cg ≥ 0, and the body's centre of mass η + c inside [0, 1] (a body
+    /// whose centre lies beyond the vehicle's ends is not an attachment of
+    /// it).
+    ///
+    /// # Errors
+    ///
+    /// [`AmdmError::Description`] at `attachment`, naming the quantity.
+    pub fn check(&self) -> Result<()> {
+        let bad = |m: String| Err(AmdmError::description("attachment", m));
+        if self.at < 0 || self.at > 1 {
+            return bad(format!("sprung attachment at η = {} lies outside [0, 1]", self.at));
+        }
+        if self.mass <= 0 {
+            return bad(format!("a sprung attachment's mass must be > 0 (got {})", self.mass));
+        }
+        match &self.kind {
+            SprungKind::Translational { k } if *k <= 0 => bad(format!("spring_kt must be > 0 (got {k})")),
+            SprungKind::Pivoting { kr, .. } if *kr <= 0 => bad(format!("pivot_kr must be > 0 (got {kr})")),
+            SprungKind::Pivoting { inertia_cg, .. } if *inertia_cg < 0 => {
+                bad(format!("inertia_cg must be ≥ 0 (got {inertia_cg})"))
+            }
+            SprungKind::Pivoting { cg_offset, .. } => {
+                let cg = Rational::from(&self.at + cg_offset);
+                if cg < 0 || cg > 1 {
+                    return bad(format!(
+                        "cg_offset {cg_offset} puts the centre of mass at η = {cg}, outside the vehicle [0, 1]"
+                    ));
+                }
+                Ok(())
+            }
+            SprungKind::Translational { .. } => Ok(()),
+        }
+    }
+}
+
 /// The beam of Eq. (17): pieces with polynomial stiffness p, mass q and axial
 /// force N, the stations between them, and the load law that gave N.  A
 /// preset is one piece with bare stations at its ends.
@@ -424,6 +535,7 @@ pub struct Beam {
     pieces: Vec<Piece>,
     stations: Vec<Station>,
     motion: Motion,
+    sprung: Vec<SprungAttachment>,
 }
 
 /// The motion a beam's equation describes (docs/method.md §8).
@@ -852,7 +964,83 @@ impl Beam {
         beam.taper = self.taper;
         beam.beta = self.beta.clone();
         beam.motion = self.motion;
+        beam.sprung = self.sprung.clone();
         Ok(beam)
+    }
+
+    /// The same beam with the sprung attachments `sprung` (docs/method.md
+    /// §7.6), replacing any it had: each is checked
+    /// ([`SprungAttachment::check`]) and its station becomes a cut, so the
+    /// continuation stops there.  Bending only.
+    ///
+    /// # Errors
+    ///
+    /// [`AmdmError::Description`] at `attachment` for data that fail the
+    /// check, for more than [`crate::limits::MAX_SPRUNG_ATTACHMENTS`], or on
+    /// a beam read for axial or torsional motion.
+    pub fn with_sprung(&self, sprung: Vec<SprungAttachment>) -> Result<Beam> {
+        if sprung.len() > crate::limits::MAX_SPRUNG_ATTACHMENTS {
+            return Err(AmdmError::description_too_large(
+                "attachment",
+                format!(
+                    "more than {} sprung attachments (the bordered determinant grows as 2^s)",
+                    crate::limits::MAX_SPRUNG_ATTACHMENTS
+                ),
+            ));
+        }
+        if !sprung.is_empty() && self.motion.order() == Order::Second {
+            return Err(AmdmError::description(
+                "attachment",
+                format!(
+                    "sprung attachments are solved for bending only, not {} motion",
+                    self.motion.name()
+                ),
+            ));
+        }
+        for s in &sprung {
+            s.check()?;
+        }
+        let mut attachments = self.attachments.clone();
+        for s in &sprung {
+            if !self.stations.iter().any(|st| st.at == s.at) {
+                // a bare cut: the station's own jump is the identity
+                attachments.push(Attachment {
+                    at: s.at.clone(),
+                    ..Attachment::default()
+                });
+            }
+        }
+        let mut beam = Beam::assemble(
+            self.segments.clone(),
+            attachments,
+            self.load.clone(),
+            self.taper.is_some(),
+        )?;
+        beam.taper = self.taper;
+        beam.beta = self.beta.clone();
+        beam.motion = self.motion;
+        beam.sprung = sprung;
+        Ok(beam)
+    }
+
+    /// The sprung attachments ([`Beam::with_sprung`]), in the order given.
+    pub fn sprung(&self) -> &[SprungAttachment] {
+        &self.sprung
+    }
+
+    /// Refuse a beam with sprung attachments on a path that does not carry
+    /// their own unknowns yet (`what`: mode shapes, the plain series, ...),
+    /// rather than give an answer that leaves them out.
+    ///
+    /// # Errors
+    ///
+    /// [`AmdmError::NotForSprung`] naming `what`, when the beam has any.
+    pub fn refuse_sprung(&self, what: &'static str) -> Result<()> {
+        if self.sprung.is_empty() {
+            Ok(())
+        } else {
+            Err(AmdmError::NotForSprung { what })
+        }
     }
 
     /// The same beam read as the equation of `motion`: for axial or
@@ -875,6 +1063,15 @@ impl Beam {
     /// rotational spring on a second-order beam (they have no meaning there),
     /// at `segments` for a sharp tip (the section vanishes).
     pub fn for_motion(mut self, motion: Motion) -> Result<Beam> {
+        if motion.order() == Order::Second && !self.sprung.is_empty() {
+            return Err(AmdmError::description(
+                "attachment",
+                format!(
+                    "sprung attachments are solved for bending only, not {} motion",
+                    motion.name()
+                ),
+            ));
+        }
         if motion.order() == Order::Second {
             if let Some(s) = self.stations.iter().find(|s| s.rotary_inertia != 0 || s.kr != 0) {
                 return Err(AmdmError::description(
@@ -971,6 +1168,7 @@ impl Beam {
             pieces,
             stations,
             motion: Motion::Bending,
+            sprung: Vec::new(),
         };
         if !preset {
             beam.check_dynamic_range()?;
@@ -1166,7 +1364,8 @@ impl Beam {
     /// True for one piece with nothing at its ends but the load law's
     /// follower force: the beams the plain series about η = 0 can solve.
     pub fn is_single_piece(&self) -> bool {
-        self.pieces.len() == 1
+        self.sprung.is_empty()
+            && self.pieces.len() == 1
             && self
                 .stations
                 .iter()
@@ -1176,7 +1375,8 @@ impl Beam {
     /// M̄ = ∫₀¹ q + Σ m: the whole mass over ρA_ref l.
     pub fn total_mass(&self) -> Rational {
         let point: Rational = self.stations.iter().map(|s| s.mass.clone()).sum();
-        point + self.distributed_mass()
+        let sprung: Rational = self.sprung.iter().map(|s| s.mass.clone()).sum();
+        point + sprung + self.distributed_mass()
     }
 
     /// ∫₀¹ q dη: the beam's own mass with its added mass, point masses left out.

@@ -389,6 +389,7 @@ pub(crate) fn initial_order(beta: &Rational, digits: u32, modes: usize) -> usize
 /// need more terms than the ceiling.
 pub fn solve(problem: &Problem, lambda2: &Rational, o: &SolveOptions) -> Result<Solution> {
     check_options(o)?;
+    problem.beam.refuse_sprung("the plain truncated series")?;
     let mut tried = Vec::new();
     if let Some(n) = o.terms {
         let cur = roots_at_order(problem, lambda2, n, o.lambda1_degree, o.modes, o.digits);

@@ -234,6 +234,8 @@ pub struct VehicleFile {
     second: motion::SecondOrder,
     /// The motion the beam is read for.
     motion: crate::model::Motion,
+    /// The sprung attachments (`spring_kt`, `pivot_kr`), nondimensional.
+    sprung: Vec<crate::model::SprungAttachment>,
 }
 
 impl VehicleFile {
@@ -321,9 +323,14 @@ impl VehicleFile {
     ///
     /// Those of [`Beam::with_load`].
     pub fn beam_with(&self, load: LoadLaw) -> Result<Beam> {
-        match &self.preset {
+        let beam = match &self.preset {
             Some((taper, beta)) => Beam::preset(*taper, beta.clone())?.with_load(load),
             None => Beam::from_segments(self.segments.clone(), self.attachments.clone(), load)?.for_motion(self.motion),
+        }?;
+        if self.sprung.is_empty() {
+            Ok(beam)
+        } else {
+            beam.with_sprung(self.sprung.clone())
         }
     }
 

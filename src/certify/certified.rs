@@ -830,6 +830,7 @@ fn stoppable(o: &CertifyOptions, proof: impl FnOnce() -> Result<Certificate>) ->
 /// [`certify`] or [`certify_on_local_models`] (`force_local`), with the note
 /// on a fixed λ1-degree.
 fn certify_by(problem: &Problem, lambda2: &Rational, o: &CertifyOptions, force_local: bool) -> Result<Certificate> {
+    check_sprung(problem, lambda2)?;
     let mut cert = stoppable(o, || {
         let mut cert = certify_in_passes(problem, lambda2, o, force_local, None)?;
         enclose_pairs(problem, lambda2, o, &mut cert);
@@ -837,6 +838,27 @@ fn certify_by(problem: &Problem, lambda2: &Rational, o: &CertifyOptions, force_l
     })?;
     note_fixed_degree(problem, o, &mut cert);
     Ok(cert)
+}
+
+/// Refuse what the bordered determinant of sprung attachments
+/// (docs/method.md §7.6) is not derived for: a thrust (a body swinging in
+/// the accelerating frame, the thrust turning with the engine) and a sharp
+/// or near-sharp tip (matched at η = 1/2, past stations the border needs).
+fn check_sprung(problem: &Problem, lambda2: &Rational) -> Result<()> {
+    if problem.beam.sprung().is_empty() {
+        return Ok(());
+    }
+    if *lambda2 != 0 {
+        return Err(AmdmError::NotForSprung {
+            what: "frequencies under thrust (λ2 ≠ 0)",
+        });
+    }
+    if has_sharp_tip(problem) || super::tip::near_tip(problem).is_some() {
+        return Err(AmdmError::NotForSprung {
+            what: "sharp and near-sharp tips",
+        });
+    }
+    Ok(())
 }
 
 /// Finer models of D on the certificate's disc tried for the complex pairs'

@@ -13,8 +13,8 @@
 use super::continuation::{ContinuationStats, ModelFailure, State, continue_states, tip_series, tip_states};
 use super::tip::{near_tip, near_tip_states, near_tip_unsolvable_under_thrust, sharp_tip_thrust_refusal};
 use crate::boundary::{
-    End, EndCondition, Jump, Problem, apply_jump, beam_jumps, end_determinant, end_value, has_sharp_tip, initial_basis,
-    second_order_initial, stiffness_slope,
+    End, EndCondition, Jump, LinearInLambda, Problem, apply_jump, beam_jumps, end_determinant, end_value,
+    has_sharp_tip, initial_basis, second_order_initial, sprung_borders, square_determinant, stiffness_slope,
 };
 use crate::model::Order;
 use crate::series::{CoefficientRing, TaylorModel, TaylorModelRing, Term, determinant_2x2};
@@ -71,6 +71,9 @@ pub fn determinant_model(
 ) -> Result<TaylorModel, ModelFailure> {
     if problem.beam.motion().order() == Order::Second {
         return second_order_model(problem, ring, max_terms, stats);
+    }
+    if !problem.beam.sprung().is_empty() {
+        return sprung_model(problem, ring, max_terms, stats);
     }
     let sharp = has_sharp_tip(problem);
     if sharp {
@@ -152,6 +155,102 @@ pub fn determinant_model(
     let one = Rational::from(1);
     let rows = problem.right.rows(End::Right, &stiffness_slope(&problem.beam, &one));
     Ok(end_determinant(ring, &rows, &y))
+}
+
+/// D(λ1) of a beam with sprung attachments: the bordered determinant of
+/// docs/method.md §7.6.  Beside the two basis solutions y1, y2 from η = 0,
+/// each attachment j carries the solution v_j that is zero before its
+/// station and starts there with the state of its unit unknown (z_j or
+/// θ_j), all continued along the pieces and across the stations alike; the
+/// unknowns (α1, α2, x_1..x_s) of α1 y1 + α2 y2 + Σ x_j v_j meet the two
+/// conditions at η = 1 and one row per attachment,
+/// q_j x_j − coupling_j · (φ, φ′)(η_j) = 0, and D is the determinant of
+/// that (2 + s)-square system: entire in λ1, with no division, its zeros the
+/// coupled system's eigenvalues.
+fn sprung_model(
+    problem: &Problem,
+    ring: &TaylorModelRing,
+    max_terms: usize,
+    stats: &mut ContinuationStats,
+) -> Result<TaylorModel, ModelFailure> {
+    // the proof's callers refuse sharp and near-sharp tips with sprung
+    // attachments (their matching at η = 1/2 would skip stations)
+    let fact = [1u32, 1, 2, 6];
+    let mut states: Vec<State> = initial_basis(&problem.beam, &problem.left)
+        .iter()
+        .map(|c| std::array::from_fn(|k| ring.constant(&Rational::from(&c[k] * fact[k]))))
+        .collect();
+    // in station order, so that attachment j's column (made at its station)
+    // is column 2 + j under its row 2 + j; permuting rows and columns alike
+    // leaves D as it is
+    let mut borders = sprung_borders(&problem.beam);
+    borders.sort_by_key(|b| b.station);
+    let n = 2 + borders.len();
+    let one = ring.constant(&Rational::from(1));
+    let linear = |e: &LinearInLambda, poly: &TaylorModel| -> Option<TaylorModel> {
+        let mut terms = Vec::with_capacity(2);
+        for (w, l1) in [(&e.constant, false), (&e.lambda1, true)] {
+            if !w.is_zero() {
+                terms.push(Term {
+                    weight: w.clone(),
+                    lambda1: l1,
+                    lambda2: false,
+                    poly,
+                });
+            }
+        }
+        (!terms.is_empty()).then(|| ring.combine(&terms))
+    };
+    // matrix[row][column]: rows 0, 1 the end conditions, 2 + j attachment j's
+    let mut matrix: Vec<Vec<Option<TaylorModel>>> = vec![vec![None; n]; n];
+    let jumps = beam_jumps(&problem.beam);
+    let pieces = problem.beam.pieces();
+    let odes = problem.piece_odes();
+    for i in 0..=pieces.len() {
+        if let Some(j) = &jumps[i] {
+            states = states.iter().map(|s| apply_jump(ring, j, s)).collect();
+        }
+        // the rows of the attachments here, from (φ, φ′) of every column so
+        // far (φ, φ′ are continuous; the columns started here are zero)
+        for (j, b) in borders.iter().enumerate().filter(|(_, b)| b.station == i) {
+            for (col, state) in states.iter().enumerate() {
+                let products: Vec<TaylorModel> = (0..2).filter_map(|d| linear(&b.coupling[d], &state[d])).collect();
+                if !products.is_empty() {
+                    let terms: Vec<Term<'_, TaylorModel>> =
+                        products.iter().map(|p| weighted(&Rational::from(-1), p)).collect();
+                    matrix[2 + j][col] = Some(ring.combine(&terms));
+                }
+            }
+            // its own column is made below, after its row: q_j alone
+            matrix[2 + j][2 + j] = linear(&b.own, &one);
+        }
+        for b in borders.iter().filter(|b| b.station == i) {
+            let zero = ring.constant(&Rational::new());
+            states.push(std::array::from_fn(|k| {
+                linear(&b.start[k], &one).unwrap_or_else(|| zero.clone())
+            }));
+        }
+        if i < pieces.len() {
+            states = continue_states(
+                &odes[i],
+                ring,
+                states,
+                &pieces[i].start,
+                &pieces[i].end,
+                max_terms,
+                stats,
+            )?;
+        }
+    }
+    let rows = problem
+        .right
+        .rows(End::Right, &stiffness_slope(&problem.beam, &Rational::from(1)));
+    for (r, row) in rows.iter().enumerate() {
+        for (col, state) in states.iter().enumerate() {
+            matrix[r][col] = Some(end_value(ring, row, state));
+        }
+    }
+    Ok(square_determinant(ring, &matrix))
 }
 
 /// D(λ1) of a second-order beam (axial or torsional motion, docs/method.md

@@ -535,6 +535,7 @@ fn convergence(a: &ConvergenceArgs) -> Result<()> {
     if eps <= 0 {
         return Err(Error::invalid("--epsilon", "must be positive"));
     }
+    b.problem.beam.refuse_sprung("the plain truncated series")?;
     let (rows, met) = truncated::convergence_study(&b.problem, &b.lambda2, a.from, a.to, a.modes, a.digits, &eps);
     if a.json {
         outln!("{}", report::convergence_json(&echo(&b), &rows, &met, &eps, a.digits));
@@ -548,6 +549,7 @@ fn convergence(a: &ConvergenceArgs) -> Result<()> {
 fn determinant(a: &DeterminantArgs) -> Result<()> {
     let b = build(&a.model)?;
     check_not_sharp(&a.model, &b, "determinant")?;
+    b.problem.beam.refuse_sprung("the plain truncated series")?;
     if a.terms < 4 || a.terms > amdm::limits::MAX_TERMS {
         return Err(Error::invalid(
             "--terms",

@@ -418,6 +418,7 @@ pub fn modal_data_of_beams(
         .iter()
         .zip(stations)
         .map(|((problem, lambda2), at)| {
+            problem.beam.refuse_sprung("modal data sets")?;
             let o = modal_certify_options(modes, request.digits);
             let cert = crate::certify::certify(problem, lambda2, &o)?;
             let r = ModalRequest {

@@ -257,6 +257,7 @@ pub fn certified_shape(
     lambda2: &Rational,
     request: &ShapeRequest,
 ) -> std::result::Result<CertifiedShape, ShapeError> {
+    problem.beam.refuse_sprung("mode shapes")?;
     let index = request.mode;
     if shape_is_piecewise(problem) {
         let (solved, shape) = certified_piecewise_shape(problem, lambda2, index, request.digits)?;

@@ -106,6 +106,7 @@ pub enum Critical {
 /// scan (a [`crate::certify::Cancellation`] in effect stops it); and
 /// [`AmdmError::ProofNotReached`] when a route cannot reach its answer.
 pub fn critical_thrust(problem: &Problem, o: &CriticalOptions) -> Result<Option<Critical>> {
+    problem.beam.refuse_sprung("critical thrusts")?;
     match o.route {
         CriticalRoute::Discriminant => {
             Ok(first_critical_by_discriminant(problem, o)?.map(|c| Critical::Discriminant(Box::new(c))))

@@ -300,6 +300,7 @@ pub fn point_from(
 /// any point (a [`certify::Cancellation`] in effect stops every point).
 pub fn sweep(problem: &Problem, o: &SweepOptions, progress: &(dyn Fn() + Sync)) -> Result<Vec<SweepPoint>> {
     check_options(o)?;
+    problem.beam.refuse_sprung("thrust sweeps")?;
     let g = grid(&o.from, &o.to, o.steps);
     // consecutive points in runs, each point's proof starting where its
     // neighbour's ended (certify::FirstPass); two runs per thread keep the

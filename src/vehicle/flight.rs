@@ -478,6 +478,9 @@ impl VehicleFile {
             // a flight state is solved for bending (`amdm flight`)
             second: super::motion::SecondOrder::unavailable("a flight state is solved for bending only"),
             motion: crate::model::Motion::Bending,
+            // a file with flight states has no sprung attachments (refused
+            // when it is read)
+            sprung: Vec::new(),
         };
         file.beam = file
             .beam_with(load.unwrap_or_default())

@@ -385,6 +385,7 @@ pub(super) fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Resul
     let mut second_attachments: Vec<super::motion::RawAttachment> = Vec::with_capacity(doc.attachment.len());
     let mut stations: Vec<(usize, String, NamedStation)> = Vec::new();
     let mut attachment_names = Vec::with_capacity(doc.attachment.len());
+    let mut sprung: Vec<crate::model::SprungAttachment> = Vec::new();
     for (i, a) in doc.attachment.iter().enumerate() {
         let f = |name: &str| format!("attachment[{}].{name}", i + 1);
         let name = match &a.name {
@@ -416,6 +417,122 @@ pub(super) fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Resul
         let inertia_scale = Rational::from(&reference.rho_a * &l3);
         let kt_scale = Rational::from(&reference.ei / &l3);
         let kr_scale = Rational::from(&reference.ei / l);
+        // a sprung attachment: a mass on spring_kt, or a body on pivot_kr
+        // (docs/method.md §7.6); its mass is its own, not the station's
+        let sprung_given = [
+            ("spring_kt", a.spring_kt.is_some()),
+            ("pivot_kr", a.pivot_kr.is_some()),
+            ("cg_offset", a.cg_offset.is_some()),
+            ("inertia_cg", a.inertia_cg.is_some()),
+        ];
+        if let Some((key, _)) = sprung_given.iter().find(|(_, given)| *given) {
+            let eta = Rational::from(&x / l);
+            let line_of = |n: &Option<N>| -> Result<usize> {
+                Ok(match n {
+                    Some(n) => rd.lit(n)?.line,
+                    None => at_lit.line,
+                })
+            };
+            let positive = |n: &Option<N>, name: &str, scale: &Rational| -> Result<Rational> {
+                match rd.opt_num(n.as_ref(), &f(name))? {
+                    Some((v, line)) if v <= 0 => Err(fail(line, &f(name), format!("must be > 0 (got {v})"))),
+                    Some((v, _)) => Ok(v / scale),
+                    None => Err(fail(
+                        at_lit.line,
+                        &f(name),
+                        "missing: a sprung attachment needs its spring and its mass",
+                    )),
+                }
+            };
+            if a.spring_kt.is_some() && a.pivot_kr.is_some() {
+                return Err(fail(
+                    line_of(&a.pivot_kr)?,
+                    &f("pivot_kr"),
+                    "give spring_kt (a sprung mass) or pivot_kr (a pivoting body), not both",
+                ));
+            }
+            if a.spring_kt.is_none() && a.pivot_kr.is_none() {
+                return Err(fail(
+                    line_of(if a.cg_offset.is_some() {
+                        &a.cg_offset
+                    } else {
+                        &a.inertia_cg
+                    })?,
+                    &f("pivot_kr"),
+                    format!("missing: {key} belongs to a body on a rotational spring, which needs pivot_kr (N·m/rad)"),
+                ));
+            }
+            for (key, n) in [
+                ("rotary_inertia", &a.rotary_inertia),
+                ("kt", &a.kt),
+                ("kr", &a.kr),
+                ("torsional_inertia", &a.torsional_inertia),
+                ("ka", &a.ka),
+                ("ktheta", &a.ktheta),
+            ] {
+                if n.is_some() {
+                    return Err(fail(
+                        line_of(n)?,
+                        &f(key),
+                        "a sprung attachment carries only its mass and spring (and a body's cg_offset, inertia_cg); give the rest as another [[attachment]] at the same station",
+                    ));
+                }
+            }
+            if a.spring_kt.is_some() && (a.cg_offset.is_some() || a.inertia_cg.is_some()) {
+                let n = if a.cg_offset.is_some() {
+                    &a.cg_offset
+                } else {
+                    &a.inertia_cg
+                };
+                return Err(fail(
+                    line_of(n)?,
+                    &f(if a.cg_offset.is_some() {
+                        "cg_offset"
+                    } else {
+                        "inertia_cg"
+                    }),
+                    "a sprung mass (spring_kt) has no cg_offset or inertia_cg; a body on its pivot takes pivot_kr",
+                ));
+            }
+            let mass = positive(&a.mass, "mass", &Rational::from(&reference.rho_a * l))?;
+            let kind = if a.spring_kt.is_some() {
+                crate::model::SprungKind::Translational {
+                    k: positive(&a.spring_kt, "spring_kt", &Rational::from(&reference.ei / &l3))?,
+                }
+            } else {
+                let kr = positive(&a.pivot_kr, "pivot_kr", &Rational::from(&reference.ei / l))?;
+                let cg_offset = match rd.opt_num(a.cg_offset.as_ref(), &f("cg_offset"))? {
+                    Some((c, line)) => {
+                        let cg = Rational::from(&x + &c);
+                        if cg < 0 || cg > length {
+                            return Err(fail(
+                                line,
+                                &f("cg_offset"),
+                                format!(
+                                    "puts the centre of mass at x = {cg}, outside the beam [0, {length}] (the offset runs from the pivot along the axis, negative aft)"
+                                ),
+                            ));
+                        }
+                        c / l
+                    }
+                    None => Rational::new(),
+                };
+                let inertia_cg = match rd.opt_num(a.inertia_cg.as_ref(), &f("inertia_cg"))? {
+                    Some((v, line)) if v < 0 => {
+                        return Err(fail(line, &f("inertia_cg"), format!("must be ≥ 0 (got {v})")));
+                    }
+                    Some((v, _)) => v / Rational::from(&reference.rho_a * &l3),
+                    None => Rational::new(),
+                };
+                crate::model::SprungKind::Pivoting {
+                    kr,
+                    cg_offset,
+                    inertia_cg,
+                }
+            };
+            sprung.push(crate::model::SprungAttachment { at: eta, mass, kind });
+            continue;
+        }
         let att = Attachment {
             at: Rational::from(&x / l),
             mass: value(&a.mass, "mass", &mass_scale)?,
@@ -604,6 +721,12 @@ pub(super) fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Resul
         _ => None,
     };
     let tanks = super::tank::lower_tanks(&rd, &doc.tank, &reference, units, &length)?;
+    if !sprung.is_empty() && (!doc.tank.is_empty() || !doc.flight.is_empty()) {
+        return Err(AmdmError::description(
+            "attachment",
+            "sprung attachments (spring_kt, pivot_kr) are not carried through [[tank]] or [[flight]] states yet",
+        ));
+    }
     let dry = super::tank::Parts {
         segments: segments.clone(),
         added: added.clone(),
@@ -648,6 +771,7 @@ pub(super) fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Resul
         fixed_reference,
         second,
         motion: crate::model::Motion::Bending,
+        sprung,
     };
     if !file.tanks.is_empty() {
         // the file's own beam has every tank full
