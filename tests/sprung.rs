@@ -521,11 +521,28 @@ fn paths_without_the_attachments_unknowns_refuse_them() {
         vec!["mode", "--beam", &path, "--mode", "1"],
         vec!["modal", "--beam", &path, "--modes", "2"],
         vec!["solve", "--beam", &path, "--thrust", "1"],
-        vec!["solve", "--beam", &path, "--uncertified"],
-        vec!["sweep", "--beam", &path, "--from", "0", "--to", "1", "--steps", "2"],
+        vec![
+            "sweep",
+            "--beam",
+            &path,
+            "--thrust-from",
+            "0",
+            "--thrust-to",
+            "1",
+            "--steps",
+            "2",
+        ],
         vec!["critical", "--beam", &path],
-        vec!["solve", "--beam", &path, "--motion", "axial"],
     ] {
-        refused(&args, "sprung");
+        refused(&args, "sprung attachment");
     }
+    // the plain series never covered a beam with stations
+    refused(&["solve", "--beam", &path, "--uncertified"], "certified path");
+    refused(&["determinant", "--beam", &path, "--terms", "20"], "certified path");
+    let (_e, axial) = scratch_file("sprung-axial", "at = 1\nmass = 0.2\nspring_kt = 100\n");
+    let text = std::fs::read_to_string(&axial)
+        .unwrap()
+        .replace("rho_a = 1\n", "rho_a = 1\nea = 1\n");
+    std::fs::write(&axial, text).unwrap();
+    refused(&["solve", "--beam", &axial, "--motion", "axial"], "bending only");
 }

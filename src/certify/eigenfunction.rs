@@ -273,6 +273,9 @@ pub enum EigenfunctionStop {
     /// A sharp or near-sharp tip: its Frobenius matching is not carried to
     /// stations yet.
     Tip,
+    /// Sprung attachments (docs/method.md §7.6): their own unknowns are not
+    /// carried into the eigenfunction yet.
+    Sprung,
     /// The continuation failed (the same reasons as the determinant's).
     Model(ModelFailure),
     /// No row of the far end's 2×2 matrix was proved nonzero on the
@@ -295,6 +298,10 @@ impl std::fmt::Display for EigenfunctionStop {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             EigenfunctionStop::Tip => write!(f, "the mode shape at a sharp or near-sharp tip is not enclosed"),
+            EigenfunctionStop::Sprung => write!(
+                f,
+                "the mode shape of a beam with sprung attachments is not enclosed yet"
+            ),
             EigenfunctionStop::Model(m) => write!(f, "the continuation failed: {m:?}"),
             EigenfunctionStop::EndRowsNotProvedNonzero => write!(
                 f,
@@ -734,6 +741,9 @@ pub fn enclose_eigenfunction(
     lambda1: [&Rational; 2],
     request: &EigenfunctionRequest,
 ) -> Result<EigenfunctionEnclosure, EigenfunctionStop> {
+    if !problem.beam.sprung().is_empty() {
+        return Err(EigenfunctionStop::Sprung);
+    }
     if has_sharp_tip(problem) || near_tip(problem).is_some() {
         return Err(EigenfunctionStop::Tip);
     }

@@ -112,6 +112,7 @@ pub(super) fn run(a: &ModalArgs) -> Result<()> {
     let all = stations_with(&a.station, &file_stations, si.as_ref().map(|r| &r.length))?;
     let norm = normalisation_named(&a.normalise, &all)?;
     let stations = select(all, a.stations.as_deref())?;
+    b.problem.beam.refuse_sprung("modal data sets")?;
     let opts = modal_certify_options(a.modes, a.digits);
     certify::check_certify_options(&opts).map_err(|e| {
         if a.digits > MAX_MODAL_DIGITS {
