@@ -374,7 +374,7 @@ impl VehicleFile {
             reference["frequency_scale_per_s2"] = json!(r.frequency_scale().to_string());
             reference["force_scale_n"] = json!(r.force_scale().to_string());
         }
-        json!({
+        let mut v = json!({
             "format_version": FORMAT_VERSION,
             "motion": self.motion.name(),
             "name": self.name,
@@ -401,13 +401,44 @@ impl VehicleFile {
                 "kt": a.kt.to_string(),
                 "kr": a.kr.to_string(),
             })).collect::<Vec<_>>(),
-        })
+        });
+        if !self.sprung.is_empty() {
+            v["sprung_attachments"] = json!(
+                self.sprung
+                    .iter()
+                    .map(|s| match &s.kind {
+                        crate::model::SprungKind::Translational { k } => json!({
+                            "eta": s.at.to_string(),
+                            "mass": s.mass.to_string(),
+                            "spring_kt": k.to_string(),
+                        }),
+                        crate::model::SprungKind::Pivoting {
+                            kr,
+                            cg_offset,
+                            inertia_cg,
+                        } => json!({
+                            "eta": s.at.to_string(),
+                            "mass": s.mass.to_string(),
+                            "pivot_kr": kr.to_string(),
+                            "cg_offset": cg_offset.to_string(),
+                            "inertia_cg": inertia_cg.to_string(),
+                        }),
+                    })
+                    .collect::<Vec<_>>()
+            );
+        }
+        v
     }
 
     fn counts(&self) -> String {
         let plural = |n: usize, what: &str| format!("{n} {what}{}", if n == 1 { "" } else { "s" });
+        let sprung = if self.sprung.is_empty() {
+            String::new()
+        } else {
+            format!(" and {} sprung", self.sprung.len())
+        };
         format!(
-            "{}, {}",
+            "{}, {}{sprung}",
             plural(self.segments.len(), "segment"),
             plural(self.attachments.len(), "attachment")
         )
