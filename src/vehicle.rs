@@ -234,6 +234,8 @@ pub struct VehicleFile {
     second: motion::SecondOrder,
     /// The motion the beam is read for.
     motion: crate::model::Motion,
+    /// The sprung attachments (`spring_kt`, `pivot_kr`), nondimensional.
+    sprung: Vec<crate::model::SprungAttachment>,
 }
 
 impl VehicleFile {
@@ -321,9 +323,14 @@ impl VehicleFile {
     ///
     /// Those of [`Beam::with_load`].
     pub fn beam_with(&self, load: LoadLaw) -> Result<Beam> {
-        match &self.preset {
+        let beam = match &self.preset {
             Some((taper, beta)) => Beam::preset(*taper, beta.clone())?.with_load(load),
             None => Beam::from_segments(self.segments.clone(), self.attachments.clone(), load)?.for_motion(self.motion),
+        }?;
+        if self.sprung.is_empty() {
+            Ok(beam)
+        } else {
+            beam.with_sprung(self.sprung.clone())
         }
     }
 
@@ -367,7 +374,7 @@ impl VehicleFile {
             reference["frequency_scale_per_s2"] = json!(r.frequency_scale().to_string());
             reference["force_scale_n"] = json!(r.force_scale().to_string());
         }
-        json!({
+        let mut v = json!({
             "format_version": FORMAT_VERSION,
             "motion": self.motion.name(),
             "name": self.name,
@@ -394,13 +401,44 @@ impl VehicleFile {
                 "kt": a.kt.to_string(),
                 "kr": a.kr.to_string(),
             })).collect::<Vec<_>>(),
-        })
+        });
+        if !self.sprung.is_empty() {
+            v["sprung_attachments"] = json!(
+                self.sprung
+                    .iter()
+                    .map(|s| match &s.kind {
+                        crate::model::SprungKind::Translational { k } => json!({
+                            "eta": s.at.to_string(),
+                            "mass": s.mass.to_string(),
+                            "spring_kt": k.to_string(),
+                        }),
+                        crate::model::SprungKind::Pivoting {
+                            kr,
+                            cg_offset,
+                            inertia_cg,
+                        } => json!({
+                            "eta": s.at.to_string(),
+                            "mass": s.mass.to_string(),
+                            "pivot_kr": kr.to_string(),
+                            "cg_offset": cg_offset.to_string(),
+                            "inertia_cg": inertia_cg.to_string(),
+                        }),
+                    })
+                    .collect::<Vec<_>>()
+            );
+        }
+        v
     }
 
     fn counts(&self) -> String {
         let plural = |n: usize, what: &str| format!("{n} {what}{}", if n == 1 { "" } else { "s" });
+        let sprung = if self.sprung.is_empty() {
+            String::new()
+        } else {
+            format!(" and {} sprung", self.sprung.len())
+        };
         format!(
-            "{}, {}",
+            "{}, {}{sprung}",
             plural(self.segments.len(), "segment"),
             plural(self.attachments.len(), "attachment")
         )
