@@ -38,7 +38,7 @@ pub use local::LocalRefinement;
 pub use pair::{PairEnclosure, PairStop, enclose_pair};
 pub use proof::{
     ComplexPair, NegativeEigenvalue, ProvedRoot, RootProof, Spectrum, SpectrumProof, number_spectrum, prove_roots,
-    prove_spectrum, real_by_theorem, spectrum_by_theorem, spectrum_of,
+    prove_spectrum, real_by_theorem, spectrum_by_theorem, spectrum_of, zeros_in_disc,
 };
 pub use stop::ProofStop;
 pub use tail::{geometric_ratio, tail_bounds};

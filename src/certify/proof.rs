@@ -462,6 +462,31 @@ pub fn prove_spectrum(
     }
 }
 
+/// The number of zeros of D/λ1^k (k = `rigid`) inside |u| < ρ, counted with
+/// multiplicity, for a model D(Λu) = P(u) + e(u), |e| ≤ E on |u| ≤ 1, when
+/// |P| > E is proved on the circle |u| = ρ (docs/method.md §5.7 step 2: the
+/// winding number of P with local Taylor bounds, then Rouché).  The model
+/// may hold for a whole family of determinants at once (a λ2 cell,
+/// `TaylorModelRing::with_lambda2_radius`): the count then holds for each
+/// member, provided each vanishes to order ≥ k at λ1 = 0.  `None` when the
+/// circle is not proved (|P| ≤ E near it, or a degenerate model); the exact
+/// fallback of the spectrum proof is not tried, so a failure is cheap.
+///
+/// ```
+/// use amdm::certify::zeros_in_disc;
+/// use amdm::series::TaylorModel;
+/// use rug::{Float, Rational};
+/// // P(u) = (u − 1/4)(u + 1/8), E = 2^-20: two zeros in |u| < 1/2, none in |u| < 1/16
+/// let c = |x: f64| Float::with_val(64, x);
+/// let m = TaylorModel::new(vec![c(-1.0 / 32.0), c(-1.0 / 8.0), c(1.0)], &c(1.0 / 1048576.0));
+/// assert_eq!(zeros_in_disc(&m, 0, &Rational::from((1, 2))), Some(2));
+/// assert_eq!(zeros_in_disc(&m, 0, &Rational::from((1, 16))), Some(0));
+/// ```
+pub fn zeros_in_disc(det: &TaylorModel, rigid: usize, rho: &Rational) -> Option<usize> {
+    let s = scaled_polynomial(det, rigid).ok()?;
+    super::winding::rounded_winding_count(&s.n, &s.ebar, rho)
+}
+
 /// A short dyadic strictly between a and b (a < b), nearer the middle.
 fn dyadic_between(a: &Rational, b: &Rational) -> Option<Rational> {
     if a >= b {

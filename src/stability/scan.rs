@@ -28,12 +28,14 @@
 
 mod bracket;
 mod cover;
+mod first;
 mod follow;
 mod lambda2_models;
 mod refine;
 
 pub use bracket::{CertifiedBracket, certify_bracket};
 pub use cover::{CoverStop, INSTABILITY_MIN_CELL_BITS, INSTABILITY_TRIES, StaticInstability, prove_static_instability};
+pub use first::{FIRST_MIN_CELL_BITS, FIRST_TRIES, FirstStability, FirstStop, prove_first_stable};
 pub use follow::{Event, ScanSpectrum, certified_spectrum, first_event, spectrum_at, spectrum_from};
 pub use lambda2_models::model_in_lambda2;
 pub use refine::{Refined, refine};

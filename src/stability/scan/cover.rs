@@ -408,26 +408,7 @@ fn prove_cell(
         if let Some((_, s)) = signs.iter().find(|(e, _)| *e == edge) {
             return Ok(*s);
         }
-        let s = loop {
-            let d = degree.get();
-            let (det, rem) = model_in_lambda2(problem, &edge, &c, &w, d, LAMBDA2_PREC, step_terms)?;
-            let s = proved_sign_on_cell(&det, &rem)?;
-            // the last coefficient not below E/2^16: the terms past the degree
-            // may be what E holds
-            let floor = Rational::from(&rem >> 16u32);
-            let mut used = 0;
-            for (k, q) in det.coeffs().iter().enumerate() {
-                if Rational::from(q.to_rational().ok_or_else(|| not_proved("not finite"))?.abs_ref()) >= floor {
-                    used = k;
-                }
-            }
-            if s != 0 || d >= LAMBDA2_DEGREE_MAX || used + 2 < d {
-                // the next cells: the degree this one used, with room to grow
-                degree.set((used + used / 2 + 4).clamp(LAMBDA2_DEGREE, LAMBDA2_DEGREE_MAX));
-                break s;
-            }
-            degree.set(2 * d);
-        };
+        let s = sign_over_cell(problem, &edge, &c, &w, degree, LAMBDA2_PREC, step_terms)?.sign;
         signs.push((edge, s));
         Ok(s)
     };
@@ -438,6 +419,70 @@ fn prove_cell(
         }
     }
     Ok(CellOutcome::NotProved)
+}
+
+/// The sign of D(x, λ2) over a whole cell, from one model in λ2.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) struct EdgeSign {
+    /// The sign D(x, ·) keeps on the cell, proved; 0 when not proved.
+    pub(super) sign: i32,
+    /// Not proved, and Q(−1), Q(0), Q(1) show no sign change beyond E: the
+    /// bound E (the working precision) is what stands in the way, so a model
+    /// at more bits may prove it.
+    pub(super) limited_by_bound: bool,
+}
+
+/// The sign of D(x, ·) on [c − w, c + w], proved by one model in λ2
+/// (`TaylorModelRing::in_lambda2`, docs/method.md §6.5) at `prec` bits and
+/// [`proved_sign_on_cell`].  The degree starts at `degree` and is doubled
+/// while the sign is not proved and the last coefficient is not below
+/// E/2^16 (the terms past the degree may be what E holds); `degree` is left
+/// at 1.5 times what the model used, for the next cells.
+pub(super) fn sign_over_cell(
+    problem: &Problem,
+    x: &Rational,
+    c: &Rational,
+    w: &Rational,
+    degree: &std::cell::Cell<usize>,
+    prec: u32,
+    step_terms: usize,
+) -> Result<EdgeSign> {
+    loop {
+        let d = degree.get();
+        let (det, rem) = model_in_lambda2(problem, x, c, w, d, prec, step_terms)?;
+        let s = proved_sign_on_cell(&det, &rem)?;
+        // the last coefficient not below E/2^16: the terms past the degree
+        // may be what E holds
+        let floor = Rational::from(&rem >> 16u32);
+        let mut used = 0;
+        let mut q = Vec::with_capacity(det.coeffs().len());
+        for (k, c) in det.coeffs().iter().enumerate() {
+            let c = c.to_rational().ok_or_else(|| not_proved("not finite"))?;
+            if Rational::from(c.abs_ref()) >= floor {
+                used = k;
+            }
+            q.push(c);
+        }
+        if s != 0 || d >= LAMBDA2_DEGREE_MAX || used + 2 < d {
+            // the next cells: the degree this one used, with room to grow
+            degree.set((used + used / 2 + 4).clamp(LAMBDA2_DEGREE, LAMBDA2_DEGREE_MAX));
+            // Q at t = −1, 0, 1: a sign change beyond E is a zero of D(x, ·)
+            // in the cell, which no precision removes
+            let at = |t: i32| -> Rational { q.iter().rev().fold(Rational::new(), |acc, c| acc * t + c) };
+            let clear: Vec<i32> = [-1, 0, 1]
+                .into_iter()
+                .map(at)
+                .filter(|v| Rational::from(v.abs_ref()) > rem)
+                .map(|v| v.cmp0() as i32)
+                .collect();
+            let changes = clear.windows(2).any(|p| p[0] != p[1]);
+            return Ok(EdgeSign {
+                sign: s,
+                limited_by_bound: s == 0 && !changes,
+            });
+        }
+        degree.set(2 * d);
+    }
 }
 
 /// What [`prove_cell`] found.
@@ -457,7 +502,7 @@ enum CellOutcome {
 /// (Descartes' rule on the exact dyadic coefficients of Q(t) − sE and
 /// Q(−t) − sE over [0, 1]), so s·D ≥ s·Q − E > 0 for every t ∈ [−1, 1].
 /// 0 when this is not proved.
-fn proved_sign_on_cell(det: &TaylorModel, rem: &Rational) -> Result<i32> {
+pub(super) fn proved_sign_on_cell(det: &TaylorModel, rem: &Rational) -> Result<i32> {
     let mut q: Vec<Rational> = det
         .coeffs()
         .iter()

@@ -89,9 +89,22 @@ pub fn spectrum_from(
     step_terms: usize,
     start: Option<&crate::certify::FirstPass>,
 ) -> Result<ScanSpectrum> {
+    spectrum_with_digits(problem, lambda2, count, SCAN_DIGITS, step_terms, start)
+}
+
+/// [`spectrum_from`] at `digits` digits (more separate two eigenvalues that
+/// nearly meet).
+pub(super) fn spectrum_with_digits(
+    problem: &Problem,
+    lambda2: &Rational,
+    count: usize,
+    digits: u32,
+    step_terms: usize,
+    start: Option<&crate::certify::FirstPass>,
+) -> Result<ScanSpectrum> {
     let o = CertifyOptions {
         modes: count,
-        digits: SCAN_DIGITS,
+        digits,
         max_terms: step_terms,
         lambda1_degree: None,
         ..Default::default()
