@@ -27,6 +27,7 @@ fn opts(digits: u32) -> CriticalOptions {
         modes: 3,
         max_terms: Some(600),
         route: CriticalRoute::Discriminant,
+        prove_first: false,
     }
 }
 

@@ -183,6 +183,7 @@ pub fn critical(
         modes,
         max_terms,
         route: CriticalRoute::Scan,
+        prove_first: true,
     };
     let stop = Stop::new(cancel.as_deref(), time_limit)?;
     engine::run(py, stop, move || {

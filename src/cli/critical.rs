@@ -45,6 +45,10 @@ pub(crate) struct CriticalArgs {
     /// Print one JSON object.
     #[arg(long)]
     json: bool,
+    /// Skip the proof below the bracket that the instability is the first
+    /// (docs/method.md §6.8).
+    #[arg(long)]
+    no_first_proof: bool,
 }
 
 pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
@@ -101,6 +105,7 @@ pub(crate) fn run(a: &CriticalArgs) -> Result<()> {
         modes: a.modes,
         max_terms: a.max_terms,
         route,
+        prove_first: !a.no_first_proof,
     };
     let found = critical_thrust(&b.problem, &o)?;
     let input = echo(&b);
@@ -137,6 +142,8 @@ fn run_map(a: &CriticalArgs, list: &str, max_thrust: &rug::Rational) -> Result<(
         modes: a.modes,
         max_terms: a.max_terms,
         route: CriticalRoute::Scan,
+        // the map gives values; the proof of the first is per beam
+        prove_first: false,
     };
     amdm::stability::critical::check_options(&o)?;
     let alphas: Vec<String> = list.split(',').map(|t| t.trim().to_string()).collect();

@@ -206,7 +206,8 @@ fn scan_statement(
             let lo = decimal(&Float::with_val(prec, &br.lo), d + 2, Round::Down);
             let hi = decimal(&Float::with_val(prec, &br.hi), d + 2, Round::Up);
             let text = format!(
-                "certified: λ1 = 0 is an eigenvalue at some λ2 in [{lo}, {hi}] (D/λ1^k at λ1 = 0 proved of opposite signs at both ends); that it is the first is the scan's finding, not proved"
+                "certified: λ1 = 0 is an eigenvalue at some λ2 in [{lo}, {hi}] (D/λ1^k at λ1 = 0 proved of opposite signs at both ends){}",
+                first_clause(c)
             );
             (true, Some([lo, hi]), text)
         }
@@ -214,16 +215,84 @@ fn scan_statement(
             let lo = decimal(&Float::with_val(prec, &br.lo), d + 2, Round::Down);
             let hi = decimal(&Float::with_val(prec, &br.hi), d + 2, Round::Up);
             let text = format!(
-                "certified: modes {} and {} meet at some λ2 in [{lo}, {hi}] (spectra proved at both ends; no eigenvalue crosses λ1 = {} or {} in between); that it is the first is the scan's finding, not proved",
+                "certified: modes {} and {} meet at some λ2 in [{lo}, {hi}] (spectra proved at both ends; no eigenvalue crosses λ1 = {} or {} in between){}",
                 c.event.modes.0,
                 c.event.modes.1,
                 decimal(&Float::with_val(64, &br.window.0), 6, Round::Down),
                 decimal(&Float::with_val(64, &br.window.1), 6, Round::Up),
+                first_clause(c),
             );
             (true, Some([lo, hi]), text)
         }
         Err(why) => (false, None, format!("not certified: {}", why.render(name))),
     }
+}
+
+/// Whether the instability is proved the first (docs/method.md §6.8).
+fn first_proved(c: &ScannedCritical) -> bool {
+    c.first.as_ref().is_some_and(|f| f.proved())
+}
+
+/// The end of the bracket's statement: nothing when the first is proved
+/// (the line of [`first_statement`] says so), else the scan's word for it.
+fn first_clause(c: &ScannedCritical) -> &'static str {
+    if first_proved(c) {
+        ""
+    } else {
+        "; that it is the first is the scan's finding, not proved"
+    }
+}
+
+/// The line on the first instability: proved, the windows only, or where
+/// the proof stopped; `None` when it was not run.
+fn first_statement(c: &ScannedCritical) -> Option<String> {
+    let f = c.first.as_ref()?;
+    let x = |r: &Rational, d: u32, round: Round| decimal(&Float::with_val(precision(20), r), d, round);
+    let to = x(&f.to, 20, Round::Down);
+    let radius = f.radius.as_ref().map(|r| x(r, 6, Round::Down)).unwrap_or_default();
+    let cells = |n: usize| format!("{n} {}", if n == 1 { "cell" } else { "cells" });
+    Some(if f.proved() {
+        format!(
+            "stable for every λ2 in [0, {to}] (proved; eigenvalues with |λ1| < {radius}): in each of {} of λ2 the {} lowest eigenvalues stay real, simple and one in each window of λ1, and D has no other zero in the disc (no complex pair, no negative eigenvalue, none at λ1 = 0)",
+            cells(f.cells),
+            f.modes
+        )
+    } else if f.windows_proved() {
+        let (a, b, why) = f.open_cell.clone().unwrap_or_default();
+        format!(
+            "first instability not proved: for every λ2 in [0, {to}] the {} lowest eigenvalues stay real, one in each window of λ1 (proved, {}), but that no complex pair or negative eigenvalue enters the disc |λ1| < {radius} is proved on {} of them (from λ2 = {}: {why})",
+            f.modes,
+            cells(f.cells),
+            f.closed,
+            format_args!("{} to {}", x(&a, 8, Round::Down), x(&b, 8, Round::Up)),
+        )
+    } else {
+        format!(
+            "first instability not proved: the proof below the bracket stopped at λ2 = {} ({})",
+            x(&f.reached, 10, Round::Down),
+            f.stopped.as_ref().map(|s| s.to_string()).unwrap_or_default()
+        )
+    })
+}
+
+/// The JSON of the proof below the bracket (`null` when it was not run).
+fn first_json(c: &ScannedCritical) -> Value {
+    let Some(f) = c.first.as_ref() else {
+        return Value::Null;
+    };
+    json!({
+        "to": f.to.to_string(),
+        "reached": f.reached.to_string(),
+        "cells": f.cells,
+        "closed_cells": f.closed,
+        "tries": f.tries,
+        "modes": f.modes,
+        "radius": f.radius.as_ref().map(|r| r.to_string()),
+        "windows_proved": f.windows_proved(),
+        "open_cell": f.open_cell.as_ref().map(|(a, b, why)| json!({"lo": a.to_string(), "hi": b.to_string(), "reason": why})),
+        "stopped": f.stopped.as_ref().map(|s| s.to_string()),
+        "statement": first_statement(c),
+    })
 }
 
 /// The scan route's values and the midpoint of the lower-precision check.
@@ -262,6 +331,8 @@ fn scan_json(input: &InputEcho, c: &ScannedCritical, d: u32, name: &dyn Fn(Param
         "certified": certified,
         "certified_bracket": bracket,
         "certificate": statement,
+        "first_proved": first_proved(c),
+        "first_instability": first_json(c),
         "scan": {"cell": [c.event.lo.to_string(), c.event.hi.to_string()], "evaluations": c.event.evaluations},
         "enclosure_of": "the spectrum is certified at every scan point; the value is the root of h(λ2) = P(u_e)/P''(u_e) on the Taylor model of the true determinant (all tails bounded), refined by the secant method and checked at two precisions; certified_bracket, when present, is proved to hold the coalescence",
     })
@@ -301,6 +372,10 @@ fn scan_text(input: &InputEcho, c: &ScannedCritical, d: u32, name: &dyn Fn(Param
     ));
     s.push_str(&statement);
     s.push('\n');
+    if let Some(first) = first_statement(c) {
+        s.push_str(&first);
+        s.push('\n');
+    }
     s
 }
 

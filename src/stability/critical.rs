@@ -60,6 +60,9 @@ pub struct CriticalOptions {
     pub max_terms: Option<usize>,
     /// Which route [`critical_thrust`] takes.
     pub route: CriticalRoute,
+    /// On the scan route, prove below the bracket that the instability is
+    /// the first (`scan::prove_first_stable`, docs/method.md §6.8).
+    pub prove_first: bool,
 }
 
 /// The two routes to the first critical thrust (docs/method.md §6).
@@ -112,12 +115,13 @@ pub fn critical_thrust(problem: &Problem, o: &CriticalOptions) -> Result<Option<
         }
         CriticalRoute::Scan => {
             check_options(o)?;
-            Ok(super::scan::first_critical_by_scan_capped(
+            Ok(super::scan::first_critical_by_scan_proving(
                 problem,
                 o.modes,
                 &o.max_thrust,
                 o.digits,
                 o.terms_ceiling(),
+                o.prove_first,
             )?
             .map(|c| Critical::Scan(Box::new(c))))
         }
@@ -127,12 +131,13 @@ pub fn critical_thrust(problem: &Problem, o: &CriticalOptions) -> Result<Option<
 impl Default for CriticalOptions {
     /// What `amdm critical` searches by default: 20 digits, 0 < λ2 ≤ 100,
     /// coalescences among the first 3 modes, the route's own term ceiling,
-    /// by the scan route.
+    /// by the scan route, with the proof that it is the first.
     ///
     /// ```
     /// let o = amdm::stability::critical::CriticalOptions::default();
     /// assert_eq!((o.digits, o.modes, o.max_terms, o.terms_ceiling()), (20, 3, None, 1400));
     /// assert_eq!(o.max_thrust, 100);
+    /// assert!(o.prove_first);
     /// ```
     fn default() -> Self {
         CriticalOptions {
@@ -141,6 +146,7 @@ impl Default for CriticalOptions {
             modes: 3,
             max_terms: None,
             route: CriticalRoute::Scan,
+            prove_first: true,
         }
     }
 }

@@ -79,6 +79,7 @@ fn unrefined(problem: &Problem, event: Event, why: AmdmError) -> ScannedCritical
                 .then("; the value printed is the midpoint of the scan's cell, an estimate"),
         }),
         static_instability: None,
+        first: None,
         event,
     }
 }
@@ -102,6 +103,10 @@ pub struct ScannedCritical {
     /// that a negative eigenvalue exists at every thrust of a range, or why
     /// there is none.
     pub static_instability: Option<Result<StaticInstability>>,
+    /// The proof that the instability is the first (docs/method.md §6.8):
+    /// the cells of [0, bracket.lo], when a bracket is proved and the proof
+    /// was asked for.
+    pub first: Option<FirstStability>,
 }
 
 impl ScannedCritical {
@@ -149,10 +154,50 @@ pub fn first_critical_by_scan_capped(
     digits: u32,
     step_terms: usize,
 ) -> Result<Option<ScannedCritical>> {
+    first_critical_by_scan_proving(problem, modes, max_thrust, digits, step_terms, false)
+}
+
+/// [`first_critical_by_scan_capped`], and when `prove_first` and the bracket
+/// is proved, the proof that nothing happens below it
+/// ([`prove_first_stable`] on [0, bracket.lo], docs/method.md §6.8; the field
+/// `first`).
+///
+/// ```no_run
+/// use amdm::boundary::{EndCondition, Problem};
+/// use amdm::model::{Beam, Taper, ThrustModel};
+/// use amdm::stability::scan::first_critical_by_scan_proving;
+/// use rug::Rational;
+/// let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+/// let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free);
+/// let c = first_critical_by_scan_proving(&p, 3, &Rational::from(100), 10, 1000, true).unwrap().unwrap();
+/// assert!(c.first.unwrap().windows_proved());
+/// ```
+///
+/// # Errors
+///
+/// Those of [`first_critical_by_scan`]; a [`crate::certify::Cancellation`]
+/// in effect stops the proof of the first too.
+pub fn first_critical_by_scan_proving(
+    problem: &Problem,
+    modes: usize,
+    max_thrust: &Rational,
+    digits: u32,
+    step_terms: usize,
+    prove_first: bool,
+) -> Result<Option<ScannedCritical>> {
     let Some(event) = first_event(problem, modes, max_thrust, step_terms)? else {
         return Ok(None);
     };
-    finish_critical(problem, modes, event, max_thrust, digits, step_terms)
+    let mut found = finish_critical(problem, modes, event, max_thrust, digits, step_terms)?;
+    if prove_first
+        && let Some(c) = found.as_mut()
+        && let Ok(b) = &c.bracket
+    {
+        // the windows follow the modes asked and the pair that meets
+        let k = modes.max(c.event.positive_position + 1);
+        c.first = Some(prove_first_stable(problem, &b.lo, k, FIRST_TRIES, step_terms)?);
+    }
+    Ok(found)
 }
 
 /// The first critical thrust in the cell [lo, hi] of a grid (a sweep's cell
@@ -198,6 +243,7 @@ fn finish_critical(
             load_factor: problem.beam.load_factor(),
             bracket: Err(not_proved("a divergence from λ2 = 0⁺ has no bracket")),
             static_instability: Some(proof),
+            first: None,
             event,
         }));
     }
@@ -226,5 +272,6 @@ fn finish_critical(
         load_factor: problem.beam.load_factor(),
         bracket,
         static_instability: None,
+        first: None,
     }))
 }

@@ -182,7 +182,8 @@ fn dyadic_between(a: &Rational, b: &Rational) -> Option<Rational> {
 }
 
 fn rational(x: &Float) -> Result<Rational> {
-    x.to_rational().ok_or_else(|| super::not_proved("an eigenvalue is not finite"))
+    x.to_rational()
+        .ok_or_else(|| super::not_proved("an eigenvalue is not finite"))
 }
 
 /// Prove that for every λ2 in [0, to] the `modes` lowest eigenvalues are
@@ -267,6 +268,8 @@ pub fn prove_first_stable(
     };
     let degrees: Vec<Cell<usize>> = (0..=k_modes).map(|_| Cell::new(16)).collect();
     let precs: Vec<Cell<u32>> = (0..=k_modes).map(|_| Cell::new(EDGE_PREC)).collect();
+    // the widest half-cell the circle's model may pass, from the last failure
+    let circle_width: RefCell<Option<Rational>> = RefCell::new(None);
     let mut l = Rational::new();
     let mut width = Rational::from(to >> FIRST_START_OCTAVES);
     let min_width = Rational::from(to >> FIRST_MIN_CELL_BITS);
@@ -283,7 +286,16 @@ pub fn prove_first_stable(
         out.tries += 1;
         let h = Rational::from(&l + &width).min(to.clone());
         let cell = Rational::from(&h - &l);
-        let outcome = match prove_cell(problem, [&l, &h], &spectrum, k_modes, &degrees, &precs, step_terms) {
+        let outcome = match prove_cell(
+            problem,
+            [&l, &h],
+            &spectrum,
+            k_modes,
+            &degrees,
+            &precs,
+            &circle_width,
+            step_terms,
+        ) {
             Ok(o) => o,
             Err(e @ (AmdmError::Cancelled | AmdmError::DeadlinePassed { .. })) => return Err(e),
             Err(why) => {
@@ -292,7 +304,13 @@ pub fn prove_first_stable(
             }
         };
         if std::env::var("AMDM_FIRST_DEBUG").is_ok() {
-            eprintln!("[{:.6e}, {:.6e}] {:?}", Float::with_val(64, &l), Float::with_val(64, &h), outcome);
+            eprintln!(
+                "[{:.6e}, {:.6e}] {:?} {:?}",
+                Float::with_val(64, &l),
+                Float::with_val(64, &h),
+                outcome,
+                std::time::Instant::now()
+            );
         }
         match outcome {
             CellOutcome::Proved(r, circle) => {
@@ -342,7 +360,10 @@ fn edges(a: &[Float], b: &[Float], k: usize) -> std::result::Result<Vec<Rational
         let below = rational(if a[i - 1] > b[i - 1] { &a[i - 1] } else { &b[i - 1] }).map_err(|e| e.to_string())?;
         let above = rational(if a[i] < b[i] { &a[i] } else { &b[i] }).map_err(|e| e.to_string())?;
         out.push(dyadic_between(&below, &above).ok_or_else(|| {
-            format!("eigenvalues {i} and {} at the two ends leave no common gap between them", i + 1)
+            format!(
+                "eigenvalues {i} and {} at the two ends leave no common gap between them",
+                i + 1
+            )
         })?);
     }
     Ok(out)
@@ -357,6 +378,7 @@ fn prove_cell(
     k: usize,
     degrees: &[Cell<usize>],
     precs: &[Cell<u32>],
+    circle_width: &RefCell<Option<Rational>>,
     step_terms: usize,
 ) -> Result<CellOutcome> {
     let mut ends = Vec::with_capacity(2);
@@ -380,17 +402,46 @@ fn prove_cell(
     };
     let c = Rational::from(l + h) / 2u32;
     let w = Rational::from(h - l) / 2u32;
+    if std::env::var("AMDM_FIRST_DEBUG").is_ok() {
+        eprintln!("  spectra {:?}", std::time::Instant::now());
+    }
+    let rigid = zero_root_order(problem, &c, false).min(zero_root_order(problem, l, false));
     // the signs at the edges, each proved over the whole cell, alternate
     let mut last = 0;
     for (i, xi) in x.iter().enumerate() {
+        // the bits D(x_i) loses against the size of its terms: near a root at
+        // distance δ of x_i, D(x_i) is ~δ/x_i (times (δ/x_i)^k for x_0, beside
+        // the rigid-body root; δ² for the edge between a meeting pair)
+        let f = |v: &Float| Float::with_val(64, v).to_f64();
+        let xf = f(&Float::with_val(64, xi));
+        let near = ends
+            .iter()
+            .flatten()
+            .map(|m| (f(m) - xf).abs())
+            .fold(f64::INFINITY, f64::min);
+        let loss = if i == 0 {
+            (rigid as f64 + 1.0) * (f(&Float::with_val(64, &x[1])) / xf).log2()
+        } else {
+            2.0 * (xf / near).log2()
+        };
+        let guess = (EDGE_PREC as f64 + (loss - 16.0).max(0.0)).min(EDGE_PREC_MAX as f64) as u32;
+        precs[i].set(precs[i].get().max(guess.next_multiple_of(64)));
         let s = loop {
             let prec = precs[i].get();
             let e = sign_over_cell(problem, xi, &c, &w, &degrees[i], prec, step_terms)?;
             if e.sign != 0 || !e.limited_by_bound || prec >= EDGE_PREC_MAX {
                 break e.sign;
             }
-            precs[i].set(prec * 2);
+            precs[i].set((prec + prec / 2).next_multiple_of(64).min(EDGE_PREC_MAX));
         };
+        if std::env::var("AMDM_FIRST_DEBUG").is_ok() {
+            eprintln!(
+                "  edge {i} {:.6e} prec {} sign {s} {:?}",
+                Float::with_val(64, xi),
+                precs[i].get(),
+                std::time::Instant::now()
+            );
+        }
         if s == 0 {
             return Ok(CellOutcome::NotProved(format!(
                 "the sign of D at λ1 = {:.8} is not proved over the cell",
@@ -415,24 +466,64 @@ fn prove_cell(
     let rho = Rational::from(&r / &lambda);
     // the order of λ1 = 0 at every λ2 ≠ 0 is zero_root_order's (a structural
     // count); at λ2 = 0 it is at least that, so D/λ1^k is entire throughout
-    let rigid = zero_root_order(problem, &c, false).min(zero_root_order(problem, l, false));
+    // the model's bound grows in proportion to the half-width (its first-order
+    // term, docs/method.md §6.6 step 3): a cell more than twice as wide as
+    // the last failure allows is not tried (an open cell, never a proof)
+    if let Some(most) = circle_width.borrow().as_ref()
+        && w > Rational::from(most * 2u32)
+    {
+        return Ok(CellOutcome::Proved(
+            r.clone(),
+            Err(format!(
+                "the model over a cell grows with its width, and the circle |λ1| = {:.6} needs half-widths below about {:.3e} in λ2",
+                Float::with_val(64, &r),
+                Float::with_val(64, most)
+            )),
+        ));
+    }
     let (det, rem) = match model_over_cell(problem, &lambda, &c, &w, step_terms) {
         Ok(m) => m,
         Err(e @ (AmdmError::Cancelled | AmdmError::DeadlinePassed { .. })) => return Err(e),
         Err(why) => return Ok(CellOutcome::Proved(r.clone(), Err(why.to_string()))),
     };
+    // |P| > E must hold at u = ρ on the real axis first: a cheap exact test
+    // that spares the winding count of a cell far too wide for its model
+    let at_rho = det
+        .coeffs()
+        .iter()
+        .rev()
+        .try_fold(Rational::new(), |acc, c| c.to_rational().map(|c| acc * &rho + c));
+    if at_rho.as_ref().is_none_or(|v| Rational::from(v.abs_ref()) <= rem) {
+        if let Some(v) = &at_rho {
+            *circle_width.borrow_mut() = Some(Rational::from(&w * &Rational::from(v.abs_ref())) / &rem);
+        }
+        return Ok(CellOutcome::Proved(
+            r.clone(),
+            Err(format!(
+                "|D| is not proved above the model's bound {:.3e} on the circle |λ1| = {:.6} over the cell",
+                Float::with_val(64, &rem),
+                Float::with_val(64, &r)
+            )),
+        ));
+    }
     let Some(zeros) = zeros_in_disc(&det, rigid, &rho) else {
-        return Ok(CellOutcome::Proved(r.clone(), Err(format!(
-            "|D| is not proved above the model's bound {:.3e} on the circle |λ1| = {:.6} over the cell",
-            Float::with_val(64, &rem),
-            Float::with_val(64, &r)
-        ))));
+        return Ok(CellOutcome::Proved(
+            r.clone(),
+            Err(format!(
+                "|D| is not proved above the model's bound {:.3e} on the circle |λ1| = {:.6} over the cell",
+                Float::with_val(64, &rem),
+                Float::with_val(64, &r)
+            )),
+        ));
     };
     if zeros != k {
-        return Ok(CellOutcome::Proved(r.clone(), Err(format!(
-            "the disc |λ1| < {:.6} holds {zeros} zeros of D/λ1^{rigid}, not the {k} of the windows",
-            Float::with_val(64, &r)
-        ))));
+        return Ok(CellOutcome::Proved(
+            r.clone(),
+            Err(format!(
+                "the disc |λ1| < {:.6} holds {zeros} zeros of D/λ1^{rigid}, not the {k} of the windows",
+                Float::with_val(64, &r)
+            )),
+        ));
     }
     Ok(CellOutcome::Proved(r, Ok(())))
 }
