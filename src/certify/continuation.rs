@@ -136,12 +136,14 @@ fn end_weights(ring: &TaylorModelRing, h: &Rational, n: usize) -> [Vec<PreparedW
         for _ in 0..d {
             scale *= &inv;
         }
-        (d..n)
+        let weights: Vec<Rational> = (d..n)
             .map(|m| {
                 let falling: u64 = (0..d as u64).map(|i| m as u64 - i).product();
-                ring.prepare(&Rational::from(&scale * falling), false, false)
+                Rational::from(&scale * falling)
             })
-            .collect()
+            .collect();
+        // one denominator for the sum (k^d for h = k/2^b) at high precision
+        ring.prepare_terms(weights.iter().map(|w| (w, false, false)))
     })
 }
 

@@ -265,13 +265,23 @@ impl Block {
     pub fn abs_sum_up(&self) -> Float {
         let mut sum = [0u64; MAX_LIMBS + 2];
         for m in self.mag.chunks(self.limbs) {
+            // the coefficient's own limbs, then its carry rippled up only as
+            // far as it goes (the sum of fewer than 2^64 coefficients fits in
+            // limbs + 1 words, so a carry never leaves the array)
             let mut carry = 0u64;
-            for (k, s) in sum.iter_mut().enumerate() {
-                let x = m.get(k).copied().unwrap_or(0);
+            for (s, &x) in sum.iter_mut().zip(m) {
                 let (a, c1) = s.overflowing_add(x);
                 let (b, c2) = a.overflowing_add(carry);
                 *s = b;
                 carry = u64::from(c1 | c2);
+            }
+            for s in sum[m.len()..].iter_mut() {
+                if carry == 0 {
+                    break;
+                }
+                let (a, c) = s.overflowing_add(carry);
+                *s = a;
+                carry = u64::from(c);
             }
         }
         bound_of_limbs(&sum, self.exp).unwrap_or_else(|| Float::with_val(64, rug::float::Special::Infinity))

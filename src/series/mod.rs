@@ -455,10 +455,7 @@ pub fn extend_taylor_models(
         } else if let Some(lambda1) = ring.fixed_lambda1() {
             fold_fixed_terms(&mut plan, Some(lambda1), None);
         }
-        let weights: Vec<PreparedWeight> = plan
-            .iter()
-            .map(|t| ring.prepare(&t.weight, t.lambda1, t.lambda2))
-            .collect();
+        let weights = ring.prepare_terms(plan.iter().map(|t| (&t.weight, t.lambda1, t.lambda2)));
         for c in solutions.iter_mut() {
             let polys: Vec<&TaylorModel> = plan.iter().map(|t| &c[t.index]).collect();
             let next = ring.combine_prepared(&weights, &polys);

@@ -23,7 +23,7 @@ use super::fixed_point::{self, Block, Scalar};
 use super::{CoefficientRing, Term};
 use rug::float::Round;
 use rug::ops::{AddAssignRound, AssignRound};
-use rug::{Assign, Float, Rational};
+use rug::{Assign, Float, Integer, Rational};
 
 /// Precision of the bounds (they only need to be upper bounds).
 const BOUND_PREC: u32 = 64;
@@ -514,7 +514,7 @@ impl TaylorModelRing {
             (v, a, err)
         };
         let (value, abs_up, value_err) = round(shifted);
-        let centre = unshifted.map(|c| round(&c));
+        let centre = unshifted.as_ref().map(round);
         let fixed = fixed_point::limbs_for(self.prec).and_then(|limbs| {
             let shifted = (Scalar::from_float(&value, limbs)?, value_err);
             let centre = match &centre {
@@ -524,6 +524,9 @@ impl TaylorModelRing {
             Some((shifted, centre))
         });
         let centre_part = centre.map(|(v, a, _)| (v, a));
+        // above the kernel's precisions the exact weight is kept for
+        // [`Self::prepare_terms`], which may put it over a common denominator
+        let exact = fixed.is_none().then(|| (shifted.clone(), unshifted));
         PreparedWeight {
             value,
             abs_up,
@@ -531,6 +534,102 @@ impl TaylorModelRing {
             shift,
             centre_part,
             fixed,
+            exact,
+            integer: None,
+        }
+    }
+
+    /// The weights of one linear combination, as [`Self::prepare`] forms
+    /// each, and, at precisions above the fixed-point kernel's, over one
+    /// common denominator D when D and every numerator N_i = w_i·D are small
+    /// integers (at most a quarter of the working precision's bits).  The
+    /// weights of Eq. M3 are such: p_k/p_0 times ratios of small integers in
+    /// m over the lead (m)(m−1)(m−2)(m−3), and the end sums' m^(d)/h^d have
+    /// the denominator k^d of the step h = k/2^b.  [`Self::combine_prepared`]
+    /// then multiplies each coefficient by the integer N_i, a product of the
+    /// working precision by a few words (`mpfr_mul_z`) instead of one of full
+    /// precision by full precision, and divides each output coefficient once
+    /// by D (docs/method.md §5.1); no weight is rounded.
+    ///
+    /// ```
+    /// use amdm::series::{CoefficientRing, TaylorModelRing};
+    /// use rug::Rational;
+    /// let ring = TaylorModelRing::new(2048, 4, Rational::from(1), Rational::new());
+    /// let one = ring.constant(&Rational::from(1));
+    /// let (third, sixth) = (Rational::from((1, 3)), Rational::from((-1, 6)));
+    /// let w = ring.prepare_terms([(&third, false, false), (&sixth, false, false)]);
+    /// assert!(w.iter().all(|w| w.over_common_denominator()));
+    /// let t = ring.combine_prepared(&w, &[&one, &one]); // 1/3 − 1/6 = 1/6
+    /// let sixth_up = rug::Float::with_val(2048, 1) / 6u32;
+    /// assert_eq!(t.coeffs()[0], sixth_up);
+    /// ```
+    pub fn prepare_terms<'a>(
+        &self,
+        terms: impl IntoIterator<Item = (&'a Rational, bool, bool)>,
+    ) -> Vec<PreparedWeight> {
+        let mut weights: Vec<PreparedWeight> = terms
+            .into_iter()
+            .map(|(w, lambda1, lambda2)| self.prepare(w, lambda1, lambda2))
+            .collect();
+        self.share_denominator(&mut weights);
+        weights
+    }
+
+    /// Put the exact weights over their least common denominator when it
+    /// and the numerators are small ([`Self::prepare_terms`]).
+    fn share_denominator(&self, weights: &mut [PreparedWeight]) {
+        let limit = self.prec / 4;
+        // x = n·2^e/d with n, d odd: the powers of two (the radii Λ of the
+        // certified path are ones) are exponents, not digits
+        let odd = |x: &Integer| -> (Integer, u32) {
+            let z = x.find_one(0).unwrap_or(0);
+            (Integer::from(x >> z), z)
+        };
+        let mut d = Integer::from(1);
+        let mut parts = Vec::with_capacity(weights.len());
+        for w in weights.iter() {
+            let Some((x, _)) = &w.exact else { return };
+            let ((n, a), (dd, b)) = (odd(x.numer()), odd(x.denom()));
+            if dd.significant_bits() > limit {
+                return;
+            }
+            d.lcm_mut(&dd);
+            if d.significant_bits() > limit {
+                return;
+            }
+            let Ok(e) = i32::try_from(i64::from(a) - i64::from(b)) else {
+                return;
+            };
+            parts.push((n, dd, e));
+        }
+        let mut numerators = Vec::with_capacity(weights.len());
+        // the one ratio of every centre part to its weight, if there is one
+        let mut ratio: Option<Option<Rational>> = None;
+        for (w, (n, dd, e)) in weights.iter().zip(parts) {
+            let (x, centre) = w.exact.as_ref().expect("checked above");
+            let n = n * Integer::from(d.div_exact_ref(&dd));
+            if n.significant_bits() > limit {
+                return;
+            }
+            numerators.push((n, e));
+            if let Some(c) = centre {
+                let r = (!x.is_zero()).then(|| Rational::from(c / x));
+                match &ratio {
+                    None => ratio = Some(r),
+                    Some(seen) if *seen != r => ratio = Some(None),
+                    Some(_) => {}
+                }
+            }
+        }
+        let centre_factor = ratio
+            .flatten()
+            .map(|r| Float::with_val(self.prec, &(r / Rational::from(&d))));
+        let shared = std::sync::Arc::new(CommonDenominator {
+            d: exact_float(&d, 0),
+            centre_factor,
+        });
+        for (w, (n, e)) in weights.iter_mut().zip(numerators) {
+            w.integer = Some((exact_float(&n, e), shared.clone()));
         }
     }
 
@@ -558,15 +657,68 @@ impl TaylorModelRing {
         let mut out: Vec<Float> = (0..len).map(|_| Float::new(prec)).collect();
         let mut tmp = Float::new(prec);
         let mut parts = weights.len();
+        // the weights over one shared denominator D (`prepare_terms`): the
+        // exact Σ_i (N_i/D) f_i is formed as (Σ_i N_i f_i)/D, each product by
+        // a small integer and each sum rounded once and one division per
+        // coefficient, 2·parts + 1 roundings where the rounded weights take
+        // 2·parts and theirs: within the factor below either way
+        let common = match weights.first().and_then(|w| w.integer.as_ref()) {
+            Some((_, d))
+                if weights
+                    .iter()
+                    .all(|w| w.integer.as_ref().is_some_and(|(_, e)| std::sync::Arc::ptr_eq(d, e))) =>
+            {
+                Some(d.clone())
+            }
+            _ => None,
+        };
+        // with one ratio r of the centre parts to their weights, T = Σ N_i f_i
+        // over the centred terms (unshifted) adds T·(r/D) at the end: n_c
+        // products and sums, the rounding of r/D, one product and one sum
+        // where the centre parts' own roundings took 3·n_c (all within the
+        // factor below, which allows 4·(2·parts + 4) roundings)
+        let factored = common.as_ref().and_then(|c| c.centre_factor.as_ref());
+        if let Some(c) = &common {
+            let mut centred: Option<Vec<Float>> = factored.map(|_| (0..len).map(|_| Float::new(prec)).collect());
+            for (w, f) in weights.iter().zip(polys) {
+                let n = &w.integer.as_ref().expect("checked above").0;
+                for (o, x) in out[w.shift..].iter_mut().zip(f.coeffs()) {
+                    tmp.assign(x * n);
+                    *o += &tmp;
+                }
+                if let (Some(t), Some(_)) = (centred.as_mut(), &w.centre_part) {
+                    for (o, x) in t.iter_mut().zip(f.coeffs()) {
+                        tmp.assign(x * n);
+                        *o += &tmp;
+                    }
+                }
+            }
+            if c.d != 1 {
+                for o in out.iter_mut() {
+                    *o /= &c.d;
+                }
+            }
+            if let (Some(t), Some(r)) = (centred, factored) {
+                for (o, x) in out.iter_mut().zip(&t) {
+                    tmp.assign(x * r);
+                    *o += &tmp;
+                }
+            }
+        }
         for (w, f) in weights.iter().zip(polys) {
-            for (o, x) in out[w.shift..].iter_mut().zip(f.coeffs()) {
-                // a product and a sum, each rounded once (covered by the factor below);
-                // MPFR's fused multiply-add forms the exact product first and is slower
-                tmp.assign(&w.value * x);
-                *o += &tmp;
+            if common.is_none() {
+                for (o, x) in out[w.shift..].iter_mut().zip(f.coeffs()) {
+                    // a product and a sum, each rounded once (covered by the factor below);
+                    // MPFR's fused multiply-add forms the exact product first and is slower
+                    tmp.assign(&w.value * x);
+                    *o += &tmp;
+                }
             }
             if let Some((v, _)) = &w.centre_part {
                 parts += 1;
+                if factored.is_some() {
+                    continue;
+                }
                 for (o, x) in out.iter_mut().zip(f.coeffs()) {
                     tmp.assign(v * x);
                     *o += &tmp;
@@ -701,6 +853,51 @@ pub struct PreparedWeight {
     /// of its rounding from the exact weight, when the working precision fits
     /// the fixed-point kernel.
     fixed: Option<FixedWeight>,
+    /// The exact weight whose rounding is `value` and the exact centre part,
+    /// above the kernel's precisions ([`TaylorModelRing::prepare_terms`]).
+    exact: Option<(Rational, Option<Rational>)>,
+    /// N·2^e, an MPFR number of exactly N's bits, with N·2^e/D the exact
+    /// weight, and the odd D shared by the weights of one combination
+    /// ([`TaylorModelRing::prepare_terms`]).
+    integer: Option<(Float, std::sync::Arc<CommonDenominator>)>,
+}
+
+/// The denominator D shared by the weights of one combination, and, when
+/// every centre part is the same multiple r of its weight (r = λ*/Λ on a
+/// disc about λ*), r/D rounded to the working precision: the centre parts
+/// then sum as r·Σ_i (N_i/D) f_i, one full product per coefficient.
+#[derive(Debug)]
+struct CommonDenominator {
+    /// D, exactly (as many bits as it has).
+    d: Float,
+    centre_factor: Option<Float>,
+}
+
+/// n·2^e exactly, in as many bits as n has (a product by it costs MPFR a
+/// few words per limb of the other operand).
+fn exact_float(n: &Integer, e: i32) -> Float {
+    let mut f = Float::with_val(n.significant_bits().max(1), n);
+    f <<= e;
+    f
+}
+
+impl PreparedWeight {
+    /// Whether the weight is an integer over a denominator shared with the
+    /// other weights it was prepared with ([`TaylorModelRing::prepare_terms`]).
+    ///
+    /// ```
+    /// use amdm::series::TaylorModelRing;
+    /// use rug::Rational;
+    /// let (x, y) = (Rational::from((2, 3)), Rational::from(5));
+    /// // at 128 bits the fixed-point kernel rounds the weights instead
+    /// let kernel = TaylorModelRing::new(128, 4, Rational::from(1), Rational::new());
+    /// assert!(!kernel.prepare_terms([(&x, false, false), (&y, true, false)])[0].over_common_denominator());
+    /// let mpfr = TaylorModelRing::new(1536, 4, Rational::from(1), Rational::new());
+    /// assert!(mpfr.prepare_terms([(&x, false, false), (&y, true, false)])[1].over_common_denominator());
+    /// ```
+    pub fn over_common_denominator(&self) -> bool {
+        self.integer.is_some()
+    }
 }
 
 impl CoefficientRing for TaylorModelRing {
@@ -720,10 +917,7 @@ impl CoefficientRing for TaylorModelRing {
     }
 
     fn combine(&self, terms: &[Term<'_, TaylorModel>]) -> TaylorModel {
-        let weights: Vec<PreparedWeight> = terms
-            .iter()
-            .map(|t| self.prepare(&t.weight, t.lambda1, t.lambda2))
-            .collect();
+        let weights = self.prepare_terms(terms.iter().map(|t| (&t.weight, t.lambda1, t.lambda2)));
         let polys: Vec<&TaylorModel> = terms.iter().map(|t| t.poly).collect();
         self.combine_prepared(&weights, &polys)
     }
@@ -857,6 +1051,119 @@ mod tests {
         // (to the rounding of the bounds themselves, 2^-60 of them)
         let slack = Float::with_val(64, mpfr.remainder() * (1 + Float::with_val(64, -60).exp2()));
         assert!(*a.remainder() <= slack, "{} > {}", a.remainder(), mpfr.remainder());
+    }
+
+    #[test]
+    fn weights_over_a_common_denominator_enclose_the_exact_sum() {
+        // at 1536 bits (above the kernel) the weights 5/12, −7/18 and 11/30
+        // (λ1 terms on |λ1| ≤ 2^-3) share D = 180; the sum of the operands'
+        // exact coefficients times the exact weights, written out here, lies
+        // within the remainder, and rounding each weight instead gives the
+        // same polynomial to the working precision
+        let prec = 1536;
+        let ring = TaylorModelRing::new(prec, 4, Rational::from((1, 8)), Rational::new());
+        let q = |n: i32, d: u32| Float::with_val(prec, n) / d;
+        let f = TaylorModel::new(vec![q(1, 3), q(-2, 7), q(5, 11)], &Float::with_val(64, 1e-300));
+        let g = TaylorModel::new(vec![q(-9, 13), q(4, 17)], &Float::new(64));
+        let terms = [
+            (Rational::from((5, 12)), false),
+            (Rational::from((-7, 18)), true),
+            (Rational::from((11, 30)), false),
+        ];
+        let shared = ring.prepare_terms(terms.iter().map(|(w, l1)| (w, *l1, false)));
+        assert!(shared.iter().all(PreparedWeight::over_common_denominator));
+        let polys = [&f, &g, &g];
+        let h = ring.combine_prepared(&shared, &polys);
+        let mut exact = vec![Rational::new(); 4];
+        for ((w, l1), p) in terms.iter().zip(polys) {
+            let scaled = if *l1 { Rational::from(w / 8u32) } else { w.clone() };
+            for (k, c) in p.coeffs().iter().enumerate() {
+                exact[k + usize::from(*l1)] += Rational::from(&scaled * &c.to_rational().unwrap());
+            }
+        }
+        let gap: Rational = h
+            .coeffs()
+            .iter()
+            .zip(&exact)
+            .map(|(c, x)| Rational::from(&c.to_rational().unwrap() - x).abs())
+            .sum();
+        assert!(gap > 0, "the division by 180 rounds");
+        assert!(gap <= h.remainder().to_rational().unwrap(), "{gap}");
+        // the remainder is the operand's 1e-300 carried and the rounding
+        // allowance, not more
+        assert!(*h.remainder() < 1e-300);
+        let rounded: Vec<PreparedWeight> = terms.iter().map(|(w, l1)| ring.prepare(w, *l1, false)).collect();
+        assert!(!rounded.iter().any(PreparedWeight::over_common_denominator));
+        let r = ring.combine_prepared(&rounded, &polys);
+        let apart: Rational = h
+            .coeffs()
+            .iter()
+            .zip(r.coeffs())
+            .map(|(a, b)| Rational::from(&a.to_rational().unwrap() - &b.to_rational().unwrap()).abs())
+            .sum();
+        assert!(
+            apart
+                <= Float::with_val(64, h.remainder() + r.remainder())
+                    .to_rational()
+                    .unwrap()
+        );
+        assert!(h.remainder() <= r.remainder());
+    }
+
+    #[test]
+    fn centre_parts_factored_over_the_common_denominator_enclose_the_exact_sum() {
+        // λ1 = λ* + Λu with λ* = 1000/3 + 2^-700, Λ = 2^-600: the λ1 terms'
+        // centre parts are (λ*/Λ)·(N_i/D)·f_i, summed once and multiplied by
+        // λ*/(Λ D); the result against the exact sum written out here
+        let prec = 1536;
+        let centre = Rational::from((1000, 3)) + (Rational::from(1) >> 700u32);
+        let scale = Rational::from(1) >> 600u32;
+        let ring = TaylorModelRing::new(prec, 3, scale.clone(), Rational::new()).with_lambda1_centre(centre.clone());
+        let q = |n: i32, d: u32| Float::with_val(prec, n) / d;
+        let f = TaylorModel::new(vec![q(1, 3), q(-2, 7), q(5, 11)], &Float::new(64));
+        let g = TaylorModel::new(vec![q(-9, 13), q(4, 17)], &Float::new(64));
+        let terms = [
+            (Rational::from((5, 12)), true),
+            (Rational::from((-7, 18)), true),
+            (Rational::from((11, 30)), false),
+        ];
+        let w = ring.prepare_terms(terms.iter().map(|(w, l1)| (w, *l1, false)));
+        let shared = &w[0].integer.as_ref().expect("over D").2;
+        assert!(shared.centre_factor.is_some(), "one ratio λ*/Λ");
+        let polys = [&f, &g, &g];
+        let h = ring.combine_prepared(&w, &polys);
+        let mut exact = vec![Rational::new(); 4];
+        for ((w, l1), p) in terms.iter().zip(polys) {
+            for (k, c) in p.coeffs().iter().enumerate() {
+                let x = Rational::from(w * &c.to_rational().unwrap());
+                if *l1 {
+                    exact[k] += Rational::from(&x * &centre);
+                    exact[k + 1] += x * &scale;
+                } else {
+                    exact[k] += x;
+                }
+            }
+        }
+        let gap: Rational = h
+            .coeffs()
+            .iter()
+            .zip(&exact)
+            .map(|(c, x)| Rational::from(&c.to_rational().unwrap() - x).abs())
+            .sum();
+        let rem = h.remainder().to_rational().unwrap();
+        assert!(gap > 0 && gap <= rem, "{gap} > {rem}");
+        // no wider than the rounded weights' remainder
+        let rounded: Vec<PreparedWeight> = terms.iter().map(|(w, l1)| ring.prepare(w, *l1, false)).collect();
+        assert!(h.remainder() <= ring.combine_prepared(&rounded, &polys).remainder());
+    }
+
+    #[test]
+    fn numerators_past_a_quarter_of_the_precision_keep_the_rounded_weights() {
+        let ring = TaylorModelRing::new(1536, 4, Rational::from(1), Rational::new());
+        let big = Rational::from((Integer::from(Integer::u_pow_u(3, 300)), Integer::from(7)));
+        let small = Rational::from((1, 3));
+        let w = ring.prepare_terms([(&big, false, false), (&small, false, false)]);
+        assert!(!w.iter().any(PreparedWeight::over_common_denominator));
     }
 
     #[test]
