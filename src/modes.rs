@@ -45,12 +45,12 @@ use crate::poly::{QPoly, QTerm};
 use crate::roots::RootBounds;
 use crate::series::{AtLambda, taylor_coefficients, values_at_one};
 use crate::truncated::Solution;
+pub use distance::{DISTANCE_GUARD_DIGITS, DistanceUnproved, NormalisedPiece, ShapeDistance, shape_distance};
 pub use modal::{
     EIGENVALUE_GUARD_DIGITS, LeftEigenvectors, MAX_EXTRA_STATIONS, MAX_MODAL_DIGITS, ModalMode, ModalRequest, ModalSet,
     ModalStop, modal_certify_options, modal_data, modal_data_of_beams, modal_mode, modal_stations, normalisation_named,
     select_stations, station_at,
 };
-pub use distance::{DISTANCE_GUARD_DIGITS, DistanceUnproved, NormalisedPiece, ShapeDistance, shape_distance};
 pub use piecewise::{PiecewiseResiduals, PiecewiseShape, ShapePiece, certified_piecewise_shape};
 use request::certified_mode;
 pub use request::{CertifiedShape, ShapeError, ShapeRequest, certified_shape, estimate_missing, shape_is_piecewise};

@@ -3,7 +3,7 @@
 //! half-written left behind).
 
 mod common;
-use common::cli::{amdm, entries, refused, scratch};
+use common::cli::{amdm, entries, json, refused, scratch};
 
 /// The uniform cantilever (clamped at η = 0, free at η = 1).
 const CANTILEVER: [&str; 6] = ["--taper", "uniform", "--left", "clamped", "--right", "free"];
@@ -271,12 +271,27 @@ fn mode_json_carries_a_proved_distance_to_the_true_shape() {
     for j in 0..=100 {
         let e = f64::from(j) / 100.0;
         let p = c.iter().rev().fold(0.0, |acc, a| acc * e + a);
-        let dp = c.iter().enumerate().skip(1).rev().fold(0.0, |acc, (m, a)| acc * e + m as f64 * a);
-        assert!((p - w(e) / nose).abs() <= delta[0] + 1e-12, "η = {e}: {p} against {}", w(e) / nose);
-        assert!((dp - dw(e) / nose).abs() <= delta[1] + 1e-11, "η = {e}: {dp} against {}", dw(e) / nose);
+        let dp = c
+            .iter()
+            .enumerate()
+            .skip(1)
+            .rev()
+            .fold(0.0, |acc, (m, a)| acc * e + m as f64 * a);
+        assert!(
+            (p - w(e) / nose).abs() <= delta[0] + 1e-12,
+            "η = {e}: {p} against {}",
+            w(e) / nose
+        );
+        assert!(
+            (dp - dw(e) / nose).abs() <= delta[1] + 1e-11,
+            "η = {e}: {dp} against {}",
+            dw(e) / nose
+        );
     }
     assert!(delta.iter().all(|d| *d < 1e-8), "{delta:?}");
-    let v = json(&["mode", "--taper", "cone", "--beta", "0.99", "--mode", "1", "--export", "json", "--digits", "10"]);
+    let v = json(&[
+        "mode", "--taper", "cone", "--beta", "0.99", "--mode", "1", "--export", "json", "--digits", "10",
+    ]);
     let d = &v["true_distance"];
     assert_eq!(d["distance_proved"], false);
     assert!(d["reason"].as_str().unwrap().contains("tip"), "{d}");

@@ -122,11 +122,7 @@ fn assert_within(d: &PieceDistance, gap: &[Float; 4], size: &[Float; 4], rel: f6
             d.parts
         );
         let limit = Float::with_val(64, size[k].clone().max(&Float::with_val(64, 1))) * rel;
-        assert!(
-            d.bound[k] <= limit,
-            "{what}, k = {k}: δ = {} above {limit}",
-            d.bound[k]
-        );
+        assert!(d.bound[k] <= limit, "{what}, k = {k}: δ = {} above {limit}", d.bound[k]);
     }
 }
 
@@ -157,8 +153,11 @@ fn free_free_export_is_within_its_distance_of_the_closed_form() {
                 let c: Vec<Float> = piece.decimals.iter().map(|s| read(s)).collect();
                 let (gap, size) = worst_on_piece(&c, &piece.piece.start, &piece.piece.end, 200, &w);
                 let what = format!("free–free mode {} at {digits} digits", i + 1);
-                eprintln!("{what}: gap {gap:?} size {size:?} bound {:?} parts {:?}", bound.bound, bound.parts);
-            assert_within(bound, &gap, &size, 10f64.powi(3 - digits as i32), &what);
+                eprintln!(
+                    "{what}: gap {gap:?} size {size:?} bound {:?} parts {:?}",
+                    bound.bound, bound.parts
+                );
+                assert_within(bound, &gap, &size, 10f64.powi(3 - digits as i32), &what);
             }
         }
     }
@@ -213,7 +212,10 @@ fn tip_mass_cantilever_pieces_are_within_their_distance_of_the_closed_form() {
             let c: Vec<Float> = piece.decimals.iter().map(|s| read(s)).collect();
             let (gap, size) = worst_on_piece(&c, &piece.piece.start, &piece.piece.end, 40, &w);
             let what = format!("tip-mass cantilever mode {}", i + 1);
-            eprintln!("{what}: gap {gap:?} size {size:?} bound {:?} parts {:?}", bound.bound, bound.parts);
+            eprintln!(
+                "{what}: gap {gap:?} size {size:?} bound {:?} parts {:?}",
+                bound.bound, bound.parts
+            );
             assert_within(bound, &gap, &size, 10f64.powi(3 - digits as i32), &what);
         }
     }
@@ -333,10 +335,19 @@ fn a_coarse_truncation_is_covered_by_the_tail_part() {
         let c: Vec<Float> = piece.coefficients.iter().map(|r| Float::with_val(PREC, r)).collect();
         let (gap, size) = worst_on_piece(&c, &piece.start, &piece.end, 40, &w);
         for k in 0..4 {
-            assert!(gap[k] <= bound.bound[k], "k = {k}: {} above δ = {}", gap[k], bound.bound[k]);
+            assert!(
+                gap[k] <= bound.bound[k],
+                "k = {k}: {} above δ = {}",
+                gap[k],
+                bound.bound[k]
+            );
         }
         // the value to (x/32)^8/8! or so, with room
-        assert!(bound.bound[0] <= 1e-9 * size[0].to_f64().max(1.0), "δ0 = {}", bound.bound[0]);
+        assert!(
+            bound.bound[0] <= 1e-9 * size[0].to_f64().max(1.0),
+            "δ0 = {}",
+            bound.bound[0]
+        );
         let without = Float::with_val(64, &bound.parts.series[0] + &bound.parts.spread[0]);
         if gap[0] > without {
             tail_needed += 1;

@@ -452,6 +452,9 @@ pub fn flight(
             digits,
             max_thrust: parse_rational(&max_thrust, Parameter::MaxThrust).map_err(e)?,
             max_terms: Some(options.max_terms),
+            // a margin per state; the proof below each bracket (docs/method.md
+            // §6.8) is `critical`'s
+            prove_first: false,
             ..CriticalOptions::default()
         };
         amdm::stability::critical::check_options(&o).map_err(e)?;

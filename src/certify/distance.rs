@@ -210,9 +210,12 @@ fn fold_terms(step: &StoredStep, kept: usize) -> StoredStep {
     let kept = kept.min(n);
     let tails: [[Float; 4]; 2] = std::array::from_fn(|a| {
         std::array::from_fn(|d| {
-            step.coeffs[a][kept..].iter().enumerate().fold(step.tails[a][d].clone(), |acc, (j, c)| {
-                bound_add(&acc, &bound_mul(&falling_factorial(kept + j, d), &c.sup_bound()))
-            })
+            step.coeffs[a][kept..]
+                .iter()
+                .enumerate()
+                .fold(step.tails[a][d].clone(), |acc, (j, c)| {
+                    bound_add(&acc, &bound_mul(&falling_factorial(kept + j, d), &c.sup_bound()))
+                })
         })
     });
     StoredStep {
@@ -270,7 +273,10 @@ fn series_part(exported: &[Rational], truth: &[Enclosure], d: usize) -> Float {
         let mid = truth
             .get(m)
             .map_or_else(Rational::new, |e| e.midpoint().to_rational().expect("finite"));
-        bound_add(&acc, &bound_mul(&falling_factorial(m, d), &bound_of(&Rational::from(p - &mid).abs())))
+        bound_add(
+            &acc,
+            &bound_mul(&falling_factorial(m, d), &bound_of(&Rational::from(p - &mid).abs())),
+        )
     })
 }
 
@@ -288,7 +294,10 @@ fn spread_part(truth: &[Enclosure], d: usize) -> Float {
 /// (sup|v_0| T_{0,d} + sup|v_1| T_{1,d}) / min|N|, rounded up: the d-th
 /// s-derivative of the true eigenfunction's series tail on the step.
 fn tail_part(weights: &[Float; 2], tails: &[[Float; 4]; 2], norm_min: &Float, d: usize) -> Float {
-    let sum = bound_add(&bound_mul(&weights[0], &tails[0][d]), &bound_mul(&weights[1], &tails[1][d]));
+    let sum = bound_add(
+        &bound_mul(&weights[0], &tails[0][d]),
+        &bound_mul(&weights[1], &tails[1][d]),
+    );
     Float::with_val_round(64, &sum / norm_min, Round::Up).0
 }
 
@@ -321,10 +330,7 @@ impl PieceDistance {
     /// One step's parts: the piece's bound is the largest step's sum.
     fn take(&mut self, parts: &DistanceParts) {
         for d in 0..4 {
-            let sum = bound_add(
-                &bound_add(&parts.series[d], &parts.spread[d]),
-                &parts.tail[d],
-            );
+            let sum = bound_add(&bound_add(&parts.series[d], &parts.spread[d]), &parts.tail[d]);
             raise(&mut self.bound[d], &sum);
             raise(&mut self.parts.series[d], &parts.series[d]);
             raise(&mut self.parts.spread[d], &parts.spread[d]);

@@ -325,7 +325,10 @@ impl std::fmt::Display for EigenfunctionStop {
                 )
             }
             EigenfunctionStop::PiecesDoNotCoverBeam => {
-                write!(f, "the exported pieces do not run from η = 0 to η = 1 one after another")
+                write!(
+                    f,
+                    "the exported pieces do not run from η = 0 to η = 1 one after another"
+                )
             }
             EigenfunctionStop::StationOutsideBeam(at) => {
                 write!(

@@ -120,6 +120,9 @@ pub(crate) fn run(a: &FlightArgs) -> Result<()> {
             digits: a.digits,
             max_thrust,
             max_terms: Some(a.max_terms),
+            // a margin per state; the proof below each bracket (docs/method.md
+            // §6.8) is `critical`'s
+            prove_first: false,
             ..CriticalOptions::default()
         };
         check_options(&o)?;

@@ -9,12 +9,12 @@ use amdm::error::{AmdmError, Parameter};
 use amdm::model::NamedStation;
 use amdm::modes::{ModalRequest, modal_certify_options, modal_mode};
 use amdm::modes::{ShapeError, ShapeRequest, certified_shape, check_samples, shape_distance, shape_is_piecewise};
-use amdm::report::mode_pieces::distance_json;
 use amdm::report::files::OutputFile;
 use amdm::report::modal::mode_csv_si;
 use amdm::report::mode::{
     certified_shape_figure, certified_shape_json, certified_shape_summary, mode_csv, si_shape_figure,
 };
+use amdm::report::mode_pieces::distance_json;
 use amdm::report::plot::ImageFormat;
 use amdm::truncated;
 use amdm::vehicle::{Reference, Units};

@@ -260,7 +260,7 @@ fn first_statement(c: &ScannedCritical) -> Option<String> {
     } else if f.windows_proved() {
         let (a, b, why) = f.open_cell.clone().unwrap_or_default();
         format!(
-            "first instability not proved: for every λ2 in [0, {to}] the {} lowest eigenvalues stay real, one in each window of λ1 (proved, {}), but that no complex pair or negative eigenvalue enters the disc |λ1| < {radius} is proved on {} of them (from λ2 = {}: {why})",
+            "first instability not proved: for every λ2 in [0, {to}] each of {} windows of λ1 holds a real eigenvalue (proved, {}), but that no complex pair or negative eigenvalue enters the disc |λ1| < {radius} is proved on {} of them (from λ2 = {}: {why})",
             f.modes,
             cells(f.cells),
             f.closed,

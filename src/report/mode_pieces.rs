@@ -202,7 +202,9 @@ pub fn distance_json(d: &ShapeDistance) -> Value {
         Err(why) => {
             v["distance_proved"] = json!(false);
             v["reason"] = json!(format!("not proved: {why}"));
-            v["meaning"] = json!("the shape above divided by its value at the normalising station; no distance to the true eigenfunction is proved (see reason)");
+            v["meaning"] = json!(
+                "the shape above divided by its value at the normalising station; no distance to the true eigenfunction is proved (see reason)"
+            );
         }
     }
     v

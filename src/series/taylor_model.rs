@@ -1128,7 +1128,7 @@ mod tests {
             (Rational::from((11, 30)), false),
         ];
         let w = ring.prepare_terms(terms.iter().map(|(w, l1)| (w, *l1, false)));
-        let shared = &w[0].integer.as_ref().expect("over D").2;
+        let shared = &w[0].integer.as_ref().expect("over D").1;
         assert!(shared.centre_factor.is_some(), "one ratio λ*/Λ");
         let polys = [&f, &g, &g];
         let h = ring.combine_prepared(&w, &polys);
