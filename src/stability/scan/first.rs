@@ -303,15 +303,6 @@ pub fn prove_first_stable(
                 return Ok(out);
             }
         };
-        if std::env::var("AMDM_FIRST_DEBUG").is_ok() {
-            eprintln!(
-                "[{:.6e}, {:.6e}] {:?} {:?}",
-                Float::with_val(64, &l),
-                Float::with_val(64, &h),
-                outcome,
-                std::time::Instant::now()
-            );
-        }
         match outcome {
             CellOutcome::Proved(r, circle) => {
                 out.cells += 1;
@@ -402,9 +393,6 @@ fn prove_cell(
     };
     let c = Rational::from(l + h) / 2u32;
     let w = Rational::from(h - l) / 2u32;
-    if std::env::var("AMDM_FIRST_DEBUG").is_ok() {
-        eprintln!("  spectra {:?}", std::time::Instant::now());
-    }
     let rigid = zero_root_order(problem, &c, false).min(zero_root_order(problem, l, false));
     // the signs at the edges, each proved over the whole cell, alternate
     let mut last = 0;
@@ -434,14 +422,6 @@ fn prove_cell(
             }
             precs[i].set((prec + prec / 2).next_multiple_of(64).min(EDGE_PREC_MAX));
         };
-        if std::env::var("AMDM_FIRST_DEBUG").is_ok() {
-            eprintln!(
-                "  edge {i} {:.6e} prec {} sign {s} {:?}",
-                Float::with_val(64, xi),
-                precs[i].get(),
-                std::time::Instant::now()
-            );
-        }
         if s == 0 {
             return Ok(CellOutcome::NotProved(format!(
                 "the sign of D at λ1 = {:.8} is not proved over the cell",
@@ -526,4 +506,56 @@ fn prove_cell(
         ));
     }
     Ok(CellOutcome::Proved(r, Ok(())))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::boundary::EndCondition;
+    use crate::model::{Beam, Taper, ThrustModel};
+
+    fn uniform() -> Problem {
+        let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
+        Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free)
+    }
+
+    fn cell(spectrum: &dyn Fn(&Rational) -> Result<EndSpectrum>, k: usize) -> CellOutcome {
+        let degrees: Vec<Cell<usize>> = (0..=k).map(|_| Cell::new(16)).collect();
+        let precs: Vec<Cell<u32>> = (0..=k).map(|_| Cell::new(EDGE_PREC)).collect();
+        let (l, h) = (Rational::new(), Rational::from(1));
+        prove_cell(
+            &uniform(),
+            [&l, &h],
+            spectrum,
+            k,
+            &degrees,
+            &precs,
+            &RefCell::new(None),
+            1000,
+        )
+        .unwrap()
+    }
+
+    /// The spectra only choose the edges: wrong ones (eigenvalues 100, 200,
+    /// 300 where the uniform free–free beam has β⁴ = 500.6, 3803.5, 14617.3)
+    /// put every edge below the first true eigenvalue, D has one sign at all
+    /// of them, and the cell must not be proved.
+    #[test]
+    fn wrong_spectra_cannot_prove_a_cell() {
+        let f = |v: u32| Float::with_val(64, v);
+        let wrong = |_: &Rational| Ok(EndSpectrum::Stable(vec![f(100), f(200), f(300)]));
+        match cell(&wrong, 2) {
+            CellOutcome::NotProved(why) => assert!(why.contains("one sign"), "{why}"),
+            other => panic!("{other:?}"),
+        }
+    }
+
+    /// The true spectra at both ends (the closed form's β⁴ of
+    /// cos β cosh β = 1 shift little over λ2 ∈ [0, 1]) prove the windows.
+    #[test]
+    fn true_spectra_prove_the_cells_windows() {
+        let f = |v: f64| Float::with_val(64, v);
+        let near = |_: &Rational| Ok(EndSpectrum::Stable(vec![f(500.56), f(3803.5), f(14617.3)]));
+        assert!(matches!(cell(&near, 2), CellOutcome::Proved(..)));
+    }
 }
