@@ -505,7 +505,7 @@ fn jumps_of(beam: &Beam, adjoint: bool) -> Vec<Option<Jump>> {
 /// (z = φ, θ = φ′) leave every attachment force zero.
 fn jumps_with(beam: &Beam, adjoint: bool, sprung: bool) -> Vec<Option<Jump>> {
     if beam.motion().order() == Order::Second {
-        return second_order_jumps(beam);
+        return second_order_jumps(beam, sprung);
     }
     beam.stations()
         .iter()
@@ -590,6 +590,9 @@ pub fn sprung_borders(beam: &Beam) -> Vec<SprungBorder> {
                 .iter()
                 .position(|st| st.at == s.at)
                 .expect("a sprung attachment's station is a cut");
+            if beam.motion().order() == Order::Second {
+                return second_order_border(beam, station, s);
+            }
             let (_, after) = side_values(beam, station);
             // [M] and [S] of the unit unknown, each c + c₁ λ1
             let (moment, shear, coupling, own) = match &s.kind {
@@ -645,18 +648,58 @@ pub fn sprung_borders(beam: &Beam) -> Vec<SprungBorder> {
         .collect()
 }
 
+/// The border of a sprung mass on a second-order beam (docs/method.md
+/// §8.5): the spring k pulls the bar by k(u − z) at η_j, so the unit z makes
+/// the force p u′ jump by −k (v_j starts with u = 0, u′ = −k/p⁺), and the
+/// mass's equation m z̈ = k(u − z) reads (k − λ1 m) z − k u = 0.  Callers
+/// refuse pivoting bodies on second-order beams ([`Beam::with_sprung`]).
+fn second_order_border(beam: &Beam, station: usize, s: &crate::model::SprungAttachment) -> SprungBorder {
+    let SprungKind::Translational { k } = &s.kind else {
+        unreachable!("Beam::with_sprung refuses a pivoting body on a second-order beam")
+    };
+    let at = &beam.stations()[station].at;
+    // the stiffness just past the station (the last piece's at η = 1, as
+    // second_order_jumps writes the end)
+    let piece = station.min(beam.pieces().len() - 1);
+    let after = poly_eval(&beam.pieces()[piece].stiffness, at);
+    let z = LinearInLambda::default;
+    let c = LinearInLambda::constant;
+    SprungBorder {
+        station,
+        start: [z(), c(-Rational::from(k / &after)), z(), z()],
+        coupling: [c(k.clone()), z()],
+        own: LinearInLambda {
+            constant: k.clone(),
+            lambda1: -s.mass.clone(),
+            lambda2: Rational::new(),
+        },
+    }
+}
+
 /// The jumps of a second-order beam (docs/method.md §8.3): u is continuous
 /// and the force p u′ jumps by (k − λ1 m) u at a station with a lumped mass
 /// (or polar inertia) m and a spring k to ground, so
 /// u′⁺ = (p⁻ u′⁻ + (k − λ1 m) u)/p⁺.  Rows 2 and 3 are zero: a second-order
 /// state carries only (u, u′), and each step recomputes the rest from them.
 /// The problem is self-adjoint, so the adjoint jumps are the same.
-fn second_order_jumps(beam: &Beam) -> Vec<Option<Jump>> {
+///
+/// With `sprung`, a sprung mass's axial spring pulls the bar by k u at its
+/// station, as a spring to ground would (its −k z part is the attachment's
+/// own column, docs/method.md §8.5).
+fn second_order_jumps(beam: &Beam, sprung: bool) -> Vec<Option<Jump>> {
     let pieces = beam.pieces().len();
     beam.stations()
         .iter()
         .enumerate()
         .map(|(i, st)| {
+            let mut st = st.clone();
+            if sprung {
+                for s in beam.sprung().iter().filter(|s| s.at == st.at) {
+                    if let SprungKind::Translational { k } = &s.kind {
+                        st.kt += k;
+                    }
+                }
+            }
             let after = (i < pieces).then(|| poly_eval(&beam.pieces()[i].stiffness, &st.at));
             let before = (i > 0).then(|| poly_eval(&beam.pieces()[i - 1].stiffness, &st.at));
             // outside the beam the force is p u′ with the inside's p (the end
@@ -1055,6 +1098,8 @@ pub fn square_determinant<R: CoefficientRing>(ring: &R, matrix: &[Vec<Option<R::
     // popcount(mask) columns
     let mut minors: Vec<Option<R::Poly>> = vec![None; 1 << n];
     minors[0] = Some(ring.constant(&Rational::from(1)));
+    // k is the column of the Laplace expansion, not an index into one slice
+    #[allow(clippy::needless_range_loop)]
     for k in 0..n {
         let mut next: Vec<Option<R::Poly>> = vec![None; 1 << n];
         for mask in 0..(1usize << n) {
@@ -1068,7 +1113,7 @@ pub fn square_determinant<R: CoefficientRing>(ring: &R, matrix: &[Vec<Option<R::
                 };
                 // r is the i-th row of the mask; it sits in the last column k
                 let i = (mask & ((1 << r) - 1)).count_ones() as usize;
-                let sign = if (i + k) % 2 == 0 { 1 } else { -1 };
+                let sign = if (i + k).is_multiple_of(2) { 1 } else { -1 };
                 products.push((sign, ring.mul(a, minor)));
             }
             if !products.is_empty() {

@@ -500,7 +500,7 @@ impl SprungAttachment {
             }
             SprungKind::Pivoting { cg_offset, .. } => {
                 let cg = Rational::from(&self.at + cg_offset);
-                if cg < 0 || cg > 1 {
+                if !(0..=1).contains(&cg) {
                     return bad(format!(
                         "cg_offset {cg_offset} puts the centre of mass at η = {cg}, outside the vehicle [0, 1]"
                     ));
@@ -971,13 +971,14 @@ impl Beam {
     /// The same beam with the sprung attachments `sprung` (docs/method.md
     /// §7.6), replacing any it had: each is checked
     /// ([`SprungAttachment::check`]) and its station becomes a cut, so the
-    /// continuation stops there.  Bending only.
+    /// continuation stops there.  On a beam read for axial motion a sprung
+    /// mass moves along the axis on its spring (docs/method.md §8.5).
     ///
     /// # Errors
     ///
     /// [`AmdmError::Description`] at `attachment` for data that fail the
-    /// check, for more than [`crate::limits::MAX_SPRUNG_ATTACHMENTS`], or on
-    /// a beam read for axial or torsional motion.
+    /// check, for more than [`crate::limits::MAX_SPRUNG_ATTACHMENTS`], or for
+    /// a pivoting body on a beam read for axial or torsional motion.
     pub fn with_sprung(&self, sprung: Vec<SprungAttachment>) -> Result<Beam> {
         if sprung.len() > crate::limits::MAX_SPRUNG_ATTACHMENTS {
             return Err(AmdmError::description_too_large(
@@ -988,11 +989,15 @@ impl Beam {
                 ),
             ));
         }
-        if !sprung.is_empty() && self.motion.order() == Order::Second {
+        // a second-order beam carries sprung masses on their axial springs
+        // (docs/method.md §8.5); a pivoting body has no second-order own
+        // coordinate (its pivot moves it axially: a point mass there)
+        if self.motion.order() == Order::Second && sprung.iter().any(|s| matches!(s.kind, SprungKind::Pivoting { .. }))
+        {
             return Err(AmdmError::description(
                 "attachment",
                 format!(
-                    "sprung attachments are solved for bending only, not {} motion",
+                    "a body on its pivot (pivot_kr) is solved for bending only, not {} motion",
                     self.motion.name()
                 ),
             ));

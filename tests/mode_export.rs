@@ -246,8 +246,8 @@ fn a_wide_enclosure_is_covered_by_the_spread_part() {
     let x = uniform_roots(UniformEnds::FreeFree, 1, PREC).remove(0);
     let lambda = lambda_of(&x);
     let eps = Rational::from((11, 1u64 << 18));
-    let lo = Rational::from(&lambda - Rational::from(&eps * 2u32));
-    let hi = Rational::from(&lambda + Rational::from(&eps / 128u32));
+    let lo = &lambda - Rational::from(&eps * 2u32);
+    let hi = &lambda + Rational::from(&eps / 128u32);
     let mid = Rational::from(&lo + &hi) / 2u32;
     let shape = ModeShape::at(&p, &zero, &mid, 1, 160, 256).unwrap();
     // the bounds are dyadic and 400 bits hold them exactly
@@ -274,12 +274,11 @@ fn a_wide_enclosure_is_covered_by_the_spread_part() {
     let (gap, size) = worst_on_piece(&c, &piece.piece.start, &piece.piece.end, 200, &w);
     // δ within 10^-4 of the scale: ε ≈ 4·10^-5 and ∂w/∂λ1 = O(1/λ1)
     assert_within(bound, &gap, &size, 1e-4, "free–free mode 1, wide enclosure");
-    for k in 0..4 {
+    for (k, g) in gap.iter().enumerate() {
         let without = Float::with_val(64, &bound.parts.series[k] + &bound.parts.tail[k]);
         assert!(
-            gap[k] > without,
-            "k = {k}: the gap {} is within the series and tail parts {without} alone",
-            gap[k]
+            *g > without,
+            "k = {k}: the gap {g} is within the series and tail parts {without} alone"
         );
     }
 }
@@ -334,13 +333,8 @@ fn a_coarse_truncation_is_covered_by_the_tail_part() {
     for (piece, bound) in pieces.iter().zip(&d) {
         let c: Vec<Float> = piece.coefficients.iter().map(|r| Float::with_val(PREC, r)).collect();
         let (gap, size) = worst_on_piece(&c, &piece.start, &piece.end, 40, &w);
-        for k in 0..4 {
-            assert!(
-                gap[k] <= bound.bound[k],
-                "k = {k}: {} above δ = {}",
-                gap[k],
-                bound.bound[k]
-            );
+        for (k, g) in gap.iter().enumerate() {
+            assert!(*g <= bound.bound[k], "k = {k}: {g} above δ = {}", bound.bound[k]);
         }
         // the value to (x/32)^8/8! or so, with room
         assert!(

@@ -388,7 +388,7 @@ fn a_stiff_pivot_is_the_rigid_body_with_its_first_moment() {
         r("1"),
         Part::Rigid {
             m: r("1/5"),
-            mc: Rational::from(r("1/5") * r("-1/10")),
+            mc: r("1/5") * r("-1/10"),
             j: r("1/500") + r("1/5") * r("1/100"),
         },
     );
@@ -539,10 +539,177 @@ fn paths_without_the_attachments_unknowns_refuse_them() {
     // the plain series never covered a beam with stations
     refused(&["solve", "--beam", &path, "--uncertified"], "certified path");
     refused(&["determinant", "--beam", &path, "--terms", "20"], "certified path");
-    let (_e, axial) = scratch_file("sprung-axial", "at = 1\nmass = 0.2\nspring_kt = 100\n");
-    let text = std::fs::read_to_string(&axial)
+}
+
+// Axial motion (docs/method.md §8.5): the uniform bar u″ + λ1 u = 0 (EA = ρA
+// = 1), carried by its closed-form transfer matrix, with the sprung mass
+// eliminated into its dynamic stiffness −λ1 m k/(k − λ1 m) and the pole
+// cleared by one factor q = k − λ1 m.
+
+/// (u, u′) carried over a length h of the uniform bar.
+fn carry_bar([u, du]: [Float; 2], omega: &Float, h: &Float) -> [Float; 2] {
+    let x = Float::with_val(PREC, omega * h);
+    let (c, s) = (Float::with_val(PREC, x.cos_ref()), Float::with_val(PREC, x.sin_ref()));
+    let v = Float::with_val(PREC, &u * &c) + Float::with_val(PREC, &du * &s) / omega;
+    let dv = Float::with_val(PREC, &du * &c) - Float::with_val(PREC, &u * &s) * omega;
+    [v, dv]
+}
+
+/// q·u′(1) of the free–free bar with sprung masses (at, m, k), from u = 1,
+/// u′ = 0 at η = 0: zero exactly at the coupled system's eigenvalues.
+fn bar_reference_det(omega: &Float, parts: &[(Rational, Rational, Rational)]) -> Float {
+    let lambda = Float::with_val(PREC, omega.square_ref());
+    let mut state = [f(1.0), f(0.0)];
+    let mut at = Rational::new();
+    for (x, m, k) in parts {
+        state = carry_bar(state, omega, &fq(&Rational::from(x - &at)));
+        at = x.clone();
+        let (m, k) = (fq(m), fq(k));
+        let q = Float::with_val(PREC, &k - Float::with_val(PREC, &lambda * &m));
+        // q u′⁺ = q u′⁻ − λ1 m k u: the state times q, entire in λ1
+        let [u, du] = state;
+        let lmk = Float::with_val(PREC, &lambda * &m) * &k;
+        let du = Float::with_val(PREC, &du * &q) - Float::with_val(PREC, &lmk * &u);
+        state = [Float::with_val(PREC, &u * &q), du];
+    }
+    let [_, du] = carry_bar(state, omega, &fq(&(1 - at)));
+    // u′(1) = 0 at the free end; divide the rigid root's Ω out
+    du / omega
+}
+
+fn bar_reference_omegas(parts: &[(Rational, Rational, Rational)], count: usize) -> Vec<Float> {
+    let d = |omega: &Float| bar_reference_det(omega, parts);
+    let mut out = Vec::new();
+    let (mut lo, step) = (f(0.01), 0.001);
+    let mut d_lo = d(&lo);
+    while out.len() < count {
+        let hi = Float::with_val(PREC, &lo + step);
+        let d_hi = d(&hi);
+        if d_lo.is_sign_negative() != d_hi.is_sign_negative() {
+            let (mut a, mut b) = (lo.clone(), hi.clone());
+            let neg_a = d_lo.is_sign_negative();
+            for _ in 0..200 {
+                let mid = Float::with_val(PREC, &a + &b) / 2u32;
+                if d(&mid).is_sign_negative() == neg_a {
+                    a = mid;
+                } else {
+                    b = mid;
+                }
+            }
+            out.push(a);
+        }
+        lo = hi;
+        d_lo = d_hi;
+        assert!(lo < 100.0, "reference scan ran past Ω = 100");
+    }
+    out
+}
+
+fn axial_bar(sprung: Vec<SprungAttachment>) -> Problem {
+    let seg = Segment {
+        start: Rational::new(),
+        end: Rational::from(1),
+        stiffness: vec![Rational::from(1)],
+        mass: vec![Rational::from(1)],
+        added_mass: vec![],
+    };
+    let beam = Beam::from_segments(vec![seg], vec![], LoadLaw::default())
         .unwrap()
-        .replace("rho_a = 1\n", "rho_a = 1\nea = 1\n");
-    std::fs::write(&axial, text).unwrap();
-    refused(&["solve", "--beam", &axial, "--motion", "axial"], "bending only");
+        .for_motion(amdm::model::Motion::Axial)
+        .unwrap()
+        .with_sprung(sprung)
+        .unwrap();
+    Problem::new(beam, ThrustModel::Eq17, EndCondition::Free, EndCondition::Free)
+}
+
+#[test]
+fn an_axially_sprung_mass_matches_the_bars_transfer_matrices() {
+    let q3 = |a: &str, m: &str, k: &str| (r(a), r(m), r(k));
+    for parts in [
+        vec![q3("1", "1/5", "30")],
+        vec![q3("1/2", "1/2", "7")],
+        vec![q3("1/3", "1/4", "12"), q3("1", "1/10", "200")],
+    ] {
+        let sprung = parts.iter().map(|(a, m, k)| SprungAttachment {
+            at: a.clone(),
+            mass: m.clone(),
+            kind: SprungKind::Translational { k: k.clone() },
+        });
+        let p = axial_bar(sprung.collect());
+        let exact = bar_reference_omegas(&parts, 4);
+        assert_holds(&run(&p, 4, 14), &exact, "axial bar with sprung masses");
+    }
+}
+
+#[test]
+fn a_stiff_axial_spring_approaches_the_rigid_tip_mass() {
+    // tan Ω = −m Ω, the free–free bar with a rigid tip mass m = 1/5 (its
+    // first root in (π/2, π)); with k = 10^8 the sprung mass's own mode is
+    // near Ω = √(k/m) and the first mode within about m Ω²/k of the rigid one
+    let p = axial_bar(vec![mass_on_spring("1", "1/5", "100000000")]);
+    let g = |x: &Float| Float::with_val(PREC, x.tan_ref()) + Float::with_val(PREC, x * 0.2f64);
+    let (mut a, mut b) = (f(1.6), f(3.1));
+    for _ in 0..200 {
+        let mid = Float::with_val(PREC, &a + &b) / 2u32;
+        if g(&mid).is_sign_negative() == g(&a).is_sign_negative() {
+            a = mid;
+        } else {
+            b = mid;
+        }
+    }
+    let c = run(&p, 1, 12);
+    let m = &c.modes[0];
+    assert!(m.certified, "{:?}", m.reason);
+    let gap = Float::with_val(PREC, &m.bounds.omega_lo - &a).abs();
+    assert!(gap < 1e-6, "rigid tip mass {a}, sprung {}", m.bounds.omega_lo);
+}
+
+#[test]
+fn a_files_sprung_mass_rides_its_axial_spring_or_its_station() {
+    let seg = "ea = 1\n";
+    let file = |name: &str, att: &str| {
+        let dir = common::cli::scratch(name);
+        let path = dir.path().join("v.toml");
+        let text = format!(
+            "version = 1\nunits = \"nondimensional\"\n[ends]\nleft = \"free\"\nright = \"free\"\n[[segment]]\nshape = \"uniform\"\nfrom = 0\nto = 1\nei = 1\nrho_a = 1\n{seg}[[attachment]]\n{att}"
+        );
+        std::fs::write(&path, text).unwrap();
+        let p = path.to_string_lossy().into_owned();
+        (dir, p)
+    };
+    let solve = |path: &str| {
+        let (code, out, err) = amdm(&[
+            "solve", "--beam", path, "--motion", "axial", "--modes", "3", "--digits", "10",
+        ]);
+        assert_eq!(code, 0, "{err}");
+        out
+    };
+    let (_a, sprung) = file("axial-sprung", "at = 1\nmass = 0.2\nspring_kt = 100\nspring_ka = 30\n");
+    let out = solve(&sprung);
+    for e in bar_reference_omegas(&[(r("1"), r("1/5"), r("30"))], 3) {
+        let shown = format!("{:.6}", e.to_f64());
+        assert!(out.contains(&shown[..shown.len() - 1]), "{shown} not in {out}");
+    }
+    // without spring_ka the mass moves axially with its station: the rigid
+    // tip mass, as a plain attachment's mass
+    let (_b, riding) = file("axial-riding", "at = 1\nmass = 0.2\nspring_kt = 100\n");
+    let (_c, plain) = file("axial-plain", "at = 1\nmass = 0.2\n");
+    let table = |s: &str| {
+        s.lines()
+            .filter(|l| l.contains("certified"))
+            .map(str::to_owned)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(table(&solve(&riding)), table(&solve(&plain)));
+    // spring_ka alone, or not positive, is refused naming it
+    let (_d, alone) = file("axial-alone", "at = 1\nmass = 0.2\nspring_ka = 30\n");
+    refused(&["solve", "--beam", &alone], "attachment[1].spring_ka");
+    let (_e, negative) = file(
+        "axial-negative",
+        "at = 1\nmass = 0.2\nspring_kt = 100\nspring_ka = -3\n",
+    );
+    refused(&["solve", "--beam", &negative], "attachment[1].spring_ka");
+    // a body on its pivot has no axial own coordinate: it rides its pivot
+    let (_f, body) = file("axial-body", "at = 1\nmass = 0.2\npivot_kr = 100\n");
+    assert_eq!(table(&solve(&body)), table(&solve(&plain)));
 }

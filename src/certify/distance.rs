@@ -107,7 +107,10 @@ pub struct DistanceRequest {
 /// let piece = ExportedPiece { start: Rational::new(), end: Rational::from(1), coefficients: vec![Rational::from(1)] };
 /// let request = DistanceRequest { normalised_at: Rational::from(1), precision: 96, max_terms: 400, kept_terms: None };
 /// let d = exported_shape_distance(&p, &Rational::new(), [&lo, &hi], &[piece], &request).unwrap();
-/// assert!(d[0].bound[0] > 1.6 && d[0].bound[0] < 1.7);
+/// // at least the true distance sup|1 − w| ≈ 1.61; the comparison goes term
+/// // by term on each step, so it is loose for a shape this far off (about
+/// // 55 here; an exported shape's δ is tight, tests/mode_export.rs)
+/// assert!(d[0].bound[0] > 1.61 && d[0].bound[0] < 100, "{:?}", d[0].bound);
 /// ```
 ///
 /// # Errors

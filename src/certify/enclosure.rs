@@ -69,11 +69,11 @@ pub fn determinant_model(
     max_terms: usize,
     stats: &mut ContinuationStats,
 ) -> Result<TaylorModel, ModelFailure> {
-    if problem.beam.motion().order() == Order::Second {
-        return second_order_model(problem, ring, max_terms, stats);
-    }
     if !problem.beam.sprung().is_empty() {
         return sprung_model(problem, ring, max_terms, stats);
+    }
+    if problem.beam.motion().order() == Order::Second {
+        return second_order_model(problem, ring, max_terms, stats);
     }
     let sharp = has_sharp_tip(problem);
     if sharp {
@@ -166,7 +166,8 @@ pub fn determinant_model(
 /// conditions at η = 1 and one row per attachment,
 /// q_j x_j − coupling_j · (φ, φ′)(η_j) = 0, and D is the determinant of
 /// that (2 + s)-square system: entire in λ1, with no division, its zeros the
-/// coupled system's eigenvalues.
+/// coupled system's eigenvalues.  A second-order beam has the one solution
+/// Y and one row at η = 1, so a (1 + s)-square system (§8.5).
 fn sprung_model(
     problem: &Problem,
     ring: &TaylorModelRing,
@@ -175,17 +176,29 @@ fn sprung_model(
 ) -> Result<TaylorModel, ModelFailure> {
     // the proof's callers refuse sharp and near-sharp tips with sprung
     // attachments (their matching at η = 1/2 would skip stations)
-    let fact = [1u32, 1, 2, 6];
-    let mut states: Vec<State> = initial_basis(&problem.beam, &problem.left)
-        .iter()
-        .map(|c| std::array::from_fn(|k| ring.constant(&Rational::from(&c[k] * fact[k]))))
-        .collect();
+    let second = problem.beam.motion().order() == Order::Second;
+    // the basis that meets the conditions at η = 0: two bending solutions,
+    // or the one second-order solution (docs/method.md §8.5), and as many
+    // rows at η = 1
+    let mut states: Vec<State> = if second {
+        let Ok(init) = second_order_initial(&problem.left) else {
+            return Err(ModelFailure::NotSecondOrderEnd);
+        };
+        vec![std::array::from_fn(|k| ring.constant(&init[k]))]
+    } else {
+        let fact = [1u32, 1, 2, 6];
+        initial_basis(&problem.beam, &problem.left)
+            .iter()
+            .map(|c| std::array::from_fn(|k| ring.constant(&Rational::from(&c[k] * fact[k]))))
+            .collect()
+    };
+    let base = states.len();
     // in station order, so that attachment j's column (made at its station)
-    // is column 2 + j under its row 2 + j; permuting rows and columns alike
-    // leaves D as it is
+    // is column base + j under its row base + j; permuting rows and columns
+    // alike leaves D as it is
     let mut borders = sprung_borders(&problem.beam);
     borders.sort_by_key(|b| b.station);
-    let n = 2 + borders.len();
+    let n = base + borders.len();
     let one = ring.constant(&Rational::from(1));
     let linear = |e: &LinearInLambda, poly: &TaylorModel| -> Option<TaylorModel> {
         let mut terms = Vec::with_capacity(2);
@@ -201,7 +214,8 @@ fn sprung_model(
         }
         (!terms.is_empty()).then(|| ring.combine(&terms))
     };
-    // matrix[row][column]: rows 0, 1 the end conditions, 2 + j attachment j's
+    // matrix[row][column]: rows below base the end conditions, base + j
+    // attachment j's
     let mut matrix: Vec<Vec<Option<TaylorModel>>> = vec![vec![None; n]; n];
     let jumps = beam_jumps(&problem.beam);
     let pieces = problem.beam.pieces();
@@ -218,11 +232,11 @@ fn sprung_model(
                 if !products.is_empty() {
                     let terms: Vec<Term<'_, TaylorModel>> =
                         products.iter().map(|p| weighted(&Rational::from(-1), p)).collect();
-                    matrix[2 + j][col] = Some(ring.combine(&terms));
+                    matrix[base + j][col] = Some(ring.combine(&terms));
                 }
             }
             // its own column is made below, after its row: q_j alone
-            matrix[2 + j][2 + j] = linear(&b.own, &one);
+            matrix[base + j][base + j] = linear(&b.own, &one);
         }
         for b in borders.iter().filter(|b| b.station == i) {
             let zero = ring.constant(&Rational::new());
@@ -242,9 +256,17 @@ fn sprung_model(
             )?;
         }
     }
-    let rows = problem
-        .right
-        .rows(End::Right, &stiffness_slope(&problem.beam, &Rational::from(1)));
+    let rows = if second {
+        let Ok(row) = problem.right.second_order_row(End::Right) else {
+            return Err(ModelFailure::NotSecondOrderEnd);
+        };
+        vec![row]
+    } else {
+        problem
+            .right
+            .rows(End::Right, &stiffness_slope(&problem.beam, &Rational::from(1)))
+            .to_vec()
+    };
     for (r, row) in rows.iter().enumerate() {
         for (col, state) in states.iter().enumerate() {
             matrix[r][col] = Some(end_value(ring, row, state));

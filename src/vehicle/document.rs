@@ -138,6 +138,7 @@ pub(super) struct AttachmentDoc<N> {
     pub(super) ka: Option<N>,
     pub(super) ktheta: Option<N>,
     pub(super) spring_kt: Option<N>,
+    pub(super) spring_ka: Option<N>,
     pub(super) pivot_kr: Option<N>,
     pub(super) cg_offset: Option<N>,
     pub(super) inertia_cg: Option<N>,

@@ -421,6 +421,7 @@ pub(super) fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Resul
         // (docs/method.md §7.6); its mass is its own, not the station's
         let sprung_given = [
             ("spring_kt", a.spring_kt.is_some()),
+            ("spring_ka", a.spring_ka.is_some()),
             ("pivot_kr", a.pivot_kr.is_some()),
             ("cg_offset", a.cg_offset.is_some()),
             ("inertia_cg", a.inertia_cg.is_some()),
@@ -449,6 +450,13 @@ pub(super) fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Resul
                     line_of(&a.pivot_kr)?,
                     &f("pivot_kr"),
                     "give spring_kt (a sprung mass) or pivot_kr (a pivoting body), not both",
+                ));
+            }
+            if a.spring_ka.is_some() && a.spring_kt.is_none() {
+                return Err(fail(
+                    line_of(&a.spring_ka)?,
+                    &f("spring_ka"),
+                    "spring_ka is the axial spring of a sprung mass, which needs spring_kt (N/m) too",
                 ));
             }
             if a.spring_kt.is_none() && a.pivot_kr.is_none() {
@@ -530,6 +538,24 @@ pub(super) fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Resul
                     inertia_cg,
                 }
             };
+            // axially a sprung mass rides its spring_ka, or moves with its
+            // station without one, and a body moves with its pivot
+            // (docs/method.md §8.5); neither twists with the beam
+            let axial_spring = match rd.opt_num(a.spring_ka.as_ref(), &f("spring_ka"))? {
+                Some((v, line)) if v <= 0 => {
+                    return Err(fail(line, &f("spring_ka"), format!("must be > 0 (got {v})")));
+                }
+                Some((v, _)) => Some(v),
+                None => None,
+            };
+            second_attachments.push(super::motion::RawAttachment {
+                at: eta.clone(),
+                mass: Rational::from(&mass * &Rational::from(&reference.rho_a * l)),
+                torsional_inertia: Rational::new(),
+                ka: Rational::new(),
+                ktheta: Rational::new(),
+                sprung_ka: axial_spring,
+            });
             sprung.push(crate::model::SprungAttachment { at: eta, mass, kind });
             continue;
         }
@@ -547,6 +573,7 @@ pub(super) fn lower<N: Scalar, P: PolyNode>(doc: &Doc<N, P>, src: &str) -> Resul
             torsional_inertia: value(&a.torsional_inertia, "torsional_inertia", &one)?,
             ka: value(&a.ka, "ka", &one)?,
             ktheta: value(&a.ktheta, "ktheta", &one)?,
+            sprung_ka: None,
         };
         if att
             == (Attachment {

@@ -6,7 +6,7 @@
 
 use super::{Reference, VehicleFile};
 use crate::error::{AmdmError, Result};
-use crate::model::{Attachment, Motion, RationalPoly, Segment};
+use crate::model::{Attachment, Motion, RationalPoly, Segment, SprungAttachment, SprungKind};
 use crate::poly::compose_affine;
 use rug::Rational;
 
@@ -30,6 +30,9 @@ pub(super) struct RawAttachment {
     pub(super) torsional_inertia: Rational,
     pub(super) ka: Rational,
     pub(super) ktheta: Rational,
+    /// A sprung mass's axial spring (N/m), when it has one: it is then a
+    /// sprung mass of the axial beam, not a lumped mass.
+    pub(super) sprung_ka: Option<Rational>,
 }
 
 impl RawAttachment {
@@ -44,6 +47,7 @@ impl RawAttachment {
 pub(super) struct Variant {
     segments: Vec<Segment>,
     attachments: Vec<Attachment>,
+    sprung: Vec<SprungAttachment>,
     reference: Reference,
 }
 
@@ -117,6 +121,7 @@ impl SecondOrder {
         let lumps = |pick: fn(&RawAttachment) -> [&Rational; 2], [p_ref, q_ref]: [&Rational; 2]| -> Vec<Attachment> {
             attachments
                 .iter()
+                .filter(|a| a.sprung_ka.is_none())
                 .filter_map(|a| {
                     let [m, k] = pick(a);
                     (*m != 0 || *k != 0).then(|| Attachment {
@@ -138,6 +143,20 @@ impl SecondOrder {
             .map(|segments| Variant {
                 segments,
                 attachments: lumps(|a| [&a.mass, &a.ka], [ea, &bending.rho_a]),
+                // m in ρA_ref l, k in EA_ref/l, as the lumps
+                sprung: attachments
+                    .iter()
+                    .filter_map(|a| {
+                        let k = a.sprung_ka.as_ref()?;
+                        Some(SprungAttachment {
+                            at: a.at.clone(),
+                            mass: Rational::from(&a.mass / &bending.rho_a) / l,
+                            kind: SprungKind::Translational {
+                                k: Rational::from(k * l) / ea,
+                            },
+                        })
+                    })
+                    .collect(),
                 reference: reference(ea, &bending.rho_a, Motion::Axial),
             }),
         };
@@ -154,6 +173,7 @@ impl SecondOrder {
                     Variant {
                         segments,
                         attachments: lumps(|a| [&a.torsional_inertia, &a.ktheta], [gj, rho_ip]),
+                        sprung: Vec::new(),
                         reference: reference(gj, rho_ip, Motion::Torsion),
                     }
                 })
@@ -208,6 +228,7 @@ impl VehicleFile {
         file.added = vec![Vec::new(); variant.segments.len()];
         file.segments = variant.segments;
         file.attachments = variant.attachments;
+        file.sprung = variant.sprung;
         file.reference = variant.reference;
         file.preset = None;
         file.motion = motion;
