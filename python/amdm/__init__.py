@@ -382,8 +382,11 @@ class Solution(_Result):
 class Critical(_Result):
     """What :func:`critical` returns: ``kind`` (``flutter``, ``divergence``
     or ``None`` when none was found), ``lambda2`` (str), ``certified``, the
-    proved bracket of λ2 as exact Fractions in ``bracket`` (or ``None``), and
-    every field of the JSON by ``result["field"]`` or ``to_dict()``."""
+    proved bracket of λ2 as exact Fractions in ``bracket`` (or ``None``),
+    ``first_proved`` (whether the instability is proved the first below the
+    bracket, docs/method.md §6.8; what was proved is in
+    ``result["first_instability"]``), and every field of the JSON by
+    ``result["field"]`` or ``to_dict()``."""
 
     def __init__(self, document: Dict[str, Any], bracket: Optional[Tuple[str, str]]):
         super().__init__(document)
@@ -393,6 +396,7 @@ class Critical(_Result):
         self.certified: bool = bool(document.get("certified", False))
         self.kind: Optional[str] = document.get("kind")
         self.lambda2: Optional[str] = document.get("lambda2")
+        self.first_proved: bool = bool(document.get("first_proved", False))
 
     def __getitem__(self, key: str) -> Any:
         return self._json[key]

@@ -103,6 +103,11 @@ def test_sweep_and_critical_equal_the_cli():
     # 8-digit one; Beal (1965): P l²/(EI) = 3 λ2 ≈ 109.9 (Galerkin, 0.19 % high)
     assert lo <= Fraction("36.56306398624594377908") and Fraction("36.56306398624594377940") <= hi
     assert abs(3 * float(lo) - 109.9) / 109.9 < 0.003
+    # the proof below the bracket (docs/method.md §6.8), as the CLI's JSON
+    # has it: the windows hold, and first_proved says whether the disc did
+    first = c["first_instability"]
+    assert first["windows_proved"] is True
+    assert c.first_proved == (first["closed_cells"] == first["cells"])
 
 
 def test_the_mode_shape_equals_the_clis_export():

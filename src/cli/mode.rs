@@ -14,7 +14,6 @@ use amdm::report::modal::mode_csv_si;
 use amdm::report::mode::{
     certified_shape_figure, certified_shape_json, certified_shape_summary, mode_csv, si_shape_figure,
 };
-use amdm::report::mode_pieces::distance_json;
 use amdm::report::plot::ImageFormat;
 use amdm::truncated;
 use amdm::vehicle::{Reference, Units};
@@ -186,7 +185,10 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
             certified_shape_summary(&b.problem, &input, &shape, &grid, a.digits, dims.as_ref()).into_bytes()
         }
         Export::Json => {
-            let mut v = certified_shape_json(
+            // normalised at the nose, as `amdm modal` (docs/method.md §5.11.1)
+            let nose = rug::Rational::from(1);
+            let distance = shape_distance(&b.problem, &b.lambda2, &shape, &nose, a.digits);
+            let v = certified_shape_json(
                 &b.problem,
                 &input,
                 &shape,
@@ -194,12 +196,8 @@ pub(super) fn run(a: &ModeArgs, digits_given: bool) -> Result<()> {
                 a.samples.is_some(),
                 a.digits,
                 dims.as_ref(),
+                &distance,
             );
-            // the shape normalised at the nose, as `amdm modal`, with its
-            // proved distance to the true eigenfunction (docs/method.md §5.11.1)
-            let nose = rug::Rational::from(1);
-            let distance = shape_distance(&b.problem, &b.lambda2, &shape, &nose, a.digits);
-            v["true_distance"] = distance_json(&distance);
             format!("{v}\n").into_bytes()
         }
         Export::Csv => match si_reference(&b) {

@@ -2,7 +2,7 @@
 //! a figure.
 
 use crate::boundary::Problem;
-use crate::modes::{CertifiedShape, ModeShape, Residuals, Sample, SolvedMode};
+use crate::modes::{CertifiedShape, ModeShape, Residuals, Sample, ShapeDistance, SolvedMode};
 use crate::report::plot::{Figure, Panel, Series, Style};
 use crate::report::{InputEcho, decimal, midpoint};
 use crate::units::PhysicalBeam;
@@ -418,7 +418,11 @@ pub fn certified_shape_summary(
 }
 
 /// `mode --export json` for either shape, with ω and f when `dimensional`
-/// gives the SI beam, and the sampled `grid` when `with_samples`.
+/// gives the SI beam, the sampled `grid` when `with_samples`, and the
+/// `true_distance` block of `distance` (the shape normalised at the nose,
+/// as `amdm modal`, with its proved distance to the true eigenfunction:
+/// [`crate::modes::shape_distance`], docs/method.md §5.11.1).
+#[allow(clippy::too_many_arguments)]
 pub fn certified_shape_json(
     problem: &Problem,
     input: &InputEcho,
@@ -427,6 +431,7 @@ pub fn certified_shape_json(
     with_samples: bool,
     digits: u32,
     dimensional: Option<&PhysicalBeam>,
+    distance: &ShapeDistance,
 ) -> Value {
     let d = dimensional.map(|d| super::dimensional::dimensional_json(d, std::slice::from_ref(shape.solved()), digits));
     let mut v = match shape {
@@ -440,6 +445,7 @@ pub fn certified_shape_json(
     if with_samples {
         v["samples"] = samples_json(&mode_csv(grid, digits));
     }
+    v["true_distance"] = super::mode_pieces::distance_json(distance);
     v
 }
 
