@@ -563,7 +563,7 @@ pub struct SprungBorder {
 /// (docs/method.md §7.6).  With z the mass's lateral coordinate, the spring
 /// pushes the beam by k(z − φ), and m z̈ = k(φ − z) reads
 /// (k − λ1 m) z − k φ = 0; with θ the body's angle, its cg moves by
-/// φ + c θ, the beam takes [S] = λ1 m (φ + c θ), [M] = k_r (φ′ − θ), and the
+/// φ + c θ, the beam takes \[S\] = λ1 m (φ + c θ), \[M\] = k_r (φ′ − θ), and the
 /// body's moment equation about the pivot reads
 /// (k_r − λ1 J_p) θ − k_r φ′ − λ1 m c φ = 0, J_p = J_cg + m c².
 ///

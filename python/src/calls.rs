@@ -314,8 +314,7 @@ pub fn mode_shape(
         // normalised at the nose, as `amdm mode --export json`
         let nose = amdm::rug::Rational::from(1);
         let distance = amdm::modes::shape_distance(&b.problem, &b.lambda2, &shape, &nose, digits);
-        let v =
-            report::mode::certified_shape_json(&b.problem, &b.input, &shape, &grid, true, digits, None, &distance);
+        let v = report::mode::certified_shape_json(&b.problem, &b.input, &shape, &grid, true, digits, None, &distance);
         Ok(v.to_string())
     })
 }

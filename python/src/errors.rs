@@ -84,7 +84,11 @@ pub(crate) fn to_py(e: &AmdmError) -> PyErr {
 /// (an engine parameter that is part of one argument, as the steps of
 /// `flight`'s `between`).
 pub(crate) fn to_py_as(e: &AmdmError, parameter: &str) -> PyErr {
-    let message = format!("{}: {}", argument(e.parameter().unwrap_or(Parameter::Beam)), e.message().render(&argument));
+    let message = format!(
+        "{}: {}",
+        argument(e.parameter().unwrap_or(Parameter::Beam)),
+        e.message().render(&argument)
+    );
     EngineError::new_err((kind(e), Some(parameter.to_string()), message))
 }
 
