@@ -15,6 +15,7 @@ mod enclosure;
 mod local;
 mod pair;
 mod proof;
+pub(crate) use proof::dyadic_between;
 mod stop;
 mod tail;
 mod tip;

@@ -488,7 +488,7 @@ pub fn zeros_in_disc(det: &TaylorModel, rigid: usize, rho: &Rational) -> Option<
 }
 
 /// A short dyadic strictly between a and b (a < b), nearer the middle.
-fn dyadic_between(a: &Rational, b: &Rational) -> Option<Rational> {
+pub(crate) fn dyadic_between(a: &Rational, b: &Rational) -> Option<Rational> {
     if a >= b {
         return None;
     }

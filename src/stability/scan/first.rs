@@ -24,7 +24,7 @@ use super::cover::sign_over_cell;
 use super::follow::{SCAN_DIGITS, spectrum_with_digits};
 use super::lambda2_models::model_over_cell;
 use crate::boundary::{Problem, has_sharp_tip, zero_root_order};
-use crate::certify::{FirstPass, power_of_two_at_least, zeros_in_disc};
+use crate::certify::{FirstPass, dyadic_between, power_of_two_at_least, zeros_in_disc};
 use crate::error::{AmdmError, Result};
 use rug::{Float, Rational};
 use std::cell::{Cell, RefCell};
@@ -161,24 +161,6 @@ enum CellOutcome {
     NotProved(String),
     /// A cell end is unstable.
     Unstable(Rational, String),
-}
-
-/// A short dyadic strictly between a and b (a < b) near their middle.
-fn dyadic_between(a: &Rational, b: &Rational) -> Option<Rational> {
-    if a >= b {
-        return None;
-    }
-    let width = Rational::from(b - a);
-    let mut step = Rational::from(1);
-    while step > Rational::from(&width / 4u32) {
-        step /= 2u32;
-    }
-    while Rational::from(&step * 2u32) <= Rational::from(&width / 4u32) {
-        step *= 2u32;
-    }
-    let mid = Rational::from(a + b) / 2u32;
-    let r = Rational::from(&mid / &step).floor() * &step;
-    (r > *a && r < *b).then_some(r)
 }
 
 fn rational(x: &Float) -> Result<Rational> {
@@ -473,28 +455,24 @@ fn prove_cell(
         .iter()
         .rev()
         .try_fold(Rational::new(), |acc, c| c.to_rational().map(|c| acc * &rho + c));
+    let circle_open = || {
+        CellOutcome::Proved(
+            r.clone(),
+            Err(format!(
+                "|D| is not proved above the model's bound {:.3e} on the circle |λ1| = {:.6} over the cell",
+                Float::with_val(64, &rem),
+                Float::with_val(64, &r)
+            )),
+        )
+    };
     if at_rho.as_ref().is_none_or(|v| Rational::from(v.abs_ref()) <= rem) {
         if let Some(v) = &at_rho {
             *circle_width.borrow_mut() = Some(Rational::from(&w * &Rational::from(v.abs_ref())) / &rem);
         }
-        return Ok(CellOutcome::Proved(
-            r.clone(),
-            Err(format!(
-                "|D| is not proved above the model's bound {:.3e} on the circle |λ1| = {:.6} over the cell",
-                Float::with_val(64, &rem),
-                Float::with_val(64, &r)
-            )),
-        ));
+        return Ok(circle_open());
     }
     let Some(zeros) = zeros_in_disc(&det, rigid, &rho) else {
-        return Ok(CellOutcome::Proved(
-            r.clone(),
-            Err(format!(
-                "|D| is not proved above the model's bound {:.3e} on the circle |λ1| = {:.6} over the cell",
-                Float::with_val(64, &rem),
-                Float::with_val(64, &r)
-            )),
-        ));
+        return Ok(circle_open());
     };
     if zeros != k {
         return Ok(CellOutcome::Proved(
