@@ -33,7 +33,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import amdm
 
-__all__ = ["dispersion", "run", "solve_member"]
+__all__ = ["dispersion", "run", "solve_member", "solve_members"]
 
 _STEP = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)(?:\[(\d+)\])?$")
 
@@ -151,11 +151,25 @@ def solve_member(member: int, document: Dict[str, Any], options: Dict[str, Any])
     return row
 
 
+def solve_members(first: int, documents: Sequence[Dict[str, Any]], options: Dict[str, Any]) -> List[Dict[str, Any]]:
+    """:func:`solve_member` for each of ``documents``, numbered from
+    ``first``: one Dask task's share of a family."""
+    return [solve_member(first + i, d, options) for i, d in enumerate(documents)]
+
+
+#: Tasks per worker thread that :func:`run` makes by default: enough to
+#: even out members of unequal cost, few enough that the scheduler's cost
+#: per task (a few milliseconds on a small machine, against about 0.1 s a
+#: member) stays small.
+TASKS_PER_THREAD = 4
+
+
 def run(
     documents: Sequence[Dict[str, Any]],
     client: Optional[Any] = None,
     *,
     table: bool = True,
+    batch: Optional[int] = None,
     **options: Any,
 ):
     """Solve every vehicle of ``documents`` on the Dask cluster of ``client``
@@ -164,14 +178,25 @@ def run(
     Returns a ``pandas.DataFrame`` with one row per member in order (or the
     list of rows with ``table=False``).
 
-    Each member is one Dask task; the engine releases the GIL, so a worker's
-    threads run members in parallel too."""
+    Each Dask task solves ``batch`` consecutive members (default: the family
+    split into :data:`TASKS_PER_THREAD` tasks per worker thread; ``batch=1``
+    makes one task per member); the engine releases the GIL, so a worker's
+    threads run tasks in parallel too. The rows do not depend on ``batch``."""
     if client is None:
         from distributed import get_client
 
         client = get_client()
-    futures = client.map(solve_member, list(range(len(documents))), list(documents), options=options, pure=False)
-    rows = client.gather(futures)
+    documents = list(documents)
+    if batch is None:
+        threads = max(1, sum(client.nthreads().values()))
+        batch = max(1, -(-len(documents) // (TASKS_PER_THREAD * threads)))
+    if batch < 1:
+        raise amdm.InputError(f"at least 1 member per task, not {batch}", "batch")
+    starts = list(range(0, len(documents), batch))
+    futures = client.map(
+        solve_members, starts, [documents[s : s + batch] for s in starts], options=options, pure=False
+    )
+    rows = [row for part in client.gather(futures) for row in part]
     rows.sort(key=lambda r: r["member"])
     if not table:
         return rows

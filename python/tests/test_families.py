@@ -58,6 +58,11 @@ def test_twenty_vehicles_on_two_workers(client):
     assert [table.iloc[0][f"omega_{k}"] for k in range(1, 5)] == [m["omega"] for m in want]
     # the members differ: the dispersion reached the frequencies
     assert table["omega_1"].nunique() == 20
+    # the same rows whatever the tasks' share of the family
+    for batch in (1, 7):
+        assert families.run(members, client, batch=batch, modes=4, digits=10).equals(table)
+    with pytest.raises(amdm.InputError, match="batch"):
+        families.run(members, client, batch=0, modes=4, digits=10)
 
 
 def test_a_member_the_engine_refuses_is_a_row_not_a_failure(client):
