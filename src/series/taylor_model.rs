@@ -1111,6 +1111,34 @@ mod tests {
     }
 
     #[test]
+    fn weights_share_a_denominator_only_within_a_quarter_of_the_precision() {
+        // at 2048 bits the limit is 512 bits for D and for every numerator
+        let ring = TaylorModelRing::new(2048, 4, Rational::from(1), Rational::new());
+        let odd_of_bits = |bits: u32| (Integer::from(1) << (bits - 1)) + 1u32;
+        let shared = |ws: &[Rational]| -> Vec<bool> {
+            ring.prepare_terms(ws.iter().map(|w| (w, false, false)))
+                .iter()
+                .map(PreparedWeight::over_common_denominator)
+                .collect()
+        };
+        let over = |d: Integer| Rational::from((Integer::from(1), d));
+        assert_eq!(shared(&[over(odd_of_bits(512))]), [true], "D of exactly 512 bits");
+        assert_eq!(shared(&[over(odd_of_bits(513))]), [false], "D of 513 bits");
+        // two coprime odd denominators of 300 bits: their lcm has 599 or 600
+        let (a, b) = (odd_of_bits(300), odd_of_bits(300) + 2u32);
+        assert_eq!(shared(&[over(a), over(b)]), [false, false], "the lcm is too long");
+        // a 513-bit numerator over 3
+        let long = Rational::from((odd_of_bits(513), Integer::from(3)));
+        assert_eq!(
+            shared(&[long, Rational::from((1, 3))]),
+            [false, false],
+            "a numerator too long"
+        );
+        // powers of two are exponents, not digits: 1/2^900 is shared
+        assert_eq!(shared(&[Rational::from(1) >> 900u32]), [true]);
+    }
+
+    #[test]
     fn centre_parts_factored_over_the_common_denominator_enclose_the_exact_sum() {
         // λ1 = λ* + Λu with λ* = 1000/3 + 2^-700, Λ = 2^-600: the λ1 terms'
         // centre parts are (λ*/Λ)·(N_i/D)·f_i, summed once and multiplied by
