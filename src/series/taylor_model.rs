@@ -1127,6 +1127,13 @@ mod tests {
         // two coprime odd denominators of 300 bits: their lcm has 599 or 600
         let (a, b) = (odd_of_bits(300), odd_of_bits(300) + 2u32);
         assert_eq!(shared(&[over(a), over(b)]), [false, false], "the lcm is too long");
+        // a numerator of exactly 512 bits over 3 is shared, one of 513 not
+        let just = Rational::from((odd_of_bits(512), Integer::from(3)));
+        assert_eq!(
+            shared(&[just, Rational::from((1, 3))]),
+            [true, true],
+            "a 512-bit numerator"
+        );
         // a 513-bit numerator over 3
         let long = Rational::from((odd_of_bits(513), Integer::from(3)));
         assert_eq!(
