@@ -1146,6 +1146,48 @@ mod tests {
     }
 
     #[test]
+    fn mixed_centre_ratios_are_not_factored() {
+        // a ring in λ2 along λ1 = λ1₀ + slope·(λ2 − c), λ2 = c + w u: a λ2
+        // term's centre part is c/w times its weight, a λ1 term's λ1₀/(slope w);
+        // the two differ, so no one factor may stand for both (the λ2 term
+        // first, so that a ratio seen first cannot be kept for the other)
+        let prec = 1536;
+        let (c, w) = (Rational::from((7, 3)), Rational::from((1, 8)));
+        let (l0, slope) = (Rational::from((50, 7)), Rational::from(3));
+        let ring =
+            TaylorModelRing::in_lambda2(prec, 3, l0.clone(), c.clone(), w.clone()).with_lambda1_slope(slope.clone());
+        let q = |n: i32, d: u32| Float::with_val(prec, n) / d;
+        let f = TaylorModel::new(vec![q(1, 3), q(-2, 7), q(5, 11)], &Float::new(64));
+        let g = TaylorModel::new(vec![q(-9, 13), q(4, 17)], &Float::new(64));
+        let (a, b) = (Rational::from((5, 12)), Rational::from((-7, 18)));
+        let terms = [(&a, false, true), (&b, true, false)];
+        let weights = ring.prepare_terms(terms);
+        assert!(weights.iter().all(PreparedWeight::over_common_denominator));
+        let shared = &weights[0].integer.as_ref().expect("over D").1;
+        assert!(shared.centre_factor.is_none(), "two ratios, no one factor");
+        let h = ring.combine_prepared(&weights, &[&f, &g]);
+        // a·λ2·f + b·λ1·g with λ2 = c + w u and λ1 = λ1₀ + slope·w·u, exactly
+        let mut exact = vec![Rational::new(); 4];
+        for (k, x) in f.coeffs().iter().enumerate() {
+            let x = Rational::from(&a * &x.to_rational().unwrap());
+            exact[k] += Rational::from(&x * &c);
+            exact[k + 1] += x * &w;
+        }
+        for (k, x) in g.coeffs().iter().enumerate() {
+            let x = Rational::from(&b * &x.to_rational().unwrap());
+            exact[k] += Rational::from(&x * &l0);
+            exact[k + 1] += x * Rational::from(&slope * &w);
+        }
+        let gap: Rational = h
+            .coeffs()
+            .iter()
+            .zip(&exact)
+            .map(|(c, x)| Rational::from(&c.to_rational().unwrap() - x).abs())
+            .sum();
+        assert!(gap <= h.remainder().to_rational().unwrap(), "{gap} > {}", h.remainder());
+    }
+
+    #[test]
     fn centre_parts_factored_over_the_common_denominator_enclose_the_exact_sum() {
         // λ1 = λ* + Λu with λ* = 1000/3 + 2^-700, Λ = 2^-600: the λ1 terms'
         // centre parts are (λ*/Λ)·(N_i/D)·f_i, summed once and multiplied by
