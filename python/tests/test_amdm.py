@@ -368,8 +368,15 @@ def test_a_time_limit_stops_a_long_request():
 
 
 def test_ctrl_c_stops_a_request_with_keyboard_interrupt():
-    threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
-    with pytest.raises(KeyboardInterrupt):
-        amdm.solve(amdm.Beam.preset("cone", beta="3/4"), modes=20, digits=300)
+    # Python's own Ctrl-C handler, whatever the test runner inherited (a
+    # process started in the background of a non-interactive shell starts
+    # with SIGINT ignored, and Python then installs no handler)
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+        with pytest.raises(KeyboardInterrupt):
+            amdm.solve(amdm.Beam.preset("cone", beta="3/4"), modes=20, digits=300)
+    finally:
+        signal.signal(signal.SIGINT, previous)
     # the engine is usable again at once
     assert amdm.solve(amdm.Beam.preset("uniform"), modes=1, digits=10).certified
