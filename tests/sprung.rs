@@ -547,12 +547,13 @@ fn paths_without_the_attachments_unknowns_refuse_them() {
     refused(&["determinant", "--beam", &path, "--terms", "20"], "certified path");
 }
 
-// Axial motion (docs/method.md §8.5): the uniform bar u″ + λ1 u = 0 (EA = ρA
-// = 1), carried by its closed-form transfer matrix, with the sprung mass
+// Axial motion (docs/method.md §8.5): the uniform bar p u″ + λ1 u = 0 (EA = p,
+// ρA = 1), carried by its closed-form transfer matrix, with the sprung mass
 // eliminated into its dynamic stiffness −λ1 m k/(k − λ1 m) and the pole
 // cleared by one factor q = k − λ1 m.
 
-/// (u, u′) carried over a length h of the uniform bar.
+/// (u, u′) carried over a length h of the uniform bar of wave number `omega`
+/// (√(λ1/p)).
 fn carry_bar([u, du]: [Float; 2], omega: &Float, h: &Float) -> [Float; 2] {
     let x = Float::with_val(PREC, omega * h);
     let (c, s) = (Float::with_val(PREC, x.cos_ref()), Float::with_val(PREC, x.sin_ref()));
@@ -561,10 +562,14 @@ fn carry_bar([u, du]: [Float; 2], omega: &Float, h: &Float) -> [Float; 2] {
     [v, dv]
 }
 
-/// q·u′(1) of the free–free bar with sprung masses (at, m, k), from u = 1,
-/// u′ = 0 at η = 0: zero exactly at the coupled system's eigenvalues.
-fn bar_reference_det(omega: &Float, parts: &[(Rational, Rational, Rational)]) -> Float {
+/// q·u′(1) of the free–free bar of stiffness `p` with sprung masses (at, m,
+/// k), from u = 1, u′ = 0 at η = 0: zero exactly at the coupled system's
+/// eigenvalues λ1 = Ω².
+fn bar_reference_det(omega: &Float, p: &Rational, parts: &[(Rational, Rational, Rational)]) -> Float {
     let lambda = Float::with_val(PREC, omega.square_ref());
+    let p = fq(p);
+    let wave = Float::with_val(PREC, omega / Float::with_val(PREC, p.sqrt_ref()));
+    let omega = &wave;
     let mut state = [f(1.0), f(0.0)];
     let mut at = Rational::new();
     for (x, m, k) in parts {
@@ -572,9 +577,9 @@ fn bar_reference_det(omega: &Float, parts: &[(Rational, Rational, Rational)]) ->
         at = x.clone();
         let (m, k) = (fq(m), fq(k));
         let q = Float::with_val(PREC, &k - Float::with_val(PREC, &lambda * &m));
-        // q u′⁺ = q u′⁻ − λ1 m k u: the state times q, entire in λ1
+        // q u′⁺ = q u′⁻ − λ1 m k u/p: the state times q, entire in λ1
         let [u, du] = state;
-        let lmk = Float::with_val(PREC, &lambda * &m) * &k;
+        let lmk = Float::with_val(PREC, &lambda * &m) * &k / &p;
         let du = Float::with_val(PREC, &du * &q) - Float::with_val(PREC, &lmk * &u);
         state = [Float::with_val(PREC, &u * &q), du];
     }
@@ -583,9 +588,9 @@ fn bar_reference_det(omega: &Float, parts: &[(Rational, Rational, Rational)]) ->
     du / omega
 }
 
-fn bar_reference_omegas(parts: &[(Rational, Rational, Rational)], count: usize) -> Vec<Float> {
+fn bar_reference_omegas(p: &Rational, parts: &[(Rational, Rational, Rational)], count: usize) -> Vec<Float> {
     sign_changes(
-        &|omega: &Float| bar_reference_det(omega, parts),
+        &|omega: &Float| bar_reference_det(omega, p, parts),
         0.01,
         0.001,
         count,
@@ -593,11 +598,11 @@ fn bar_reference_omegas(parts: &[(Rational, Rational, Rational)], count: usize) 
     )
 }
 
-fn axial_bar(sprung: Vec<SprungAttachment>) -> Problem {
+fn axial_bar(p: &Rational, sprung: Vec<SprungAttachment>) -> Problem {
     let seg = Segment {
         start: Rational::new(),
         end: Rational::from(1),
-        stiffness: vec![Rational::from(1)],
+        stiffness: vec![p.clone()],
         mass: vec![Rational::from(1)],
         added_mass: vec![],
     };
@@ -613,18 +618,21 @@ fn axial_bar(sprung: Vec<SprungAttachment>) -> Problem {
 #[test]
 fn an_axially_sprung_mass_matches_the_bars_transfer_matrices() {
     let q3 = |a: &str, m: &str, k: &str| (r(a), r(m), r(k));
-    for parts in [
-        vec![q3("1", "1/5", "30")],
-        vec![q3("1/2", "1/2", "7")],
-        vec![q3("1/3", "1/4", "12"), q3("1", "1/10", "200")],
+    // a stiffness p ≠ 1 makes the unit z's start −k/p⁺ differ from −k·p⁺
+    for (stiffness, parts) in [
+        ("1", vec![q3("1", "1/5", "30")]),
+        ("1", vec![q3("1/2", "1/2", "7")]),
+        ("1", vec![q3("1/3", "1/4", "12"), q3("1", "1/10", "200")]),
+        ("4", vec![q3("1/3", "1/4", "12"), q3("1", "1/10", "200")]),
     ] {
+        let stiffness = r(stiffness);
         let sprung = parts.iter().map(|(a, m, k)| SprungAttachment {
             at: a.clone(),
             mass: m.clone(),
             kind: SprungKind::Translational { k: k.clone() },
         });
-        let p = axial_bar(sprung.collect());
-        let exact = bar_reference_omegas(&parts, 4);
+        let p = axial_bar(&stiffness, sprung.collect());
+        let exact = bar_reference_omegas(&stiffness, &parts, 4);
         assert_holds(&run(&p, 4, 14), &exact, "axial bar with sprung masses");
     }
 }
@@ -634,7 +642,7 @@ fn a_stiff_axial_spring_approaches_the_rigid_tip_mass() {
     // tan Ω = −m Ω, the free–free bar with a rigid tip mass m = 1/5 (its
     // first root in (π/2, π)); with k = 10^8 the sprung mass's own mode is
     // near Ω = √(k/m) and the first mode within about m Ω²/k of the rigid one
-    let p = axial_bar(vec![mass_on_spring("1", "1/5", "100000000")]);
+    let p = axial_bar(&Rational::from(1), vec![mass_on_spring("1", "1/5", "100000000")]);
     let g = |x: &Float| Float::with_val(PREC, x.tan_ref()) + Float::with_val(PREC, x * 0.2f64);
     let (mut a, mut b) = (f(1.6), f(3.1));
     for _ in 0..200 {
@@ -674,7 +682,7 @@ fn a_files_sprung_mass_rides_its_axial_spring_or_its_station() {
     };
     let (_a, sprung) = file("axial-sprung", "at = 1\nmass = 0.2\nspring_kt = 100\nspring_ka = 30\n");
     let out = solve(&sprung);
-    for e in bar_reference_omegas(&[(r("1"), r("1/5"), r("30"))], 3) {
+    for e in bar_reference_omegas(&Rational::from(1), &[(r("1"), r("1/5"), r("30"))], 3) {
         let shown = format!("{:.6}", e.to_f64());
         assert!(out.contains(&shown[..shown.len() - 1]), "{shown} not in {out}");
     }
