@@ -13,7 +13,7 @@ use amdm::certify::{
 };
 use amdm::model::{Attachment, Beam, NamedStation, Segment, Taper, ThrustModel};
 use amdm::modes::{LeftEigenvectors, ModalRequest, ModalStop, modal_data};
-use common::closed_form::{UniformEnds, bisect, uniform_roots};
+use common::closed_form::{UniformEnds, bisect, uniform_roots, uniform_shape, uniform_shape_sigma};
 use rug::{Float, Rational};
 
 const PREC: u32 = 256;
@@ -25,53 +25,6 @@ fn q(s: &str) -> Rational {
 fn uniform(left: EndCondition, right: EndCondition) -> Problem {
     let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
     Problem::new(beam, ThrustModel::Eq17, left, right)
-}
-
-/// The closed-form shape of a uniform beam and its first three derivatives at
-/// η, x the root of the frequency equation: free–free
-/// φ = cosh xη + cos xη − σ (sinh xη + sin xη), σ = (cosh x − cos x)/(sinh x − sin x);
-/// clamped–free φ = cosh xη − cos xη − σ (sinh xη − sin xη),
-/// σ = (cosh x + cos x)/(sinh x + sin x).
-fn closed_shape(free_base: bool, x: &Float, sigma: &Float, eta: &Float) -> [Float; 4] {
-    let t = Float::with_val(PREC, x * eta);
-    let (ch, sh) = (Float::with_val(PREC, t.cosh_ref()), Float::with_val(PREC, t.sinh_ref()));
-    let (s, c) = t.clone().sin_cos(Float::new(PREC));
-    let sg = if free_base { 1 } else { -1 };
-    // d^k/dt^k of cosh, cos, sinh, sin
-    let terms = |k: usize| -> Float {
-        let (chk, sk_h) = if k.is_multiple_of(2) {
-            (ch.clone(), sh.clone())
-        } else {
-            (sh.clone(), ch.clone())
-        };
-        let cosk = match k % 4 {
-            0 => c.clone(),
-            1 => Float::with_val(PREC, -&s),
-            2 => Float::with_val(PREC, -&c),
-            _ => s.clone(),
-        };
-        let sink = match k % 4 {
-            0 => s.clone(),
-            1 => c.clone(),
-            2 => Float::with_val(PREC, -&s),
-            _ => Float::with_val(PREC, -&c),
-        };
-        let a = Float::with_val(PREC, &chk + &cosk * Float::with_val(PREC, sg));
-        let b = Float::with_val(PREC, &sk_h + &sink * Float::with_val(PREC, sg));
-        let xk = Float::with_val(PREC, rug::ops::Pow::pow(x, k as u32));
-        (a - Float::with_val(PREC, sigma * &b)) * xk
-    };
-    std::array::from_fn(terms)
-}
-
-fn sigma_of(free_base: bool, x: &Float) -> Float {
-    let (ch, sh) = (Float::with_val(PREC, x.cosh_ref()), Float::with_val(PREC, x.sinh_ref()));
-    let (s, c) = x.clone().sin_cos(Float::new(PREC));
-    if free_base {
-        Float::with_val(PREC, &ch - &c) / Float::with_val(PREC, &sh - &s)
-    } else {
-        Float::with_val(PREC, &ch + &c) / Float::with_val(PREC, &sh + &s)
-    }
 }
 
 /// `e` holds `x` and is at most `rel` × `scale` wide.
@@ -124,12 +77,12 @@ fn uniform_beams_match_their_closed_form_shapes_and_masses() {
         let roots = uniform_roots(ends, 4, PREC);
         for (i, x) in roots.iter().enumerate() {
             let d = data(&set, i);
-            let sigma = sigma_of(free_base, x);
-            let nose = closed_shape(free_base, x, &sigma, &Float::with_val(PREC, 1))[0].clone();
+            let sigma = uniform_shape_sigma(free_base, x);
+            let nose = uniform_shape(free_base, x, &sigma, &Float::with_val(PREC, 1))[0].clone();
             for (st, s) in d.stations.iter().zip(&stations) {
                 assert_eq!(st.side, Side::Only);
                 let eta = Float::with_val(PREC, &q(s));
-                let exact = closed_shape(free_base, x, &sigma, &eta);
+                let exact = uniform_shape(free_base, x, &sigma, &eta);
                 for (k, (exact_k, enclosed)) in exact.iter().zip(&st.values).enumerate() {
                     let value = Float::with_val(PREC, exact_k / &nose);
                     let scale = Float::with_val(PREC, rug::ops::Pow::pow(x, k as u32)) * 2u32;
@@ -264,9 +217,9 @@ fn cantilever_with_tip_mass_has_the_generalised_mass_of_its_closed_form() {
     let brackets = [(1.0, 2.0), (3.0, 5.0)];
     for (i, (a, b)) in brackets.iter().enumerate() {
         let x = bisect(g, &Float::with_val(PREC, *a), &Float::with_val(PREC, *b), PREC - 8);
-        let sigma = sigma_of(false, &x);
-        let tip_value = closed_shape(false, &x, &sigma, &Float::with_val(PREC, 1))[0].clone();
-        let integral = gauss_legendre(|t| closed_shape(false, &x, &sigma, t)[0].clone().square(), 64);
+        let sigma = uniform_shape_sigma(false, &x);
+        let tip_value = uniform_shape(false, &x, &sigma, &Float::with_val(PREC, 1))[0].clone();
+        let integral = gauss_legendre(|t| uniform_shape(false, &x, &sigma, t)[0].clone().square(), 64);
         let expected = (integral / Float::with_val(PREC, &tip_value * &tip_value)) + &mu;
         let d = data(&set, i);
         let one = Float::with_val(PREC, 1);
@@ -277,7 +230,7 @@ fn cantilever_with_tip_mass_has_the_generalised_mass_of_its_closed_form() {
             1e-14,
             &format!("tip mass, mode {}", i + 1),
         );
-        let half = closed_shape(false, &x, &sigma, &Float::with_val(PREC, 0.5))[0].clone() / &tip_value;
+        let half = uniform_shape(false, &x, &sigma, &Float::with_val(PREC, 0.5))[0].clone() / &tip_value;
         assert_holds(&d.stations[0].values[0], &half, &one, 1e-14, "w(1/2)");
         // the tip station carries the mass: its values are the beam's own
         assert_eq!(d.stations[1].side, Side::Only);
@@ -882,14 +835,14 @@ fn mode_csv_of_an_si_file_holds_the_closed_form_in_si() {
     let head: Vec<&str> = lines.next().unwrap().split(',').collect();
     let col = |name: &str| head.iter().position(|h| *h == name).unwrap_or_else(|| panic!("{name}"));
     let x = &uniform_roots(UniformEnds::FreeFree, 2, PREC)[1];
-    let sigma = sigma_of(true, x);
-    let nose = closed_shape(true, x, &sigma, &Float::with_val(PREC, 1));
+    let sigma = uniform_shape_sigma(true, x);
+    let nose = uniform_shape(true, x, &sigma, &Float::with_val(PREC, 1));
     let (l, ei) = (Float::with_val(PREC, 2), Float::with_val(PREC, 8e6));
     let mut rows = 0;
     for line in lines {
         let f: Vec<&str> = line.split(',').collect();
         let eta: Float = Float::with_val(PREC, Float::parse(f[col("eta")]).unwrap());
-        let shape = closed_shape(true, x, &sigma, &eta);
+        let shape = uniform_shape(true, x, &sigma, &eta);
         let w = |k: usize| Float::with_val(PREC, &shape[k] / &nose[0]);
         let l2 = Float::with_val(PREC, &l * &l);
         let l3 = Float::with_val(PREC, &l2 * &l);

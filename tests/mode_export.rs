@@ -13,7 +13,7 @@ use amdm::certify::{DistanceRequest, ExportedPiece, PieceDistance, exported_shap
 use amdm::model::{Attachment, Beam, Segment, Taper, ThrustModel};
 use amdm::modes::{CertifiedShape, ModeShape, ShapeRequest, SolvedMode, certified_shape, shape_distance};
 use amdm::roots::RootBounds;
-use common::closed_form::{UniformEnds, bisect, uniform_roots};
+use common::closed_form::{UniformEnds, bisect, uniform_roots, uniform_shape, uniform_shape_sigma};
 use rug::ops::Pow;
 use rug::{Float, Rational};
 
@@ -22,42 +22,6 @@ const PREC: u32 = 320;
 fn uniform(left: EndCondition, right: EndCondition) -> Problem {
     let beam = Beam::preset(Taper::Uniform, Rational::new()).unwrap();
     Problem::new(beam, ThrustModel::Eq17, left, right)
-}
-
-/// The closed-form shape of a uniform beam and its first three derivatives
-/// at η, x the root of the frequency equation: free base
-/// φ = cosh xη + cos xη − σ (sinh xη + sin xη); clamped base
-/// φ = cosh xη − cos xη − σ (sinh xη − sin xη).
-fn closed_shape(free_base: bool, x: &Float, sigma: &Float, eta: &Float) -> [Float; 4] {
-    let t = Float::with_val(PREC, x * eta);
-    let (ch, sh) = (Float::with_val(PREC, t.cosh_ref()), Float::with_val(PREC, t.sinh_ref()));
-    let (s, c) = t.clone().sin_cos(Float::new(PREC));
-    let sg = if free_base { 1 } else { -1 };
-    let f = |v: &Float| Float::with_val(PREC, v);
-    std::array::from_fn(|k| {
-        let (hyp_even, hyp_odd) = if k % 2 == 0 { (f(&ch), f(&sh)) } else { (f(&sh), f(&ch)) };
-        // d^k/dt^k of cos and sin
-        let (cosk, sink) = match k % 4 {
-            0 => (f(&c), f(&s)),
-            1 => (-f(&s), f(&c)),
-            2 => (-f(&c), -f(&s)),
-            _ => (f(&s), -f(&c)),
-        };
-        let a = hyp_even + cosk * sg;
-        let b = hyp_odd + sink * sg;
-        (a - Float::with_val(PREC, sigma * &b)) * Float::with_val(PREC, x.pow(k as u32))
-    })
-}
-
-/// σ of the free–free (free base) or clamped–free shape.
-fn sigma_of(free_base: bool, x: &Float) -> Float {
-    let (ch, sh) = (Float::with_val(PREC, x.cosh_ref()), Float::with_val(PREC, x.sinh_ref()));
-    let (s, c) = x.clone().sin_cos(Float::new(PREC));
-    if free_base {
-        Float::with_val(PREC, &ch - &c) / Float::with_val(PREC, &sh - &s)
-    } else {
-        Float::with_val(PREC, &ch + &c) / Float::with_val(PREC, &sh + &s)
-    }
 }
 
 /// The decimal as MPFR reads it, far finer than any bound here.
@@ -146,9 +110,9 @@ fn free_free_export_is_within_its_distance_of_the_closed_form() {
             let d = shape_distance(&p, &zero, &shape, &Rational::from(1), digits);
             let bounds = d.distance.as_ref().expect("a proved distance");
             assert_eq!(d.pieces.len(), 1);
-            let sigma = sigma_of(true, x);
-            let nose = closed_shape(true, x, &sigma, &Float::with_val(PREC, 1))[0].clone();
-            let w = |eta: &Float| closed_shape(true, x, &sigma, eta).map(|v| v / &nose);
+            let sigma = uniform_shape_sigma(true, x);
+            let nose = uniform_shape(true, x, &sigma, &Float::with_val(PREC, 1))[0].clone();
+            let w = |eta: &Float| uniform_shape(true, x, &sigma, eta).map(|v| v / &nose);
             for (piece, bound) in d.pieces.iter().zip(bounds) {
                 let c: Vec<Float> = piece.decimals.iter().map(|s| read(s)).collect();
                 let (gap, size) = worst_on_piece(&c, &piece.piece.start, &piece.piece.end, 200, &w);
@@ -205,9 +169,9 @@ fn tip_mass_cantilever_pieces_are_within_their_distance_of_the_closed_form() {
         let d = shape_distance(&p, &zero, &shape, &Rational::from(1), digits);
         let bounds = d.distance.as_ref().expect("a proved distance");
         assert!(matches!(shape, amdm::modes::CertifiedShape::Piecewise { .. }));
-        let sigma = sigma_of(false, &x);
-        let nose = closed_shape(false, &x, &sigma, &Float::with_val(PREC, 1))[0].clone();
-        let w = |eta: &Float| closed_shape(false, &x, &sigma, eta).map(|v| v / &nose);
+        let sigma = uniform_shape_sigma(false, &x);
+        let nose = uniform_shape(false, &x, &sigma, &Float::with_val(PREC, 1))[0].clone();
+        let w = |eta: &Float| uniform_shape(false, &x, &sigma, eta).map(|v| v / &nose);
         for (piece, bound) in d.pieces.iter().zip(bounds) {
             let c: Vec<Float> = piece.decimals.iter().map(|s| read(s)).collect();
             let (gap, size) = worst_on_piece(&c, &piece.piece.start, &piece.piece.end, 40, &w);
@@ -229,7 +193,7 @@ fn lambda_of(x: &Float) -> Rational {
 /// w^(m) of the nose-normalised free–free shape, any m: the derivatives
 /// repeat with period 4 times x⁴.
 fn derivative(x: &Float, sigma: &Float, nose: &Float, eta: &Float, m: usize) -> Float {
-    let base = closed_shape(true, x, sigma, eta)[m % 4].clone() / nose;
+    let base = uniform_shape(true, x, sigma, eta)[m % 4].clone() / nose;
     base * Float::with_val(PREC, x.pow(4 * (m / 4) as u32))
 }
 
@@ -266,9 +230,9 @@ fn a_wide_enclosure_is_covered_by_the_spread_part() {
     let shape = CertifiedShape::Series { solved, shape };
     let d = shape_distance(&p, &zero, &shape, &Rational::from(1), 30);
     let bound = &d.distance.as_ref().expect("a proved distance")[0];
-    let sigma = sigma_of(true, &x);
-    let nose = closed_shape(true, &x, &sigma, &Float::with_val(PREC, 1))[0].clone();
-    let w = |eta: &Float| closed_shape(true, &x, &sigma, eta).map(|v| v / &nose);
+    let sigma = uniform_shape_sigma(true, &x);
+    let nose = uniform_shape(true, &x, &sigma, &Float::with_val(PREC, 1))[0].clone();
+    let w = |eta: &Float| uniform_shape(true, &x, &sigma, eta).map(|v| v / &nose);
     let piece = &d.pieces[0];
     let c: Vec<Float> = piece.decimals.iter().map(|s| read(s)).collect();
     let (gap, size) = worst_on_piece(&c, &piece.piece.start, &piece.piece.end, 200, &w);
@@ -296,8 +260,8 @@ fn a_coarse_truncation_is_covered_by_the_tail_part() {
     let lambda = lambda_of(&x);
     let tiny = Rational::from(1) >> 200u32;
     let (lo, hi) = (Rational::from(&lambda - &tiny), Rational::from(&lambda + &tiny));
-    let sigma = sigma_of(true, &x);
-    let nose = closed_shape(true, &x, &sigma, &Float::with_val(PREC, 1))[0].clone();
+    let sigma = uniform_shape_sigma(true, &x);
+    let nose = uniform_shape(true, &x, &sigma, &Float::with_val(PREC, 1))[0].clone();
     let count = 32u32;
     let pieces: Vec<ExportedPiece> = (0..count)
         .map(|j| {
@@ -328,7 +292,7 @@ fn a_coarse_truncation_is_covered_by_the_tail_part() {
         kept_terms: Some(8),
     };
     let d = exported_shape_distance(&p, &zero, [&lo, &hi], &pieces, &request).unwrap();
-    let w = |eta: &Float| closed_shape(true, &x, &sigma, eta).map(|v| v / &nose);
+    let w = |eta: &Float| uniform_shape(true, &x, &sigma, eta).map(|v| v / &nose);
     let mut tail_needed = 0;
     for (piece, bound) in pieces.iter().zip(&d) {
         let c: Vec<Float> = piece.coefficients.iter().map(|r| Float::with_val(PREC, r)).collect();

@@ -938,3 +938,42 @@ pub fn cone_free_free_omegas(beta: &Rational, count: usize, prec: u32) -> Vec<Fl
 pub fn wedge_free_free_omegas(beta: &Rational, count: usize, prec: u32) -> Vec<Float> {
     tapered_free_free_omegas(1, beta, count, prec)
 }
+
+/// The closed-form shape of a uniform beam and its first three derivatives
+/// at η, x the root of the frequency equation, at x's precision: free base
+/// φ = cosh xη + cos xη − σ (sinh xη + sin xη), clamped base
+/// φ = cosh xη − cos xη − σ (sinh xη − sin xη), σ of [`uniform_shape_sigma`].
+pub fn uniform_shape(free_base: bool, x: &Float, sigma: &Float, eta: &Float) -> [Float; 4] {
+    let prec = x.prec();
+    let t = Float::with_val(prec, x * eta);
+    let (ch, sh) = (Float::with_val(prec, t.cosh_ref()), Float::with_val(prec, t.sinh_ref()));
+    let (s, c) = t.clone().sin_cos(Float::new(prec));
+    let sg = if free_base { 1 } else { -1 };
+    let f = |v: &Float| Float::with_val(prec, v);
+    std::array::from_fn(|k| {
+        let (hyp_even, hyp_odd) = if k % 2 == 0 { (f(&ch), f(&sh)) } else { (f(&sh), f(&ch)) };
+        // d^k/dt^k of cos and sin
+        let (cosk, sink) = match k % 4 {
+            0 => (f(&c), f(&s)),
+            1 => (-f(&s), f(&c)),
+            2 => (-f(&c), -f(&s)),
+            _ => (f(&s), -f(&c)),
+        };
+        let a = hyp_even + cosk * sg;
+        let b = hyp_odd + sink * sg;
+        (a - Float::with_val(prec, sigma * &b)) * Float::with_val(prec, rug::ops::Pow::pow(x, k as u32))
+    })
+}
+
+/// σ of [`uniform_shape`]: (cosh x − cos x)/(sinh x − sin x) for the
+/// free–free beam, (cosh x + cos x)/(sinh x + sin x) for the clamped–free.
+pub fn uniform_shape_sigma(free_base: bool, x: &Float) -> Float {
+    let prec = x.prec();
+    let (ch, sh) = (Float::with_val(prec, x.cosh_ref()), Float::with_val(prec, x.sinh_ref()));
+    let (s, c) = x.clone().sin_cos(Float::new(prec));
+    if free_base {
+        Float::with_val(prec, &ch - &c) / Float::with_val(prec, &sh - &s)
+    } else {
+        Float::with_val(prec, &ch + &c) / Float::with_val(prec, &sh + &s)
+    }
+}
