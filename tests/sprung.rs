@@ -13,6 +13,7 @@ use amdm::boundary::{EndCondition, Problem};
 use amdm::certify::{Certificate, CertifyOptions, certify};
 use amdm::model::{Attachment, Beam, LoadLaw, Segment, SprungAttachment, SprungKind, ThrustModel};
 use common::cli::{amdm, refused};
+use common::closed_form::scan_roots;
 use rug::Float;
 use rug::Rational;
 
@@ -167,37 +168,7 @@ fn reference_det(lambda: &Float, parts: &[(Rational, Part)], left: &str, right: 
 /// scanned in Ω from `start` by `step` and bisected.
 fn reference_omegas(parts: &[(Rational, Part)], left: &str, right: &str, count: usize, start: f64) -> Vec<Float> {
     let d = |omega: &Float| reference_det(&Float::with_val(PREC, omega.square_ref()), parts, left, right);
-    sign_changes(&d, start, 0.005, count, 400.0)
-}
-
-/// The first `count` sign changes of `d` in Ω from `start` in steps of
-/// `step`, each bisected 200 times; the scan stops with a failure past
-/// `limit`.
-fn sign_changes(d: &dyn Fn(&Float) -> Float, start: f64, step: f64, count: usize, limit: f64) -> Vec<Float> {
-    let mut out = Vec::new();
-    let mut lo = f(start);
-    let mut d_lo = d(&lo);
-    while out.len() < count {
-        let hi = Float::with_val(PREC, &lo + step);
-        let d_hi = d(&hi);
-        if d_lo.is_sign_negative() != d_hi.is_sign_negative() {
-            let (mut a, mut b) = (lo.clone(), hi.clone());
-            let neg_a = d_lo.is_sign_negative();
-            for _ in 0..200 {
-                let mid = Float::with_val(PREC, &a + &b) / 2u32;
-                if d(&mid).is_sign_negative() == neg_a {
-                    a = mid;
-                } else {
-                    b = mid;
-                }
-            }
-            out.push(a);
-        }
-        lo = hi;
-        d_lo = d_hi;
-        assert!(lo < limit, "reference scan ran past Ω = {limit}");
-    }
-    out
+    scan_roots(d, start, 0.005, 400.0, count, PREC)
 }
 
 fn options(modes: usize, digits: u32) -> CertifyOptions {
@@ -589,12 +560,13 @@ fn bar_reference_det(omega: &Float, p: &Rational, parts: &[(Rational, Rational, 
 }
 
 fn bar_reference_omegas(p: &Rational, parts: &[(Rational, Rational, Rational)], count: usize) -> Vec<Float> {
-    sign_changes(
-        &|omega: &Float| bar_reference_det(omega, p, parts),
+    scan_roots(
+        |omega: &Float| bar_reference_det(omega, p, parts),
         0.01,
         0.001,
-        count,
         100.0,
+        count,
+        PREC,
     )
 }
 
