@@ -181,20 +181,7 @@ fn gauss_legendre<F: Fn(&Float) -> Float>(f: F, panels: u32) -> Float {
 #[test]
 fn cantilever_with_tip_mass_has_the_generalised_mass_of_its_closed_form() {
     let mu = Float::with_val(PREC, 0.5);
-    let segment = Segment {
-        start: Rational::new(),
-        end: Rational::from(1),
-        stiffness: vec![Rational::from(1)],
-        mass: vec![Rational::from(1)],
-        added_mass: Vec::new(),
-    };
-    let tip = Attachment {
-        at: Rational::from(1),
-        mass: Rational::from((1, 2)),
-        ..Attachment::default()
-    };
-    let beam = Beam::from_segments(vec![segment], vec![tip], Default::default()).unwrap();
-    let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Clamped, EndCondition::Free);
+    let p = common::engine::tip_mass_cantilever();
     let o = CertifyOptions {
         modes: 2,
         digits: 16,

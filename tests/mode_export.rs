@@ -10,7 +10,7 @@
 mod common;
 use amdm::boundary::{EndCondition, Problem};
 use amdm::certify::{DistanceRequest, ExportedPiece, PieceDistance, exported_shape_distance};
-use amdm::model::{Attachment, Beam, Segment, Taper, ThrustModel};
+use amdm::model::{Beam, Taper, ThrustModel};
 use amdm::modes::{CertifiedShape, ModeShape, ShapeRequest, SolvedMode, certified_shape, shape_distance};
 use amdm::roots::RootBounds;
 use common::closed_form::{UniformEnds, bisect, uniform_roots, uniform_shape, uniform_shape_sigma};
@@ -133,20 +133,7 @@ fn free_free_export_is_within_its_distance_of_the_closed_form() {
 /// 1 + cos x cosh x + μ x (cos x sinh x − sin x cosh x) = 0, μ = 1/2.
 #[test]
 fn tip_mass_cantilever_pieces_are_within_their_distance_of_the_closed_form() {
-    let segment = Segment {
-        start: Rational::new(),
-        end: Rational::from(1),
-        stiffness: vec![Rational::from(1)],
-        mass: vec![Rational::from(1)],
-        added_mass: Vec::new(),
-    };
-    let tip = Attachment {
-        at: Rational::from(1),
-        mass: Rational::from((1, 2)),
-        ..Attachment::default()
-    };
-    let beam = Beam::from_segments(vec![segment], vec![tip], Default::default()).unwrap();
-    let p = Problem::new(beam, ThrustModel::Eq17, EndCondition::Clamped, EndCondition::Free);
+    let p = common::engine::tip_mass_cantilever();
     let mu = Float::with_val(PREC, 0.5);
     let g = |x: &Float| {
         let (ch, sh) = (Float::with_val(PREC, x.cosh_ref()), Float::with_val(PREC, x.sinh_ref()));

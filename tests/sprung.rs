@@ -14,6 +14,7 @@ use amdm::certify::{Certificate, CertifyOptions, certify};
 use amdm::model::{Attachment, Beam, LoadLaw, Segment, SprungAttachment, SprungKind, ThrustModel};
 use common::cli::{amdm, refused};
 use common::closed_form::scan_roots;
+use common::engine::assert_encloses;
 use rug::Float;
 use rug::Rational;
 
@@ -202,20 +203,6 @@ fn run(p: &Problem, modes: usize, digits: u32) -> Certificate {
     certify(p, &Rational::new(), &options(modes, digits)).unwrap()
 }
 
-/// Every mode certified and its Ω enclosure holding the reference.
-fn assert_holds(c: &Certificate, exact: &[Float], what: &str) {
-    assert_eq!(c.modes.len(), exact.len(), "{what}: stopped {:?}", c.stopped);
-    for (m, e) in c.modes.iter().zip(exact) {
-        assert!(m.certified, "{what} mode {}: {:?}", m.index, m.reason);
-        let (lo, hi) = (&m.bounds.omega_lo, &m.bounds.omega_hi);
-        assert!(
-            lo <= e && e <= hi,
-            "{what} mode {}: reference {e} outside [{lo}, {hi}]",
-            m.index
-        );
-    }
-}
-
 fn mass_on_spring(at: &str, m: &str, k: &str) -> SprungAttachment {
     SprungAttachment {
         at: r(at),
@@ -232,14 +219,14 @@ fn spring_part(at: &str, m: &str, k: &str) -> (Rational, Part) {
 fn a_sprung_mass_at_the_free_end_matches_the_closed_form() {
     let p = free_free(vec![], vec![mass_on_spring("1", "1/5", "100")]);
     let exact = reference_omegas(&[spring_part("1", "1/5", "100")], "free", "free", 5, 0.5);
-    assert_holds(&run(&p, 5, 12), &exact, "end mass on k = 100");
+    assert_encloses(&run(&p, 5, 12), &exact, 12, "end mass on k = 100");
 }
 
 #[test]
 fn a_sprung_mass_inside_matches_the_closed_form() {
     let p = free_free(vec![], vec![mass_on_spring("3/10", "1/2", "400")]);
     let exact = reference_omegas(&[spring_part("3/10", "1/2", "400")], "free", "free", 5, 0.5);
-    assert_holds(&run(&p, 5, 12), &exact, "interior mass on k = 400");
+    assert_encloses(&run(&p, 5, 12), &exact, 12, "interior mass on k = 400");
 }
 
 #[test]
@@ -266,7 +253,7 @@ fn two_sprung_masses_and_a_rigid_one_match_the_closed_form() {
         spring_part("1/5", "1/3", "900"),
     ];
     let exact = reference_omegas(&parts, "free", "free", 6, 0.5);
-    assert_holds(&run(&p, 6, 10), &exact, "two sprung masses");
+    assert_encloses(&run(&p, 6, 10), &exact, 10, "two sprung masses");
 }
 
 #[test]
@@ -326,9 +313,10 @@ fn a_pivoting_body_matches_the_closed_form() {
         },
     );
     let exact = reference_omegas(&[part], "free", "free", 5, 0.5);
-    assert_holds(
+    assert_encloses(
         &run(&free_free(vec![], vec![body]), 5, 12),
         &exact,
+        12,
         "engine on its gimbal",
     );
 }
@@ -401,7 +389,7 @@ fn the_attachments_own_mode_at_a_clamped_station_is_counted_once() {
     let c = run(&p, 3, 15);
     let cantilever = reference_omegas(&[], "clamped", "free", 2, 0.5);
     let exact = vec![cantilever[0].clone(), f(10.0), cantilever[1].clone()];
-    assert_holds(&c, &exact, "clamped-end sprung mass");
+    assert_encloses(&c, &exact, 15, "clamped-end sprung mass");
 }
 
 #[test]
@@ -417,7 +405,7 @@ fn a_sprung_mass_at_a_node_tuned_to_that_mode_keeps_every_eigenvalue() {
     let sprung = mass_on_spring("1/2", "1/10", &k);
     let exact = reference_omegas(&[spring_part("1/2", "1/10", &k)], "free", "free", 5, 0.5);
     let c = run(&free_free(vec![], vec![sprung]), 5, 10);
-    assert_holds(&c, &exact, "mass at the node, tuned");
+    assert_encloses(&c, &exact, 10, "mass at the node, tuned");
     // the antisymmetric mode is untouched: the bare beam's second mode
     let hit = exact
         .iter()
@@ -605,7 +593,7 @@ fn an_axially_sprung_mass_matches_the_bars_transfer_matrices() {
         });
         let p = axial_bar(&stiffness, sprung.collect());
         let exact = bar_reference_omegas(&stiffness, &parts, 4);
-        assert_holds(&run(&p, 4, 14), &exact, "axial bar with sprung masses");
+        assert_encloses(&run(&p, 4, 14), &exact, 14, "axial bar with sprung masses");
     }
 }
 

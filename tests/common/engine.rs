@@ -1,7 +1,7 @@
 //! Shared helpers for the integration tests: build a problem, solve it.
 
 use amdm::boundary::{EndCondition, Problem};
-use amdm::model::{Beam, LoadLaw, Taper, ThrustModel};
+use amdm::model::{Attachment, Beam, LoadLaw, Segment, Taper, ThrustModel};
 use amdm::report::{decimal, midpoint};
 use amdm::truncated::{Solution, SolveOptions, solve};
 use rug::float::Round;
@@ -23,6 +23,26 @@ pub fn problem(taper: Taper, beta: &str, left: &str, right: &str, model: ThrustM
         left.parse::<EndCondition>().unwrap(),
         right.parse::<EndCondition>().unwrap(),
     )
+}
+
+/// The uniform cantilever (clamped at η = 0) carrying half its mass at the
+/// free tip: 1 + cos x cosh x + μ x (cos x sinh x − sin x cosh x) = 0 with
+/// μ = 1/2 is its frequency equation.
+pub fn tip_mass_cantilever() -> Problem {
+    let segment = Segment {
+        start: Rational::new(),
+        end: Rational::from(1),
+        stiffness: vec![Rational::from(1)],
+        mass: vec![Rational::from(1)],
+        added_mass: Vec::new(),
+    };
+    let tip = Attachment {
+        at: Rational::from(1),
+        mass: Rational::from((1, 2)),
+        ..Attachment::default()
+    };
+    let beam = Beam::from_segments(vec![segment], vec![tip], Default::default()).unwrap();
+    Problem::new(beam, ThrustModel::Eq17, EndCondition::Clamped, EndCondition::Free)
 }
 
 pub fn solve_auto(p: &Problem, lambda2: &str, modes: usize, digits: u32) -> Solution {
