@@ -177,15 +177,7 @@ pub(crate) fn run(a: &FlightArgs) -> Result<()> {
     let mut rows: Vec<FlightRow> = Vec::with_capacity(states.len());
     let mut clean = Vec::with_capacity(states.len());
     for ((s, b), p) in states.iter().zip(&built).zip(points) {
-        let p = p.map_err(|e| {
-            Error::too_large(
-                format!("{shown}: {}", s.label()),
-                format!(
-                    "the proof did not finish: {}",
-                    e.message().render(&super::error::flag_name)
-                ),
-            )
-        })?;
+        let p = p.map_err(|e| unfinished(&shown, s, "the proof", &e))?;
         let v = b.vehicle_file().expect("a state has its vehicle");
         rows.push(flight_row(s, v, &b.lambda2, &p, a.digits));
         clean.push(p);
@@ -295,15 +287,7 @@ fn margins_of_states(
         .into_iter()
         .zip(built.iter().zip(states))
         .map(|(c, (b, s))| {
-            let c = c.map_err(|e| {
-                Error::too_large(
-                    format!("{shown}: {}", s.label()),
-                    format!(
-                        "the critical-thrust search did not finish: {}",
-                        e.message().render(&super::error::flag_name)
-                    ),
-                )
-            })?;
+            let c = c.map_err(|e| unfinished(shown, s, "the critical-thrust search", &e))?;
             let v = b.vehicle_file().expect("a state has its vehicle");
             Ok(state_margin(c.as_ref(), v, &b.problem.beam, &b.lambda2, &o.max_thrust))
         })
@@ -372,6 +356,18 @@ fn modal_of_states(
 
 /// A state as the modal data name it: its name and time, or where the file
 /// gives it.
+/// A state whose `what` (the proof, the critical-thrust search) stopped
+/// short: named by the file and the state, with the engine's reason.
+fn unfinished(shown: &str, s: &FlightState, what: &str, e: &amdm::error::AmdmError) -> Error {
+    Error::too_large(
+        format!("{shown}: {}", s.label()),
+        format!(
+            "{what} did not finish: {}",
+            e.message().render(&super::error::flag_name)
+        ),
+    )
+}
+
 fn state_title(s: &FlightState) -> String {
     match &s.name {
         Some(n) => amdm::vehicle::printable(&format!("{n} (t = {} s)", s.t)),
